@@ -1,0 +1,116 @@
+# ridersim vehicle: the two-wheeled self-balancing vehicle of
+#   P. Righettini, V. Lorenzi, B. Zappa, R. Strada, "Human Driver Interaction with Self-Balancing
+#   Vehicles' Dynamics" (the paper; shared/seed in the project's design notes).
+#
+# Units are named in every key (converted to SI when the file is loaded). Values marked "paper" are
+# printed in the paper; every other value says where it comes from.
+#
+# Frames: x forward, y up, z to the driver's right; the vehicle frame has its origin on the wheel
+# axle, midway between the wheels, with the chassis upright (pitch 0).
+
+name: Righettini et al. self-balancing vehicle prototype
+
+# Gravity of the ground the vehicle stands on.
+gravity_m_per_s2: 9.81          # the paper does not print g; 9.81 is Adams' usual model value
+
+motor:                          # paper, Table I: Siboni 75PX mod. B14 PAM80, one per wheel
+  rated_power_W: 780            # paper
+  rated_torque_Nm: 6.8          # paper
+  rated_speed_rpm: 2050         # paper; also the motor speed limit (about 4.0 m/s at the ground)
+  # Not in the paper. Brushed permanent-magnet DC motors of this size are rated for short-time
+  # (pulse) torques of 3-5 times the continuous rating before commutation and demagnetisation limit
+  # them; 3x is the conservative end, and the current-controlled drive enforces it.
+  peak_torque_Nm: 20.4
+  # Not in the paper. Armature of an 80 mm-frame 0.75 kW iron-core DC motor (typically 3-6 kg·cm²)
+  # plus the planetary gearbox's input stage (~0.5 kg·cm²), seen at the motor shaft. Through the
+  # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself: this is what keeps a
+  # 1 kHz sampled wheel-speed loop stable on a slipping wheel (|1 - G_phidot*Ts/J_wheels| < 1).
+  rotor_inertia_kgm2: 5.0e-4
+
+transmission:                   # paper, Table I
+  gearbox_ratio: 10             # Apex PEII090-010 planetary gearbox
+  belt_ratio: 1.18              # timing belt from the gearbox shaft to the wheel
+
+wheel:                          # paper, Table IV (each wheel)
+  mass_kg: 3
+  spin_inertia_kgm2: 0.07       # about the axle
+  radius_m: 0.22
+  # Not in the paper: moment of inertia about a diameter. Thin-rim estimate J_spin/2 plus the
+  # tire's width (m·w²/12, small).
+  diameter_inertia_kgm2: 0.0365
+  width_m: 0.08                 # not in the paper: tire width of 16-19" transporter tires (drawing only)
+
+lumped:                         # paper, Table IV: chassis (base) and driver as one rigid body
+  mass_kg: 89                   # M; the wheels are not included (eq. 9 counts them apart)
+  inertia_kgm2: 30.19           # J, about the lumped centre of mass, pitch axis
+  com_above_axle_m: 0.71        # l
+
+driver_lumped:                  # paper, section V: the driver as one body in the controller design
+  mass_kg: 67                   # M_D
+  inertia_kgm2: 11.70           # J_D, about the driver's centre of mass, pitch axis
+
+# Geometry the 3D model needs and the paper does not print.
+#
+# Reading of Table III: its y column puts the driver's whole-body COM at 0.971 m. If that y is
+# measured from the wheel axle, the chassis (M - M_D = 22 kg) has its COM 0.085 m below the axle
+# (67*0.971 + 22*y_c = 89*0.71) and a pitch inertia of only 0.02 kg·m² about it
+# (J = J_D + 67*0.261² + J_c + 22*0.795²): a heavy, flat battery base, which is what Fig. 2 shows.
+# Measured from the ground, the same balance would need a 22 kg chassis with an 18 kg·m² pitch
+# inertia about a COM 0.8 m above the ground, which no such base has. So Table III's y origin is
+# taken as the axle. Its x origin is not the axle (the driver's COM is at x = -0.104 m); the driver
+# is placed so that the vehicle + driver COM is over the axle when upright, as a balancing vehicle
+# settles.
+geometry:
+  track_width_m: 0.52           # wheel centre to centre; Segway-class transporters have 0.5-0.55 m,
+                                # and the feet (z = +-80 mm in Table III) sit well inside
+  platform:                     # the plate the driver stands on, part of the chassis base
+    top_above_axle_m: 0.090     # foot COM at y = 124 mm (Table III) less ~35 mm foot-COM height
+    length_m: 0.46              # along x; a foot is ~0.27 m long, with room to stand
+    width_m: 0.38               # along z, between the wheels (track 0.52 m less tires and guards)
+    thickness_m: 0.03
+  base:                         # battery and motor box under the platform (drawing and COM check)
+    length_m: 0.40
+    height_m: 0.10
+    width_m: 0.42
+  handlebar:
+    # Grips at the hand COMs of Table III (x = 230 mm, y = 1144 mm, z = +-192 mm), with x measured
+    # from the driver's COM (x = -104 mm in Table III) since the driver stands over the axle.
+    grip_forward_of_axle_m: 0.334
+    grip_above_axle_m: 1.144
+    grip_half_spacing_m: 0.192
+    column_diameter_m: 0.04     # drawing only
+  imu_above_axle_m: 1.05        # MPU-6050 "on the handlebar" (paper, section II), just below the grips
+
+# Tire model parameters (paper, Table II, eqs. 1-7). Several named sets; `default` picks one.
+tires:
+  default: rubber-adams
+  sets:
+    # Table II exactly as printed. Read literally, its transition speeds (mu_s reached only at 3 m/s
+    # of slip) give a slip damping 2*mu_s*Fz*R²/v_mus of about 17 N·m·s/rad, far below the paper's
+    # wheel-speed gain (409 N·m·s/rad): under that controller the wheels spin up. Kept for study.
+    paper-table-II:
+      vertical_stiffness_N_per_mm: 206      # k_z in F = k_z * d^theta with d in mm
+      vertical_exponent: 1.1                # theta
+      vertical_damping_Ns_per_mm: 2.06      # c_z
+      lateral_stiffness_N_per_mm: 50        # k_y
+      cornering_coefficient_N_per_deg: 50   # k_alpha
+      mu_static: 0.95
+      mu_dynamic: 0.75
+      v_mu_static_mm_per_s: 3000
+      v_mu_dynamic_mm_per_s: 6000
+      rolling_resistance: 0.01              # f_v
+    # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
+    # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip
+    # than the printed set, so that the paper's controller keeps the wheels rolling.
+    # See README, "Tire slip and the paper's gains".
+    rubber-adams:
+      vertical_stiffness_N_per_mm: 206
+      vertical_exponent: 1.1
+      vertical_damping_Ns_per_mm: 2.06
+      lateral_stiffness_N_per_mm: 50
+      cornering_coefficient_N_per_deg: 50
+      mu_static: 0.95
+      mu_dynamic: 0.75
+      v_mu_static_mm_per_s: 100
+      v_mu_dynamic_mm_per_s: 1000
+      rolling_resistance: 0.01

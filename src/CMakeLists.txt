@@ -1,0 +1,14 @@
+# One static library holds every stage of the pipeline; each folder adds its own sources.
+add_library(ridersim STATIC)
+target_include_directories(ridersim PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_compile_definitions(ridersim PUBLIC RIDERSIM_DATA_DIR="${RIDERSIM_DATA_DIR}")
+target_link_libraries(ridersim
+  PUBLIC ridersim_flags SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen yaml-cpp fmt::fmt
+         nlohmann_json::nlohmann_json)
+
+add_subdirectory(core)
+add_subdirectory(vehicle)
+add_subdirectory(control)
+
+# The command-line front end is a thin layer over the library.
+add_subdirectory(cli)

@@ -1,0 +1,11 @@
+#pragma once
+// The ridersim subcommands. Each file adds one subcommand to the CLI11 app; its callback does the
+// work and throws InputError (exit 2) or SimulationError (exit 1) on failure.
+
+#include <CLI/CLI.hpp>
+
+namespace ridersim::cli {
+
+void addDesignCommand(CLI::App& app);
+
+}  // namespace ridersim::cli

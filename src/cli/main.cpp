@@ -1,0 +1,37 @@
+// ridersim: a human driver on a two-wheeled self-balancing vehicle, simulated with Simbody.
+//
+// Exit status: 0 success, 1 a simulation that failed (diverged, fell), 2 bad input (options or files).
+
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/diagnostics.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ridersim: a human driver on a two-wheeled self-balancing vehicle (Simbody)",
+               "ridersim"};
+  app.require_subcommand(1);
+  ridersim::cli::addDesignCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const ridersim::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const ridersim::SimulationError& e) {
+    std::cerr << "simulation failed: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "ridersim: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

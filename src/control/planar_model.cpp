@@ -1,0 +1,43 @@
+#include "control/planar_model.h"
+
+#include "vehicle/vehicle_spec.h"
+
+namespace ridersim {
+
+PlanarParameters planarParametersFrom(const VehicleSpec& spec, const PlanarLumping& lumping) {
+  PlanarParameters p;
+  p.bodyMass = spec.lumped.mass;
+  p.bodyInertia = spec.lumped.inertia;
+  p.comHeight = spec.lumped.comAboveAxle;
+  p.wheelMass = spec.wheel.mass;
+  p.wheelInertia = spec.wheel.spinInertia;
+  if (lumping.includeRotorInertia) {
+    const double n = spec.transmission.totalRatio();
+    p.wheelInertia += spec.motor.rotorInertia * n * n;
+  }
+  p.wheelRadius = spec.wheel.radius;
+  p.gravity = spec.gravity;
+  return p;
+}
+
+LinearPlanarModel linearizePlanarModel(const PlanarParameters& p) {
+  const double M = p.bodyMass, J = p.bodyInertia, l = p.comHeight;
+  const double m = p.wheelMass, Jr = p.wheelInertia, R = p.wheelRadius, g = p.gravity;
+
+  LinearPlanarModel model;
+  model.mass << M * l * l + J, M * R * l,
+                M * R * l,     2 * m * R * R + 2 * Jr + M * R * R;
+  model.stiffness << -M * g * l, 0,
+                     0,          0;
+  model.input << -1, +1;
+
+  const Eigen::Matrix2d massInverse = model.mass.inverse();
+  model.A.setZero();
+  model.A.topRightCorner<2, 2>().setIdentity();
+  model.A.bottomLeftCorner<2, 2>() = -massInverse * model.stiffness;
+  model.B.setZero();
+  model.B.tail<2>() = massInverse * model.input;
+  return model;
+}
+
+}  // namespace ridersim

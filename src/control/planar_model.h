@@ -1,0 +1,53 @@
+#pragma once
+// The linearized planar 2-DOF model of the paper's section V, on which the balance controller is
+// designed.
+//
+// Coordinates x = [theta, phi]: theta = chassis pitch from upright, phi = wheel rotation, both
+// positive in the same rotational sense (forward pitch and forward rolling, about the lateral axis).
+// C is the total motor torque at the wheels (both wheels), applied +C to the wheels and -C to the
+// chassis. Linearized about theta = 0:
+//   [M] x'' + [K] x = [B_f] C                                  (eq. 14)
+//   [M] = [[M l² + J, M R l], [M R l, 2 m R² + 2 J_r + M R²]]   (eq. 15)
+//   [K] = [[-M g l, 0], [0, 0]],  [B_f] = [-1, +1]^T            (eq. 16)
+// and in state space z = [theta, phi, theta', phi'] (eqs. 17-18):
+//   z' = A z + B C,  A = [[0, I], [-M⁻¹K, 0]],  B = [0; M⁻¹ B_f].
+
+#include <Eigen/Dense>
+
+namespace ridersim {
+
+struct VehicleSpec;
+
+/// The lumped parameters of the planar model (paper, Table IV), SI.
+struct PlanarParameters {
+  double bodyMass = 0;       ///< M: chassis + driver, wheels excluded [kg]
+  double bodyInertia = 0;    ///< J: about the body's centre of mass [kg·m²]
+  double comHeight = 0;      ///< l: centre of mass above the axle [m]
+  double wheelMass = 0;      ///< m: one wheel [kg]
+  double wheelInertia = 0;   ///< J_r: one wheel about its axle, including any reflected rotor [kg·m²]
+  double wheelRadius = 0;    ///< R [m]
+  double gravity = 0;        ///< g [m/s²]
+};
+
+/// How to lump a VehicleSpec into planar parameters.
+struct PlanarLumping {
+  /// Add each motor rotor's inertia seen at the wheel (J_rotor·(tau_g·tau_b)²) to J_r. The paper's
+  /// design leaves it out (eq. 15 has only J_r).
+  bool includeRotorInertia = false;
+};
+
+/// Table IV's lumped values, optionally with the rotor inertia.
+PlanarParameters planarParametersFrom(const VehicleSpec& spec, const PlanarLumping& lumping = {});
+
+/// The linearized model, in physical coordinates and in state space.
+struct LinearPlanarModel {
+  Eigen::Matrix2d mass;       ///< [M], eq. 15
+  Eigen::Matrix2d stiffness;  ///< [K], eq. 16
+  Eigen::Vector2d input;      ///< [B_f], eq. 16
+  Eigen::Matrix4d A;          ///< state matrix, eq. 17
+  Eigen::Vector4d B;          ///< input matrix M⁻¹·B_f stacked under zeros, eq. 17
+};
+
+LinearPlanarModel linearizePlanarModel(const PlanarParameters& p);
+
+}  // namespace ridersim

@@ -1,0 +1,158 @@
+#include "control/pole_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "core/diagnostics.h"
+
+namespace ridersim {
+
+namespace {
+
+Eigen::Matrix4d controllabilityMatrix(const Eigen::Matrix4d& A, const Eigen::Vector4d& B) {
+  Eigen::Matrix4d C;
+  Eigen::Vector4d column = B;
+  for (int k = 0; k < 4; ++k) {
+    C.col(k) = column;
+    column = A * column;
+  }
+  return C;
+}
+
+std::string formatPole(const Pole& p) {
+  if (p.imag() == 0) return fmt::format("{:g}", p.real());
+  return fmt::format("{:g}{:+g}i", p.real(), p.imag());
+}
+
+}  // namespace
+
+Controllability checkControllability(const Eigen::Matrix4d& A, const Eigen::Vector4d& B) {
+  // Rank by singular values relative to the largest one (numerical rank).
+  Eigen::Matrix4d C = controllabilityMatrix(A, B);
+  Eigen::JacobiSVD<Eigen::Matrix4d> svd(C);
+  const Eigen::Vector4d s = svd.singularValues();
+  Controllability out;
+  const double tolerance = s(0) * 1e-10;
+  out.rank = static_cast<int>((s.array() > tolerance).count());
+  out.controllable = out.rank == 4;
+  out.conditionNumber = s(3) > 0 ? s(0) / s(3) : INFINITY;
+  return out;
+}
+
+void validatePoles(const std::vector<Pole>& poles, const std::string& key) {
+  if (poles.size() != 4)
+    throw InputError(key, fmt::format("the planar model has 4 states, so 4 poles are needed; "
+                                          "found {}",
+                                          poles.size()));
+  std::vector<bool> paired(poles.size(), false);
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    const Pole& p = poles[i];
+    if (!std::isfinite(p.real()) || !std::isfinite(p.imag()))
+      throw InputError(key, "every pole must be a finite number");
+    if (!(p.real() < 0))
+      throw InputError(key, fmt::format("pole {} is not in the left half-plane (real part must "
+                                            "be < 0 for a stable closed loop)",
+                                            formatPole(p)));
+    if (p.imag() == 0 || paired[i]) continue;
+    bool found = false;
+    for (std::size_t j = i + 1; j < poles.size() && !found; ++j) {
+      const double scale = std::max(1.0, std::abs(p));
+      if (!paired[j] && std::abs(poles[j] - std::conj(p)) <= 1e-12 * scale) {
+        paired[i] = paired[j] = true;
+        found = true;
+      }
+    }
+    if (!found)
+      throw InputError(key, fmt::format("pole {} has no complex conjugate {}: a real system's "
+                                            "poles come in conjugate pairs",
+                                            formatPole(p), formatPole(std::conj(p))));
+  }
+}
+
+Eigen::Matrix<double, 5, 1> characteristicPolynomial(const std::vector<Pole>& poles) {
+  // Multiply out prod (s - p_i), lowest power first.
+  std::vector<Pole> c{1.0};
+  for (const Pole& p : poles) {
+    std::vector<Pole> next(c.size() + 1, 0.0);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      next[k + 1] += c[k];
+      next[k] -= p * c[k];
+    }
+    c = next;
+  }
+  Eigen::Matrix<double, 5, 1> out = Eigen::Matrix<double, 5, 1>::Zero();
+  for (std::size_t k = 0; k < c.size() && k < 5; ++k) out(static_cast<int>(k)) = c[k].real();
+  return out;
+}
+
+Eigen::RowVector4d placePoles(const Eigen::Matrix4d& A, const Eigen::Vector4d& B,
+                              const std::vector<Pole>& poles) {
+  validatePoles(poles);
+  const Controllability ctrb = checkControllability(A, B);
+  if (!ctrb.controllable)
+    throw InputError("model", fmt::format("the linearized model is not controllable (controllability "
+                                          "matrix rank {} of 4): no state feedback can place its "
+                                          "poles; check the vehicle's masses and lengths",
+                                          ctrb.rank));
+  const Eigen::Matrix<double, 5, 1> c = characteristicPolynomial(poles);
+  // phi(A) = A^4 + c3 A^3 + c2 A^2 + c1 A + c0 I, by Horner's scheme.
+  Eigen::Matrix4d phi = Eigen::Matrix4d::Identity();
+  for (int k = 3; k >= 0; --k) phi = phi * A + c(k) * Eigen::Matrix4d::Identity();
+  // G = e4ᵀ Ctrb⁻¹ phi(A): solve Ctrbᵀ w = e4 rather than inverting.
+  const Eigen::Matrix4d C = controllabilityMatrix(A, B);
+  const Eigen::Vector4d w = C.transpose().fullPivLu().solve(Eigen::Vector4d::UnitW());
+  return w.transpose() * phi;
+}
+
+std::vector<Pole> eigenvalues(const Eigen::Matrix4d& M) {
+  Eigen::EigenSolver<Eigen::Matrix4d> solver(M, false);
+  std::vector<Pole> out;
+  for (int k = 0; k < 4; ++k) out.push_back(solver.eigenvalues()(k));
+  std::sort(out.begin(), out.end(), [](const Pole& a, const Pole& b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  return out;
+}
+
+std::vector<Pole> parsePoles(const std::string& text, const std::string& key) {
+  // Normalise the plus-minus sign (UTF-8 "±") to "+-".
+  std::string s = text;
+  for (std::size_t at; (at = s.find("\xC2\xB1")) != std::string::npos;) s.replace(at, 2, "+-");
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char ch) { return std::isspace(ch); }),
+          s.end());
+
+  static const std::regex entry(
+      R"(^([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)(?:(\+-|-\+|\+|-)((?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)?[ij])?$)");
+  std::vector<Pole> poles;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = s.find(',', start);
+    const std::string item = s.substr(start, comma == std::string::npos ? comma : comma - start);
+    std::smatch m;
+    if (!std::regex_match(item, m, entry))
+      throw InputError(key, fmt::format("cannot read '{}' as a pole; write a real number (-3), a "
+                                        "complex one (-5+1.02i) or a conjugate pair (-5±1.02i)",
+                                        item));
+    const double re = std::stod(m[1].str());
+    if (!m[2].matched) {
+      poles.emplace_back(re, 0.0);
+    } else {
+      const double im = m[3].matched ? std::stod(m[3].str()) : 1.0;
+      const std::string sign = m[2].str();
+      if (sign == "+-" || sign == "-+") {
+        poles.emplace_back(re, im);
+        poles.emplace_back(re, -im);
+      } else {
+        poles.emplace_back(re, sign == "+" ? im : -im);
+      }
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return poles;
+}
+
+}  // namespace ridersim

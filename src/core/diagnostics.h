@@ -1,0 +1,63 @@
+#pragma once
+// Errors and warnings about user input, with enough context to fix the input without reading code:
+// the file, the line and column where yaml-cpp gives one, the key path, and what was expected.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ridersim {
+
+/// One problem found in a user's input.
+struct Diagnostic {
+  enum class Severity { Warning, Error };
+  Severity severity = Severity::Error;
+  std::string file;     ///< path as the user gave it; empty for command-line input
+  int line = 0;         ///< 1-based; 0 when unknown
+  int column = 0;       ///< 1-based; 0 when unknown
+  std::string key;      ///< dotted key path, e.g. "tires.sets.default.radius_m"
+  std::string message;  ///< what is wrong and what was expected
+
+  /// "file:line:col: error: key: message" (parts that are unknown are left out).
+  std::string format() const;
+};
+
+/// Collects the diagnostics of one input so that all of its problems are reported together.
+class Diagnostics {
+ public:
+  void error(Diagnostic d);
+  void warning(Diagnostic d);
+  void append(const Diagnostics& other);
+
+  bool hasErrors() const;
+  const std::vector<Diagnostic>& all() const { return items_; }
+  std::vector<Diagnostic> warnings() const;
+
+  /// Throws InputError holding every error (and warning) if any error was recorded.
+  void throwIfErrors() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+/// Bad user input: a file that is missing, malformed, or holds values out of range. The CLI maps it to
+/// exit status 2.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  /// A single error with no file context (e.g. a command-line option).
+  InputError(std::string key, std::string message);
+
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// A simulation that could not be completed (diverged, fell, failed to converge). Exit status 1.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace ridersim

@@ -1,0 +1,14 @@
+#pragma once
+// Where ridersim finds its shipped data (bodies/, motions/, scenarios/).
+
+#include <string>
+
+namespace ridersim {
+
+/// The data folder: $RIDERSIM_DATA_DIR if set, else the source tree the program was built from.
+std::string dataDirectory();
+
+/// `relative` inside the data folder, e.g. dataPath("bodies/vehicle.yaml").
+std::string dataPath(const std::string& relative);
+
+}  // namespace ridersim

@@ -1,0 +1,379 @@
+#include "core/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace ridersim::yaml {
+
+struct Context {
+  std::string file;
+  Diagnostics diagnostics;
+};
+
+// ---------------------------------------------------------------------------------------- Range
+
+Range Range::any() { return Range{}; }
+
+Range Range::positive() { return greaterThan(0.0); }
+
+Range Range::nonNegative() { return atLeast(0.0); }
+
+Range Range::closed(double lo, double hi) {
+  Range r;
+  r.lo_ = lo;
+  r.hi_ = hi;
+  return r;
+}
+
+Range Range::atLeast(double lo) {
+  Range r;
+  r.lo_ = lo;
+  return r;
+}
+
+Range Range::greaterThan(double lo) {
+  Range r;
+  r.lo_ = lo;
+  r.loOpen_ = true;
+  return r;
+}
+
+bool Range::contains(double value) const {
+  if (!std::isfinite(value)) return false;
+  const bool aboveLo = loOpen_ ? value > lo_ : value >= lo_;
+  const bool belowHi = hiOpen_ ? value < hi_ : value <= hi_;
+  return aboveLo && belowHi;
+}
+
+std::string Range::describe() const {
+  const bool hasLo = lo_ > -1e299, hasHi = hi_ < 1e299;
+  if (hasLo && hasHi) return fmt::format("a number in [{:g}, {:g}]", lo_, hi_);
+  if (hasLo) return fmt::format("a number {} {:g}", loOpen_ ? ">" : ">=", lo_);
+  if (hasHi) return fmt::format("a number {} {:g}", hiOpen_ ? "<" : "<=", hi_);
+  return "a finite number";
+}
+
+// ----------------------------------------------------------------------------------------- Node
+
+namespace {
+
+const char* kindName(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return "a single value";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "an undefined node";
+  }
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string quoted(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : ", ") + ("'" + w + "'");
+  return out;
+}
+
+}  // namespace
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
+  for (const std::string& c : candidates) {
+    const std::size_t d = editDistance(word, c);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = c;
+    }
+  }
+  const std::size_t tolerance = std::max<std::size_t>(2, word.size() / 3);
+  return bestDistance <= tolerance ? best : std::string{};
+}
+
+Node::Node(YAML::Node node, std::string path, std::shared_ptr<Context> context, bool valid)
+    : node_(std::move(node)), path_(std::move(path)), context_(std::move(context)), valid_(valid) {}
+
+const std::string& Node::file() const { return context_->file; }
+
+std::string Node::childPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+Node Node::invalidChild(const std::string& key) const {
+  return Node(YAML::Node(), childPath(key), context_, false);
+}
+
+Diagnostic Node::locate(const YAML::Node& at, const std::string& path,
+                        const std::string& message) const {
+  Diagnostic d;
+  d.file = context_->file;
+  const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
+  if (mark.line >= 0) {
+    d.line = mark.line + 1;
+    d.column = mark.column + 1;
+  }
+  d.key = path;
+  d.message = message;
+  return d;
+}
+
+void Node::error(const std::string& message) const {
+  context_->diagnostics.error(locate(node_, path_, message));
+}
+
+void Node::warning(const std::string& message) const {
+  context_->diagnostics.warning(locate(node_, path_, message));
+}
+
+void Node::errorAt(const std::string& key, const std::string& message) const {
+  const YAML::Node at = isMap() ? node_[key] : YAML::Node();
+  context_->diagnostics.error(locate(at, childPath(key), message));
+}
+
+void Node::warningAt(const std::string& key, const std::string& message) const {
+  const YAML::Node at = isMap() ? node_[key] : YAML::Node();
+  context_->diagnostics.warning(locate(at, childPath(key), message));
+}
+
+bool Node::isSequence() const { return valid_ && node_.IsSequence(); }
+bool Node::isMap() const { return valid_ && node_.IsMap(); }
+bool Node::isScalar() const { return valid_ && node_.IsScalar(); }
+std::size_t Node::size() const { return (isSequence() || isMap()) ? node_.size() : 0; }
+
+bool Node::has(const std::string& key) const { return isMap() && node_[key].IsDefined(); }
+
+Node Node::child(const std::string& key) const {
+  if (!valid_) return invalidChild(key);
+  if (!node_.IsMap()) {
+    error(fmt::format("expected a map holding '{}', found {}", key, kindName(node_)));
+    return invalidChild(key);
+  }
+  const YAML::Node c = node_[key];
+  if (!c.IsDefined()) {
+    errorAt(key, "missing required key");
+    return invalidChild(key);
+  }
+  return Node(c, childPath(key), context_, true);
+}
+
+std::optional<Node> Node::optionalChild(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return Node(node_[key], childPath(key), context_, true);
+}
+
+std::vector<std::string> Node::keys() const {
+  std::vector<std::string> out;
+  if (!isMap()) return out;
+  for (const auto& entry : node_) out.push_back(entry.first.as<std::string>(""));
+  return out;
+}
+
+void Node::onlyKeys(const std::vector<std::string>& allowed) const {
+  if (!isMap()) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>("");
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const std::string suggestion = closestMatch(key, allowed);
+    const std::string hint = suggestion.empty()
+                                 ? fmt::format("expected one of {}", quoted(allowed))
+                                 : fmt::format("did you mean '{}'?", suggestion);
+    context_->diagnostics.error(locate(entry.first, childPath(key), "unknown key; " + hint));
+  }
+}
+
+std::optional<YAML::Node> Node::scalarChild(const std::string& key,
+                                            const std::string& expected) const {
+  const Node c = child(key);
+  if (!c.valid()) return std::nullopt;
+  if (!c.node_.IsScalar()) {
+    c.error(fmt::format("expected {}, found {}", expected, kindName(c.node_)));
+    return std::nullopt;
+  }
+  return c.node_;
+}
+
+double Node::asNumber(const Range& range, double toSI) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!valid_) return nan;
+  if (!node_.IsScalar()) {
+    error(fmt::format("expected {}, found {}", range.describe(), kindName(node_)));
+    return nan;
+  }
+  double value = nan;
+  try {
+    value = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    error(fmt::format("expected {}, found '{}'", range.describe(), node_.Scalar()));
+    return nan;
+  }
+  if (!range.contains(value)) {
+    error(fmt::format("expected {}, found {}", range.describe(), node_.Scalar()));
+    return nan;
+  }
+  return value * toSI;
+}
+
+std::string Node::asText() const {
+  if (!valid_) return {};
+  if (!node_.IsScalar()) {
+    error(fmt::format("expected a text value, found {}", kindName(node_)));
+    return {};
+  }
+  return node_.Scalar();
+}
+
+double Node::number(const std::string& key, const Range& range, double toSI) const {
+  const Node c = child(key);
+  return c.valid() ? c.asNumber(range, toSI) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double Node::numberOr(const std::string& key, double fallback, const Range& range,
+                      double toSI) const {
+  return has(key) ? number(key, range, toSI) : fallback;
+}
+
+int Node::integer(const std::string& key, const Range& range) const {
+  const double value = number(key, range);
+  if (!std::isfinite(value)) return 0;
+  if (value != std::floor(value)) {
+    errorAt(key, fmt::format("expected a whole number, found {:g}", value));
+    return 0;
+  }
+  return static_cast<int>(value);
+}
+
+std::string Node::text(const std::string& key) const {
+  const auto c = scalarChild(key, "a text value");
+  return c ? c->Scalar() : std::string{};
+}
+
+std::string Node::textOr(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+std::string Node::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const auto c = scalarChild(key, "one of " + quoted(choices));
+  if (!c) return {};
+  const std::string value = c->Scalar();
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  const std::string suggestion = closestMatch(value, choices);
+  errorAt(key, fmt::format("'{}' is not one of {}{}", value, quoted(choices),
+                           suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?"));
+  return {};
+}
+
+std::string Node::choiceOr(const std::string& key, const std::string& fallback,
+                           const std::vector<std::string>& choices) const {
+  return has(key) ? choice(key, choices) : fallback;
+}
+
+bool Node::boolean(const std::string& key) const {
+  const auto c = scalarChild(key, "true or false");
+  if (!c) return false;
+  try {
+    return c->as<bool>();
+  } catch (const YAML::Exception&) {
+    errorAt(key, fmt::format("expected true or false, found '{}'", c->Scalar()));
+    return false;
+  }
+}
+
+bool Node::booleanOr(const std::string& key, bool fallback) const {
+  return has(key) ? boolean(key) : fallback;
+}
+
+std::vector<double> Node::numbers(const std::string& key, const Range& range, double toSI) const {
+  std::vector<double> out;
+  const Node c = child(key);
+  if (!c.valid()) return out;
+  if (!c.node_.IsSequence()) {
+    c.error(fmt::format("expected a list of numbers, found {}", kindName(c.node_)));
+    return out;
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) out.push_back(c.element(i).asNumber(range, toSI));
+  return out;
+}
+
+Node Node::element(std::size_t index) const {
+  const std::string path = fmt::format("{}[{}]", path_, index);
+  if (!isSequence() || index >= node_.size()) return Node(YAML::Node(), path, context_, false);
+  return Node(node_[index], path, context_, true);
+}
+
+// ------------------------------------------------------------------------------------- Document
+
+Document::Document(YAML::Node root, std::shared_ptr<Context> context)
+    : root_(std::move(root)), context_(std::move(context)) {}
+
+Document Document::parse(const std::string& text, const std::string& name) {
+  auto context = std::make_shared<Context>();
+  context->file = name;
+  try {
+    YAML::Node root = YAML::Load(text);
+    return Document(root, context);
+  } catch (const YAML::Exception& e) {
+    Diagnostic d;
+    d.file = name;
+    if (e.mark.line >= 0) {
+      d.line = e.mark.line + 1;
+      d.column = e.mark.column + 1;
+    }
+    d.message = "malformed YAML: " + e.msg;
+    throw InputError({d});
+  }
+}
+
+Document Document::load(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    Diagnostic d;
+    d.file = file;
+    d.message = "cannot open the file (does it exist and is it readable?)";
+    throw InputError({d});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file);
+}
+
+Node Document::root() const {
+  const bool isMap = root_.IsMap();
+  Node root(root_, "", context_, isMap);
+  if (!isMap) {
+    Diagnostic d;
+    d.file = context_->file;
+    d.message = "expected a YAML map at the top of the file";
+    context_->diagnostics.error(d);
+  }
+  return root;
+}
+
+Diagnostics& Document::diagnostics() { return context_->diagnostics; }
+
+const std::string& Document::file() const { return context_->file; }
+
+std::vector<Diagnostic> Document::finish() const {
+  context_->diagnostics.throwIfErrors();
+  return context_->diagnostics.warnings();
+}
+
+}  // namespace ridersim::yaml

@@ -1,0 +1,131 @@
+#pragma once
+// Validating access to YAML data files (bodies/, motions/, scenarios/).
+//
+// Every read names its key, its accepted range and the unit conversion to SI. Problems are not thrown
+// one at a time: they are recorded in the document's Diagnostics (file, line, column, key path, what
+// was expected) and reading goes on with a neutral value, so a user sees every mistake of a file in
+// one run. Call Document::finish() when done; it throws InputError if anything was wrong.
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+
+namespace ridersim::yaml {
+
+/// The interval a number must lie in, with a description for messages.
+class Range {
+ public:
+  static Range any();
+  static Range positive();                  ///< > 0
+  static Range nonNegative();               ///< >= 0
+  static Range closed(double lo, double hi);  ///< [lo, hi]
+  static Range atLeast(double lo);          ///< >= lo
+  static Range greaterThan(double lo);      ///< > lo
+
+  bool contains(double value) const;
+  std::string describe() const;  ///< e.g. "a number > 0", "a number in [0.5, 2.5]"
+
+ private:
+  double lo_ = -1e300, hi_ = 1e300;
+  bool loOpen_ = false, hiOpen_ = false;
+};
+
+struct Context;  // the file name and its diagnostics, shared by all nodes of a document
+
+/// A position in a YAML document: a yaml-cpp node with its key path.
+/// A Node whose key was missing or of the wrong kind is "invalid": reads on it return neutral values
+/// and record nothing more (the cause has been recorded once).
+class Node {
+ public:
+  bool valid() const { return valid_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const;
+
+  // ----- map access -----
+  bool has(const std::string& key) const;
+  /// A required child map or value.
+  Node child(const std::string& key) const;
+  std::optional<Node> optionalChild(const std::string& key) const;
+  /// Keys of a map node, in file order.
+  std::vector<std::string> keys() const;
+  /// Records an error for every key not in `allowed`, with a "did you mean" suggestion.
+  void onlyKeys(const std::vector<std::string>& allowed) const;
+
+  /// Required number, checked against `range`, returned times `toSI` (the unit conversion).
+  double number(const std::string& key, const Range& range, double toSI = 1.0) const;
+  double numberOr(const std::string& key, double fallback, const Range& range,
+                  double toSI = 1.0) const;
+  int integer(const std::string& key, const Range& range) const;
+  std::string text(const std::string& key) const;
+  std::string textOr(const std::string& key, const std::string& fallback) const;
+  /// Required text that must be one of `choices`.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
+  std::string choiceOr(const std::string& key, const std::string& fallback,
+                       const std::vector<std::string>& choices) const;
+  bool boolean(const std::string& key) const;
+  bool booleanOr(const std::string& key, bool fallback) const;
+  /// A sequence of numbers (`[1, 2, 3]`), each checked and converted.
+  std::vector<double> numbers(const std::string& key, const Range& range, double toSI = 1.0) const;
+
+  // ----- sequence access -----
+  bool isSequence() const;
+  bool isMap() const;
+  bool isScalar() const;
+  std::size_t size() const;
+  Node element(std::size_t index) const;
+
+  // ----- this node as a value -----
+  double asNumber(const Range& range, double toSI = 1.0) const;
+  std::string asText() const;
+
+  /// Records a diagnostic located at this node.
+  void error(const std::string& message) const;
+  void warning(const std::string& message) const;
+  /// Records a diagnostic located at this node's child `key` (or at this node if it is absent).
+  void errorAt(const std::string& key, const std::string& message) const;
+  void warningAt(const std::string& key, const std::string& message) const;
+
+ private:
+  friend class Document;
+  Node(YAML::Node node, std::string path, std::shared_ptr<Context> context, bool valid);
+  Node invalidChild(const std::string& key) const;
+  std::string childPath(const std::string& key) const;
+  Diagnostic locate(const YAML::Node& at, const std::string& path, const std::string& message) const;
+  std::optional<YAML::Node> scalarChild(const std::string& key, const std::string& expected) const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<Context> context_;
+  bool valid_ = true;
+};
+
+/// A parsed YAML file and the diagnostics recorded while reading it.
+class Document {
+ public:
+  /// Reads and parses `file`. A missing, unreadable or malformed file throws InputError at once.
+  static Document load(const std::string& file);
+  /// Parses `text` as if it were the file `name` (for tests and fuzzing).
+  static Document parse(const std::string& text, const std::string& name);
+
+  Node root() const;
+  Diagnostics& diagnostics();
+  const std::string& file() const;
+
+  /// Throws InputError if any error was recorded; returns the warnings otherwise.
+  std::vector<Diagnostic> finish() const;
+
+ private:
+  Document(YAML::Node root, std::shared_ptr<Context> context);
+  YAML::Node root_;
+  std::shared_ptr<Context> context_;
+};
+
+/// The closest of `candidates` to `word` by edit distance, or empty if none is close.
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace ridersim::yaml

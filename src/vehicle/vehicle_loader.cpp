@@ -1,0 +1,216 @@
+#include "vehicle/vehicle_loader.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/units.h"
+#include "core/yaml_reader.h"
+
+namespace ridersim {
+
+namespace {
+
+using yaml::Node;
+using yaml::Range;
+
+MotorSpec readMotor(const Node& n) {
+  n.onlyKeys({"rated_power_W", "rated_torque_Nm", "rated_speed_rpm", "peak_torque_Nm",
+              "rotor_inertia_kgm2"});
+  MotorSpec m;
+  m.ratedPower = n.number("rated_power_W", Range::positive());
+  m.ratedTorque = n.number("rated_torque_Nm", Range::positive());
+  m.ratedSpeed = n.number("rated_speed_rpm", Range::positive(), units::kRpm);
+  m.peakTorque = n.number("peak_torque_Nm", Range::positive());
+  m.rotorInertia = n.number("rotor_inertia_kgm2", Range::nonNegative());
+  if (m.peakTorque < m.ratedTorque)
+    n.warningAt("peak_torque_Nm", fmt::format("peak torque {:g} N·m is below the rated torque {:g} N·m",
+                                              m.peakTorque, m.ratedTorque));
+  return m;
+}
+
+TransmissionSpec readTransmission(const Node& n) {
+  n.onlyKeys({"gearbox_ratio", "belt_ratio"});
+  TransmissionSpec t;
+  t.gearboxRatio = n.number("gearbox_ratio", Range::positive());
+  t.beltRatio = n.number("belt_ratio", Range::positive());
+  return t;
+}
+
+WheelSpec readWheel(const Node& n) {
+  n.onlyKeys({"mass_kg", "spin_inertia_kgm2", "diameter_inertia_kgm2", "radius_m", "width_m"});
+  WheelSpec w;
+  w.mass = n.number("mass_kg", Range::positive());
+  w.spinInertia = n.number("spin_inertia_kgm2", Range::positive());
+  w.diameterInertia = n.number("diameter_inertia_kgm2", Range::positive());
+  w.radius = n.number("radius_m", Range::positive());
+  w.width = n.number("width_m", Range::positive());
+  // A body's inertia must satisfy the triangle inequality: J_spin <= 2·J_diameter.
+  if (std::isfinite(w.spinInertia) && std::isfinite(w.diameterInertia) &&
+      w.spinInertia > 2 * w.diameterInertia * (1 + 1e-12))
+    n.errorAt("diameter_inertia_kgm2",
+              fmt::format("a wheel needs at least half its spin inertia about a diameter "
+                          "(>= {:g} kg·m²), found {:g}",
+                          w.spinInertia / 2, w.diameterInertia));
+  return w;
+}
+
+LumpedBodySpec readLumped(const Node& n) {
+  n.onlyKeys({"mass_kg", "inertia_kgm2", "com_above_axle_m"});
+  LumpedBodySpec b;
+  b.mass = n.number("mass_kg", Range::positive());
+  b.inertia = n.number("inertia_kgm2", Range::positive());
+  b.comAboveAxle = n.number("com_above_axle_m", Range::positive());
+  return b;
+}
+
+DriverLumpSpec readDriverLump(const Node& n) {
+  n.onlyKeys({"mass_kg", "inertia_kgm2"});
+  DriverLumpSpec d;
+  d.mass = n.number("mass_kg", Range::positive());
+  d.inertia = n.number("inertia_kgm2", Range::positive());
+  return d;
+}
+
+VehicleGeometry readGeometry(const Node& n) {
+  n.onlyKeys({"track_width_m", "platform", "base", "handlebar", "imu_above_axle_m"});
+  VehicleGeometry g;
+  g.trackWidth = n.number("track_width_m", Range::positive());
+  g.imuAboveAxle = n.number("imu_above_axle_m", Range::positive());
+
+  const Node platform = n.child("platform");
+  platform.onlyKeys({"top_above_axle_m", "length_m", "width_m", "thickness_m"});
+  g.platformTopAboveAxle = platform.number("top_above_axle_m", Range::any());
+  g.platformLength = platform.number("length_m", Range::positive());
+  g.platformWidth = platform.number("width_m", Range::positive());
+  g.platformThickness = platform.number("thickness_m", Range::positive());
+
+  const Node base = n.child("base");
+  base.onlyKeys({"length_m", "height_m", "width_m"});
+  g.baseLength = base.number("length_m", Range::positive());
+  g.baseHeight = base.number("height_m", Range::positive());
+  g.baseWidth = base.number("width_m", Range::positive());
+
+  const Node bar = n.child("handlebar");
+  bar.onlyKeys({"grip_forward_of_axle_m", "grip_above_axle_m", "grip_half_spacing_m",
+                "column_diameter_m"});
+  g.gripForward = bar.number("grip_forward_of_axle_m", Range::any());
+  g.gripAboveAxle = bar.number("grip_above_axle_m", Range::positive());
+  g.gripHalfSpacing = bar.number("grip_half_spacing_m", Range::positive());
+  g.columnDiameter = bar.number("column_diameter_m", Range::positive());
+
+  if (std::isfinite(g.platformWidth) && std::isfinite(g.trackWidth) &&
+      g.platformWidth >= g.trackWidth)
+    platform.errorAt("width_m", fmt::format("the platform ({:g} m) must fit between the wheels "
+                                            "(track width {:g} m)",
+                                            g.platformWidth, g.trackWidth));
+  return g;
+}
+
+TireSpec readTire(const Node& n, const std::string& name) {
+  n.onlyKeys({"vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
+              "lateral_stiffness_N_per_mm", "cornering_coefficient_N_per_deg", "mu_static",
+              "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance"});
+  TireSpec t;
+  t.name = name;
+  t.verticalExponent = n.number("vertical_exponent", Range::positive());
+  // F = k·d^theta with k per mm^theta becomes k·1000^theta per m^theta.
+  const double kPerMm = n.number("vertical_stiffness_N_per_mm", Range::positive());
+  t.verticalStiffness = kPerMm * std::pow(1.0 / units::kMillimetre, t.verticalExponent);
+  t.verticalDamping =
+      n.number("vertical_damping_Ns_per_mm", Range::nonNegative(), units::kNewtonSecondPerMm);
+  t.lateralStiffness =
+      n.number("lateral_stiffness_N_per_mm", Range::positive(), units::kNewtonPerMm);
+  t.corneringCoefficient =
+      n.number("cornering_coefficient_N_per_deg", Range::positive(), 1.0 / units::kDegree);
+  t.muStatic = n.number("mu_static", Range::positive());
+  t.muDynamic = n.number("mu_dynamic", Range::positive());
+  t.vMuStatic = n.number("v_mu_static_mm_per_s", Range::positive(), units::kMillimetre);
+  t.vMuDynamic = n.number("v_mu_dynamic_mm_per_s", Range::positive(), units::kMillimetre);
+  t.rollingResistance = n.number("rolling_resistance", Range::nonNegative());
+
+  if (t.vMuDynamic <= t.vMuStatic)
+    n.errorAt("v_mu_dynamic_mm_per_s",
+              fmt::format("must be greater than v_mu_static_mm_per_s ({:g} mm/s), found {:g} mm/s",
+                          t.vMuStatic / units::kMillimetre, t.vMuDynamic / units::kMillimetre));
+  if (t.muDynamic > t.muStatic)
+    n.warningAt("mu_dynamic", fmt::format("dynamic friction {:g} exceeds static friction {:g}: "
+                                          "unusual, but the model accepts it",
+                                          t.muDynamic, t.muStatic));
+  if (t.rollingResistance > 0.1)
+    n.warningAt("rolling_resistance",
+                fmt::format("{:g} is far above a road tire's 0.005-0.03", t.rollingResistance));
+  return t;
+}
+
+void readTires(const Node& n, VehicleSpec& spec) {
+  n.onlyKeys({"default", "sets"});
+  const Node sets = n.child("sets");
+  if (sets.valid() && (!sets.isMap() || sets.size() == 0))
+    sets.error("expected a map of named tire sets with at least one entry");
+  for (const std::string& name : sets.keys()) spec.tireSets.push_back(readTire(sets.child(name), name));
+
+  spec.defaultTireSet = n.text("default");
+  const bool known = std::any_of(spec.tireSets.begin(), spec.tireSets.end(),
+                                 [&](const TireSpec& t) { return t.name == spec.defaultTireSet; });
+  if (!spec.defaultTireSet.empty() && !known) {
+    std::vector<std::string> names;
+    for (const TireSpec& t : spec.tireSets) names.push_back(t.name);
+    const std::string close = yaml::closestMatch(spec.defaultTireSet, names);
+    n.errorAt("default", fmt::format("no tire set named '{}' under tires.sets{}", spec.defaultTireSet,
+                                     close.empty() ? "" : "; did you mean '" + close + "'?"));
+  }
+}
+
+void checkConsistency(const Node& root, const VehicleSpec& spec) {
+  const double chassisMass = spec.lumped.mass - spec.driverLump.mass;
+  if (std::isfinite(chassisMass) && chassisMass <= 0)
+    root.errorAt("driver_lumped", fmt::format("the driver ({:g} kg) must weigh less than the lumped "
+                                              "chassis + driver mass lumped.mass_kg ({:g} kg)",
+                                              spec.driverLump.mass, spec.lumped.mass));
+}
+
+LoadedVehicle readVehicle(yaml::Document& doc) {
+  const Node root = doc.root();
+  root.onlyKeys({"name", "gravity_m_per_s2", "motor", "transmission", "wheel", "lumped",
+                 "driver_lumped", "geometry", "tires"});
+  LoadedVehicle out;
+  VehicleSpec& spec = out.spec;
+  spec.sourceFile = doc.file();
+  spec.name = root.text("name");
+  spec.gravity = root.number("gravity_m_per_s2", Range::positive());
+  spec.motor = readMotor(root.child("motor"));
+  spec.transmission = readTransmission(root.child("transmission"));
+  spec.wheel = readWheel(root.child("wheel"));
+  spec.lumped = readLumped(root.child("lumped"));
+  spec.driverLump = readDriverLump(root.child("driver_lumped"));
+  spec.geometry = readGeometry(root.child("geometry"));
+  readTires(root.child("tires"), spec);
+  checkConsistency(root, spec);
+  out.warnings = doc.finish();
+  return out;
+}
+
+}  // namespace
+
+const TireSpec& VehicleSpec::tireSet(const std::string& setName) const {
+  for (const TireSpec& t : tireSets)
+    if (t.name == setName) return t;
+  std::string known;
+  for (const TireSpec& t : tireSets) known += (known.empty() ? "" : ", ") + t.name;
+  throw InputError("tires", fmt::format("no tire set named '{}' in {} (known: {})", setName,
+                                        sourceFile, known));
+}
+
+LoadedVehicle loadVehicleSpec(const std::string& file) {
+  yaml::Document doc = yaml::Document::load(file);
+  return readVehicle(doc);
+}
+
+LoadedVehicle parseVehicleSpec(const std::string& text, const std::string& name) {
+  yaml::Document doc = yaml::Document::parse(text, name);
+  return readVehicle(doc);
+}
+
+}  // namespace ridersim

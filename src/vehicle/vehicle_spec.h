@@ -1,0 +1,102 @@
+#pragma once
+// VehicleSpec: every parameter of the self-balancing vehicle, in SI units.
+//
+// Plain data: it is filled by loadVehicleSpec() (vehicle_loader.h) from bodies/vehicle.yaml and read by
+// the controller design and the multibody model. Frames: x forward, y up, z to the driver's right;
+// "vehicle frame" = origin on the wheel axle midway between the wheels, chassis upright.
+
+#include <string>
+#include <vector>
+
+namespace ridersim {
+
+/// One DC motor (paper, Table I), seen as an ideal torque generator between rotor and chassis.
+struct MotorSpec {
+  double ratedPower = 0;    ///< [W]
+  double ratedTorque = 0;   ///< [N·m] continuous
+  double ratedSpeed = 0;    ///< [rad/s] at the motor shaft; also the speed limit
+  double peakTorque = 0;    ///< [N·m] short-time limit the drive enforces
+  double rotorInertia = 0;  ///< [kg·m²] rotor and gearbox input, about the motor shaft
+};
+
+/// Motor-to-wheel reduction (paper, Table I): rotor angle = gearbox·belt·wheel angle.
+struct TransmissionSpec {
+  double gearboxRatio = 0;  ///< tau_g
+  double beltRatio = 0;     ///< tau_b
+  double totalRatio() const { return gearboxRatio * beltRatio; }
+};
+
+/// One wheel with its tire (paper, Table IV).
+struct WheelSpec {
+  double mass = 0;              ///< [kg]
+  double spinInertia = 0;       ///< [kg·m²] about the axle
+  double diameterInertia = 0;   ///< [kg·m²] about a diameter through the wheel centre
+  double radius = 0;            ///< [m] R
+  double width = 0;             ///< [m] drawing only
+};
+
+/// Chassis and driver lumped into one rigid body (paper, Table IV), as the controller design sees them.
+struct LumpedBodySpec {
+  double mass = 0;          ///< [kg] M (wheels excluded)
+  double inertia = 0;       ///< [kg·m²] J, pitch, about the lumped centre of mass
+  double comAboveAxle = 0;  ///< [m] l
+};
+
+/// The driver as one rigid body (paper, section V).
+struct DriverLumpSpec {
+  double mass = 0;     ///< [kg] M_D
+  double inertia = 0;  ///< [kg·m²] J_D, pitch, about the driver's centre of mass
+};
+
+/// Where things are on the vehicle, in the vehicle frame [m]. Not printed in the paper; every value's
+/// origin is given in bodies/vehicle.yaml.
+struct VehicleGeometry {
+  double trackWidth = 0;            ///< wheel centre to wheel centre
+  double platformTopAboveAxle = 0;  ///< height of the standing surface above the axle
+  double platformLength = 0;        ///< along x
+  double platformWidth = 0;         ///< along z
+  double platformThickness = 0;
+  double baseLength = 0, baseHeight = 0, baseWidth = 0;  ///< battery/motor box under the platform
+  double gripForward = 0;           ///< handlebar grip centre, x
+  double gripAboveAxle = 0;         ///< handlebar grip centre, y
+  double gripHalfSpacing = 0;       ///< handlebar grip centre, |z|
+  double columnDiameter = 0;        ///< handlebar column (drawing only)
+  double imuAboveAxle = 0;          ///< IMU height on the handlebar column
+};
+
+/// The tire model of the paper (eqs. 1-7, Table II).
+struct TireSpec {
+  std::string name;
+  /// k_z in F_stiff = k_z·d^theta with d in metres [N/m^theta]. Table II gives it for d in mm; the
+  /// loader converts with k_SI = k_mm·1000^theta.
+  double verticalStiffness = 0;
+  double verticalExponent = 0;      ///< theta
+  double verticalDamping = 0;       ///< c_z [N·s/m]
+  double lateralStiffness = 0;      ///< k_y [N/m]
+  double corneringCoefficient = 0;  ///< k_alpha [N/rad]
+  double muStatic = 0;              ///< mu_s
+  double muDynamic = 0;             ///< mu_d
+  double vMuStatic = 0;             ///< slip speed where mu reaches mu_s [m/s]
+  double vMuDynamic = 0;            ///< slip speed where mu has fallen to mu_d [m/s]
+  double rollingResistance = 0;     ///< f_v
+};
+
+struct VehicleSpec {
+  std::string name;
+  std::string sourceFile;   ///< the file it was loaded from
+  double gravity = 0;       ///< [m/s²], acting along -y
+  MotorSpec motor;
+  TransmissionSpec transmission;
+  WheelSpec wheel;
+  LumpedBodySpec lumped;
+  DriverLumpSpec driverLump;
+  VehicleGeometry geometry;
+  std::vector<TireSpec> tireSets;
+  std::string defaultTireSet;
+
+  /// The named tire set; throws InputError naming the known sets if there is none of that name.
+  const TireSpec& tireSet(const std::string& name) const;
+  const TireSpec& defaultTire() const { return tireSet(defaultTireSet); }
+};
+
+}  // namespace ridersim

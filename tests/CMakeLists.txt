@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+# One GoogleTest executable per src/ folder; `ridersim_add_test(name sources...)`.
+function(ridersim_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ridersim GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RIDERSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+                       "RIDERSIM_DATA_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(vehicle)
+add_subdirectory(control)
+add_subdirectory(cli)

@@ -1,0 +1,196 @@
+// The controller design of the paper's section V: gains, closed-loop eigenvalues, modes.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "control/controller_design.h"
+#include "core/diagnostics.h"
+#include "core/paths.h"
+#include "vehicle/vehicle_loader.h"
+
+namespace ridersim {
+namespace {
+
+PlanarParameters paperParameters() {
+  return planarParametersFrom(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec);
+}
+
+// Hand calculation of eq. 15 with Table IV: M l² + J = 89·0.71² + 30.19 = 75.0549,
+// M R l = 89·0.22·0.71 = 13.9018, 2 m R² + 2 J_r + M R² = 0.2904 + 0.14 + 4.3076 = 4.738.
+TEST(PlanarModel, MassMatrixMatchesEquation15ByHand) {
+  const LinearPlanarModel model = linearizePlanarModel(paperParameters());
+  EXPECT_NEAR(model.mass(0, 0), 75.0549, 1e-9);
+  EXPECT_NEAR(model.mass(0, 1), 13.9018, 1e-9);
+  EXPECT_NEAR(model.mass(1, 0), 13.9018, 1e-9);
+  EXPECT_NEAR(model.mass(1, 1), 4.738, 1e-9);
+  EXPECT_NEAR(model.stiffness(0, 0), -89 * 9.81 * 0.71, 1e-9);
+  EXPECT_DOUBLE_EQ(model.input(0), -1);
+  EXPECT_DOUBLE_EQ(model.input(1), 1);
+}
+
+TEST(PlanarModel, InputMatrixIsMassInverseTimesBf) {
+  const LinearPlanarModel model = linearizePlanarModel(paperParameters());
+  const Eigen::Vector2d MB = model.mass * model.B.tail<2>();
+  EXPECT_NEAR(MB(0), -1, 1e-12);
+  EXPECT_NEAR(MB(1), 1, 1e-12);
+  EXPECT_EQ(model.B.head<2>().norm(), 0);
+}
+
+TEST(PlanarModel, OpenLoopHasExactlyOneUnstableRealEigenvalue) {
+  const LinearPlanarModel model = linearizePlanarModel(paperParameters());
+  const std::vector<Pole> eig = eigenvalues(model.A);
+  int unstable = 0;
+  for (const Pole& e : eig)
+    if (e.real() > 1e-9) {
+      ++unstable;
+      EXPECT_NEAR(e.imag(), 0, 1e-12);
+    }
+  EXPECT_EQ(unstable, 1);
+  // Two zero eigenvalues (phi is cyclic) and a stable mirror of the unstable one:
+  // lambda² = M g l · M22 / det(M).
+  const double det = model.mass.determinant();
+  const double expected = std::sqrt(89 * 9.81 * 0.71 * model.mass(1, 1) / det);
+  EXPECT_NEAR(eig.back().real(), expected, 1e-9 * expected);
+  EXPECT_NEAR(eig.front().real(), -expected, 1e-9 * expected);
+}
+
+TEST(ControllerDesign, ReproducesThePapersGains) {
+  const ControllerDesign d = designController(paperParameters(), paperPoles());
+  const double paper[4] = {-6423, -709, -2215, -409};
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(d.gains(k), paper[k], 0.005 * std::abs(paper[k])) << "gain " << k;
+}
+
+TEST(ControllerDesign, ClosedLoopHasTheRequestedPoles) {
+  const ControllerDesign d = designController(paperParameters(), paperPoles());
+  std::vector<Pole> requested = paperPoles();
+  std::sort(requested.begin(), requested.end(), [](const Pole& a, const Pole& b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  ASSERT_EQ(d.closedLoopEigenvalues.size(), 4u);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_LE(std::abs(d.closedLoopEigenvalues[k] - requested[k]), 1e-6 * std::abs(requested[k]));
+}
+
+TEST(ControllerDesign, NaturalFrequenciesAndModesMatchThePaper) {
+  const ControllerDesign d = designController(paperParameters(), paperPoles());
+  ASSERT_EQ(d.modes.size(), 2u);
+  EXPECT_NEAR(d.modes[0].naturalFrequency, 10.2, 0.02 * 10.2);
+  EXPECT_NEAR(d.modes[1].naturalFrequency, 5.1, 0.02 * 5.1);
+  ASSERT_EQ(d.stiffnessModes.size(), 2u);
+  EXPECT_NEAR(d.stiffnessModes[0].shapeTheta, -0.2047, 0.02 * 0.2047);
+  EXPECT_NEAR(d.stiffnessModes[1].shapeTheta, -0.1145, 0.02 * 0.1145);
+}
+
+// The mode shapes are eigenvectors: (K + B_f G_p - w² M) X = 0 holds for each.
+TEST(ControllerDesign, StiffnessModesSatisfyTheirEigenproblem) {
+  const ControllerDesign d = designController(paperParameters(), paperPoles());
+  const Eigen::Matrix2d Kc = d.model.stiffness + d.model.input * d.gains.head<2>();
+  for (const StiffnessMode& m : d.stiffnessModes) {
+    const Eigen::Vector2d X(m.shapeTheta, 1.0);
+    const Eigen::Vector2d residual = (Kc - m.frequency * m.frequency * d.model.mass) * X;
+    EXPECT_LT(residual.norm(), 1e-9 * Kc.norm());
+  }
+}
+
+// The damped closed-loop eigenvectors satisfy (lambda² M + lambda B_f G_s + K + B_f G_p) X = 0.
+TEST(ControllerDesign, DampedModesSatisfyTheQuadraticEigenproblem) {
+  const ControllerDesign d = designController(paperParameters(), paperPoles());
+  const Eigen::Matrix2cd Kc = (d.model.stiffness + d.model.input * d.gains.head<2>()).cast<std::complex<double>>();
+  const Eigen::Matrix2cd Cc = (d.model.input * d.gains.tail<2>()).cast<std::complex<double>>();
+  const Eigen::Matrix2cd M = d.model.mass.cast<std::complex<double>>();
+  for (const ClosedLoopMode& m : d.modes) {
+    const Pole l = m.eigenvalue;
+    const Eigen::Vector2cd X(m.thetaOverPhi, 1.0);
+    EXPECT_LT(((l * l) * M * X + l * Cc * X + Kc * X).norm(), 1e-9 * Kc.norm());
+  }
+}
+
+// Other pole sets: the closed loop must have exactly those poles.
+class PoleSets : public ::testing::TestWithParam<std::vector<Pole>> {};
+
+TEST_P(PoleSets, ClosedLoopEigenvaluesEqualTheRequest) {
+  const ControllerDesign d = designController(paperParameters(), GetParam());
+  std::vector<Pole> requested = GetParam();
+  std::sort(requested.begin(), requested.end(), [](const Pole& a, const Pole& b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  for (int k = 0; k < 4; ++k)
+    EXPECT_LE(std::abs(d.closedLoopEigenvalues[k] - requested[k]), 1e-6 * std::abs(requested[k]))
+        << "pole " << k;
+  // The characteristic polynomial of A - BG has the requested coefficients.
+  const Eigen::Matrix4d Ac = d.model.A - d.model.B * d.gains;
+  const Eigen::Matrix<double, 5, 1> c = characteristicPolynomial(GetParam());
+  Eigen::Matrix4d phi = Eigen::Matrix4d::Identity();
+  for (int k = 3; k >= 0; --k) phi = phi * Ac + c(k) * Eigen::Matrix4d::Identity();
+  EXPECT_LT(phi.norm(), 1e-6 * c(0));  // Cayley-Hamilton: phi(Ac) = 0
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Several, PoleSets,
+    ::testing::Values(std::vector<Pole>{{-1, 0}, {-2, 0}, {-3, 0}, {-4, 0}},
+                      std::vector<Pole>{{-6, 0}, {-6.5, 0}, {-3, 2}, {-3, -2}},
+                      std::vector<Pole>{{-2, 1}, {-2, -1}, {-8, 4}, {-8, -4}},
+                      std::vector<Pole>{{-12, 0}, {-12.5, 0}, {-13, 0}, {-14, 0}},
+                      std::vector<Pole>{{-0.5, 0.1}, {-0.5, -0.1}, {-20, 0}, {-25, 0}}));
+
+TEST(PolePlacement, RejectsPolesThatAreNotConjugatePairs) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  EXPECT_THROW(placePoles(m.A, m.B, {{-5, 1}, {-5, -1.5}, {-3, 0}, {-4, 0}}), InputError);
+  EXPECT_THROW(placePoles(m.A, m.B, {{-5, 1}, {-2, 0}, {-3, 0}, {-4, 0}}), InputError);
+}
+
+TEST(PolePlacement, RejectsPolesOutsideTheLeftHalfPlane) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  EXPECT_THROW(placePoles(m.A, m.B, {{1, 0}, {-2, 0}, {-3, 0}, {-4, 0}}), InputError);
+  EXPECT_THROW(placePoles(m.A, m.B, {{0, 1}, {0, -1}, {-3, 0}, {-4, 0}}), InputError);
+}
+
+TEST(PolePlacement, RejectsTheWrongNumberOfPoles) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  EXPECT_THROW(placePoles(m.A, m.B, {{-1, 0}, {-2, 0}, {-3, 0}}), InputError);
+}
+
+TEST(PolePlacement, RejectsAnUncontrollableModel) {
+  // Decouple the input from the pitch dynamics: B along a single eigenvector of A.
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  A.topRightCorner<2, 2>().setIdentity();
+  Eigen::Vector4d B(0, 0, 0, 1);
+  A(2, 0) = 5;  // unstable pitch that B never reaches
+  const Controllability c = checkControllability(A, B);
+  EXPECT_FALSE(c.controllable);
+  EXPECT_EQ(c.rank, 2);
+  try {
+    placePoles(A, B, paperPoles());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not controllable"), std::string::npos);
+  }
+}
+
+TEST(PoleParsing, ReadsPairsComplexAndRealPoles) {
+  const std::vector<Pole> p = parsePoles("-5±1.02i, -10+-2.03i");
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], Pole(-5, 1.02));
+  EXPECT_EQ(p[1], Pole(-5, -1.02));
+  EXPECT_EQ(p[3], Pole(-10, -2.03));
+  const std::vector<Pole> q = parsePoles("-1,-2.5e0,-3+2i,-3-2i");
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_EQ(q[1], Pole(-2.5, 0));
+  EXPECT_EQ(q[3], Pole(-3, -2));
+}
+
+TEST(PoleParsing, RejectsGarbageNamingTheKey) {
+  for (const char* bad : {"", "-5±", "abc", "-5,,-3", "-5+2j2"}) {
+    try {
+      parsePoles(bad, "--poles");
+      FAIL() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "--poles") << bad;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ridersim

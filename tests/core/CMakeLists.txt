@@ -1,0 +1,1 @@
+ridersim_add_test(core_test yaml_reader_test.cpp)

@@ -1,0 +1,122 @@
+// The validating YAML reader: every problem named with file, line, key and expectation.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/yaml_reader.h"
+
+namespace ridersim::yaml {
+namespace {
+
+std::vector<Diagnostic> errorsOf(const std::string& text, void (*read)(const Node&)) {
+  Document doc = Document::parse(text, "test.yaml");
+  read(doc.root());
+  try {
+    doc.finish();
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+TEST(YamlReader, ReadsNumbersWithUnitConversion) {
+  Document doc = Document::parse("a_mm: 250\nb: 3\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(doc.root().number("a_mm", Range::positive(), 1e-3), 0.25);
+  EXPECT_DOUBLE_EQ(doc.root().numberOr("c", 7.0, Range::any()), 7.0);
+  EXPECT_NO_THROW(doc.finish());
+}
+
+TEST(YamlReader, MissingKeyNamesTheKeyAndLine) {
+  const auto errors = errorsOf("outer:\n  x: 1\n", [](const Node& r) {
+    r.child("outer").number("mass_kg", Range::positive());
+  });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].key, "outer.mass_kg");
+  EXPECT_EQ(errors[0].file, "test.yaml");
+  EXPECT_NE(errors[0].message.find("missing"), std::string::npos);
+}
+
+TEST(YamlReader, OutOfRangeAndNonNumericValuesAreErrorsWithTheirLine) {
+  const auto errors = errorsOf("m: -3\nk: abc\nn: .nan\n", [](const Node& r) {
+    r.number("m", Range::positive());
+    r.number("k", Range::positive());
+    r.number("n", Range::any());
+  });
+  ASSERT_EQ(errors.size(), 3u);  // all reported together
+  EXPECT_EQ(errors[0].key, "m");
+  EXPECT_EQ(errors[0].line, 1);
+  EXPECT_NE(errors[0].message.find("> 0"), std::string::npos);
+  EXPECT_EQ(errors[1].key, "k");
+  EXPECT_EQ(errors[1].line, 2);
+  EXPECT_NE(errors[1].message.find("'abc'"), std::string::npos);
+  EXPECT_EQ(errors[2].key, "n");
+}
+
+TEST(YamlReader, UnknownKeysGetADidYouMeanSuggestion) {
+  const auto errors = errorsOf("mass_kgg: 3\nzzz: 1\n", [](const Node& r) {
+    r.onlyKeys({"mass_kg", "radius_m"});
+  });
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].key, "mass_kgg");
+  EXPECT_NE(errors[0].message.find("did you mean 'mass_kg'"), std::string::npos);
+  EXPECT_EQ(errors[1].key, "zzz");
+  EXPECT_NE(errors[1].message.find("expected one of"), std::string::npos);
+}
+
+TEST(YamlReader, ChoicesSuggestTheClosest) {
+  const auto errors = errorsOf("sex: femal\n", [](const Node& r) { r.choice("sex", {"male", "female"}); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message.find("did you mean 'female'"), std::string::npos);
+}
+
+TEST(YamlReader, WrongKindOfNodeIsReported) {
+  const auto errors = errorsOf("a: [1, 2]\nb: {c: 1}\n", [](const Node& r) {
+    r.number("a", Range::any());
+    r.child("b").child("c").child("d");
+  });
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].message.find("a list"), std::string::npos);
+  EXPECT_EQ(errors[1].key, "b.c");
+}
+
+TEST(YamlReader, MalformedYamlThrowsWithTheLine) {
+  try {
+    Document::parse("a: 1\nb: [1, 2\n", "bad.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].file, "bad.yaml");
+    EXPECT_GT(e.diagnostics()[0].line, 0);
+    EXPECT_NE(std::string(e.what()).find("malformed YAML"), std::string::npos);
+  }
+}
+
+TEST(YamlReader, MissingFileIsAnInputError) {
+  try {
+    Document::load("/nonexistent/ridersim/vehicle.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/ridersim/vehicle.yaml"), std::string::npos);
+  }
+}
+
+TEST(YamlReader, TopLevelMustBeAMap) {
+  Document doc = Document::parse("- 1\n- 2\n", "list.yaml");
+  doc.root();
+  EXPECT_THROW(doc.finish(), InputError);
+}
+
+TEST(YamlReader, SequencesOfNumbersAreCheckedElementByElement) {
+  const auto errors = errorsOf("t: [0, 1, -2]\n", [](const Node& r) { r.numbers("t", Range::nonNegative()); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].key, "t[2]");
+}
+
+TEST(ClosestMatch, FindsNearWordsOnly) {
+  EXPECT_EQ(closestMatch("zatsiorski", {"winter", "zatsiorsky", "deleva"}), "zatsiorsky");
+  EXPECT_EQ(closestMatch("qqqqqqq", {"winter", "zatsiorsky", "deleva"}), "");
+}
+
+}  // namespace
+}  // namespace ridersim::yaml

@@ -1,0 +1,1 @@
+ridersim_add_test(vehicle_test vehicle_loader_test.cpp)

@@ -1,0 +1,146 @@
+// bodies/vehicle.yaml -> VehicleSpec: every value of the paper in SI, and bad files rejected.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/paths.h"
+#include "vehicle/vehicle_loader.h"
+
+namespace ridersim {
+namespace {
+
+std::string shippedText() {
+  std::ifstream in(dataPath("bodies/vehicle.yaml"));
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The shipped file with the first line matching `pattern` replaced by `replacement`.
+std::string edited(const std::string& pattern, const std::string& replacement) {
+  const std::string text = shippedText();
+  const std::string out = std::regex_replace(text, std::regex(pattern), replacement,
+                                             std::regex_constants::format_first_only);
+  EXPECT_NE(out, text) << "pattern not found: " << pattern;
+  return out;
+}
+
+/// The keys named by the errors of parsing `text`.
+std::vector<std::string> errorKeys(const std::string& text) {
+  std::vector<std::string> keys;
+  try {
+    parseVehicleSpec(text, "vehicle.yaml");
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics())
+      if (d.severity == Diagnostic::Severity::Error) keys.push_back(d.key);
+  }
+  return keys;
+}
+
+TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
+  const LoadedVehicle v = loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
+  const VehicleSpec& s = v.spec;
+  EXPECT_TRUE(v.warnings.empty());
+  // Table I
+  EXPECT_DOUBLE_EQ(s.motor.ratedPower, 780);
+  EXPECT_DOUBLE_EQ(s.motor.ratedTorque, 6.8);
+  EXPECT_NEAR(s.motor.ratedSpeed, 2050 * 2 * M_PI / 60, 1e-9);
+  EXPECT_DOUBLE_EQ(s.transmission.gearboxRatio, 10);
+  EXPECT_DOUBLE_EQ(s.transmission.beltRatio, 1.18);
+  EXPECT_NEAR(s.transmission.totalRatio(), 11.8, 1e-12);
+  // Table IV and section V
+  EXPECT_DOUBLE_EQ(s.lumped.mass, 89);
+  EXPECT_DOUBLE_EQ(s.lumped.inertia, 30.19);
+  EXPECT_DOUBLE_EQ(s.lumped.comAboveAxle, 0.71);
+  EXPECT_DOUBLE_EQ(s.wheel.mass, 3);
+  EXPECT_DOUBLE_EQ(s.wheel.spinInertia, 0.07);
+  EXPECT_DOUBLE_EQ(s.wheel.radius, 0.22);
+  EXPECT_DOUBLE_EQ(s.driverLump.mass, 67);
+  EXPECT_DOUBLE_EQ(s.driverLump.inertia, 11.70);
+  // Table II, converted: 206 N/mm^1.1 at 1 mm gives 206 N.
+  const TireSpec& paper = s.tireSet("paper-table-II");
+  EXPECT_NEAR(paper.verticalStiffness * std::pow(1e-3, paper.verticalExponent), 206, 1e-9);
+  EXPECT_DOUBLE_EQ(paper.verticalExponent, 1.1);
+  EXPECT_NEAR(paper.verticalDamping, 2060, 1e-9);
+  EXPECT_NEAR(paper.lateralStiffness, 50000, 1e-9);
+  EXPECT_NEAR(paper.corneringCoefficient, 50 * 180 / M_PI, 1e-9);
+  EXPECT_DOUBLE_EQ(paper.muStatic, 0.95);
+  EXPECT_DOUBLE_EQ(paper.muDynamic, 0.75);
+  EXPECT_NEAR(paper.vMuStatic, 3.0, 1e-12);
+  EXPECT_NEAR(paper.vMuDynamic, 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(paper.rollingResistance, 0.01);
+  // The default set differs only in its transition speeds.
+  EXPECT_EQ(s.defaultTire().name, "rubber-adams");
+  EXPECT_NEAR(s.defaultTire().vMuStatic, 0.1, 1e-12);
+  EXPECT_NEAR(s.defaultTire().vMuDynamic, 1.0, 1e-12);
+}
+
+TEST(VehicleLoader, MissingKeyIsNamed) {
+  const auto keys = errorKeys(edited(R"(\n  radius_m: 0.22[^\n]*)", ""));
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0], "wheel.radius_m");
+}
+
+TEST(VehicleLoader, MisspelledKeyIsNamedWithASuggestion) {
+  try {
+    parseVehicleSpec(edited("rated_torque_Nm:", "rated_torqe_Nm:"), "vehicle.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("motor.rated_torqe_Nm"), std::string::npos) << what;
+    EXPECT_NE(what.find("did you mean 'rated_torque_Nm'"), std::string::npos) << what;
+    EXPECT_NE(what.find("motor.rated_torque_Nm: missing"), std::string::npos) << what;
+  }
+}
+
+TEST(VehicleLoader, BadValuesAreRejectedNamingTheKey) {
+  struct Case { const char* pattern; const char* replacement; const char* key; };
+  const Case cases[] = {
+      {"  mass_kg: 3\n", "  mass_kg: -3\n", "wheel.mass_kg"},
+      {"  mass_kg: 89", "  mass_kg: 0", "lumped.mass_kg"},
+      {"  radius_m: 0.22", "  radius_m: 0", "wheel.radius_m"},
+      {"gearbox_ratio: 10", "gearbox_ratio: -10", "transmission.gearbox_ratio"},
+      {"belt_ratio: 1.18", "belt_ratio: ten", "transmission.belt_ratio"},
+      {"vertical_stiffness_N_per_mm: 206", "vertical_stiffness_N_per_mm: -206",
+       "tires.sets.paper-table-II.vertical_stiffness_N_per_mm"},
+      {"vertical_exponent: 1.1", "vertical_exponent: 0", "tires.sets.paper-table-II.vertical_exponent"},
+      {"v_mu_dynamic_mm_per_s: 6000", "v_mu_dynamic_mm_per_s: 2000",
+       "tires.sets.paper-table-II.v_mu_dynamic_mm_per_s"},
+      {"default: rubber-adams", "default: rubber-adam", "tires.default"},
+      {"  mass_kg: 67", "  mass_kg: 95", "driver_lumped"},
+  };
+  for (const Case& c : cases) {
+    const auto keys = errorKeys(edited(c.pattern, c.replacement));
+    ASSERT_EQ(keys.size(), 1u) << c.replacement;
+    EXPECT_EQ(keys[0], c.key) << c.replacement;
+  }
+}
+
+TEST(VehicleLoader, AllErrorsOfAFileAreReportedTogether) {
+  std::string text = edited("  mass_kg: 3\n", "  mass_kg: -3\n");
+  text = std::regex_replace(text, std::regex("gearbox_ratio: 10"), "gearbox_ratio: x");
+  EXPECT_EQ(errorKeys(text).size(), 2u);
+}
+
+TEST(VehicleLoader, DynamicAboveStaticFrictionIsOnlyAWarning) {
+  const LoadedVehicle v = parseVehicleSpec(edited("mu_dynamic: 0.75", "mu_dynamic: 1.2"), "v.yaml");
+  ASSERT_EQ(v.warnings.size(), 1u);
+  EXPECT_EQ(v.warnings[0].key, "tires.sets.paper-table-II.mu_dynamic");
+}
+
+TEST(VehicleLoader, UnknownTireSetThrowsNamingKnownOnes) {
+  const LoadedVehicle v = loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
+  try {
+    v.spec.tireSet("slick");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rubber-adams"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace ridersim
