@@ -1,0 +1,32 @@
+#include "motion/motion_profile.h"
+
+#include <algorithm>
+
+namespace ridersim {
+
+const char* jointName(ActuatedJoint joint) {
+  switch (joint) {
+    case ActuatedJoint::Elbow: return "elbow";
+    case ActuatedJoint::Hip: return "hip";
+    case ActuatedJoint::Knee: return "knee";
+  }
+  return "?";
+}
+
+const char* sideName(BodySide side) { return side == BodySide::Left ? "left" : "right"; }
+
+bool MotionProfile::isStill() const {
+  for (const auto& joint : trajectories)
+    for (const JointTrajectory& t : joint)
+      if (!t.isConstant() || t.endAngle() != 0.0) return false;
+  return true;
+}
+
+double MotionProfile::endTime() const {
+  double end = 0;
+  for (const auto& joint : trajectories)
+    for (const JointTrajectory& t : joint) end = std::max(end, t.endTime());
+  return end;
+}
+
+}  // namespace ridersim

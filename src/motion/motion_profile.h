@@ -1,0 +1,45 @@
+#pragma once
+// MotionProfile: the prescribed angle trajectories of the driver's actuated joints (elbow, hip, knee,
+// left and right), as read from a motions/ file.
+//
+// Angles are flexion changes from the driver's reference posture on the vehicle [rad]: 0 is the
+// reference posture, positive is more flexion (knee and elbow bend more, the hip folds the trunk
+// toward the thigh).
+
+#include <array>
+#include <string>
+
+#include "motion/joint_trajectory.h"
+
+namespace ridersim {
+
+enum class ActuatedJoint { Elbow = 0, Hip = 1, Knee = 2 };
+enum class BodySide { Left = 0, Right = 1 };
+
+inline constexpr std::array<ActuatedJoint, 3> kActuatedJoints{ActuatedJoint::Elbow, ActuatedJoint::Hip,
+                                                               ActuatedJoint::Knee};
+inline constexpr std::array<BodySide, 2> kBodySides{BodySide::Left, BodySide::Right};
+
+const char* jointName(ActuatedJoint joint);  ///< "elbow", "hip", "knee"
+const char* sideName(BodySide side);         ///< "left", "right"
+
+struct MotionProfile {
+  std::string name;         ///< file stem, e.g. "panic-crouch"
+  std::string description;
+  std::string sourceFile;
+
+  const JointTrajectory& trajectory(ActuatedJoint joint, BodySide side) const {
+    return trajectories[static_cast<int>(joint)][static_cast<int>(side)];
+  }
+  JointTrajectory& trajectory(ActuatedJoint joint, BodySide side) {
+    return trajectories[static_cast<int>(joint)][static_cast<int>(side)];
+  }
+  /// True if every trajectory holds 0 throughout (the driver keeps the reference posture).
+  bool isStill() const;
+  /// The time after which every trajectory holds its last angle [s].
+  double endTime() const;
+
+  std::array<std::array<JointTrajectory, 2>, 3> trajectories;
+};
+
+}  // namespace ridersim
