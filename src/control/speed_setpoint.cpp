@@ -1,0 +1,44 @@
+#include "control/speed_setpoint.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridersim {
+
+SpeedSetpoint SpeedSetpoint::external(ReferenceProfile profile) {
+  SpeedSetpoint s;
+  s.profile_ = std::move(profile);
+  return s;
+}
+
+SpeedSetpoint SpeedSetpoint::driverLean(const DriverLeanSetpoint& parameters) {
+  SpeedSetpoint s;
+  s.driverAssigned_ = true;
+  s.lean_ = parameters;
+  return s;
+}
+
+double leanAcceleration(const DriverLeanSetpoint& p, double pitch) {
+  const double excess = std::abs(pitch) - p.deadBand;
+  if (excess <= 0) return 0.0;
+  const double a = p.gain * std::copysign(excess, pitch);
+  return std::clamp(a, -p.maxAcceleration, p.maxAcceleration);
+}
+
+SpeedReference SpeedSetpoint::next(const SpeedReference& previous, double t, double pitch,
+                                   double dt) const {
+  SpeedReference r;
+  if (!driverAssigned_) {
+    r.speed = profile_.value(t);
+    r.position = profile_.integral(t);
+    r.acceleration = profile_.slope(t);
+    return r;
+  }
+  const double wanted = leanAcceleration(lean_, pitch);
+  r.speed = std::clamp(previous.speed + wanted * dt, -lean_.maxReverseSpeed, lean_.maxSpeed);
+  r.acceleration = (r.speed - previous.speed) / dt;
+  r.position = previous.position + 0.5 * (previous.speed + r.speed) * dt;
+  return r;
+}
+
+}  // namespace ridersim

@@ -1,0 +1,49 @@
+#pragma once
+// The speed set-point the balance controller follows, advanced once per controller sample.
+//
+// Two sources, as in the paper's Table V: an external profile (categories A and B) and a set-point
+// assigned by the driver through the chassis pitch (categories C and D): leaning the vehicle
+// forward beyond a dead band commands a forward acceleration proportional to the excess pitch.
+
+#include "control/reference_profile.h"
+
+namespace ridersim {
+
+/// Parameters of the driver-assigned set-point (SI: rad, m/s, m/s²).
+struct DriverLeanSetpoint {
+  double gain = 0;             ///< commanded acceleration per radian of pitch beyond the dead band [m/s²/rad]
+  double deadBand = 0;         ///< |pitch| below which no acceleration is commanded [rad]
+  double maxSpeed = 0;         ///< forward speed limit [m/s]
+  double maxReverseSpeed = 0;  ///< backward speed limit [m/s], >= 0
+  double maxAcceleration = 0;  ///< |commanded acceleration| limit [m/s²]
+};
+
+/// The reference the controller tracks at one sample.
+struct SpeedReference {
+  double speed = 0;         ///< [m/s]
+  double position = 0;      ///< ∫ speed dt [m]
+  double acceleration = 0;  ///< [m/s²]
+};
+
+class SpeedSetpoint {
+ public:
+  static SpeedSetpoint external(ReferenceProfile profile);
+  static SpeedSetpoint driverLean(const DriverLeanSetpoint& parameters);
+
+  bool isDriverAssigned() const { return driverAssigned_; }
+
+  /// The reference at time t, given the previous sample's reference, the measured chassis pitch and
+  /// the sample period dt.
+  SpeedReference next(const SpeedReference& previous, double t, double pitch, double dt) const;
+
+ private:
+  SpeedSetpoint() = default;
+  bool driverAssigned_ = false;
+  ReferenceProfile profile_;
+  DriverLeanSetpoint lean_;
+};
+
+/// Acceleration the driver commands with `pitch` (dead band and limit applied) [m/s²].
+double leanAcceleration(const DriverLeanSetpoint& p, double pitch);
+
+}  // namespace ridersim
