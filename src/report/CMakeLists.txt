@@ -1,0 +1,1 @@
+target_sources(ridersim PRIVATE output_file.cpp csv_writer.cpp mot_writer.cpp run_folder.cpp)
