@@ -11,6 +11,7 @@ add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(motion)
 add_subdirectory(report)
+add_subdirectory(sim)
 
 # The command-line front end is a thin layer over the library.
 add_subdirectory(cli)

@@ -180,6 +180,11 @@ std::optional<Node> Node::optionalChild(const std::string& key) const {
   return Node(node_[key], childPath(key), context_, true);
 }
 
+Node Node::section(const std::string& key) const {
+  if (has(key)) return child(key);
+  return Node(YAML::Node(YAML::NodeType::Map), childPath(key), context_, valid_);
+}
+
 std::vector<std::string> Node::keys() const {
   std::vector<std::string> out;
   if (!isMap()) return out;
@@ -365,6 +370,70 @@ Node Document::root() const {
     context_->diagnostics.error(d);
   }
   return root;
+}
+
+void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
+  const auto fail = [&](const std::string& why) {
+    throw InputError("--set", fmt::format("cannot set '{}' in {}: {}", dottedKey, context_->file, why));
+  };
+  YAML::Node value;
+  try {
+    value = YAML::Load(yamlValue);
+  } catch (const YAML::Exception& e) {
+    fail("the value is not valid YAML (" + e.msg + ")");
+  }
+  // Split "a.b[2].c" into steps; a step is a map key or a list index.
+  struct Step {
+    std::string key;
+    long index = -1;
+  };
+  std::vector<Step> steps;
+  std::string token;
+  for (std::size_t i = 0; i <= dottedKey.size(); ++i) {
+    const char c = i < dottedKey.size() ? dottedKey[i] : '.';
+    if (c == '.' || c == '[') {
+      if (!token.empty()) steps.push_back({token});
+      token.clear();
+      if (c == '[') {
+        const std::size_t close = dottedKey.find(']', i);
+        if (close == std::string::npos) fail("unclosed '['");
+        try {
+          steps.push_back({"", std::stol(dottedKey.substr(i + 1, close - i - 1))});
+        } catch (const std::exception&) {
+          fail("a list index must be a whole number");
+        }
+        i = close;
+      }
+    } else {
+      token += c;
+    }
+  }
+  if (steps.empty() || steps.front().index >= 0) fail("expected a dotted key such as safety.enabled");
+  YAML::Node current;
+  current.reset(root_);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const Step& step = steps[k];
+    const bool last = k + 1 == steps.size();
+    if (step.index >= 0) {
+      if (!current.IsSequence() || step.index >= static_cast<long>(current.size()))
+        fail(fmt::format("there is no list entry [{}] there", step.index));
+      if (last) {
+        current[static_cast<std::size_t>(step.index)] = value;
+        return;
+      }
+      YAML::Node next = current[static_cast<std::size_t>(step.index)];
+      current.reset(next);
+      continue;
+    }
+    if (!current.IsMap() && !current.IsNull()) fail("'" + step.key + "' would be inside a single value");
+    if (last) {
+      current[step.key] = value;
+      return;
+    }
+    if (!current[step.key].IsDefined()) current[step.key] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = current[step.key];
+    current.reset(next);
+  }
 }
 
 Diagnostics& Document::diagnostics() { return context_->diagnostics; }

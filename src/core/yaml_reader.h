@@ -51,6 +51,9 @@ class Node {
   /// A required child map or value.
   Node child(const std::string& key) const;
   std::optional<Node> optionalChild(const std::string& key) const;
+  /// An optional section: the child map if present, else an empty map (so that every read on it
+  /// takes its default).
+  Node section(const std::string& key) const;
   /// Keys of a map node, in file order.
   std::vector<std::string> keys() const;
   /// Records an error for every key not in `allowed`, with a "did you mean" suggestion.
@@ -114,6 +117,12 @@ class Document {
 
   Node root() const;
   Diagnostics& diagnostics();
+
+  /// Replaces (or adds) the value at a dotted key path, e.g. "safety.force_rise_threshold_N" or
+  /// "setpoint.speed[1].ramp.to_m_per_s", with `yamlValue` parsed as YAML. Missing maps on the way are
+  /// created. Throws InputError with key `--set` if the path runs through a value or a list index is
+  /// out of range.
+  void set(const std::string& dottedKey, const std::string& yamlValue);
   const std::string& file() const;
 
   /// Throws InputError if any error was recorded; returns the warnings otherwise.

@@ -1,0 +1,107 @@
+#pragma once
+// Scenario: one runnable case (scenarios/*.yaml), parsed, validated and converted to SI.
+//
+// It names the subject, the vehicle file, the driver's motion file, the set-point, the controller,
+// the safety detector, the simulation settings and the outputs. Paths are resolved relative to the
+// scenario file. Nothing here knows about Simbody: the model stage reads a Scenario.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/pole_placement.h"
+#include "control/reference_profile.h"
+#include "control/speed_setpoint.h"
+
+namespace ridersim {
+
+/// The person on the vehicle (validated further by the anthropometry stage).
+struct SubjectSpec {
+  double height = 0;      ///< [m]
+  double mass = 0;        ///< [kg]
+  std::string sex;        ///< "male" | "female"
+  std::string table;      ///< "winter" | "zatsiorsky" | "deleva" | "paper"
+};
+
+struct DriverSpec {
+  enum class Model { Segmented, Rigid };
+  Model model = Model::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
+  std::string motionFile;          ///< prescribed elbow/hip/knee motion (segmented only)
+};
+
+struct VehicleChoice {
+  std::string file;     ///< vehicle YAML
+  std::string tireSet;  ///< empty: the file's default set
+};
+
+struct SetpointSpec {
+  bool driverAssigned = false;
+  ReferenceProfile speed;          ///< [m/s], external profile
+  DriverLeanSetpoint lean;         ///< driver-assigned parameters
+  double initialSpeed = 0;         ///< [m/s] speed the run starts with
+  ReferenceProfile yawRate;        ///< [rad/s], zero unless given
+};
+
+/// Sensor imperfections the controller sees (all zero: ideal sensors).
+struct SensorSpec {
+  int encoderCountsPerRev = 0;  ///< motor-shaft encoder resolution; 0 = ideal
+  double pitchNoise = 0;        ///< IMU pitch noise, standard deviation [rad]
+  double rateNoise = 0;         ///< IMU rate noise, standard deviation [rad/s]
+  double pitchBias = 0;         ///< constant IMU pitch bias [rad]
+  unsigned seed = 1;            ///< noise generator seed (fixed: runs are reproducible)
+};
+
+struct ControllerSpec {
+  double rate = 1000;                         ///< sampling rate [Hz]
+  std::optional<std::array<double, 4>> gains; ///< given gains; empty = designed at start-up
+  std::vector<Pole> poles;                    ///< design poles [1/s]
+  bool includeRotorInertia = false;           ///< design on J_r + reflected rotor inertia
+  double yawGain = 0;                         ///< differential torque per yaw-rate error [N·m·s/rad]
+  SensorSpec sensors;
+};
+
+struct SafetySpec {
+  bool enabled = true;
+  double forceRiseThreshold = 150;  ///< rise of the platform force above standing [N]
+  double pitchLimit = 0;            ///< |pitch| that also triggers the safety state [rad]
+  double brakingDeceleration = 0;   ///< set-point deceleration in the safety state [m/s²]
+  double maxBrakingPitch = 0;       ///< |pitch| the braking must stay below (reported) [rad]
+};
+
+struct SimulationSpec {
+  double duration = 0;                ///< [s]
+  std::string integrator = "rk3";     ///< "rk2" | "rk3" | "rkm" (Runge-Kutta-Merson, adaptive)
+  double step = 1e-3;                 ///< fixed step for rk2/rk3, maximum step for rkm [s]
+  double accuracy = 1e-4;             ///< rkm relative accuracy
+  double fallPitch = 0;               ///< |pitch| at which the vehicle has fallen [rad]
+};
+
+struct SnapshotSpec {
+  std::vector<double> times;         ///< [s]
+  double every = 0;                  ///< also one every `every` seconds; 0 = none
+  std::vector<std::string> views;    ///< camera views
+  int width = 1280, height = 720;    ///< [px]
+};
+
+struct OutputSpec {
+  double rate = 200;  ///< recording rate [Hz]
+  bool plots = true;
+  SnapshotSpec snapshots;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string sourceFile;
+  SubjectSpec subject;
+  DriverSpec driver;
+  VehicleChoice vehicle;
+  SetpointSpec setpoint;
+  ControllerSpec controller;
+  SafetySpec safety;
+  SimulationSpec simulation;
+  OutputSpec outputs;
+};
+
+}  // namespace ridersim

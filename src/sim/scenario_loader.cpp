@@ -1,0 +1,299 @@
+#include "sim/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/units.h"
+#include "core/yaml_reader.h"
+
+namespace ridersim {
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Node;
+using yaml::Range;
+
+/// Units of one kind of reference profile, as they appear in its keys.
+struct ProfileUnits {
+  std::string value;  ///< key suffix of a value, e.g. "m_per_s"
+  std::string rate;   ///< key suffix of a rate of change, e.g. "m_per_s2"
+  std::string table;  ///< key of a table's values, e.g. "speed_m_per_s"
+  double toSI;        ///< value unit -> SI
+  double limit;       ///< largest |value| accepted, in file units
+};
+
+const ProfileUnits kSpeedUnits{"m_per_s", "m_per_s2", "speed_m_per_s", 1.0, 10.0};
+const ProfileUnits kYawUnits{"deg_per_s", "deg_per_s2", "yaw_rate_deg_per_s", units::kDegree, 360.0};
+
+std::string resolve(const std::string& scenarioFile, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(scenarioFile).parent_path() / path).lexically_normal().string();
+}
+
+void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfile& profile) {
+  const std::vector<std::string> types{"hold", "ramp", "step", "table"};
+  if (!item.isMap() || item.size() != 1) {
+    item.error("expected one segment written as a map with one key: hold, ramp, step or table");
+    return;
+  }
+  item.onlyKeys(types);
+  const std::string type = item.keys().front();
+  const Node p = item.child(type);
+  const Range values = Range::closed(-u.limit, u.limit);
+  const std::string to = "to_" + u.value, rate = "rate_" + u.rate;
+  if (type == "hold") {
+    p.onlyKeys({"duration_s"});
+    const double d = p.number("duration_s", Range::positive());
+    if (std::isfinite(d)) profile.hold(d);
+  } else if (type == "ramp") {
+    p.onlyKeys({to, rate, "duration_s"});
+    const double target = p.number(to, values, u.toSI);
+    if (p.has(rate) == p.has("duration_s")) {
+      p.error(fmt::format("give exactly one of '{}' and 'duration_s'", rate));
+      return;
+    }
+    if (p.has(rate)) {
+      const double r = p.number(rate, Range::positive(), u.toSI);
+      if (std::isfinite(target + r)) profile.rampAtRate(target, r);
+    } else {
+      const double d = p.number("duration_s", Range::positive());
+      if (std::isfinite(target + d)) profile.rampOver(target, d);
+    }
+  } else if (type == "step") {
+    p.onlyKeys({to});
+    const double target = p.number(to, values, u.toSI);
+    if (std::isfinite(target)) profile.step(target);
+  } else if (type == "table") {
+    p.onlyKeys({"time_s", u.table});
+    const std::vector<double> t = p.numbers("time_s", Range::nonNegative());
+    const std::vector<double> v = p.numbers(u.table, values, u.toSI);
+    if (t.size() != v.size() || t.size() < 2) {
+      p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", u.table));
+      return;
+    }
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (!std::isfinite(t[i] + v[i])) return;  // reported
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (!(t[i] > t[i - 1])) {
+        p.errorAt("time_s", fmt::format("times must increase: entry {} ({:g} s) follows {:g} s", i, t[i], t[i - 1]));
+        return;
+      }
+    if (t.front() != 0.0) {
+      p.errorAt("time_s", "must start at 0 (time from the start of the table)");
+      return;
+    }
+    profile.table(t, v);
+  }
+}
+
+ReferenceProfile readProfile(const Node& list, const ProfileUnits& u, double initial) {
+  ReferenceProfile profile(initial);
+  if (!list.isSequence()) {
+    list.error("expected a list of segments (hold, ramp, step, table)");
+    return profile;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) readProfileSegment(list.element(i), u, profile);
+  return profile;
+}
+
+SubjectSpec readSubject(const Node& n) {
+  n.onlyKeys({"height_m", "mass_kg", "sex", "table"});
+  SubjectSpec s;
+  s.height = n.number("height_m", Range::closed(0.5, 2.5));
+  s.mass = n.number("mass_kg", Range::closed(10, 300));
+  s.sex = n.choiceOr("sex", "male", {"male", "female"});
+  s.table = n.choiceOr("table", "winter", {"winter", "zatsiorsky", "deleva", "paper"});
+  return s;
+}
+
+DriverSpec readDriver(const Node& n, const std::string& file) {
+  n.onlyKeys({"model", "motion"});
+  DriverSpec d;
+  d.model = n.choiceOr("model", "segmented", {"segmented", "rigid"}) == "rigid" ? DriverSpec::Model::Rigid
+                                                                               : DriverSpec::Model::Segmented;
+  d.motionFile = resolve(file, n.textOr("motion", ""));
+  if (d.model == DriverSpec::Model::Segmented && d.motionFile.empty())
+    n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
+  if (d.model == DriverSpec::Model::Rigid && n.has("motion"))
+    n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
+  if (!d.motionFile.empty() && !fs::exists(d.motionFile))
+    n.errorAt("motion", fmt::format("no such file '{}'", d.motionFile));
+  return d;
+}
+
+VehicleChoice readVehicle(const Node& n, const std::string& file) {
+  n.onlyKeys({"file", "tire_set"});
+  VehicleChoice v;
+  v.file = resolve(file, n.text("file"));
+  v.tireSet = n.textOr("tire_set", "");
+  if (!v.file.empty() && !fs::exists(v.file)) n.errorAt("file", fmt::format("no such file '{}'", v.file));
+  return v;
+}
+
+DriverLeanSetpoint readLean(const Node& n) {
+  n.onlyKeys({"gain_m_per_s2_per_deg", "dead_band_deg", "max_speed_m_per_s", "max_reverse_speed_m_per_s",
+              "max_acceleration_m_per_s2"});
+  DriverLeanSetpoint p;
+  p.gain = n.number("gain_m_per_s2_per_deg", Range::closed(-100, 100), 1.0 / units::kDegree);
+  p.deadBand = n.number("dead_band_deg", Range::closed(0, 30), units::kDegree);
+  p.maxSpeed = n.number("max_speed_m_per_s", Range::closed(0, 10));
+  p.maxReverseSpeed = n.numberOr("max_reverse_speed_m_per_s", 0.0, Range::closed(0, 10));
+  p.maxAcceleration = n.number("max_acceleration_m_per_s2", Range::positive());
+  return p;
+}
+
+SetpointSpec readSetpoint(const Node& n) {
+  n.onlyKeys({"initial_speed_m_per_s", "speed", "driver_lean", "yaw_rate"});
+  SetpointSpec s;
+  s.initialSpeed = n.numberOr("initial_speed_m_per_s", 0.0, Range::closed(-10, 10));
+  if (n.has("speed") == n.has("driver_lean"))
+    n.error("give exactly one of 'speed' (an external profile) and 'driver_lean' (set by the driver)");
+  if (n.has("speed")) s.speed = readProfile(n.child("speed"), kSpeedUnits, s.initialSpeed);
+  else s.speed = ReferenceProfile(s.initialSpeed);
+  if (n.has("driver_lean")) {
+    s.driverAssigned = true;
+    s.lean = readLean(n.child("driver_lean"));
+  }
+  s.yawRate = n.has("yaw_rate") ? readProfile(n.child("yaw_rate"), kYawUnits, 0.0) : ReferenceProfile(0.0);
+  return s;
+}
+
+SensorSpec readSensors(const Node& n) {
+  n.onlyKeys({"encoder_counts_per_rev", "imu_pitch_noise_deg", "imu_rate_noise_deg_per_s",
+              "imu_pitch_bias_deg", "seed"});
+  SensorSpec s;
+  s.encoderCountsPerRev = n.has("encoder_counts_per_rev") ? n.integer("encoder_counts_per_rev", Range::closed(0, 1e7)) : 0;
+  s.pitchNoise = n.numberOr("imu_pitch_noise_deg", 0.0, Range::closed(0, 10), units::kDegree);
+  s.rateNoise = n.numberOr("imu_rate_noise_deg_per_s", 0.0, Range::closed(0, 100), units::kDegree);
+  s.pitchBias = n.numberOr("imu_pitch_bias_deg", 0.0, Range::closed(-10, 10), units::kDegree);
+  s.seed = n.has("seed") ? static_cast<unsigned>(n.integer("seed", Range::closed(0, 4294967295.0))) : 1u;
+  return s;
+}
+
+ControllerSpec readController(const Node& n) {
+  n.onlyKeys({"rate_Hz", "gains", "poles", "include_rotor_inertia", "yaw_gain_Nm_per_rad_per_s", "sensors"});
+  ControllerSpec c;
+  c.rate = n.numberOr("rate_Hz", 1000.0, Range::closed(50, 20000));
+  if (n.has("gains")) {
+    const Node g = n.child("gains");
+    if (g.isScalar() && g.asText() == "design") {
+      // designed at start-up
+    } else {
+      const std::vector<double> values = n.numbers("gains", Range::any());
+      if (values.size() != 4)
+        n.errorAt("gains", fmt::format("expected 'design' or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, "
+                                       "N·m·s/rad], found {} values", values.size()));
+      else
+        c.gains = std::array<double, 4>{values[0], values[1], values[2], values[3]};
+    }
+  }
+  const std::string poles = n.textOr("poles", "-5±1.02i,-10±2.03i");
+  try {
+    c.poles = parsePoles(poles, "controller.poles");
+    validatePoles(c.poles, "controller.poles");
+  } catch (const InputError& e) {
+    n.errorAt("poles", e.diagnostics().front().message);
+  }
+  c.includeRotorInertia = n.booleanOr("include_rotor_inertia", false);
+  c.yawGain = n.numberOr("yaw_gain_Nm_per_rad_per_s", 40.0, Range::nonNegative());
+  if (n.has("sensors")) c.sensors = readSensors(n.child("sensors"));
+  return c;
+}
+
+SafetySpec readSafety(const Node& n) {
+  n.onlyKeys({"enabled", "force_rise_threshold_N", "pitch_limit_deg", "braking_deceleration_m_per_s2",
+              "max_braking_pitch_deg"});
+  SafetySpec s;
+  s.enabled = n.booleanOr("enabled", true);
+  s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", 150.0, Range::positive());
+  s.pitchLimit = n.numberOr("pitch_limit_deg", 15.0, Range::closed(0.5, 60), units::kDegree);
+  s.brakingDeceleration = n.numberOr("braking_deceleration_m_per_s2", 1.0, Range::closed(0.01, 10));
+  s.maxBrakingPitch = n.numberOr("max_braking_pitch_deg", 20.0, Range::closed(0.5, 60), units::kDegree);
+  return s;
+}
+
+SimulationSpec readSimulation(const Node& n, double duration) {
+  n.onlyKeys({"integrator", "step_s", "accuracy", "fall_pitch_deg"});
+  SimulationSpec s;
+  s.duration = duration;
+  s.integrator = n.choiceOr("integrator", "rk3", {"rk2", "rk3", "rkm"});
+  s.step = n.numberOr("step_s", 1e-3, Range::closed(1e-6, 0.01));
+  s.accuracy = n.numberOr("accuracy", 1e-4, Range::closed(1e-12, 0.1));
+  s.fallPitch = n.numberOr("fall_pitch_deg", 45.0, Range::closed(5, 89), units::kDegree);
+  return s;
+}
+
+OutputSpec readOutputs(const Node& n, double duration) {
+  n.onlyKeys({"rate_Hz", "plots", "snapshots"});
+  OutputSpec o;
+  o.rate = n.numberOr("rate_Hz", 200.0, Range::closed(1, 10000));
+  o.plots = n.booleanOr("plots", true);
+  if (n.has("snapshots")) {
+    const Node s = n.child("snapshots");
+    s.onlyKeys({"times_s", "every_s", "views", "width_px", "height_px"});
+    if (s.has("times_s")) o.snapshots.times = s.numbers("times_s", Range::closed(0, duration));
+    o.snapshots.every = s.numberOr("every_s", 0.0, Range::nonNegative());
+    if (s.has("views")) {
+      const Node views = s.child("views");
+      for (std::size_t i = 0; i < views.size(); ++i) o.snapshots.views.push_back(views.element(i).asText());
+      if (!views.isSequence()) views.error("expected a list of view names, e.g. [side, three-quarter]");
+    } else {
+      o.snapshots.views = {"three-quarter"};
+    }
+    o.snapshots.width = s.has("width_px") ? s.integer("width_px", Range::closed(16, 7680)) : 1280;
+    o.snapshots.height = s.has("height_px") ? s.integer("height_px", Range::closed(16, 4320)) : 720;
+  }
+  return o;
+}
+
+LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverride>& overrides) {
+  for (const ScenarioOverride& o : overrides) doc.set(o.key, o.value);
+  const Node root = doc.root();
+  root.onlyKeys({"name", "description", "duration_s", "subject", "driver", "vehicle", "setpoint", "controller",
+                 "safety", "simulation", "outputs"});
+  LoadedScenario out;
+  Scenario& s = out.scenario;
+  s.sourceFile = doc.file();
+  s.name = root.textOr("name", fs::path(doc.file()).stem().string());
+  s.description = root.textOr("description", "");
+  const double duration = root.number("duration_s", Range::closed(0.001, 3600));
+  // A bad duration is reported once; later checks against it use the largest allowed one.
+  const double durationBound = std::isfinite(duration) ? duration : 3600.0;
+  const std::string& file = doc.file();
+  s.subject = readSubject(root.child("subject"));
+  s.driver = readDriver(root.child("driver"), file);
+  s.vehicle = readVehicle(root.child("vehicle"), file);
+  s.setpoint = readSetpoint(root.child("setpoint"));
+  s.controller = readController(root.section("controller"));
+  s.safety = readSafety(root.section("safety"));
+  s.simulation = readSimulation(root.section("simulation"), duration);
+  s.outputs = readOutputs(root.section("outputs"), durationBound);
+  out.warnings = doc.finish();
+  return out;
+}
+
+}  // namespace
+
+ScenarioOverride parseOverride(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", fmt::format("expected key=value (e.g. safety.force_rise_threshold_N=200), "
+                                          "found '{}'", text));
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+LoadedScenario loadScenario(const std::string& file, const std::vector<ScenarioOverride>& overrides) {
+  yaml::Document doc = yaml::Document::load(file);
+  return readScenario(doc, overrides);
+}
+
+LoadedScenario parseScenario(const std::string& text, const std::string& name,
+                             const std::vector<ScenarioOverride>& overrides) {
+  yaml::Document doc = yaml::Document::parse(text, name);
+  return readScenario(doc, overrides);
+}
+
+}  // namespace ridersim

@@ -1,0 +1,131 @@
+// scenarios/*.yaml -> Scenario: shipped cases load with their paper values; overrides; bad files.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/diagnostics.h"
+#include "core/paths.h"
+#include "sim/scenario_loader.h"
+
+namespace ridersim {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+std::string scenarioPath(const std::string& name) { return dataPath("scenarios/" + name + ".yaml"); }
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Error keys of scenario D with `overrides` applied.
+std::vector<std::string> errorKeysWith(const std::vector<ScenarioOverride>& overrides) {
+  std::vector<std::string> keys;
+  try {
+    loadScenario(scenarioPath("D-panic-crouch-safety"), overrides);
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics())
+      if (d.severity == Diagnostic::Severity::Error) keys.push_back(d.key);
+  }
+  return keys;
+}
+
+TEST(ScenarioLoader, EveryShippedScenarioLoadsWithoutWarnings) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dataPath("scenarios"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const LoadedScenario s = loadScenario(entry.path().string());
+    EXPECT_TRUE(s.warnings.empty()) << entry.path();
+    EXPECT_EQ(s.scenario.name, entry.path().stem().string());
+    ++count;
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(ScenarioLoader, ScenarioAHoldsThePapersRampAndPoles) {
+  const Scenario a = loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
+  EXPECT_EQ(a.driver.model, DriverSpec::Model::Rigid);
+  EXPECT_DOUBLE_EQ(a.setpoint.speed.value(0.9), 0.0);
+  EXPECT_DOUBLE_EQ(a.setpoint.speed.value(1.9), 0.9);
+  EXPECT_DOUBLE_EQ(a.setpoint.speed.value(5.0), 1.8);
+  EXPECT_FALSE(a.controller.gains.has_value());
+  ASSERT_EQ(a.controller.poles.size(), 4u);
+  EXPECT_EQ(a.controller.poles[0], Pole(-5, 1.02));
+  EXPECT_DOUBLE_EQ(a.controller.rate, 1000);
+  EXPECT_TRUE(std::filesystem::exists(a.vehicle.file));
+}
+
+TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
+  const Scenario d = loadScenario(scenarioPath("D-panic-crouch-safety")).scenario;
+  EXPECT_TRUE(d.safety.enabled);
+  EXPECT_DOUBLE_EQ(d.safety.forceRiseThreshold, 150);
+  EXPECT_NEAR(d.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
+  EXPECT_NEAR(d.safety.pitchLimit, 15 * kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(d.simulation.duration, 18);
+  EXPECT_NE(d.driver.motionFile.find("panic-crouch.yaml"), std::string::npos);
+}
+
+TEST(ScenarioLoader, OverridesReplaceValuesBeforeValidation) {
+  const Scenario d = loadScenario(scenarioPath("D-panic-crouch-safety"),
+                                  {{"safety.force_rise_threshold_N", "200"},
+                                   {"setpoint.speed[1].ramp.to_m_per_s", "1.2"},
+                                   {"controller.gains", "[-6423, -709, -2215, -409]"}})
+                         .scenario;
+  EXPECT_DOUBLE_EQ(d.safety.forceRiseThreshold, 200);
+  EXPECT_DOUBLE_EQ(d.setpoint.speed.endValue(), 1.2);
+  ASSERT_TRUE(d.controller.gains.has_value());
+  EXPECT_DOUBLE_EQ((*d.controller.gains)[3], -409);
+}
+
+TEST(ScenarioLoader, BadOverridesAndValuesNameTheirKeys) {
+  EXPECT_EQ(errorKeysWith({{"safety.force_rise_threshold_N", "-5"}}),
+            std::vector<std::string>{"safety.force_rise_threshold_N"});
+  EXPECT_EQ(errorKeysWith({{"safety.force_rise_threshhold_N", "5"}}),
+            std::vector<std::string>{"safety.force_rise_threshhold_N"});
+  EXPECT_EQ(errorKeysWith({{"subject.height_m", "3.1"}}), std::vector<std::string>{"subject.height_m"});
+  EXPECT_EQ(errorKeysWith({{"subject.table", "dempster"}}), std::vector<std::string>{"subject.table"});
+  EXPECT_EQ(errorKeysWith({{"controller.poles", "'-5±1i,3'"}}), std::vector<std::string>{"controller.poles"});
+  EXPECT_EQ(errorKeysWith({{"controller.gains", "[1, 2]"}}), std::vector<std::string>{"controller.gains"});
+  EXPECT_EQ(errorKeysWith({{"driver.motion", "nowhere.yaml"}}), std::vector<std::string>{"driver.motion"});
+  EXPECT_EQ(errorKeysWith({{"simulation.integrator", "euler"}}),
+            std::vector<std::string>{"simulation.integrator"});
+  EXPECT_EQ(errorKeysWith({{"setpoint.driver_lean", "{gain_m_per_s2_per_deg: 1}"}}).front(), "setpoint");
+  EXPECT_THROW(loadScenario(scenarioPath("D-panic-crouch-safety"), {{"duration_s.x", "1"}}), InputError);
+}
+
+TEST(ScenarioLoader, AllErrorsOfAFileComeTogether) {
+  const auto keys = errorKeysWith({{"duration_s", "-1"}, {"subject.mass_kg", "x"}, {"outputs.rate_Hz", "0"}});
+  EXPECT_EQ(keys.size(), 3u);
+}
+
+TEST(ScenarioLoader, SpeedProfileSegmentsAreChecked) {
+  std::string text = readAll(scenarioPath("A-setpoint-still-driver"));
+  const std::string bad = "    - ramp: {to_m_per_s: 1.8}";
+  text.replace(text.find("    - ramp: {to_m_per_s: 1.8, rate_m_per_s2: 1.0}"),
+               std::string("    - ramp: {to_m_per_s: 1.8, rate_m_per_s2: 1.0}").size(), bad);
+  try {
+    parseScenario(text, dataPath("scenarios/x.yaml"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().front().key, "setpoint.speed[1].ramp");
+    EXPECT_GT(e.diagnostics().front().line, 0);
+  }
+}
+
+TEST(ScenarioLoader, OverrideSyntaxIsChecked) {
+  EXPECT_THROW(parseOverride("no-equals"), InputError);
+  EXPECT_THROW(parseOverride("=3"), InputError);
+  const ScenarioOverride o = parseOverride("a.b=c=d");
+  EXPECT_EQ(o.key, "a.b");
+  EXPECT_EQ(o.value, "c=d");
+}
+
+}  // namespace
+}  // namespace ridersim
