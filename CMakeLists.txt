@@ -16,6 +16,7 @@ endforeach()
 
 option(RIDERSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIDERSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RIDERSIM_FUZZ "Build the libFuzzer targets (clang only; instruments the library)" OFF)
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,14 @@ if(RIDERSIM_SANITIZE)
                                                   -fno-sanitize-recover=undefined)
   target_link_options(ridersim_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(RIDERSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RIDERSIM_FUZZ needs clang (use the `fuzz` preset)")
+  endif()
+  target_compile_options(ridersim_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                  -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(ridersim_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 # Data folders are found relative to the source tree unless the user says otherwise.
 set(RIDERSIM_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH
@@ -44,7 +53,9 @@ set(RIDERSIM_DATA_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH
 
 add_subdirectory(src)
 
-if(RIDERSIM_BUILD_TESTS)
+if(RIDERSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(RIDERSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

@@ -256,14 +256,15 @@ double Node::numberOr(const std::string& key, double fallback, const Range& rang
   return has(key) ? number(key, range, toSI) : fallback;
 }
 
-int Node::integer(const std::string& key, const Range& range) const {
+long long Node::integer(const std::string& key, const Range& range) const {
   const double value = number(key, range);
   if (!std::isfinite(value)) return 0;
-  if (value != std::floor(value)) {
+  constexpr double kExact = 9007199254740992.0;  // 2^53
+  if (value != std::floor(value) || std::abs(value) > kExact) {
     errorAt(key, fmt::format("expected a whole number, found {:g}", value));
     return 0;
   }
-  return static_cast<int>(value);
+  return static_cast<long long>(value);
 }
 
 std::string Node::text(const std::string& key) const {

@@ -63,7 +63,8 @@ class Node {
   double number(const std::string& key, const Range& range, double toSI = 1.0) const;
   double numberOr(const std::string& key, double fallback, const Range& range,
                   double toSI = 1.0) const;
-  int integer(const std::string& key, const Range& range) const;
+  /// Required whole number within `range` (and within ±2^53, where doubles are exact).
+  long long integer(const std::string& key, const Range& range) const;
   std::string text(const std::string& key) const;
   std::string textOr(const std::string& key, const std::string& fallback) const;
   /// Required text that must be one of `choices`.

@@ -165,7 +165,8 @@ SensorSpec readSensors(const Node& n) {
   n.onlyKeys({"encoder_counts_per_rev", "imu_pitch_noise_deg", "imu_rate_noise_deg_per_s",
               "imu_pitch_bias_deg", "seed"});
   SensorSpec s;
-  s.encoderCountsPerRev = n.has("encoder_counts_per_rev") ? n.integer("encoder_counts_per_rev", Range::closed(0, 1e7)) : 0;
+  s.encoderCountsPerRev =
+      n.has("encoder_counts_per_rev") ? static_cast<int>(n.integer("encoder_counts_per_rev", Range::closed(0, 1e7))) : 0;
   s.pitchNoise = n.numberOr("imu_pitch_noise_deg", 0.0, Range::closed(0, 10), units::kDegree);
   s.rateNoise = n.numberOr("imu_rate_noise_deg_per_s", 0.0, Range::closed(0, 100), units::kDegree);
   s.pitchBias = n.numberOr("imu_pitch_bias_deg", 0.0, Range::closed(-10, 10), units::kDegree);
@@ -243,8 +244,8 @@ OutputSpec readOutputs(const Node& n, double duration) {
     } else {
       o.snapshots.views = {"three-quarter"};
     }
-    o.snapshots.width = s.has("width_px") ? s.integer("width_px", Range::closed(16, 7680)) : 1280;
-    o.snapshots.height = s.has("height_px") ? s.integer("height_px", Range::closed(16, 4320)) : 720;
+    o.snapshots.width = s.has("width_px") ? static_cast<int>(s.integer("width_px", Range::closed(16, 7680))) : 1280;
+    o.snapshots.height = s.has("height_px") ? static_cast<int>(s.integer("height_px", Range::closed(16, 4320))) : 720;
   }
   return o;
 }

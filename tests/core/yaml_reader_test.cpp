@@ -113,6 +113,22 @@ TEST(YamlReader, SequencesOfNumbersAreCheckedElementByElement) {
   EXPECT_EQ(errors[0].key, "t[2]");
 }
 
+// Found by the scenario fuzzer: a 32-bit seed overflowed an int conversion (undefined behaviour).
+TEST(YamlReader, IntegersKeepTheirFullRangeAndRejectFractions) {
+  Document doc = Document::parse("seed: 4294967295\nhalf: 2.5\nhuge: 1e300\n", "t.yaml");
+  EXPECT_EQ(doc.root().integer("seed", Range::closed(0, 4294967295.0)), 4294967295LL);
+  doc.root().integer("half", Range::any());
+  doc.root().integer("huge", Range::any());
+  try {
+    doc.finish();
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 2u);
+    EXPECT_EQ(e.diagnostics()[0].key, "half");
+    EXPECT_EQ(e.diagnostics()[1].key, "huge");
+  }
+}
+
 TEST(ClosestMatch, FindsNearWordsOnly) {
   EXPECT_EQ(closestMatch("zatsiorski", {"winter", "zatsiorsky", "deleva"}), "zatsiorsky");
   EXPECT_EQ(closestMatch("qqqqqqq", {"winter", "zatsiorsky", "deleva"}), "");
