@@ -26,6 +26,17 @@ motor:                          # paper, Table I: Siboni 75PX mod. B14 PAM80, on
   # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself: this is what keeps a
   # 1 kHz sampled wheel-speed loop stable on a slipping wheel (|1 - G_phidot*Ts/J_wheels| < 1).
   rotor_inertia_kgm2: 5.0e-4
+  # Not in the paper: the mass of that rotor, a solid cylinder of ~30 mm radius with the inertia
+  # above (m = 2·J/r²). It is part of the chassis' mass (the motors sit in the base, Fig. 2); the
+  # model only moves it into a body of its own, centred on the chassis' centre of mass.
+  rotor_mass_kg: 1.1
+  # Not in the paper. How the drive enforces the rated speed as a speed limit: the torque it allows
+  # in the driving direction (torque and shaft speed of the same sign) falls linearly from the peak
+  # torque to zero over this band below the rated speed, and is zero beyond it; braking torque is
+  # always allowed. A band instead of a cut keeps the torque continuous in speed (a cut is a
+  # discontinuity the integrator has to localise). 100 rpm is 5 % of the rated speed, the usual
+  # proportional band of a drive's speed limiter.
+  speed_limit_taper_rpm: 100
 
 transmission:                   # paper, Table I
   gearbox_ratio: 10             # Apex PEII090-010 planetary gearbox
@@ -48,6 +59,16 @@ lumped:                         # paper, Table IV: chassis (base) and driver as 
 driver_lumped:                  # paper, section V: the driver as one body in the controller design
   mass_kg: 67                   # M_D
   inertia_kgm2: 11.70           # J_D, about the driver's centre of mass, pitch axis
+  # Height of the driver's centre of mass above the axle: the mass-weighted y of Table III's
+  # segments (0.9708 m), read with its origin on the axle (see `geometry` below).
+  com_above_axle_m: 0.971
+  # Not in the paper: the rigid lump's inertias about its COM for roll (x) and yaw (y). The
+  # parallel-axis sums of Table III's segments give 8.053 (roll), 1.037 (yaw) and 7.738 (pitch)
+  # kg·m²; Table III's pitch sum is not the paper's J_D, so the roll and yaw sums are scaled by
+  # J_D / 7.738 = 1.512: the lump keeps the body's shape and has the paper's pitch inertia.
+  # (Unscaled, 8.053 + 1.037 < 11.70 would break the triangle inequality.)
+  roll_inertia_kgm2: 12.18
+  yaw_inertia_kgm2: 1.568
 
 # Geometry the 3D model needs and the paper does not print.
 #
@@ -81,6 +102,12 @@ geometry:
     column_diameter_m: 0.04     # drawing only
   imu_above_axle_m: 1.05        # MPU-6050 "on the handlebar" (paper, section II), just below the grips
 
+sensors:
+  # Counts per motor-shaft revolution of the encoders (after quadrature decoding). The paper does
+  # not name the encoder; 0 means an ideal (unquantised) encoder. A typical incremental encoder
+  # on such a motor has 1024 lines, i.e. 4096 counts per revolution.
+  encoder_counts_per_rev: 0
+
 # Tire model parameters (paper, Table II, eqs. 1-7). Several named sets; `default` picks one.
 tires:
   default: rubber-adams
@@ -99,6 +126,13 @@ tires:
       v_mu_static_mm_per_s: 3000
       v_mu_dynamic_mm_per_s: 6000
       rolling_resistance: 0.01              # f_v
+      # Not in the paper. Below this speed of the wheel centre (slip angle) and of the rolling
+      # surface (rolling resistance) the direction-dependent laws fade out smoothly instead of
+      # switching sign: alpha = atan(v_y / sqrt(v_x² + v0²)), M_y ∝ w/sqrt(w² + v0²). 100 mm/s is
+      # the static-friction speed of Adams' contact defaults (see rubber-adams), slow enough not
+      # to change a rolling vehicle and soft enough (lateral damping k_alpha/v0 per tire) for an
+      # explicit integrator.
+      standstill_speed_mm_per_s: 100
     # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
     # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip
     # than the printed set, so that the paper's controller keeps the wheels rolling.
@@ -114,3 +148,4 @@ tires:
       v_mu_static_mm_per_s: 100
       v_mu_dynamic_mm_per_s: 1000
       rolling_resistance: 0.01
+      standstill_speed_mm_per_s: 100

@@ -1,1 +1,2 @@
-target_sources(ridersim PRIVATE vehicle_loader.cpp)
+target_sources(ridersim PRIVATE vehicle_loader.cpp chassis_mass_properties.cpp tire_law.cpp tire_force.cpp
+                                motor_limits.cpp motor_torques.cpp vehicle_sensors.cpp vehicle_model.cpp)

@@ -7,6 +7,7 @@
 
 #include "core/units.h"
 #include "core/yaml_reader.h"
+#include "vehicle/chassis_mass_properties.h"
 
 namespace ridersim {
 
@@ -17,13 +18,21 @@ using yaml::Range;
 
 MotorSpec readMotor(const Node& n) {
   n.onlyKeys({"rated_power_W", "rated_torque_Nm", "rated_speed_rpm", "peak_torque_Nm",
-              "rotor_inertia_kgm2"});
+              "rotor_inertia_kgm2", "rotor_mass_kg", "speed_limit_taper_rpm"});
   MotorSpec m;
   m.ratedPower = n.number("rated_power_W", Range::positive());
   m.ratedTorque = n.number("rated_torque_Nm", Range::positive());
   m.ratedSpeed = n.number("rated_speed_rpm", Range::positive(), units::kRpm);
   m.peakTorque = n.number("peak_torque_Nm", Range::positive());
   m.rotorInertia = n.number("rotor_inertia_kgm2", Range::nonNegative());
+  m.rotorMass = n.number("rotor_mass_kg", Range::nonNegative());
+  if (m.rotorInertia > 0 && m.rotorMass == 0)
+    n.errorAt("rotor_mass_kg", "a rotor with inertia needs a mass > 0");
+  m.speedLimitTaper = n.number("speed_limit_taper_rpm", Range::positive(), units::kRpm);
+  if (m.speedLimitTaper > m.ratedSpeed)
+    n.errorAt("speed_limit_taper_rpm",
+              fmt::format("the taper band ({:g} rpm) must not exceed the rated speed ({:g} rpm)",
+                          m.speedLimitTaper / units::kRpm, m.ratedSpeed / units::kRpm));
   if (m.peakTorque < m.ratedTorque)
     n.warningAt("peak_torque_Nm", fmt::format("peak torque {:g} N·m is below the rated torque {:g} N·m",
                                               m.peakTorque, m.ratedTorque));
@@ -66,11 +75,31 @@ LumpedBodySpec readLumped(const Node& n) {
 }
 
 DriverLumpSpec readDriverLump(const Node& n) {
-  n.onlyKeys({"mass_kg", "inertia_kgm2"});
+  n.onlyKeys({"mass_kg", "inertia_kgm2", "com_above_axle_m", "roll_inertia_kgm2",
+              "yaw_inertia_kgm2"});
   DriverLumpSpec d;
   d.mass = n.number("mass_kg", Range::positive());
   d.inertia = n.number("inertia_kgm2", Range::positive());
+  d.comAboveAxle = n.number("com_above_axle_m", Range::any());
+  d.rollInertia = n.number("roll_inertia_kgm2", Range::positive());
+  d.yawInertia = n.number("yaw_inertia_kgm2", Range::positive());
+  // Principal moments of a body satisfy the triangle inequality (each <= the sum of the others).
+  const double moments[3] = {d.rollInertia, d.yawInertia, d.inertia};
+  const char* keys[3] = {"roll_inertia_kgm2", "yaw_inertia_kgm2", "inertia_kgm2"};
+  const double sum = moments[0] + moments[1] + moments[2];
+  for (int k = 0; k < 3; ++k)
+    if (std::isfinite(sum) && moments[k] > (sum - moments[k]) * (1 + 1e-12))
+      n.errorAt(keys[k], fmt::format("{:g} kg·m² exceeds the sum of the other two principal moments "
+                                     "({:g} kg·m²): no rigid body has such an inertia",
+                                     moments[k], sum - moments[k]));
   return d;
+}
+
+SensorSpec readSensors(const Node& n) {
+  n.onlyKeys({"encoder_counts_per_rev"});
+  SensorSpec s;
+  s.encoderCountsPerRev = n.integer("encoder_counts_per_rev", Range::nonNegative());
+  return s;
 }
 
 VehicleGeometry readGeometry(const Node& n) {
@@ -111,7 +140,8 @@ VehicleGeometry readGeometry(const Node& n) {
 TireSpec readTire(const Node& n, const std::string& name) {
   n.onlyKeys({"vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
               "lateral_stiffness_N_per_mm", "cornering_coefficient_N_per_deg", "mu_static",
-              "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance"});
+              "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance",
+              "standstill_speed_mm_per_s"});
   TireSpec t;
   t.name = name;
   t.verticalExponent = n.number("vertical_exponent", Range::positive());
@@ -129,6 +159,7 @@ TireSpec readTire(const Node& n, const std::string& name) {
   t.vMuStatic = n.number("v_mu_static_mm_per_s", Range::positive(), units::kMillimetre);
   t.vMuDynamic = n.number("v_mu_dynamic_mm_per_s", Range::positive(), units::kMillimetre);
   t.rollingResistance = n.number("rolling_resistance", Range::nonNegative());
+  t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::positive(), units::kMillimetre);
 
   if (t.vMuDynamic <= t.vMuStatic)
     n.errorAt("v_mu_dynamic_mm_per_s",
@@ -169,12 +200,29 @@ void checkConsistency(const Node& root, const VehicleSpec& spec) {
     root.errorAt("driver_lumped", fmt::format("the driver ({:g} kg) must weigh less than the lumped "
                                               "chassis + driver mass lumped.mass_kg ({:g} kg)",
                                               spec.driverLump.mass, spec.lumped.mass));
+  else if (std::isfinite(chassisMass)) {
+    // What remains of J for the chassis (chassis_mass_properties.h) must be a positive inertia.
+    const ChassisMassProperties chassis = deriveChassisMassProperties(spec);
+    if (std::isfinite(chassis.pitchInertia) && chassis.pitchInertia <= 0)
+      root.child("lumped").errorAt(
+          "inertia_kgm2",
+          fmt::format("J = {:g} kg·m² leaves the chassis a pitch inertia of {:g} kg·m² about its COM "
+                      "once the driver (J_D, M_D at {:g} m) is taken out; it must be > 0",
+                      spec.lumped.inertia, chassis.pitchInertia, spec.driverLump.comAboveAxle));
+    else if (std::isfinite(chassis.pitchInertia) &&
+             (2 * spec.motor.rotorMass >= chassis.mass || 2 * spec.motor.rotorInertia >= chassis.pitchInertia))
+      root.child("motor").errorAt(
+          "rotor_mass_kg",
+          fmt::format("two rotors ({:g} kg, {:g} kg·m² each) must be lighter than the chassis they are "
+                      "part of ({:g} kg, pitch inertia {:g} kg·m²)",
+                      spec.motor.rotorMass, spec.motor.rotorInertia, chassis.mass, chassis.pitchInertia));
+  }
 }
 
 LoadedVehicle readVehicle(yaml::Document& doc) {
   const Node root = doc.root();
   root.onlyKeys({"name", "gravity_m_per_s2", "motor", "transmission", "wheel", "lumped",
-                 "driver_lumped", "geometry", "tires"});
+                 "driver_lumped", "geometry", "sensors", "tires"});
   LoadedVehicle out;
   VehicleSpec& spec = out.spec;
   spec.sourceFile = doc.file();
@@ -186,6 +234,7 @@ LoadedVehicle readVehicle(yaml::Document& doc) {
   spec.lumped = readLumped(root.child("lumped"));
   spec.driverLump = readDriverLump(root.child("driver_lumped"));
   spec.geometry = readGeometry(root.child("geometry"));
+  spec.sensors = readSensors(root.child("sensors"));
   readTires(root.child("tires"), spec);
   checkConsistency(root, spec);
   out.warnings = doc.finish();

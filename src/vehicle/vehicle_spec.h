@@ -17,6 +17,10 @@ struct MotorSpec {
   double ratedSpeed = 0;    ///< [rad/s] at the motor shaft; also the speed limit
   double peakTorque = 0;    ///< [N·m] short-time limit the drive enforces
   double rotorInertia = 0;  ///< [kg·m²] rotor and gearbox input, about the motor shaft
+  double rotorMass = 0;     ///< [kg] part of the chassis' mass (the motors are in the base)
+  /// [rad/s] band below ratedSpeed over which the driving-direction torque limit falls from
+  /// peakTorque to zero (the drive's speed limiter).
+  double speedLimitTaper = 0;
 };
 
 /// Motor-to-wheel reduction (paper, Table I): rotor angle = gearbox·belt·wheel angle.
@@ -44,8 +48,16 @@ struct LumpedBodySpec {
 
 /// The driver as one rigid body (paper, section V).
 struct DriverLumpSpec {
-  double mass = 0;     ///< [kg] M_D
-  double inertia = 0;  ///< [kg·m²] J_D, pitch, about the driver's centre of mass
+  double mass = 0;          ///< [kg] M_D
+  double inertia = 0;       ///< [kg·m²] J_D, pitch, about the driver's centre of mass
+  double comAboveAxle = 0;  ///< [m] height of the driver's centre of mass above the axle
+  double rollInertia = 0;   ///< [kg·m²] about the forward (x) axis through the COM
+  double yawInertia = 0;    ///< [kg·m²] about the vertical (y) axis through the COM
+};
+
+/// The vehicle's sensors (paper, section II).
+struct SensorSpec {
+  int encoderCountsPerRev = 0;  ///< counts per motor-shaft revolution; 0 = ideal encoder
 };
 
 /// Where things are on the vehicle, in the vehicle frame [m]. Not printed in the paper; every value's
@@ -79,6 +91,8 @@ struct TireSpec {
   double vMuStatic = 0;             ///< slip speed where mu reaches mu_s [m/s]
   double vMuDynamic = 0;            ///< slip speed where mu has fallen to mu_d [m/s]
   double rollingResistance = 0;     ///< f_v
+  /// [m/s] below this speed the slip angle and the rolling-resistance direction fade out smoothly.
+  double standstillSpeed = 0;
 };
 
 struct VehicleSpec {
@@ -91,6 +105,7 @@ struct VehicleSpec {
   LumpedBodySpec lumped;
   DriverLumpSpec driverLump;
   VehicleGeometry geometry;
+  SensorSpec sensors;
   std::vector<TireSpec> tireSets;
   std::string defaultTireSet;
 

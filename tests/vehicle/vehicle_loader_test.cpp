@@ -73,6 +73,14 @@ TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
   EXPECT_NEAR(paper.vMuStatic, 3.0, 1e-12);
   EXPECT_NEAR(paper.vMuDynamic, 6.0, 1e-12);
   EXPECT_DOUBLE_EQ(paper.rollingResistance, 0.01);
+  // Additions of the 3D model (sources in the file's comments).
+  EXPECT_DOUBLE_EQ(s.driverLump.comAboveAxle, 0.971);
+  EXPECT_DOUBLE_EQ(s.driverLump.rollInertia, 12.18);
+  EXPECT_DOUBLE_EQ(s.driverLump.yawInertia, 1.568);
+  EXPECT_DOUBLE_EQ(s.motor.rotorMass, 1.1);
+  EXPECT_NEAR(s.motor.speedLimitTaper, 100 * 2 * M_PI / 60, 1e-9);
+  EXPECT_EQ(s.sensors.encoderCountsPerRev, 0);
+  EXPECT_NEAR(paper.standstillSpeed, 0.1, 1e-12);
   // The default set differs only in its transition speeds.
   EXPECT_EQ(s.defaultTire().name, "rubber-adams");
   EXPECT_NEAR(s.defaultTire().vMuStatic, 0.1, 1e-12);
@@ -112,6 +120,18 @@ TEST(VehicleLoader, BadValuesAreRejectedNamingTheKey) {
        "tires.sets.paper-table-II.v_mu_dynamic_mm_per_s"},
       {"default: rubber-adams", "default: rubber-adam", "tires.default"},
       {"  mass_kg: 67", "  mass_kg: 95", "driver_lumped"},
+      {"belt_ratio: 1.18", "belt_ratio: -1.18", "transmission.belt_ratio"},
+      {"vertical_exponent: 1.1", "vertical_exponent: -0.5", "tires.sets.paper-table-II.vertical_exponent"},
+      {"v_mu_dynamic_mm_per_s: 6000", "v_mu_dynamic_mm_per_s: 3000",
+       "tires.sets.paper-table-II.v_mu_dynamic_mm_per_s"},
+      {"standstill_speed_mm_per_s: 100", "standstill_speed_mm_per_s: 0",
+       "tires.sets.paper-table-II.standstill_speed_mm_per_s"},
+      // J too small to leave the chassis any pitch inertia once the driver is taken out.
+      {"  inertia_kgm2: 30.19", "  inertia_kgm2: 25", "lumped.inertia_kgm2"},
+      {"roll_inertia_kgm2: 12.18", "roll_inertia_kgm2: 20", "driver_lumped.roll_inertia_kgm2"},
+      {"speed_limit_taper_rpm: 100", "speed_limit_taper_rpm: 3000", "motor.speed_limit_taper_rpm"},
+      {"rotor_mass_kg: 1.1", "rotor_mass_kg: 12", "motor.rotor_mass_kg"},
+      {"encoder_counts_per_rev: 0", "encoder_counts_per_rev: -4", "sensors.encoder_counts_per_rev"},
   };
   for (const Case& c : cases) {
     const auto keys = errorKeys(edited(c.pattern, c.replacement));

@@ -1,0 +1,2 @@
+# Model assembly: the vehicle (and a rigid driver) in one MultibodySystem.
+target_sources(ridersim PRIVATE rig.cpp integrator_settings.cpp)

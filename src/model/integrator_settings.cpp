@@ -1,0 +1,30 @@
+#include "model/integrator_settings.h"
+
+namespace ridersim {
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
+                                                  const IntegratorSettings& settings) {
+  std::unique_ptr<SimTK::Integrator> integ;
+  switch (settings.kind) {
+    case IntegratorKind::RungeKutta2: integ = std::make_unique<SimTK::RungeKutta2Integrator>(system); break;
+    case IntegratorKind::RungeKutta3: integ = std::make_unique<SimTK::RungeKutta3Integrator>(system); break;
+    case IntegratorKind::RungeKuttaMerson:
+      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+      break;
+  }
+  if (settings.fixedStep > 0) integ->setFixedStepSize(settings.fixedStep);
+  integ->setAccuracy(settings.accuracy);
+  integ->setConstraintTolerance(settings.constraintTolerance);
+  return integ;
+}
+
+std::string integratorName(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::RungeKutta2: return "RK2";
+    case IntegratorKind::RungeKutta3: return "RK3";
+    case IntegratorKind::RungeKuttaMerson: return "RKM";
+  }
+  return "?";
+}
+
+}  // namespace ridersim

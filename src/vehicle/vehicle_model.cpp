@@ -1,0 +1,154 @@
+#include "vehicle/vehicle_model.h"
+
+#include <stdexcept>
+
+namespace ridersim {
+
+namespace {
+
+/// Pin joints turn about their frames' z axis. Turning both frames half a turn about y makes the joint
+/// angle a rotation about the chassis' -z, i.e. positive for forward rolling, with the body frame
+/// parallel to the chassis at angle 0.
+SimTK::Transform forwardRollingFrame(const SimTK::Vec3& origin) {
+  return SimTK::Transform(SimTK::Rotation(SimTK::Pi, SimTK::YAxis), origin);
+}
+
+/// An axisymmetric disc spinning about its z axis with `spin` [kg·m²] about it, `diameter` about x, y.
+SimTK::Inertia discInertia(double spin, double diameter) {
+  return SimTK::Inertia(SimTK::Vec3(diameter, diameter, spin));
+}
+
+/// The chassis less its rotors when they are bodies of their own: they sit on the chassis' COM, so
+/// only their masses and central inertias come off.
+SimTK::Body::Rigid chassisBody(const ChassisMassProperties& c, const SimTK::MassProperties& rotors) {
+  const SimTK::Vec3 com(0, c.comAboveAxle, 0);
+  const SimTK::Inertia aboutCom =
+      SimTK::Inertia(SimTK::Vec3(c.rollInertia, c.yawInertia, c.pitchInertia)) - rotors.calcCentralInertia();
+  const double mass = c.mass - rotors.getMass();
+  return SimTK::Body::Rigid(SimTK::MassProperties(mass, com, aboutCom.shiftFromMassCenter(com, mass)));
+}
+
+/// One rotor: a disc spinning about z with the rotor's inertia and mass, centred on its body origin.
+SimTK::MassProperties rotorMassProperties(const MotorSpec& motor) {
+  return SimTK::MassProperties(motor.rotorMass, SimTK::Vec3(0),
+                               discInertia(motor.rotorInertia, motor.rotorInertia / 2));
+}
+
+}  // namespace
+
+VehicleModel::VehicleModel(const VehicleSpec& spec, SimTK::SimbodyMatterSubsystem& matter,
+                           SimTK::GeneralForceSubsystem& forces, const VehicleModelOptions& options)
+    : spec_(spec), chassisMass_(deriveChassisMassProperties(spec)) {
+  hasRotors_ = options.rotorBodies && spec.motor.rotorInertia > 0;
+  const SimTK::MassProperties rotor = rotorMassProperties(spec.motor);
+  const SimTK::MassProperties bothRotors =
+      hasRotors_ ? SimTK::MassProperties(2 * rotor.getMass(), SimTK::Vec3(0), 2 * rotor.getInertia())
+                 : SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0));
+  chassis_ = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(),
+                                        chassisBody(chassisMass_, bothRotors), SimTK::Transform());
+  addWheelsAndDrivetrain(matter, options);
+
+  const TireSpec& tireSpec =
+      options.tireOverride ? *options.tireOverride
+                           : (options.tireSet.empty() ? spec.defaultTire() : spec.tireSet(options.tireSet));
+  const TireLaw law(tireSpec, spec.wheel.radius, options.tireSwitches);
+  for (Side side : kBothSides) tires_[sideIndex(side)] = TireForce(forces, wheel(side), law);
+
+  const double n = gearRatio();
+  SimTK::MobilizedBody shafts[2];
+  double ratios[2];
+  for (Side side : kBothSides) {
+    const int k = sideIndex(side);
+    shafts[k] = hasRotors_ ? SimTK::MobilizedBody(rotors_[k]) : SimTK::MobilizedBody(wheels_[k]);
+    ratios[k] = hasRotors_ ? 1.0 : n;
+  }
+  motors_ = MotorTorques(forces, spec.motor, MotorShaft{shafts[0], ratios[0]},
+                         MotorShaft{shafts[1], ratios[1]});
+  sensors_.emplace(chassis_, shafts, ratios, n, spec.sensors.encoderCountsPerRev);
+  addDecorations();
+}
+
+void VehicleModel::addWheelsAndDrivetrain(SimTK::SimbodyMatterSubsystem& matter,
+                                          const VehicleModelOptions& options) {
+  const WheelSpec& w = spec_.wheel;
+  const SimTK::Body::Rigid wheelBody(
+      SimTK::MassProperties(w.mass, SimTK::Vec3(0), discInertia(w.spinInertia, w.diameterInertia)));
+  const SimTK::Body::Rigid rotorBody(rotorMassProperties(spec_.motor));
+  const SimTK::Vec3 chassisCom(0, chassisMass_.comAboveAxle, 0);
+
+  for (Side side : kBothSides) {
+    const int k = sideIndex(side);
+    const SimTK::Vec3 hub(0, 0, lateralSign(side) * spec_.geometry.trackWidth / 2);
+    wheels_[k] = SimTK::MobilizedBody::Pin(chassis_, forwardRollingFrame(hub), wheelBody,
+                                           forwardRollingFrame(SimTK::Vec3(0)));
+    if (!hasRotors_) continue;
+    rotors_[k] = SimTK::MobilizedBody::Pin(chassis_, forwardRollingFrame(chassisCom), rotorBody,
+                                           forwardRollingFrame(SimTK::Vec3(0)));
+    // f(q_rotor, q_wheel) = q_rotor - N·q_wheel (Function::Linear: coefficients, then the constant).
+    SimTK::Vector c(3);
+    c[0] = 1;
+    c[1] = -gearRatio();
+    c[2] = 0;
+    const std::vector<SimTK::MobilizedBodyIndex> bodies{rotors_[k].getMobilizedBodyIndex(),
+                                                        wheels_[k].getMobilizedBodyIndex()};
+    if (options.gear == GearConstraint::CoordinateCoupler)
+      gears_[k] = SimTK::Constraint::CoordinateCoupler(
+          matter, new SimTK::Function::Linear(c), bodies,
+          std::vector<SimTK::MobilizerQIndex>{SimTK::MobilizerQIndex(0), SimTK::MobilizerQIndex(0)});
+    else
+      gears_[k] = SimTK::Constraint::SpeedCoupler(
+          matter, new SimTK::Function::Linear(c), bodies,
+          std::vector<SimTK::MobilizerUIndex>{SimTK::MobilizerUIndex(0), SimTK::MobilizerUIndex(0)});
+  }
+}
+
+const SimTK::MobilizedBody::Pin& VehicleModel::rotor(Side side) const {
+  if (!hasRotors_) throw std::logic_error("this vehicle model has massless rotors and no rotor bodies");
+  return rotors_[sideIndex(side)];
+}
+
+SimTK::Transform VehicleModel::platformStance() const {
+  return SimTK::Transform(SimTK::Vec3(0, spec_.geometry.platformTopAboveAxle, 0));
+}
+
+SimTK::Vec3 VehicleModel::gripStation(Side side) const {
+  const VehicleGeometry& g = spec_.geometry;
+  return SimTK::Vec3(g.gripForward, g.gripAboveAxle, lateralSign(side) * g.gripHalfSpacing);
+}
+
+SimTK::Vec3 VehicleModel::imuStation() const {
+  // On the column, the straight line from the platform's centre to the grips' centre.
+  const VehicleGeometry& g = spec_.geometry;
+  const double along = (g.imuAboveAxle - g.platformTopAboveAxle) / (g.gripAboveAxle - g.platformTopAboveAxle);
+  return SimTK::Vec3(along * g.gripForward, g.imuAboveAxle, 0);
+}
+
+void VehicleModel::addDecorations() {
+  const VehicleGeometry& g = spec_.geometry;
+  SimTK::Body& body = chassis_.updBody();
+  const double platformCentre = g.platformTopAboveAxle - g.platformThickness / 2;
+  body.addDecoration(SimTK::Transform(SimTK::Vec3(0, platformCentre, 0)),
+                     SimTK::DecorativeBrick(SimTK::Vec3(g.platformLength, g.platformThickness,
+                                                        g.platformWidth) / 2)
+                         .setColor(SimTK::Gray));
+  const double baseCentre = g.platformTopAboveAxle - g.platformThickness - g.baseHeight / 2;
+  body.addDecoration(SimTK::Transform(SimTK::Vec3(0, baseCentre, 0)),
+                     SimTK::DecorativeBrick(SimTK::Vec3(g.baseLength, g.baseHeight, g.baseWidth) / 2)
+                         .setColor(SimTK::Blue));
+  // Handlebar column from the platform to the grips, and the bar between the grips.
+  const SimTK::Vec3 bottom(0, g.platformTopAboveAxle, 0), top(g.gripForward, g.gripAboveAxle, 0);
+  body.addDecoration(SimTK::Transform(),
+                     SimTK::DecorativeLine(bottom, top).setLineThickness(4).setColor(SimTK::Black));
+  body.addDecoration(SimTK::Transform(),
+                     SimTK::DecorativeLine(gripStation(Side::Left), gripStation(Side::Right))
+                         .setLineThickness(4)
+                         .setColor(SimTK::Black));
+  for (Side side : kBothSides) {
+    // DecorativeCylinder runs along its y axis; the wheel spins about z.
+    wheels_[sideIndex(side)].updBody().addDecoration(
+        SimTK::Transform(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis)),
+        SimTK::DecorativeCylinder(spec_.wheel.radius, spec_.wheel.width / 2).setColor(SimTK::Black));
+  }
+}
+
+}  // namespace ridersim

@@ -1,0 +1,1 @@
+ridersim_add_test(model_test rig_test.cpp rolling_test.cpp)

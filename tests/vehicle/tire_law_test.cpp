@@ -1,0 +1,84 @@
+// The paper's tire equations as read in vehicle/tire_law.h.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/paths.h"
+#include "vehicle/tire_law.h"
+#include "vehicle/vehicle_loader.h"
+
+namespace ridersim {
+namespace {
+
+TireLaw paperTire() {
+  const VehicleSpec spec = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  return TireLaw(spec.tireSet("paper-table-II"), spec.wheel.radius);
+}
+
+TEST(TireLaw, FrictionCurvePassesTableIIsPointsAndIsOdd) {
+  const TireLaw t = paperTire();
+  EXPECT_DOUBLE_EQ(t.frictionCoefficient(0), 0);
+  EXPECT_DOUBLE_EQ(t.frictionCoefficient(3.0), 0.95);
+  EXPECT_DOUBLE_EQ(t.frictionCoefficient(6.0), 0.75);
+  EXPECT_DOUBLE_EQ(t.frictionCoefficient(20.0), 0.75);
+  // Halfway between the static and dynamic speeds, the cubic step is halfway.
+  EXPECT_NEAR(t.frictionCoefficient(4.5), 0.85, 1e-12);
+  for (double v : {0.01, 0.7, 2.9, 3.3, 5.0, 9.0}) EXPECT_DOUBLE_EQ(t.frictionCoefficient(-v), -t.frictionCoefficient(v));
+}
+
+TEST(TireLaw, FrictionCurveIsSmoothWithTheSlipDampingAtZero) {
+  const TireLaw t = paperTire();
+  const double h = 1e-6;
+  const auto slope = [&](double v) { return (t.frictionCoefficient(v + h) - t.frictionCoefficient(v - h)) / (2 * h); };
+  // 1.5·mu_s/v_mus at zero slip (the cubic step from -mu_s to +mu_s over ±v_mus).
+  EXPECT_NEAR(slope(0), 1.5 * 0.95 / 3.0, 1e-6);
+  EXPECT_NEAR(t.slipDamping(1.0), 1.5 * 0.95 / 3.0, 1e-12);
+  // Flat where the pieces meet: no kink at v_mus or v_mud.
+  EXPECT_NEAR(slope(3.0), 0, 1e-5);
+  EXPECT_NEAR(slope(6.0), 0, 1e-5);
+}
+
+TEST(TireLaw, LateralForceHasTheCorneringStiffnessAndSaturates) {
+  const TireLaw t = paperTire();
+  const double fz = 500, a = 1e-7;
+  // Initial slope k_alpha = 50 N/deg, opposing the slip angle.
+  EXPECT_NEAR(t.lateralForce(a, fz) / a, -50 * 180 / M_PI, 1e-3);
+  EXPECT_NEAR(t.lateralForce(-1.5, fz), 0.95 * fz * (1 - std::exp(-50 * 180 / M_PI * 1.5 / (0.95 * fz))), 1e-9);
+  EXPECT_GT(t.lateralForce(-1.5, fz), 0.99 * 0.95 * fz);
+  // Slip angle: atan(v_y/|v_x|) when rolling, bounded at standstill.
+  EXPECT_NEAR(t.slipAngle(0.1, 2.0), std::atan(0.1 / std::sqrt(4.0 + 0.01)), 1e-12);
+  EXPECT_NEAR(t.slipAngle(0.05, 0.0), std::atan(0.5), 1e-12);
+}
+
+TEST(TireLaw, VerticalForceNeverPullsAndInvertsToTheStaticDeflection) {
+  const TireLaw t = paperTire();
+  EXPECT_EQ(t.normalForce(-1e-3, 0), 0);
+  EXPECT_EQ(t.normalForce(1e-4, -10.0), 0);  // fast rebound: the damper does not pull
+  // 206 N/mm^1.1: 206 N at 1 mm, 206·2^1.1 at 2 mm, plus 2.06 N·s/mm damping.
+  EXPECT_NEAR(t.normalForce(1e-3, 0), 206, 1e-9);
+  EXPECT_NEAR(t.normalForce(2e-3, 0.01), 206 * std::pow(2, 1.1) + 2060 * 0.01, 1e-9);
+  EXPECT_NEAR(t.staticDeflection(206 * std::pow(2, 1.1)), 2e-3, 1e-15);
+  // The spring's energy is the integral of its force.
+  const double d = 2e-3, h = 1e-8;
+  EXPECT_NEAR((t.springEnergy(d + h) - t.springEnergy(d - h)) / (2 * h), t.normalForce(d, 0), 1e-5);
+}
+
+TEST(TireLaw, RollingResistanceOpposesRollingAndFadesAtRest) {
+  const TireLaw t = paperTire();
+  EXPECT_NEAR(t.rollingMoment(500, 5.0), 0.01 * 500 * 0.22 * 5 / std::sqrt(25 + 0.01), 1e-12);
+  EXPECT_DOUBLE_EQ(t.rollingMoment(500, -5.0), -t.rollingMoment(500, 5.0));
+  EXPECT_DOUBLE_EQ(t.rollingMoment(500, 0.0), 0);
+}
+
+TEST(TireLaw, SwitchesTurnTheDissipativePartsOff) {
+  const VehicleSpec spec = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const TireLaw t(spec.defaultTire(), spec.wheel.radius, TireSwitches{false, false, false});
+  EXPECT_NEAR(t.normalForce(1e-3, 5.0), 206, 1e-9);
+  EXPECT_EQ(t.longitudinalForce(0.5, 500), 0);
+  EXPECT_EQ(t.lateralForce(0.5, 500), 0);
+  EXPECT_EQ(t.rollingMoment(500, 2.0), 0);
+}
+
+}  // namespace
+}  // namespace ridersim
