@@ -9,6 +9,7 @@ target_link_libraries(ridersim
 add_subdirectory(core)
 add_subdirectory(vehicle)
 add_subdirectory(control)
+add_subdirectory(model)
 add_subdirectory(motion)
 add_subdirectory(report)
 add_subdirectory(sim)
