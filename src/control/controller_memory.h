@@ -1,0 +1,46 @@
+#pragma once
+// The controller's memory between samples, kept in the Simbody State (discrete variables) so that it
+// is part of the simulated system: reproducible, and consistent if Simbody re-handles a time.
+
+#include "core/simbody.h"
+
+namespace ridersim {
+
+enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2 };
+
+const char* modeName(ControllerMode mode);  ///< "riding", "braking", "stopped"
+
+class ControllerMemory {
+ public:
+  /// Allocates the variables in `forces` (before the topology is realized).
+  explicit ControllerMemory(SimTK::GeneralForceSubsystem& forces, double initialSpeed = 0);
+
+  ControllerMode mode(const SimTK::State& s) const;
+  void setMode(SimTK::State& s, ControllerMode mode) const;
+
+  double speedReference(const SimTK::State& s) const { return speed_.getValue(s); }
+  double positionReference(const SimTK::State& s) const { return position_.getValue(s); }
+  double accelerationReference(const SimTK::State& s) const { return acceleration_.getValue(s); }
+  void setReference(SimTK::State& s, double speed, double position, double acceleration) const;
+
+  double yawRateReference(const SimTK::State& s) const { return yawRate_.getValue(s); }
+  void setYawRateReference(SimTK::State& s, double r) const { yawRate_.setValue(s, r); }
+
+  /// Braking start (time [s] and reference speed [m/s] when the safety state was entered).
+  double brakingStartTime(const SimTK::State& s) const { return brakeTime_.getValue(s); }
+  double brakingStartSpeed(const SimTK::State& s) const { return brakeSpeed_.getValue(s); }
+  double brakingStartPosition(const SimTK::State& s) const { return brakePosition_.getValue(s); }
+  /// Enters the Braking mode at the state's time from the current reference.
+  void startBraking(SimTK::State& s) const;
+
+  /// The last command: total and differential wheel torque [N·m].
+  double totalTorque(const SimTK::State& s) const { return torque_.getValue(s); }
+  double differentialTorque(const SimTK::State& s) const { return diffTorque_.getValue(s); }
+  void setTorques(SimTK::State& s, double total, double differential) const;
+
+ private:
+  SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
+      brakeSpeed_, brakePosition_, torque_, diffTorque_;
+};
+
+}  // namespace ridersim
