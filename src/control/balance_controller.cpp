@@ -1,5 +1,6 @@
 #include "control/balance_controller.h"
 
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -89,6 +90,10 @@ void BalanceController::sample(SimTK::State& state) const {
   vehicle_.motors().setCommand(state, Side::Right, 0.5 * (C + dC) / N);
 }
 
-void BalanceController::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { sample(state); }
+void BalanceController::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
+  const auto start = std::chrono::steady_clock::now();
+  sample(state);
+  wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace ridersim

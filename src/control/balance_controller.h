@@ -56,6 +56,8 @@ class BalanceController : public SimTK::PeriodicEventHandler {
   void sample(SimTK::State& state) const;
 
   const BalanceControllerSettings& settings() const { return settings_; }
+  /// Wall-clock time spent in the controller's samples [s] (for the benchmark's breakdown).
+  double wallTime() const { return wallTime_; }
 
  private:
   std::array<double, 4> measure(const SimTK::State& state, std::uint64_t sampleIndex) const;
@@ -67,6 +69,7 @@ class BalanceController : public SimTK::PeriodicEventHandler {
   SpeedSetpoint setpoint_;
   ReferenceProfile yawRate_;
   std::shared_ptr<EventLog> log_;
+  mutable double wallTime_ = 0;
 };
 
 }  // namespace ridersim

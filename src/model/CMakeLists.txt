@@ -1,2 +1,2 @@
 # Model assembly: the vehicle (and a rigid driver) in one MultibodySystem.
-target_sources(ridersim PRIVATE rig.cpp integrator_settings.cpp)
+target_sources(ridersim PRIVATE rig.cpp integrator_settings.cpp planar_lumping.cpp rigid_driver.cpp)

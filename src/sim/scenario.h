@@ -44,8 +44,9 @@ struct SetpointSpec {
 };
 
 /// Sensor imperfections the controller sees (all zero: ideal sensors).
-struct SensorSpec {
-  int encoderCountsPerRev = 0;  ///< motor-shaft encoder resolution; 0 = ideal
+struct SensorNoiseSpec {
+  /// Motor-shaft encoder resolution, replacing the vehicle file's; 0 = ideal; empty = the file's.
+  std::optional<int> encoderCountsPerRev;
   double pitchNoise = 0;        ///< IMU pitch noise, standard deviation [rad]
   double rateNoise = 0;         ///< IMU rate noise, standard deviation [rad/s]
   double pitchBias = 0;         ///< constant IMU pitch bias [rad]
@@ -58,7 +59,7 @@ struct ControllerSpec {
   std::vector<Pole> poles;                    ///< design poles [1/s]
   bool includeRotorInertia = false;           ///< design on J_r + reflected rotor inertia
   double yawGain = 0;                         ///< differential torque per yaw-rate error [N·m·s/rad]
-  SensorSpec sensors;
+  SensorNoiseSpec sensors;
 };
 
 struct SafetySpec {

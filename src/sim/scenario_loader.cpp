@@ -161,12 +161,12 @@ SetpointSpec readSetpoint(const Node& n) {
   return s;
 }
 
-SensorSpec readSensors(const Node& n) {
+SensorNoiseSpec readSensors(const Node& n) {
   n.onlyKeys({"encoder_counts_per_rev", "imu_pitch_noise_deg", "imu_rate_noise_deg_per_s",
               "imu_pitch_bias_deg", "seed"});
-  SensorSpec s;
-  s.encoderCountsPerRev =
-      n.has("encoder_counts_per_rev") ? static_cast<int>(n.integer("encoder_counts_per_rev", Range::closed(0, 1e7))) : 0;
+  SensorNoiseSpec s;
+  if (n.has("encoder_counts_per_rev"))
+    s.encoderCountsPerRev = static_cast<int>(n.integer("encoder_counts_per_rev", Range::closed(0, 1e7)));
   s.pitchNoise = n.numberOr("imu_pitch_noise_deg", 0.0, Range::closed(0, 10), units::kDegree);
   s.rateNoise = n.numberOr("imu_rate_noise_deg_per_s", 0.0, Range::closed(0, 100), units::kDegree);
   s.pitchBias = n.numberOr("imu_pitch_bias_deg", 0.0, Range::closed(-10, 10), units::kDegree);

@@ -1,0 +1,53 @@
+#pragma once
+// What the simulation stage reads from the driver on the vehicle, whatever the driver model: the
+// forces it exerts on the vehicle at the feet and hands, its centre of mass, and (for a segmented
+// driver) its joint angles and joint loads. Two implementations: a rigid driver welded to the chassis
+// (rigid_driver.h) and the segmented driver (segmented_driver.h).
+
+#include <string>
+#include <vector>
+
+#include "core/simbody.h"
+#include "vehicle/side.h"
+
+namespace ridersim {
+
+/// Forces the driver exerts ON the vehicle [N, Ground] (Stage::Acceleration).
+struct ContactForces {
+  SimTK::Vec3 feet[2]{SimTK::Vec3(0), SimTK::Vec3(0)};   ///< on the platform, by side
+  SimTK::Vec3 hands[2]{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< on the handlebar, by side
+  /// Downward force on the platform, both feet [N]: what the safety detector watches.
+  double platformDown() const { return -(feet[0][1] + feet[1][1]); }
+};
+
+/// The load the anatomically proximal segment exerts on the distal one at the joint centre.
+struct JointLoad {
+  std::string joint;         ///< "ankle", "knee", "hip", "lumbar", "neck", "head", "shoulder", "elbow", "wrist"
+  std::string side;          ///< "left", "right" or "" for a midline joint
+  SimTK::Vec3 forceInChild;  ///< [N], distal segment frame
+  SimTK::Vec3 momentInChild; ///< [N·m], distal segment frame, about the joint centre
+  SimTK::Vec3 forceInGround;
+  SimTK::Vec3 momentInGround;
+};
+
+/// An actuated joint's angle and the torque that makes it follow its prescribed motion.
+struct ActuatedJointState {
+  std::string joint;  ///< "elbow", "hip", "knee"
+  std::string side;   ///< "left", "right"
+  double angle = 0;   ///< anatomical flexion [rad]
+  double torque = 0;  ///< [N·m] the muscles' torque that the prescribed motion needs (flexion +)
+};
+
+class AttachedDriver {
+ public:
+  virtual ~AttachedDriver() = default;
+  virtual std::string modelName() const = 0;  ///< "rigid" or "segmented"
+  virtual double mass() const = 0;            ///< [kg]
+  virtual SimTK::Vec3 centerOfMass(const SimTK::State& state) const = 0;  ///< [m, Ground], Position
+  virtual ContactForces contactForces(const SimTK::State& state) const = 0;  ///< Acceleration
+  /// Empty for a rigid driver.
+  virtual std::vector<JointLoad> jointLoads(const SimTK::State& state) const = 0;            ///< Acceleration
+  virtual std::vector<ActuatedJointState> actuatedJoints(const SimTK::State& state) const = 0;  ///< Acceleration
+};
+
+}  // namespace ridersim

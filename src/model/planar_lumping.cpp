@@ -1,0 +1,46 @@
+#include "model/planar_lumping.h"
+
+namespace ridersim {
+
+PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia) {
+  const VehicleModel& v = rig.vehicle();
+  const SimTK::SimbodyMatterSubsystem& matter = rig.matter();
+  const SimTK::Vec3 axle = v.chassis().getBodyOriginLocation(state);
+  const SimTK::UnitVec3 lateral(v.chassis().getBodyRotation(state).z());
+
+  // Mass, first and second moments of every body except Ground and the wheels.
+  double M = 0;
+  SimTK::Vec3 firstMoment(0);
+  SimTK::Inertia aboutAxle(0);  // in Ground, about the axle point
+  for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+    const SimTK::MobilizedBody& b = matter.getMobilizedBody(i);
+    if (i == v.wheel(Side::Left).getMobilizedBodyIndex() || i == v.wheel(Side::Right).getMobilizedBodyIndex())
+      continue;
+    const SimTK::MassProperties mp = b.getBodyMassProperties(state);
+    if (mp.getMass() == 0) continue;
+    const SimTK::Vec3 com = b.findStationLocationInGround(state, mp.getMassCenter());
+    const SimTK::Inertia I_G = mp.calcCentralInertia().reexpress(~b.getBodyRotation(state));
+    M += mp.getMass();
+    firstMoment += mp.getMass() * com;
+    aboutAxle += I_G.shiftFromMassCenter(com - axle, mp.getMass());
+  }
+  const SimTK::Vec3 com = firstMoment / M;
+  const SimTK::Inertia central = aboutAxle.shiftToMassCenter(com - axle, M);
+
+  PlanarParameters p;
+  p.bodyMass = M;
+  p.comHeight = ~(com - axle) * SimTK::Vec3(0, 1, 0);
+  p.bodyInertia = ~lateral * (central * lateral);
+  const SimTK::MassProperties wheel = v.wheel(Side::Left).getBodyMassProperties(state);
+  p.wheelMass = wheel.getMass();
+  p.wheelInertia = wheel.calcCentralInertia().getMoments()[2];
+  if (includeRotorInertia && v.hasRotorBodies()) {
+    const double n = v.gearRatio();
+    p.wheelInertia += v.rotor(Side::Left).getBodyMassProperties(state).calcCentralInertia().getMoments()[2] * n * n;
+  }
+  p.wheelRadius = v.spec().wheel.radius;
+  p.gravity = v.spec().gravity;
+  return p;
+}
+
+}  // namespace ridersim

@@ -1,0 +1,20 @@
+#pragma once
+// The paper's planar parameters (M, J, l, m, J_r, R) measured on an assembled Simbody model, so the
+// balance controller can be designed for *this* driver on this vehicle (a heavier subject gets its
+// own gains).
+//
+// Everything that pitches with the chassis (chassis, rotors, driver) is the lumped body: M its mass,
+// l its COM height above the axle, J its pitch inertia about its COM (about the lateral axis, with
+// the driver in the state's posture). The wheels are m and J_r (spin inertia of one wheel); R the
+// unloaded radius. The rotors' spin inertia, seen through the gear, is added to J_r on request.
+
+#include "control/planar_model.h"
+#include "core/simbody.h"
+#include "model/rig.h"
+
+namespace ridersim {
+
+/// `state` realized to Stage::Position.
+PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia);
+
+}  // namespace ridersim

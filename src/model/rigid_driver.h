@@ -1,0 +1,28 @@
+#pragma once
+// The driver as one rigid body welded to the chassis (the paper's category A: "the driver as a rigid
+// body fixed to the chassis"): the Rig's lumped driver. Its load on the vehicle is the weld's reaction,
+// reported as the platform force (split equally between the feet, since a rigid lump has no separate
+// feet); the hands carry nothing.
+
+#include "model/attached_driver.h"
+#include "model/rig.h"
+
+namespace ridersim {
+
+class RigidDriver final : public AttachedDriver {
+ public:
+  /// `rig` must have a lumped driver.
+  explicit RigidDriver(const Rig& rig);
+
+  std::string modelName() const override { return "rigid"; }
+  double mass() const override;
+  SimTK::Vec3 centerOfMass(const SimTK::State& state) const override;
+  ContactForces contactForces(const SimTK::State& state) const override;
+  std::vector<JointLoad> jointLoads(const SimTK::State&) const override { return {}; }
+  std::vector<ActuatedJointState> actuatedJoints(const SimTK::State&) const override { return {}; }
+
+ private:
+  SimTK::MobilizedBody body_;
+};
+
+}  // namespace ridersim

@@ -1,0 +1,28 @@
+#pragma once
+// The model stage of a run: from a Scenario's parameters to one Simbody system (a Rig) with its driver.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "model/attached_driver.h"
+#include "model/rig.h"
+#include "sim/scenario.h"
+#include "vehicle/vehicle_spec.h"
+
+namespace ridersim {
+
+struct BuiltModel {
+  VehicleSpec vehicle;               ///< as loaded, SI
+  std::string tireSet;               ///< the tire set in use
+  std::unique_ptr<Rig> rig;
+  std::unique_ptr<AttachedDriver> driver;
+  std::vector<Diagnostic> warnings;  ///< from the files read on the way
+};
+
+/// Loads the vehicle (and the driver's files) named by the scenario and assembles the model.
+/// Throws InputError for bad files.
+BuiltModel buildModel(const Scenario& scenario);
+
+}  // namespace ridersim

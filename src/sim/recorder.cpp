@@ -1,0 +1,192 @@
+#include "sim/recorder.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "report/run_folder.h"
+
+namespace ridersim {
+
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian
+
+void appendVector(std::vector<std::string>& columns, const std::string& prefix, const char* unit) {
+  for (const char* axis : {"x", "y", "z"}) columns.push_back(prefix + "_" + axis + "_" + unit);
+}
+
+void appendValues(std::vector<double>& row, const SimTK::Vec3& v) {
+  for (int i = 0; i < 3; ++i) row.push_back(v[i]);
+}
+
+std::string jointKey(const std::string& joint, const std::string& side) {
+  return side.empty() ? joint : joint + "_" + side;
+}
+
+}  // namespace
+
+std::vector<std::string> timeseriesColumns() {
+  std::vector<std::string> c{"time_s", "x_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg", "speed_m_s",
+                             "speed_setpoint_m_s", "yaw_rate_deg_s", "yaw_rate_setpoint_deg_s", "mode"};
+  for (const char* side : {"left", "right"}) {
+    const std::string s = side;
+    for (const char* name : {"wheel_torque_", "motor_torque_"}) c.push_back(name + s + "_Nm");
+    c.push_back("motor_saturated_" + s);
+    c.push_back("wheel_slip_" + s + "_m_s");
+    c.push_back("tire_load_" + s + "_N");
+  }
+  appendVector(c, "foot_force_left", "N");
+  appendVector(c, "foot_force_right", "N");
+  c.push_back("platform_force_down_N");
+  c.push_back("platform_force_rise_N");
+  appendVector(c, "hand_force_left", "N");
+  appendVector(c, "hand_force_right", "N");
+  appendVector(c, "driver_com", "m");
+  return c;
+}
+
+Recorder::Recorder(const Rig& rig, const AttachedDriver& driver, const ControllerMemory& memory,
+                   const std::string& folder, double rate, double staticPlatformForce)
+    : SimTK::PeriodicEventReporter(1.0 / rate),
+      rig_(rig),
+      driver_(driver),
+      memory_(memory),
+      staticPlatformForce_(staticPlatformForce),
+      timeseries_(std::make_unique<CsvWriter>(folder + "/timeseries.csv", timeseriesColumns())) {
+  angles_.name = "joint_angles";
+  angles_.inDegrees = true;
+  // joint_loads.csv is opened at the first record(): its columns are the driver's joints.
+}
+
+Recorder::~Recorder() = default;
+
+std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const ContactForces& contact) const {
+  const VehicleModel& v = rig_.vehicle();
+  const ImuReading imu = v.sensors().imu(s);
+  const SimTK::Vec3 p = v.chassis().getBodyOriginLocation(s);
+  const SimTK::Vec3 vel = v.chassis().getBodyOriginVelocity(s);
+  const SimTK::Vec3 x = v.chassis().getBodyRotation(s).x();
+  SimTK::Vec3 heading(x[0], 0, x[2]);
+  heading = heading.norm() > 0 ? heading / heading.norm() : SimTK::Vec3(1, 0, 0);
+  const double speed = ~vel * heading;
+
+  std::vector<double> row{s.getTime(), p[0], p[2], imu.yaw * kDeg, imu.pitch * kDeg, imu.roll * kDeg, speed,
+                          memory_.speedReference(s), imu.yawRate * kDeg, memory_.yawRateReference(s) * kDeg,
+                          static_cast<double>(static_cast<int>(memory_.mode(s)))};
+  bool saturated = false;
+  for (Side side : kBothSides) {
+    const MotorOutput m = v.motors().output(s, side);
+    const TireContact t = v.tire(side).contact(s);
+    row.push_back(m.applied * v.gearRatio());
+    row.push_back(m.applied);
+    row.push_back(m.saturated() ? 1.0 : 0.0);
+    row.push_back(t.slipSpeed);
+    row.push_back(t.normalForce);
+    saturated = saturated || m.saturated();
+    peaks_.maxAbsMotorTorque = std::max(peaks_.maxAbsMotorTorque, std::abs(m.applied));
+    peaks_.maxAbsSlipSpeed = std::max(peaks_.maxAbsSlipSpeed, std::abs(t.slipSpeed));
+    peaks_.minTireLoad = std::min(peaks_.minTireLoad, t.normalForce);
+  }
+  appendValues(row, contact.feet[0]);
+  appendValues(row, contact.feet[1]);
+  const double down = contact.platformDown(), rise = down - staticPlatformForce_;
+  row.push_back(down);
+  row.push_back(rise);
+  appendValues(row, contact.hands[0]);
+  appendValues(row, contact.hands[1]);
+  appendValues(row, driver_.centerOfMass(s));
+
+  ++samples_;
+  if (saturated) ++saturatedSamples_;
+  peaks_.saturatedFraction = static_cast<double>(saturatedSamples_) / samples_;
+  peaks_.maxAbsPitch = std::max(peaks_.maxAbsPitch, std::abs(imu.pitch));
+  if (memory_.mode(s) != ControllerMode::Riding)
+    peaks_.maxAbsPitchWhileBraking = std::max(peaks_.maxAbsPitchWhileBraking, std::abs(imu.pitch));
+  peaks_.maxPlatformForceRise = std::max(peaks_.maxPlatformForceRise, rise);
+  if (memory_.mode(s) != ControllerMode::Riding) {
+    if (!peaks_.braking) {
+      peaks_.braking = true;
+      peaks_.brakingStartTime = s.getTime();
+      peaks_.brakingStart = SimTK::Vec3(p[0], 0, p[2]);
+    }
+    if (!peaks_.stopped && std::abs(speed) < kStoppedSpeed) {
+      peaks_.stopped = true;
+      peaks_.stopTime = s.getTime();
+      peaks_.stoppingDistance = (SimTK::Vec3(p[0], 0, p[2]) - peaks_.brakingStart).norm();
+    }
+  }
+  last_ = {s.getTime(), p[0], p[2], speed, imu.yawRate};
+  return row;
+}
+
+void Recorder::record(const SimTK::State& s) const {
+  if (s.getTime() <= lastRecordedTime_) return;  // the end of a run may coincide with a sample
+  lastRecordedTime_ = s.getTime();
+  const auto start = std::chrono::steady_clock::now();
+  rig_.system().realize(s, SimTK::Stage::Acceleration);
+  const ContactForces contact = driver_.contactForces(s);
+  timeseries_->row(timeseriesRow(s, contact));
+
+  const std::vector<JointLoad> loads = driver_.jointLoads(s);
+  const std::vector<ActuatedJointState> actuated = driver_.actuatedJoints(s);
+  if (!loads.empty() || !actuated.empty()) {
+    if (!jointLoads_) {
+      std::vector<std::string> columns{"time_s"};
+      for (const JointLoad& l : loads) {
+        const std::string key = jointKey(l.joint, l.side);
+        for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_F" + a + "_N");
+        for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_M" + a + "_Nm");
+      }
+      for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
+      const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
+      jointLoads_ = std::make_unique<CsvWriter>(folder + "/joint_loads.csv", columns);
+    }
+    std::vector<double> row{s.getTime()};
+    for (const JointLoad& l : loads) {
+      appendValues(row, l.forceInChild);
+      appendValues(row, l.momentInChild);
+      const std::string key = jointKey(l.joint, l.side);
+      peaks_.maxJointForce[key] = std::max(peaks_.maxJointForce[key], l.forceInChild.norm());
+      peaks_.maxJointMoment[key] = std::max(peaks_.maxJointMoment[key], l.momentInChild.norm());
+    }
+    for (const ActuatedJointState& j : actuated) {
+      row.push_back(j.torque);
+      const std::string key = jointKey(j.joint, j.side);
+      peaks_.maxActuatorTorque[key] = std::max(peaks_.maxActuatorTorque[key], std::abs(j.torque));
+    }
+    jointLoads_->row(row);
+  }
+
+  // Joint angles (OpenSim .mot, degrees): the chassis attitude and the actuated joints.
+  if (angles_.columns.empty()) {
+    angles_.columns = {"time", "chassis_pitch", "chassis_roll", "chassis_yaw"};
+    for (const ActuatedJointState& j : actuated) angles_.columns.push_back(jointKey(j.joint, j.side) + "_flexion");
+  }
+  const ImuReading imu = rig_.vehicle().sensors().imu(s);
+  std::vector<double> angles{s.getTime(), imu.pitch * kDeg, imu.roll * kDeg, imu.yaw * kDeg};
+  for (const ActuatedJointState& j : actuated) angles.push_back(j.angle * kDeg);
+  angles_.rows.push_back(angles);
+
+  wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Recorder::handleEvent(const SimTK::State& state) const { record(state); }
+
+void Recorder::flush() const {
+  timeseries_->flush();
+  if (jointLoads_) jointLoads_->flush();
+}
+
+void Recorder::commit(const std::string& folder) const {
+  timeseries_->commit();
+  if (jointLoads_) jointLoads_->commit();
+  writeMot(folder + "/joint_angles.mot", angles_);
+}
+
+std::vector<std::string> Recorder::files() const {
+  std::vector<std::string> f{"timeseries.csv", "joint_angles.mot"};
+  if (jointLoads_) f.push_back("joint_loads.csv");
+  return f;
+}
+
+}  // namespace ridersim

@@ -1,0 +1,96 @@
+#pragma once
+// Recorder: a Simbody PeriodicEventReporter that samples the run at the output rate (default 200 Hz)
+// and streams the rows to timeseries.csv and joint_loads.csv (as ".part" files until the run ends),
+// collects the joint angles for joint_angles.mot, and keeps the peaks the summary reports. It reads
+// the state only; it never changes the simulation.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller_memory.h"
+#include "core/simbody.h"
+#include "model/attached_driver.h"
+#include "model/rig.h"
+#include "report/csv_writer.h"
+#include "report/mot_writer.h"
+
+namespace ridersim {
+
+/// Extremes over the recorded samples.
+struct RunPeaks {
+  double maxAbsPitch = 0;            ///< [rad]
+  double maxAbsPitchWhileBraking = 0;///< [rad] from the safety trigger on
+  double maxPlatformForceRise = 0;   ///< above the static standing value [N]
+  double maxAbsMotorTorque = 0;      ///< applied, at the shaft [N·m]
+  double saturatedFraction = 0;      ///< share of samples with a motor saturated
+  double maxAbsSlipSpeed = 0;        ///< [m/s]
+  double minTireLoad = 1e300;        ///< [N]
+  std::map<std::string, double> maxJointForce;   ///< |F| per "<joint>_<side>" [N]
+  std::map<std::string, double> maxJointMoment;  ///< |M| per "<joint>_<side>" [N·m]
+  std::map<std::string, double> maxActuatorTorque;  ///< |torque| per actuated joint [N·m]
+  // Braking, from the first sample in the safety state:
+  bool braking = false;
+  double brakingStartTime = 0;       ///< [s]
+  SimTK::Vec3 brakingStart{0};       ///< axle midpoint [m, Ground]
+  bool stopped = false;              ///< speed fell below the stop speed after braking began
+  double stopTime = 0;               ///< [s]
+  double stoppingDistance = 0;       ///< [m] on the ground from brakingStart
+};
+
+/// Below this forward speed [m/s] a braking vehicle counts as stopped.
+inline constexpr double kStoppedSpeed = 0.05;
+
+/// The last recorded values of the vehicle's motion (for the summary).
+struct RecordedMotion {
+  double time = 0;
+  double x = 0, z = 0;       ///< axle midpoint on the ground [m]
+  double speed = 0;          ///< forward speed [m/s]
+  double yawRate = 0;        ///< [rad/s]
+};
+
+class Recorder : public SimTK::PeriodicEventReporter {
+ public:
+  /// Opens the output files in `folder`. `staticPlatformForce` is the standing value the rise is
+  /// measured from.
+  Recorder(const Rig& rig, const AttachedDriver& driver, const ControllerMemory& memory,
+           const std::string& folder, double rate, double staticPlatformForce);
+  ~Recorder() override;
+
+  void handleEvent(const SimTK::State& state) const override;
+  /// Records `state` now (the first and the last sample of a run).
+  void record(const SimTK::State& state) const;
+
+  /// Renames the files to their final names (the run produced a result worth keeping).
+  void commit(const std::string& folder) const;
+  /// Flushes the ".part" files (an interrupted run).
+  void flush() const;
+
+  const RunPeaks& peaks() const { return peaks_; }
+  const RecordedMotion& last() const { return last_; }
+  /// Wall-clock time spent recording [s].
+  double wallTime() const { return wallTime_; }
+  std::vector<std::string> files() const;
+
+ private:
+  std::vector<double> timeseriesRow(const SimTK::State& state, const ContactForces& contact) const;
+
+  const Rig& rig_;
+  const AttachedDriver& driver_;
+  ControllerMemory memory_;
+  double staticPlatformForce_;
+  mutable std::unique_ptr<CsvWriter> timeseries_;
+  mutable std::unique_ptr<CsvWriter> jointLoads_;
+  mutable MotTable angles_;
+  mutable RunPeaks peaks_;
+  mutable RecordedMotion last_;
+  mutable long samples_ = 0, saturatedSamples_ = 0;
+  mutable double wallTime_ = 0;
+  mutable double lastRecordedTime_ = -1;
+};
+
+/// Column names of timeseries.csv, with units.
+std::vector<std::string> timeseriesColumns();
+
+}  // namespace ridersim

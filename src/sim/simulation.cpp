@@ -1,0 +1,276 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "control/balance_controller.h"
+#include "control/controller_design.h"
+#include "control/controller_memory.h"
+#include "control/safety_detector.h"
+#include "model/integrator_settings.h"
+#include "model/planar_lumping.h"
+#include "report/output_file.h"
+#include "report/run_folder.h"
+#include "sim/fault_monitor.h"
+#include "sim/model_builder.h"
+#include "sim/recorder.h"
+
+namespace ridersim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+IntegratorSettings integratorFor(const SimulationSpec& sim) {
+  IntegratorSettings s;
+  if (sim.integrator == "rk2") s.kind = IntegratorKind::RungeKutta2;
+  else if (sim.integrator == "rk3") s.kind = IntegratorKind::RungeKutta3;
+  else s.kind = IntegratorKind::RungeKuttaMerson;
+  s.fixedStep = s.kind == IntegratorKind::RungeKuttaMerson ? 0.0 : sim.step;
+  s.accuracy = sim.accuracy;
+  return s;
+}
+
+SpeedSetpoint speedSetpointFor(const SetpointSpec& s) {
+  return s.driverAssigned ? SpeedSetpoint::driverLean(s.lean) : SpeedSetpoint::external(s.speed);
+}
+
+nlohmann::json complexList(const std::vector<Pole>& poles) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Pole& p : poles) out.push_back({p.real(), p.imag()});
+  return out;
+}
+
+nlohmann::json rowOf(const std::array<double, 4>& a) { return {a[0], a[1], a[2], a[3]}; }
+
+std::string csvQuoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void writeEvents(const std::string& path, const EventLog& log) {
+  std::ostringstream out;
+  out << "time_s,event,value,detail\n";
+  for (const RunEvent& e : log.events())
+    out << fmt::format("{:.6f},{},{:.6g},{}\n", e.time, e.name, e.value, csvQuoted(e.detail));
+  writeFileAtomically(path, out.str());
+}
+
+/// The gains the run uses and where they come from.
+struct GainChoice {
+  std::array<double, 4> used{};
+  std::array<double, 4> designed{};
+  std::string source;  ///< "design" or "scenario"
+  ControllerDesign design;
+};
+
+GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar) {
+  GainChoice g;
+  g.design = designController(planar, sc.controller.poles);
+  for (int i = 0; i < 4; ++i) g.designed[i] = g.design.gains(i);
+  g.source = sc.controller.gains ? "scenario" : "design";
+  g.used = sc.controller.gains ? *sc.controller.gains : g.designed;
+  return g;
+}
+
+double averageDeflection(const Rig& rig, const SimTK::State& s) {
+  double d = 0;
+  for (Side side : kBothSides) d += 0.5 * rig.vehicle().tire(side).contact(s).deflection;
+  return d;
+}
+
+nlohmann::json summaryOf(const Scenario& sc, const BuiltModel& m, const GainChoice& gains,
+                         const PlanarParameters& planar, const Recorder& recorder, const EventLog& log,
+                         double staticForce, const RunResult& result, double wall, double controllerWall,
+                         const SimTK::Integrator& integ) {
+  const RunPeaks& p = recorder.peaks();
+  nlohmann::json j;
+  j["scenario"] = sc.name;
+  j["description"] = sc.description;
+  j["scenario_file"] = sc.sourceFile;
+  j["status"] = statusName(result.status);
+  j["message"] = result.message;
+  j["end_time_s"] = result.endTime;
+  j["duration_s"] = sc.simulation.duration;
+  j["subject"] = {{"height_m", sc.subject.height}, {"mass_kg", sc.subject.mass}, {"sex", sc.subject.sex},
+                  {"table", sc.subject.table}};
+  j["driver"] = {{"model", m.driver->modelName()}, {"mass_kg", m.driver->mass()},
+                 {"motion", sc.driver.motionFile}};
+  j["vehicle"] = {{"file", sc.vehicle.file}, {"tire_set", m.tireSet}};
+  j["planar_model"] = {{"M_kg", planar.bodyMass},      {"J_kgm2", planar.bodyInertia},
+                       {"l_m", planar.comHeight},      {"m_kg", planar.wheelMass},
+                       {"J_r_kgm2", planar.wheelInertia}, {"R_m", planar.wheelRadius}};
+  j["gains"] = {{"used", rowOf(gains.used)},
+                {"designed", rowOf(gains.designed)},
+                {"source", gains.source},
+                {"poles", complexList(sc.controller.poles)},
+                {"closed_loop_eigenvalues_of_design", complexList(gains.design.closedLoopEigenvalues)}};
+  nlohmann::json safety = {{"enabled", sc.safety.enabled},
+                           {"force_rise_threshold_N", sc.safety.forceRiseThreshold},
+                           {"pitch_limit_deg", sc.safety.pitchLimit * kDeg},
+                           {"static_platform_force_N", staticForce},
+                           {"peak_platform_force_rise_N", p.maxPlatformForceRise},
+                           {"triggered", false}};
+  for (const char* name : {"safety_trigger_platform_force", "safety_trigger_pitch"})
+    if (const RunEvent* e = log.first(name); e && !safety["triggered"].get<bool>()) {
+      safety["triggered"] = true;
+      safety["trigger_event"] = name;
+      safety["trigger_time_s"] = e->time;
+      safety["trigger_value"] = e->value;
+    }
+  if (p.braking) {
+    safety["braking_deceleration_m_per_s2"] = sc.safety.brakingDeceleration;
+    safety["max_abs_pitch_while_braking_deg"] = p.maxAbsPitchWhileBraking * kDeg;
+    safety["max_braking_pitch_deg"] = sc.safety.maxBrakingPitch * kDeg;
+    safety["braking_pitch_within_limit"] = p.maxAbsPitchWhileBraking < sc.safety.maxBrakingPitch;
+    safety["stopped"] = p.stopped;
+    if (p.stopped) {
+      safety["stop_time_s"] = p.stopTime;
+      safety["stopping_distance_m"] = p.stoppingDistance;
+    }
+  }
+  j["safety"] = safety;
+  nlohmann::json joints = nlohmann::json::object();
+  for (const auto& [key, force] : p.maxJointForce)
+    joints[key] = {{"max_force_N", force}, {"max_moment_Nm", p.maxJointMoment.at(key)}};
+  nlohmann::json actuators = nlohmann::json::object();
+  for (const auto& [key, torque] : p.maxActuatorTorque) actuators[key] = torque;
+  j["peaks"] = {{"max_abs_pitch_deg", p.maxAbsPitch * kDeg},
+                {"max_abs_motor_torque_Nm", p.maxAbsMotorTorque},
+                {"motor_saturated_fraction", p.saturatedFraction},
+                {"max_abs_wheel_slip_m_s", p.maxAbsSlipSpeed},
+                {"min_tire_load_N", p.minTireLoad},
+                {"joint_loads", joints},
+                {"prescribed_joint_torques_Nm", actuators}};
+  j["final"] = {{"time_s", recorder.last().time}, {"x_m", recorder.last().x}, {"z_m", recorder.last().z},
+                {"speed_m_s", recorder.last().speed}, {"yaw_rate_deg_s", recorder.last().yawRate * kDeg}};
+  const double simulated = result.endTime;
+  j["performance"] = {{"wall_time_s", wall},
+                      {"simulated_s_per_wall_s", wall > 0 ? simulated / wall : 0.0},
+                      {"integrator", sc.simulation.integrator},
+                      {"steps", integ.getNumStepsTaken()},
+                      {"breakdown_s", {{"controller_events", controllerWall},
+                                       {"recording", recorder.wallTime()},
+                                       {"dynamics_and_integration", wall - controllerWall - recorder.wallTime()}}}};
+  std::vector<std::string> files = recorder.files();
+  files.push_back("events.csv");
+  j["outputs"] = files;
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const Diagnostic& d : m.warnings) warnings.push_back(d.format());
+  j["warnings"] = warnings;
+  return j;
+}
+
+}  // namespace
+
+const char* statusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::Complete: return "complete";
+    case RunStatus::Fell: return "fell";
+    case RunStatus::Diverged: return "diverged";
+    case RunStatus::IntegratorFailed: return "integrator_failed";
+    case RunStatus::Interrupted: return "interrupted";
+  }
+  return "?";
+}
+
+RunResult runScenario(const Scenario& sc, const RunOptions& options) {
+  const auto wallStart = Clock::now();
+  const RunFolder folder(options.outputFolder);
+  BuiltModel m = buildModel(sc);
+  Rig& rig = *m.rig;
+  SimTK::MultibodySystem& system = rig.system();
+  const ControllerMemory memory(rig.forces(), sc.setpoint.initialSpeed);
+
+  // Design on the linearized model of this driver on this vehicle, in the starting posture.
+  const SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
+  const PlanarParameters planar = lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
+  const GainChoice gains = chooseGains(sc, planar);
+
+  auto log = std::make_shared<EventLog>();
+  BalanceControllerSettings cs;
+  cs.gains = gains.used;
+  cs.period = 1.0 / sc.controller.rate;
+  cs.rollingRadius = m.vehicle.wheel.radius - averageDeflection(rig, designState);
+  cs.yawGain = sc.controller.yawGain;
+  cs.brakingDeceleration = sc.safety.brakingDeceleration;
+  cs.sensors = {sc.controller.sensors.pitchNoise, sc.controller.sensors.rateNoise,
+                sc.controller.sensors.pitchBias, sc.controller.sensors.seed};
+  auto* controller = new BalanceController(rig.vehicle(), memory, cs, speedSetpointFor(sc.setpoint),
+                                           sc.setpoint.yawRate, log);
+  system.addEventHandler(controller);
+
+  system.realize(designState, SimTK::Stage::Acceleration);
+  const double staticForce = m.driver->contactForces(designState).platformDown();
+  if (sc.safety.enabled) {
+    SafetySettings ss{sc.safety.forceRiseThreshold, staticForce, sc.safety.pitchLimit};
+    const AttachedDriver* driver = m.driver.get();
+    system.addEventHandler(new PlatformForceWitness(
+        memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); }, ss, log));
+    system.addEventHandler(new PitchWitness(memory, rig.vehicle().sensors(), ss, log));
+  }
+  RunFault fault;
+  system.addEventHandler(new FaultMonitor(rig, cs.period, sc.simulation.fallPitch, fault));
+  auto* recorder = new Recorder(rig, *m.driver, memory, folder.path(), sc.outputs.rate, staticForce);
+  system.addEventReporter(recorder);
+
+  SimTK::State state = rig.restingState(sc.setpoint.initialSpeed);
+  controller->sample(state);  // the first command, at t = 0
+  recorder->record(state);
+
+  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(system, integratorFor(sc.simulation));
+  SimTK::TimeStepper stepper(system, *integ);
+  stepper.initialize(state);
+  RunResult result;
+  while (integ->getTime() < sc.simulation.duration - 1e-12) {
+    if (options.interrupt && options.interrupt->load()) {
+      result.status = RunStatus::Interrupted;
+      result.message = "interrupted by a signal";
+      break;
+    }
+    try {
+      stepper.stepTo(std::min(integ->getTime() + options.chunk, sc.simulation.duration));
+    } catch (const std::exception& e) {
+      result.status = RunStatus::IntegratorFailed;
+      result.message = std::string("the integrator failed: ") + e.what();
+      break;
+    }
+    if (fault.happened) {
+      result.status = fault.status == "fell" ? RunStatus::Fell : RunStatus::Diverged;
+      result.message = fault.message;
+      log->add({fault.time, fault.status, 0.0, fault.message});
+      break;
+    }
+    if (integ->isSimulationOver() && integ->getTerminationReason() != SimTK::Integrator::ReachedFinalTime &&
+        integ->getTime() < sc.simulation.duration - 1e-12) {
+      result.status = RunStatus::IntegratorFailed;
+      result.message = "the integrator stopped: " +
+                       SimTK::Integrator::getTerminationReasonString(integ->getTerminationReason());
+      break;
+    }
+  }
+  result.endTime = integ->getTime();
+  if (result.status != RunStatus::IntegratorFailed) recorder->record(integ->getState());
+
+  writeEvents(folder.file("events.csv"), *log);
+  if (result.status == RunStatus::Interrupted) recorder->flush();  // ".part" files: not results
+  else recorder->commit(folder.path());
+
+  result.summary = summaryOf(sc, m, gains, planar, *recorder, *log, staticForce, result, secondsSince(wallStart),
+                             controller->wallTime(), *integ);
+  if (result.status == RunStatus::Interrupted) result.summary["partial_outputs"] = true;
+  writeFileAtomically(folder.file("summary.json"), result.summary.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace ridersim

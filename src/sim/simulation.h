@@ -1,0 +1,35 @@
+#pragma once
+// The simulation stage: runs a Scenario on its model and writes the outputs of the run into one folder
+// (timeseries.csv, joint_loads.csv, events.csv, joint_angles.mot, summary.json last).
+
+#include <atomic>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario.h"
+
+namespace ridersim {
+
+struct RunOptions {
+  std::string outputFolder;                       ///< created if needed; a previous run is removed
+  const std::atomic<bool>* interrupt = nullptr;   ///< set (by a signal handler) to stop the run early
+  double chunk = 0.05;                            ///< [s] simulated between checks of `interrupt`
+};
+
+/// How a run ended.
+enum class RunStatus { Complete, Fell, Diverged, IntegratorFailed, Interrupted };
+const char* statusName(RunStatus status);  ///< "complete", "fell", "diverged", "integrator_failed", "interrupted"
+
+struct RunResult {
+  RunStatus status = RunStatus::Complete;
+  double endTime = 0;          ///< simulated time reached [s]
+  std::string message;
+  nlohmann::json summary;      ///< what summary.json holds
+};
+
+/// Runs the scenario. Bad input throws InputError (nothing is simulated); a run that fails ends with
+/// its status, keeping the outputs up to that point.
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace ridersim
