@@ -2,9 +2,14 @@
 // Which integrator advances the model, and how: a small value type the simulation stage reads from a
 // scenario and turns into a SimTK::Integrator.
 //
-// The default is the outcome of the measurements in the README ("Integrator and step"): the tire slip
-// law with v_mus = 0.1 m/s is stiff (wheel-slip time constant J_wheel/b_slip ≈ 0.4 ms with the rotors,
-// 0.2 ms without) and the controller samples at 1 kHz, so the step can never usefully exceed 1 ms.
+// The default is the outcome of the measurements in the README ("Integrator and step", from
+// tests/model/integrator_benchmark.cpp). The tire's slip law with v_mus = 0.1 m/s is stiff: the
+// wheel-spin mode decays at lambda = b_slip/J_wheels ≈ 643/0.279 ≈ 2300 1/s with the rotors (4600 1/s
+// without), and a 1 kHz controller caps the step at 1 ms anyway. At h = 1 ms, h·lambda = 2.3 exceeds
+// RK2's real-axis stability limit (2): RK2 at 1 ms diverges. RK3 (limit 2.5) is stable but only just,
+// and not at all without rotor inertia. Error-controlled RKM at accuracy 1e-3 takes ~1 step per ms
+// (5 realizations), is 30 times more accurate than RK3 at 1 ms for 1.7 times its cost, and shortens
+// its steps by itself when a stiffer tire or lighter rotor needs it, instead of diverging.
 
 #include <memory>
 #include <string>
@@ -20,10 +25,10 @@ enum class IntegratorKind {
 };
 
 struct IntegratorSettings {
-  IntegratorKind kind = IntegratorKind::RungeKutta3;
+  IntegratorKind kind = IntegratorKind::RungeKuttaMerson;
   /// [s] fixed step; 0 = adaptive, error-controlled to `accuracy`.
-  double fixedStep = 1e-3;
-  double accuracy = 1e-4;         ///< relative accuracy (adaptive)
+  double fixedStep = 0;
+  double accuracy = 1e-3;         ///< relative accuracy (adaptive)
   double constraintTolerance = 1e-8;
 };
 

@@ -20,6 +20,7 @@
 // Gravity is the system's business (model/rig.h).
 
 #include <optional>
+#include <string>
 
 #include "core/simbody.h"
 #include "vehicle/chassis_mass_properties.h"

@@ -1,1 +1,5 @@
 ridersim_add_test(model_test rig_test.cpp rolling_test.cpp closed_loop_test.cpp sensors_test.cpp)
+
+# Integrator and gear-constraint measurements quoted in the README (run by hand; not a test).
+add_executable(model_benchmark integrator_benchmark.cpp)
+target_link_libraries(model_benchmark PRIVATE ridersim)

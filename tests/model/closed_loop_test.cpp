@@ -134,7 +134,8 @@ struct BalanceRun {
   bool saturated = false;
 };
 
-BalanceRun balanceFromLean(const std::string& tireSet, double duration) {
+BalanceRun balanceFromLean(const std::string& tireSet, double duration,
+                           const IntegratorSettings& integrator = accurate(1e-5)) {
   RigOptions options;
   options.vehicle.tireSet = tireSet;
   Rig rig(testing::shippedVehicle(), options);
@@ -147,7 +148,7 @@ BalanceRun balanceFromLean(const std::string& tireSet, double duration) {
   v.chassis().setQToFitRotation(s, SimTK::Rotation(-0.5 * SimTK::Pi / 180, SimTK::ZAxis));
   feedback->apply(s);
   BalanceRun run;
-  advance(rig.system(), s, duration, accurate(1e-5), 0.01, [&](const SimTK::State& x) {
+  advance(rig.system(), s, duration, integrator, 0.01, [&](const SimTK::State& x) {
     for (Side side : kBothSides) {
       run.largestSlip = std::max(run.largestSlip, std::abs(v.tire(side).contact(x).slipSpeed));
       run.saturated = run.saturated || v.motors().output(x, side).saturated();
@@ -172,6 +173,19 @@ TEST(ClosedLoop, DefaultTireSetBalancesUnderThePapersGains) {
   EXPECT_FALSE(run.saturated);
   EXPECT_LT(std::abs(run.finalPitch), 0.1 * SimTK::Pi / 180);
   EXPECT_LT(run.finalSlip, 1e-3);
+}
+
+TEST(ClosedLoop, DefaultIntegratorHandlesTheStiffSlipModeWhereRK2At1msCannot) {
+  // The wheel-spin mode decays at b_slip/J_wheels ≈ 643/0.279 ≈ 2300 1/s: h·lambda = 2.3 at 1 ms is
+  // outside RK2's stability interval (2) and inside the adaptive RKM's error control.
+  const BalanceRun byDefault = balanceFromLean("rubber-adams", 1.0, IntegratorSettings{});
+  EXPECT_LT(byDefault.largestSlip, 0.05);
+  EXPECT_LT(std::abs(byDefault.finalPitch), 0.5 * SimTK::Pi / 180);
+  IntegratorSettings rk2;
+  rk2.kind = IntegratorKind::RungeKutta2;
+  rk2.fixedStep = 1e-3;
+  const BalanceRun unstable = balanceFromLean("rubber-adams", 1.0, rk2);
+  EXPECT_GT(unstable.largestSlip, 1.0);
 }
 
 }  // namespace
