@@ -23,8 +23,9 @@ motor:                          # paper, Table I: Siboni 75PX mod. B14 PAM80, on
   peak_torque_Nm: 20.4
   # Not in the paper. Armature of an 80 mm-frame 0.75 kW iron-core DC motor (typically 3-6 kg·cm²)
   # plus the planetary gearbox's input stage (~0.5 kg·cm²), seen at the motor shaft. Through the
-  # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself: this is what keeps a
-  # 1 kHz sampled wheel-speed loop stable on a slipping wheel (|1 - G_phidot*Ts/J_wheels| < 1).
+  # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself. That halves the rate
+  # of the tire's wheel-spin mode (b_slip/J_wheels, ~2300 1/s with it, ~4600 1/s without), which is
+  # what lets explicit integrators take 1 ms steps (README, "Tire slip and the paper's gains").
   rotor_inertia_kgm2: 5.0e-4
   # Not in the paper: the mass of that rotor, a solid cylinder of ~30 mm radius with the inertia
   # above (m = 2·J/r²). It is part of the chassis' mass (the motors sit in the base, Fig. 2); the
