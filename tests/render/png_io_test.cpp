@@ -2,35 +2,21 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 
 #include "core/diagnostics.h"
 #include "render/png_io.h"
+#include "../support/temp_folder.h"
 
 namespace ridersim::render {
 namespace {
 
-namespace fs = std::filesystem;
-
 class PngIoTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("ridersim-png-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
+  std::string path(const std::string& name) const { return folder_ / name; }
+  std::vector<std::string> entries() const { return folder_.entries(); }
 
-  std::string path(const std::string& name) const { return (folder_ / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(folder_)) names.push_back(e.path().filename().string());
-    return names;
-  }
-
-  fs::path folder_;
+  test::TempFolder folder_;
 };
 
 Image gradient(int width, int height) {

@@ -1,0 +1,1 @@
+target_sources(ridersim PRIVATE csv_header.cpp plot.cpp)

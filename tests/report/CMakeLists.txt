@@ -1,0 +1,1 @@
+ridersim_add_test(report_test plot_test.cpp)
