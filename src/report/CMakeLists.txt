@@ -1,1 +1,1 @@
-target_sources(ridersim PRIVATE csv_header.cpp plot.cpp)
+target_sources(ridersim PRIVATE csv_header.cpp html_report.cpp plot.cpp)

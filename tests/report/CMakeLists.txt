@@ -1,1 +1,1 @@
-ridersim_add_test(report_test plot_test.cpp)
+ridersim_add_test(report_test html_report_test.cpp plot_test.cpp)

@@ -1,0 +1,166 @@
+#include "report/html_report.h"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/diagnostics.h"
+
+namespace ridersim::report {
+
+namespace {
+
+// Inline style sheet: the page must stand alone.
+constexpr const char* kStyle = R"(
+body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; margin: 2rem auto;
+       max-width: 1200px; padding: 0 1rem; color: #222; background: #fafafa; }
+h1 { font-size: 1.6rem; margin-bottom: 0.2rem; }
+h2 { font-size: 1.2rem; border-bottom: 1px solid #ddd; padding-bottom: 0.3rem; margin-top: 2rem; }
+table { border-collapse: collapse; font-size: 0.92rem; }
+th, td { text-align: left; padding: 0.25rem 0.9rem 0.25rem 0; border-bottom: 1px solid #eee;
+         vertical-align: top; }
+th { font-weight: 600; color: #444; white-space: nowrap; }
+td { font-family: ui-monospace, "DejaVu Sans Mono", monospace; }
+.gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(460px, 1fr)); gap: 1.2rem; }
+figure { margin: 0; background: #fff; border: 1px solid #e3e3e3; border-radius: 4px; padding: 0.5rem; }
+figure img { width: 100%; height: auto; display: block; }
+figcaption { font-size: 0.88rem; color: #555; margin-top: 0.4rem; }
+.notes li { color: #8a4b00; }
+)";
+
+// Nested objects become dotted keys; scalars and arrays become one table row each.
+void flatten(const nlohmann::json& value, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>& rows);
+
+std::string scalarText(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) return fmt::format("{:.6g}", v.get<double>());
+  if (v.is_null()) return "null";
+  return v.dump();
+}
+
+std::string valueText(const nlohmann::json& v) {
+  if (!v.is_array()) return scalarText(v);
+  std::string out;
+  for (const nlohmann::json& item : v) {
+    if (item.is_structured()) return v.dump();  // arrays of arrays or objects: compact JSON
+    out += (out.empty() ? "" : ", ") + scalarText(item);
+  }
+  return out;
+}
+
+void flatten(const nlohmann::json& value, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>& rows) {
+  if (value.is_object() && !value.empty()) {
+    for (auto it = value.begin(); it != value.end(); ++it)
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), rows);
+    return;
+  }
+  rows.emplace_back(prefix, value.is_object() ? "{}" : valueText(value));
+}
+
+// A relative URL for a file path: absolute paths inside the run folder are made relative, and every
+// byte outside the unreserved set (and '/') is percent-encoded.
+std::string relativeUrl(const std::string& path, const std::string& runFolder) {
+  std::filesystem::path p(path);
+  if (p.is_absolute()) p = p.lexically_relative(std::filesystem::absolute(runFolder));
+  std::string out;
+  for (unsigned char c : p.generic_string()) {
+    if (std::isalnum(c) || std::strchr("-._~/", c))
+      out += static_cast<char>(c);
+    else
+      out += fmt::format("%{:02X}", c);
+  }
+  return out;
+}
+
+void writeGallery(std::ostringstream& html, const std::string& heading, const std::vector<ReportImage>& images,
+                  const std::string& runFolder) {
+  if (images.empty()) return;
+  html << "<section>\n<h2>" << htmlEscape(heading) << "</h2>\n<div class=\"gallery\">\n";
+  for (const ReportImage& image : images) {
+    const std::string url = htmlEscape(relativeUrl(image.path, runFolder));
+    const std::string caption = htmlEscape(image.caption);
+    html << "<figure><a href=\"" << url << "\"><img src=\"" << url << "\" alt=\"" << caption
+         << "\" loading=\"lazy\"></a><figcaption>" << caption << "</figcaption></figure>\n";
+  }
+  html << "</div>\n</section>\n";
+}
+
+}  // namespace
+
+std::string htmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
+  if (!report.summary.is_object())
+    throw InputError("summary", "the report summary must be a JSON object, got " +
+                                    std::string(report.summary.type_name()));
+  std::ostringstream html;
+  const std::string title = htmlEscape(report.title);
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       << "<title>" << title << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
+       << "<h1>" << title << "</h1>\n";
+  std::vector<std::pair<std::string, std::string>> rows;
+  flatten(report.summary, "", rows);
+  if (!report.summary.empty()) {
+    html << "<section>\n<h2>Summary</h2>\n<table>\n";
+    for (const auto& [key, value] : rows)
+      html << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value) << "</td></tr>\n";
+    html << "</table>\n</section>\n";
+  }
+  writeGallery(html, "Plots", report.plots, runFolder);
+  writeGallery(html, "Snapshots", report.snapshots, runFolder);
+  if (!report.notes.empty()) {
+    html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";
+    for (const std::string& note : report.notes) html << "<li>" << htmlEscape(note) << "</li>\n";
+    html << "</ul>\n</section>\n";
+  }
+  html << "</body>\n</html>\n";
+  return html.str();
+}
+
+std::string writeHtmlReport(const HtmlReport& report, const std::string& runFolder) {
+  const std::string page = renderHtml(report, runFolder);
+  const std::string path = (std::filesystem::path(runFolder) / "report.html").string();
+  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << page;
+    if (!out.flush()) {
+      const std::string reason = std::strerror(errno);
+      std::remove(temporary.c_str());
+      throw InputError("output", "cannot write '" + path + "': " + reason);
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    throw InputError("output", "cannot write '" + path + "': " + reason);
+  }
+  return path;
+}
+
+}  // namespace ridersim::report

@@ -1,0 +1,43 @@
+#pragma once
+// report.html: one self-contained page per run folder (no external CSS, scripts or fonts) with the
+// run's summary table, its plots and its snapshots, linked by paths relative to the folder so that
+// the folder can be moved or archived whole.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ridersim::report {
+
+/// An image shown on the page.
+struct ReportImage {
+  std::string path;     ///< relative to the run folder (e.g. "plots/speed.png"); an absolute path
+                        ///< inside the run folder is made relative
+  std::string caption;  ///< shown under the image and as its alternative text
+};
+
+/// What the page shows, top to bottom.
+struct HtmlReport {
+  std::string title;
+  /// A JSON object; nested objects appear as dotted keys ("controller.gains"), arrays of numbers or
+  /// strings as comma-separated lists, other arrays as compact JSON.
+  nlohmann::json summary = nlohmann::json::object();
+  std::vector<ReportImage> plots;
+  std::vector<ReportImage> snapshots;
+  /// Remarks for the reader, e.g. why plots are missing ("gnuplot not found").
+  std::vector<std::string> notes;
+};
+
+/// `text` with &, <, >, " and ' replaced by character references.
+std::string htmlEscape(const std::string& text);
+
+/// The page as a string. Throws InputError (key "summary") if the summary is not a JSON object.
+/// `runFolder` is used only to make absolute image paths relative.
+std::string renderHtml(const HtmlReport& report, const std::string& runFolder);
+
+/// Writes `runFolder`/report.html (replacing it only when complete) and returns its path.
+/// Throws InputError (key "output") if the folder cannot be written, and as renderHtml().
+std::string writeHtmlReport(const HtmlReport& report, const std::string& runFolder);
+
+}  // namespace ridersim::report

@@ -1,0 +1,104 @@
+// report.html: written whole, self-contained, with relative links to the given images and every text
+// HTML-escaped.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/diagnostics.h"
+#include "report/html_report.h"
+#include "../support/temp_folder.h"
+
+namespace ridersim::report {
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+HtmlReport sampleReport() {
+  HtmlReport report;
+  report.title = "Scenario D <panic> & brake";
+  report.summary = {{"scenario", "D"},
+                    {"duration_s", 15.0},
+                    {"safety", {{"tripped", true}, {"trip_time_s", 12.0345678}}},
+                    {"gains", {-6423, -709, -2215, -409}},
+                    {"note", "force > 150 N"}};
+  report.plots = {{"plots/speed.png", "Speed & set-point (Fig. 9)"}, {"plots/platform force.png", "Platform force"}};
+  report.snapshots = {{"snapshots/side-t12.00.png", "side view at 12.00 s"}};
+  report.notes = {"plots skipped: \"gnuplot\" not found"};
+  return report;
+}
+
+TEST(HtmlReport, WritesReportHtmlLinkingTheImagesRelatively) {
+  test::TempFolder folder;
+  const std::string path = writeHtmlReport(sampleReport(), folder.path().string());
+  EXPECT_EQ(path, folder / "report.html");
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"report.html"});
+  const std::string html = readFile(path);
+  EXPECT_TRUE(contains(html, "<img src=\"plots/speed.png\"")) << html;
+  EXPECT_TRUE(contains(html, "<a href=\"plots/speed.png\">"));
+  EXPECT_TRUE(contains(html, "<img src=\"plots/platform%20force.png\""));
+  EXPECT_TRUE(contains(html, "<img src=\"snapshots/side-t12.00.png\""));
+  EXPECT_TRUE(contains(html, "<figcaption>side view at 12.00 s</figcaption>"));
+}
+
+TEST(HtmlReport, EscapesEveryText) {
+  const std::string html = renderHtml(sampleReport(), ".");
+  EXPECT_TRUE(contains(html, "<title>Scenario D &lt;panic&gt; &amp; brake</title>"));
+  EXPECT_TRUE(contains(html, "<h1>Scenario D &lt;panic&gt; &amp; brake</h1>"));
+  EXPECT_TRUE(contains(html, "alt=\"Speed &amp; set-point (Fig. 9)\""));
+  EXPECT_TRUE(contains(html, "<td>force &gt; 150 N</td>"));
+  EXPECT_TRUE(contains(html, "<li>plots skipped: &quot;gnuplot&quot; not found</li>"));
+  EXPECT_FALSE(contains(html, "<panic>"));
+  EXPECT_EQ(htmlEscape("a'b\"c<d>&e"), "a&#39;b&quot;c&lt;d&gt;&amp;e");
+}
+
+TEST(HtmlReport, SummaryTableFlattensObjectsAndListsArrays) {
+  const std::string html = renderHtml(sampleReport(), ".");
+  EXPECT_TRUE(contains(html, "<tr><th>safety.tripped</th><td>true</td></tr>")) << html;
+  EXPECT_TRUE(contains(html, "<tr><th>safety.trip_time_s</th><td>12.0346</td></tr>"));
+  EXPECT_TRUE(contains(html, "<tr><th>gains</th><td>-6423, -709, -2215, -409</td></tr>"));
+  EXPECT_TRUE(contains(html, "<tr><th>scenario</th><td>D</td></tr>"));
+  EXPECT_TRUE(contains(html, "<tr><th>duration_s</th><td>15</td></tr>"));
+}
+
+TEST(HtmlReport, IsSelfContained) {
+  const std::string html = renderHtml(sampleReport(), ".");
+  EXPECT_TRUE(contains(html, "<style>"));
+  for (const char* external : {"<link", "<script", "http://", "https://", "@import", "url("})
+    EXPECT_FALSE(contains(html, external)) << external;
+}
+
+TEST(HtmlReport, AbsoluteImagePathsInsideTheRunFolderBecomeRelative) {
+  test::TempFolder folder;
+  HtmlReport report;
+  report.title = "t";
+  report.snapshots = {{folder / "snapshots/front-t1.00.png", "front"}};
+  EXPECT_TRUE(contains(renderHtml(report, folder.path().string()), "src=\"snapshots/front-t1.00.png\""));
+}
+
+TEST(HtmlReport, EmptySectionsAreLeftOut) {
+  HtmlReport report;
+  report.title = "only a title";
+  const std::string html = renderHtml(report, ".");
+  for (const char* section : {"Summary", "Plots", "Snapshots", "Notes"}) EXPECT_FALSE(contains(html, section)) << section;
+}
+
+TEST(HtmlReport, BadSummaryOrFolderIsAnInputError) {
+  HtmlReport report = sampleReport();
+  report.summary = nlohmann::json::array({1, 2});
+  EXPECT_THROW(renderHtml(report, "."), InputError);
+  test::TempFolder folder;
+  EXPECT_THROW(writeHtmlReport(sampleReport(), folder / "missing"), InputError);
+  EXPECT_TRUE(folder.entries().empty());
+}
+
+}  // namespace
+}  // namespace ridersim::report
