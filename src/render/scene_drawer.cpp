@@ -17,6 +17,8 @@ using SimTK::DecorativeGeometry;
 
 // Tessellation at DecorativeGeometry resolution 1: smooth enough for a body filling a 1280x720 frame.
 constexpr int kBaseSlices = 40;
+// Wireframes are drawn from a coarser tessellation: at full density the wires merge into a surface.
+constexpr double kWireframeResolution = 0.4;
 // Arrow heads: a cone a third as wide as it is long.
 constexpr double kArrowHeadWidthRatio = 1.0 / 3;
 
@@ -148,12 +150,12 @@ class SceneDrawer::Dispatcher : public SimTK::DecorativeGeometryImplementation {
   }
 
   void implementCylinderGeometry(const SimTK::DecorativeCylinder& g) override {
-    scaled({g.getRadius(), g.getHalfHeight(), g.getRadius()}, drawer_.unitShape(UnitShape::Cylinder, g.getResolution()));
+    scaled({g.getRadius(), g.getHalfHeight(), g.getRadius()}, drawer_.unitShape(UnitShape::Cylinder, resolution(g)));
   }
 
   void implementCircleGeometry(const SimTK::DecorativeCircle& g) override {
     // A filled disc in the x-y plane, as Simbody's visualizer draws it.
-    const int slices = slicesFor(g.getResolution());
+    const int slices = slicesFor(resolution(g));
     glNormal3d(0, 0, 1);
     glBegin(GL_TRIANGLE_FAN);
     glVertex3d(0, 0, 0);
@@ -165,11 +167,11 @@ class SceneDrawer::Dispatcher : public SimTK::DecorativeGeometryImplementation {
   }
 
   void implementSphereGeometry(const SimTK::DecorativeSphere& g) override {
-    scaled(SimTK::Vec3(g.getRadius()), drawer_.unitShape(UnitShape::Sphere, g.getResolution()));
+    scaled(SimTK::Vec3(g.getRadius()), drawer_.unitShape(UnitShape::Sphere, resolution(g)));
   }
 
   void implementEllipsoidGeometry(const SimTK::DecorativeEllipsoid& g) override {
-    scaled(g.getRadii(), drawer_.unitShape(UnitShape::Sphere, g.getResolution()));
+    scaled(g.getRadii(), drawer_.unitShape(UnitShape::Sphere, resolution(g)));
   }
 
   void implementFrameGeometry(const SimTK::DecorativeFrame& g) override {
@@ -203,7 +205,7 @@ class SceneDrawer::Dispatcher : public SimTK::DecorativeGeometryImplementation {
   }
 
   void implementTorusGeometry(const SimTK::DecorativeTorus& g) override {
-    drawMesh(torus(g.getTorusRadius(), g.getTubeRadius(), slicesFor(g.getResolution())));
+    drawMesh(torus(g.getTorusRadius(), g.getTubeRadius(), slicesFor(resolution(g))));
   }
 
   void implementArrowGeometry(const SimTK::DecorativeArrow& g) override {
@@ -221,14 +223,20 @@ class SceneDrawer::Dispatcher : public SimTK::DecorativeGeometryImplementation {
       glVertex3dv(&tipBase[0]);
       glEnd();
     }
-    if (tip > 0) placedCone(alongY(tipBase, direction), tip * kArrowHeadWidthRatio, tip, g.getResolution());
+    if (tip > 0) placedCone(alongY(tipBase, direction), tip * kArrowHeadWidthRatio, tip, resolution(g));
   }
 
   void implementConeGeometry(const SimTK::DecorativeCone& g) override {
-    placedCone(alongY(g.getOrigin(), g.getDirection()), g.getBaseRadius(), g.getHeight(), g.getResolution());
+    placedCone(alongY(g.getOrigin(), g.getDirection()), g.getBaseRadius(), g.getHeight(), resolution(g));
   }
 
  private:
+  // The geometry's resolution factor (<= 0 means the default, 1), coarser for wireframes.
+  double resolution(const DecorativeGeometry& g) const {
+    const double own = g.getResolution() > 0 ? g.getResolution() : 1;
+    return item_.representation == DecorativeGeometry::DrawWireframe ? own * kWireframeResolution : own;
+  }
+
   void scaled(const SimTK::Vec3& size, const TriangleMesh& mesh) {
     glPushMatrix();
     glScaled(size[0], size[1], size[2]);

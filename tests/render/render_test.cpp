@@ -262,6 +262,36 @@ TEST_F(RenderTest, ShadowsDarkenTheGroundBelowABody) {
   EXPECT_EQ(pixelAt(lit, camera, {1.2, 0, 1.2}), pixelAt(unshadowed, camera, {1.2, 0, 1.2}));
 }
 
+TEST_F(RenderTest, DrawsEveryKindOfDecorativeGeometryAtItsPlace) {
+  using SimTK::Vec3;
+  const Vec3 orange(0.95, 0.45, 0.05);
+  const std::vector<std::pair<std::string, SimTK::DecorativeGeometry>> kinds = {
+      {"point", SimTK::DecorativePoint(Vec3(0)).setLineThickness(6)},
+      {"circle", SimTK::DecorativeCircle(0.15)},
+      {"frame", SimTK::DecorativeFrame(0.3).setLineThickness(4)},
+      {"arrow", SimTK::DecorativeArrow(Vec3(-0.2, 0, 0), Vec3(0.25, 0, 0), 0.12).setLineThickness(4)},
+      {"cone", SimTK::DecorativeCone(Vec3(0, -0.1, 0), SimTK::UnitVec3(0, 1, 0), 0.3, 0.12)},
+      {"torus", SimTK::DecorativeTorus(0.15, 0.04)},
+      {"mesh", SimTK::DecorativeMesh(SimTK::PolygonalMesh::createSphereMesh(0.15, 2))},
+      {"wireframe ellipsoid", SimTK::DecorativeEllipsoid(Vec3(0.2, 0.1, 0.1)).setRepresentation(
+                                  SimTK::DecorativeGeometry::DrawWireframe)}};
+  const RenderStyle style = noGround();
+  for (const auto& [name, shape] : kinds) {
+    SimTK::DecorativeGeometry coloured = shape;
+    if (name != "frame") coloured.setColor(orange);
+    DecoratedBody scene({{SimTK::Transform(Vec3(0, 1, 0)), coloured}});
+    const CameraSpec camera = sideCamera({0, 1, 0}, 1.2);
+    const Image image = renderer().render(scene.system, scene.state, camera, style);
+    int drawn = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) drawn += !isColor(image.at(x, y), style.background, 2);
+    EXPECT_GT(drawn, 20) << name;
+    // Everything is centred on the body origin and stays well inside the middle of the image.
+    for (auto [x, y] : {std::pair{40, 40}, {kWidth - 40, kHeight - 40}})
+      EXPECT_TRUE(isColor(image.at(x, y), style.background)) << name;
+  }
+}
+
 TEST(RendererInput, RejectsZeroHugeAndBadlySupersampledSizes) {
   EXPECT_THROW(Renderer(0, 100), InputError);
   EXPECT_THROW(Renderer(100, 0), InputError);
