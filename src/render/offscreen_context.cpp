@@ -24,6 +24,7 @@ int OffscreenContext::maxSize() {
     if (OSMesaMakeCurrent(probe, pixel, GL_UNSIGNED_BYTE, 1, 1)) {
       OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &w);
       OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &h);
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     }
     OSMesaDestroyContext(probe);
     const int limit = std::min(w, h);
@@ -44,7 +45,11 @@ OffscreenContext::OffscreenContext(int width, int height) : width_(width), heigh
   makeCurrent();
 }
 
-OffscreenContext::~OffscreenContext() { OSMesaDestroyContext(static_cast<OSMesaContext>(context_)); }
+OffscreenContext::~OffscreenContext() {
+  // Unbind first if current, so that the thread is not left with a destroyed context current.
+  if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
 
 void OffscreenContext::makeCurrent() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), pixels_.data(), GL_UNSIGNED_BYTE, width_,

@@ -13,6 +13,10 @@
 #include "render/renderer.h"
 #include "test_scene.h"
 
+// OSMesa (Mesa 22) keeps a few hundred bytes per context that it never frees, even for a context created
+// and destroyed at once. Not ours to fix: tell LeakSanitizer (sanitize preset) to ignore it.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+
 namespace ridersim::render {
 namespace {
 
