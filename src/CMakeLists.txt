@@ -11,6 +11,7 @@ add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(model)
 add_subdirectory(motion)
+add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(sim)
 
