@@ -61,6 +61,7 @@ class Node {
 
   /// Required number, checked against `range`, returned times `toSI` (the unit conversion).
   double number(const std::string& key, const Range& range, double toSI = 1.0) const;
+  /// Optional number; `fallback` is returned as it is, so give it in SI.
   double numberOr(const std::string& key, double fallback, const Range& range,
                   double toSI = 1.0) const;
   /// Required whole number within `range` (and within ±2^53, where doubles are exact).

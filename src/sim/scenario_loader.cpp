@@ -210,9 +210,9 @@ SafetySpec readSafety(const Node& n) {
   SafetySpec s;
   s.enabled = n.booleanOr("enabled", true);
   s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", 150.0, Range::positive());
-  s.pitchLimit = n.numberOr("pitch_limit_deg", 15.0, Range::closed(0.5, 60), units::kDegree);
+  s.pitchLimit = n.numberOr("pitch_limit_deg", 15.0 * units::kDegree, Range::closed(0.5, 60), units::kDegree);
   s.brakingDeceleration = n.numberOr("braking_deceleration_m_per_s2", 1.0, Range::closed(0.01, 10));
-  s.maxBrakingPitch = n.numberOr("max_braking_pitch_deg", 20.0, Range::closed(0.5, 60), units::kDegree);
+  s.maxBrakingPitch = n.numberOr("max_braking_pitch_deg", 20.0 * units::kDegree, Range::closed(0.5, 60), units::kDegree);
   return s;
 }
 
@@ -223,7 +223,7 @@ SimulationSpec readSimulation(const Node& n, double duration) {
   s.integrator = n.choiceOr("integrator", "rk3", {"rk2", "rk3", "rkm"});
   s.step = n.numberOr("step_s", 1e-3, Range::closed(1e-6, 0.01));
   s.accuracy = n.numberOr("accuracy", 1e-4, Range::closed(1e-12, 0.1));
-  s.fallPitch = n.numberOr("fall_pitch_deg", 45.0, Range::closed(5, 89), units::kDegree);
+  s.fallPitch = n.numberOr("fall_pitch_deg", 45.0 * units::kDegree, Range::closed(5, 89), units::kDegree);
   return s;
 }
 

@@ -196,12 +196,17 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
   const PlanarParameters planar = lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
   const GainChoice gains = chooseGains(sc, planar);
+  // The standing platform force the safety detector measures the rise from (no motor torque yet).
+  system.realize(designState, SimTK::Stage::Acceleration);
+  const double staticForce = m.driver->contactForces(designState).platformDown();
+  const double rollingRadius = m.vehicle.wheel.radius - averageDeflection(rig, designState);
+  // Event handlers change the system's topology: designState is not used past this point.
 
   auto log = std::make_shared<EventLog>();
   BalanceControllerSettings cs;
   cs.gains = gains.used;
   cs.period = 1.0 / sc.controller.rate;
-  cs.rollingRadius = m.vehicle.wheel.radius - averageDeflection(rig, designState);
+  cs.rollingRadius = rollingRadius;
   cs.yawGain = sc.controller.yawGain;
   cs.brakingDeceleration = sc.safety.brakingDeceleration;
   cs.sensors = {sc.controller.sensors.pitchNoise, sc.controller.sensors.rateNoise,
@@ -210,8 +215,6 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
                                            sc.setpoint.yawRate, log);
   system.addEventHandler(controller);
 
-  system.realize(designState, SimTK::Stage::Acceleration);
-  const double staticForce = m.driver->contactForces(designState).platformDown();
   if (sc.safety.enabled) {
     SafetySettings ss{sc.safety.forceRiseThreshold, staticForce, sc.safety.pitchLimit};
     const AttachedDriver* driver = m.driver.get();

@@ -72,6 +72,16 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   EXPECT_NE(d.driver.motionFile.find("panic-crouch.yaml"), std::string::npos);
 }
 
+// Defaults of optional keys with units are SI too (a missing pitch limit once came out as 15 rad).
+TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
+  const Scenario a = loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
+  EXPECT_NEAR(a.safety.pitchLimit, 15 * kDeg, 1e-12);
+  EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
+  EXPECT_NEAR(a.simulation.fallPitch, 45 * kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(a.outputs.rate, 200);
+  EXPECT_DOUBLE_EQ(a.controller.yawGain, 40);
+}
+
 TEST(ScenarioLoader, OverridesReplaceValuesBeforeValidation) {
   const Scenario d = loadScenario(scenarioPath("D-panic-crouch-safety"),
                                   {{"safety.force_rise_threshold_N", "200"},

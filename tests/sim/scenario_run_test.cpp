@@ -1,0 +1,132 @@
+// Whole runs of scenario A (rigid driver): the paper's Figs. 9-10 behaviour, reproducible outputs,
+// and a falling vehicle ending with status "fell" while keeping its outputs.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/paths.h"
+#include "sim/scenario_loader.h"
+#include "sim/simulation.h"
+#include "sim_test_support.h"
+
+namespace ridersim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CsvTable;
+using test::readAll;
+
+RunResult runA(const std::string& folder, const std::vector<ScenarioOverride>& overrides = {}) {
+  const Scenario sc = loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), overrides).scenario;
+  RunOptions options;
+  options.outputFolder = folder;
+  return runScenario(sc, options);
+}
+
+class ScenarioA : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = test::freshFolder("scenario_A");
+    result_ = new RunResult(runA(folder_));
+  }
+  static void TearDownTestSuite() { delete result_; }
+  static std::string folder_;
+  static RunResult* result_;
+};
+std::string ScenarioA::folder_;
+RunResult* ScenarioA::result_ = nullptr;
+
+TEST_F(ScenarioA, CompletesAndWritesEveryOutputWithSummaryLast) {
+  EXPECT_EQ(result_->status, RunStatus::Complete) << result_->message;
+  EXPECT_NEAR(result_->endTime, 10.0, 1e-9);
+  for (const char* f : {"timeseries.csv", "events.csv", "joint_angles.mot", "summary.json"})
+    EXPECT_TRUE(fs::exists(folder_ + "/" + f)) << f;
+  for (const auto& e : fs::directory_iterator(folder_)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  const nlohmann::json s = nlohmann::json::parse(readAll(folder_ + "/summary.json"));
+  EXPECT_EQ(s["status"], "complete");
+  EXPECT_EQ(s["gains"]["source"], "design");
+}
+
+// Table IV's lumped body is what the rigid driver + chassis are, so the start-up design gives the
+// paper's gains.
+TEST_F(ScenarioA, DesignsThePapersGainsForTheTableIVDriver) {
+  const double paper[4] = {-6423, -709, -2215, -409};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(result_->summary["gains"]["used"][i].get<double>(), paper[i], 0.005 * std::abs(paper[i]));
+}
+
+TEST_F(ScenarioA, ReachesASteady1Point8MetresPerSecond) {
+  const CsvTable t(folder_ + "/timeseries.csv");
+  const auto time = t.column("time_s"), speed = t.column("speed_m_s");
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= 7.0) {
+      sum += speed[i];
+      ++n;
+      EXPECT_NEAR(speed[i], 1.8, 0.01 * 1.8) << "t = " << time[i];
+    }
+  ASSERT_GT(n, 100);
+  EXPECT_NEAR(sum / n, 1.8, 0.01 * 1.8);
+}
+
+// Fig. 10: the chassis pitches forward to accelerate, overshoots back when the ramp ends, and settles
+// near zero (a small forward lean remains against rolling resistance).
+TEST_F(ScenarioA, PitchTransientIsBoundedAndSettlesNearZero) {
+  const CsvTable t(folder_ + "/timeseries.csv");
+  const auto time = t.column("time_s"), pitch = t.column("pitch_deg");
+  double maxForward = 0, maxBack = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    maxForward = std::max(maxForward, pitch[i]);
+    maxBack = std::min(maxBack, pitch[i]);
+    if (time[i] < 1.0) {
+      EXPECT_NEAR(pitch[i], 0.0, 1e-3);
+    }
+    if (time[i] > 8.0) {
+      EXPECT_LT(std::abs(pitch[i]), 0.5);
+    }
+  }
+  EXPECT_GT(maxForward, 2.0);   // leans into the acceleration
+  EXPECT_LT(maxForward, 15.0);  // bounded
+  EXPECT_LT(maxBack, -0.5);     // and back when the ramp ends
+}
+
+TEST_F(ScenarioA, SafetyDetectorStaysQuietInNormalRiding) {
+  EXPECT_FALSE(result_->summary["safety"]["triggered"].get<bool>());
+  const std::string events = readAll(folder_ + "/events.csv");
+  EXPECT_EQ(events, "time_s,event,value,detail\n");
+}
+
+// Determinism: the same scenario twice gives byte-identical tables.
+TEST_F(ScenarioA, SameScenarioGivesByteIdenticalOutputs) {
+  const std::string again = test::freshFolder("scenario_A_again");
+  runA(again);
+  for (const char* f : {"timeseries.csv", "events.csv", "joint_angles.mot"})
+    EXPECT_EQ(readAll(folder_ + "/" + f), readAll(again + "/" + f)) << f;
+}
+
+// A too-weak controller lets the vehicle fall: the run ends with status "fell" and its time, and the
+// outputs up to that point are kept.
+TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
+  const std::string folder = test::freshFolder("scenario_fell");
+  const RunResult r = runA(folder, {{"controller.gains", "[-500, -10, -50, -10]"}});
+  EXPECT_EQ(r.status, RunStatus::Fell);
+  EXPECT_LT(r.endTime, 10.0);
+  EXPECT_GT(r.endTime, 1.0);  // it stands until the ramp starts
+  const nlohmann::json s = nlohmann::json::parse(readAll(folder + "/summary.json"));
+  EXPECT_EQ(s["status"], "fell");
+  EXPECT_NEAR(s["end_time_s"].get<double>(), r.endTime, 1e-12);
+  const CsvTable t(folder + "/timeseries.csv");
+  EXPECT_NEAR(t.column("time_s").back(), r.endTime, 1e-9);
+  EXPECT_GT(std::abs(t.column("pitch_deg").back()), 40.0);
+  EXPECT_NE(readAll(folder + "/events.csv").find("fell"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ridersim

@@ -1,0 +1,60 @@
+#pragma once
+// Helpers for the simulation tests: fresh folders and reading CSV outputs back.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ridersim::test {
+
+inline std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string freshFolder(const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(::testing::TempDir()) / ("ridersim_" + name);
+  std::filesystem::remove_all(p);
+  return p.string();
+}
+
+/// A numeric CSV table with a header row.
+class CsvTable {
+ public:
+  explicit CsvTable(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::stringstream header(line);
+    for (std::string name; std::getline(header, name, ',');) names_.push_back(name);
+    while (std::getline(in, line)) {
+      std::stringstream row(line);
+      std::vector<double> values;
+      for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+      rows_.push_back(values);
+    }
+  }
+  std::vector<double> column(const std::string& name) const {
+    std::size_t k = 0;
+    while (k < names_.size() && names_[k] != name) ++k;
+    EXPECT_LT(k, names_.size()) << "no column " << name;
+    std::vector<double> out;
+    if (k == names_.size()) return out;
+    for (const auto& r : rows_) out.push_back(r.at(k));
+    return out;
+  }
+  std::size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace ridersim::test
