@@ -235,7 +235,12 @@ OutputSpec readOutputs(const Node& n, double duration) {
   if (n.has("snapshots")) {
     const Node s = n.child("snapshots");
     s.onlyKeys({"times_s", "every_s", "views", "width_px", "height_px"});
-    if (s.has("times_s")) o.snapshots.times = s.numbers("times_s", Range::closed(0, duration));
+    if (s.has("times_s")) {
+      for (double t : s.numbers("times_s", Range::nonNegative())) {
+        if (t <= duration) o.snapshots.times.push_back(t);
+        else s.warningAt("times_s", fmt::format("snapshot at {:g} s is after the end of the run ({:g} s): skipped", t, duration));
+      }
+    }
     o.snapshots.every = s.numberOr("every_s", 0.0, Range::nonNegative());
     if (s.has("views")) {
       const Node views = s.child("views");

@@ -1,0 +1,116 @@
+// `ridersim run`: exit statuses, and no output that looks complete after an interruption or a kill.
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_cli.h"
+#include "core/paths.h"
+
+namespace ridersim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runCli;
+
+std::string freshFolder(const std::string& name) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("ridersim_cli_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Starts a long run of scenario A into `folder`, waits until it is writing, then sends `sig`.
+/// Returns the child's wait status and how long it took to end after the signal [s].
+std::pair<int, double> interruptRun(const std::string& folder, int sig) {
+  const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
+  const pid_t child = fork();
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, STDERR_FILENO);
+    execl(RIDERSIM_CLI, RIDERSIM_CLI, "run", scenario.c_str(), "--out", folder.c_str(), "--set", "duration_s=120",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run is under way: its time series is being written.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(folder + "/timeseries.csv.part") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(child, sig);
+  const auto sent = std::chrono::steady_clock::now();
+  int status = 0;
+  waitpid(child, &status, 0);
+  return {status, std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count()};
+}
+
+TEST(RunCommand, SigintFlushesMarksTheRunInterruptedAndLeavesNoCompleteLookingFile) {
+  const std::string folder = freshFolder("sigint");
+  const auto [status, seconds] = interruptRun(folder, SIGINT);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_LT(seconds, 5.0);  // promptly
+  const nlohmann::json s = nlohmann::json::parse(readAll(folder + "/summary.json"));
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_LT(s["end_time_s"].get<double>(), 120.0);
+  EXPECT_FALSE(fs::exists(folder + "/timeseries.csv"));
+  EXPECT_FALSE(fs::exists(folder + "/joint_angles.mot"));
+  ASSERT_TRUE(fs::exists(folder + "/timeseries.csv.part"));
+  EXPECT_GT(fs::file_size(folder + "/timeseries.csv.part"), 1000u);  // flushed what it had
+}
+
+TEST(RunCommand, KilledRunLeavesNoOutputThatLooksComplete) {
+  const std::string folder = freshFolder("sigkill");
+  const auto [status, seconds] = interruptRun(folder, SIGKILL);
+  (void)seconds;
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_FALSE(fs::exists(folder + "/summary.json"));
+  for (const char* f : {"timeseries.csv", "joint_angles.mot", "joint_loads.csv", "events.csv"})
+    EXPECT_FALSE(fs::exists(folder + "/" + f)) << f;
+}
+
+TEST(RunCommand, ARunIntoAFolderOfAKilledRunReplacesItWhole) {
+  const std::string folder = freshFolder("rerun");
+  interruptRun(folder, SIGKILL);
+  const auto r = runCli("run " + dataPath("scenarios/A-setpoint-still-driver.yaml") + " --out " + folder +
+                        " --set duration_s=1.5");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const auto& e : fs::directory_iterator(folder)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  const nlohmann::json s = nlohmann::json::parse(readAll(folder + "/summary.json"));
+  EXPECT_EQ(s["status"], "complete");
+  EXPECT_DOUBLE_EQ(s["duration_s"].get<double>(), 1.5);
+}
+
+TEST(RunCommand, ExitStatusIs1ForAFallAnd2ForBadInput) {
+  const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
+  const auto fell = runCli("run " + scenario + " --out " + freshFolder("fell") +
+                           " --set 'controller.gains=[-500, -10, -50, -10]'");
+  EXPECT_EQ(fell.status, 1) << fell.out;
+  EXPECT_NE(fell.out.find("fell"), std::string::npos);
+  const auto bad = runCli("run " + scenario + " --out " + freshFolder("bad") + " --set subject.mass_kg=-70");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("subject.mass_kg"), std::string::npos) << bad.out;
+  EXPECT_EQ(runCli("run /nonexistent/scenario.yaml").status, 2);
+  EXPECT_EQ(runCli("run " + scenario + " --set nonsense").status, 2);
+  EXPECT_EQ(runCli("run " + scenario + " --out /proc/ridersim-cannot-write-here").status, 2);
+}
+
+}  // namespace
+}  // namespace ridersim
