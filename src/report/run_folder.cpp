@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string>& RunFolder::outputNames() {
   static const std::vector<std::string> names{
       "summary.json", "timeseries.csv", "joint_loads.csv", "events.csv", "joint_angles.mot",
-      "report.html",  "scenario.yaml"};
+      "report.html",  "states.csv"};
   return names;
 }
 

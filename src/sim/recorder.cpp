@@ -138,6 +138,7 @@ void Recorder::record(const SimTK::State& s) const {
         for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_M" + a + "_Nm");
       }
       for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
+      for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_flexion_deg");
       const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
       jointLoads_ = std::make_unique<CsvWriter>(folder + "/joint_loads.csv", columns);
     }
@@ -154,6 +155,7 @@ void Recorder::record(const SimTK::State& s) const {
       const std::string key = jointKey(j.joint, j.side);
       peaks_.maxActuatorTorque[key] = std::max(peaks_.maxActuatorTorque[key], std::abs(j.torque));
     }
+    for (const ActuatedJointState& j : actuated) row.push_back(j.angle * kDeg);
     jointLoads_->row(row);
   }
 
@@ -167,6 +169,19 @@ void Recorder::record(const SimTK::State& s) const {
   for (const ActuatedJointState& j : actuated) angles.push_back(j.angle * kDeg);
   angles_.rows.push_back(angles);
 
+  // The configuration, for snapshots now and `ridersim render` later (states.csv: time and q).
+  const SimTK::Vector& q = s.getQ();
+  if (!states_) {
+    std::vector<std::string> columns{"time_s"};
+    for (int i = 0; i < q.size(); ++i) columns.push_back("q" + std::to_string(i));
+    const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
+    states_ = std::make_unique<CsvWriter>(folder + "/states.csv", columns);
+  }
+  std::vector<double> stateRow{s.getTime()};
+  for (int i = 0; i < q.size(); ++i) stateRow.push_back(q[i]);
+  states_->row(stateRow);
+  configurations_.emplace_back(s.getTime(), q);
+
   wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -175,16 +190,18 @@ void Recorder::handleEvent(const SimTK::State& state) const { record(state); }
 void Recorder::flush() const {
   timeseries_->flush();
   if (jointLoads_) jointLoads_->flush();
+  if (states_) states_->flush();
 }
 
 void Recorder::commit(const std::string& folder) const {
   timeseries_->commit();
   if (jointLoads_) jointLoads_->commit();
+  if (states_) states_->commit();
   writeMot(folder + "/joint_angles.mot", angles_);
 }
 
 std::vector<std::string> Recorder::files() const {
-  std::vector<std::string> f{"timeseries.csv", "joint_angles.mot"};
+  std::vector<std::string> f{"timeseries.csv", "joint_angles.mot", "states.csv"};
   if (jointLoads_) f.push_back("joint_loads.csv");
   return f;
 }

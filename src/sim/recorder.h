@@ -68,6 +68,8 @@ class Recorder : public SimTK::PeriodicEventReporter {
   void flush() const;
 
   const RunPeaks& peaks() const { return peaks_; }
+  /// The recorded configurations (time, q) at the output rate, for snapshots and replay.
+  const std::vector<std::pair<double, SimTK::Vector>>& configurations() const { return configurations_; }
   const RecordedMotion& last() const { return last_; }
   /// Wall-clock time spent recording [s].
   double wallTime() const { return wallTime_; }
@@ -82,6 +84,8 @@ class Recorder : public SimTK::PeriodicEventReporter {
   double staticPlatformForce_;
   mutable std::unique_ptr<CsvWriter> timeseries_;
   mutable std::unique_ptr<CsvWriter> jointLoads_;
+  mutable std::unique_ptr<CsvWriter> states_;
+  mutable std::vector<std::pair<double, SimTK::Vector>> configurations_;
   mutable MotTable angles_;
   mutable RunPeaks peaks_;
   mutable RecordedMotion last_;

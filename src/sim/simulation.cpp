@@ -13,11 +13,14 @@
 #include "control/safety_detector.h"
 #include "model/integrator_settings.h"
 #include "model/planar_lumping.h"
+#include "report/html_report.h"
 #include "report/output_file.h"
+#include "report/run_plots.h"
 #include "report/run_folder.h"
 #include "sim/fault_monitor.h"
 #include "sim/model_builder.h"
 #include "sim/recorder.h"
+#include "sim/snapshots.h"
 
 namespace ridersim {
 
@@ -184,8 +187,54 @@ const char* statusName(RunStatus status) {
   return "?";
 }
 
+namespace {
+
+/// Snapshots, plots and report.html of a finished run; returns what the summary lists of them.
+nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const Recorder& recorder, const EventLog& log,
+                             const RunFolder& folder, double staticForce, nlohmann::json summary) {
+  std::vector<double> eventTimes;
+  std::optional<double> trigger;
+  for (const RunEvent& e : log.events())
+    if (e.name.rfind("safety_trigger", 0) == 0) {
+      eventTimes.push_back(e.time);
+      if (!trigger) trigger = e.time;
+    }
+  const SnapshotSpec& snap = sc.outputs.snapshots;
+  std::vector<std::string> views = snap.views.empty() ? std::vector<std::string>{"three-quarter"} : snap.views;
+  const std::vector<SnapshotRequest> requests =
+      snapshotRequests(snap.times, snap.every, recorder.last().time, views, eventTimes);
+  report::HtmlReport page;
+  page.title = "ridersim: " + sc.name;
+  for (const std::string& f : takeSnapshots(rig, recorder.configurations(), requests, snap.width, snap.height,
+                                            folder.path()))
+    page.snapshots.push_back({f, f.substr(f.find('/') + 1)});
+  if (sc.outputs.plots) {
+    report::RunPlotMarks marks;
+    marks.staticPlatformForce = staticForce;
+    if (sc.safety.enabled) marks.forceThreshold = sc.safety.forceRiseThreshold;
+    marks.triggerTime = trigger;
+    if (trigger) marks.maxBrakingPitch = sc.safety.maxBrakingPitch * kDeg;
+    const report::RunPlotsResult plots = report::drawRunPlots(folder.path(), marks);
+    page.plots = plots.images;
+    page.notes = plots.notes;
+  } else {
+    page.notes.push_back("plots switched off in the scenario (outputs.plots: false)");
+  }
+  nlohmann::json lists = {{"plots", nlohmann::json::array()}, {"snapshots", nlohmann::json::array()}};
+  for (const auto& p : page.plots) lists["plots"].push_back(p.path);
+  for (const auto& p : page.snapshots) lists["snapshots"].push_back(p.path);
+  lists["notes"] = page.notes;
+  summary["pictures"] = lists;
+  page.summary = summary;
+  report::writeHtmlReport(page, folder.path());
+  return lists;
+}
+
+}  // namespace
+
 RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const auto wallStart = Clock::now();
+  validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
   const RunFolder folder(options.outputFolder);
   BuiltModel m = buildModel(sc);
   Rig& rig = *m.rig;
@@ -271,7 +320,13 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
 
   result.summary = summaryOf(sc, m, gains, planar, *recorder, *log, staticForce, result, secondsSince(wallStart),
                              controller->wallTime(), *integ);
-  if (result.status == RunStatus::Interrupted) result.summary["partial_outputs"] = true;
+  if (result.status == RunStatus::Interrupted) {
+    result.summary["partial_outputs"] = true;
+  } else {
+    const auto picturesStart = Clock::now();
+    result.summary["pictures"] = writePictures(sc, rig, *recorder, *log, folder, staticForce, result.summary);
+    result.summary["performance"]["pictures_wall_s"] = secondsSince(picturesStart);
+  }
   writeFileAtomically(folder.file("summary.json"), result.summary.dump(2) + "\n");
   return result;
 }

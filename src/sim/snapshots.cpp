@@ -1,0 +1,79 @@
+#include "sim/snapshots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/diagnostics.h"
+#include "render/camera.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+
+namespace ridersim {
+
+namespace {
+
+/// Where the cameras look: above the axle, about the height of the driver's hips [m].
+constexpr double kTargetAboveAxle = 0.6;
+/// Camera distance that frames a standing driver on the vehicle [m].
+constexpr double kCameraDistance = 3.6;
+
+}  // namespace
+
+void validateViews(const std::vector<std::string>& views, const std::string& key) {
+  for (const std::string& v : views) {
+    try {
+      render::cameraForView(v, SimTK::Vec3(0));
+    } catch (const InputError& e) {
+      throw InputError(key, e.diagnostics().front().message);
+    }
+  }
+}
+
+std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, double every, double duration,
+                                              const std::vector<std::string>& views,
+                                              const std::vector<double>& extraTimes) {
+  std::vector<double> all = times;
+  if (every > 0)
+    for (int k = 0; k * every <= duration + 1e-9; ++k) all.push_back(k * every);
+  all.insert(all.end(), extraTimes.begin(), extraTimes.end());
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), all.end());
+  std::vector<SnapshotRequest> out;
+  for (double t : all)
+    for (const std::string& v : views) out.push_back({t, v});
+  return out;
+}
+
+std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<std::pair<double, SimTK::Vector>>& configurations,
+                                       const std::vector<SnapshotRequest>& requests, int width, int height,
+                                       const std::string& folder) {
+  std::vector<std::string> files;
+  if (requests.empty() || configurations.empty()) return files;
+  std::filesystem::create_directories(std::filesystem::path(folder) / "snapshots");
+  render::Renderer renderer(width, height);
+  const SimTK::MultibodySystem& system = rig.system();
+  SimTK::State state = system.getDefaultState();
+  for (const SnapshotRequest& r : requests) {
+    const auto it = std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
+      return std::abs(a.first - r.time) < std::abs(b.first - r.time);
+    });
+    state.setTime(it->first);
+    state.updQ() = it->second;
+    system.realize(state, SimTK::Stage::Position);
+    const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
+    const SimTK::Vec3 target = chassis.getBodyOriginLocation(state) + SimTK::Vec3(0, kTargetAboveAxle, 0);
+    render::ViewOptions options;
+    options.distance = kCameraDistance;
+    options.heading = render::headingOf(chassis.getBodyRotation(state));
+    const render::Image image = renderer.render(system, state, render::cameraForView(r.view, target, options));
+    const std::string name = fmt::format("snapshots/{}-t{:.2f}.png", r.view, r.time);
+    render::writePng(image, (std::filesystem::path(folder) / name).string());
+    files.push_back(name);
+  }
+  return files;
+}
+
+}  // namespace ridersim
