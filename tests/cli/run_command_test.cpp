@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 using test::runCli;
 
 std::string freshFolder(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("ridersim_cli_" + name);
+  const fs::path p = fs::path(::testing::TempDir()) / ("ridersim_cli_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(p);
   return p.string();
 }

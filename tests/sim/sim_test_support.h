@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,8 +20,10 @@ inline std::string readAll(const std::string& path) {
   return s.str();
 }
 
+/// An empty folder of this test process (ctest runs tests in parallel processes).
 inline std::string freshFolder(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::path(::testing::TempDir()) / ("ridersim_" + name);
+  const std::filesystem::path p =
+      std::filesystem::path(::testing::TempDir()) / ("ridersim_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   return p.string();
 }
