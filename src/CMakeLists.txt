@@ -9,6 +9,7 @@ target_link_libraries(ridersim
 add_subdirectory(core)
 add_subdirectory(vehicle)
 add_subdirectory(control)
+add_subdirectory(anthropometry)
 
 # The command-line front end is a thin layer over the library.
 add_subdirectory(cli)

@@ -7,5 +7,6 @@
 namespace ridersim::cli {
 
 void addDesignCommand(CLI::App& app);
+void addScaleCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                "ridersim"};
   app.require_subcommand(1);
   ridersim::cli::addDesignCommand(app);
+  ridersim::cli::addScaleCommand(app);
 
   try {
     app.parse(argc, argv);

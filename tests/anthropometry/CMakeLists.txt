@@ -1,0 +1,1 @@
+ridersim_add_test(anthropometry_test scaling_test.cpp table_input_test.cpp)
