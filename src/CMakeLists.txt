@@ -10,6 +10,7 @@ add_subdirectory(core)
 add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(anthropometry)
+add_subdirectory(driver)
 
 # The command-line front end is a thin layer over the library.
 add_subdirectory(cli)

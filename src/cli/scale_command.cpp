@@ -9,7 +9,10 @@
 #include "anthropometry/standing_posture.h"
 #include "cli/commands.h"
 #include "cli/print_diagnostics.h"
+#include "core/paths.h"
 #include "core/units.h"
+#include "driver/reference_pose.h"
+#include "vehicle/vehicle_loader.h"
 
 namespace ridersim::cli {
 
@@ -25,6 +28,9 @@ struct ScaleOptions {
   std::string table = "winter";
   std::string format = "table";
   std::string units = "si";
+  bool comparePaper = false;
+  std::string vehicle = dataPath("bodies/vehicle.yaml");
+  std::string posture = dataPath("bodies/driver-posture.yaml");
 };
 
 /// Unit conversion and labels for the output.
@@ -135,6 +141,40 @@ void printYaml(const SegmentSet& set, const OutputUnits& u) {
   }
 }
 
+/// The segment COM heights of the reference posture on the vehicle beside Table III's.
+void printPaperComparison(const SegmentSet& set, const ScaleOptions& o, const OutputUnits& u) {
+  const VehicleGeometry g = loadVehicleSpec(o.vehicle).spec.geometry;
+  const driver::DriverPosture posture = driver::loadDriverPosture(o.posture);
+  const std::array<SimTK::Vec3, 2> grips = {SimTK::Vec3(g.gripForward, g.gripAboveAxle, -g.gripHalfSpacing),
+                                            SimTK::Vec3(g.gripForward, g.gripAboveAxle, g.gripHalfSpacing)};
+  // The driver stands with its COM over the axle (bodies/vehicle.yaml's reading of Table III).
+  const SimTK::Transform X_VS = driver::placeStanceForCom(
+      set, posture, SimTK::Transform(SimTK::Vec3(0, g.platformTopAboveAxle, 0)), grips, 0.0);
+  const driver::ReferencePose pose = driver::solveReferencePose(set, posture, {~X_VS * grips[0], ~X_VS * grips[1]});
+  const anthropometry::PaperTable paper = anthropometry::loadPaperTable(anthropometry::tableFile("paper"));
+  std::cout << fmt::format("\nReference posture on the vehicle ({}, {}) beside Table III:\n"
+                           "COM heights above the wheel axle [{}]; the driver's COM is over the axle\n\n",
+                           o.posture, o.vehicle, u.lengthUnit());
+  std::cout << fmt::format("{:<11} {:>10} {:>10} {:>8}\n", "segment", "model", "Table III", "diff");
+  double paperMoment = 0, paperMass = 0;
+  for (const anthropometry::PaperSegment& p : paper.segments) {
+    paperMoment += p.mass * p.com[1];
+    paperMass += p.mass;
+  }
+  for (std::size_t i = 0; i < set.segments.size(); ++i) {
+    const double height = (X_VS * pose.comOf(set, static_cast<int>(i)))[1];
+    for (const anthropometry::PaperSegment& p : paper.segments)
+      if (p.name == set.segments[i].name())
+        std::cout << fmt::format("{:<11} {:>10.4g} {:>10.4g} {:>7.1f}%\n", p.name, u.length(height),
+                                 u.length(p.com[1]), 100 * (height / p.com[1] - 1));
+  }
+  const double body = (X_VS * pose.wholeBodyCom)[1], tableBody = paperMoment / paperMass;
+  std::cout << fmt::format("{:<11} {:>10.4g} {:>10.4g} {:>+8.3g} {}\n", "whole body", u.length(body),
+                           u.length(tableBody), u.length(body - tableBody), u.lengthUnit());
+  std::cout << fmt::format("Elbow flexion reaching the grips: {:.1f} deg\n",
+                           pose.elbowFlexion[0] / units::kDegree);
+}
+
 }  // namespace
 
 void addScaleCommand(CLI::App& app) {
@@ -153,6 +193,11 @@ void addScaleCommand(CLI::App& app) {
   cmd->add_option("--units", o->units, "si (m, kg, kg·m²) or paper (Table III's mm, kg, kg·mm²)")
       ->check(CLI::IsMember({"si", "paper"}))
       ->capture_default_str();
+  cmd->add_flag("--compare-paper", o->comparePaper,
+                "Also print the segment COM heights of the reference posture on the vehicle beside "
+                "Table III's");
+  cmd->add_option("--vehicle", o->vehicle, "Vehicle file, for --compare-paper")->capture_default_str();
+  cmd->add_option("--posture", o->posture, "Posture file, for --compare-paper")->capture_default_str();
   cmd->callback([o] {
     anthropometry::Subject subject;
     subject.height = o->height;
@@ -167,6 +212,7 @@ void addScaleCommand(CLI::App& app) {
     if (o->format == "csv") printCsv(set, units);
     else if (o->format == "yaml") printYaml(set, units);
     else printTable(set, units);
+    if (o->comparePaper) printPaperComparison(set, *o, units);
   });
 }
 

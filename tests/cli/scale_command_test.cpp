@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -93,6 +94,17 @@ TEST(ScaleCommand, YamlParsesAndHoldsEverySegmentWithItsLandmarks) {
   EXPECT_EQ(doc["segments"]["L_Thigh"]["parent"].as<std::string>(), "Pelvis");
   EXPECT_TRUE(doc["segments"]["Torso"]["landmarks_m"]["R_shoulder"].IsSequence());
   EXPECT_EQ(doc["segments"]["R_Foot"]["inertia_kgm2"].size(), 3u);
+}
+
+TEST(ScaleCommand, ComparePaperPrintsModelAndTableIIIHeightsSideBySide) {
+  const auto r = runCli("scale --height 1.75 --mass 70 --compare-paper --units paper");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("beside Table III"), std::string::npos) << r.out;
+  // "L_Thigh   <model>   752   <diff>%": every segment row carries Table III's height.
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\nL_Thigh +[0-9.]+ +752 +-?[0-9.]+%")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\nwhole body +9[5-9][0-9](\\.[0-9]+)? +970\\.8")))
+      << r.out;
 }
 
 TEST(ScaleCommand, WarningsGoToStderrAndDoNotFail) {

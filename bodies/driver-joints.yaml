@@ -1,0 +1,34 @@
+# Passive stiffness and damping of the driver's unactuated joints (src/driver/passive_joints.h).
+#
+# The paper actuates only elbow, hip and knee; the other joints (ankle, lumbar, neck, head,
+# shoulder, wrist) are three-axis balls. A real driver holds them with muscle tone; the model gives
+# each a linear torsional spring-damper about the reference posture, per axis of the joint frame
+# (x forward, y up along the segment, z to the right in the reference posture), plus a constant
+# postural torque that makes the reference posture a static equilibrium (computed, not given here).
+#
+# Values are representative of the active (muscle-tone) joint stiffness reported for standing
+# adults rather than taken from one study: quiet-standing ankle stiffness is of the order of the
+# "gravitational stiffness" m*g*h of the body, 600-800 N*m/rad for both ankles together (Loram &
+# Lakie 2002, J Physiol 545:1041; Winter et al. 1998, J Neurophysiol 80:1211), lower in
+# inversion/eversion and about the long axis; trunk stiffness a few hundred N*m/rad (Cholewicki et
+# al. 2000, Clin Biomech 15:666); neck tens of N*m/rad; shoulder and wrist a few to tens of N*m/rad
+# in postural tasks. Damping is near critical for each segment's own inertia, so that the passive
+# joints settle within a few tenths of a second instead of ringing.
+ankle:
+  stiffness_Nm_per_rad: [150, 60, 350]
+  damping_Nms_per_rad: [5, 2, 10]
+lumbar:
+  stiffness_Nm_per_rad: [400, 200, 400]
+  damping_Nms_per_rad: [15, 8, 15]
+neck:                           # torso - neck
+  stiffness_Nm_per_rad: [40, 30, 40]
+  damping_Nms_per_rad: [1.5, 1, 1.5]
+head:                           # neck - head
+  stiffness_Nm_per_rad: [30, 20, 30]
+  damping_Nms_per_rad: [1, 0.7, 1]
+shoulder:
+  stiffness_Nm_per_rad: [60, 40, 60]
+  damping_Nms_per_rad: [2, 1.5, 2]
+wrist:
+  stiffness_Nm_per_rad: [15, 10, 15]
+  damping_Nms_per_rad: [0.5, 0.3, 0.5]

@@ -1,0 +1,221 @@
+#include "driver/driver_model.h"
+
+#include <stdexcept>
+
+#include "driver/driver_decoration.h"
+
+namespace ridersim::driver {
+
+namespace {
+
+using anthropometry::Segment;
+using anthropometry::SegmentSet;
+using SimTK::MobilizedBody;
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+SimTK::Body::Rigid makeBody(const Segment& s) {
+  // MassProperties takes the inertia about the body origin (the proximal joint centre).
+  const SimTK::Inertia aboutCom(s.inertia[0], s.inertia[1], s.inertia[2]);
+  SimTK::Body::Rigid body(SimTK::MassProperties(s.mass, s.com, aboutCom.shiftFromMassCenter(s.com, s.mass)));
+  Transform X_BD;
+  const SimTK::DecorativeEllipsoid shape = segmentDecoration(s, X_BD);
+  body.addDecoration(X_BD, shape);
+  return body;
+}
+
+/// Joint frames F (in the proximal segment) and M (in the distal one), both at the joint centre and
+/// coincident in the reference pose. For a pin, z of F and M is the axis; `flip` turns it to -z of
+/// the segments, so that a positive q is flexion where flexion turns the distal segment clockwise
+/// about the segments' z (the knee).
+struct JointFrames {
+  Transform X_PF, X_DM;
+};
+
+JointFrames jointFrames(const SegmentSet& set, const ReferencePose& pose, int proximal, int distal,
+                        bool flip = false) {
+  const Rotation R_PD = ~pose.X_SB[proximal].R() * pose.X_SB[distal].R();
+  const Rotation A(flip ? SimTK::Pi : 0.0, SimTK::XAxis);
+  return {Transform(R_PD * A, set.segments[distal].jointInParent), Transform(A, Vec3(0))};
+}
+
+/// Builds the bodies and joints in tree order and records how each anatomical joint is realised.
+class Builder {
+ public:
+  Builder(SimTK::SimbodyMatterSubsystem& matter, const SegmentSet& set, const ReferencePose& pose)
+      : matter_(matter), set_(set), pose_(pose), mobod_(set.segments.size()) {}
+
+  int seg(SegmentKind kind, Side side = Side::Centre) const { return set_.indexOf(kind, side); }
+  SimTK::MobilizedBodyIndex mobod(int segment) const { return mobod_[segment]; }
+
+  /// A segment welded to a support body at its reference pose; `X_support_S` is the stance frame
+  /// in the support's frame.
+  void weld(int segment, SimTK::MobilizedBodyIndex support, const Transform& X_support_S) {
+    MobilizedBody& parent = matter_.updMobilizedBody(support);
+    mobod_[segment] = MobilizedBody::Weld(parent, X_support_S * pose_.X_SB[segment],
+                                          makeBody(set_.segments[segment]), Transform())
+                          .getMobilizedBodyIndex();
+  }
+
+  /// A ball or pin between proximal and distal; `reverse` builds it from the distal (already in
+  /// the tree) to the proximal.
+  template <class Joint>
+  void joint(JointId id, int proximal, int distal, bool reverse, bool flip = false) {
+    const JointFrames f = jointFrames(set_, pose_, proximal, distal, flip);
+    DriverModel::JointRealisation r;
+    r.joint = id;
+    r.proximal = proximal;
+    r.distal = distal;
+    if (reverse) {
+      MobilizedBody& parent = matter_.updMobilizedBody(mobod_[distal]);
+      mobod_[proximal] = Joint(parent, f.X_DM, makeBody(set_.segments[proximal]), f.X_PF,
+                               MobilizedBody::Reverse)
+                             .getMobilizedBodyIndex();
+      r.kind = DriverModel::JointRealisation::Kind::ReverseMobilizer;
+      r.mobilizer = mobod_[proximal];
+    } else {
+      MobilizedBody& parent = matter_.updMobilizedBody(mobod_[proximal]);
+      mobod_[distal] = Joint(parent, f.X_PF, makeBody(set_.segments[distal]), f.X_DM).getMobilizedBodyIndex();
+      r.kind = DriverModel::JointRealisation::Kind::Mobilizer;
+      r.mobilizer = mobod_[distal];
+    }
+    joints_.push_back(r);
+  }
+
+  /// A loop closed at a joint by `constraint`.
+  void closure(JointId id, int proximal, int distal, SimTK::ConstraintIndex constraint) {
+    DriverModel::JointRealisation r;
+    r.kind = DriverModel::JointRealisation::Kind::Constraint;
+    r.joint = id;
+    r.proximal = proximal;
+    r.distal = distal;
+    r.constraint = constraint;
+    joints_.push_back(r);
+  }
+
+  MobilizedBody& upd(int segment) { return matter_.updMobilizedBody(mobod_[segment]); }
+  std::vector<DriverModel::JointRealisation>& joints() { return joints_; }
+  std::vector<SimTK::MobilizedBodyIndex>& bodies() { return mobod_; }
+
+ private:
+  SimTK::SimbodyMatterSubsystem& matter_;
+  const SegmentSet& set_;
+  const ReferencePose& pose_;
+  std::vector<SimTK::MobilizedBodyIndex> mobod_;
+  std::vector<DriverModel::JointRealisation> joints_;
+};
+
+}  // namespace
+
+DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                        const SegmentSet& set, const DriverPosture& posture,
+                        const PassiveJointParameters& passive, const DriverAttachment& at) {
+  using K = SegmentKind;
+  using JK = JointKind;
+  DriverModel model(matter, set);
+  model.attachment_ = at;
+  const Transform X_SH = ~at.X_PS * at.X_PH;  // handlebar in the stance frame
+  model.pose_ = solveReferencePose(set, posture, {X_SH * at.grips[0], X_SH * at.grips[1]});
+
+  Builder b(matter, set, model.pose_);
+  const Side L = Side::Left, R = Side::Right;
+  // Left leg, outboard to inboard from the welded foot.
+  b.weld(b.seg(K::Foot, L), at.platform, at.X_PS);
+  b.joint<MobilizedBody::Ball>({JK::Ankle, L}, b.seg(K::Calf, L), b.seg(K::Foot, L), true);
+  b.joint<MobilizedBody::Pin>({JK::Knee, L}, b.seg(K::Thigh, L), b.seg(K::Calf, L), true, true);
+  b.joint<MobilizedBody::Pin>({JK::Hip, L}, b.seg(K::Pelvis), b.seg(K::Thigh, L), true);
+  // Trunk and head.
+  b.joint<MobilizedBody::Ball>({JK::Lumbar, Side::Centre}, b.seg(K::Pelvis), b.seg(K::Torso), false);
+  b.joint<MobilizedBody::Ball>({JK::Neck, Side::Centre}, b.seg(K::Torso), b.seg(K::Neck), false);
+  b.joint<MobilizedBody::Ball>({JK::Head, Side::Centre}, b.seg(K::Neck), b.seg(K::Head), false);
+  // Right leg down to the calf; the right foot is welded on its own and closed at the ankle.
+  b.joint<MobilizedBody::Pin>({JK::Hip, R}, b.seg(K::Pelvis), b.seg(K::Thigh, R), false);
+  b.joint<MobilizedBody::Pin>({JK::Knee, R}, b.seg(K::Thigh, R), b.seg(K::Calf, R), false, true);
+  b.weld(b.seg(K::Foot, R), at.platform, at.X_PS);
+  {
+    const int calf = b.seg(K::Calf, R), foot = b.seg(K::Foot, R);
+    SimTK::Constraint::PointOnLine ankle(b.upd(foot), SimTK::UnitVec3(0, 0, 1), Vec3(0), b.upd(calf),
+                                         set.segments[calf].distal);
+    b.closure({JK::Ankle, R}, calf, foot, ankle.getConstraintIndex());
+  }
+  // Arms: shoulder balls and elbow pins; hands welded to the handlebar, closed at the wrist.
+  const Transform X_HS = ~X_SH;
+  for (Side side : {L, R}) {
+    const int upper = b.seg(K::UpperArm, side), fore = b.seg(K::Forearm, side), hand = b.seg(K::Hand, side);
+    b.joint<MobilizedBody::Ball>({JK::Shoulder, side}, b.seg(K::Torso), upper, false);
+    b.joint<MobilizedBody::Pin>({JK::Elbow, side}, upper, fore, false);
+    b.weld(hand, at.handlebar, X_HS);
+    SimTK::Constraint::Ball wrist(b.upd(fore), set.segments[fore].distal, b.upd(hand), Vec3(0));
+    b.closure({JK::Wrist, side}, fore, hand, wrist.getConstraintIndex());
+  }
+
+  // Passive torques at every ball joint.
+  std::vector<PassiveJoint> passiveJoints;
+  for (DriverModel::JointRealisation& r : b.joints()) {
+    if (isActuated(r.joint.kind)) continue;
+    const JointFrames f = jointFrames(set, model.pose_, r.proximal, r.distal);
+    const PassiveJointSpec& spec = passive.at(r.joint.kind);
+    r.passive = static_cast<int>(passiveJoints.size());
+    passiveJoints.push_back({r.joint, b.mobod(r.proximal), b.mobod(r.distal), f.X_PF, f.X_DM,
+                             spec.stiffness, spec.damping});
+  }
+  auto* torques = new PassiveJointTorques(matter, forces, passiveJoints);
+  SimTK::Force::Custom(forces, torques);
+  model.passive_ = torques;
+
+  // Actuated joints and the joint list in allJoints() order.
+  for (const JointId& id : allJoints()) {
+    for (const DriverModel::JointRealisation& r : b.joints()) {
+      if (!(r.joint == id)) continue;
+      model.joints_.push_back(r);
+      if (!isActuated(id.kind)) continue;
+      ActuatedJoint a;
+      a.joint = id;
+      a.mobilizer = r.mobilizer;
+      a.reversed = r.kind == DriverModel::JointRealisation::Kind::ReverseMobilizer;
+      a.referenceAngle = id.kind == JK::Knee  ? posture.kneeFlexion
+                         : id.kind == JK::Hip ? posture.hipFlexion
+                                              : model.pose_.elbowFlexion[sideIndex(id.side)];
+      model.actuated_.push_back(a);
+    }
+  }
+  model.bodies_ = b.bodies();
+  return model;
+}
+
+SimTK::MobilizedBodyIndex DriverModel::body(SegmentKind kind, Side side) const {
+  return bodies_[segments_.indexOf(kind, side)];
+}
+
+const ActuatedJoint& DriverModel::actuated(JointKind kind, Side side) const {
+  for (const ActuatedJoint& a : actuated_)
+    if (a.joint.kind == kind && a.joint.side == side) return a;
+  throw std::out_of_range("no actuated joint " + jointName({kind, side}));
+}
+
+double DriverModel::flexion(const SimTK::State& state, JointKind kind, Side side) const {
+  const ActuatedJoint& a = actuated(kind, side);
+  return a.referenceAngle + matter_->getMobilizedBody(a.mobilizer).getOneQ(state, 0);
+}
+
+double DriverModel::totalMass() const {
+  double m = 0;
+  for (SimTK::MobilizedBodyIndex ix : bodies_)
+    m += matter_->getMobilizedBody(ix).getBody().getDefaultRigidBodyMassProperties().getMass();
+  return m;
+}
+
+SimTK::Vec3 DriverModel::wholeBodyCom(const SimTK::State& state) const {
+  Vec3 moment(0);
+  double mass = 0;
+  for (SimTK::MobilizedBodyIndex ix : bodies_) {
+    const MobilizedBody& b = matter_->getMobilizedBody(ix);
+    const SimTK::MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
+    moment += mp.getMass() * b.findStationLocationInGround(state, mp.getMassCenter());
+    mass += mp.getMass();
+  }
+  return moment / mass;
+}
+
+}  // namespace ridersim::driver

@@ -1,0 +1,153 @@
+#pragma once
+// The driver as Simbody bodies and joints, standing on a platform body and holding a handlebar
+// body given by the caller (a fixed stand in tests, the chassis on the vehicle).
+//
+// Topology (kept small for speed: 8 constraint equations):
+//  - the left foot is welded to the platform and roots the driver's tree; the left ankle, knee and
+//    hip are Reverse mobilizers (built outboard to inboard) so that their q keep the anatomical
+//    meaning; the pelvis follows, then the torso (lumbar ball), neck and head (balls), the right
+//    leg (hip and knee pins) and the arms (shoulder balls, elbow pins);
+//  - the right foot is its own Weld mobilizer on the platform; its leg loop is closed at the right
+//    ankle by a PointOnLine constraint between calf and foot along the foot's lateral axis (2
+//    equations: a Ball's third, along the ankle-to-ankle line, would repeat what the rigid
+//    pelvis-and-pins linkage already fixes);
+//  - the hands are Weld mobilizers on the handlebar; each arm loop is closed at the wrist by a Ball
+//    constraint (3 equations).
+// Every body frame is its segment frame (anthropometry/segment.h), and every joint's frames are
+// placed so that q = 0 is the reference pose (reference_pose.h): the model is assembled at q = 0.
+// Knee, hip and elbow are Pin joints about the segments' lateral axis with q = flexion - reference
+// flexion (flexion positive); Motions attached to them prescribe the driver's movements. The
+// other joints are balls with passive torques (passive_joints.h).
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "anthropometry/segment_set.h"
+#include "core/simbody.h"
+#include "driver/driver_posture.h"
+#include "driver/joint.h"
+#include "driver/passive_joints.h"
+#include "driver/reference_pose.h"
+
+namespace ridersim::driver {
+
+/// Where the driver stands and what it holds.
+struct DriverAttachment {
+  SimTK::MobilizedBodyIndex platform;  ///< body the feet stand on
+  /// Stance frame in the platform frame: origin on the standing surface midway between the sole
+  /// centres, x forward, y up (surface normal), z to the driver's right.
+  SimTK::Transform X_PS;
+  SimTK::MobilizedBodyIndex handlebar;  ///< body the hands hold (may be the platform)
+  std::array<SimTK::Vec3, 2> grips{{SimTK::Vec3(0), SimTK::Vec3(0)}};  ///< left, right, handlebar frame
+  /// Handlebar frame in the platform frame in the reference configuration (identity when they are
+  /// one body).
+  SimTK::Transform X_PH;
+};
+
+/// A joint driven by a Motion: its mobilizer, reference angle and sign convention.
+struct ActuatedJoint {
+  JointId joint;
+  SimTK::MobilizedBodyIndex mobilizer;  ///< the Pin mobilizer (for Motions, findMotionForces)
+  double referenceAngle = 0;            ///< flexion in the reference pose [rad]
+  bool reversed = false;                ///< built outboard to inboard (left leg): q means the same
+  /// Flexion angle = referenceAngle + q, in both directions; a positive mobility force flexes.
+};
+
+/// Force and moment at a point, in Ground: moment about `point` [N·m], force [N].
+struct PointLoad {
+  SimTK::Vec3 point{0};
+  SimTK::SpatialVec load{SimTK::Vec3(0), SimTK::Vec3(0)};
+};
+
+/// The load the anatomically proximal segment exerts on the distal one at the joint centre.
+struct JointLoad {
+  JointId joint;
+  SimTK::Vec3 centre{0};              ///< joint centre in Ground [m]
+  SimTK::SpatialVec inGround;          ///< moment about the centre, force; Ground axes
+  SimTK::SpatialVec inDistal;          ///< the same in the distal segment's frame axes
+  SimTK::Vec3 passiveTorque{0};        ///< part of the moment from the passive torque, Ground
+};
+
+class DriverModel {
+ public:
+  const anthropometry::SegmentSet& segments() const { return segments_; }
+  const ReferencePose& referencePose() const { return pose_; }
+  const DriverAttachment& attachment() const { return attachment_; }
+
+  /// The body of a segment.
+  SimTK::MobilizedBodyIndex body(SegmentKind kind, Side side = Side::Centre) const;
+  const std::vector<ActuatedJoint>& actuatedJoints() const { return actuated_; }
+  const ActuatedJoint& actuated(JointKind kind, Side side) const;
+  /// Flexion of an actuated joint [rad] (Stage::Position).
+  double flexion(const SimTK::State& state, JointKind kind, Side side) const;
+
+  /// Number of constraint equations the driver adds.
+  int numConstraintEquations() const { return 8; }
+
+  double totalMass() const;
+  /// Whole-body centre of mass in Ground [m] (Stage::Position).
+  SimTK::Vec3 wholeBodyCom(const SimTK::State& state) const;
+
+  /// Load the driver exerts ON the platform through each foot (left, right), at the sole centre
+  /// (Stage::Acceleration).
+  std::array<PointLoad, 2> footForces(const SimTK::State& state) const;
+  /// Load the driver exerts ON the handlebar through each hand, at the grip (Stage::Acceleration).
+  std::array<PointLoad, 2> handForces(const SimTK::State& state) const;
+  /// Every joint of allJoints(), in that order (Stage::Acceleration).
+  std::vector<JointLoad> jointLoads(const SimTK::State& state) const;
+  /// Torque an actuated joint needs to follow its Motion, flexing positive [N·m]
+  /// (Stage::Acceleration; 0 for a joint without a Motion).
+  double actuatedTorque(const SimTK::State& state, JointKind kind, Side side) const;
+
+  /// Sets the passive joints' postural torques so that, with the actuated joints held and the
+  /// supports at rest, `state`'s pose (normally the reference pose, u = 0) is a static equilibrium:
+  /// the smallest torques (least squares) that, together with the loop reactions, balance the
+  /// applied forces on every unactuated driver mobility. Needs Stage::Position; returns the
+  /// largest residual generalized force [N·m] (0 up to round-off when the balance is possible).
+  double balanceReferencePosture(SimTK::State& state) const;
+
+  const PassiveJointTorques& passiveJoints() const { return *passive_; }
+
+  /// How one anatomical joint is realised in the multibody system.
+  struct JointRealisation {
+    enum class Kind { Mobilizer, ReverseMobilizer, Constraint } kind = Kind::Mobilizer;
+    JointId joint;
+    int proximal = -1, distal = -1;          ///< segment indices
+    SimTK::MobilizedBodyIndex mobilizer;     ///< the body whose mobilizer this joint is
+    SimTK::ConstraintIndex constraint;       ///< Kind::Constraint: the loop closure
+    int passive = -1;                        ///< index in PassiveJointTorques, -1 if actuated
+  };
+  const std::vector<JointRealisation>& jointRealisations() const { return joints_; }
+
+ private:
+  friend DriverModel buildDriver(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubsystem&,
+                                 const anthropometry::SegmentSet&, const DriverPosture&,
+                                 const PassiveJointParameters&, const DriverAttachment&);
+  DriverModel(const SimTK::SimbodyMatterSubsystem& matter, anthropometry::SegmentSet segments)
+      : matter_(&matter), segments_(std::move(segments)) {}
+
+  SimTK::SpatialVec loadOnDistalAtCentre(const SimTK::State& state, const JointRealisation& j,
+                                         const SimTK::Vector_<SimTK::SpatialVec>& reactions,
+                                         const SimTK::Vec3& centre) const;
+  /// The loads the welded segments of `kind` (feet or hands) exert on their support, at `landmark`.
+  std::array<PointLoad, 2> supportLoads(const SimTK::State& state, SegmentKind kind,
+                                        const std::string& landmark) const;
+
+  const SimTK::SimbodyMatterSubsystem* matter_;
+  anthropometry::SegmentSet segments_;
+  ReferencePose pose_;
+  DriverAttachment attachment_;
+  std::vector<SimTK::MobilizedBodyIndex> bodies_;  ///< indexed like segments_.segments
+  std::vector<ActuatedJoint> actuated_;
+  std::vector<JointRealisation> joints_;           ///< in allJoints() order
+  const PassiveJointTorques* passive_ = nullptr;   ///< owned by the force subsystem
+};
+
+/// Adds the driver to `matter` and `forces`: bodies, joints, loop constraints, passive joint
+/// torques and decorative geometry. Throws InputError if the grips are out of reach.
+DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                        const anthropometry::SegmentSet& segments, const DriverPosture& posture,
+                        const PassiveJointParameters& passive, const DriverAttachment& attachment);
+
+}  // namespace ridersim::driver

@@ -1,0 +1,71 @@
+#include "driver/driver_posture.h"
+
+#include "anthropometry/yaml_vec3.h"
+#include "core/units.h"
+
+namespace ridersim::driver {
+
+namespace {
+
+using yaml::Node;
+using yaml::Range;
+
+DriverPosture readPosture(yaml::Document& doc) {
+  const Node root = doc.root();
+  root.onlyKeys({"ankle_dorsiflexion_deg", "knee_flexion_deg", "hip_flexion_deg",
+                 "lumbar_flexion_deg", "neck_flexion_deg", "head_flexion_deg", "elbow_direction"});
+  const Range angle = Range::closed(-90, 150);
+  DriverPosture p;
+  p.ankleDorsiflexion = root.number("ankle_dorsiflexion_deg", Range::closed(-45, 45), units::kDegree);
+  p.kneeFlexion = root.number("knee_flexion_deg", Range::closed(0, 150), units::kDegree);
+  p.hipFlexion = root.number("hip_flexion_deg", angle, units::kDegree);
+  p.lumbarFlexion = root.number("lumbar_flexion_deg", Range::closed(-45, 90), units::kDegree);
+  p.neckFlexion = root.number("neck_flexion_deg", Range::closed(-60, 60), units::kDegree);
+  p.headFlexion = root.number("head_flexion_deg", Range::closed(-60, 60), units::kDegree);
+  p.elbowDirection = yaml::vec3(root, "elbow_direction", Range::any());
+  if (p.elbowDirection.norm() == 0) root.errorAt("elbow_direction", "must not be the zero vector");
+  doc.finish();
+  return p;
+}
+
+PassiveJointParameters readPassive(yaml::Document& doc) {
+  const Node root = doc.root();
+  const std::vector<JointKind> kinds = {JointKind::Ankle, JointKind::Lumbar, JointKind::Neck,
+                                        JointKind::Head, JointKind::Shoulder, JointKind::Wrist};
+  std::vector<std::string> names;
+  for (JointKind k : kinds) names.push_back(jointKindName(k));
+  root.onlyKeys(names);
+  PassiveJointParameters out;
+  for (JointKind k : kinds) {
+    const Node n = root.child(jointKindName(k));
+    n.onlyKeys({"stiffness_Nm_per_rad", "damping_Nms_per_rad"});
+    out[k].stiffness = yaml::vec3(n, "stiffness_Nm_per_rad", Range::nonNegative());
+    out[k].damping = yaml::vec3(n, "damping_Nms_per_rad", Range::nonNegative());
+  }
+  doc.finish();
+  return out;
+}
+
+}  // namespace
+
+DriverPosture loadDriverPosture(const std::string& file) {
+  yaml::Document doc = yaml::Document::load(file);
+  return readPosture(doc);
+}
+
+DriverPosture parseDriverPosture(const std::string& text, const std::string& name) {
+  yaml::Document doc = yaml::Document::parse(text, name);
+  return readPosture(doc);
+}
+
+PassiveJointParameters loadPassiveJoints(const std::string& file) {
+  yaml::Document doc = yaml::Document::load(file);
+  return readPassive(doc);
+}
+
+PassiveJointParameters parsePassiveJoints(const std::string& text, const std::string& name) {
+  yaml::Document doc = yaml::Document::parse(text, name);
+  return readPassive(doc);
+}
+
+}  // namespace ridersim::driver

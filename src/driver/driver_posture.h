@@ -1,0 +1,42 @@
+#pragma once
+// The driver's reference posture (bodies/driver-posture.yaml) and the passive joint parameters
+// (bodies/driver-joints.yaml), in SI units.
+
+#include <map>
+#include <string>
+
+#include "core/simbody.h"
+#include "driver/joint.h"
+
+namespace ridersim::driver {
+
+/// Sagittal joint angles of the reference posture [rad]; flexion and ankle dorsiflexion positive,
+/// 0 = upright anatomical posture. Shoulders and elbows are solved to reach the grips.
+struct DriverPosture {
+  double ankleDorsiflexion = 0;
+  double kneeFlexion = 0;
+  double hipFlexion = 0;
+  double lumbarFlexion = 0;
+  double neckFlexion = 0;   ///< neck relative to torso
+  double headFlexion = 0;   ///< head relative to neck
+  /// Direction the elbows point to, in the stance frame (x forward, y up, z right): the elbow lies
+  /// in the plane through shoulder and grip that contains it.
+  SimTK::Vec3 elbowDirection{-1, -1, 0};
+};
+
+/// Linear torsional spring-damper of one passive joint, per axis of the joint frame.
+struct PassiveJointSpec {
+  SimTK::Vec3 stiffness{0};  ///< [N·m/rad]
+  SimTK::Vec3 damping{0};    ///< [N·m·s/rad]
+};
+
+/// Ankle, lumbar, neck, head, shoulder and wrist (the same for both sides).
+using PassiveJointParameters = std::map<JointKind, PassiveJointSpec>;
+
+/// Readers; each throws InputError listing every problem of the file.
+DriverPosture loadDriverPosture(const std::string& file);
+DriverPosture parseDriverPosture(const std::string& text, const std::string& name);
+PassiveJointParameters loadPassiveJoints(const std::string& file);
+PassiveJointParameters parsePassiveJoints(const std::string& text, const std::string& name);
+
+}  // namespace ridersim::driver
