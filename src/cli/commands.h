@@ -8,5 +8,6 @@ namespace ridersim::cli {
 
 void addDesignCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addScaleCommand(CLI::App& app);
 
 }  // namespace ridersim::cli
