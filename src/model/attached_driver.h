@@ -48,6 +48,9 @@ class AttachedDriver {
   /// Empty for a rigid driver.
   virtual std::vector<JointLoad> jointLoads(const SimTK::State& state) const = 0;            ///< Acceleration
   virtual std::vector<ActuatedJointState> actuatedJoints(const SimTK::State& state) const = 0;  ///< Acceleration
+  /// Makes `state` (the start of a run, realized to Stage::Position) a starting point the driver can
+  /// hold; a segmented driver sets its postural torques so that it starts in static equilibrium.
+  virtual void prepareInitialState(SimTK::State&) const {}
 };
 
 }  // namespace ridersim

@@ -1,16 +1,41 @@
 #include "model/rigid_driver.h"
 
-#include <stdexcept>
+#include "driver/driver_decoration.h"
+#include "driver/reference_pose.h"
+#include "model/segmented_driver.h"
 
 namespace ridersim {
 
-RigidDriver::RigidDriver(const Rig& rig) : body_(rig.lumpedDriver()) {
-  if (!rig.hasLumpedDriver()) throw std::logic_error("RigidDriver needs a Rig with a lumped driver");
+SimTK::MobilizedBody addRigidDriver(Rig& rig, const anthropometry::SegmentSet& segments,
+                                    const driver::DriverPosture& posture) {
+  const driver::DriverAttachment at = vehicleAttachment(rig, segments, posture);
+  const driver::ReferencePose pose =
+      driver::solveReferencePose(segments, posture, {~at.X_PS * at.grips[0], ~at.X_PS * at.grips[1]});
+  // Sum the segments' mass properties about the chassis origin, in the chassis frame.
+  double mass = 0;
+  SimTK::Vec3 firstMoment(0);
+  SimTK::Inertia aboutOrigin(0);
+  for (std::size_t i = 0; i < segments.segments.size(); ++i) {
+    const anthropometry::Segment& seg = segments.segments[i];
+    const SimTK::Transform X_CB = at.X_PS * pose.X_SB[i];
+    const SimTK::Vec3 com = X_CB * seg.com;
+    const SimTK::Inertia central = SimTK::Inertia(seg.inertia).reexpress(~X_CB.R());
+    mass += seg.mass;
+    firstMoment += seg.mass * com;
+    aboutOrigin += central.shiftFromMassCenter(-com, seg.mass);
+  }
+  SimTK::Body::Rigid body(SimTK::MassProperties(mass, firstMoment / mass, SimTK::UnitInertia(aboutOrigin / mass)));
+  for (std::size_t i = 0; i < segments.segments.size(); ++i) {
+    SimTK::Transform X_BD;
+    SimTK::DecorativeEllipsoid look = driver::segmentDecoration(segments.segments[i], X_BD);
+    body.addDecoration(at.X_PS * pose.X_SB[i] * X_BD, look);
+  }
+  return SimTK::MobilizedBody::Weld(rig.updVehicle().updChassis(), SimTK::Transform(), body, SimTK::Transform());
 }
 
-double RigidDriver::mass() const {
-  return body_.getDefaultMassProperties().getMass();
-}
+RigidDriver::RigidDriver(SimTK::MobilizedBody body) : body_(body) {}
+
+double RigidDriver::mass() const { return body_.getDefaultMassProperties().getMass(); }
 
 SimTK::Vec3 RigidDriver::centerOfMass(const SimTK::State& state) const {
   return body_.findMassCenterLocationInGround(state);

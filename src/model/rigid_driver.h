@@ -1,18 +1,25 @@
 #pragma once
 // The driver as one rigid body welded to the chassis (the paper's category A: "the driver as a rigid
-// body fixed to the chassis"): the Rig's lumped driver. Its load on the vehicle is the weld's reaction,
-// reported as the platform force (split equally between the feet, since a rigid lump has no separate
-// feet); the hands carry nothing.
+// body fixed to the chassis"). Its load on the vehicle is the weld's reaction, reported as the
+// platform force (split equally between the feet, since a rigid lump has no separate feet); the
+// hands carry nothing.
 
+#include "anthropometry/segment_set.h"
+#include "driver/driver_posture.h"
 #include "model/attached_driver.h"
 #include "model/rig.h"
 
 namespace ridersim {
 
+/// Welds the driver's segments, in the reference pose on this vehicle (as the segmented driver would
+/// stand), to the chassis as one body with their summed mass properties and their decorations.
+SimTK::MobilizedBody addRigidDriver(Rig& rig, const anthropometry::SegmentSet& segments,
+                                    const driver::DriverPosture& posture);
+
 class RigidDriver final : public AttachedDriver {
  public:
-  /// `rig` must have a lumped driver.
-  explicit RigidDriver(const Rig& rig);
+  /// `body` is welded to the chassis: the Rig's lumped driver or addRigidDriver()'s.
+  explicit RigidDriver(SimTK::MobilizedBody body);
 
   std::string modelName() const override { return "rigid"; }
   double mass() const override;

@@ -1,6 +1,9 @@
 #include "sim/model_builder.h"
 
+#include "anthropometry/scaling.h"
 #include "model/rigid_driver.h"
+#include "model/segmented_driver.h"
+#include "motion/motion_loader.h"
 #include "vehicle/vehicle_loader.h"
 
 namespace ridersim {
@@ -15,11 +18,27 @@ BuiltModel buildModel(const Scenario& scenario) {
   if (scenario.controller.sensors.encoderCountsPerRev)
     m.vehicle.sensors.encoderCountsPerRev = *scenario.controller.sensors.encoderCountsPerRev;
 
+  anthropometry::Subject subject;
+  subject.height = scenario.subject.height;
+  subject.mass = scenario.subject.mass;
+  subject.sex = anthropometry::parseSex(scenario.subject.sex, "subject.sex");
+  subject.table = scenario.subject.table;
+  anthropometry::checkSubject(subject, "subject.height_m", "subject.mass_kg");
+  m.segments = anthropometry::scale(subject);
+  m.warnings.insert(m.warnings.end(), m.segments.warnings.begin(), m.segments.warnings.end());
+  const driver::DriverPosture posture = driver::loadDriverPosture(scenario.driver.postureFile);
+
   RigOptions options;
   options.vehicle.tireSet = m.tireSet;
-  options.lumpedDriver = true;
+  options.lumpedDriver = false;
   m.rig = std::make_unique<Rig>(m.vehicle, options);
-  m.driver = std::make_unique<RigidDriver>(*m.rig);
+  if (scenario.driver.model == DriverSpec::Model::Rigid) {
+    m.driver = std::make_unique<RigidDriver>(addRigidDriver(*m.rig, m.segments, posture));
+  } else {
+    const MotionProfile motion = loadMotionProfile(scenario.driver.motionFile);
+    m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture,
+                                                 driver::loadPassiveJoints(scenario.driver.jointsFile), motion);
+  }
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "anthropometry/segment_set.h"
 #include "core/diagnostics.h"
 #include "model/attached_driver.h"
 #include "model/rig.h"
@@ -16,6 +17,7 @@ namespace ridersim {
 struct BuiltModel {
   VehicleSpec vehicle;               ///< as loaded, SI
   std::string tireSet;               ///< the tire set in use
+  anthropometry::SegmentSet segments;  ///< the subject's driver
   std::unique_ptr<Rig> rig;
   std::unique_ptr<AttachedDriver> driver;
   std::vector<Diagnostic> warnings;  ///< from the files read on the way

@@ -28,6 +28,8 @@ struct DriverSpec {
   enum class Model { Segmented, Rigid };
   Model model = Model::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
   std::string motionFile;          ///< prescribed elbow/hip/knee motion (segmented only)
+  std::string postureFile;         ///< reference posture on the vehicle (bodies/driver-posture.yaml)
+  std::string jointsFile;          ///< passive joint properties (bodies/driver-joints.yaml)
 };
 
 struct VehicleChoice {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/paths.h"
 #include "core/units.h"
 #include "core/yaml_reader.h"
 
@@ -110,8 +111,14 @@ SubjectSpec readSubject(const Node& n) {
 }
 
 DriverSpec readDriver(const Node& n, const std::string& file) {
-  n.onlyKeys({"model", "motion"});
+  n.onlyKeys({"model", "motion", "posture", "joints"});
   DriverSpec d;
+  d.postureFile = n.has("posture") ? resolve(file, n.text("posture")) : dataPath("bodies/driver-posture.yaml");
+  d.jointsFile = n.has("joints") ? resolve(file, n.text("joints")) : dataPath("bodies/driver-joints.yaml");
+  for (const char* key : {"posture", "joints"}) {
+    const std::string& path = std::string(key) == "posture" ? d.postureFile : d.jointsFile;
+    if (n.has(key) && !path.empty() && !fs::exists(path)) n.errorAt(key, fmt::format("no such file '{}'", path));
+  }
   d.model = n.choiceOr("model", "segmented", {"segmented", "rigid"}) == "rigid" ? DriverSpec::Model::Rigid
                                                                                : DriverSpec::Model::Segmented;
   d.motionFile = resolve(file, n.textOr("motion", ""));

@@ -242,7 +242,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const ControllerMemory memory(rig.forces(), sc.setpoint.initialSpeed);
 
   // Design on the linearized model of this driver on this vehicle, in the starting posture.
-  const SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
+  SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
+  m.driver->prepareInitialState(designState);
   const PlanarParameters planar = lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
   const GainChoice gains = chooseGains(sc, planar);
   // The standing platform force the safety detector measures the rise from (no motor torque yet).
@@ -277,6 +278,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   system.addEventReporter(recorder);
 
   SimTK::State state = rig.restingState(sc.setpoint.initialSpeed);
+  m.driver->prepareInitialState(state);
   controller->sample(state);  // the first command, at t = 0
   recorder->record(state);
 

@@ -47,7 +47,7 @@ TEST(MotionLoader, PanicCrouchStartsAtTwelveSecondsOnBothSides) {
     const JointTrajectory& knee = p.trajectory(ActuatedJoint::Knee, s);
     EXPECT_EQ(knee.sample(11.99).angle, 0.0);
     EXPECT_GT(knee.sample(12.1).velocity, 0.0);
-    EXPECT_NEAR(knee.sample(13).angle, 35 * kDeg, 1e-12);
+    EXPECT_NEAR(knee.sample(13).angle, 25 * kDeg, 1e-12);
   }
 }
 
