@@ -111,7 +111,7 @@ sensors:
 
 # Tire model parameters (paper, Table II, eqs. 1-7). Several named sets; `default` picks one.
 tires:
-  default: rubber-adams
+  default: rubber
   sets:
     # Table II exactly as printed. Read literally, its transition speeds (mu_s reached only at 3 m/s
     # of slip) give a slip damping 2*mu_s*Fz*R²/v_mus of about 17 N·m·s/rad, far below the paper's
@@ -147,6 +147,26 @@ tires:
       mu_static: 0.95
       mu_dynamic: 0.75
       v_mu_static_mm_per_s: 100
+      v_mu_dynamic_mm_per_s: 1000
+      rolling_resistance: 0.01
+      standstill_speed_mm_per_s: 100
+    # The default. A rubber tire reaches its friction peak at a longitudinal slip of roughly 5-15 %
+    # (Pacejka, Tire and Vehicle Dynamics, ch. 1): 0.09-0.27 m/s of slip at this vehicle's 1.8 m/s.
+    # 130 mm/s sits in that band and keeps two numerical and control margins (README, "Tire slip and
+    # the paper's gains"): the slip damping 2·1.5·mu_s·F_z·R²/v_mus ~ 520 N·m·s/rad stays 25 % above
+    # the paper's wheel-speed gain (409), and the stiff wheel-slip mode lambda = b/J_wheel ~ 1860 1/s
+    # lets a 3rd-order Runge-Kutta step of 1 ms (stable to h·lambda = 2.51) run with a 35 % margin
+    # for load peaks. With Adams' 100 mm/s the same step sits at h·lambda = 2.4 and a yaw-in-place
+    # slip oscillation grows.
+    rubber:
+      vertical_stiffness_N_per_mm: 206
+      vertical_exponent: 1.1
+      vertical_damping_Ns_per_mm: 2.06
+      lateral_stiffness_N_per_mm: 50
+      cornering_coefficient_N_per_deg: 50
+      mu_static: 0.95
+      mu_dynamic: 0.75
+      v_mu_static_mm_per_s: 130
       v_mu_dynamic_mm_per_s: 1000
       rolling_resistance: 0.01
       standstill_speed_mm_per_s: 100

@@ -31,6 +31,8 @@ BuiltModel buildModel(const Scenario& scenario) {
   RigOptions options;
   options.vehicle.tireSet = m.tireSet;
   options.lumpedDriver = false;
+  options.vehicle.gear = scenario.simulation.gear == "coordinate" ? GearConstraint::CoordinateCoupler
+                                                                   : GearConstraint::Nonholonomic;
   m.rig = std::make_unique<Rig>(m.vehicle, options);
   if (scenario.driver.model == DriverSpec::Model::Rigid) {
     m.driver = std::make_unique<RigidDriver>(addRigidDriver(*m.rig, m.segments, posture));

@@ -75,9 +75,14 @@ struct SafetySpec {
 struct SimulationSpec {
   double duration = 0;                ///< [s]
   std::string integrator = "rk3";     ///< "rk2" | "rk3" | "rkm" (Runge-Kutta-Merson, adaptive)
-  double step = 1e-3;                 ///< fixed step for rk2/rk3, maximum step for rkm [s]
+  /// Fixed step for rk2/rk3 [s]; 0 = automatic: the controller period, divided as needed to keep the
+  /// stiff wheel-slip mode inside the method's stability region (see simulation.cpp).
+  double step = 0;
   double accuracy = 1e-4;             ///< rkm relative accuracy
   double fallPitch = 0;               ///< |pitch| at which the vehicle has fallen [rad]
+  /// Rotor-wheel coupling: "speed" (the paper's eq. 8, u_rotor = N·u_wheel, cheaper) or
+  /// "coordinate" (q_rotor = N·q_wheel, angles exactly in ratio).
+  std::string gear = "speed";
 };
 
 struct SnapshotSpec {

@@ -224,11 +224,13 @@ SafetySpec readSafety(const Node& n) {
 }
 
 SimulationSpec readSimulation(const Node& n, double duration) {
-  n.onlyKeys({"integrator", "step_s", "accuracy", "fall_pitch_deg"});
+  n.onlyKeys({"integrator", "step_s", "accuracy", "fall_pitch_deg", "gear_constraint"});
   SimulationSpec s;
   s.duration = duration;
   s.integrator = n.choiceOr("integrator", "rk3", {"rk2", "rk3", "rkm"});
-  s.step = n.numberOr("step_s", 1e-3, Range::closed(1e-6, 0.01));
+  const bool automatic = !n.has("step_s") || (n.child("step_s").isScalar() && n.child("step_s").asText() == "auto");
+  s.step = automatic ? 0.0 : n.number("step_s", Range::closed(1e-6, 0.01));
+  s.gear = n.choiceOr("gear_constraint", "speed", {"speed", "coordinate"});
   s.accuracy = n.numberOr("accuracy", 1e-4, Range::closed(1e-12, 0.1));
   s.fallPitch = n.numberOr("fall_pitch_deg", 45.0 * units::kDegree, Range::closed(5, 89), units::kDegree);
   return s;

@@ -33,13 +33,41 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-IntegratorSettings integratorFor(const SimulationSpec& sim) {
+/// Rate [1/s] of the stiffest mode an explicit step must resolve: a wheel slipping on the steep
+/// start of the friction curve (slope 1.5·mu_s/v_mus at zero slip for the cubic STEP of the tire
+/// law) against its own spin inertia and the rotor's seen through the gear, at the static load.
+double wheelSlipRate(const Rig& rig, const SimTK::State& s) {
+  const VehicleModel& v = rig.vehicle();
+  const TireSpec& tire = v.tireLaw().spec();
+  double rate = 0;
+  for (Side side : kBothSides) {
+    const TireContact c = v.tire(side).contact(s);
+    const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
+    const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
+    const double slipDamping = 1.5 * tire.muStatic * c.normalForce * Re * Re / tire.vMuStatic;
+    rate = std::max(rate, slipDamping / spinInertia);
+  }
+  return rate;
+}
+
+/// The integrator of the scenario. An automatic step is the controller period divided by the
+/// smallest whole number that keeps h·lambda_slip within 75 % of the method's stability limit on
+/// the negative real axis (RK2: 2.0, RK3: 2.51), leaving room for wheel-load peaks.
+IntegratorSettings integratorFor(const SimulationSpec& sim, double controllerPeriod, double slipRate) {
   IntegratorSettings s;
   if (sim.integrator == "rk2") s.kind = IntegratorKind::RungeKutta2;
   else if (sim.integrator == "rk3") s.kind = IntegratorKind::RungeKutta3;
   else s.kind = IntegratorKind::RungeKuttaMerson;
-  s.fixedStep = s.kind == IntegratorKind::RungeKuttaMerson ? 0.0 : sim.step;
   s.accuracy = sim.accuracy;
+  if (s.kind == IntegratorKind::RungeKuttaMerson) {
+    s.fixedStep = 0.0;
+  } else if (sim.step > 0) {
+    s.fixedStep = sim.step;
+  } else {
+    const double limit = 0.75 * (s.kind == IntegratorKind::RungeKutta2 ? 2.0 : 2.51);
+    const double divisions = std::max(1.0, std::ceil(controllerPeriod * slipRate / limit));
+    s.fixedStep = controllerPeriod / divisions;
+  }
   return s;
 }
 
@@ -95,7 +123,7 @@ double averageDeflection(const Rig& rig, const SimTK::State& s) {
 nlohmann::json summaryOf(const Scenario& sc, const BuiltModel& m, const GainChoice& gains,
                          const PlanarParameters& planar, const Recorder& recorder, const EventLog& log,
                          double staticForce, const RunResult& result, double wall, double controllerWall,
-                         const SimTK::Integrator& integ) {
+                         const SimTK::Integrator& integ, const IntegratorSettings& integration, double slipRate) {
   const RunPeaks& p = recorder.peaks();
   nlohmann::json j;
   j["scenario"] = sc.name;
@@ -161,7 +189,13 @@ nlohmann::json summaryOf(const Scenario& sc, const BuiltModel& m, const GainChoi
   j["performance"] = {{"wall_time_s", wall},
                       {"simulated_s_per_wall_s", wall > 0 ? simulated / wall : 0.0},
                       {"integrator", sc.simulation.integrator},
+                      {"step_s", integration.fixedStep},
+                      {"wheel_slip_rate_1_s", slipRate},
                       {"steps", integ.getNumStepsTaken()},
+                      {"steps_attempted", integ.getNumStepsAttempted()},
+                      {"realizations", integ.getNumRealizations()},
+                      {"projections", integ.getNumProjections()},
+                      {"error_test_failures", integ.getNumErrorTestFailures()},
                       {"breakdown_s", {{"controller_events", controllerWall},
                                        {"recording", recorder.wallTime()},
                                        {"dynamics_and_integration", wall - controllerWall - recorder.wallTime()}}}};
@@ -250,6 +284,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   system.realize(designState, SimTK::Stage::Acceleration);
   const double staticForce = m.driver->contactForces(designState).platformDown();
   const double rollingRadius = m.vehicle.wheel.radius - averageDeflection(rig, designState);
+  const double slipRate = wheelSlipRate(rig, designState);
   // Event handlers change the system's topology: designState is not used past this point.
 
   auto log = std::make_shared<EventLog>();
@@ -282,7 +317,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   controller->sample(state);  // the first command, at t = 0
   recorder->record(state);
 
-  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(system, integratorFor(sc.simulation));
+  const IntegratorSettings integration = integratorFor(sc.simulation, cs.period, slipRate);
+  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(system, integration);
   SimTK::TimeStepper stepper(system, *integ);
   stepper.initialize(state);
   RunResult result;
@@ -321,7 +357,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   else recorder->commit(folder.path());
 
   result.summary = summaryOf(sc, m, gains, planar, *recorder, *log, staticForce, result, secondsSince(wallStart),
-                             controller->wallTime(), *integ);
+                             controller->wallTime(), *integ, integration, slipRate);
   if (result.status == RunStatus::Interrupted) {
     result.summary["partial_outputs"] = true;
   } else {

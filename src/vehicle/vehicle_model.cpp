@@ -1,5 +1,7 @@
 #include "vehicle/vehicle_model.h"
 
+#include "vehicle/gear_coupling.h"
+
 #include <stdexcept>
 
 namespace ridersim {
@@ -91,7 +93,9 @@ void VehicleModel::addWheelsAndDrivetrain(SimTK::SimbodyMatterSubsystem& matter,
     c[2] = 0;
     const std::vector<SimTK::MobilizedBodyIndex> bodies{rotors_[k].getMobilizedBodyIndex(),
                                                         wheels_[k].getMobilizedBodyIndex()};
-    if (options.gear == GearConstraint::CoordinateCoupler)
+    if (options.gear == GearConstraint::Nonholonomic)
+      gears_[k] = GearCoupling(matter, rotors_[k], wheels_[k], gearRatio());
+    else if (options.gear == GearConstraint::CoordinateCoupler)
       gears_[k] = SimTK::Constraint::CoordinateCoupler(
           matter, new SimTK::Function::Linear(c), bodies,
           std::vector<SimTK::MobilizerQIndex>{SimTK::MobilizerQIndex(0), SimTK::MobilizerQIndex(0)});

@@ -36,6 +36,7 @@ namespace ridersim {
 enum class GearConstraint {
   CoordinateCoupler,  ///< holonomic q_rotor - N·q_wheel = 0: the angles stay exactly in ratio
   SpeedCoupler,       ///< nonholonomic u_rotor - N·u_wheel = 0: angles may drift by the integration error
+  Nonholonomic,       ///< the same as our own GearCoupling (vehicle/gear_coupling.h): cheaper per realization
 };
 
 struct VehicleModelOptions {

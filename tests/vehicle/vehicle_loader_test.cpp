@@ -82,8 +82,8 @@ TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
   EXPECT_EQ(s.sensors.encoderCountsPerRev, 0);
   EXPECT_NEAR(paper.standstillSpeed, 0.1, 1e-12);
   // The default set differs only in its transition speeds.
-  EXPECT_EQ(s.defaultTire().name, "rubber-adams");
-  EXPECT_NEAR(s.defaultTire().vMuStatic, 0.1, 1e-12);
+  EXPECT_EQ(s.defaultTire().name, "rubber");
+  EXPECT_NEAR(s.defaultTire().vMuStatic, 0.13, 1e-12);
   EXPECT_NEAR(s.defaultTire().vMuDynamic, 1.0, 1e-12);
 }
 
@@ -118,7 +118,7 @@ TEST(VehicleLoader, BadValuesAreRejectedNamingTheKey) {
       {"vertical_exponent: 1.1", "vertical_exponent: 0", "tires.sets.paper-table-II.vertical_exponent"},
       {"v_mu_dynamic_mm_per_s: 6000", "v_mu_dynamic_mm_per_s: 2000",
        "tires.sets.paper-table-II.v_mu_dynamic_mm_per_s"},
-      {"default: rubber-adams", "default: rubber-adam", "tires.default"},
+      {"default: rubber", "default: rubbr", "tires.default"},
       {"  mass_kg: 67", "  mass_kg: 95", "driver_lumped"},
       {"belt_ratio: 1.18", "belt_ratio: -1.18", "transmission.belt_ratio"},
       {"vertical_exponent: 1.1", "vertical_exponent: -0.5", "tires.sets.paper-table-II.vertical_exponent"},
