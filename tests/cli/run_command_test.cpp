@@ -101,7 +101,7 @@ TEST(RunCommand, ARunIntoAFolderOfAKilledRunReplacesItWhole) {
 TEST(RunCommand, ExitStatusIs1ForAFallAnd2ForBadInput) {
   const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
   const auto fell = runCli("run " + scenario + " --out " + freshFolder("fell") +
-                           " --set 'controller.gains=[-500, -10, -50, -10]'");
+                           " --set 'controller.gains=[-300, -20, -60, -20]'");
   EXPECT_EQ(fell.status, 1) << fell.out;
   EXPECT_NE(fell.out.find("fell"), std::string::npos);
   const auto bad = runCli("run " + scenario + " --out " + freshFolder("bad") + " --set subject.mass_kg=-70");

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/controller_design.h"
 #include "core/paths.h"
 #include "sim/scenario_loader.h"
 #include "sim/simulation.h"
@@ -53,12 +54,32 @@ TEST_F(ScenarioA, CompletesAndWritesEveryOutputWithSummaryLast) {
   EXPECT_EQ(s["gains"]["source"], "design");
 }
 
-// Table IV's lumped body is what the rigid driver + chassis are, so the start-up design gives the
-// paper's gains.
-TEST_F(ScenarioA, DesignsThePapersGainsForTheTableIVDriver) {
-  const double paper[4] = {-6423, -709, -2215, -409};
+// The gains are designed at start-up on the planar model of this subject on this vehicle: the
+// lumped body is the 22 kg chassis plus the 70 kg subject (Table IV's M = 89 kg is for the paper's
+// 67 kg driver), and the gains are what pole placement gives for it.
+TEST_F(ScenarioA, DesignsGainsForThisSubjectOnThisVehicle) {
+  const nlohmann::json& planar = result_->summary["planar_model"];
+  EXPECT_NEAR(planar["M_kg"].get<double>(), 22.0 + 70.0, 1e-9);
+  EXPECT_NEAR(planar["m_kg"].get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(planar["l_m"].get<double>(), 0.71, 0.03);  // a 70 kg driver stands like Table IV's
+  PlanarParameters p;
+  p.bodyMass = planar["M_kg"];
+  p.bodyInertia = planar["J_kgm2"];
+  p.comHeight = planar["l_m"];
+  p.wheelMass = planar["m_kg"];
+  p.wheelInertia = planar["J_r_kgm2"];
+  p.wheelRadius = planar["R_m"];
+  p.gravity = 9.81;
+  const ControllerDesign d = designController(p, paperPoles());
   for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(result_->summary["gains"]["used"][i].get<double>(), paper[i], 0.005 * std::abs(paper[i]));
+    EXPECT_NEAR(result_->summary["gains"]["used"][i].get<double>(), d.gains(i), 1e-6 * std::abs(d.gains(i)));
+  // A slightly heavier driver than the paper's needs slightly different gains of the same signs.
+  const double paper[4] = {-6423, -709, -2215, -409};
+  for (int i = 0; i < 4; ++i) {
+    const double g = result_->summary["gains"]["used"][i].get<double>();
+    EXPECT_LT(g, 0);
+    EXPECT_NEAR(g, paper[i], 0.15 * std::abs(paper[i]));
+  }
 }
 
 TEST_F(ScenarioA, ReachesASteady1Point8MetresPerSecond) {
@@ -115,7 +136,7 @@ TEST_F(ScenarioA, SameScenarioGivesByteIdenticalOutputs) {
 // outputs up to that point are kept.
 TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
   const std::string folder = test::freshFolder("scenario_fell");
-  const RunResult r = runA(folder, {{"controller.gains", "[-500, -10, -50, -10]"}});
+  const RunResult r = runA(folder, {{"controller.gains", "[-300, -20, -60, -20]"}});
   EXPECT_EQ(r.status, RunStatus::Fell);
   EXPECT_LT(r.endTime, 10.0);
   EXPECT_GT(r.endTime, 1.0);  // it stands until the ramp starts
