@@ -1,6 +1,13 @@
 # Paper section VI.C (category C): the set-point is assigned by the driver. The commanded
 # acceleration follows the chassis pitch (beyond a dead band), so leaning forward speeds the vehicle
 # up and leaning back slows it down (Figs. 15-17). The driver leans forward, stands, then leans back.
+#
+# The gain is negative, and must be: once the balance controller has caught a driver who leans
+# forward, the whole vehicle + driver COM is back over the axle, which the chassis achieves by
+# pitching *back* (theta_ss = a/g - (m_D/M)·delta/l for a COM shift delta). Commanding a = -k·theta
+# then accelerates the leaning driver and is a negative feedback, stable for any k. A positive gain
+# closes a positive loop through the acceleration lean a/g and runs away once k > g per radian
+# (0.17 m/s² per degree).
 name: C-driver-setpoint
 description: Driver-assigned set-point from the chassis pitch, lean forward then back (paper Figs. 15-17)
 duration_s: 16
@@ -14,8 +21,8 @@ vehicle:
 
 setpoint:
   driver_lean:
-    gain_m_per_s2_per_deg: 0.5       # commanded acceleration per degree of pitch beyond the dead band
-    dead_band_deg: 0.2
+    gain_m_per_s2_per_deg: -0.25     # commanded acceleration per degree of pitch beyond the dead band
+    dead_band_deg: 0.3               # above the ~0.2° the chassis holds against rolling resistance
     max_speed_m_per_s: 3.0
     max_reverse_speed_m_per_s: 0.5
     max_acceleration_m_per_s2: 1.0

@@ -25,7 +25,7 @@ setpoint:
 controller:
   gains: design
   poles: "-5±1.02i,-10±2.03i"
-  yaw_gain_Nm_per_rad_per_s: 40      # differential wheel torque per yaw-rate error
+  yaw_gain_Nm_per_rad_per_s: 120     # differential wheel torque per yaw-rate error (1.3 % steady error)
 
 outputs:
   rate_Hz: 200

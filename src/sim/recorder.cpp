@@ -136,6 +136,8 @@ void Recorder::record(const SimTK::State& s) const {
         const std::string key = jointKey(l.joint, l.side);
         for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_F" + a + "_N");
         for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_M" + a + "_Nm");
+        for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_ground_F" + a + "_N");
+        for (const char* a : {"x", "y", "z"}) columns.push_back(key + "_ground_M" + a + "_Nm");
       }
       for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
       for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_flexion_deg");
@@ -146,6 +148,8 @@ void Recorder::record(const SimTK::State& s) const {
     for (const JointLoad& l : loads) {
       appendValues(row, l.forceInChild);
       appendValues(row, l.momentInChild);
+      appendValues(row, l.forceInGround);
+      appendValues(row, l.momentInGround);
       const std::string key = jointKey(l.joint, l.side);
       peaks_.maxJointForce[key] = std::max(peaks_.maxJointForce[key], l.forceInChild.norm());
       peaks_.maxJointMoment[key] = std::max(peaks_.maxJointMoment[key], l.momentInChild.norm());

@@ -206,7 +206,7 @@ ControllerSpec readController(const Node& n) {
     n.errorAt("poles", e.diagnostics().front().message);
   }
   c.includeRotorInertia = n.booleanOr("include_rotor_inertia", false);
-  c.yawGain = n.numberOr("yaw_gain_Nm_per_rad_per_s", 40.0, Range::nonNegative());
+  c.yawGain = n.numberOr("yaw_gain_Nm_per_rad_per_s", 120.0, Range::nonNegative());
   if (n.has("sensors")) c.sensors = readSensors(n.child("sensors"));
   return c;
 }

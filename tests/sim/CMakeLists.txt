@@ -1,1 +1,1 @@
-ridersim_add_test(sim_test scenario_loader_test.cpp scenario_run_test.cpp)
+ridersim_add_test(sim_test scenario_loader_test.cpp scenario_run_test.cpp closed_loop_test.cpp)

@@ -79,7 +79,7 @@ TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
   EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
   EXPECT_NEAR(a.simulation.fallPitch, 45 * kDeg, 1e-12);
   EXPECT_DOUBLE_EQ(a.outputs.rate, 200);
-  EXPECT_DOUBLE_EQ(a.controller.yawGain, 40);
+  EXPECT_DOUBLE_EQ(a.controller.yawGain, 120);
 }
 
 TEST(ScenarioLoader, OverridesReplaceValuesBeforeValidation) {

@@ -1,0 +1,195 @@
+// The paper's section VI on the full 3D vehicle + 16-segment driver: scenarios B-E (A is in
+// scenario_run_test.cpp), and the physical consistency of the driver's joint loads.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/paths.h"
+#include "sim/scenario_loader.h"
+#include "sim/simulation.h"
+#include "sim_test_support.h"
+
+namespace ridersim {
+namespace {
+
+using test::CsvTable;
+
+struct ScenarioRun {
+  RunResult result;
+  std::string folder;
+};
+
+/// Runs a shipped scenario without pictures (they are tested elsewhere).
+ScenarioRun runShipped(const std::string& name, std::vector<ScenarioOverride> overrides = {}) {
+  overrides.push_back({"outputs.plots", "false"});
+  overrides.push_back({"outputs.snapshots.times_s", "[]"});
+  const Scenario sc = loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
+  RunOptions options;
+  options.outputFolder = test::freshFolder(name);
+  return {runScenario(sc, options), options.outputFolder};
+}
+
+/// Value of column `y` at the sample nearest to time `t`.
+double at(const CsvTable& table, const std::string& y, double t) {
+  const auto time = table.column("time_s"), values = table.column(y);
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (std::abs(time[i] - t) < std::abs(time[best] - t)) best = i;
+  return values.at(best);
+}
+
+/// Peak-to-peak of column `y` over [t0, t1].
+double peakToPeak(const CsvTable& table, const std::string& y, double t0, double t1) {
+  const auto time = table.column("time_s"), values = table.column(y);
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= t0 && time[i] <= t1) {
+      lo = std::min(lo, values[i]);
+      hi = std::max(hi, values[i]);
+    }
+  return hi - lo;
+}
+
+double maxAbs(const CsvTable& table, const std::string& y, double t0, double t1) {
+  const auto time = table.column("time_s"), values = table.column(y);
+  double m = 0;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= t0 && time[i] <= t1) m = std::max(m, std::abs(values[i]));
+  return m;
+}
+
+// B (Figs. 11-14): the driver's rhythmic knee bend shows in the platform force and the wheel torque,
+// the vehicle stays balanced, the detector stays quiet, and the symmetric movement loads the left
+// and right joints equally.
+TEST(ClosedLoop, ScenarioBMovingDriverChangesPlatformForceAndWheelTorque) {
+  const ScenarioRun b = runShipped("B-setpoint-moving-driver");
+  ASSERT_EQ(b.result.status, RunStatus::Complete) << b.result.message;
+  EXPECT_FALSE(b.result.summary["safety"]["triggered"].get<bool>());
+  const CsvTable t(b.folder + "/timeseries.csv");
+  const double forceMoving = peakToPeak(t, "platform_force_down_N", 3, 9);
+  const double forceStill = peakToPeak(t, "platform_force_down_N", 10.5, 12);
+  EXPECT_GT(forceMoving, 20.0);
+  EXPECT_GT(forceMoving, 5 * forceStill);
+  EXPECT_GT(peakToPeak(t, "wheel_torque_left_Nm", 3, 9), 4 * peakToPeak(t, "wheel_torque_left_Nm", 10.5, 12));
+  EXPECT_GT(peakToPeak(t, "driver_com_y_m", 3, 9), 0.03);  // Fig. 12: the COM moves
+  EXPECT_LT(maxAbs(t, "pitch_deg", 0, 12), 15.0);
+  EXPECT_NEAR(at(t, "speed_m_s", 11.5), 1.8, 0.02 * 1.8);
+
+  const CsvTable loads(b.folder + "/joint_loads.csv");
+  const double weight = 70 * 9.81;
+  for (const char* joint : {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"})
+    for (const char* axis : {"x", "y", "z"}) {
+      const auto left = loads.column(std::string(joint) + "_left_ground_F" + axis + "_N");
+      const auto right = loads.column(std::string(joint) + "_right_ground_F" + axis + "_N");
+      const double mirror = std::string(axis) == "z" ? -1.0 : 1.0;  // z points right
+      for (std::size_t i = 0; i < left.size(); ++i)
+        ASSERT_NEAR(left[i], mirror * right[i], 1e-4 * weight) << joint << " " << axis << " row " << i;
+    }
+}
+
+// The driver's loads at rest (the first 0.4 s of B, before the ramp): feet + hands carry the weight;
+// the head joint carries the head, the neck joint head + neck.
+TEST(ClosedLoop, JointLoadsAtRestCarryTheSegmentsAbove) {
+  const ScenarioRun b = runShipped("B-setpoint-moving-driver", {{"duration_s", "0.4"}});
+  ASSERT_EQ(b.result.status, RunStatus::Complete);
+  const CsvTable t(b.folder + "/timeseries.csv"), loads(b.folder + "/joint_loads.csv");
+  const double g = 9.81, mass = 70;
+  const double head = 0.081 * 0.7 * mass, neck = 0.081 * 0.3 * mass;  // Winter head + neck, 70/30 split
+  for (double time : {0.1, 0.3}) {
+    const double supports = at(t, "foot_force_left_y_N", time) + at(t, "foot_force_right_y_N", time) +
+                            at(t, "hand_force_left_y_N", time) + at(t, "hand_force_right_y_N", time);
+    EXPECT_NEAR(supports, -mass * g, 1e-3 * mass * g) << time;
+    EXPECT_NEAR(at(loads, "head_ground_Fy_N", time), head * g, 1e-3 * head * g);
+    EXPECT_NEAR(at(loads, "neck_ground_Fy_N", time), (head + neck) * g, 1e-3 * (head + neck) * g);
+    EXPECT_NEAR(at(loads, "head_ground_Fx_N", time), 0.0, 1e-3 * head * g);
+  }
+}
+
+// Newton for the whole driver while it moves: the forces on the vehicle equal m·(g - a_com), with
+// a_com from the recorded COM by central differences.
+TEST(ClosedLoop, FeetAndHandsBalanceTheDriversWeightAndInertia) {
+  const ScenarioRun b = runShipped("B-setpoint-moving-driver", {{"duration_s", "6"}});
+  const CsvTable t(b.folder + "/timeseries.csv");
+  const auto time = t.column("time_s"), comY = t.column("driver_com_y_m"), comX = t.column("driver_com_x_m");
+  const double mass = 70, g = 9.81;
+  double worst = 0;
+  for (std::size_t i = 400; i + 1 < time.size(); i += 7) {  // t >= 2 s: moving and riding
+    const double h = time[i + 1] - time[i];
+    const double ay = (comY[i + 1] - 2 * comY[i] + comY[i - 1]) / (h * h);
+    const double ax = (comX[i + 1] - 2 * comX[i] + comX[i - 1]) / (h * h);
+    const double fy = t.column("foot_force_left_y_N")[i] + t.column("foot_force_right_y_N")[i] +
+                      t.column("hand_force_left_y_N")[i] + t.column("hand_force_right_y_N")[i];
+    const double fx = t.column("foot_force_left_x_N")[i] + t.column("foot_force_right_x_N")[i] +
+                      t.column("hand_force_left_x_N")[i] + t.column("hand_force_right_x_N")[i];
+    worst = std::max({worst, std::abs(fy - mass * (-g - ay)), std::abs(fx + mass * ax)});
+  }
+  EXPECT_LT(worst, 0.01 * mass * g);
+}
+
+// C (Figs. 15-17): leaning forward accelerates the vehicle, leaning back slows it.
+TEST(ClosedLoop, ScenarioCLeaningForwardAcceleratesAndLeaningBackSlows) {
+  const ScenarioRun c = runShipped("C-driver-setpoint");
+  ASSERT_EQ(c.result.status, RunStatus::Complete) << c.result.message;
+  EXPECT_FALSE(c.result.summary["safety"]["triggered"].get<bool>());
+  const CsvTable t(c.folder + "/timeseries.csv");
+  EXPECT_NEAR(at(t, "speed_m_s", 1.0), 0.0, 0.01);
+  EXPECT_GT(at(t, "speed_m_s", 7.5), 0.5);                                  // forward lean, 1 - 7.5 s
+  EXPECT_LT(at(t, "speed_m_s", 14.5), at(t, "speed_m_s", 8.5) - 0.4);       // back lean, 9 - 14.5 s
+  EXPECT_NEAR(at(t, "speed_m_s", 16.0), at(t, "speed_m_s", 15.0), 0.05);    // upright again: holds
+  EXPECT_LT(maxAbs(t, "pitch_deg", 0, 16), 10.0);
+}
+
+// D (Figs. 18-21): the panic crouch at 12 s raises the platform force past 150 N; the detector
+// fires at the crossing, the vehicle brakes to a stop and |pitch| stays below 20°.
+TEST(ClosedLoop, ScenarioDPanicCrouchTripsTheDetectorWhichBrakesToAStop) {
+  const ScenarioRun d = runShipped("D-panic-crouch-safety");
+  ASSERT_EQ(d.result.status, RunStatus::Complete) << d.result.message;
+  const nlohmann::json& s = d.result.summary["safety"];
+  ASSERT_TRUE(s["triggered"].get<bool>());
+  EXPECT_EQ(s["trigger_event"], "safety_trigger_platform_force");
+  const double trigger = s["trigger_time_s"].get<double>();
+  EXPECT_GT(trigger, 12.0);
+  EXPECT_LT(trigger, 12.4);
+  EXPECT_NEAR(s["trigger_value"].get<double>(), 150.0, 0.5);  // localised at the crossing
+
+  const CsvTable t(d.folder + "/timeseries.csv");
+  const auto time = t.column("time_s"), rise = t.column("platform_force_rise_N"), mode = t.column("mode");
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < trigger - 1e-9) {
+      EXPECT_LT(rise[i], 150.0) << "t = " << time[i];
+      EXPECT_EQ(mode[i], 0.0) << "t = " << time[i];
+    } else if (time[i] > trigger + 0.005) {
+      EXPECT_NE(mode[i], 0.0) << "t = " << time[i];
+    }
+  }
+  EXPECT_TRUE(s["stopped"].get<bool>());
+  EXPECT_LT(std::abs(at(t, "speed_m_s", 17.9)), 0.05);
+  EXPECT_LT(s["max_abs_pitch_while_braking_deg"].get<double>(), 20.0);
+  EXPECT_LT(maxAbs(t, "pitch_deg", trigger, 18.0), 20.0);
+  // From 1.8 m/s at 1 m/s²: 1.62 m of braking reference; the vehicle follows it with a lag.
+  EXPECT_NEAR(s["stopping_distance_m"].get<double>(), 1.8 * 1.8 / 2, 0.25);
+  EXPECT_LT(at(t, "driver_com_y_m", 13.0), at(t, "driver_com_y_m", 11.5) - 0.05);  // Fig. 20: crouched
+}
+
+// E: the vehicle turns at the commanded yaw rate and stays balanced.
+TEST(ClosedLoop, ScenarioETurnsAtTheCommandedYawRate) {
+  const ScenarioRun e = runShipped("E-turn");
+  ASSERT_EQ(e.result.status, RunStatus::Complete) << e.result.message;
+  EXPECT_FALSE(e.result.summary["safety"]["triggered"].get<bool>());
+  const CsvTable t(e.folder + "/timeseries.csv");
+  for (double time = 6.0; time <= 8.5; time += 0.5) {
+    EXPECT_NEAR(at(t, "yaw_rate_deg_s", time), 30.0, 0.03 * 30.0) << time;
+    EXPECT_NEAR(at(t, "speed_m_s", time), 1.5, 0.02 * 1.5) << time;
+  }
+  // The heading turned by about the integral of the command (30°/s for 5 s incl. ramps).
+  EXPECT_NEAR(at(t, "yaw_deg", 11.9), 150.0, 0.06 * 150.0);
+  EXPECT_LT(maxAbs(t, "roll_deg", 4, 12), 2.0);
+  EXPECT_LT(maxAbs(t, "pitch_deg", 4, 12), 5.0);
+}
+
+}  // namespace
+}  // namespace ridersim
