@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # ridersim set-up: install the Debian packages it needs, build it (Release), then
-#   ./setup.sh run [SCENARIO] -- run the main job (the default scenario)
-#   ./setup.sh test           -- run the whole test suite
+#   ./setup.sh run [SCENARIO] [run options]  -- run the main job (default: scenario D, the panic crouch)
+#   ./setup.sh test                          -- run everything CI runs: the loaders' fuzzers (briefly),
+#                                               the test suite under ASan + UBSan, then the test suite
+#                                               in Release
 # Safe to run again: it installs only what is missing and rebuilds only what changed.
+# FUZZ_SECONDS (default 30) sets how long each loader is fuzzed.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -10,7 +13,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libsimbody-dev libeigen3-dev libyaml-cpp-dev libosmesa6-dev libpng-dev
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  gnuplot-nox
+  gnuplot-nox clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -35,17 +38,30 @@ build() {
   cmake --build --preset release
 }
 
+stage() { printf '\n=== %s\n' "$*"; }
+
 mode="${1:-run}"
 case "$mode" in
   run)
     install_missing
     build
     shift || true
-    ./build/release/src/cli/ridersim design "$@"
+    scenario="scenarios/D-panic-crouch-safety.yaml"
+    if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then scenario="$1"; shift; fi
+    ./build/release/src/cli/ridersim run "$scenario" "$@"
     ;;
   test)
     install_missing
     build
+    stage "fuzzing every file loader (${FUZZ_SECONDS:-30} s each)"
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz
+    FUZZ_SECONDS="${FUZZ_SECONDS:-30}" tests/fuzz/run.sh build/fuzz
+    stage "test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
+    cmake --preset sanitize >/dev/null
+    cmake --build --preset sanitize
+    ctest --preset sanitize
+    stage "test suite (Release)"
     ctest --preset release
     ;;
   *)

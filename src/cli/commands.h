@@ -9,5 +9,6 @@ namespace ridersim::cli {
 void addDesignCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addScaleCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -1,0 +1,75 @@
+// ridersim bench: runs scenarios without pictures and prints simulated seconds per wall-clock second
+// with a breakdown, so that the simulator's speed can be tracked. Not a test: it prints figures.
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "core/paths.h"
+#include "sim/scenario_loader.h"
+#include "sim/simulation.h"
+
+namespace ridersim::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenarios;
+  int repeat = 1;
+  std::string out = "out/bench";
+};
+
+std::vector<std::string> shippedScenarios() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dataPath("scenarios")))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Print simulated seconds per wall second of each scenario");
+  cmd->add_option("scenarios", options->scenarios, "Scenario files (default: every shipped scenario)");
+  cmd->add_option("--repeat", options->repeat, "Runs per scenario; the fastest is reported")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  cmd->add_option("--out", options->out, "Folder for the runs' outputs")->capture_default_str();
+  cmd->callback([options] {
+    const std::vector<std::string> files = options->scenarios.empty() ? shippedScenarios() : options->scenarios;
+    std::cout << fmt::format("{:<26} {:>7} {:>9} {:>9} | wall s: {:>9} {:>10} {:>9} {:>8} {:>8}\n", "scenario",
+                             "sim s", "sim/wall", "steps", "total", "dynamics", "control", "record", "status");
+    for (const std::string& file : files) {
+      const Scenario sc =
+          loadScenario(file, {{"outputs.plots", "false"}, {"outputs.snapshots.times_s", "[]"}}).scenario;
+      RunResult best;
+      double bestSpeed = -1;
+      for (int k = 0; k < options->repeat; ++k) {
+        RunOptions run;
+        run.outputFolder = (std::filesystem::path(options->out) / sc.name).string();
+        RunResult r = runScenario(sc, run);
+        const double speed = r.summary["performance"]["simulated_s_per_wall_s"].get<double>();
+        if (speed > bestSpeed) {
+          bestSpeed = speed;
+          best = std::move(r);
+        }
+      }
+      const auto& p = best.summary["performance"];
+      const auto& b = p["breakdown_s"];
+      std::cout << fmt::format("{:<26} {:>7.2f} {:>9.2f} {:>9} | {:>16.2f} {:>10.2f} {:>9.3f} {:>8.3f} {:>8}\n",
+                               sc.name, best.endTime, bestSpeed, p["steps"].get<long long>(),
+                               p["wall_time_s"].get<double>(), b["dynamics_and_integration"].get<double>(),
+                               b["controller_events"].get<double>(), b["recording"].get<double>(),
+                               statusName(best.status));
+    }
+    std::cout << "dynamics = integration with the safety witnesses and the model's forces; control = the 1 kHz\n"
+                 "controller samples; record = the 200 Hz recorder. One core, Release build.\n";
+  });
+}
+
+}  // namespace ridersim::cli
