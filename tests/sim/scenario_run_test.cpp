@@ -132,6 +132,29 @@ TEST_F(ScenarioA, SameScenarioGivesByteIdenticalOutputs) {
     EXPECT_EQ(readAll(folder_ + "/" + f), readAll(again + "/" + f)) << f;
 }
 
+// Imperfect sensors (encoder quantisation, IMU noise and bias from a seed): the vehicle still rides,
+// a run is reproducible with its seed, and another seed gives another run.
+TEST(ScenarioRun, NoisySensorsAreReproducibleFromTheirSeed) {
+  const std::vector<ScenarioOverride> noisy{{"duration_s", "4"},
+                                            {"controller.sensors.encoder_counts_per_rev", "4096"},
+                                            {"controller.sensors.imu_pitch_noise_deg", "0.05"},
+                                            {"controller.sensors.imu_rate_noise_deg_per_s", "0.3"},
+                                            {"controller.sensors.imu_pitch_bias_deg", "0.1"},
+                                            {"controller.sensors.seed", "7"}};
+  std::vector<ScenarioOverride> otherSeed = noisy;
+  otherSeed.back().value = "8";
+  const std::string a = test::freshFolder("noise_a"), b = test::freshFolder("noise_b"),
+                    c = test::freshFolder("noise_c");
+  ASSERT_EQ(runA(a, noisy).status, RunStatus::Complete);
+  ASSERT_EQ(runA(b, noisy).status, RunStatus::Complete);
+  ASSERT_EQ(runA(c, otherSeed).status, RunStatus::Complete);
+  EXPECT_EQ(readAll(a + "/timeseries.csv"), readAll(b + "/timeseries.csv"));
+  EXPECT_NE(readAll(a + "/timeseries.csv"), readAll(c + "/timeseries.csv"));
+  const CsvTable t(a + "/timeseries.csv");
+  const auto speed = t.column("speed_m_s");
+  EXPECT_NEAR(speed.back(), 1.8, 0.1);
+}
+
 // A too-weak controller lets the vehicle fall: the run ends with status "fell" and its time, and the
 // outputs up to that point are kept.
 TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
