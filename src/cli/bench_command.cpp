@@ -2,6 +2,7 @@
 // with a breakdown, so that the simulator's speed can be tracked. Not a test: it prints figures.
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +10,10 @@
 
 #include "cli/commands.h"
 #include "core/paths.h"
+#include "render/camera.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+#include "sim/model_builder.h"
 #include "sim/scenario_loader.h"
 #include "sim/simulation.h"
 
@@ -28,6 +33,29 @@ std::vector<std::string> shippedScenarios() {
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;
+}
+
+/// Wall time [s] to render one 1280×720 snapshot of `scenario`'s model and to write it as PNG (the
+/// fastest of a few frames, after the first one, which compiles Mesa's shaders).
+std::pair<double, double> snapshotTime(const Scenario& scenario, const std::string& folder) {
+  BuiltModel model = buildModel(scenario);
+  const SimTK::State state = model.rig->restingState(0);
+  model.rig->system().realize(state, SimTK::Stage::Position);
+  render::Renderer renderer(1280, 720);
+  const SimTK::Vec3 target = model.rig->vehicle().chassis().getBodyOriginLocation(state) + SimTK::Vec3(0, 0.6, 0);
+  double renderBest = 1e300, writeBest = 1e300;
+  std::filesystem::create_directories(folder);
+  for (int k = 0; k < 4; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::Image image = renderer.render(model.rig->system(), state, render::cameraForView("three-quarter", target));
+    const auto t1 = std::chrono::steady_clock::now();
+    render::writePng(image, (std::filesystem::path(folder) / "bench-snapshot.png").string());
+    const auto t2 = std::chrono::steady_clock::now();
+    if (k == 0) continue;
+    renderBest = std::min(renderBest, std::chrono::duration<double>(t1 - t0).count());
+    writeBest = std::min(writeBest, std::chrono::duration<double>(t2 - t1).count());
+  }
+  return {renderBest, writeBest};
 }
 
 }  // namespace
@@ -69,6 +97,10 @@ void addBenchCommand(CLI::App& app) {
     }
     std::cout << "dynamics = integration with the safety witnesses and the model's forces; control = the 1 kHz\n"
                  "controller samples; record = the 200 Hz recorder. One core, Release build.\n";
+    const Scenario first = loadScenario(files.front()).scenario;
+    const auto [render, write] = snapshotTime(first, options->out);
+    std::cout << fmt::format("snapshot 1280x720 of {}: {:.0f} ms to render, {:.0f} ms to write the PNG\n", first.name,
+                             1e3 * render, 1e3 * write);
   });
 }
 
