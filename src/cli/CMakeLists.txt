@@ -1,3 +1,3 @@
-add_executable(ridersim_cli main.cpp design_command.cpp run_command.cpp scale_command.cpp)
+add_executable(ridersim_cli main.cpp design_command.cpp run_command.cpp render_command.cpp scale_command.cpp)
 set_target_properties(ridersim_cli PROPERTIES OUTPUT_NAME ridersim)
 target_link_libraries(ridersim_cli PRIVATE ridersim CLI11::CLI11)

@@ -8,6 +8,7 @@ namespace ridersim::cli {
 
 void addDesignCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 void addScaleCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

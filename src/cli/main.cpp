@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ridersim::cli::addDesignCommand(app);
   ridersim::cli::addScaleCommand(app);
   ridersim::cli::addRunCommand(app);
+  ridersim::cli::addRenderCommand(app);
 
   try {
     app.parse(argc, argv);

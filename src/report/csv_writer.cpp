@@ -6,16 +6,16 @@
 
 namespace ridersim {
 
-std::string formatNumber(double value) {
+std::string formatNumber(double value, int significantDigits) {
   if (std::isnan(value)) return "nan";
   if (value == 0) return "0";  // also folds -0 into 0, so signs of zero never differ between runs
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  std::snprintf(buffer, sizeof buffer, "%.*g", significantDigits, value);
   return buffer;
 }
 
-CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
-    : file_(path), columns_(std::move(columns)) {
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns, int significantDigits)
+    : file_(path), columns_(std::move(columns)), digits_(significantDigits) {
   std::ostream& out = file_.stream();
   for (std::size_t i = 0; i < columns_.size(); ++i) out << (i ? "," : "") << columns_[i];
   out << '\n';
@@ -26,7 +26,7 @@ void CsvWriter::row(const std::vector<double>& values) {
     throw std::logic_error("CSV row of " + std::to_string(values.size()) + " values for " +
                            std::to_string(columns_.size()) + " columns in " + path());
   std::ostream& out = file_.stream();
-  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << formatNumber(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << formatNumber(values[i], digits_);
   out << '\n';
   ++rows_;
 }

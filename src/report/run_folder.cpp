@@ -17,18 +17,26 @@ const std::vector<std::string>& RunFolder::outputNames() {
   return names;
 }
 
-RunFolder::RunFolder(std::string path) : path_(std::move(path)) {
+void createWritableFolder(const std::string& path, const std::string& key) {
   std::error_code ec;
-  fs::create_directories(path_, ec);
-  if (ec || !fs::is_directory(path_))
-    throw InputError("--out", "cannot create the output folder '" + path_ + "': " + ec.message());
-  // Probe: the folder must be writable before a long simulation starts.
-  const std::string probe = file(".ridersim-write-test");
-  {
+  fs::create_directories(path, ec);
+  if (ec || !fs::is_directory(path))
+    throw InputError(key, "cannot create the output folder '" + path + "': " +
+                              (ec ? ec.message() : std::string("a file of that name is in the way")));
+  // Probe: the folder must be writable before any long work starts.
+  const std::string probe = (fs::path(path) / ".ridersim-write-test").string();
+  try {
     OutputFile test(probe);
     test.commit();
+  } catch (const InputError& e) {
+    throw InputError(key, e.diagnostics().front().message);
   }
   fs::remove(probe, ec);
+}
+
+RunFolder::RunFolder(std::string path) : path_(std::move(path)) {
+  createWritableFolder(path_, "--out");
+  std::error_code ec;
   // Remove the previous run, summary first so that a half-cleaned folder never looks complete.
   for (const std::string& name : outputNames()) {
     fs::remove(file(name), ec);

@@ -8,6 +8,10 @@
 
 namespace ridersim {
 
+/// Creates `path` (and parents) and checks that a file can be written in it. Throws InputError naming
+/// `key` and the folder if either fails.
+void createWritableFolder(const std::string& path, const std::string& key);
+
 class RunFolder {
  public:
   /// Creates `path` (and parents) and removes a previous run's outputs from it. Throws InputError

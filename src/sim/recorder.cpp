@@ -173,13 +173,14 @@ void Recorder::record(const SimTK::State& s) const {
   for (const ActuatedJointState& j : actuated) angles.push_back(j.angle * kDeg);
   angles_.rows.push_back(angles);
 
-  // The configuration, for snapshots now and `ridersim render` later (states.csv: time and q).
+  // The configuration, for snapshots now and `ridersim render` later (states.csv: time and q, with
+  // every digit, so that a replay draws exactly what the run's own snapshots drew).
   const SimTK::Vector& q = s.getQ();
   if (!states_) {
     std::vector<std::string> columns{"time_s"};
     for (int i = 0; i < q.size(); ++i) columns.push_back("q" + std::to_string(i));
     const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
-    states_ = std::make_unique<CsvWriter>(folder + "/states.csv", columns);
+    states_ = std::make_unique<CsvWriter>(folder + "/states.csv", columns, kExactDigits);
   }
   std::vector<double> stateRow{s.getTime()};
   for (int i = 0; i < q.size(); ++i) stateRow.push_back(q[i]);

@@ -88,7 +88,7 @@ struct SimulationSpec {
 struct SnapshotSpec {
   std::vector<double> times;         ///< [s]
   double every = 0;                  ///< also one every `every` seconds; 0 = none
-  std::vector<std::string> views;    ///< camera views
+  std::vector<std::string> views{"three-quarter"};  ///< camera views, at least one
   int width = 1280, height = 720;    ///< [px]
 };
 
@@ -98,10 +98,19 @@ struct OutputSpec {
   SnapshotSpec snapshots;
 };
 
+/// One `--set key=value` override: a dotted key path into the scenario file and a YAML value.
+struct ScenarioOverride {
+  std::string key;
+  std::string value;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string sourceFile;
+  /// The overrides applied on top of the file, in order (a run records them, so that its model can
+  /// be rebuilt later, see sim/replay.h).
+  std::vector<ScenarioOverride> overrides;
   SubjectSpec subject;
   DriverSpec driver;
   VehicleChoice vehicle;

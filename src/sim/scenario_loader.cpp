@@ -253,10 +253,10 @@ OutputSpec readOutputs(const Node& n, double duration) {
     o.snapshots.every = s.numberOr("every_s", 0.0, Range::nonNegative());
     if (s.has("views")) {
       const Node views = s.child("views");
+      o.snapshots.views.clear();
       for (std::size_t i = 0; i < views.size(); ++i) o.snapshots.views.push_back(views.element(i).asText());
-      if (!views.isSequence()) views.error("expected a list of view names, e.g. [side, three-quarter]");
-    } else {
-      o.snapshots.views = {"three-quarter"};
+      if (!views.isSequence() || o.snapshots.views.empty())
+        views.error("expected a list of view names, e.g. [side, three-quarter]");
     }
     o.snapshots.width = s.has("width_px") ? static_cast<int>(s.integer("width_px", Range::closed(16, 7680))) : 1280;
     o.snapshots.height = s.has("height_px") ? static_cast<int>(s.integer("height_px", Range::closed(16, 4320))) : 720;
@@ -272,6 +272,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.sourceFile = doc.file();
+  s.overrides = overrides;
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
   s.description = root.textOr("description", "");
   const double duration = root.number("duration_s", Range::closed(0.001, 3600));

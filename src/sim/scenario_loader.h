@@ -14,12 +14,6 @@ struct LoadedScenario {
   std::vector<Diagnostic> warnings;
 };
 
-/// One `--set key=value` override: a dotted key path into the scenario file and a YAML value.
-struct ScenarioOverride {
-  std::string key;
-  std::string value;
-};
-
 /// Parses "key=value"; throws InputError naming `--set` if there is no '=' or no key.
 ScenarioOverride parseOverride(const std::string& text);
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -114,6 +115,14 @@ GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar) {
   return g;
 }
 
+/// The scenario file as summary.json records it: absolute, so that `ridersim render` finds it from
+/// any working folder. A scenario parsed from text has no file and keeps its name.
+std::string scenarioFileForSummary(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return file;
+  return std::filesystem::absolute(file, ec).lexically_normal().string();
+}
+
 double averageDeflection(const Rig& rig, const SimTK::State& s) {
   double d = 0;
   for (Side side : kBothSides) d += 0.5 * rig.vehicle().tire(side).contact(s).deflection;
@@ -128,7 +137,10 @@ nlohmann::json summaryOf(const Scenario& sc, const BuiltModel& m, const GainChoi
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["description"] = sc.description;
-  j["scenario_file"] = sc.sourceFile;
+  j["scenario_file"] = scenarioFileForSummary(sc.sourceFile);
+  nlohmann::json overrides = nlohmann::json::array();
+  for (const ScenarioOverride& o : sc.overrides) overrides.push_back(o.key + "=" + o.value);
+  j["overrides"] = overrides;
   j["status"] = statusName(result.status);
   j["message"] = result.message;
   j["end_time_s"] = result.endTime;
@@ -234,9 +246,8 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const Recorder&
       if (!trigger) trigger = e.time;
     }
   const SnapshotSpec& snap = sc.outputs.snapshots;
-  std::vector<std::string> views = snap.views.empty() ? std::vector<std::string>{"three-quarter"} : snap.views;
   const std::vector<SnapshotRequest> requests =
-      snapshotRequests(snap.times, snap.every, recorder.last().time, views, eventTimes);
+      snapshotRequests(snap.times, snap.every, recorder.last().time, snap.views, eventTimes);
   report::HtmlReport page;
   page.title = "ridersim: " + sc.name;
   for (const std::string& f : takeSnapshots(rig, recorder.configurations(), requests, snap.width, snap.height,

@@ -7,9 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
-#include "render/camera.h"
 #include "render/png_io.h"
-#include "render/renderer.h"
 
 namespace ridersim {
 
@@ -47,29 +45,47 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
   return out;
 }
 
-std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<std::pair<double, SimTK::Vector>>& configurations,
+const RecordedConfiguration& nearestConfiguration(const std::vector<RecordedConfiguration>& configurations,
+                                                  double time) {
+  return *std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
+    return std::abs(a.first - time) < std::abs(b.first - time);
+  });
+}
+
+render::CameraSpec snapshotCamera(const Rig& rig, const SimTK::State& state, const std::string& view) {
+  const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
+  const SimTK::Vec3 target = chassis.getBodyOriginLocation(state) + SimTK::Vec3(0, kTargetAboveAxle, 0);
+  render::ViewOptions options;
+  options.distance = kCameraDistance;
+  options.heading = render::headingOf(chassis.getBodyRotation(state));
+  return render::cameraForView(view, target, options);
+}
+
+render::Image renderConfiguration(render::Renderer& renderer, const Rig& rig, const RecordedConfiguration& configuration,
+                                  const std::string& view, SimTK::State& state) {
+  const SimTK::MultibodySystem& system = rig.system();
+  state.setTime(configuration.first);
+  state.updQ() = configuration.second;
+  system.realize(state, SimTK::Stage::Position);
+  return renderer.render(system, state, snapshotCamera(rig, state, view));
+}
+
+std::string snapshotFileName(const SnapshotRequest& request) {
+  return fmt::format("{}-t{:.2f}.png", request.view, request.time);
+}
+
+std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder) {
   std::vector<std::string> files;
   if (requests.empty() || configurations.empty()) return files;
   std::filesystem::create_directories(std::filesystem::path(folder) / "snapshots");
   render::Renderer renderer(width, height);
-  const SimTK::MultibodySystem& system = rig.system();
-  SimTK::State state = system.getDefaultState();
+  SimTK::State state = rig.system().getDefaultState();
   for (const SnapshotRequest& r : requests) {
-    const auto it = std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
-      return std::abs(a.first - r.time) < std::abs(b.first - r.time);
-    });
-    state.setTime(it->first);
-    state.updQ() = it->second;
-    system.realize(state, SimTK::Stage::Position);
-    const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
-    const SimTK::Vec3 target = chassis.getBodyOriginLocation(state) + SimTK::Vec3(0, kTargetAboveAxle, 0);
-    render::ViewOptions options;
-    options.distance = kCameraDistance;
-    options.heading = render::headingOf(chassis.getBodyRotation(state));
-    const render::Image image = renderer.render(system, state, render::cameraForView(r.view, target, options));
-    const std::string name = fmt::format("snapshots/{}-t{:.2f}.png", r.view, r.time);
+    const render::Image image =
+        renderConfiguration(renderer, rig, nearestConfiguration(configurations, r.time), r.view, state);
+    const std::string name = "snapshots/" + snapshotFileName(r);
     render::writePng(image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);
   }

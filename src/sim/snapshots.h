@@ -7,6 +7,9 @@
 
 #include "core/simbody.h"
 #include "model/rig.h"
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/renderer.h"
 
 namespace ridersim {
 
@@ -24,9 +27,29 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
                                               const std::vector<std::string>& views,
                                               const std::vector<double>& extraTimes);
 
+/// A configuration of a run: its time [s] and its generalized coordinates q (the Rig's layout).
+using RecordedConfiguration = std::pair<double, SimTK::Vector>;
+
+/// The configuration in `configurations` (not empty) whose time is nearest to `time` [s].
+const RecordedConfiguration& nearestConfiguration(const std::vector<RecordedConfiguration>& configurations,
+                                                  double time);
+
+/// The camera of a snapshot in `state` (realized to Stage::Position): view `view` aimed above the
+/// chassis origin and, for "follow", turning with the chassis' heading. Throws InputError for an
+/// unknown view.
+render::CameraSpec snapshotCamera(const Rig& rig, const SimTK::State& state, const std::string& view);
+
+/// The picture of `configuration` in view `view`. `state` is a state of rig's system, used as a
+/// scratch copy (its time and q are overwritten).
+render::Image renderConfiguration(render::Renderer& renderer, const Rig& rig, const RecordedConfiguration& configuration,
+                                  const std::string& view, SimTK::State& state);
+
+/// The file name of a snapshot: "<view>-t<time>.png", the time [s] with two decimals.
+std::string snapshotFileName(const SnapshotRequest& request);
+
 /// Draws the requests from `configurations` (time, q), sorted by time, into `folder`/snapshots.
 /// Returns the files written, relative to `folder`.
-std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<std::pair<double, SimTK::Vector>>& configurations,
+std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder);
 

@@ -1,0 +1,55 @@
+// ridersim render: new pictures of a finished run, drawn from its recorded configurations (no
+// re-simulation), at chosen times and views.
+
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "sim/replay.h"
+
+namespace ridersim::cli {
+
+namespace {
+
+struct RenderOptionsCli {
+  std::string run;
+  std::vector<double> times;
+  std::vector<std::string> views;
+  int width = 0, height = 0;  // 0: the size of the run's snapshots
+  std::string out;
+};
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+  auto options = std::make_shared<RenderOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("render", "Draw pictures of a finished run at chosen times and views");
+  cmd->add_option("run", options->run, "Output folder of a finished `ridersim run`")->required();
+  cmd->add_option("--time", options->times, "Time [s] to draw (repeatable); the nearest recorded configuration")
+      ->required();
+  cmd->add_option("--view", options->views,
+                  "Camera view (repeatable): side, front, three-quarter, top, follow (default: the run's "
+                  "snapshot views)");
+  cmd->add_option("--width", options->width, "Image width [px] (default: the run's snapshot width)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--height", options->height, "Image height [px] (default: the run's snapshot height)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", options->out,
+                  "Folder for the pictures (default: RUN/snapshots), or a .png file for a single picture");
+  cmd->callback([options] {
+    const RecordedRun run = loadRecordedRun(options->run);
+    const SnapshotSpec& snap = run.scenario.outputs.snapshots;
+    const std::vector<std::string> views = options->views.empty() ? snap.views : options->views;
+    ReplayOutput output;
+    output.path = options->out.empty() ? (std::filesystem::path(options->run) / "snapshots").string() : options->out;
+    output.width = options->width > 0 ? options->width : snap.width;
+    output.height = options->height > 0 ? options->height : snap.height;
+    const std::vector<SnapshotRequest> requests = snapshotRequests(options->times, 0, 0, views, {});
+    for (const ReplayPicture& p : renderRecordedRun(run, requests, output))
+      std::cout << fmt::format("{} ({} view, recorded t = {:.3f} s)\n", p.file, p.request.view, p.recordedTime);
+  });
+}
+
+}  // namespace ridersim::cli

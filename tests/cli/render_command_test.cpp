@@ -1,0 +1,170 @@
+// `ridersim render`: pictures of a finished run replayed from its recorded configurations, the same
+// bytes as the run's own snapshots, and clear errors (exit status 2) for bad requests.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_cli.h"
+#include "core/paths.h"
+#include "render/png_io.h"
+
+namespace ridersim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runCli;
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path testRoot() { return fs::path(::testing::TempDir()) / ("ridersim_render_" + std::to_string(getpid())); }
+
+/// Every PNG under `folder`, recursively.
+std::vector<std::string> pngsUnder(const fs::path& folder) {
+  std::vector<std::string> out;
+  if (!fs::exists(folder)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    if (e.path().extension() == ".png") out.push_back(e.path().string());
+  return out;
+}
+
+/// One short run of scenario B (segmented driver) made through the CLI with --set overrides, among them
+/// a shorter subject: a replay that forgot the overrides would draw a different driver.
+class RenderCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(testRoot());
+    run_ = (testRoot() / "run").string();
+    const test::CliResult r = runCli(
+        "run '" + dataPath("scenarios/B-setpoint-moving-driver.yaml") + "' --out '" + run_ +
+        "' --set duration_s=0.3 --set outputs.plots=false --set subject.height_m=1.6"
+        " --set 'outputs.snapshots={times_s: [0.1, 0.25], views: [side, three-quarter], width_px: 160,"
+        " height_px: 120}'");
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  static void TearDownTestSuite() { fs::remove_all(testRoot()); }
+
+  static std::string out(const std::string& name) { return (testRoot() / name).string(); }
+  static test::CliResult render(const std::string& arguments) { return runCli("render '" + run_ + "' " + arguments); }
+
+  static std::string run_;
+};
+
+std::string RenderCommand::run_;
+
+TEST_F(RenderCommand, RunRecordsItsOverridesAndAbsoluteScenarioFile) {
+  const nlohmann::json s = nlohmann::json::parse(readAll(run_ + "/summary.json"));
+  EXPECT_TRUE(fs::path(s["scenario_file"].get<std::string>()).is_absolute());
+  const auto overrides = s["overrides"].get<std::vector<std::string>>();
+  ASSERT_EQ(overrides.size(), 4u);
+  EXPECT_EQ(overrides[0], "duration_s=0.3");
+  EXPECT_EQ(overrides[2], "subject.height_m=1.6");
+}
+
+TEST_F(RenderCommand, ReplayIsByteIdenticalToTheRunsOwnSnapshots) {
+  const test::CliResult r = render("--time 0.1 --time 0.25 --view side --view three-quarter --out '" +
+                                   out("replayed") + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* name : {"side-t0.10.png", "side-t0.25.png", "three-quarter-t0.10.png", "three-quarter-t0.25.png"}) {
+    const std::string replayed = out("replayed/") + name, original = run_ + "/snapshots/" + name;
+    ASSERT_TRUE(fs::exists(replayed)) << r.out;
+    const render::PngInfo info = render::readPngInfo(replayed);
+    EXPECT_EQ(info.width, 160);
+    EXPECT_EQ(info.height, 120);
+    EXPECT_TRUE(readAll(replayed) == readAll(original)) << name << " differs from the run's snapshot";
+  }
+}
+
+TEST_F(RenderCommand, ReplayWithoutTheRecordedOverridesDrawsAnotherDriver) {
+  // The same run with its summary's overrides removed rebuilds the 1.75 m subject of the file: the
+  // byte-identity above holds only because the overrides are replayed.
+  const std::string copy = out("no-overrides");
+  fs::create_directories(copy);
+  fs::copy_file(run_ + "/states.csv", copy + "/states.csv");
+  nlohmann::json s = nlohmann::json::parse(readAll(run_ + "/summary.json"));
+  s["overrides"] = nlohmann::json::array({"duration_s=0.3"});
+  std::ofstream(copy + "/summary.json") << s.dump();
+  const test::CliResult r = runCli("render '" + copy + "' --time 0.25 --view side --width 160 --height 120 --out '" +
+                                   out("other.png") + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(readAll(out("other.png")) == readAll(run_ + "/snapshots/side-t0.25.png"));
+}
+
+TEST_F(RenderCommand, SinglePictureToAFileOfTheRequestedSize) {
+  const test::CliResult r = render("--time 0.2 --view front --width 90 --height 50 --out '" + out("front.png") + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const render::PngInfo info = render::readPngInfo(out("front.png"));
+  EXPECT_EQ(info.width, 90);
+  EXPECT_EQ(info.height, 50);
+  EXPECT_NE(r.out.find("recorded t = 0.200 s"), std::string::npos) << r.out;
+}
+
+TEST_F(RenderCommand, FolderWithoutARunIsExitStatus2) {
+  const std::string empty = out("empty");
+  fs::create_directories(empty);
+  const test::CliResult r = runCli("render '" + empty + "' --time 0.1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("no finished run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("summary.json"), std::string::npos) << r.out;
+}
+
+TEST_F(RenderCommand, RunWithoutStatesIsExitStatus2) {
+  // What an interrupted run leaves: a summary, but states.csv only as a ".part" file.
+  const std::string partial = out("partial");
+  fs::create_directories(partial);
+  fs::copy_file(run_ + "/summary.json", partial + "/summary.json");
+  const test::CliResult r = runCli("render '" + partial + "' --time 0.1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("states.csv"), std::string::npos) << r.out;
+  EXPECT_TRUE(pngsUnder(partial).empty());
+}
+
+TEST_F(RenderCommand, TimeOutsideTheRunIsExitStatus2NamingTheRange) {
+  for (const char* time : {"0.5", "-0.1"}) {
+    const test::CliResult r = render(std::string("--time ") + time + " --view side --out '" + out("late") + "'");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("--time"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("outside the run, which recorded 0 s to 0.3 s"), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(pngsUnder(out("late")).empty());
+}
+
+TEST_F(RenderCommand, UnknownViewIsExitStatus2ListingTheKnownViews) {
+  const test::CliResult r = render("--time 0.1 --view sidee --out '" + out("view") + "'");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("sidee"), std::string::npos) << r.out;
+  for (const char* known : {"side", "front", "three-quarter", "top", "follow"})
+    EXPECT_NE(r.out.find(known), std::string::npos) << known << " not listed: " << r.out;
+  EXPECT_TRUE(pngsUnder(out("view")).empty());
+}
+
+TEST_F(RenderCommand, UnwritableOutputIsExitStatus2AndWritesNothing) {
+  // A path below a regular file cannot be created, whoever runs the test (root ignores permissions).
+  const std::string blocker = out("blocker");
+  std::ofstream(blocker) << "x";
+  for (const std::string& target : {blocker + "/pictures", blocker + "/one.png"}) {
+    const test::CliResult r = render("--time 0.1 --view side --out '" + target + "'");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("--out"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(blocker), std::string::npos) << r.out;
+  }
+  // One file for two pictures: refused before anything is drawn.
+  const test::CliResult two = render("--time 0.1 --time 0.2 --view side --out '" + out("two.png") + "'");
+  EXPECT_EQ(two.status, 2) << two.out;
+  EXPECT_NE(two.out.find("give a folder"), std::string::npos) << two.out;
+  EXPECT_FALSE(fs::exists(out("two.png")));
+}
+
+}  // namespace
+}  // namespace ridersim
