@@ -15,6 +15,12 @@ SimTK::Transform forwardRollingFrame(const SimTK::Vec3& origin) {
   return SimTK::Transform(SimTK::Rotation(SimTK::Pi, SimTK::YAxis), origin);
 }
 
+/// The wheel's spoke decoration: its reach from the axle and its half width, as fractions of the
+/// wheel radius, and how far it stands out of the tyre's faces [m] (enough to win the depth test).
+constexpr double kSpokeReach = 0.85;
+constexpr double kSpokeHalfWidth = 0.07;
+constexpr double kSpokeStandOut = 0.003;
+
 /// An axisymmetric disc spinning about its z axis with `spin` [kg·m²] about it, `diameter` about x, y.
 SimTK::Inertia discInertia(double spin, double diameter) {
   return SimTK::Inertia(SimTK::Vec3(diameter, diameter, spin));
@@ -147,11 +153,20 @@ void VehicleModel::addDecorations() {
                      SimTK::DecorativeLine(gripStation(Side::Left), gripStation(Side::Right))
                          .setLineThickness(4)
                          .setColor(SimTK::Black));
+  const double radius = spec_.wheel.radius, halfWidth = spec_.wheel.width / 2;
   for (Side side : kBothSides) {
+    SimTK::Body& wheel = wheels_[sideIndex(side)].updBody();
     // DecorativeCylinder runs along its y axis; the wheel spins about z.
-    wheels_[sideIndex(side)].updBody().addDecoration(
-        SimTK::Transform(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis)),
-        SimTK::DecorativeCylinder(spec_.wheel.radius, spec_.wheel.width / 2).setColor(SimTK::Black));
+    wheel.addDecoration(SimTK::Transform(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis)),
+                        SimTK::DecorativeCylinder(radius, halfWidth).setColor(SimTK::Black));
+    // One white spoke from the hub towards the rim (along the wheel's +y, up at q = 0), standing a
+    // little out of both faces of the tyre: a plain disc looks the same at every angle, the spoke
+    // shows the wheel's rotation in pictures.
+    const double spokeHalfLength = kSpokeReach * radius / 2;
+    wheel.addDecoration(SimTK::Transform(SimTK::Vec3(0, spokeHalfLength, 0)),
+                        SimTK::DecorativeBrick(SimTK::Vec3(kSpokeHalfWidth * radius, spokeHalfLength,
+                                                           halfWidth + kSpokeStandOut))
+                            .setColor(SimTK::White));
   }
 }
 
