@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "render/renderer.h"
 #include "sim/replay.h"
 
 namespace ridersim::cli {
@@ -33,9 +34,9 @@ void addRenderCommand(CLI::App& app) {
                   "Camera view (repeatable): side, front, three-quarter, top, follow (default: the run's "
                   "snapshot views)");
   cmd->add_option("--width", options->width, "Image width [px] (default: the run's snapshot width)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, render::Renderer::kMaxSize));
   cmd->add_option("--height", options->height, "Image height [px] (default: the run's snapshot height)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, render::Renderer::kMaxSize));
   cmd->add_option("--out", options->out,
                   "Folder for the pictures (default: RUN/snapshots), or a .png file for a single picture");
   cmd->callback([options] {
