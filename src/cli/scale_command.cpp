@@ -175,6 +175,20 @@ void printPaperComparison(const SegmentSet& set, const ScaleOptions& o, const Ou
                            pose.elbowFlexion[0] / units::kDegree);
 }
 
+/// Runs `f`, renaming the keys of its errors that are about the subject rather than a file
+/// ("sex", "table") to the options that set them ("--sex", "--table").
+template <typename F>
+auto asOptionErrors(F f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> renamed = e.diagnostics();
+    for (Diagnostic& d : renamed)
+      if (d.file.empty() && !d.key.empty() && d.key.rfind("--", 0) != 0) d.key = "--" + d.key;
+    throw InputError(renamed);
+  }
+}
+
 }  // namespace
 
 void addScaleCommand(CLI::App& app) {
@@ -204,9 +218,11 @@ void addScaleCommand(CLI::App& app) {
     subject.mass = o->mass;
     subject.sex = anthropometry::parseSex(o->sex, "--sex");
     subject.table = o->table;
-    const bool paper = anthropometry::tableFile(o->table) == anthropometry::tableFile("paper");
-    if (!paper) anthropometry::checkSubject(subject, "--height", "--mass");
-    const SegmentSet set = anthropometry::scale(subject);
+    const SegmentSet set = asOptionErrors([&] {
+      const bool paper = anthropometry::tableFile(o->table) == anthropometry::tableFile("paper");
+      if (!paper) anthropometry::checkSubject(subject, "--height", "--mass");
+      return anthropometry::scale(subject);
+    });
     printWarnings(set.warnings);
     const OutputUnits units{o->units == "paper"};
     if (o->format == "csv") printCsv(set, units);

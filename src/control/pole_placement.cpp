@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -25,6 +26,18 @@ Eigen::Matrix4d controllabilityMatrix(const Eigen::Matrix4d& A, const Eigen::Vec
 std::string formatPole(const Pole& p) {
   if (p.imag() == 0) return fmt::format("{:g}", p.real());
   return fmt::format("{:g}{:+g}i", p.real(), p.imag());
+}
+
+/// Longest text accepted for one pole (e.g. "-10.125e+00+-2.0312e+00i" has 25 characters).
+constexpr std::size_t kLongestPole = 64;
+
+/// A number matched by parsePoles' pattern; std::stod throws std::out_of_range beyond a double.
+double readNumber(const std::string& digits, const std::string& item, const std::string& key) {
+  try {
+    return std::stod(digits);
+  } catch (const std::out_of_range&) {
+    throw InputError(key, fmt::format("'{}' in pole '{}' is beyond the range of a double", digits, item));
+  }
 }
 
 }  // namespace
@@ -132,15 +145,17 @@ std::vector<Pole> parsePoles(const std::string& text, const std::string& key) {
     const std::size_t comma = s.find(',', start);
     const std::string item = s.substr(start, comma == std::string::npos ? comma : comma - start);
     std::smatch m;
-    if (!std::regex_match(item, m, entry))
+    // libstdc++'s regex recurses once per character: a pole is short, a long item is an error
+    // rather than a deep recursion.
+    if (item.size() > kLongestPole || !std::regex_match(item, m, entry))
       throw InputError(key, fmt::format("cannot read '{}' as a pole; write a real number (-3), a "
                                         "complex one (-5+1.02i) or a conjugate pair (-5±1.02i)",
                                         item));
-    const double re = std::stod(m[1].str());
+    const double re = readNumber(m[1].str(), item, key);
     if (!m[2].matched) {
       poles.emplace_back(re, 0.0);
     } else {
-      const double im = m[3].matched ? std::stod(m[3].str()) : 1.0;
+      const double im = m[3].matched ? readNumber(m[3].str(), item, key) : 1.0;
       const std::string sign = m[2].str();
       if (sign == "+-" || sign == "-+") {
         poles.emplace_back(re, im);

@@ -20,14 +20,26 @@ std::string Diagnostic::format() const {
   return out;
 }
 
+namespace {
+bool sameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
+  return a.severity == b.severity && a.file == b.file && a.line == b.line && a.column == b.column &&
+         a.key == b.key && a.message == b.message;
+}
+}  // namespace
+
 void Diagnostics::error(Diagnostic d) {
   d.severity = Diagnostic::Severity::Error;
-  items_.push_back(std::move(d));
+  add(std::move(d));
 }
 
 void Diagnostics::warning(Diagnostic d) {
   d.severity = Diagnostic::Severity::Warning;
-  items_.push_back(std::move(d));
+  add(std::move(d));
+}
+
+void Diagnostics::add(Diagnostic d) {
+  const auto same = [&](const Diagnostic& other) { return sameDiagnostic(d, other); };
+  if (std::none_of(items_.begin(), items_.end(), same)) items_.push_back(std::move(d));
 }
 
 void Diagnostics::append(const Diagnostics& other) {

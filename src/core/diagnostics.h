@@ -23,6 +23,8 @@ struct Diagnostic {
 };
 
 /// Collects the diagnostics of one input so that all of its problems are reported together.
+/// A diagnostic that repeats one already recorded (same place, key and message) is dropped: several
+/// reads can meet the same cause.
 class Diagnostics {
  public:
   void error(Diagnostic d);
@@ -37,6 +39,7 @@ class Diagnostics {
   void throwIfErrors() const;
 
  private:
+  void add(Diagnostic d);
   std::vector<Diagnostic> items_;
 };
 

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -136,20 +139,25 @@ Diagnostic Node::locate(const YAML::Node& at, const std::string& path,
   return d;
 }
 
+// On an invalid node the diagnostics below record nothing: its cause (a missing or mistyped
+// parent) is recorded, and checks that read its neutral values would only add consequences.
+
 void Node::error(const std::string& message) const {
-  context_->diagnostics.error(locate(node_, path_, message));
+  if (valid_) context_->diagnostics.error(locate(node_, path_, message));
 }
 
 void Node::warning(const std::string& message) const {
-  context_->diagnostics.warning(locate(node_, path_, message));
+  if (valid_) context_->diagnostics.warning(locate(node_, path_, message));
 }
 
 void Node::errorAt(const std::string& key, const std::string& message) const {
+  if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
   context_->diagnostics.error(locate(at, childPath(key), message));
 }
 
 void Node::warningAt(const std::string& key, const std::string& message) const {
+  if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
   context_->diagnostics.warning(locate(at, childPath(key), message));
 }
@@ -164,7 +172,9 @@ bool Node::has(const std::string& key) const { return isMap() && node_[key].IsDe
 Node Node::child(const std::string& key) const {
   if (!valid_) return invalidChild(key);
   if (!node_.IsMap()) {
-    error(fmt::format("expected a map holding '{}', found {}", key, kindName(node_)));
+    // Worded without the key asked for, so that the reads of every key of this map record it once
+    // (Diagnostics drops exact repeats).
+    error(fmt::format("expected a map, found {}", kindName(node_)));
     return invalidChild(key);
   }
   const YAML::Node c = node_[key];
@@ -185,15 +195,36 @@ Node Node::section(const std::string& key) const {
   return Node(YAML::Node(YAML::NodeType::Map), childPath(key), context_, valid_);
 }
 
+void Node::checkUniqueKeys() const {
+  if (!isMap()) return;
+  std::map<std::string, YAML::Mark> first;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>("");
+    const auto [at, inserted] = first.emplace(key, entry.first.Mark());
+    if (inserted) continue;
+    // yaml-cpp keeps both entries and lookups see only the first: the second value would be
+    // silently ignored.
+    context_->diagnostics.error(locate(entry.first, childPath(key),
+                                       fmt::format("duplicate key (first given on line {}); only "
+                                                   "one value can apply",
+                                                   at->second.line + 1)));
+  }
+}
+
 std::vector<std::string> Node::keys() const {
   std::vector<std::string> out;
   if (!isMap()) return out;
-  for (const auto& entry : node_) out.push_back(entry.first.as<std::string>(""));
+  checkUniqueKeys();
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>("");
+    if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+  }
   return out;
 }
 
 void Node::onlyKeys(const std::vector<std::string>& allowed) const {
   if (!isMap()) return;
+  checkUniqueKeys();
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>("");
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
@@ -349,6 +380,13 @@ Document Document::parse(const std::string& text, const std::string& name) {
 }
 
 Document Document::load(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    Diagnostic d;
+    d.file = file;
+    d.message = "is a folder, expected a YAML file";
+    throw InputError({d});
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     Diagnostic d;
@@ -398,10 +436,14 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
       if (c == '[') {
         const std::size_t close = dottedKey.find(']', i);
         if (close == std::string::npos) fail("unclosed '['");
+        const std::string digits = dottedKey.substr(i + 1, close - i - 1);
+        // std::stol alone would read "-1" and "2x" as list indices.
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+          fail("a list index must be a whole number >= 0");
         try {
-          steps.push_back({"", std::stol(dottedKey.substr(i + 1, close - i - 1))});
-        } catch (const std::exception&) {
-          fail("a list index must be a whole number");
+          steps.push_back({"", std::stol(digits)});
+        } catch (const std::out_of_range&) {
+          fail("the list index " + digits + " is out of range");
         }
         i = close;
       }

@@ -54,9 +54,10 @@ class Node {
   /// An optional section: the child map if present, else an empty map (so that every read on it
   /// takes its default).
   Node section(const std::string& key) const;
-  /// Keys of a map node, in file order.
+  /// Keys of a map node, in file order, each once (a key given twice is an error).
   std::vector<std::string> keys() const;
-  /// Records an error for every key not in `allowed`, with a "did you mean" suggestion.
+  /// Records an error for every key not in `allowed`, with a "did you mean" suggestion, and for
+  /// every key given twice.
   void onlyKeys(const std::vector<std::string>& allowed) const;
 
   /// Required number, checked against `range`, returned times `toSI` (the unit conversion).
@@ -88,7 +89,7 @@ class Node {
   double asNumber(const Range& range, double toSI = 1.0) const;
   std::string asText() const;
 
-  /// Records a diagnostic located at this node.
+  /// Records a diagnostic located at this node (nothing on an invalid node: its cause is recorded).
   void error(const std::string& message) const;
   void warning(const std::string& message) const;
   /// Records a diagnostic located at this node's child `key` (or at this node if it is absent).
@@ -99,6 +100,8 @@ class Node {
   friend class Document;
   Node(YAML::Node node, std::string path, std::shared_ptr<Context> context, bool valid);
   Node invalidChild(const std::string& key) const;
+  /// Records an error for every key of this map that repeats an earlier one.
+  void checkUniqueKeys() const;
   std::string childPath(const std::string& key) const;
   Diagnostic locate(const YAML::Node& at, const std::string& path, const std::string& message) const;
   std::optional<YAML::Node> scalarChild(const std::string& key, const std::string& expected) const;

@@ -14,7 +14,15 @@ BuiltModel buildModel(const Scenario& scenario) {
   m.vehicle = loaded.spec;
   m.warnings = loaded.warnings;
   m.tireSet = scenario.vehicle.tireSet.empty() ? m.vehicle.defaultTireSet : scenario.vehicle.tireSet;
-  m.vehicle.tireSet(m.tireSet);  // throws InputError naming the known sets
+  try {
+    m.vehicle.tireSet(m.tireSet);
+  } catch (const InputError& e) {
+    // The vehicle file is fine; the scenario's choice is not.
+    Diagnostic d = e.diagnostics().front();
+    d.file = scenario.sourceFile;
+    d.key = "vehicle.tire_set";
+    throw InputError({d});
+  }
   if (scenario.controller.sensors.encoderCountsPerRev)
     m.vehicle.sensors.encoderCountsPerRev = *scenario.controller.sensors.encoderCountsPerRev;
 
@@ -24,7 +32,19 @@ BuiltModel buildModel(const Scenario& scenario) {
   subject.sex = anthropometry::parseSex(scenario.subject.sex, "subject.sex");
   subject.table = scenario.subject.table;
   anthropometry::checkSubject(subject, "subject.height_m", "subject.mass_kg");
-  m.segments = anthropometry::scale(subject);
+  try {
+    m.segments = anthropometry::scale(subject);
+  } catch (const InputError& e) {
+    // Errors about the subject itself (e.g. "sex": a table without data for that sex) are the
+    // scenario's; those about a table file keep that file.
+    std::vector<Diagnostic> located = e.diagnostics();
+    for (Diagnostic& d : located)
+      if (d.file.empty()) {
+        d.file = scenario.sourceFile;
+        d.key = "subject." + d.key;
+      }
+    throw InputError(located);
+  }
   m.warnings.insert(m.warnings.end(), m.segments.warnings.begin(), m.segments.warnings.end());
   const driver::DriverPosture posture = driver::loadDriverPosture(scenario.driver.postureFile);
 

@@ -5,9 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "anthropometry/scaling.h"
 #include "core/paths.h"
 #include "core/units.h"
 #include "core/yaml_reader.h"
+#include "render/camera.h"
 
 namespace ridersim {
 
@@ -106,7 +108,19 @@ SubjectSpec readSubject(const Node& n) {
   s.height = n.number("height_m", Range::closed(0.5, 2.5));
   s.mass = n.number("mass_kg", Range::closed(10, 300));
   s.sex = n.choiceOr("sex", "male", {"male", "female"});
-  s.table = n.choiceOr("table", "winter", {"winter", "zatsiorsky", "deleva", "paper"});
+  s.table = n.choiceOr("table", "winter", anthropometry::knownTables());
+  if (std::isfinite(s.height) && std::isfinite(s.mass)) {
+    // Height and mass each in range can still make no human (BMI); reported here, with the file's
+    // line, rather than when the model is built.
+    anthropometry::Subject subject;
+    subject.height = s.height;
+    subject.mass = s.mass;
+    try {
+      anthropometry::checkSubject(subject, "height_m", "mass_kg");
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) n.errorAt(d.key, d.message);
+    }
+  }
   return s;
 }
 
@@ -236,6 +250,15 @@ SimulationSpec readSimulation(const Node& n, double duration) {
   return s;
 }
 
+/// A snapshot view must be one the renderer knows: checked with the file, not after the run.
+void checkView(const Node& view) {
+  try {
+    render::cameraForView(view.asText(), SimTK::Vec3(0));
+  } catch (const InputError& e) {
+    view.error(e.diagnostics().front().message);
+  }
+}
+
 OutputSpec readOutputs(const Node& n, double duration) {
   n.onlyKeys({"rate_Hz", "plots", "snapshots"});
   OutputSpec o;
@@ -253,7 +276,11 @@ OutputSpec readOutputs(const Node& n, double duration) {
     o.snapshots.every = s.numberOr("every_s", 0.0, Range::nonNegative());
     if (s.has("views")) {
       const Node views = s.child("views");
-      for (std::size_t i = 0; i < views.size(); ++i) o.snapshots.views.push_back(views.element(i).asText());
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        const Node view = views.element(i);
+        o.snapshots.views.push_back(view.asText());
+        if (view.isScalar()) checkView(view);
+      }
       if (!views.isSequence()) views.error("expected a list of view names, e.g. [side, three-quarter]");
     } else {
       o.snapshots.views = {"three-quarter"};

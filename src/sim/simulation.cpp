@@ -269,7 +269,6 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const Recorder&
 RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const auto wallStart = Clock::now();
   validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
-  const RunFolder folder(options.outputFolder);
   BuiltModel m = buildModel(sc);
   Rig& rig = *m.rig;
   SimTK::MultibodySystem& system = rig.system();
@@ -309,6 +308,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   }
   RunFault fault;
   system.addEventHandler(new FaultMonitor(rig, cs.period, sc.simulation.fallPitch, fault));
+  // Only now, with every input read and the model built: bad input leaves a previous run untouched.
+  const RunFolder folder(options.outputFolder);
   auto* recorder = new Recorder(rig, *m.driver, memory, folder.path(), sc.outputs.rate, staticForce);
   system.addEventReporter(recorder);
 

@@ -129,6 +129,58 @@ TEST(YamlReader, IntegersKeepTheirFullRangeAndRejectFractions) {
   }
 }
 
+// yaml-cpp keeps both entries of a repeated key and lookups see only the first: an error instead.
+TEST(YamlReader, DuplicateKeysAreErrorsNamingTheFirstLine) {
+  const auto errors = errorsOf("a: 1\nb: 2\na: 3\nsets:\n  x: 1\n  x: 2\n", [](const Node& r) {
+    r.onlyKeys({"a", "b", "sets"});
+    EXPECT_EQ(r.child("sets").keys(), std::vector<std::string>{"x"});
+    r.child("sets").keys();  // asked twice, reported once
+  });
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].key, "a");
+  EXPECT_EQ(errors[0].line, 3);
+  EXPECT_NE(errors[0].message.find("first given on line 1"), std::string::npos);
+  EXPECT_EQ(errors[1].key, "sets.x");
+  EXPECT_EQ(errors[1].line, 6);
+}
+
+// A list where a map belongs is one mistake, however many keys are then read from it.
+TEST(YamlReader, AWrongKindOfMapIsReportedOnce) {
+  const auto errors = errorsOf("motor: [1, 2]\n", [](const Node& r) {
+    const Node motor = r.child("motor");
+    motor.number("rated_power_W", Range::positive());
+    motor.number("rated_torque_Nm", Range::positive());
+    motor.text("name");
+  });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].key, "motor");
+  EXPECT_NE(errors[0].message.find("expected a map, found a list"), std::string::npos);
+}
+
+TEST(YamlReader, AFolderIsNotAFile) {
+  try {
+    Document::load(".");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostics().at(0).message.find("is a folder"), std::string::npos);
+  }
+}
+
+TEST(YamlReader, SetRejectsListIndicesThatAreNotWholeNumbers) {
+  for (const char* key : {"a[-1]", "a[1x]", "a[]", "a[99999999999999999999999]", "a[0"}) {
+    Document doc = Document::parse("a: [1, 2]\n", "t.yaml");
+    try {
+      doc.set(key, "5");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "--set") << key;
+    }
+  }
+  Document doc = Document::parse("a: [1, 2]\n", "t.yaml");
+  doc.set("a[1]", "5");
+  EXPECT_DOUBLE_EQ(doc.root().child("a").element(1).asNumber(Range::any()), 5.0);
+}
+
 TEST(ClosestMatch, FindsNearWordsOnly) {
   EXPECT_EQ(closestMatch("zatsiorski", {"winter", "zatsiorsky", "deleva"}), "zatsiorsky");
   EXPECT_EQ(closestMatch("qqqqqqq", {"winter", "zatsiorsky", "deleva"}), "");

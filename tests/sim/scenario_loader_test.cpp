@@ -110,6 +110,21 @@ TEST(ScenarioLoader, BadOverridesAndValuesNameTheirKeys) {
   EXPECT_THROW(loadScenario(scenarioPath("D-panic-crouch-safety"), {{"duration_s.x", "1"}}), InputError);
 }
 
+// Checked with the file (line and all), not later when the model is built or the snapshots drawn.
+TEST(ScenarioLoader, AnImpossibleBodyMassIndexAndAnUnknownViewAreErrorsOfTheFile) {
+  EXPECT_EQ(errorKeysWith({{"subject.height_m", "1.6"}, {"subject.mass_kg", "230"}}),
+            std::vector<std::string>{"subject.mass_kg"});
+  EXPECT_EQ(errorKeysWith({{"outputs.snapshots", "{times_s: [1], views: [side, birdseye]}"}}),
+            std::vector<std::string>{"outputs.snapshots.views[1]"});
+  try {
+    loadScenario(scenarioPath("D-panic-crouch-safety"), {{"subject.height_m", "1.6"}, {"subject.mass_kg", "230"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_GT(e.diagnostics().front().line, 0);
+    EXPECT_NE(e.diagnostics().front().message.find("BMI"), std::string::npos);
+  }
+}
+
 TEST(ScenarioLoader, AllErrorsOfAFileComeTogether) {
   const auto keys = errorKeysWith({{"duration_s", "-1"}, {"subject.mass_kg", "x"}, {"outputs.rate_Hz", "0"}});
   EXPECT_EQ(keys.size(), 3u);

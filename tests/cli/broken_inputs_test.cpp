@@ -1,0 +1,157 @@
+// The corpus of broken inputs (tests/data/broken/): every file is rejected before anything is simulated,
+// with its exact exit status and a diagnostic naming the file, the key and what was wrong.
+//
+// Each corpus file starts with
+//   # expect: status=N [in=NAME|-] [key=KEY] [errors=N] [message=TEXT TO THE END OF THE LINE]
+//   # command: ARGUMENTS           (optional; default "run {file} --out {out}")
+// in the command, {file} is the corpus file, {data} the shipped data folder and {out} a fresh output
+// folder. The output must have exactly `errors` (default 1) error lines, one of which starts with
+// the file `in` (default the corpus file; "-" for a command-line option), names `key` and holds
+// `message`. The output folder must not exist afterwards: the run was rejected before it touched it.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/run_cli.h"
+#include "core/paths.h"
+
+namespace ridersim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCorpus = RIDERSIM_BROKEN_INPUTS;
+
+/// What one corpus file expects.
+struct Expectation {
+  int status = -1;
+  std::string in;       ///< file named by the error ("" = the corpus file, "-" = none)
+  std::string key;
+  std::string message;
+  int errors = 1;
+  std::string command = "run {file} --out {out}";
+};
+
+Expectation readExpectation(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string first, second;
+  std::getline(in, first);
+  std::getline(in, second);
+  static const std::regex head(R"(^# expect: status=(\d+)(?: in=(\S+))?(?: key=(\S+))?(?: errors=(\d+))?(?: message=(.*))?$)");
+  std::smatch m;
+  Expectation e;
+  if (!std::regex_match(first, m, head)) return e;  // status -1: reported by the test
+  e.status = std::stoi(m[1]);
+  e.in = m[2];
+  e.key = m[3];
+  if (m[4].matched) e.errors = std::stoi(m[4]);
+  e.message = m[5];
+  const std::string commandTag = "# command: ";
+  if (second.rfind(commandTag, 0) == 0) e.command = second.substr(commandTag.size());
+  return e;
+}
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+std::string substitute(std::string command, const std::string& placeholder, const std::string& value) {
+  for (std::size_t at; (at = command.find(placeholder)) != std::string::npos;)
+    command.replace(at, placeholder.size(), value);
+  return command;
+}
+
+std::vector<std::string> errorLines(const std::string& out) {
+  std::vector<std::string> lines;
+  std::istringstream s(out);
+  for (std::string line; std::getline(s, line);)
+    if (line.find("error: ") != std::string::npos) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> corpusFiles() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(kCorpus))
+    if (e.is_regular_file()) files.push_back(fs::relative(e.path(), kCorpus).string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string outputFolderFor(const std::string& relative) {
+  std::string name = relative;
+  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return (fs::path(::testing::TempDir()) / ("ridersim_broken_" + name + "_" + std::to_string(getpid()))).string();
+}
+
+class BrokenInput : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BrokenInput, IsRejectedWithItsStatusFileKeyAndMessage) {
+  const fs::path file = kCorpus / GetParam();
+  const Expectation e = readExpectation(file);
+  ASSERT_GE(e.status, 0) << file << ": the first line must be '# expect: status=N ...'";
+  ASSERT_FALSE(e.key.empty() && e.message.empty()) << file << ": expect names neither a key nor a message";
+
+  const std::string out = outputFolderFor(GetParam());
+  fs::remove_all(out);
+  std::string command = substitute(e.command, "{file}", quoted(file.string()));
+  command = substitute(command, "{data}", quoted(dataDirectory()));
+  command = substitute(command, "{out}", quoted(out));
+  const test::CliResult r = test::runCli(command);
+  SCOPED_TRACE("ridersim " + command + "\n" + r.out);
+
+  EXPECT_EQ(r.status, e.status);
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos);
+  const std::vector<std::string> errors = errorLines(r.out);
+  EXPECT_EQ(static_cast<int>(errors.size()), e.errors);
+  const std::string in = e.in.empty() ? file.filename().string() : e.in;
+  const auto matches = [&](const std::string& line) {
+    const bool namesFile = in == "-" || line.find(in) < line.find("error: ");
+    const bool namesKey = e.key.empty() || line.find("error: " + e.key + ": ") != std::string::npos;
+    return namesFile && namesKey && line.find(e.message) != std::string::npos;
+  };
+  EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), matches))
+      << "no error line names file '" << in << "', key '" << e.key << "' and message '" << e.message << "'";
+  EXPECT_FALSE(fs::exists(out)) << "the output folder was created: the run got past validation";
+  fs::remove_all(out);
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param.substr(0, info.param.size() - fs::path(info.param).extension().string().size());
+  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BrokenInput, ::testing::ValuesIn(corpusFiles()), testName);
+
+TEST(BrokenInputs, TheCorpusCoversEveryKindOfFile) {
+  const std::vector<std::string> files = corpusFiles();
+  EXPECT_GE(files.size(), 45u);
+  for (const char* kind : {"scenarios/", "vehicles/", "motions/", "anthropometry/", "posture/", "joints/", "cli/"})
+    EXPECT_TRUE(std::any_of(files.begin(), files.end(), [&](const std::string& f) { return f.rfind(kind, 0) == 0; }))
+        << kind;
+}
+
+// Bad input is found before the output folder is touched: a previous run there stays whole.
+TEST(BrokenInputs, BadInputLeavesAPreviousRunInTheOutputFolderUntouched) {
+  const std::string out = outputFolderFor("previous-run");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  { std::ofstream(out + "/summary.json") << "{\"status\": \"complete\"}\n"; }
+  { std::ofstream(out + "/timeseries.csv") << "t\n0\n"; }
+  const test::CliResult r = test::runCli("run " + quoted((kCorpus / "scenarios/bmi-90.yaml").string()) +
+                                         " --out " + quoted(out));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  EXPECT_TRUE(fs::exists(out + "/timeseries.csv"));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace ridersim

@@ -1,0 +1,9 @@
+# expect: status=2 key=elbow_direction message=must not be the zero vector
+# command: run {data}/scenarios/A-setpoint-still-driver.yaml --set driver.posture={file} --out {out}
+ankle_dorsiflexion_deg: 15
+knee_flexion_deg: 60
+hip_flexion_deg: 30
+lumbar_flexion_deg: 30
+neck_flexion_deg: -20
+head_flexion_deg: 0
+elbow_direction: [0, 0, 0]
