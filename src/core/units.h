@@ -12,6 +12,7 @@ inline constexpr double kKgMm2 = 1e-6;                   ///< kg·m² per kg·mm
 inline constexpr double kKgCm2 = 1e-4;                   ///< kg·m² per kg·cm²
 inline constexpr double kNewtonPerMm = 1e3;              ///< N/m per N/mm
 inline constexpr double kNewtonSecondPerMm = 1e3;        ///< N·s/m per N·s/mm
+inline constexpr double kMillisecond = 1e-3;             ///< s per ms
 inline constexpr double kDegree = kPi / 180.0;           ///< rad per degree
 inline constexpr double kRpm = 2.0 * kPi / 60.0;         ///< rad/s per rev/min
 

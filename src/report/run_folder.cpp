@@ -42,7 +42,7 @@ RunFolder::RunFolder(std::string path) : path_(std::move(path)) {
     fs::remove(file(name), ec);
     fs::remove(file(name + ".part"), ec);
   }
-  for (const char* folder : {"plots", "snapshots"}) fs::remove_all(file(folder), ec);
+  for (const char* folder : {"plots", "snapshots", "frames"}) fs::remove_all(file(folder), ec);
 }
 
 std::string RunFolder::file(const std::string& name) const { return (fs::path(path_) / name).string(); }

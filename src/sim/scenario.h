@@ -92,10 +92,18 @@ struct SnapshotSpec {
   int width = 1280, height = 720;    ///< [px]
 };
 
+/// A frame sequence for a film of the run: one picture every `every` seconds, in one view.
+struct FrameSpec {
+  double every = 0;                  ///< [s]; 0 = no frames
+  std::string view = "follow";       ///< camera view
+  int width = 640, height = 360;     ///< [px]
+};
+
 struct OutputSpec {
   double rate = 200;  ///< recording rate [Hz]
   bool plots = true;
   SnapshotSpec snapshots;
+  FrameSpec frames;
 };
 
 /// One `--set key=value` override: a dotted key path into the scenario file and a YAML value.

@@ -237,7 +237,7 @@ SimulationSpec readSimulation(const Node& n, double duration) {
 }
 
 OutputSpec readOutputs(const Node& n, double duration) {
-  n.onlyKeys({"rate_Hz", "plots", "snapshots"});
+  n.onlyKeys({"rate_Hz", "plots", "snapshots", "frames"});
   OutputSpec o;
   o.rate = n.numberOr("rate_Hz", 200.0, Range::closed(1, 10000));
   o.plots = n.booleanOr("plots", true);
@@ -260,6 +260,15 @@ OutputSpec readOutputs(const Node& n, double duration) {
     }
     o.snapshots.width = s.has("width_px") ? static_cast<int>(s.integer("width_px", Range::closed(16, 7680))) : 1280;
     o.snapshots.height = s.has("height_px") ? static_cast<int>(s.integer("height_px", Range::closed(16, 4320))) : 720;
+  }
+  if (n.has("frames")) {
+    const Node f = n.child("frames");
+    f.onlyKeys({"every_ms", "view", "width_px", "height_px"});
+    // Frames come from the recorded configurations: no closer than the recording rate.
+    o.frames.every = f.number("every_ms", Range::closed(1000.0 / o.rate, 60000), units::kMillisecond);
+    o.frames.view = f.textOr("view", o.frames.view);
+    o.frames.width = f.has("width_px") ? static_cast<int>(f.integer("width_px", Range::closed(16, 3840))) : 640;
+    o.frames.height = f.has("height_px") ? static_cast<int>(f.integer("height_px", Range::closed(16, 2160))) : 360;
   }
   return o;
 }

@@ -265,7 +265,13 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const Recorder&
   } else {
     page.notes.push_back("plots switched off in the scenario (outputs.plots: false)");
   }
+  const FrameSpec& film = sc.outputs.frames;
+  const std::vector<std::string> frames =
+      takeFrames(rig, recorder.configurations(), film.every, film.view, film.width, film.height, folder.path());
   nlohmann::json lists = {{"plots", nlohmann::json::array()}, {"snapshots", nlohmann::json::array()}};
+  if (!frames.empty())
+    lists["frames"] = {{"count", frames.size()}, {"files", "frames/frame-%05d.png"}, {"every_s", film.every},
+                       {"view", film.view}};
   for (const auto& p : page.plots) lists["plots"].push_back(p.path);
   for (const auto& p : page.snapshots) lists["snapshots"].push_back(p.path);
   lists["notes"] = page.notes;
@@ -280,6 +286,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const Recorder&
 RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const auto wallStart = Clock::now();
   validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
+  if (sc.outputs.frames.every > 0) validateViews({sc.outputs.frames.view}, "outputs.frames.view");
   const RunFolder folder(options.outputFolder);
   BuiltModel m = buildModel(sc);
   Rig& rig = *m.rig;

@@ -92,4 +92,23 @@ std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<Recorde
   return files;
 }
 
+std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+                                    double every, const std::string& view, int width, int height,
+                                    const std::string& folder) {
+  std::vector<std::string> files;
+  if (every <= 0 || configurations.empty()) return files;
+  std::filesystem::create_directories(std::filesystem::path(folder) / "frames");
+  render::Renderer renderer(width, height);
+  SimTK::State state = rig.system().getDefaultState();
+  const double end = configurations.back().first;
+  for (int k = 0; k * every <= end + 1e-9; ++k) {
+    const render::Image image =
+        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
+    const std::string name = fmt::format("frames/frame-{:05d}.png", k);
+    render::writePng(image, (std::filesystem::path(folder) / name).string());
+    files.push_back(name);
+  }
+  return files;
+}
+
 }  // namespace ridersim

@@ -53,4 +53,12 @@ std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<Recorde
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder);
 
+/// A frame sequence for a film: one picture every `every` seconds [s] from 0 to the last recorded
+/// time, each of the nearest recorded configuration in view `view`, written as
+/// `folder`/frames/frame-00000.png, frame-00001.png, ... (numbered as video encoders' image-sequence
+/// readers expect). Returns the files written, relative to `folder`.
+std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+                                    double every, const std::string& view, int width, int height,
+                                    const std::string& folder);
+
 }  // namespace ridersim

@@ -149,5 +149,30 @@ TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
   EXPECT_NE(readAll(folder + "/events.csv").find("fell"), std::string::npos);
 }
 
+// outputs.frames: a numbered frame sequence for a film, drawn like the snapshots.
+TEST(ScenarioRun, FramesEveryIntervalNumberedFromZeroDrawnLikeTheSnapshots) {
+  const std::string folder = test::freshFolder("scenario_frames");
+  const RunResult r = runA(folder, {{"duration_s", "0.3"},
+                                    {"outputs.plots", "false"},
+                                    {"outputs.snapshots", "{times_s: [0.2], views: [follow], width_px: 64, height_px: 48}"},
+                                    {"outputs.frames", "{every_ms: 100, view: follow, width_px: 64, height_px: 48}"}});
+  ASSERT_EQ(r.status, RunStatus::Complete) << r.message;
+  // 0, 0.1, 0.2 and 0.3 s.
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(fs::exists(folder + "/frames/frame-0000" + std::to_string(k) + ".png")) << k;
+  EXPECT_FALSE(fs::exists(folder + "/frames/frame-00004.png"));
+  EXPECT_EQ(r.summary["pictures"]["frames"]["count"], 4);
+  EXPECT_TRUE(readAll(folder + "/frames/frame-00002.png") == readAll(folder + "/snapshots/follow-t0.20.png"));
+}
+
+TEST(ScenarioRun, FramesBelowTheRecordingPeriodOrInAnUnknownViewAreInputErrors) {
+  EXPECT_THROW(runA(test::freshFolder("frames_fast"), {{"outputs.frames", "{every_ms: 2}"}}), InputError);
+  try {
+    runA(test::freshFolder("frames_view"), {{"outputs.frames", "{every_ms: 40, view: sidewards}"}});
+    ADD_FAILURE() << "no error for an unknown frame view";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().front().key, "outputs.frames.view");
+  }
+}
+
 }  // namespace
 }  // namespace ridersim
