@@ -8,11 +8,31 @@
 
 #include "core/diagnostics.h"
 #include "core/paths.h"
-#include "motion/motion_loader.h"
-#include "sim/scenario_loader.h"
+
+#if RIDERSIM_FUZZ_LOADER == 1
 #include "vehicle/vehicle_loader.h"
+#elif RIDERSIM_FUZZ_LOADER == 2
+#include "motion/motion_loader.h"
+#elif RIDERSIM_FUZZ_LOADER == 3
+#include "sim/scenario_loader.h"
+#elif RIDERSIM_FUZZ_LOADER >= 4 && RIDERSIM_FUZZ_LOADER <= 6
+#include "anthropometry/scaling.h"
+#elif RIDERSIM_FUZZ_LOADER == 7 || RIDERSIM_FUZZ_LOADER == 8
+#include "driver/driver_posture.h"
+#endif
 
 namespace {
+
+#if RIDERSIM_FUZZ_LOADER == 4 || RIDERSIM_FUZZ_LOADER == 6
+/// A subject inside every shipped table's plausible range, so that an accepted table is also scaled
+/// (what a run does with it).
+ridersim::anthropometry::Subject typicalSubject() {
+  ridersim::anthropometry::Subject s;
+  s.height = 1.75;
+  s.mass = 70;
+  return s;
+}
+#endif
 
 void load(const std::string& text) {
 #if RIDERSIM_FUZZ_LOADER == 1
@@ -23,6 +43,22 @@ void load(const std::string& text) {
   // Named as if it sat in scenarios/, so that its relative paths resolve to the shipped files.
   static const std::string name = ridersim::dataPath("scenarios/fuzz-scenario.yaml");
   ridersim::parseScenario(text, name);
+#elif RIDERSIM_FUZZ_LOADER == 4
+  namespace a = ridersim::anthropometry;
+  static const a::Skeleton skeleton = a::loadSkeleton(ridersim::dataPath("bodies/anthropometry/skeleton.yaml"));
+  a::scale(typicalSubject(), a::parseSegmentTable(text, "fuzz-table.yaml"), skeleton);
+#elif RIDERSIM_FUZZ_LOADER == 5
+  namespace a = ridersim::anthropometry;
+  static const a::Skeleton skeleton = a::loadSkeleton(ridersim::dataPath("bodies/anthropometry/skeleton.yaml"));
+  a::scale(a::Subject{0, 0, a::Sex::Male, "paper"}, a::parsePaperTable(text, "fuzz-paper.yaml"), skeleton);
+#elif RIDERSIM_FUZZ_LOADER == 6
+  namespace a = ridersim::anthropometry;
+  static const a::SegmentTable table = a::loadSegmentTable(a::tableFile("winter"));
+  a::scale(typicalSubject(), table, a::parseSkeleton(text, "fuzz-skeleton.yaml"));
+#elif RIDERSIM_FUZZ_LOADER == 7
+  ridersim::driver::parseDriverPosture(text, "fuzz-posture.yaml");
+#elif RIDERSIM_FUZZ_LOADER == 8
+  ridersim::driver::parsePassiveJoints(text, "fuzz-joints.yaml");
 #else
 #error "RIDERSIM_FUZZ_LOADER must select a loader"
 #endif

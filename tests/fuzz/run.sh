@@ -10,12 +10,21 @@ artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
 trap 'rm -rf "$work"' EXIT
 
+# Seeds: the shipped files, and the broken inputs of the same kind (tests/data/broken) so that the
+# fuzzer starts from the rejection paths too.
+broken="$root/tests/data/broken"
 declare -A seeds=(
-  [vehicle]="$root/bodies/vehicle.yaml"
-  [motion]="$root/motions"
-  [scenario]="$root/scenarios"
+  [vehicle]="$root/bodies/vehicle.yaml $broken/vehicles"
+  [motion]="$root/motions $broken/motions"
+  [scenario]="$root/scenarios $broken/scenarios"
+  [segment_table]="$root/bodies/anthropometry/winter.yaml $root/bodies/anthropometry/zatsiorsky.yaml $root/bodies/anthropometry/deleva.yaml $broken/anthropometry"
+  [paper_table]="$root/bodies/driver-paper.yaml"
+  [skeleton]="$root/bodies/anthropometry/skeleton.yaml"
+  [posture]="$root/bodies/driver-posture.yaml $broken/posture"
+  [joints]="$root/bodies/driver-joints.yaml $broken/joints"
 )
-for loader in vehicle motion scenario; do
+# FUZZ_LOADERS selects some of them (default: all).
+for loader in ${FUZZ_LOADERS:-vehicle motion scenario segment_table paper_table skeleton posture joints}; do
   corpus="$work/$loader"
   mkdir -p "$corpus"
   cp -r ${seeds[$loader]} "$corpus/" 2>/dev/null || true
