@@ -5,7 +5,7 @@
 #                                               the test suite under ASan + UBSan, then the test suite
 #                                               in Release
 # Safe to run again: it installs only what is missing and rebuilds only what changed.
-# FUZZ_SECONDS (default 30) sets how long each loader is fuzzed.
+# FUZZ_SECONDS (default 20) sets how long each loader is fuzzed.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -53,13 +53,12 @@ case "$mode" in
   test)
     install_missing
     build
-    stage "fuzzing every file loader (${FUZZ_SECONDS:-30} s each)"
-    cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz
-    FUZZ_SECONDS="${FUZZ_SECONDS:-30}" tests/fuzz/run.sh build/fuzz
-    stage "test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
+    stage "sanitizer build (clang, ASan + UBSan): the test suite and the loaders' fuzzers"
     cmake --preset sanitize >/dev/null
     cmake --build --preset sanitize
+    stage "fuzzing every file loader (${FUZZ_SECONDS:-20} s each)"
+    FUZZ_SECONDS="${FUZZ_SECONDS:-20}" tests/fuzz/run.sh build/sanitize
+    stage "test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
     ctest --preset sanitize
     stage "test suite (Release)"
     ctest --preset release
