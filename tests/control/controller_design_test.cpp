@@ -185,7 +185,7 @@ TEST(PoleParsing, RejectsGarbageNamingTheKey) {
   // Numbers beyond a double once escaped as std::out_of_range; a very long item is refused before
   // the (recursive) regular expression sees it.
   const std::string longItem = "-" + std::string(5000, '1');
-  for (const std::string bad : {std::string(""), std::string("-5±"), std::string("abc"), std::string("-5,,-3"),
+  for (const std::string& bad : {std::string(""), std::string("-5±"), std::string("abc"), std::string("-5,,-3"),
                                 std::string("-5+2j2"), std::string("-1e999,-1,-2,-3"),
                                 std::string("-5+1e400i,-5-1e400i,-1,-2"), longItem}) {
     try {
