@@ -51,13 +51,11 @@ PaperTable readPaper(yaml::Document& doc) {
 }  // namespace
 
 PaperTable loadPaperTable(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readPaper(doc);
+  return yaml::readFile(file, readPaper);
 }
 
 PaperTable parsePaperTable(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readPaper(doc);
+  return yaml::readText(text, name, readPaper);
 }
 
 }  // namespace ridersim::anthropometry

@@ -205,13 +205,11 @@ const TableVariant& SegmentTable::variantFor(Sex sex) const {
 }
 
 SegmentTable loadSegmentTable(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readTable(doc);
+  return yaml::readFile(file, readTable);
 }
 
 SegmentTable parseSegmentTable(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readTable(doc);
+  return yaml::readText(text, name, readTable);
 }
 
 }  // namespace ridersim::anthropometry

@@ -47,13 +47,11 @@ Skeleton readSkeleton(yaml::Document& doc) {
 }  // namespace
 
 Skeleton loadSkeleton(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readSkeleton(doc);
+  return yaml::readFile(file, readSkeleton);
 }
 
 Skeleton parseSkeleton(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readSkeleton(doc);
+  return yaml::readText(text, name, readSkeleton);
 }
 
 }  // namespace ridersim::anthropometry

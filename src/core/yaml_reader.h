@@ -139,6 +139,20 @@ class Document {
   std::shared_ptr<Context> context_;
 };
 
+/// Loads `file` and reads it with `read(Document&)`: the "load a file" half of every loader.
+template <class Read>
+auto readFile(const std::string& file, Read read) {
+  Document doc = Document::load(file);
+  return read(doc);
+}
+
+/// Parses `text` as the file `name` and reads it with `read(Document&)` (tests, fuzzing).
+template <class Read>
+auto readText(const std::string& text, const std::string& name, Read read) {
+  Document doc = Document::parse(text, name);
+  return read(doc);
+}
+
 /// The closest of `candidates` to `word` by edit distance, or empty if none is close.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 

@@ -49,23 +49,19 @@ PassiveJointParameters readPassive(yaml::Document& doc) {
 }  // namespace
 
 DriverPosture loadDriverPosture(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readPosture(doc);
+  return yaml::readFile(file, readPosture);
 }
 
 DriverPosture parseDriverPosture(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readPosture(doc);
+  return yaml::readText(text, name, readPosture);
 }
 
 PassiveJointParameters loadPassiveJoints(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readPassive(doc);
+  return yaml::readFile(file, readPassive);
 }
 
 PassiveJointParameters parsePassiveJoints(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readPassive(doc);
+  return yaml::readText(text, name, readPassive);
 }
 
 }  // namespace ridersim::driver

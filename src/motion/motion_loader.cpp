@@ -160,13 +160,11 @@ MotionProfile readProfile(yaml::Document& doc) {
 }  // namespace
 
 MotionProfile loadMotionProfile(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readProfile(doc);
+  return yaml::readFile(file, readProfile);
 }
 
 MotionProfile parseMotionProfile(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readProfile(doc);
+  return yaml::readText(text, name, readProfile);
 }
 
 }  // namespace ridersim

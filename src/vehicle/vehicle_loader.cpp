@@ -253,13 +253,11 @@ const TireSpec& VehicleSpec::tireSet(const std::string& setName) const {
 }
 
 LoadedVehicle loadVehicleSpec(const std::string& file) {
-  yaml::Document doc = yaml::Document::load(file);
-  return readVehicle(doc);
+  return yaml::readFile(file, readVehicle);
 }
 
 LoadedVehicle parseVehicleSpec(const std::string& text, const std::string& name) {
-  yaml::Document doc = yaml::Document::parse(text, name);
-  return readVehicle(doc);
+  return yaml::readText(text, name, readVehicle);
 }
 
 }  // namespace ridersim
