@@ -49,6 +49,7 @@ Recorder::Recorder(const Rig& rig, const AttachedDriver& driver, const Controlle
                    const std::string& folder, double rate, double staticPlatformForce)
     : SimTK::PeriodicEventReporter(1.0 / rate),
       rig_(rig),
+      folder_(folder),
       driver_(driver),
       memory_(memory),
       staticPlatformForce_(staticPlatformForce),
@@ -141,8 +142,7 @@ void Recorder::record(const SimTK::State& s) const {
       }
       for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
       for (const ActuatedJointState& j : actuated) columns.push_back(jointKey(j.joint, j.side) + "_flexion_deg");
-      const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
-      jointLoads_ = std::make_unique<CsvWriter>(folder + "/joint_loads.csv", columns);
+      jointLoads_ = std::make_unique<CsvWriter>(folder_ + "/joint_loads.csv", columns);
     }
     std::vector<double> row{s.getTime()};
     for (const JointLoad& l : loads) {
@@ -179,8 +179,7 @@ void Recorder::record(const SimTK::State& s) const {
   if (!states_) {
     std::vector<std::string> columns{"time_s"};
     for (int i = 0; i < q.size(); ++i) columns.push_back("q" + std::to_string(i));
-    const std::string folder = timeseries_->path().substr(0, timeseries_->path().rfind('/'));
-    states_ = std::make_unique<CsvWriter>(folder + "/states.csv", columns, kExactDigits);
+    states_ = std::make_unique<CsvWriter>(folder_ + "/states.csv", columns, kExactDigits);
   }
   std::vector<double> stateRow{s.getTime()};
   for (int i = 0; i < q.size(); ++i) stateRow.push_back(q[i]);
@@ -198,11 +197,11 @@ void Recorder::flush() const {
   if (states_) states_->flush();
 }
 
-void Recorder::commit(const std::string& folder) const {
+void Recorder::commit() const {
   timeseries_->commit();
   if (jointLoads_) jointLoads_->commit();
   if (states_) states_->commit();
-  writeMot(folder + "/joint_angles.mot", angles_);
+  writeMot(folder_ + "/joint_angles.mot", angles_);
 }
 
 std::vector<std::string> Recorder::files() const {

@@ -63,7 +63,7 @@ class Recorder : public SimTK::PeriodicEventReporter {
   void record(const SimTK::State& state) const;
 
   /// Renames the files to their final names (the run produced a result worth keeping).
-  void commit(const std::string& folder) const;
+  void commit() const;
   /// Flushes the ".part" files (an interrupted run).
   void flush() const;
 
@@ -79,6 +79,7 @@ class Recorder : public SimTK::PeriodicEventReporter {
   std::vector<double> timeseriesRow(const SimTK::State& state, const ContactForces& contact) const;
 
   const Rig& rig_;
+  std::string folder_;  ///< the run folder the files go to
   const AttachedDriver& driver_;
   ControllerMemory memory_;
   double staticPlatformForce_;

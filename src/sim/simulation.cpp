@@ -373,7 +373,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
 
   writeEvents(folder.file("events.csv"), *log);
   if (result.status == RunStatus::Interrupted) recorder->flush();  // ".part" files: not results
-  else recorder->commit(folder.path());
+  else recorder->commit();
 
   result.summary = summaryOf(sc, m, gains, planar, *recorder, *log, staticForce, result, secondsSince(wallStart),
                              controller->wallTime(), *integ, integration, slipRate);

@@ -9,33 +9,21 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/run_cli.h"
 #include "core/paths.h"
+#include "sim/sim_test_support.h"
 
 namespace ridersim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::freshFolder;
+using test::readAll;
 using test::runCli;
-
-std::string freshFolder(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("ridersim_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p.string();
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Starts a long run of scenario A into `folder`, waits until it is writing, then sends `sig`.
 /// Returns the child's wait status and how long it took to end after the signal [s].

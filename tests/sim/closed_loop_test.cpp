@@ -115,17 +115,21 @@ TEST(ClosedLoop, FeetAndHandsBalanceTheDriversWeightAndInertia) {
   const ScenarioRun b = runShipped("B-setpoint-moving-driver", {{"duration_s", "6"}});
   const CsvTable t(b.folder + "/timeseries.csv");
   const auto time = t.column("time_s"), comY = t.column("driver_com_y_m"), comX = t.column("driver_com_x_m");
+  std::vector<double> fy(time.size(), 0.0), fx(time.size(), 0.0);
+  for (const char* part : {"foot_force_left", "foot_force_right", "hand_force_left", "hand_force_right"}) {
+    const auto y = t.column(std::string(part) + "_y_N"), x = t.column(std::string(part) + "_x_N");
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      fy[i] += y[i];
+      fx[i] += x[i];
+    }
+  }
   const double mass = 70, g = 9.81;
   double worst = 0;
   for (std::size_t i = 400; i + 1 < time.size(); i += 7) {  // t >= 2 s: moving and riding
     const double h = time[i + 1] - time[i];
     const double ay = (comY[i + 1] - 2 * comY[i] + comY[i - 1]) / (h * h);
     const double ax = (comX[i + 1] - 2 * comX[i] + comX[i - 1]) / (h * h);
-    const double fy = t.column("foot_force_left_y_N")[i] + t.column("foot_force_right_y_N")[i] +
-                      t.column("hand_force_left_y_N")[i] + t.column("hand_force_right_y_N")[i];
-    const double fx = t.column("foot_force_left_x_N")[i] + t.column("foot_force_right_x_N")[i] +
-                      t.column("hand_force_left_x_N")[i] + t.column("hand_force_right_x_N")[i];
-    worst = std::max({worst, std::abs(fy - mass * (-g - ay)), std::abs(fx + mass * ax)});
+    worst = std::max({worst, std::abs(fy[i] - mass * (-g - ay)), std::abs(fx[i] + mass * ax)});
   }
   EXPECT_LT(worst, 0.01 * mass * g);
 }
