@@ -95,7 +95,7 @@ void addBenchCommand(CLI::App& app) {
                                b["controller_events"].get<double>(), b["recording"].get<double>(),
                                statusName(best.status));
     }
-    std::cout << "dynamics = integration with the safety witnesses and the model's forces; control = the 1 kHz\n"
+    std::cout << "dynamics = integration, the model's forces and the 1 kHz monitors; control = the 1 kHz\n"
                  "controller samples; record = the 200 Hz recorder. One core, Release build.\n";
     const Scenario first = loadScenario(files.front()).scenario;
     const auto [render, write] = snapshotTime(first, options->out);

@@ -11,6 +11,9 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
     case IntegratorKind::RungeKuttaMerson:
       integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
       break;
+    case IntegratorKind::SemiExplicitEuler2:
+      integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+      break;
   }
   if (settings.fixedStep > 0) integ->setFixedStepSize(settings.fixedStep);
   integ->setAccuracy(settings.accuracy);
@@ -23,6 +26,7 @@ std::string integratorName(IntegratorKind kind) {
     case IntegratorKind::RungeKutta2: return "RK2";
     case IntegratorKind::RungeKutta3: return "RK3";
     case IntegratorKind::RungeKuttaMerson: return "RKM";
+    case IntegratorKind::SemiExplicitEuler2: return "SE2";
   }
   return "?";
 }

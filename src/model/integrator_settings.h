@@ -2,14 +2,11 @@
 // Which integrator advances the model, and how: a small value type the simulation stage reads from a
 // scenario and turns into a SimTK::Integrator.
 //
-// The default is the outcome of the measurements in the README ("Integrator and step", from
-// tests/model/integrator_benchmark.cpp). The tire's slip law with v_mus = 0.1 m/s is stiff: the
-// wheel-spin mode decays at lambda = b_slip/J_wheels ≈ 643/0.279 ≈ 2300 1/s with the rotors (4600 1/s
-// without), and a 1 kHz controller caps the step at 1 ms anyway. At h = 1 ms, h·lambda = 2.3 exceeds
-// RK2's real-axis stability limit (2): RK2 at 1 ms diverges. RK3 (limit 2.5) is stable but only just,
-// and not at all without rotor inertia. Error-controlled RKM at accuracy 1e-3 takes ~1 step per ms
-// (5 realizations), is 30 times more accurate than RK3 at 1 ms for 1.7 times its cost, and shortens
-// its steps by itself when a stiffer tire or lighter rotor needs it, instead of diverging.
+// Scenarios default to SE2 at the controller period (README, "Speed"): the slip mode of the tires
+// (lambda = b_slip/J_wheels, about 1800 1/s for scenario D) is damped by each of its two semi-explicit
+// Euler half steps while h/2·lambda < 2, and it needs two derivative evaluations per 1 ms step, where
+// RK3 needs three and is stable only to h·lambda = 2.51. Against the adaptive RKM reference of the same
+// model it moves scenario D's answers by less than the tolerances (tests/sim/speed_test.cpp).
 
 #include <memory>
 #include <string>
@@ -22,6 +19,9 @@ enum class IntegratorKind {
   RungeKutta2,        ///< SimTK::RungeKutta2Integrator (2 derivative evaluations per step)
   RungeKutta3,        ///< SimTK::RungeKutta3Integrator (3 + 1 for the error estimate)
   RungeKuttaMerson,   ///< SimTK::RungeKuttaMersonIntegrator (4th order, 5 evaluations)
+  /// SimTK::SemiExplicitEuler2Integrator: two semi-explicit Euler half steps (the result) and one full
+  /// step for the error estimate, 2 derivative evaluations per step (the full step reuses the last).
+  SemiExplicitEuler2,
 };
 
 struct IntegratorSettings {

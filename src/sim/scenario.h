@@ -80,8 +80,8 @@ struct SafetySpec {
 
 struct SimulationSpec {
   double duration = 0;                ///< [s]
-  std::string integrator = "rk3";     ///< "rk2" | "rk3" | "rkm" (Runge-Kutta-Merson, adaptive)
-  /// Fixed step for rk2/rk3 [s]; 0 = automatic: the controller period, divided as needed to keep the
+  std::string integrator = "se2";     ///< "se2" (semi-explicit Euler, 2 half steps) | "rk2" | "rk3" | "rkm" (Runge-Kutta-Merson, adaptive)
+  /// Fixed step for se2/rk2/rk3 [s]; 0 = automatic: the controller period, divided as needed to keep the
   /// stiff wheel-slip mode inside the method's stability region (see simulation.cpp).
   double step = 0;
   double accuracy = 1e-4;             ///< rkm relative accuracy

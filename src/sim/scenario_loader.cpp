@@ -252,7 +252,7 @@ SimulationSpec readSimulation(const Node& n, double duration) {
   n.onlyKeys({"integrator", "step_s", "accuracy", "fall_pitch_deg", "gear_constraint"});
   SimulationSpec s;
   s.duration = duration;
-  s.integrator = n.choiceOr("integrator", "rk3", {"rk2", "rk3", "rkm"});
+  s.integrator = n.choiceOr("integrator", "se2", {"se2", "rk2", "rk3", "rkm"});
   const bool automatic = !n.has("step_s") || (n.child("step_s").isScalar() && n.child("step_s").asText() == "auto");
   s.step = automatic ? 0.0 : n.number("step_s", Range::closed(1e-6, 0.01));
   s.gear = n.choiceOr("gear_constraint", "speed", {"speed", "coordinate"});

@@ -52,14 +52,25 @@ double wheelSlipRate(const Rig& rig, const SimTK::State& s) {
   return rate;
 }
 
+/// h·lambda at which a fixed-step method stops damping a decaying mode lambda (negative real axis).
+double stabilityLimit(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::RungeKutta2: return 2.0;
+    case IntegratorKind::SemiExplicitEuler2: return 4.0;
+    default: return 2.51;
+  }
+}
+
 /// The integrator of the scenario. An automatic step is the controller period divided by the
 /// smallest whole number that keeps h·lambda within 75 % of the method's stability limit on the
-/// negative real axis (RK2: 2.0, RK3: 2.51), leaving room for wheel-load peaks; lambda is the stiffest
+/// negative real axis (RK2: 2.0, RK3: 2.51, SE2: 4.0, as its result is two semi-explicit Euler half
+/// steps, each stable to h/2·lambda = 2), leaving room for wheel-load peaks; lambda is the stiffest
 /// rate of the model (the wheels' slip or a driver joint's damping).
 IntegratorSettings integratorFor(const SimulationSpec& sim, double controllerPeriod, double stiffestRate) {
   IntegratorSettings s;
   if (sim.integrator == "rk2") s.kind = IntegratorKind::RungeKutta2;
   else if (sim.integrator == "rk3") s.kind = IntegratorKind::RungeKutta3;
+  else if (sim.integrator == "se2") s.kind = IntegratorKind::SemiExplicitEuler2;
   else s.kind = IntegratorKind::RungeKuttaMerson;
   s.accuracy = sim.accuracy;
   if (s.kind == IntegratorKind::RungeKuttaMerson) {
@@ -67,7 +78,7 @@ IntegratorSettings integratorFor(const SimulationSpec& sim, double controllerPer
   } else if (sim.step > 0) {
     s.fixedStep = sim.step;
   } else {
-    const double limit = 0.75 * (s.kind == IntegratorKind::RungeKutta2 ? 2.0 : 2.51);
+    const double limit = 0.75 * stabilityLimit(s.kind);
     const double divisions = std::max(1.0, std::ceil(controllerPeriod * stiffestRate / limit));
     s.fixedStep = controllerPeriod / divisions;
   }
@@ -331,20 +342,23 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
                 sc.controller.sensors.pitchBias, sc.controller.sensors.seed};
   auto* controller = new BalanceController(rig.vehicle(), memory, cs, speedSetpointFor(sc.setpoint),
                                            sc.setpoint.yawRate, log);
+  // The 1 kHz handlers, in the order Simbody calls them at a sample: first those that write the state
+  // (the controller's command, the driver's slow postural control), then those that only read it (the
+  // safety detector, the watch on the feet, the fault monitor). The readers realize the state to
+  // Acceleration with this sample's command, which is the realization the integrator starts its next
+  // step from: reading costs nothing. A reader placed before a writer would cost a realization per sample.
   system.addEventHandler(controller);
-
-  if (sc.safety.enabled) {
-    SafetySettings ss{sc.safety.forceRiseThreshold, staticForce, sc.safety.pitchLimit};
-    const AttachedDriver* driver = m.driver.get();
-    system.addEventHandler(new PlatformForceWitness(
-        memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); }, ss, log));
-    system.addEventHandler(new PitchWitness(memory, rig.vehicle().sensors(), ss, log));
-  }
-  // The driver's slow postural control, and the watch on its feet, at the controller's rate.
   m.driver->addEventHandlers(system, cs.period, [log](double t, int side, double load) {
     log->add({t, "grip_release", load,
               fmt::format("the {} hand lets go of its grip under {:.0f} N", side == 0 ? "left" : "right", load)});
   });
+  if (sc.safety.enabled) {
+    SafetySettings ss{sc.safety.forceRiseThreshold, staticForce, sc.safety.pitchLimit};
+    const AttachedDriver* driver = m.driver.get();
+    system.addEventHandler(new SafetyDetector(
+        system, memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
+        rig.vehicle().sensors(), ss, cs.period, log));
+  }
   if (m.driver->footSupport().hasSoles())
     system.addEventHandler(new InterfaceMonitor(system, *m.driver, cs.period, log));
   RunFault fault;
@@ -371,7 +385,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
       break;
     }
     try {
-      stepper.stepTo(std::min(integ->getTime() + options.chunk, sc.simulation.duration));
+      // Chunk ends on a controller sample, computed as Simbody computes its periodic event times
+      // (count·period): an end a rounding error away from a sample costs a needless tiny step.
+      const double next = static_cast<double>(std::llround((integ->getTime() + options.chunk) / cs.period)) * cs.period;
+      stepper.stepTo(std::min(next, sc.simulation.duration));
     } catch (const std::exception& e) {
       result.status = RunStatus::IntegratorFailed;
       result.message = std::string("the integrator failed: ") + e.what();

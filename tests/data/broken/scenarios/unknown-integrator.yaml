@@ -1,4 +1,4 @@
-# expect: status=2 key=simulation.integrator message='euler' is not one of 'rk2', 'rk3', 'rkm'
+# expect: status=2 key=simulation.integrator message='euler' is not one of 'se2', 'rk2', 'rk3', 'rkm'
 name: broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
