@@ -56,7 +56,7 @@ std::vector<std::string> timeseriesColumns() {
 
 Recorder::Recorder(const Rig& rig, const AttachedDriver& driver, const ControllerMemory& memory,
                    const std::string& folder, double rate, double staticPlatformForce)
-    : SimTK::PeriodicEventReporter(1.0 / rate),
+    : SimTK::PeriodicEventHandler(1.0 / rate),
       rig_(rig),
       folder_(folder),
       driver_(driver),
@@ -205,7 +205,7 @@ void Recorder::record(const SimTK::State& s) const {
   wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Recorder::handleEvent(const SimTK::State& state) const { record(state); }
+void Recorder::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { record(state); }
 
 void Recorder::flush() const {
   timeseries_->flush();

@@ -1,8 +1,14 @@
 #pragma once
-// Recorder: a Simbody PeriodicEventReporter that samples the run at the output rate (default 200 Hz)
+// Recorder: a Simbody PeriodicEventHandler that samples the run at the output rate (default 200 Hz)
 // and streams the rows to timeseries.csv and joint_loads.csv (as ".part" files until the run ends),
 // collects the joint angles for joint_angles.mot, and keeps the peaks the summary reports. It reads
 // the state only; it never changes the simulation.
+//
+// Why a handler and not an EventReporter: Simbody calls reporters before the handlers of the same
+// time, so a reporter realizes the state to Acceleration with the previous command and the controller's
+// new command then makes the integrator realize it again (a fifth more realizations at 200 Hz). Added
+// after every other handler, the recorder sees the sample's state as the next step starts from it, and
+// its realization is the one that step reuses.
 
 #include <array>
 #include <map>
@@ -53,7 +59,7 @@ struct RecordedMotion {
   double yawRate = 0;        ///< [rad/s]
 };
 
-class Recorder : public SimTK::PeriodicEventReporter {
+class Recorder : public SimTK::PeriodicEventHandler {
  public:
   /// Opens the output files in `folder`. `staticPlatformForce` is the standing value the rise is
   /// measured from.
@@ -61,7 +67,7 @@ class Recorder : public SimTK::PeriodicEventReporter {
            const std::string& folder, double rate, double staticPlatformForce);
   ~Recorder() override;
 
-  void handleEvent(const SimTK::State& state) const override;
+  void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Records `state` now (the first and the last sample of a run).
   void record(const SimTK::State& state) const;
 

@@ -366,7 +366,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   // Only now, with every input read and the model built: bad input leaves a previous run untouched.
   const RunFolder folder(options.outputFolder);
   auto* recorder = new Recorder(rig, *m.driver, memory, folder.path(), sc.outputs.rate, staticForce);
-  system.addEventReporter(recorder);
+  system.addEventHandler(recorder);  // last: see recorder.h
 
   SimTK::State state = rig.restingState(sc.setpoint.initialSpeed);
   m.driver->prepareInitialState(state);
