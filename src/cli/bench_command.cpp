@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
 
 #include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "core/paths.h"
+#include "report/output_file.h"
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -25,6 +30,7 @@ struct BenchOptions {
   std::vector<std::string> scenarios;
   int repeat = 1;
   std::string out = "out/bench";
+  std::vector<std::string> sets;
 };
 
 std::vector<std::string> shippedScenarios() {
@@ -58,6 +64,25 @@ std::pair<double, double> snapshotTime(const Scenario& scenario, const std::stri
   return {renderBest, writeBest};
 }
 
+/// The figures of the last bench into the same folder (`bench.json`: scenario name -> simulated s per
+/// wall s), so that a change's effect shows beside the figure before it. Empty if there is none or it
+/// cannot be read: a missing comparison is not an error.
+std::map<std::string, double> previousFigures(const std::string& file) {
+  std::map<std::string, double> figures;
+  std::ifstream in(file);
+  if (!in) return figures;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return figures;
+  for (const auto& [name, value] : j.items())
+    if (value.is_number()) figures[name] = value.get<double>();
+  return figures;
+}
+
+std::string previousText(const std::map<std::string, double>& figures, const std::string& name) {
+  const auto it = figures.find(name);
+  return it == figures.end() ? std::string("-") : fmt::format("{:.2f}", it->second);
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app) {
@@ -68,13 +93,24 @@ void addBenchCommand(CLI::App& app) {
       ->check(CLI::Range(1, 20))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Folder for the runs' outputs")->capture_default_str();
+  cmd->add_option("--set", options->sets,
+                  "Override a value of every benched scenario: key=value, e.g. subject.mass_kg=45 (repeatable)");
   cmd->callback([options] {
     const std::vector<std::string> files = options->scenarios.empty() ? shippedScenarios() : options->scenarios;
-    std::cout << fmt::format("{:<26} {:>7} {:>9} {:>9} | wall s: {:>9} {:>10} {:>9} {:>8} {:>8}\n", "scenario",
-                             "sim s", "sim/wall", "steps", "total", "dynamics", "control", "record", "status");
+    const std::string figuresFile = (std::filesystem::path(options->out) / "bench.json").string();
+    const std::map<std::string, double> before = previousFigures(figuresFile);
+    nlohmann::json figures = nlohmann::json::object();
+    for (const auto& [name, value] : before) figures[name] = value;
+    std::cout << fmt::format("{:<26} {:>7} {:>9} {:>9} {:>9} | wall s: {:>9} {:>10} {:>9} {:>8} {:>8}\n",
+                             "scenario", "sim s", "sim/wall", "previous", "steps", "total", "dynamics", "control",
+                             "record", "status");
     for (const std::string& file : files) {
-      const Scenario sc =
-          loadScenario(file, {{"outputs.plots", "false"}, {"outputs.snapshots.times_s", "[]"}}).scenario;
+      std::vector<ScenarioOverride> overrides{{"outputs.plots", "false"}, {"outputs.snapshots.times_s", "[]"}};
+      for (const std::string& text : options->sets) overrides.push_back(parseOverride(text));
+      const Scenario sc = loadScenario(file, overrides).scenario;
+      // A figure is compared only with one of the same scenario under the same overrides.
+      std::string key = sc.name;
+      for (const std::string& text : options->sets) key += " --set " + text;
       RunResult best;
       double bestSpeed = -1;
       for (int k = 0; k < options->repeat; ++k) {
@@ -89,14 +125,19 @@ void addBenchCommand(CLI::App& app) {
       }
       const auto& p = best.summary["performance"];
       const auto& b = p["breakdown_s"];
-      std::cout << fmt::format("{:<26} {:>7.2f} {:>9.2f} {:>9} | {:>16.2f} {:>10.2f} {:>9.3f} {:>8.3f} {:>8}\n",
-                               sc.name, best.endTime, bestSpeed, p["steps"].get<long long>(),
+      std::cout << fmt::format("{:<26} {:>7.2f} {:>9.2f} {:>9} {:>9} | {:>16.2f} {:>10.2f} {:>9.3f} {:>8.3f} {:>8}\n",
+                               sc.name, best.endTime, bestSpeed, previousText(before, key),
+                               p["steps"].get<long long>(),
                                p["wall_time_s"].get<double>(), b["dynamics_and_integration"].get<double>(),
                                b["controller_events"].get<double>(), b["recording"].get<double>(),
                                statusName(best.status));
+      if (best.status == RunStatus::Complete) figures[key] = bestSpeed;
     }
+    std::filesystem::create_directories(options->out);
+    writeFileAtomically(figuresFile, figures.dump(2) + "\n");
     std::cout << "dynamics = integration, the model's forces and the 1 kHz monitors; control = the 1 kHz\n"
-                 "controller samples; record = the 200 Hz recorder. One core, Release build.\n";
+                 "controller samples; record = the 200 Hz recorder; previous = the last bench into the same --out\n"
+                 "folder. One core, Release build, whole process.\n";
     const Scenario first = loadScenario(files.front()).scenario;
     const auto [render, write] = snapshotTime(first, options->out);
     std::cout << fmt::format("snapshot 1280x720 of {}: {:.0f} ms to render, {:.0f} ms to write the PNG\n", first.name,
