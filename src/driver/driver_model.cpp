@@ -1,4 +1,3 @@
-#include <cstdlib>
 #include "driver/driver_model.h"
 
 #include <cmath>
@@ -138,7 +137,7 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   // Left leg, outboard to inboard from the welded foot.
   b.weld(b.seg(K::Foot, L), at.platform, at.X_PS);
   b.joint<MobilizedBody::Ball>({JK::Ankle, L}, b.seg(K::Calf, L), b.seg(K::Foot, L), true);
-  if (std::getenv("RS_NOLOCK") == nullptr) b.lockDorsiflexion(b.joints().back(), ankles);
+  b.lockDorsiflexion(b.joints().back(), ankles);
   b.joint<MobilizedBody::Pin>({JK::Knee, L}, b.seg(K::Thigh, L), b.seg(K::Calf, L), true, true);
   b.joint<MobilizedBody::Pin>({JK::Hip, L}, b.seg(K::Pelvis), b.seg(K::Thigh, L), true);
   // Trunk and head.
