@@ -1,14 +1,21 @@
 #pragma once
-// AnkleLock: a Simbody constraint that sets an ankle's dorsiflexion to a schedule in time.
+// AnkleLock: a Simbody constraint that sets the dorsiflexion of the ankles to a schedule in time.
 //
-// The angle between the foot's forward axis and the calf's long axis is held at
-// angle0 - delta(t), delta being the dorsiflexion beyond the reference pose (more dorsiflexion
-// leans the shank forward, toward the foot's axis). One equation; inversion and axial rotation stay
-// free. Like Simbody's ConstantAngle, whose equation it generalises:
-//     perr = b·f - cos(theta(t)),     b: the foot's x axis, f: the calf's y axis (Ground),
-// with the torque lambda·(f x b) on the calf and its opposite on the foot.
+// At each ankle k the angle between the foot's forward axis and the calf's long axis is
+// theta_k(t) = angle0_k - delta(t), delta being the dorsiflexion beyond the reference pose (more
+// dorsiflexion leans the shank forward, toward the foot's axis). Inversion and axial rotation stay
+// free. Like Simbody's ConstantAngle, whose equation it generalises, but one equation for all the
+// ankles it holds, on their mean:
+//     perr = (1/n) sum_k [ b_k·f_k - cos(theta_k(t)) ],   b_k: foot k's x axis, f_k: calf k's y axis,
+// with the torque (lambda/n)·(f_k x b_k) on each calf and its opposite on each foot.
+// Why one equation for both ankles: with both feet on the platform and knees and hips prescribed, the
+// leg loop already ties one ankle's dorsiflexion to the other's, so a lock per ankle would make two
+// equations of which one is redundant (Simbody then shares the moment by a rank-revealing
+// factorization, at a cost in every step). Holding the mean fixes both, shares the moment equally
+// between the ankles by construction, and is one equation fewer (README, "Speed").
 
 #include <functional>
+#include <vector>
 
 #include "core/simbody.h"
 
@@ -20,10 +27,17 @@ struct DorsiflexionSample {
 };
 using DorsiflexionSchedule = std::function<DorsiflexionSample(double)>;
 
+/// One ankle the lock holds: its foot and calf and, `angle0`, the angle between the foot's x axis and
+/// the calf's y axis in the reference pose [rad].
+struct LockedAnkle {
+  SimTK::MobilizedBody* foot = nullptr;
+  SimTK::MobilizedBody* calf = nullptr;
+  double angle0 = 0;
+};
+
 class AnkleLock : public SimTK::Constraint::Custom {
  public:
-  /// `angle0`: the angle between the foot's x axis and the calf's y axis in the reference pose [rad].
-  AnkleLock(SimTK::MobilizedBody& foot, SimTK::MobilizedBody& calf, double angle0, DorsiflexionSchedule schedule);
+  AnkleLock(const std::vector<LockedAnkle>& ankles, DorsiflexionSchedule schedule);
 };
 
 }  // namespace ridersim::driver

@@ -1,6 +1,7 @@
 #include "driver/driver_model.h"
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "driver/ankle_lock.h"
@@ -97,14 +98,21 @@ class Builder {
     joints_.push_back(r);
   }
 
-  /// Sets an ankle's dorsiflexion to the reference angle plus `schedule` (driver/ankle_lock.h: 1
-  /// equation; inversion and axial rotation stay free).
-  void lockDorsiflexion(DriverModel::JointRealisation& ankle, const DorsiflexionSchedule& schedule) {
-    const int calf = ankle.proximal, foot = ankle.distal;
-    const Rotation R_FC = ~pose_.X_SB[foot].R() * pose_.X_SB[calf].R();
-    const double angle = std::acos(SimTK::clamp(-1.0, ~Vec3(1, 0, 0) * (R_FC * Vec3(0, 1, 0)), 1.0));
-    AnkleLock lock(upd(foot), upd(calf), angle, schedule);
-    ankle.lock = lock.getConstraintIndex();
+  /// Marks the last joint built as an ankle whose dorsiflexion lockAnkles() will hold.
+  void holdDorsiflexion() { lockedAnkles_.push_back(joints_.size() - 1); }
+
+  /// Holds the marked ankles' dorsiflexion at the reference angle plus `schedule`, with one equation
+  /// for all of them (driver/ankle_lock.h); inversion and axial rotation stay free.
+  void lockAnkles(const DorsiflexionSchedule& schedule) {
+    std::vector<LockedAnkle> ankles;
+    for (std::size_t k : lockedAnkles_) {
+      const int calf = joints_[k].proximal, foot = joints_[k].distal;
+      const Rotation R_FC = ~pose_.X_SB[foot].R() * pose_.X_SB[calf].R();
+      const double angle = std::acos(SimTK::clamp(-1.0, ~Vec3(1, 0, 0) * (R_FC * Vec3(0, 1, 0)), 1.0));
+      ankles.push_back({&upd(foot), &upd(calf), angle});
+    }
+    const AnkleLock lock(ankles, schedule);
+    for (std::size_t k : lockedAnkles_) joints_[k].lock = lock.getConstraintIndex();
   }
 
   MobilizedBody& upd(int segment) { return matter_.updMobilizedBody(mobod_[segment]); }
@@ -117,6 +125,7 @@ class Builder {
   const ReferencePose& pose_;
   std::vector<SimTK::MobilizedBodyIndex> mobod_;
   std::vector<DriverModel::JointRealisation> joints_;
+  std::vector<std::size_t> lockedAnkles_;
 };
 
 }  // namespace
@@ -137,7 +146,7 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   // Left leg, outboard to inboard from the welded foot.
   b.weld(b.seg(K::Foot, L), at.platform, at.X_PS);
   b.joint<MobilizedBody::Ball>({JK::Ankle, L}, b.seg(K::Calf, L), b.seg(K::Foot, L), true);
-  b.lockDorsiflexion(b.joints().back(), ankles);
+  b.holdDorsiflexion();
   b.joint<MobilizedBody::Pin>({JK::Knee, L}, b.seg(K::Thigh, L), b.seg(K::Calf, L), true, true);
   b.joint<MobilizedBody::Pin>({JK::Hip, L}, b.seg(K::Pelvis), b.seg(K::Thigh, L), true);
   // Trunk and head.
@@ -153,8 +162,9 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
     SimTK::Constraint::PointOnLine ankle(b.upd(foot), SimTK::UnitVec3(0, 0, 1), Vec3(0), b.upd(calf),
                                          set.segments[calf].distal);
     b.closure({JK::Ankle, R}, calf, foot, ankle.getConstraintIndex());
-    b.lockDorsiflexion(b.joints().back(), ankles);
+    b.holdDorsiflexion();
   }
+  b.lockAnkles(ankles);
   // Arms: shoulder balls, elbow pins and wrist balls; the hands hold the grips through a compliant
   // coupling (interface/grip_coupling.h), so the arms are open chains.
   const Transform X_HS = ~X_SH;
@@ -223,6 +233,20 @@ const ActuatedJoint& DriverModel::actuated(JointKind kind, Side side) const {
 double DriverModel::flexion(const SimTK::State& state, JointKind kind, Side side) const {
   const ActuatedJoint& a = actuated(kind, side);
   return a.referenceAngle + matter_->getMobilizedBody(a.mobilizer).getOneQ(state, 0);
+}
+
+int DriverModel::numConstraintEquations(const SimTK::State& state) const {
+  std::set<SimTK::ConstraintIndex> mine;
+  for (const JointRealisation& j : joints_)
+    for (SimTK::ConstraintIndex ix : {j.constraint, j.lock})
+      if (ix.isValid()) mine.insert(ix);
+  int n = 0;
+  for (SimTK::ConstraintIndex ix : mine) {
+    int p = 0, v = 0, a = 0;
+    matter_->getConstraint(ix).getNumConstraintEquationsInUse(state, p, v, a);
+    n += p + v + a;
+  }
+  return n;
 }
 
 double DriverModel::totalMass() const {

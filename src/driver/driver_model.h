@@ -2,7 +2,7 @@
 // The driver as Simbody bodies and joints, standing on a platform body and holding a handlebar
 // body given by the caller (a fixed stand in tests, the chassis on the vehicle).
 //
-// Topology (kept small for speed: 4 constraint equations):
+// Topology (kept small for speed: 3 constraint equations):
 //  - the left foot is welded to the platform and roots the driver's tree; the left ankle, knee and
 //    hip are Reverse mobilizers (built outboard to inboard) so that their q keep the anatomical
 //    meaning; the pelvis follows, then the torso (lumbar ball), neck and head (balls), the right
@@ -11,8 +11,8 @@
 //    ankle by a PointOnLine constraint between calf and foot along the foot's lateral axis (2
 //    equations: a Ball's third, along the ankle-to-ankle line, would repeat what the rigid
 //    pelvis-and-pins linkage already fixes);
-//  - both ankles' dorsiflexion follows a schedule (driver/ankle_lock.h, 1 equation each; one is
-//    redundant, and Simbody shares the ankle moment between them equally): the synergy that keeps
+//  - both ankles' dorsiflexion follows a schedule (driver/ankle_lock.h: 1 equation on their mean,
+//    as the leg loop ties one ankle to the other; it shares the ankle moment equally): the synergy that keeps
 //    the COM over the feet as the knees and hips bend (reference_pose.h, ankleSynergy), plus the
 //    driver's lean about the ankles (motion/motion_profile.h, ankleLean). The
 //    ankles are braced, as riders stand: this ties the light chassis (0.3 kg·m² in pitch with the
@@ -100,8 +100,9 @@ class DriverModel {
   /// with its reference-pose offset, so it is the anatomical angle (not 0 at q = 0). joint_angles.cpp.
   double shoulderFlexion(const SimTK::State& state, Side side) const;
 
-  /// Number of constraint equations the driver adds.
-  int numConstraintEquations() const { return 4; }
+  /// Number of constraint equations the driver adds (its loop closures and the ankle lock), at a
+  /// state realized to Instance.
+  int numConstraintEquations(const SimTK::State& state) const;
 
   double totalMass() const;
   /// Whole-body centre of mass in Ground [m] (Stage::Position).

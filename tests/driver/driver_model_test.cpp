@@ -35,11 +35,11 @@ TEST(DriverModel, AssemblesAtZeroCoordinatesWithTheLoopsClosed) {
   const auto set = test::winter175();
   Stand stand(set);
   SimTK::State& s = stand.initialise();
-  EXPECT_EQ(stand.matter.getNumConstraints(), 3);
-  // Constraint equations (multipliers): 2 at the right ankle (point on line), 1 at each ankle's
+  EXPECT_EQ(stand.matter.getNumConstraints(), 2);
+  // Constraint equations (multipliers): 2 at the right ankle (point on line), 1 for both ankles'
   // dorsiflexion lock; the hands hold the grips through forces, not constraints.
-  EXPECT_EQ(s.getNMultipliers(), stand.driver->numConstraintEquations());
-  EXPECT_EQ(s.getNMultipliers(), 4);
+  EXPECT_EQ(s.getNMultipliers(), stand.driver->numConstraintEquations(s));
+  EXPECT_EQ(s.getNMultipliers(), 3);
   EXPECT_LT(s.getQErr().normInf(), 1e-12);
   // Every body is where the reference pose puts it.
   const SimTK::Transform X_GS =
@@ -185,6 +185,34 @@ TEST(DriverModel, BalancedReferencePostureIsAStaticEquilibriumCarryingTheWeight)
     const double weight = set.totalMass() * test::kGravity;
     EXPECT_NEAR(-vertical, weight, 1e-3 * weight);
     EXPECT_NEAR(-vertical, weight, 1e-8 * weight);  // at rest the balance is exact
+  }
+}
+
+// The one-equation ankle lock (driver/ankle_lock.h) holds each ankle at its own reference angle and
+// shares the sagittal ankle moment equally between the two ankles, as the two redundant per-ankle
+// locks it replaced did through Simbody's minimum-norm multipliers.
+TEST(DriverModel, AnkleLockHoldsBothAnklesAndSharesTheirSagittalMomentEqually) {
+  const auto set = test::winter175();
+  Stand stand(set, /*groundSupports=*/true);
+  stand.holdActuatedJoints();
+  SimTK::State& s = stand.initialise();
+  ASSERT_LT(stand.driver->balanceReferencePosture(s), 1e-9);
+  stand.system.realize(s, SimTK::Stage::Acceleration);
+  SimTK::Vec3 moment[2];
+  for (const JointLoad& l : stand.driver->jointLoads(s))
+    if (l.joint.kind == JointKind::Ankle) moment[l.joint.side == Side::Left ? 0 : 1] = l.inDistal[0];
+  // Standing, the ankles carry a plantar-flexion moment of the order of the weight times the COM's
+  // lever arm ahead of them (tens of N·m), not zero.
+  EXPECT_GT(std::abs(moment[0][2]), 5.0) << moment[0] << moment[1];
+  EXPECT_NEAR(moment[0][2], moment[1][2], 0.01 * std::abs(moment[0][2]));
+  for (Side side : {Side::Left, Side::Right}) {
+    const auto& foot = stand.matter.getMobilizedBody(stand.driver->body(SegmentKind::Foot, side));
+    const auto& calf = stand.matter.getMobilizedBody(stand.driver->body(SegmentKind::Calf, side));
+    const SimTK::Rotation R_FC = ~stand.driver->referencePose().X_SB[set.indexOf(SegmentKind::Foot, side)].R() *
+                                 stand.driver->referencePose().X_SB[set.indexOf(SegmentKind::Calf, side)].R();
+    const double reference = ~SimTK::Vec3(1, 0, 0) * (R_FC * SimTK::Vec3(0, 1, 0));
+    const double now = ~foot.getBodyRotation(s).x() * calf.getBodyRotation(s).y();
+    EXPECT_NEAR(now, reference, 1e-9);
   }
 }
 
