@@ -30,14 +30,18 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
   PlanarParameters p;
   p.bodyMass = M;
   p.comHeight = ~(com - axle) * SimTK::Vec3(0, 1, 0);
-  p.bodyInertia = ~lateral * (central * lateral);
+  // The paper's planar model: the rotors as part of the body, the wheels' own spin inertia, and the
+  // rotors' reflected inertia on the wheels if asked. A reduced drivetrain's bodies stand for wheel and
+  // rotor together (vehicle_model.h): undo its share on the chassis, and take the wheel's own inertia.
+  p.bodyInertia = ~lateral * (central * lateral) - 2 * v.reducedChassisInertia();
   const SimTK::MassProperties wheel = v.wheel(Side::Left).getBodyMassProperties(state);
   p.wheelMass = wheel.getMass();
-  p.wheelInertia = wheel.calcCentralInertia().getMoments()[2];
-  if (includeRotorInertia && v.hasRotorBodies()) {
-    const double n = v.gearRatio();
+  p.wheelInertia = v.hasRotorBodies() ? wheel.calcCentralInertia().getMoments()[2] : v.spec().wheel.spinInertia;
+  const double n = v.gearRatio();
+  if (includeRotorInertia && v.hasRotorBodies())
     p.wheelInertia += v.rotor(Side::Left).getBodyMassProperties(state).calcCentralInertia().getMoments()[2] * n * n;
-  }
+  else if (includeRotorInertia && v.wheelSpinScale() != 1)
+    p.wheelInertia += v.spec().motor.rotorInertia * n * n;
   p.wheelRadius = v.spec().wheel.radius;
   p.gravity = v.spec().gravity;
   return p;

@@ -34,7 +34,7 @@ SimTK::State Rig::restingState(double forwardSpeed) {
   v.chassis().setUToFitLinearVelocity(state, SimTK::Vec3(forwardSpeed, 0, 0));
   const double wheelSpeed = forwardSpeed / loadedRadius;
   for (Side side : kBothSides) {
-    v.wheel(side).setOneU(state, SimTK::MobilizerUIndex(0), wheelSpeed);
+    v.wheel(side).setOneU(state, SimTK::MobilizerUIndex(0), v.wheelSpinScale() * wheelSpeed);
     if (v.hasRotorBodies()) v.rotor(side).setOneU(state, SimTK::MobilizerUIndex(0), v.gearRatio() * wheelSpeed);
   }
   system_.realize(state, SimTK::Stage::Velocity);

@@ -63,7 +63,8 @@ BuiltModel buildModel(const Scenario& scenario) {
   options.vehicle.tireSet = m.tireSet;
   options.lumpedDriver = false;
   options.vehicle.gear = scenario.simulation.gear == "coordinate" ? GearConstraint::CoordinateCoupler
-                                                                   : GearConstraint::Nonholonomic;
+                         : scenario.simulation.gear == "speed"    ? GearConstraint::Nonholonomic
+                                                                   : GearConstraint::ReducedInertia;
   m.rig = std::make_unique<Rig>(m.vehicle, options);
   // The posture's ankle solved so that the subject stands with its COM over its feet.
   driver::DriverPosture posture = balancedPosture(*m.rig, m.segments, postureFile);

@@ -86,9 +86,10 @@ struct SimulationSpec {
   double step = 0;
   double accuracy = 1e-4;             ///< rkm relative accuracy
   double fallPitch = 0;               ///< |pitch| at which the vehicle has fallen [rad]
-  /// Rotor-wheel coupling: "speed" (the paper's eq. 8, u_rotor = N·u_wheel, cheaper) or
-  /// "coordinate" (q_rotor = N·q_wheel, angles exactly in ratio).
-  std::string gear = "speed";
+  /// Rotor-wheel coupling: "reduced" (no rotor bodies: each wheel body stands exactly for wheel and
+  /// rotor, vehicle/vehicle_model.h, ReducedDrivetrain; no constraint equation), "speed" (rotor bodies
+  /// and the paper's eq. 8, u_rotor = N·u_wheel) or "coordinate" (q_rotor = N·q_wheel).
+  std::string gear = "reduced";
 };
 
 struct SnapshotSpec {

@@ -255,7 +255,7 @@ SimulationSpec readSimulation(const Node& n, double duration) {
   s.integrator = n.choiceOr("integrator", "se2", {"se2", "rk2", "rk3", "rkm"});
   const bool automatic = !n.has("step_s") || (n.child("step_s").isScalar() && n.child("step_s").asText() == "auto");
   s.step = automatic ? 0.0 : n.number("step_s", Range::closed(1e-6, 0.01));
-  s.gear = n.choiceOr("gear_constraint", "speed", {"speed", "coordinate"});
+  s.gear = n.choiceOr("gear_constraint", "reduced", {"reduced", "speed", "coordinate"});
   s.accuracy = n.numberOr("accuracy", 1e-4, Range::closed(1e-12, 0.1));
   s.fallPitch = n.numberOr("fall_pitch_deg", 45.0 * units::kDegree, Range::closed(5, 89), units::kDegree);
   return s;

@@ -29,7 +29,8 @@ bool lowestRimPoint(const SimTK::Transform& X_GW, double radius, SimTK::Vec3& lo
 
 class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
  public:
-  Implementation(const SimTK::MobilizedBody& wheel, const TireLaw& law) : wheel_(wheel), law_(law) {}
+  Implementation(const SimTK::MobilizedBody& wheel, const TireLaw& law, double spinScale)
+      : wheel_(wheel), law_(law), spinScale_(spinScale) {}
 
   const TireLaw& law() const { return law_; }
 
@@ -49,13 +50,17 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     const SimTK::Vec3 heading = SimTK::cross(up, axis);
     c.heading = heading / heading.norm();
     c.lateral = SimTK::cross(c.heading, up);
-    const SimTK::Vec3 v = wheel_.findStationVelocityInGround(s, c.stationOnWheel);
+    // The true wheel's angular velocity: the body's, less the part of its spin it carries for the rotor.
+    // The pin turns the body about -z (forward rolling positive), its rate u.
+    const double u = wheel_.getOneU(s, SimTK::MobilizerUIndex(0));
+    const SimTK::Vec3 omega = wheel_.getBodyAngularVelocity(s) + (1 - spinScale_) * u * axis;
+    const SimTK::Vec3 v = wheel_.getBodyOriginVelocity(s) + omega % (c.point - X_GW.p());
     c.deflectionRate = -v[1];
     c.slipSpeed = SimTK::dot(v, c.heading);
     c.lateralSlipSpeed = SimTK::dot(v, c.lateral);
     c.forwardSpeed = SimTK::dot(wheel_.getBodyOriginVelocity(s), c.heading);
     c.slipAngle = law_.slipAngle(c.lateralSlipSpeed, c.forwardSpeed);
-    c.rollingSpeed = -SimTK::dot(wheel_.getBodyAngularVelocity(s), axis) * law_.wheelRadius();
+    c.rollingSpeed = -SimTK::dot(omega, axis) * law_.wheelRadius();
 
     c.normalForce = law_.normalForce(c.deflection, c.deflectionRate);
     c.longitudinalForce = law_.longitudinalForce(c.slipSpeed, c.normalForce);
@@ -65,12 +70,18 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
     const TireContact c = contact(s);
     if (!c.touching) return;
     wheel_.applyForceToBodyPoint(s, c.stationOnWheel, c.force(), bodyForces);
     const SimTK::UnitVec3 axis(wheel_.getBodyRotation(s).z());
     wheel_.applyBodyTorque(s, c.torque(axis), bodyForces);
+    if (spinScale_ == 1) return;
+    // The moment about the axle does work on the true wheel's spin, spinScale_ of the body's: take the
+    // rest back through the pin (its generalized force per unit moment along +z is -1).
+    const SimTK::Vec3 r = c.point - wheel_.getBodyTransform(s).p();
+    const double aboutAxle = ~(r % c.force() + c.torque(axis)) * axis;
+    wheel_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), (1 - spinScale_) * aboutAxle, mobilityForces);
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
@@ -83,11 +94,12 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
  private:
   SimTK::MobilizedBody wheel_;
   TireLaw law_;
+  double spinScale_ = 1;
 };
 
 TireForce::TireForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& wheel,
-                     const TireLaw& law)
-    : SimTK::Force::Custom(forces, new Implementation(wheel, law)) {}
+                     const TireLaw& law, double spinScale)
+    : SimTK::Force::Custom(forces, new Implementation(wheel, law, spinScale)) {}
 
 const TireForce::Implementation& TireForce::impl() const {
   return static_cast<const Implementation&>(getImplementation());

@@ -46,7 +46,12 @@ class TireForce : public SimTK::Force::Custom {
  public:
   TireForce() = default;
   /// `wheel` spins about its body z axis; `law` holds the tire set, wheel radius and switches.
-  TireForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& wheel, const TireLaw& law);
+  /// `spinScale`: the true wheel's spin relative to the chassis per unit of the wheel body's (1 unless
+  /// the body also stands for the rotor: vehicle_model.h, ReducedDrivetrain, where it is 1/s). The
+  /// contact's velocity and the rolling speed use the true wheel's spin, and the force's moment about
+  /// the axle does its virtual work on that spin (a mobility force corrects the body's share).
+  TireForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& wheel, const TireLaw& law,
+            double spinScale = 1);
 
   /// The contact at `state` (realized to Stage::Velocity).
   TireContact contact(const SimTK::State& state) const;

@@ -27,11 +27,16 @@ SimTK::Inertia discInertia(double spin, double diameter) {
 }
 
 /// The chassis less its rotors when they are bodies of their own: they sit on the chassis' COM, so
-/// only their masses and central inertias come off.
-SimTK::Body::Rigid chassisBody(const ChassisMassProperties& c, const SimTK::MassProperties& rotors) {
+/// only their masses and central inertias come off. `axleInertia` [kg·m²] is added about the axle
+/// direction (z): the reduced drivetrain's share (ReducedDrivetrain).
+SimTK::Body::Rigid chassisBody(const ChassisMassProperties& c, const SimTK::MassProperties& rotors,
+                               double axleInertia) {
   const SimTK::Vec3 com(0, c.comAboveAxle, 0);
-  const SimTK::Inertia aboutCom =
-      SimTK::Inertia(SimTK::Vec3(c.rollInertia, c.yawInertia, c.pitchInertia)) - rotors.calcCentralInertia();
+  const SimTK::Vec3 moments(c.rollInertia, c.yawInertia, c.pitchInertia + axleInertia);
+  if (!(moments[2] > 0 && moments[2] <= moments[0] + moments[1]))
+    throw std::invalid_argument("the chassis' inertia with its wheels' reduced drivetrain is not a rigid body's "
+                                "(pitch inertia " + std::to_string(moments[2]) + " kg·m²)");
+  const SimTK::Inertia aboutCom = SimTK::Inertia(moments) - rotors.calcCentralInertia();
   const double mass = c.mass - rotors.getMass();
   return SimTK::Body::Rigid(SimTK::MassProperties(mass, com, aboutCom.shiftFromMassCenter(com, mass)));
 }
@@ -42,25 +47,67 @@ SimTK::MassProperties rotorMassProperties(const MotorSpec& motor) {
                                discInertia(motor.rotorInertia, motor.rotorInertia / 2));
 }
 
+/// The spoke of a reduced-drivetrain wheel, drawn on the chassis at the true wheel angle: the wheel
+/// body turns s times as far (ReducedDrivetrain), so a spoke fixed on it would show the wheel spinning
+/// s times too fast.
+class TrueAngleSpoke : public SimTK::DecorationGenerator {
+ public:
+  TrueAngleSpoke(const SimTK::MobilizedBody& wheel, const SimTK::MobilizedBody& chassis, double spinScale,
+                 const SimTK::Transform& X_CF, const SimTK::Transform& X_WS, const SimTK::DecorativeGeometry& spoke)
+      : wheel_(wheel), chassis_(chassis), spinScale_(spinScale), X_CF_(X_CF), X_WS_(X_WS), spoke_(spoke) {}
+
+  void generateDecorations(const SimTK::State& state, SimTK::Array_<SimTK::DecorativeGeometry>& out) override {
+    const double angle = wheel_.getOneQ(state, SimTK::MobilizerQIndex(0)) / spinScale_;
+    const SimTK::Transform X_CW = X_CF_ * SimTK::Transform(SimTK::Rotation(angle, SimTK::ZAxis)) *
+                                  ~forwardRollingFrame(SimTK::Vec3(0));
+    SimTK::DecorativeGeometry g = spoke_;
+    g.setBodyId(chassis_.getMobilizedBodyIndex());
+    g.setTransform(X_CW * X_WS_);
+    out.push_back(g);
+  }
+
+ private:
+  SimTK::MobilizedBody wheel_, chassis_;
+  double spinScale_;
+  SimTK::Transform X_CF_, X_WS_;
+  SimTK::DecorativeGeometry spoke_;
+};
+
 }  // namespace
+
+ReducedDrivetrain ReducedDrivetrain::of(double wheelSpin, double rotorSpin, double gearRatio) {
+  const double n = gearRatio, cross = wheelSpin + n * rotorSpin, reflected = wheelSpin + n * n * rotorSpin;
+  ReducedDrivetrain d;
+  d.spinScale = reflected / cross;
+  d.spinInertia = cross * cross / reflected;
+  d.chassisInertia = wheelSpin - d.spinInertia;  // J_c less the rotor's own J_r, which the chassis holds
+  return d;
+}
 
 VehicleModel::VehicleModel(const VehicleSpec& spec, SimTK::SimbodyMatterSubsystem& matter,
                            SimTK::GeneralForceSubsystem& forces, const VehicleModelOptions& options)
     : spec_(spec), chassisMass_(deriveChassisMassProperties(spec)) {
-  hasRotors_ = options.rotorBodies && spec.motor.rotorInertia > 0;
+  const bool rotors = options.rotorBodies && spec.motor.rotorInertia > 0;
+  hasRotors_ = rotors && options.gear != GearConstraint::ReducedInertia;
+  if (rotors && !hasRotors_)
+    reduced_ = ReducedDrivetrain::of(spec.wheel.spinInertia, spec.motor.rotorInertia, gearRatio());
+  else
+    reduced_.spinInertia = spec.wheel.spinInertia;
   const SimTK::MassProperties rotor = rotorMassProperties(spec.motor);
   const SimTK::MassProperties bothRotors =
       hasRotors_ ? SimTK::MassProperties(2 * rotor.getMass(), SimTK::Vec3(0), 2 * rotor.getInertia())
                  : SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0));
   chassis_ = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(),
-                                        chassisBody(chassisMass_, bothRotors), SimTK::Transform());
+                                        chassisBody(chassisMass_, bothRotors, 2 * reduced_.chassisInertia),
+                                        SimTK::Transform());
   addWheelsAndDrivetrain(matter, options);
 
   const TireSpec& tireSpec =
       options.tireOverride ? *options.tireOverride
                            : (options.tireSet.empty() ? spec.defaultTire() : spec.tireSet(options.tireSet));
   const TireLaw law(tireSpec, spec.wheel.radius, options.tireSwitches);
-  for (Side side : kBothSides) tires_[sideIndex(side)] = TireForce(forces, wheel(side), law);
+  for (Side side : kBothSides)
+    tires_[sideIndex(side)] = TireForce(forces, wheel(side), law, 1.0 / reduced_.spinScale);
 
   const double n = gearRatio();
   SimTK::MobilizedBody shafts[2];
@@ -68,7 +115,7 @@ VehicleModel::VehicleModel(const VehicleSpec& spec, SimTK::SimbodyMatterSubsyste
   for (Side side : kBothSides) {
     const int k = sideIndex(side);
     shafts[k] = hasRotors_ ? SimTK::MobilizedBody(rotors_[k]) : SimTK::MobilizedBody(wheels_[k]);
-    ratios[k] = hasRotors_ ? 1.0 : n;
+    ratios[k] = hasRotors_ ? 1.0 : n / reduced_.spinScale;
   }
   motors_ = MotorTorques(forces, spec.motor, MotorShaft{shafts[0], ratios[0]},
                          MotorShaft{shafts[1], ratios[1]});
@@ -80,7 +127,7 @@ void VehicleModel::addWheelsAndDrivetrain(SimTK::SimbodyMatterSubsystem& matter,
                                           const VehicleModelOptions& options) {
   const WheelSpec& w = spec_.wheel;
   const SimTK::Body::Rigid wheelBody(
-      SimTK::MassProperties(w.mass, SimTK::Vec3(0), discInertia(w.spinInertia, w.diameterInertia)));
+      SimTK::MassProperties(w.mass, SimTK::Vec3(0), discInertia(reduced_.spinInertia, w.diameterInertia)));
   const SimTK::Body::Rigid rotorBody(rotorMassProperties(spec_.motor));
   const SimTK::Vec3 chassisCom(0, chassisMass_.comAboveAxle, 0);
 
@@ -163,10 +210,20 @@ void VehicleModel::addDecorations() {
     // little out of both faces of the tyre: a plain disc looks the same at every angle, the spoke
     // shows the wheel's rotation in pictures.
     const double spokeHalfLength = kSpokeReach * radius / 2;
-    wheel.addDecoration(SimTK::Transform(SimTK::Vec3(0, spokeHalfLength, 0)),
-                        SimTK::DecorativeBrick(SimTK::Vec3(kSpokeHalfWidth * radius, spokeHalfLength,
-                                                           halfWidth + kSpokeStandOut))
-                            .setColor(SimTK::White));
+    const SimTK::Transform X_WS(SimTK::Vec3(0, spokeHalfLength, 0));
+    const SimTK::DecorativeBrick spoke(SimTK::Vec3(kSpokeHalfWidth * radius, spokeHalfLength, halfWidth + kSpokeStandOut));
+    SimTK::DecorativeGeometry white = spoke;
+    white.setColor(SimTK::White);
+    if (reduced_.spinScale == 1) {
+      wheel.addDecoration(X_WS, white);
+      continue;
+    }
+    auto& system = SimTK::MultibodySystem::updDowncast(chassis_.updMatterSubsystem().updSystem());
+    if (!system.hasDecorationSubsystem()) SimTK::DecorationSubsystem decorations(system);
+    const SimTK::Vec3 hub(0, 0, lateralSign(side) * g.trackWidth / 2);
+    system.updDecorationSubsystem().addDecorationGenerator(
+        SimTK::Stage::Position, new TrueAngleSpoke(wheels_[sideIndex(side)], chassis_, reduced_.spinScale,
+                                                   forwardRollingFrame(hub), X_WS, white));
   }
 }
 

@@ -37,6 +37,32 @@ enum class GearConstraint {
   CoordinateCoupler,  ///< holonomic q_rotor - N·q_wheel = 0: the angles stay exactly in ratio
   SpeedCoupler,       ///< nonholonomic u_rotor - N·u_wheel = 0: angles may drift by the integration error
   Nonholonomic,       ///< the same as our own GearCoupling (vehicle/gear_coupling.h): cheaper per realization
+  /// No rotor bodies and no constraint: each wheel is one body whose spin and inertia stand exactly
+  /// for the wheel and its rotor together (see ReducedDrivetrain). The default: two constraint
+  /// equations fewer, the same equations of motion.
+  ReducedInertia,
+};
+
+/// The rotor folded exactly into its wheel. With the wheel spinning at q' and its rotor at N·q'
+/// relative to the chassis (spin inertias J_w, J_r about parallel axes fixed in the chassis), their
+/// kinetic energy is, with w the chassis' rate about the axle,
+///     T = 1/2 J_w (w + q')² + 1/2 J_r (w + N q')²
+///       = 1/2 (J_w + J_r) w² + (J_w + N J_r) w q' + 1/2 (J_w + N² J_r) q'².
+/// One body spinning at s·q' with spin inertia J', plus J_c more on the chassis about the axle, has
+/// the same T for every w and q' (and the same angular momentum along the axle, so the same gyroscopic
+/// torques when the chassis turns) when
+///     s = (J_w + N² J_r) / (J_w + N J_r),   J' = (J_w + N J_r)² / (J_w + N² J_r),   J_c = J_w + J_r - J'
+/// (J_c >= 0 by Cauchy-Schwarz). Both bodies are axisymmetric, so nothing else in T changes; the rotor's
+/// mass and transverse inertia stay on the chassis. Folding the rotor into the wheel at N² J_r instead
+/// gets the cross term wrong (N² J_r instead of N J_r: the chassis would feel the rotor N times over).
+/// Forces keep their virtual work: the motor's shaft turns at N/s per unit of the body's coordinate,
+/// and the tire acts on the true wheel, which spins at 1/s of the body's rate (vehicle/tire_force.h).
+struct ReducedDrivetrain {
+  double spinScale = 1;     ///< s: the body's spin rate per true wheel spin rate
+  double spinInertia = 0;   ///< J' [kg·m²]
+  double chassisInertia = 0;  ///< J_c - J_r [kg·m²]: added to the chassis (which already holds its rotor)
+
+  static ReducedDrivetrain of(double wheelSpin, double rotorSpin, double gearRatio);
 };
 
 struct VehicleModelOptions {
@@ -44,7 +70,7 @@ struct VehicleModelOptions {
   /// Replaces the named set entirely when given (studies and tests of modified tires).
   std::optional<TireSpec> tireOverride;
   TireSwitches tireSwitches;
-  GearConstraint gear = GearConstraint::CoordinateCoupler;
+  GearConstraint gear = GearConstraint::CoordinateCoupler;  ///< how a rotor is coupled to its wheel
   bool rotorBodies = true;  ///< false: treat the rotors as massless whatever the spec says
 };
 
@@ -62,6 +88,11 @@ class VehicleModel {
   SimTK::MobilizedBody::Free& updChassis() { return chassis_; }
   const SimTK::MobilizedBody::Pin& wheel(Side side) const { return wheels_[sideIndex(side)]; }
   bool hasRotorBodies() const { return hasRotors_; }
+  /// The wheel body's spin per true wheel spin: s with GearConstraint::ReducedInertia, else 1. A wheel
+  /// body's coordinate and speed are s times the wheel's angle and spin relative to the chassis.
+  double wheelSpinScale() const { return reduced_.spinScale; }
+  /// What the reduced drivetrain adds to the chassis' inertia about the axle per wheel [kg·m²] (0 otherwise).
+  double reducedChassisInertia() const { return reduced_.chassisInertia; }
   /// The rotor body of one motor; throws std::logic_error if the model has none.
   const SimTK::MobilizedBody::Pin& rotor(Side side) const;
   const SimTK::Constraint& gear(Side side) const { return gears_[sideIndex(side)]; }
@@ -89,6 +120,7 @@ class VehicleModel {
   SimTK::MobilizedBody::Pin wheels_[2];
   SimTK::MobilizedBody::Pin rotors_[2];
   bool hasRotors_ = false;
+  ReducedDrivetrain reduced_;
   SimTK::Constraint gears_[2];
   TireForce tires_[2];
   MotorTorques motors_;

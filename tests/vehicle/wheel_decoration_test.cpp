@@ -26,21 +26,25 @@ struct Marking {
   std::vector<bool> mask;
 };
 
-class WheelDecoration : public ::testing::Test {
+// With rotor bodies on a gear constraint, and with the reduced drivetrain, whose wheel body turns
+// s times as far as the wheel (its spoke is drawn at the true angle).
+class WheelDecoration : public ::testing::TestWithParam<GearConstraint> {
  protected:
-  WheelDecoration() : rig_(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, vehicleOnly()) {
+  WheelDecoration() : rig_(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, vehicleOnly(GetParam())) {
     state_ = rig_.restingState();
   }
 
-  static RigOptions vehicleOnly() {
+  static RigOptions vehicleOnly(GearConstraint gear) {
     RigOptions o;
     o.lumpedDriver = false;
+    o.vehicle.gear = gear;
     return o;
   }
 
+  /// The marking with the wheel turned `wheelAngle` [rad] relative to the chassis.
   Marking markingAt(double wheelAngle) {
     const SimTK::MobilizedBody& wheel = rig_.vehicle().wheel(Side::Right);
-    wheel.setOneQ(state_, 0, wheelAngle);
+    wheel.setOneQ(state_, 0, rig_.vehicle().wheelSpinScale() * wheelAngle);
     rig_.system().realize(state_, SimTK::Stage::Position);
     const SimTK::Vec3 centre = wheel.getBodyOriginLocation(state_);
     render::ViewOptions view;
@@ -80,7 +84,7 @@ class WheelDecoration : public ::testing::Test {
   render::Renderer renderer_{kSize, kSize};
 };
 
-TEST_F(WheelDecoration, SpokeTurnsAQuarterTurnWithTheWheel) {
+TEST_P(WheelDecoration, SpokeTurnsAQuarterTurnWithTheWheel) {
   const Marking upright = markingAt(0);
   const Marking turned = markingAt(SimTK::Pi / 2);
   // The spoke's face is 0.85 x 0.14 wheel radii: about 0.12 R² of light pixels (less what the
@@ -101,6 +105,9 @@ TEST_F(WheelDecoration, SpokeTurnsAQuarterTurnWithTheWheel) {
   for (int i = 0; i < kSize * kSize; ++i) both += upright.mask[i] && turned.mask[i];
   EXPECT_LT(both, 0.15 * upright.count);
 }
+
+INSTANTIATE_TEST_SUITE_P(Drivetrains, WheelDecoration,
+                         ::testing::Values(GearConstraint::CoordinateCoupler, GearConstraint::ReducedInertia));
 
 }  // namespace
 }  // namespace ridersim
