@@ -387,7 +387,9 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
     try {
       // Chunk ends on a controller sample, computed as Simbody computes its periodic event times
       // (count·period): an end a rounding error away from a sample costs a needless tiny step.
-      const double next = static_cast<double>(std::llround((integ->getTime() + options.chunk) / cs.period)) * cs.period;
+      const double t = integ->getTime();
+      double next = static_cast<double>(std::llround((t + options.chunk) / cs.period)) * cs.period;
+      if (next <= t) next = t + options.chunk;  // a chunk shorter than half a sample: no rounding
       stepper.stepTo(std::min(next, sc.simulation.duration));
     } catch (const std::exception& e) {
       result.status = RunStatus::IntegratorFailed;

@@ -155,6 +155,27 @@ TEST(ScenarioRun, NoisySensorsAreReproducibleFromTheirSeed) {
   EXPECT_NEAR(speed.back(), 1.8, 0.1);
 }
 
+// The run advances in chunks that end on controller samples (sim/simulation.cpp): a chunk that is not a
+// whole number of samples gives the same run, step for step; one shorter than half a sample, which
+// rounds to no sample at all, still advances to the end.
+TEST(ScenarioRun, ChunksEndOnControllerSamples) {
+  const Scenario sc =
+      loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), {{"duration_s", "0.3"}}).scenario;
+  std::string tables[2];
+  for (int k = 0; k < 3; ++k) {
+    RunOptions options;
+    options.outputFolder = test::freshFolder("chunk_" + std::to_string(k));
+    options.chunk = k == 0 ? 0.05 : k == 1 ? 0.0123 : 0.0002;
+    const RunResult r = runScenario(sc, options);
+    ASSERT_EQ(r.status, RunStatus::Complete) << options.chunk;
+    EXPECT_NEAR(r.endTime, 0.3, 1e-12);
+    if (k == 2) continue;
+    EXPECT_EQ(r.summary["performance"]["steps"].get<long long>(), 300) << options.chunk;  // 1 ms, none tiny
+    tables[k] = readAll(options.outputFolder + "/timeseries.csv");
+  }
+  EXPECT_TRUE(tables[0] == tables[1]) << "a chunk of 12.3 ms changed the run";
+}
+
 // A too-weak controller lets the vehicle fall: the run ends with status "fell" and its time, and the
 // outputs up to that point are kept.
 TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
