@@ -7,15 +7,19 @@
 //   chassis_mass_properties.h.
 // - wheels: MobilizedBody::Pin in the chassis at (0, 0, ±track/2), the joint angle positive for
 //   forward rolling relative to the chassis (a rotation about -z).
-// - rotors: MobilizedBody::Pin in the chassis, parallel to the axle, angle positive forward: discs with
-//   the rotor's mass and spin inertia, taken out of the chassis body. They are centred on the chassis'
+// - rotors: by default (GearConstraint::ReducedInertia) no bodies of their own: each wheel body stands
+//   exactly for its wheel and rotor together (ReducedDrivetrain below) and the rotor's mass and
+//   transverse inertia stay in the chassis. With a gear constraint: MobilizedBody::Pin in the chassis,
+//   parallel to the axle, angle positive forward: discs with the rotor's mass and spin inertia, taken
+//   out of the chassis body. They are centred on the chassis'
 //   COM, so chassis body + rotors have exactly the chassis' derived mass properties (the motors are in
 //   the base, Fig. 2; their exact place changes the roll/yaw inertia by a few percent at most).
 //   With zero rotor inertia there are no rotor bodies (Simbody refuses a massless body with inertia,
 //   and a pin body with neither makes the mass matrix singular): the motor then acts on the wheel's
 //   joint and the rotor's mass stays in the chassis.
 // - drivetrain: gearbox and belt as one kinematic coupling rotor angle = N·wheel angle, N = tau_g·tau_b
-//   (the paper's eq. 8 twice in series). Its reactions reach the chassis through the joints.
+//   (the paper's eq. 8 twice in series): exactly, in the reduced wheel body's inertia and spin scale,
+//   or as a constraint between rotor and wheel pins, whose reactions reach the chassis through the joints.
 // - forces: one TireForce per wheel, the two motors (MotorTorques).
 // Gravity is the system's business (model/rig.h).
 
