@@ -36,12 +36,8 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
   p.bodyInertia = ~lateral * (central * lateral) - 2 * v.reducedChassisInertia();
   const SimTK::MassProperties wheel = v.wheel(Side::Left).getBodyMassProperties(state);
   p.wheelMass = wheel.getMass();
-  p.wheelInertia = v.hasRotorBodies() ? wheel.calcCentralInertia().getMoments()[2] : v.spec().wheel.spinInertia;
-  const double n = v.gearRatio();
-  if (includeRotorInertia && v.hasRotorBodies())
-    p.wheelInertia += v.rotor(Side::Left).getBodyMassProperties(state).calcCentralInertia().getMoments()[2] * n * n;
-  else if (includeRotorInertia && v.wheelSpinScale() != 1)
-    p.wheelInertia += v.spec().motor.rotorInertia * n * n;
+  p.wheelInertia = v.spec().wheel.spinInertia;
+  if (includeRotorInertia && v.modelsRotorInertia()) p.wheelInertia += v.spec().motor.rotorInertia * v.gearRatio() * v.gearRatio();
   p.wheelRadius = v.spec().wheel.radius;
   p.gravity = v.spec().gravity;
   return p;

@@ -92,6 +92,8 @@ class VehicleModel {
   SimTK::MobilizedBody::Free& updChassis() { return chassis_; }
   const SimTK::MobilizedBody::Pin& wheel(Side side) const { return wheels_[sideIndex(side)]; }
   bool hasRotorBodies() const { return hasRotors_; }
+  /// Whether the rotors' spin inertia is in the model at all: as rotor bodies or in the reduced wheels.
+  bool modelsRotorInertia() const { return hasRotors_ || reduced_.spinScale != 1; }
   /// The wheel body's spin per true wheel spin: s with GearConstraint::ReducedInertia, else 1. A wheel
   /// body's coordinate and speed are s times the wheel's angle and spin relative to the chassis.
   double wheelSpinScale() const { return reduced_.spinScale; }
