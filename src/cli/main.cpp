@@ -1,14 +1,17 @@
 // ridersim: a human driver on a two-wheeled self-balancing vehicle, simulated with Simbody.
 //
-// Exit status: 0 success, 1 a simulation that failed (diverged, fell), 2 bad input (options or files).
+// Exit status: 0 success, 1 a simulation that failed (diverged, fell), was interrupted or could not
+// write its outputs, 2 bad input (options or files), 130 a second Ctrl-C (core/interrupt.h).
 
 #include <exception>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "core/diagnostics.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
+  ridersim::installInterruptHandlers();  // first, so that every phase, loading included, can be stopped
   CLI::App app{"ridersim: a human driver on a two-wheeled self-balancing vehicle (Simbody)",
                "ridersim"};
   app.require_subcommand(1);
@@ -33,6 +36,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const ridersim::SimulationError& e) {
     std::cerr << "simulation failed: " << e.what() << '\n';
+    return 1;
+  } catch (const ridersim::IoError& e) {
+    std::cerr << "error: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "ridersim: internal error: " << e.what() << '\n';

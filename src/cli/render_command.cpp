@@ -3,10 +3,13 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "core/interrupt.h"
+#include "report/run_folder.h"
 #include "render/renderer.h"
 #include "sim/replay.h"
 
@@ -40,7 +43,12 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--out", options->out,
                   "Folder for the pictures (default: RUN/snapshots), or a .png file for a single picture");
   cmd->callback([options] {
+    // The run folder is held while it is read and drawn into: a run switching its files in meanwhile
+    // would mix two runs' configurations and scenario.
+    std::optional<FolderLock> lock;
+    if (std::filesystem::is_directory(options->run)) lock.emplace(options->run, "run");
     const RecordedRun run = loadRecordedRun(options->run);
+    if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the run was loaded");
     const SnapshotSpec& snap = run.scenario.outputs.snapshots;
     const std::vector<std::string> views = options->views.empty() ? snap.views : options->views;
     ReplayOutput output;
@@ -48,8 +56,17 @@ void addRenderCommand(CLI::App& app) {
     output.width = options->width > 0 ? options->width : snap.width;
     output.height = options->height > 0 ? options->height : snap.height;
     const std::vector<SnapshotRequest> requests = snapshotRequests(options->times, 0, 0, views, {});
-    for (const ReplayPicture& p : renderRecordedRun(run, requests, output))
+    const std::vector<ReplayPicture> pictures = renderRecordedRun(run, requests, output, &interruptFlag());
+    std::vector<std::string> inRunFolder;  // listed in the run's manifest: the next run may replace them
+    for (const ReplayPicture& p : pictures) {
       std::cout << fmt::format("{} ({} view, recorded t = {:.3f} s)\n", p.file, p.request.view, p.recordedTime);
+      const std::filesystem::path relative = std::filesystem::path(p.file).lexically_relative(options->run);
+      if (!relative.empty() && *relative.begin() != "..") inRunFolder.push_back(relative.generic_string());
+    }
+    if (lock) addToManifest(*lock, inRunFolder);
+    if (pictures.size() < requests.size())
+      throw SimulationError(fmt::format("interrupted by a signal after {} of {} pictures", pictures.size(),
+                                        requests.size()));
   });
 }
 

@@ -1,7 +1,5 @@
 // ridersim run: simulate a scenario and write its outputs into one folder.
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -9,16 +7,13 @@
 
 #include "cli/commands.h"
 #include "cli/print_diagnostics.h"
+#include "core/interrupt.h"
 #include "sim/scenario_loader.h"
 #include "sim/simulation.h"
 
 namespace ridersim::cli {
 
 namespace {
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void onSignal(int) { interrupted.store(true); }
 
 struct RunOptionsCli {
   std::string scenario;
@@ -41,22 +36,25 @@ void addRunCommand(CLI::App& app) {
     for (const std::string& s : options->sets) overrides.push_back(parseOverride(s));
     const LoadedScenario loaded = loadScenario(options->scenario, overrides);
     printWarnings(loaded.warnings);
+    if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the scenario was loaded");
     const Scenario& sc = loaded.scenario;
 
     RunOptions run;
     run.outputFolder = options->out.empty() ? (std::filesystem::path("out") / sc.name).string() : options->out;
-    run.interrupt = &interrupted;
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    run.interrupt = &interruptFlag();
+    run.onPhase = [](const char* phase) { std::cerr << "  " << phase << "\n"; };
 
     std::cerr << fmt::format("running {} ({:g} s simulated) into {}\n", sc.name, sc.simulation.duration,
                              run.outputFolder);
     const RunResult r = runScenario(sc, run);
-    const auto& perf = r.summary["performance"];
-    std::cerr << fmt::format("{}: {} at t = {:.3f} s; {:.2f} simulated s per wall s\n", sc.name,
-                             nameOf(r.status), r.endTime, perf["simulated_s_per_wall_s"].get<double>());
+    const nlohmann::json::json_pointer speed("/performance/simulated_s_per_wall_s");
+    if (r.summary.contains(speed))  // not if stopped before the simulation
+      std::cerr << fmt::format("{}: {} at t = {:.3f} s; {:.2f} simulated s per wall s\n", sc.name, nameOf(r.status),
+                               r.endTime, r.summary.at(speed).get<double>());
+    if (r.status == RunStatus::IoError)
+      throw IoError(r.summary.at("io_error").at("file").get<std::string>(),
+                    r.summary.at("io_error").at("reason").get<std::string>() + " (the run's status is io_error)");
     if (r.status != RunStatus::Complete) {
-      std::cerr << "  " << r.message << '\n';
       throw SimulationError(fmt::format("{} ended with status '{}' at t = {:.3f} s: {}", sc.name,
                                         nameOf(r.status), r.endTime, r.message));
     }

@@ -1,8 +1,6 @@
 // ridersim sweep: a study of many runs (a grid over scenario keys, a population, repetitions) on every
 // local core or, under an MPI launcher, on every rank; writes out/<study>/sweep.csv and its report.
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -11,6 +9,8 @@
 
 #include "cli/commands.h"
 #include "core/diagnostics.h"
+#include "core/interrupt.h"
+#include "report/folder_lock.h"
 #include "sim/scenario_loader.h"
 #include "study/mpi_executor.h"
 #include "study/progress.h"
@@ -25,8 +25,6 @@ namespace {
 using namespace study;
 using Clock = std::chrono::steady_clock;
 
-std::atomic<bool> interrupted{false};
-extern "C" void onSweepSignal(int) { interrupted.store(true); }
 
 struct SweepOptionsCli {
   std::string study;
@@ -66,7 +64,7 @@ ExecuteOptions executeOptions(const SweepOptionsCli& o, const StudyPlan& plan) {
   ExecuteOptions execute;
   execute.resultsFolder = studyFolder(o, plan) + "/results";
   if (o.keepRuns) execute.runsFolder = studyFolder(o, plan) + "/runs";
-  execute.interrupt = &interrupted;
+  execute.interrupt = &interruptFlag();
   return execute;
 }
 
@@ -75,6 +73,7 @@ ExecuteOptions executeOptions(const SweepOptionsCli& o, const StudyPlan& plan) {
 int lead(const SweepOptionsCli& o, const StudyPlan& plan, const MpiSession* mpi) {
   const auto start = Clock::now();
   const std::string folder = studyFolder(o, plan);
+  const FolderLock lock(folder, "--out");  // one study per folder: two would mix their results
   const ResultStore store(folder + "/results");
   store.create();
   std::vector<RunRecord> records(plan.runs.size());
@@ -127,8 +126,6 @@ void addSweepCommand(CLI::App& app) {
   cmd->add_flag("--keep-runs", options->keepRuns, "Also write every run's folder (runs/<run id>/, with pictures)");
   cmd->add_option("--set", options->sets, "Override a scenario value in every run: key=value (repeatable)");
   cmd->callback([options] {
-    std::signal(SIGINT, onSweepSignal);
-    std::signal(SIGTERM, onSweepSignal);
     if (!launchedUnderMpi()) {
       const int status = lead(*options, planOf(*options), nullptr);
       if (status != 0) throw SimulationError("the study was interrupted");

@@ -82,4 +82,7 @@ InputError::InputError(std::string key, std::string message)
     : InputError(std::vector<Diagnostic>{
           Diagnostic{Diagnostic::Severity::Error, "", 0, 0, std::move(key), std::move(message)}}) {}
 
+IoError::IoError(std::string path, std::string reason)
+    : std::runtime_error("cannot write '" + path + "': " + reason), path_(std::move(path)), reason_(std::move(reason)) {}
+
 }  // namespace ridersim

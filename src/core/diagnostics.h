@@ -63,4 +63,17 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An output that could not be written (disk full, file too large, folder removed, permissions
+/// changed during the run): not the user's input, so exit status 1, and a run's status "io_error".
+class IoError : public std::runtime_error {
+ public:
+  /// `path`: the file that could not be written; `reason`: the system's words (strerror).
+  IoError(std::string path, std::string reason);
+  const std::string& path() const { return path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string path_, reason_;
+};
+
 }  // namespace ridersim

@@ -15,4 +15,10 @@ std::string dataPath(const std::string& relative);
 /// absolute path is returned as it is.
 std::string resolveBeside(const std::string& file, const std::string& path);
 
+/// Why `name` cannot be the name of a folder inside out/ (the default output folder of a run or a study
+/// is out/<name>), or empty if it can: a name is one path component, never a path. Refused: empty,
+/// "." and "..", a slash or backslash, a control character, a leading '.' (hidden, or a way up) or
+/// '-' (read as an option by other tools), more than 100 bytes.
+std::string folderNameProblem(const std::string& name);
+
 }  // namespace ridersim

@@ -7,6 +7,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <memory>
 
 #include "core/diagnostics.h"
@@ -63,7 +64,7 @@ bool encode(std::FILE* file, const Image& image, PngErrorState& error) {
 }
 
 [[noreturn]] void throwWriteError(const std::string& path, const std::string& reason) {
-  throw InputError("output", "cannot write PNG '" + path + "': " + reason);
+  throw IoError(path, reason);
 }
 
 [[noreturn]] void throwReadError(const std::string& path, const std::string& reason) {
@@ -121,7 +122,7 @@ std::uint8_t* allocateImage(void* target, int width, int height) {
 }  // namespace
 
 void writePng(const Image& image, const std::string& path) {
-  if (image.empty()) throwWriteError(path, "the image is empty");
+  if (image.empty()) throw std::invalid_argument("writePng: the image for '" + path + "' is empty");
   // Same folder as the target, so that the final rename cannot cross file systems.
   const std::string temporary = path + ".partial-" + std::to_string(::getpid());
   File file(std::fopen(temporary.c_str(), "wb"));

@@ -10,9 +10,8 @@
 
 namespace ridersim::render {
 
-/// Writes `image` as an 8-bit RGBA PNG at `path` (atomically, see above).
-/// Throws InputError (key "output") when the file cannot be created or written, naming the path and
-/// the system's reason; no file is left behind in that case.
+/// Writes `image` as an 8-bit RGBA PNG at `path` (atomically, see above). Throws IoError naming `path`
+/// if it cannot be written, std::invalid_argument for an empty image.
 void writePng(const Image& image, const std::string& path);
 
 /// Size of a PNG file, read from its header.

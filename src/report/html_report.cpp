@@ -1,5 +1,7 @@
 #include "report/html_report.h"
 
+#include "report/output_file.h"
+
 #include <unistd.h>
 
 #include <cctype>
@@ -145,21 +147,7 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
 std::string writeHtmlReport(const HtmlReport& report, const std::string& runFolder) {
   const std::string page = renderHtml(report, runFolder);
   const std::string path = (std::filesystem::path(runFolder) / "report.html").string();
-  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << page;
-    if (!out.flush()) {
-      const std::string reason = std::strerror(errno);
-      std::remove(temporary.c_str());
-      throw InputError("output", "cannot write '" + path + "': " + reason);
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw InputError("output", "cannot write '" + path + "': " + reason);
-  }
+  writeFileAtomically(path, page);
   return path;
 }
 

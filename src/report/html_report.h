@@ -37,7 +37,7 @@ std::string htmlEscape(const std::string& text);
 std::string renderHtml(const HtmlReport& report, const std::string& runFolder);
 
 /// Writes `runFolder`/report.html (replacing it only when complete) and returns its path.
-/// Throws InputError (key "output") if the folder cannot be written, and as renderHtml().
+/// Throws IoError naming report.html if it cannot be written, and InputError as renderHtml().
 std::string writeHtmlReport(const HtmlReport& report, const std::string& runFolder);
 
 }  // namespace ridersim::report

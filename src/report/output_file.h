@@ -10,16 +10,18 @@ namespace ridersim {
 
 class OutputFile {
  public:
-  /// Opens `<path>.part` for writing; throws InputError naming the path if it cannot.
+  /// Opens `<path>.part` for writing; throws IoError naming the path if it cannot.
   explicit OutputFile(std::string path);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  /// Flushes what has been written (still under the ".part" name).
+  /// Flushes what has been written (still under the ".part" name). Throws IoError (and removes the
+  /// partial file) if writing failed.
   void flush();
-  /// Closes the file and renames it to its final name; throws SimulationError if writing failed.
+  /// Closes the file and renames it to its final name; throws IoError naming the file (and removes
+  /// the partial file) if writing failed.
   void commit();
 
   const std::string& path() const { return path_; }
@@ -27,6 +29,9 @@ class OutputFile {
   bool committed() const { return committed_; }
 
  private:
+  /// Throws IoError naming the file, with the reason, after removing the partial file.
+  [[noreturn]] void fail();
+
   std::string path_;
   std::ofstream out_;
   bool committed_ = false;

@@ -215,7 +215,7 @@ PlotResult Plotter::plot(const PlotSpec& spec, const std::string& csvPath, const
     std::ofstream out(script);
     out << gnuplotScript(spec, header, csvPath, image);
     if (!out.flush())
-      throw InputError("output", "cannot write plot '" + pngPath + "': " + std::strerror(errno));
+      throw IoError(script, std::strerror(errno));
   }
 
   int exitStatus = 0;
@@ -236,7 +236,7 @@ PlotResult Plotter::plot(const PlotSpec& spec, const std::string& csvPath, const
                         firstLines(errorLog, kQuotedErrorLines))};
   }
   if (std::rename(image.c_str(), pngPath.c_str()) != 0)
-    throw InputError("output", "cannot write plot '" + pngPath + "': " + std::strerror(errno));
+    throw IoError(pngPath, std::strerror(errno));
   return {};
 }
 

@@ -97,8 +97,8 @@ class Plotter {
   explicit Plotter(std::string executable = "gnuplot");
 
   /// Draws `spec` from `csvPath` into `pngPath`, replacing it only when the new PNG is complete.
-  /// Throws InputError for a spec that does not fit the CSV (validatePlotSpec), a CSV that cannot be
-  /// read, or an output folder that cannot be written; reports gnuplot trouble in the result.
+  /// Throws InputError for a spec that does not fit the CSV (validatePlotSpec) or a CSV that cannot be
+  /// read, IoError for an output folder that cannot be written; reports gnuplot trouble in the result.
   PlotResult plot(const PlotSpec& spec, const std::string& csvPath, const std::string& pngPath) const;
 
   const std::string& executable() const { return executable_; }

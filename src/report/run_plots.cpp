@@ -1,5 +1,7 @@
 #include "report/run_plots.h"
 
+#include "core/interrupt.h"
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -94,7 +96,8 @@ std::vector<Figure> figures(const RunPlotMarks& marks, const CsvHeader* loads) {
 
 }  // namespace
 
-RunPlotsResult drawRunPlots(const std::string& runFolder, const RunPlotMarks& marks, const Plotter& plotter) {
+RunPlotsResult drawRunPlots(const std::string& runFolder, const RunPlotMarks& marks, const Plotter& plotter,
+                            const std::atomic<bool>* interrupt) {
   const fs::path folder(runFolder);
   if (!fs::exists(folder / "timeseries.csv"))
     throw InputError("run", fmt::format("no timeseries.csv in '{}': not a finished run", runFolder));
@@ -103,6 +106,7 @@ RunPlotsResult drawRunPlots(const std::string& runFolder, const RunPlotMarks& ma
   fs::create_directories(folder / "plots");
   RunPlotsResult result;
   for (const Figure& f : figures(marks, loads ? &*loads : nullptr)) {
+    if (interrupted(interrupt)) break;
     const PlotResult r = plotter.plot(f.spec, (folder / f.csv).string(), (folder / "plots" / f.file).string());
     if (r.written()) {
       result.images.push_back({"plots/" + f.file, f.caption});

@@ -4,6 +4,7 @@
 // force on the platform with the safety threshold and the trigger (Figs. 13, 18), wheel torques
 // (Fig. 14) and the main joint loads. Read from the run's CSV files, written to plots/.
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,8 +28,9 @@ struct RunPlotsResult {
 };
 
 /// Draws every figure whose columns the run has. Never throws for a missing or failing gnuplot
-/// (the notes say so); throws InputError only for a run folder without its time series.
+/// (the notes say so); throws InputError only for a run folder without its time series. Stops before
+/// the next figure once `interrupt` (may be null) is set.
 RunPlotsResult drawRunPlots(const std::string& runFolder, const RunPlotMarks& marks,
-                            const Plotter& plotter = Plotter());
+                            const Plotter& plotter = Plotter(), const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace ridersim::report

@@ -1,5 +1,7 @@
 #include "sim/replay.h"
 
+#include "core/interrupt.h"
+
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -152,7 +154,7 @@ RecordedRun loadRecordedRun(const std::string& folder) {
 }
 
 std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::vector<SnapshotRequest>& requests,
-                                             const ReplayOutput& output) {
+                                             const ReplayOutput& output, const std::atomic<bool>* interrupt) {
   std::vector<std::string> views;
   for (const SnapshotRequest& r : requests) views.push_back(r.view);
   validateViews(views, "--view");
@@ -163,7 +165,7 @@ std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::
   const Rig& rig = *run.model.rig;
   SimTK::State state = rig.system().getDefaultState();
   std::vector<ReplayPicture> pictures;
-  for (std::size_t i = 0; i < requests.size(); ++i) {
+  for (std::size_t i = 0; i < requests.size() && !interrupted(interrupt); ++i) {
     const RecordedConfiguration& c = nearestConfiguration(run.configurations, requests[i].time);
     render::writePng(renderConfiguration(renderer, rig, c, requests[i].view, state), files[i]);
     pictures.push_back({requests[i], c.first, files[i]});

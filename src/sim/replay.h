@@ -5,6 +5,7 @@
 // simulated: a picture of time t shows the recorded configuration nearest to t, drawn by the same
 // code as the run's own snapshots (sim/snapshots.h), so the same request gives the same bytes.
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -48,8 +49,9 @@ struct ReplayOutput {
 /// Checks every request and the output before drawing anything, then draws and writes each picture
 /// (atomically: never a half-written PNG). Throws InputError for a time outside the run (key
 /// "--time", naming the run's range), an unknown view ("--view", listing the known ones), a size the
-/// renderer refuses, or an output that cannot be written ("--out").
+/// renderer refuses, or an output that cannot be written ("--out"). Stops before the next picture once
+/// `interrupt` (may be null) is set: the pictures returned are those written.
 std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::vector<SnapshotRequest>& requests,
-                                             const ReplayOutput& output);
+                                             const ReplayOutput& output, const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace ridersim

@@ -5,16 +5,24 @@
 
 namespace ridersim {
 
-enum class RunStatus { Complete, Fell, Diverged, IntegratorFailed, Interrupted };
+enum class RunStatus {
+  Complete,
+  Fell,
+  Diverged,
+  IntegratorFailed,
+  Interrupted,  ///< a signal stopped it, in whichever phase (simulating, drawing, writing)
+  IoError,      ///< an output could not be written (the summary names the file)
+};
 
 template <>
 struct EnumNames<RunStatus> {
-  static constexpr std::array<std::pair<RunStatus, std::string_view>, 5> table{{
+  static constexpr std::array<std::pair<RunStatus, std::string_view>, 6> table{{
       {RunStatus::Complete, "complete"},
       {RunStatus::Fell, "fell"},
       {RunStatus::Diverged, "diverged"},
       {RunStatus::IntegratorFailed, "integrator_failed"},
       {RunStatus::Interrupted, "interrupted"},
+      {RunStatus::IoError, "io_error"},
   }};
 };
 

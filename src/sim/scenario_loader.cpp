@@ -316,6 +316,9 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   s.sourceFile = doc.file();
   s.overrides = overrides;
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
+  if (const std::string problem = folderNameProblem(s.name); !problem.empty())
+    root.errorAt("name", "the scenario's name " + problem + ": it names the default output folder out/<name>, so it "
+                         "must be a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)");
   s.description = root.textOr("description", "");
   const double duration = root.number("duration_s", Range::closed(0.001, 3600));
   // A bad duration is reported once; later checks against it use the largest allowed one.

@@ -1,22 +1,34 @@
 #include "sim/simulation.h"
 
+#include "core/interrupt.h"
 #include "report/run_folder.h"
 
 namespace ridersim {
 
 RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   const std::unique_ptr<PreparedRun> run = prepareRun(sc);
-  // Checked before the simulation, emptied only after it: bad input and a failed simulation's
-  // predecessor both leave a previous run untouched until there is a new one to write.
-  createWritableFolder(options.outputFolder, "--out");
+  RunResult result;
+  if (interrupted(options.interrupt)) {  // stopped while loading: nothing to write, nothing touched
+    result.status = RunStatus::Interrupted;
+    result.message = "interrupted by a signal while the model was built";
+    return result;
+  }
+  // Locked before the simulation (a second run into the folder stops at once), replaced only after
+  // it: bad input and a failed simulation's predecessor both leave a previous run untouched until
+  // there is a new one to switch in.
+  RunFolder folder(options.outputFolder, "--out");
   RunTraces traces;
   SimulateOptions simulate;
   simulate.interrupt = options.interrupt;
   simulate.chunk = options.chunk;
   simulate.observer = &traces;
+  if (options.onPhase) options.onPhase("simulating");
   const SimulatedRun simulated = simulateRun(*run, simulate);
-  RunResult result{simulated.status, simulated.endTime, simulated.message, {}};
-  result.summary = writeRun(*run, simulated, traces, options.outputFolder);
+  const WrittenRun written = writeRun(*run, simulated, traces, folder, options.interrupt, options.onPhase);
+  result.status = written.status;
+  result.endTime = simulated.endTime;
+  result.message = written.message;
+  result.summary = written.summary;
   return result;
 }
 

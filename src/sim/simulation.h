@@ -17,6 +17,7 @@ struct RunOptions {
   std::string outputFolder;                       ///< created if needed; a previous run is removed
   const std::atomic<bool>* interrupt = nullptr;   ///< set (by a signal handler) to stop the run early
   double chunk = 0.05;                            ///< [s] simulated between checks of `interrupt`
+  PhaseListener onPhase;                          ///< told "simulating", "writing", "drawing" as each starts
 };
 
 struct RunResult {
@@ -27,7 +28,9 @@ struct RunResult {
 };
 
 /// Runs the scenario. Bad input throws InputError (nothing is simulated, a previous run in the folder
-/// is untouched); a run that fails ends with its status, keeping the outputs up to that point.
+/// is untouched), and so does a folder another process holds; a run that fails ends with its status,
+/// keeping the outputs up to that point. A signal (`interrupt`) stops it in any phase: while the model
+/// is built (nothing is written), simulated or drawn (status "interrupted").
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace ridersim

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/interrupt.h"
 #include "render/png_io.h"
 
 namespace ridersim {
@@ -76,13 +77,14 @@ std::string snapshotFileName(const SnapshotRequest& request) {
 
 std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
-                                       const std::string& folder) {
+                                       const std::string& folder, const std::atomic<bool>* interrupt) {
   std::vector<std::string> files;
   if (requests.empty() || configurations.empty()) return files;
   std::filesystem::create_directories(std::filesystem::path(folder) / "snapshots");
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
   for (const SnapshotRequest& r : requests) {
+    if (interrupted(interrupt)) break;
     const render::Image image =
         renderConfiguration(renderer, rig, nearestConfiguration(configurations, r.time), r.view, state);
     const std::string name = "snapshots/" + snapshotFileName(r);
@@ -94,14 +96,14 @@ std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<Recorde
 
 std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                     double every, const std::string& view, int width, int height,
-                                    const std::string& folder) {
+                                    const std::string& folder, const std::atomic<bool>* interrupt) {
   std::vector<std::string> files;
   if (every <= 0 || configurations.empty()) return files;
   std::filesystem::create_directories(std::filesystem::path(folder) / "frames");
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
   const double end = configurations.back().first;
-  for (int k = 0; k * every <= end + 1e-9; ++k) {
+  for (int k = 0; k * every <= end + 1e-9 && !interrupted(interrupt); ++k) {
     const render::Image image =
         renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
     const std::string name = fmt::format("frames/frame-{:05d}.png", k);

@@ -1,6 +1,7 @@
 #pragma once
 // Offscreen snapshots of recorded configurations of a run: snapshots/<view>-t<time>.png.
 
+#include <atomic>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,17 +48,19 @@ render::Image renderConfiguration(render::Renderer& renderer, const Rig& rig, co
 std::string snapshotFileName(const SnapshotRequest& request);
 
 /// Draws the requests from `configurations` (time, q), sorted by time, into `folder`/snapshots.
-/// Returns the files written, relative to `folder`.
+/// Returns the files written, relative to `folder`; stops before the next picture once `interrupt`
+/// (may be null) is set.
 std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
-                                       const std::string& folder);
+                                       const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
 
 /// A frame sequence for a film: one picture every `every` seconds [s] from 0 to the last recorded
 /// time, each of the nearest recorded configuration in view `view`, written as
 /// `folder`/frames/frame-00000.png, frame-00001.png, ... (numbered as video encoders' image-sequence
-/// readers expect). Returns the files written, relative to `folder`.
+/// readers expect). Returns the files written, relative to `folder`; stops before the next frame once
+/// `interrupt` (may be null) is set.
 std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                     double every, const std::string& view, int width, int height,
-                                    const std::string& folder);
+                                    const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace ridersim

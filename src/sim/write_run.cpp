@@ -1,6 +1,7 @@
 #include "sim/run_stages.h"
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "report/run_folder.h"
 #include "report/run_plots.h"
 #include "sim/snapshots.h"
+#include "core/interrupt.h"
 
 namespace ridersim {
 
@@ -56,7 +58,8 @@ std::vector<std::string> writeTraces(const RunFolder& folder, const RunTraces& t
 
 /// Snapshots, plots and report.html of a finished run; returns what the summary lists of them.
 nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
-                             const RunFolder& folder, double staticForce, nlohmann::json summary) {
+                             const RunFolder& folder, double staticForce, nlohmann::json summary,
+                             const std::atomic<bool>* interrupt) {
   std::vector<double> eventTimes;
   std::optional<double> trigger;
   for (const RunEvent& e : log.events())
@@ -70,8 +73,9 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
       snapshotRequests(snap.times, snap.every, traces.configurations.empty() ? 0.0 : traces.configurations.back().first, snap.views, eventTimes);
   report::HtmlReport page;
   page.title = "ridersim: " + sc.name;
+  const std::string staged = folder.stagingPath();
   for (const std::string& f : takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height,
-                                            folder.path()))
+                                            staged, interrupt))
     page.snapshots.push_back({f, f.substr(f.find('/') + 1)});
   if (sc.outputs.plots) {
     report::RunPlotMarks marks;
@@ -79,7 +83,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
     if (sc.safety.enabled) marks.forceThreshold = sc.safety.forceRiseThreshold;
     marks.triggerTime = trigger;
     if (trigger) marks.maxBrakingPitch = sc.safety.maxBrakingPitch * kDeg;
-    const report::RunPlotsResult plots = report::drawRunPlots(folder.path(), marks);
+    const report::RunPlotsResult plots = report::drawRunPlots(staged, marks, report::Plotter(), interrupt);
     page.plots = plots.images;
     page.notes = plots.notes;
   } else {
@@ -87,7 +91,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   }
   const FrameSpec& film = sc.outputs.frames;
   const std::vector<std::string> frames =
-      takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, folder.path());
+      takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, staged, interrupt);
   nlohmann::json lists = {{"plots", nlohmann::json::array()}, {"snapshots", nlohmann::json::array()}};
   if (!frames.empty())
     lists["frames"] = {{"count", frames.size()}, {"files", "frames/frame-%05d.png"}, {"every_s", film.every},
@@ -97,32 +101,67 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   lists["notes"] = page.notes;
   summary["pictures"] = lists;
   page.summary = summary;
-  report::writeHtmlReport(page, folder.path());
+  report::writeHtmlReport(page, staged);
   return lists;
 }
 
 }  // namespace
 
-nlohmann::json writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces,
-                        const std::string& path) {
-  const RunFolder folder(path);
-  const bool complete = result.status != RunStatus::Interrupted;
-  nlohmann::json summary = result.summary;
-  std::vector<std::string> files = writeTraces(folder, traces, complete);
-  writeEvents(folder.file("events.csv"), *run.log);
-  files.push_back("events.csv");
-  summary["outputs"] = files;
-  if (!complete) {
+WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces, RunFolder& folder,
+                    const std::atomic<bool>* interrupt, const PhaseListener& onPhase) {
+  const auto phase = [&](const char* name) {
+    if (onPhase) onPhase(name);
+  };
+  WrittenRun written{result.status, result.message, result.summary};
+  nlohmann::json& summary = written.summary;
+  const auto endAs = [&](RunStatus status, const std::string& message) {
+    written.status = status;
+    written.message = message;
+    summary["status"] = std::string(nameOf(status));
+    summary["message"] = message;
+  };
+  try {
+    const bool complete = result.status != RunStatus::Interrupted;
+    phase("writing");
+    std::vector<std::string> files = writeTraces(folder, traces, complete);
+    writeEvents(folder.file("events.csv"), *run.log);
+    files.push_back("events.csv");
+    summary["outputs"] = files;
+    if (!complete) {
+      summary["partial_outputs"] = true;
+    } else if (interrupted(interrupt)) {
+      endAs(RunStatus::Interrupted, "interrupted by a signal before the pictures were drawn");
+      summary["partial_outputs"] = true;
+    } else {
+      phase("drawing");
+      const auto picturesStart = std::chrono::steady_clock::now();
+      summary["pictures"] = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
+                                          run.staticPlatformForce, summary, interrupt);
+      summary["performance"]["pictures_wall_s"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
+      if (interrupted(interrupt)) {
+        endAs(RunStatus::Interrupted, "interrupted by a signal while the pictures were drawn");
+        summary["partial_outputs"] = true;
+      }
+    }
+  } catch (const IoError& e) {
+    // The first failed write ends the writing; the summary, small, may still fit and says so. The file
+    // is named where the user will look for it, not in the staging folder.
+    const std::string file = folder.finalPath(e.path());
+    endAs(RunStatus::IoError, "cannot write '" + file + "': " + e.reason());
+    summary["io_error"] = {{"file", file}, {"reason", e.reason()}};
     summary["partial_outputs"] = true;
-  } else {
-    const auto picturesStart = std::chrono::steady_clock::now();
-    summary["pictures"] = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
-                                        run.staticPlatformForce, summary);
-    summary["performance"]["pictures_wall_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
+  } catch (const std::filesystem::filesystem_error& e) {  // a folder that could not be created
+    const std::string file = folder.finalPath(e.path1().string());
+    endAs(RunStatus::IoError, "cannot write '" + file + "': " + e.code().message());
+    summary["io_error"] = {{"file", file}, {"reason", e.code().message()}};
+    summary["partial_outputs"] = true;
   }
-  writeFileAtomically(folder.file("summary.json"), summary.dump(2) + "\n");
-  return summary;
+  // Invalid UTF-8 (validated away at loading, but never worth losing a run over) is replaced, not thrown.
+  writeFileAtomically(folder.file("summary.json"),
+                      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  folder.commit();
+  return written;
 }
 
 }  // namespace ridersim

@@ -1,6 +1,7 @@
 #include "study/run_executor.h"
 
 #include <sys/wait.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/interrupt.h"
 #include "sim/run_stages.h"
 #include "sim/scenario_loader.h"
 
@@ -78,10 +80,18 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
     r.status = std::string(nameOf(simulated.status));
     r.message = simulated.message;
     r.summary = simulated.summary;
-    if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted)
-      r.summary = writeRun(*prepared, simulated, traces, options.runsFolder + "/" + run.id);
+    if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted) {
+      RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
+      const WrittenRun written = writeRun(*prepared, simulated, traces, folder, options.interrupt);
+      r.status = std::string(nameOf(written.status));
+      r.message = written.message;
+      r.summary = written.summary;
+    }
   } catch (const InputError& e) {
     r.status = "bad_input";
+    r.message = e.what();
+  } catch (const IoError& e) {
+    r.status = std::string(nameOf(RunStatus::IoError));
     r.message = e.what();
   } catch (const std::exception& e) {
     r.status = "error";
@@ -97,6 +107,7 @@ void runLocally(const StudyPlan& plan, const std::vector<int>& pending, int jobs
   std::size_t next = 0;
   const auto stopping = [&] { return options.interrupt && options.interrupt->load(); };
   std::fflush(nullptr);  // nothing buffered is written twice, by parent and child
+  bool toldToStop = false;
   while (next < pending.size() || !running.empty()) {
     while (!stopping() && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const PlannedRun& run = plan.runs[pending[next++]];
@@ -107,6 +118,12 @@ void runLocally(const StudyPlan& plan, const std::vector<int>& pending, int jobs
       if (listener.started) listener.started(run);
     }
     if (running.empty()) break;
+    if (stopping() && !toldToStop) {
+      // A signal sent to this process alone (kill, a batch system) reaches the runs under way too: each
+      // stops within its next chunk instead of finishing its run.
+      for (const auto& [child, index] : running) kill(child, SIGTERM);
+      toldToStop = true;
+    }
     int status = 0;
     const pid_t done = waitpid(-1, &status, 0);
     if (done < 0) {
@@ -118,7 +135,9 @@ void runLocally(const StudyPlan& plan, const std::vector<int>& pending, int jobs
     const PlannedRun& run = plan.runs[it->second];
     running.erase(it);
     if (WIFEXITED(status) && WEXITSTATUS(status) == kChildInterrupted) continue;
-    if (stopping() && WIFSIGNALED(status)) continue;  // stopped with the study: not a result
+    const bool killedBySignal =
+        WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == kExitOnSecondSignal);
+    if (stopping() && killedBySignal) continue;  // stopped with the study: not a result
     const RunRecord r = recordOf(options, run, runFingerprint(plan, run), status);
     if (listener.finished) listener.finished(r);
   }

@@ -111,6 +111,9 @@ StudySpec readStudy(yaml::Document& doc) {
   StudySpec s;
   s.sourceFile = doc.file();
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
+  if (const std::string problem = folderNameProblem(s.name); !problem.empty())
+    root.errorAt("name", "the study's name " + problem + ": it names the default output folder out/<name>, so it "
+                         "must be a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)");
   s.description = root.textOr("description", "");
   s.scenarioFile = resolveBeside(doc.file(), root.text("scenario"));
   if (root.has("scenario") && !s.scenarioFile.empty() && !fs::is_regular_file(s.scenarioFile))

@@ -7,7 +7,9 @@
 // in the command, {file} is the corpus file, {data} the shipped data folder and {out} a fresh output
 // folder. The output must have exactly `errors` (default 1) error lines, one of which starts with
 // the file `in` (default the corpus file; "-" for a command-line option), names `key` and holds
-// `message`. The output folder must not exist afterwards: the run was rejected before it touched it.
+// `message`. The output folder must not exist afterwards: the run was rejected before it touched it;
+// and the command runs in an empty working folder that must stay empty (nothing written beside it, such
+// as a default out/<name>).
 
 #include <gtest/gtest.h>
 
@@ -103,7 +105,10 @@ TEST_P(BrokenInput, IsRejectedWithItsStatusFileKeyAndMessage) {
   std::string command = substitute(e.command, "{file}", quoted(file.string()));
   command = substitute(command, "{data}", quoted(dataDirectory()));
   command = substitute(command, "{out}", quoted(out));
-  const test::CliResult r = test::runCli(command);
+  const std::string cwd = out + "-cwd";
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  const test::CliResult r = test::runCommand("cd " + quoted(cwd) + " && " + quoted(RIDERSIM_CLI) + " " + command);
   SCOPED_TRACE("ridersim " + command + "\n" + r.out);
 
   EXPECT_EQ(r.status, e.status);
@@ -119,7 +124,9 @@ TEST_P(BrokenInput, IsRejectedWithItsStatusFileKeyAndMessage) {
   EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), matches))
       << "no error line names file '" << in << "', key '" << e.key << "' and message '" << e.message << "'";
   EXPECT_FALSE(fs::exists(out)) << "the output folder was created: the run got past validation";
+  EXPECT_TRUE(fs::is_empty(cwd)) << "something was written into the working folder";
   fs::remove_all(out);
+  fs::remove_all(cwd);
 }
 
 std::string testName(const ::testing::TestParamInfo<std::string>& info) {

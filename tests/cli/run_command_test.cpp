@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/background_cli.h"
 #include "cli/run_cli.h"
 #include "core/paths.h"
 #include "sim/sim_test_support.h"
@@ -25,30 +26,16 @@ using test::freshFolder;
 using test::readAll;
 using test::runCli;
 
-/// Starts a long run of scenario A into `folder`, waits until it is simulating (it has said so on
-/// stderr, after building its model), then sends `sig`. Returns the child's wait status and how long
-/// it took to end after the signal [s].
+/// Starts a long run of scenario A into `folder`, waits until it is simulating (it has said so, after
+/// building its model), lets it simulate some seconds, then sends `sig`. Returns the wait status and
+/// how long it took to end after the signal [s].
 std::pair<int, double> interruptRun(const std::string& folder, int sig) {
-  const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
-  const std::string log = folder + ".log";
-  const pid_t child = fork();
-  if (child == 0) {
-    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(out, STDERR_FILENO);
-    execl(RIDERSIM_CLI, RIDERSIM_CLI, "run", scenario.c_str(), "--out", folder.c_str(), "--set", "duration_s=120",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while ((!fs::exists(log) || readAll(log).find("running ") == std::string::npos) &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  test::BackgroundCli run({"run", dataPath("scenarios/A-setpoint-still-driver.yaml"), "--out", folder, "--set",
+                           "duration_s=120"},
+                          folder + ".log");
+  EXPECT_TRUE(run.waitFor("  simulating\n")) << run.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // some seconds simulated
-  kill(child, sig);
-  const auto sent = std::chrono::steady_clock::now();
-  int status = 0;
-  waitpid(child, &status, 0);
-  return {status, std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count()};
+  return run.signalAndWait(sig);
 }
 
 TEST(RunCommand, SigintFlushesMarksTheRunInterruptedAndLeavesNoCompleteLookingFile) {

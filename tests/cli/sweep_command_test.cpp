@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/background_cli.h"
 #include "cli/run_cli.h"
 #include "core/paths.h"
 #include "sim/sim_test_support.h"
@@ -169,6 +170,25 @@ TEST(SweepCommand, AStudyKilledHalfWayResumesWithoutRedoingFinishedRuns) {
   const auto whole = runCli(fmt::format("sweep {} --out {}/whole --jobs 2", study, folder));
   ASSERT_EQ(whole.status, 0) << whole.out;
   EXPECT_EQ(withoutWallTime(readCsv(folder + "/killed/sweep.csv")), withoutWallTime(readCsv(folder + "/whole/sweep.csv")));
+}
+
+TEST(SweepCommand, ASignalToTheStudyAloneStopsItsRunsAndASecondStudyIntoItsFolderIsRefused) {
+  const std::string folder = freshFolder("sweep_sigterm");
+  const std::string study = writeStudy(folder, "long", "grid:\n  keys:\n    subject.mass_kg: [60, 80]\n", 60.0);
+  test::BackgroundCli sweep({"sweep", study, "--out", folder + "/s", "--jobs", "2"}, folder + "/sweep.log");
+  ASSERT_TRUE(sweep.waitFor("study long: 2 runs")) << sweep.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // both runs simulating
+  const auto second = runCli(fmt::format("sweep {} --out {}/s --jobs 1", study, folder));
+  EXPECT_EQ(second.status, 2) << second.out;
+  EXPECT_NE(second.out.find("is in use by process " + std::to_string(sweep.pid())), std::string::npos)
+      << second.out;
+  // SIGTERM to the study's process only, as `kill PID` or a batch system's time limit sends it: the
+  // runs under way are told too, so the study ends in about a chunk of simulation, not 60 s.
+  const auto [status, seconds] = sweep.signalAndWait(SIGTERM);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << sweep.output();
+  EXPECT_LT(seconds, 5.0) << sweep.output();
+  EXPECT_NE(sweep.output().find("stopped with 2 of 2 runs to go"), std::string::npos) << sweep.output();
+  EXPECT_EQ(resultsIn(folder + "/s/results"), 0u);  // interrupted runs are no results
 }
 
 TEST(SweepCommand, AFailingRunIsARowAndABadStudyStopsBeforeAnyRun) {

@@ -44,7 +44,7 @@ TEST(NamedEnum, TheSpellingsOfFilesAndOutputsStay) {
   EXPECT_EQ(namesOf<GearConstraint>(), (std::vector<std::string>{"reduced", "speed", "coordinate"}));
   EXPECT_EQ(namesOf<DriverKind>(), (std::vector<std::string>{"segmented", "rigid"}));
   EXPECT_EQ(namesOf<RunStatus>(),
-            (std::vector<std::string>{"complete", "fell", "diverged", "integrator_failed", "interrupted"}));
+            (std::vector<std::string>{"complete", "fell", "diverged", "integrator_failed", "interrupted", "io_error"}));
   EXPECT_EQ(nameOf(Side::Left), "left");
   EXPECT_EQ(nameOf(RunEventKind::SafetyTriggerPlatformForce), "safety_trigger_platform_force");
   // A value only code uses has no name.

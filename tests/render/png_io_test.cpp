@@ -53,16 +53,16 @@ TEST_F(PngIoTest, UnwritablePathIsAClearErrorAndLeavesNoFile) {
   const std::string target = path("not-a-folder/snapshot.png");
   try {
     writePng(gradient(8, 8), target);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {  // not the user's input: an output that cannot be written (exit 1)
     const std::string message = e.what();
-    EXPECT_NE(message.find("output"), std::string::npos) << message;
+    EXPECT_EQ(e.path(), target);
     EXPECT_NE(message.find(target), std::string::npos) << message;
     EXPECT_NE(message.find("Not a directory"), std::string::npos) << message;
   }
   EXPECT_EQ(entries(), std::vector<std::string>{"not-a-folder"});
-  EXPECT_THROW(writePng(gradient(8, 8), path("missing/folder/x.png")), InputError);
-  EXPECT_THROW(writePng(Image(), path("empty.png")), InputError);
+  EXPECT_THROW(writePng(gradient(8, 8), path("missing/folder/x.png")), IoError);
+  EXPECT_THROW(writePng(Image(), path("empty.png")), std::invalid_argument);  // a caller's mistake
   EXPECT_EQ(entries(), std::vector<std::string>{"not-a-folder"});
 }
 

@@ -91,12 +91,12 @@ TEST(HtmlReport, EmptySectionsAreLeftOut) {
   for (const char* section : {"Summary", "Plots", "Snapshots", "Notes"}) EXPECT_FALSE(contains(html, section)) << section;
 }
 
-TEST(HtmlReport, BadSummaryOrFolderIsAnInputError) {
+TEST(HtmlReport, ABadSummaryIsAnInputErrorAndAMissingFolderAnIoError) {
   HtmlReport report = sampleReport();
   report.summary = nlohmann::json::array({1, 2});
   EXPECT_THROW(renderHtml(report, "."), InputError);
   test::TempFolder folder;
-  EXPECT_THROW(writeHtmlReport(sampleReport(), folder / "missing"), InputError);
+  EXPECT_THROW(writeHtmlReport(sampleReport(), folder / "missing"), IoError);
   EXPECT_TRUE(folder.entries().empty());
 }
 

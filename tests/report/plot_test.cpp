@@ -127,8 +127,8 @@ TEST_F(PlotTest, FailingGnuplotIsANonFatalStatusQuotingItsError) {
   EXPECT_EQ(entries(), (std::vector<std::string>{"bad-gnuplot", "series.csv", "silent-gnuplot"}));
 }
 
-TEST_F(PlotTest, UnwritableOutputFolderIsAnInputError) {
-  EXPECT_THROW(Plotter().plot(speedSpec(), path("series.csv"), path("no/such/folder/a.png")), InputError);
+TEST_F(PlotTest, UnwritableOutputFolderIsAnIoError) {
+  EXPECT_THROW(Plotter().plot(speedSpec(), path("series.csv"), path("no/such/folder/a.png")), IoError);
 }
 
 TEST_F(PlotTest, ScriptQuotesTextAndMapsColumnsFromOne) {

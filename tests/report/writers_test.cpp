@@ -1,5 +1,5 @@
-// Output writers: nothing looks complete before commit, numbers are formatted reproducibly, a new run
-// clears the old one.
+// Output writers: nothing looks complete before commit, numbers are formatted reproducibly, a write
+// that fails names its file. (The run folder: run_folder_test.cpp.)
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,6 @@
 #include "core/diagnostics.h"
 #include "report/csv_writer.h"
 #include "report/mot_writer.h"
-#include "report/run_folder.h"
 
 namespace ridersim {
 namespace {
@@ -75,35 +74,6 @@ TEST(MotWriter, WritesTheOpenSimStorageHeader) {
   EXPECT_EQ(readAll(dir + "/a.mot"),
             "joint_angles\nversion=1\nnRows=2\nnColumns=2\ninDegrees=yes\nendheader\n"
             "time\tknee_r\n0\t10\n0.005\t10.5\n");
-}
-
-TEST(RunFolder, RemovesThePreviousRunsOutputs) {
-  const std::string dir = freshFolder("run");
-  fs::create_directories(dir + "/snapshots");
-  for (const char* f : {"summary.json", "timeseries.csv", "events.csv.part", "notes.txt"})
-    std::ofstream(dir + "/" + f) << "old";
-  RunFolder folder(dir);
-  EXPECT_FALSE(fs::exists(dir + "/summary.json"));
-  EXPECT_FALSE(fs::exists(dir + "/timeseries.csv"));
-  EXPECT_FALSE(fs::exists(dir + "/events.csv.part"));
-  EXPECT_FALSE(fs::exists(dir + "/snapshots"));
-  EXPECT_TRUE(fs::exists(dir + "/notes.txt"));  // not ours: left alone
-}
-
-TEST(RunFolder, UnwritableFolderIsAnInputError) {
-  if (geteuid() == 0) {
-    // Root ignores permission bits; a path below a regular file cannot be created by anyone.
-    const std::string dir = freshFolder("blocked");
-    fs::create_directories(dir);
-    std::ofstream(dir + "/file") << "x";
-    EXPECT_THROW(RunFolder(dir + "/file/run"), InputError);
-    return;
-  }
-  const std::string dir = freshFolder("readonly");
-  fs::create_directories(dir);
-  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-  EXPECT_THROW(RunFolder{dir}, InputError);
-  fs::permissions(dir, fs::perms::owner_all);
 }
 
 }  // namespace

@@ -120,6 +120,21 @@ TEST(StudyPlan, CheckingThePlanNamesTheRunAndTheBadKey) {
   }
 }
 
+TEST(StudyLoader, AStudyNameIsAFolderNameNeverAPath) {
+  for (const char* name : {"/tmp/victim", "../up", "", "a/b", ".hidden"}) {
+    std::string m;
+    try {
+      parseStudy(fmt::format("name: \"{}\"\nscenario: {}\ngrid:\n  keys:\n    subject.mass_kg: [60]\n", name,
+                             scenarioA()),
+                 "named.yaml");
+    } catch (const InputError& e) {
+      m = e.what();
+    }
+    EXPECT_NE(m.find("named.yaml:1:"), std::string::npos) << name << ": " << m;
+    EXPECT_NE(m.find("name: the study's name"), std::string::npos) << name << ": " << m;
+  }
+}
+
 TEST(StudyLoader, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(errorOf("grid:\n  keys:\n    subject.mass_kg: []\n").find("test-study.yaml"), std::string::npos);
   EXPECT_NE(errorOf("grid:\n  keys:\n    subject.mass_kg: {from: 80, to: 60, step: 5}\n").find("to"), std::string::npos);

@@ -1,6 +1,6 @@
-# expect: status=2 key=duration_s errors=5 message=missing required key
+# expect: status=2 key=duration_s errors=6 message=missing required key
 # yaml-cpp 0.7 accepts a double quote left open up to a final newline: the rest of the file becomes
-# the name, and the keys after it are reported missing.
+# the name (too long for a folder name: one more error), and the keys after it are reported missing.
 name: "broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
