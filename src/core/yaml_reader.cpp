@@ -11,11 +11,17 @@
 
 #include <fmt/format.h>
 
+#include "core/input_file.h"
+#include "core/utf8.h"
+
 namespace ridersim::yaml {
 
 struct Context {
   std::string file;
   Diagnostics diagnostics;
+  /// The `--set` overrides applied, as (dotted key, "key=value" argument): a diagnostic at or under one
+  /// of these keys is located at the argument, not in the file.
+  std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 // ---------------------------------------------------------------------------------------- Range
@@ -43,6 +49,13 @@ Range Range::greaterThan(double lo) {
   Range r;
   r.lo_ = lo;
   r.loOpen_ = true;
+  return r;
+}
+
+Range Range::atMost(double hi) const {
+  Range r = *this;
+  r.hi_ = hi;
+  r.hiOpen_ = false;
   return r;
 }
 
@@ -129,8 +142,18 @@ Diagnostic Node::locate(const YAML::Node& at, const std::string& path,
                         const std::string& message) const {
   Diagnostic d;
   d.file = context_->file;
+  // The longest `--set` key that this path is, or is inside of: the value came from that argument.
+  std::size_t longest = 0;
+  for (const auto& [key, argument] : context_->overrides) {
+    const bool inside = path == key || (path.size() > key.size() && path.compare(0, key.size(), key) == 0 &&
+                                        (path[key.size()] == '.' || path[key.size()] == '['));
+    if (inside && key.size() >= longest) {
+      longest = key.size();
+      d.file = "--set " + argument;
+    }
+  }
   const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
-  if (mark.line >= 0) {
+  if (longest == 0 && mark.line >= 0) {
     d.line = mark.line + 1;
     d.column = mark.column + 1;
   }
@@ -150,6 +173,11 @@ void Node::warning(const std::string& message) const {
   if (valid_) context_->diagnostics.warning(locate(node_, path_, message));
 }
 
+Diagnostic Node::placeOf(const std::string& key, const std::string& message) const {
+  const YAML::Node at = isMap() ? node_[key] : YAML::Node();
+  return locate(at, childPath(key), message);
+}
+
 void Node::errorAt(const std::string& key, const std::string& message) const {
   if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
@@ -160,6 +188,12 @@ void Node::warningAt(const std::string& key, const std::string& message) const {
   if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
   context_->diagnostics.warning(locate(at, childPath(key), message));
+}
+
+void Node::checkFileAt(const std::string& key, const std::string& path) const {
+  if (path.empty()) return;
+  const std::string problem = inputFileProblem(path, kMaxYamlBytes, "a YAML file");
+  if (!problem.empty()) errorAt(key, fmt::format("'{}' {}", path, problem));
 }
 
 bool Node::isSequence() const { return valid_ && node_.IsSequence(); }
@@ -369,42 +403,69 @@ Node Node::element(std::size_t index) const {
 Document::Document(YAML::Node root, std::shared_ptr<Context> context)
     : root_(std::move(root)), context_(std::move(context)) {}
 
-Document Document::parse(const std::string& text, const std::string& name) {
-  auto context = std::make_shared<Context>();
-  context->file = name;
-  try {
-    YAML::Node root = YAML::Load(text);
-    return Document(root, context);
-  } catch (const YAML::Exception& e) {
+namespace {
+
+/// Records an error for every key and text value of `node` that is not valid UTF-8, at its place.
+void checkUtf8(const YAML::Node& node, const std::string& path, const std::string& file, Diagnostics& out) {
+  const auto record = [&](const YAML::Node& at, const std::string& where, const std::string& message) {
     Diagnostic d;
-    d.file = name;
-    if (e.mark.line >= 0) {
-      d.line = e.mark.line + 1;
-      d.column = e.mark.column + 1;
+    d.file = file;
+    if (at.Mark().line >= 0) {
+      d.line = at.Mark().line + 1;
+      d.column = at.Mark().column + 1;
     }
-    d.message = "malformed YAML: " + e.msg;
-    throw InputError({d});
+    d.key = where;
+    d.message = message;
+    out.error(d);
+  };
+  if (node.IsScalar()) {
+    if (!utf8::valid(node.Scalar())) record(node, path, utf8::problem(node.Scalar()) + "; save the file as UTF-8");
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) checkUtf8(node[i], fmt::format("{}[{}]", path, i), file, out);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+      const std::string where = path.empty() ? utf8::printable(key) : path + "." + utf8::printable(key);
+      if (!utf8::valid(key)) record(entry.first, where, "the key is " + utf8::problem(key) + "; save the file as UTF-8");
+      checkUtf8(entry.second, where, file, out);
+    }
   }
 }
 
+[[noreturn]] void malformed(const std::string& name, const YAML::Mark& mark, const std::string& message) {
+  Diagnostic d;
+  d.file = name;
+  if (mark.line >= 0) {
+    d.line = mark.line + 1;
+    d.column = mark.column + 1;
+  }
+  d.message = message;
+  throw InputError({d});
+}
+
+}  // namespace
+
+Document Document::parse(const std::string& text, const std::string& name) {
+  auto context = std::make_shared<Context>();
+  context->file = name;
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    malformed(name, e.mark, "malformed YAML: " + e.msg);
+  }
+  // yaml-cpp's Load would read the first document and silently drop the others.
+  if (documents.size() > 1)
+    malformed(name, documents[1].Mark(),
+              "a second YAML document ('---') starts here: a file holds one document (remove the '---' "
+              "line, or the text after it)");
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  checkUtf8(root, "", name, context->diagnostics);
+  return Document(root, context);
+}
+
 Document Document::load(const std::string& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    Diagnostic d;
-    d.file = file;
-    d.message = "is a folder, expected a YAML file";
-    throw InputError({d});
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    Diagnostic d;
-    d.file = file;
-    d.message = "cannot open the file (does it exist and is it readable?)";
-    throw InputError({d});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file);
+  return parse(readInputFile(file, kMaxYamlBytes, "a YAML file"), file);
 }
 
 Node Document::root() const {
@@ -421,11 +482,15 @@ Node Document::root() const {
 
 void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   const auto fail = [&](const std::string& why) {
-    throw InputError("--set", fmt::format("cannot set '{}' in {}: {}", dottedKey, context_->file, why));
+    throw InputError("--set", fmt::format("cannot set '{}' in {}: {}", utf8::printable(dottedKey), context_->file, why));
   };
+  if (!utf8::valid(dottedKey)) fail("the key is " + utf8::problem(dottedKey));
+  if (!utf8::valid(yamlValue)) fail("the value is " + utf8::problem(yamlValue));
   YAML::Node value;
   try {
-    value = YAML::Load(yamlValue);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yamlValue);
+    if (documents.size() > 1) fail("the value holds more than one YAML document ('---')");
+    if (!documents.empty()) value = documents.front();
   } catch (const YAML::Exception& e) {
     fail("the value is not valid YAML (" + e.msg + ")");
   }
@@ -439,6 +504,10 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   for (std::size_t i = 0; i <= dottedKey.size(); ++i) {
     const char c = i < dottedKey.size() ? dottedKey[i] : '.';
     if (c == '.' || c == '[') {
+      // A key is empty only right after a list index ("a[1].b", "a[1][2]"); "a..b", ".a" and "a." are
+      // mistakes, not paths.
+      const bool afterIndex = i > 0 && dottedKey[i - 1] == ']';
+      if (token.empty() && !afterIndex) fail("empty key in the path (two dots, or a dot at the start or end)");
       if (!token.empty()) steps.push_back({token});
       token.clear();
       if (c == '[') {
@@ -460,6 +529,7 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
     }
   }
   if (steps.empty() || steps.front().index >= 0) fail("expected a dotted key such as safety.enabled");
+  context_->overrides.emplace_back(dottedKey, dottedKey + "=" + yamlValue);
   YAML::Node current;
   current.reset(root_);
   for (std::size_t k = 0; k < steps.size(); ++k) {

@@ -27,6 +27,8 @@ class Range {
   static Range closed(double lo, double hi);  ///< [lo, hi]
   static Range atLeast(double lo);          ///< >= lo
   static Range greaterThan(double lo);      ///< > lo
+  /// This range with its upper end at `hi` (inclusive).
+  Range atMost(double hi) const;
 
   bool contains(double value) const;
   std::string describe() const;  ///< e.g. "a number > 0", "a number in [0.5, 2.5]"
@@ -97,6 +99,13 @@ class Node {
   std::string asText() const;
   /// The value as YAML text, lists and maps in flow style ("[1, 2]"): what `Document::set` reads back.
   std::string asYaml() const;
+
+  /// Records at child `key` why `path` (the file that key names) cannot be read as a YAML file: missing,
+  /// a folder, a device or pipe, a loop of links, too large (core/input_file.h). Nothing for an empty path.
+  void checkFileAt(const std::string& key, const std::string& path) const;
+
+  /// A diagnostic (not recorded) at child `key` (or at this node if it is absent), with `message`.
+  Diagnostic placeOf(const std::string& key, const std::string& message = "") const;
 
   /// Records a diagnostic located at this node (nothing on an invalid node: its cause is recorded).
   void error(const std::string& message) const;

@@ -181,6 +181,71 @@ TEST(YamlReader, SetRejectsListIndicesThatAreNotWholeNumbers) {
   EXPECT_DOUBLE_EQ(doc.root().child("a").element(1).asNumber(Range::any()), 5.0);
 }
 
+TEST(YamlReader, TextThatIsNotUtf8IsAnErrorAtItsKeyAndLine) {
+  Document doc = Document::parse("name: ok\ndescription: \"caf\xE9\"\nlist: [a, \"\xFF\"]\n", "t.yaml");
+  try {
+    doc.finish();
+    FAIL() << "bad bytes accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 2u);
+    EXPECT_EQ(e.diagnostics()[0].key, "description");
+    EXPECT_EQ(e.diagnostics()[0].line, 2);
+    EXPECT_NE(e.diagnostics()[0].message.find("not valid UTF-8"), std::string::npos);
+    EXPECT_EQ(e.diagnostics()[1].key, "list[1]");
+  }
+}
+
+TEST(YamlReader, ASecondDocumentIsAnErrorAtItsLine) {
+  try {
+    Document::parse("a: 1\n---\nb: 2\n", "t.yaml");
+    FAIL() << "second document ignored";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).line, 3);
+    EXPECT_NE(e.diagnostics().at(0).message.find("second YAML document"), std::string::npos);
+  }
+  EXPECT_NO_THROW(Document::parse("---\na: 1\n...\n", "t.yaml"));  // markers of one document
+}
+
+TEST(YamlReader, SetRejectsEmptyKeysAndBadBytes) {
+  for (const std::string key : {"a..b", ".a", "a.", "a[0].", "a[0]..b"}) {
+    Document doc = Document::parse("a: [{b: 1}]\n", "t.yaml");
+    try {
+      doc.set(key, "5");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "--set") << key;
+      EXPECT_NE(e.diagnostics().at(0).message.find("empty key"), std::string::npos) << key;
+    }
+  }
+  Document doc = Document::parse("a: [{b: 1}]\n", "t.yaml");
+  EXPECT_NO_THROW(doc.set("a[0].b", "2"));
+  EXPECT_THROW(doc.set("name", "\xFF"), InputError);
+  EXPECT_THROW(doc.set("na\xFFme", "x"), InputError);
+  EXPECT_THROW(doc.set("a", "1\n---\n2"), InputError);
+}
+
+TEST(YamlReader, AnErrorInAnOverriddenValueIsLocatedAtTheSetArgument) {
+  Document doc = Document::parse("a: 1\nb:\n  c: 2\n  d: [1, 2]\n", "t.yaml");
+  doc.set("b.c", "-3");
+  doc.set("b.d", "[1, -4]");
+  const Node b = doc.root().child("b");
+  b.number("c", Range::positive());
+  b.numbers("d", Range::positive());
+  doc.root().number("a", Range::closed(5, 6));
+  try {
+    doc.finish();
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 3u);
+    EXPECT_EQ(e.diagnostics()[0].file, "--set b.c=-3");
+    EXPECT_EQ(e.diagnostics()[0].line, 0);
+    EXPECT_EQ(e.diagnostics()[1].file, "--set b.d=[1, -4]");
+    EXPECT_EQ(e.diagnostics()[1].key, "b.d[1]");
+    EXPECT_EQ(e.diagnostics()[2].file, "t.yaml");  // not overridden: still the file's line
+    EXPECT_EQ(e.diagnostics()[2].line, 1);
+  }
+}
+
 TEST(ClosestMatch, FindsNearWordsOnly) {
   EXPECT_EQ(closestMatch("zatsiorski", {"winter", "zatsiorsky", "deleva"}), "zatsiorsky");
   EXPECT_EQ(closestMatch("qqqqqqq", {"winter", "zatsiorsky", "deleva"}), "");
