@@ -117,7 +117,7 @@ void addDesignCommand(CLI::App& app) {
     validatePoles(poles, "--poles");
     PlanarLumping lumping;
     lumping.includeRotorInertia = options->includeRotor;
-    const ControllerDesign design = designController(planarParametersFrom(vehicle.spec, lumping), poles);
+    const ControllerDesign design = designController(planarParametersFrom(vehicle.spec, lumping), poles, "--poles");
     if (options->json)
       std::cout << toJson(design).dump(2) << '\n';
     else

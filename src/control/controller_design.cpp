@@ -47,14 +47,15 @@ std::vector<StiffnessMode> stiffnessModes(const LinearPlanarModel& model,
   return modes;
 }
 
-ControllerDesign designController(const PlanarParameters& parameters, const std::vector<Pole>& poles) {
+ControllerDesign designController(const PlanarParameters& parameters, const std::vector<Pole>& poles,
+                                  const std::string& key) {
   ControllerDesign d;
   d.parameters = parameters;
   d.model = linearizePlanarModel(parameters);
+  d.requestedPoles = poles;
+  d.gains = placePoles(d.model.A, d.model.B, poles, key);  // checks the model is finite and controllable
   d.openLoopEigenvalues = eigenvalues(d.model.A);
   d.controllability = checkControllability(d.model.A, d.model.B);
-  d.requestedPoles = poles;
-  d.gains = placePoles(d.model.A, d.model.B, poles);
   const Eigen::Matrix4d closedLoop = d.model.A - d.model.B * d.gains;
   d.closedLoopEigenvalues = eigenvalues(closedLoop);
   d.modes = closedLoopModes(closedLoop);

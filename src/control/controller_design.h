@@ -46,8 +46,10 @@ struct ControllerDesign {
 /// The paper's design poles: -5 ± 1.02i, -10 ± 2.03i [1/s].
 std::vector<Pole> paperPoles();
 
-/// Designs the controller for `parameters` and `poles` (validated; InputError if unusable).
-ControllerDesign designController(const PlanarParameters& parameters, const std::vector<Pole>& poles);
+/// Designs the controller for `parameters` and `poles` (validated and verified, see placePoles;
+/// InputError with key `key`, or "model" for an uncontrollable model, if unusable).
+ControllerDesign designController(const PlanarParameters& parameters, const std::vector<Pole>& poles,
+                                  const std::string& key = "poles");
 
 /// The closed-loop modes of A - B G in physical coordinates, one per conjugate pair or real pole.
 std::vector<ClosedLoopMode> closedLoopModes(const Eigen::Matrix4d& closedLoopA);

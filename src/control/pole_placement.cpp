@@ -69,6 +69,10 @@ void validatePoles(const std::vector<Pole>& poles, const std::string& key) {
       throw InputError(key, fmt::format("pole {} is not in the left half-plane (real part must "
                                             "be < 0 for a stable closed loop)",
                                             formatPole(p)));
+    if (p.real() < -kMaxPole || std::abs(p.imag()) > kMaxPole || p.real() > -kMinPoleDecay)
+      throw InputError(key, fmt::format("pole {} is outside the range a design accepts: real part in [{:g}, {:g}] "
+                                        "1/s, imaginary part within ±{:g} 1/s",
+                                        formatPole(p), -kMaxPole, -kMinPoleDecay, kMaxPole));
     if (p.imag() == 0 || paired[i]) continue;
     bool found = false;
     for (std::size_t j = i + 1; j < poles.size() && !found; ++j) {
@@ -101,9 +105,27 @@ Eigen::Matrix<double, 5, 1> characteristicPolynomial(const std::vector<Pole>& po
   return out;
 }
 
+double poleMismatch(const std::vector<Pole>& achieved, const std::vector<Pole>& wanted) {
+  if (achieved.size() != wanted.size()) return INFINITY;
+  std::vector<bool> used(achieved.size(), false);
+  double worst = 0;
+  for (const Pole& w : wanted) {
+    std::size_t best = achieved.size();
+    for (std::size_t k = 0; k < achieved.size(); ++k)
+      if (!used[k] && (best == achieved.size() || std::abs(achieved[k] - w) < std::abs(achieved[best] - w))) best = k;
+    used[best] = true;
+    const double d = std::abs(achieved[best] - w) / std::max(1.0, std::abs(w));
+    worst = std::isfinite(d) ? std::max(worst, d) : INFINITY;
+  }
+  return worst;
+}
+
 Eigen::RowVector4d placePoles(const Eigen::Matrix4d& A, const Eigen::Vector4d& B,
-                              const std::vector<Pole>& poles) {
-  validatePoles(poles);
+                              const std::vector<Pole>& poles, const std::string& key) {
+  validatePoles(poles, key);
+  if (!A.allFinite() || !B.allFinite())
+    throw InputError("model", "the linearized model holds a number that is not finite: check the vehicle's masses "
+                              "and lengths");
   const Controllability ctrb = checkControllability(A, B);
   if (!ctrb.controllable)
     throw InputError("model", fmt::format("the linearized model is not controllable (controllability "
@@ -117,10 +139,32 @@ Eigen::RowVector4d placePoles(const Eigen::Matrix4d& A, const Eigen::Vector4d& B
   // G = e4ᵀ Ctrb⁻¹ phi(A): solve Ctrbᵀ w = e4 rather than inverting.
   const Eigen::Matrix4d C = controllabilityMatrix(A, B);
   const Eigen::Vector4d w = C.transpose().fullPivLu().solve(Eigen::Vector4d::UnitW());
-  return w.transpose() * phi;
+  const Eigen::RowVector4d G = w.transpose() * phi;
+  // Ackermann's formula is ill-conditioned for fast poles on a badly scaled model: check the result.
+  verifyDesign(A, B, G, poles, key);
+  return G;
+}
+
+void verifyDesign(const Eigen::Matrix4d& A, const Eigen::Vector4d& B, const Eigen::RowVector4d& G,
+                  const std::vector<Pole>& poles, const std::string& key) {
+  if (!G.allFinite())
+    throw InputError(key, "the design gives gains that are not finite numbers: choose poles nearer the "
+                          "open-loop ones (e.g. the paper's -5±1.02i, -10±2.03i)");
+  const Eigen::Matrix4d closedLoop = A - B * G;
+  const double mismatch = poleMismatch(eigenvalues(closedLoop), poles);
+  if (!(mismatch <= kPoleTolerance)) {
+    std::string achieved;
+    for (const Pole& p : eigenvalues(closedLoop)) achieved += (achieved.empty() ? "" : ", ") + formatPole(p);
+    throw InputError(key, fmt::format("the gains do not place the poles: the closed loop's eigenvalues are {} "
+                                      "(off by {:.2g} of the poles asked for, more than {:g}); choose poles nearer "
+                                      "the open-loop ones",
+                                      achieved, mismatch, kPoleTolerance));
+  }
 }
 
 std::vector<Pole> eigenvalues(const Eigen::Matrix4d& M) {
+  // Eigen asserts on non-finite input: no such matrix may reach it.
+  if (!M.allFinite()) return std::vector<Pole>(4, Pole(NAN, NAN));
   Eigen::EigenSolver<Eigen::Matrix4d> solver(M, false);
   std::vector<Pole> out;
   for (int k = 0; k < 4; ++k) out.push_back(solver.eigenvalues()(k));

@@ -147,6 +147,58 @@ TEST(PolePlacement, RejectsPolesOutsideTheLeftHalfPlane) {
   EXPECT_THROW(placePoles(m.A, m.B, {{0, 1}, {0, -1}, {-3, 0}, {-4, 0}}), InputError);
 }
 
+TEST(PolePlacement, RefusesPolesBeyondTheBoundsADesignAccepts) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  for (const std::vector<Pole>& poles : {std::vector<Pole>{{-1e300, 0}, {-2, 0}, {-3, 0}, {-4, 0}},
+                                         std::vector<Pole>{{-5, 1e200}, {-5, -1e200}, {-3, 0}, {-4, 0}},
+                                         std::vector<Pole>{{-1e-310, 0}, {-2, 0}, {-3, 0}, {-4, 0}},
+                                         std::vector<Pole>{{-1001, 0}, {-2, 0}, {-3, 0}, {-4, 0}}}) {
+    try {
+      placePoles(m.A, m.B, poles, "controller.poles");
+      FAIL() << "accepted " << poles[0];
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "controller.poles");
+      EXPECT_NE(e.diagnostics().at(0).message.find("outside the range a design accepts"), std::string::npos);
+    }
+  }
+}
+
+TEST(PolePlacement, AcceptedDesignsHaveFiniteGainsAndTheirPolesAtTheEdgesOfTheBounds) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  for (const std::vector<Pole>& poles :
+       {std::vector<Pole>{{-5, 0}, {-5, 0}, {-5, 0}, {-5, 0}},  // a 4-fold pole: the most sensitive
+        std::vector<Pole>{{-0.01, 0}, {-0.02, 0}, {-0.03, 0}, {-0.04, 0}},
+        std::vector<Pole>{{-5, 1000}, {-5, -1000}, {-10, 2}, {-10, -2}}}) {
+    const Eigen::RowVector4d G = placePoles(m.A, m.B, poles);
+    EXPECT_TRUE(G.allFinite());
+    EXPECT_LE(poleMismatch(eigenvalues(m.A - m.B * G), poles), kPoleTolerance) << poles[0];
+  }
+}
+
+TEST(PolePlacement, ADesignWhoseGainsDoNotPlaceThePolesIsRefused) {
+  const LinearPlanarModel m = linearizePlanarModel(paperParameters());
+  const Eigen::RowVector4d G = placePoles(m.A, m.B, paperPoles());
+  EXPECT_NO_THROW(verifyDesign(m.A, m.B, G, paperPoles(), "controller.poles"));
+  // The same gains do not place other poles; gains off by 1 % do not place the paper's; NaN gains none.
+  const std::vector<Pole> other{{-1, 0}, {-2, 0}, {-3, 0}, {-4, 0}};
+  const std::pair<Eigen::RowVector4d, std::vector<Pole>> wrong[] = {
+      {G, other}, {1.01 * G, paperPoles()}, {Eigen::RowVector4d(G(0), NAN, G(2), G(3)), paperPoles()}};
+  for (const auto& [gains, asked] : wrong) {
+    try {
+      verifyDesign(m.A, m.B, gains, asked, "controller.poles");
+      FAIL() << "accepted " << gains;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "controller.poles");
+    }
+  }
+}
+
+TEST(PolePlacement, PoleMismatchMatchesEachPoleToItsNearestPartner) {
+  EXPECT_EQ(poleMismatch({{-1, 0}, {-2, 0}}, {{-2, 0}, {-1, 0}}), 0.0);
+  EXPECT_NEAR(poleMismatch({{-1, 0}, {-2.2, 0}}, {{-2, 0}, {-1, 0}}), 0.1, 1e-12);
+  EXPECT_TRUE(std::isinf(poleMismatch({{NAN, NAN}, {-2, 0}}, {{-2, 0}, {-1, 0}})));
+}
+
 TEST(PolePlacement, RejectsTheWrongNumberOfPoles) {
   const LinearPlanarModel m = linearizePlanarModel(paperParameters());
   EXPECT_THROW(placePoles(m.A, m.B, {{-1, 0}, {-2, 0}, {-3, 0}}), InputError);
