@@ -1,7 +1,9 @@
 #include "control/pole_placement.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <regex>
 #include <stdexcept>
 
@@ -31,13 +33,14 @@ std::string formatPole(const Pole& p) {
 /// Longest text accepted for one pole (e.g. "-10.125e+00+-2.0312e+00i" has 25 characters).
 constexpr std::size_t kLongestPole = 64;
 
-/// A number matched by parsePoles' pattern; std::stod throws std::out_of_range beyond a double.
+/// A number matched by parsePoles' pattern. Beyond a double is an error here; a number too small for
+/// one (1e-400, a denormal) is read as it rounds and refused by validatePoles' range.
 double readNumber(const std::string& digits, const std::string& item, const std::string& key) {
-  try {
-    return std::stod(digits);
-  } catch (const std::out_of_range&) {
+  errno = 0;
+  const double value = std::strtod(digits.c_str(), nullptr);
+  if (errno == ERANGE && std::abs(value) > 1)
     throw InputError(key, fmt::format("'{}' in pole '{}' is beyond the range of a double", digits, item));
-  }
+  return value;
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ std::string kindProblem(const struct stat& st, std::uintmax_t maxBytes, const st
 
 std::string openProblem(int error) {
   if (error == ELOOP) return "too many levels of symbolic links (a loop of links?)";
-  if (error == ENOENT || error == ENOTDIR) return "no such file";
+  if (error == ENOENT || error == ENOTDIR) return "cannot open the file: no such file";
   if (error == EACCES) return "cannot open the file: permission denied";
   if (error == ENAMETOOLONG) return "the file name is too long";
   return fmt::format("cannot open the file ({})", std::strerror(error));

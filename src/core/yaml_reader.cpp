@@ -68,7 +68,7 @@ bool Range::contains(double value) const {
 
 std::string Range::describe() const {
   const bool hasLo = lo_ > -1e299, hasHi = hi_ < 1e299;
-  if (hasLo && hasHi) return fmt::format("a number in [{:g}, {:g}]", lo_, hi_);
+  if (hasLo && hasHi) return fmt::format("a number in {}{:g}, {:g}{}", loOpen_ ? "(" : "[", lo_, hi_, hiOpen_ ? ")" : "]");
   if (hasLo) return fmt::format("a number {} {:g}", loOpen_ ? ">" : ">=", lo_);
   if (hasHi) return fmt::format("a number {} {:g}", hiOpen_ ? "<" : "<=", hi_);
   return "a finite number";
