@@ -39,9 +39,9 @@ PaperTable readPaper(yaml::Document& doc) {
     s.onlyKeys({"com_mm", "mass_kg", "inertia_kgmm2"});
     PaperSegment p;
     p.name = name;
-    p.com = yaml::vec3(s, "com_mm", Range::any(), units::kMillimetre);
-    p.mass = s.number("mass_kg", Range::positive());
-    p.inertia = yaml::vec3(s, "inertia_kgmm2", Range::positive(), units::kKgMm2);
+    p.com = yaml::vec3(s, "com_mm", Range::closed(-3000, 3000), units::kMillimetre);
+    p.mass = s.number("mass_kg", Range::closed(0.01, 300));
+    p.inertia = yaml::vec3(s, "inertia_kgmm2", Range::closed(1e-3, 1e9), units::kKgMm2);
     t.segments.push_back(p);
   }
   doc.finish();

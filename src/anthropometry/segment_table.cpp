@@ -19,7 +19,7 @@ using yaml::Range;
 const std::vector<std::string> kFootLandmarks = {"ankle", "heel", "toe", "metatarsal_head"};
 
 Regression readRegression(const Node& n, const std::string& key) {
-  const std::vector<double> b = n.numbers(key, Range::any());
+  const std::vector<double> b = n.numbers(key, Range::closed(-1e5, 1e5));
   if (b.size() != 3) {
     if (n.has(key) && n.child(key).isSequence())
       n.errorAt(key, "expected three coefficients [B0, B1 per kg, B2 per cm]");
@@ -41,7 +41,7 @@ double readLength(const Node& n, const std::string& prefix, double referenceStat
     n.errorAt(inMm, "a length in mm needs the variant's reference_stature_mm");
     return SimTK::NaN;
   }
-  return n.number(inMm, Range::positive()) / referenceStatureMm;
+  return n.number(inMm, Range::closed(1, 3000)) / referenceStatureMm;
 }
 
 TableRow readRow(const Node& n, const std::string& name, TableKind kind, double referenceStatureMm) {
@@ -73,7 +73,7 @@ TableRow readRow(const Node& n, const std::string& name, TableKind kind, double 
 
   if (kind == TableKind::Proportional) {
     r.massFraction = n.number("mass_fraction", Range::closed(0.0, 1.0));
-    r.radii = yaml::vec3(n, "radii_of_length", Range::positive());
+    r.radii = yaml::vec3(n, "radii_of_length", Range::closed(0.001, 5));
   } else {
     r.mass = readRegression(n, "mass_kg");
     const Node inertia = n.child("inertia_kgcm2");
@@ -89,9 +89,9 @@ TableVariant readVariant(const Node& n) {
   TableVariant v;
   v.kind = n.choice("kind", {"proportional", "regression"}) == "regression" ? TableKind::Regression
                                                                             : TableKind::Proportional;
-  const double referenceMm = n.numberOr("reference_stature_mm", 0.0, Range::positive());
+  const double referenceMm = n.numberOr("reference_stature_mm", 0.0, Range::closed(500, 2750));
   v.sampleHeight = referenceMm * units::kMillimetre;
-  v.sampleMass = n.numberOr("sample_mass_kg", 0.0, Range::positive());
+  v.sampleMass = n.numberOr("sample_mass_kg", 0.0, Range::closed(10, 400));
 
   const Node rows = n.child("rows");
   for (const std::string& name : rows.keys())
@@ -137,8 +137,8 @@ Population readPopulation(const Node& n) {
     else sexes.element(i).error(fmt::format("'{}' is not 'male' or 'female'", s));
   }
   if (p.sexes.empty()) sexes.error("expected a list of the sexes the table applies to");
-  auto range = [&](const std::string& key, double& lo, double& hi) {
-    const std::vector<double> v = n.numbers(key, Range::positive());
+  auto range = [&](const std::string& key, const Range& bounds, double& lo, double& hi) {
+    const std::vector<double> v = n.numbers(key, bounds);
     if (v.size() == 2 && v[0] < v[1]) {
       lo = v[0];
       hi = v[1];
@@ -146,9 +146,9 @@ Population readPopulation(const Node& n) {
       n.errorAt(key, "expected [lowest, highest] with lowest < highest");
     }
   };
-  range("plausible_height_m", p.heightMin, p.heightMax);
-  range("plausible_mass_kg", p.massMin, p.massMax);
-  range("plausible_bmi", p.bmiMin, p.bmiMax);
+  range("plausible_height_m", Range::closed(0.5, 2.75), p.heightMin, p.heightMax);
+  range("plausible_mass_kg", Range::closed(10, 400), p.massMin, p.massMax);
+  range("plausible_bmi", Range::closed(5, 100), p.bmiMin, p.bmiMax);
   return p;
 }
 

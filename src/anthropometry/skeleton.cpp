@@ -35,9 +35,9 @@ Skeleton readSkeleton(yaml::Document& doc) {
   hn.onlyKeys({"neck_mass_share", "neck_length_of_stature", "neck_radii_of_length",
                "head_length_of_stature"});
   s.headNeck.neckMassShare = hn.number("neck_mass_share", Range::closed(0.0, 0.9));
-  s.headNeck.neckLength = hn.number("neck_length_of_stature", Range::positive());
-  s.headNeck.neckRadii = yaml::vec3(hn, "neck_radii_of_length", Range::positive());
-  s.headNeck.headLength = hn.number("head_length_of_stature", Range::positive());
+  s.headNeck.neckLength = hn.number("neck_length_of_stature", Range::closed(0.001, 0.5));
+  s.headNeck.neckRadii = yaml::vec3(hn, "neck_radii_of_length", Range::closed(0.001, 5));
+  s.headNeck.headLength = hn.number("head_length_of_stature", Range::closed(0.01, 0.5));
   if (s.foot.toeX <= s.foot.metatarsalX)
     foot.errorAt("toe_x_of_length", "the toe tip must lie in front of the metatarsal heads");
   doc.finish();

@@ -53,7 +53,7 @@ DriverPosture readPosture(yaml::Document& doc) {
   p.lumbarFlexion = root.number("lumbar_flexion_deg", Range::closed(-45, 90), units::kDegree);
   p.neckFlexion = root.number("neck_flexion_deg", Range::closed(-60, 60), units::kDegree);
   p.headFlexion = root.number("head_flexion_deg", Range::closed(-60, 60), units::kDegree);
-  p.elbowDirection = yaml::vec3(root, "elbow_direction", Range::any());
+  p.elbowDirection = yaml::vec3(root, "elbow_direction", Range::closed(-1000, 1000));
   if (p.elbowDirection.norm() == 0) root.errorAt("elbow_direction", "must not be the zero vector");
   if (const std::optional<Node> bar = root.optionalChild("handlebar")) p.handlebar = readHandlebar(*bar);
   if (root.has("com_ahead_of_ankle_of_foot_length"))

@@ -23,6 +23,13 @@ constexpr double kMaxFlexionChangeDeg = 150.0;
 
 Range angleRange() { return Range::closed(-kMaxFlexionChangeDeg, kMaxFlexionChangeDeg); }
 
+/// A segment's duration, blend or fade [s]: from a millisecond (the controller's period; anything shorter
+/// is a jump the integrator must resolve) to an hour (the longest run).
+const Range kDuration = Range::closed(1e-3, 3600);
+/// Table times [s] within the longest run, at least a millisecond apart.
+const Range kTableTime = Range::closed(0, 3600);
+constexpr double kMinTableStep = 1e-3;
+
 std::unique_ptr<TrajectorySegment> readSegment(const Node& item, double start) {
   if (!item.isMap() || item.size() != 1) {
     item.error(fmt::format("expected one segment written as a map with one key, one of {}",
@@ -35,20 +42,20 @@ std::unique_ptr<TrajectorySegment> readSegment(const Node& item, double start) {
   const double deg = units::kDegree;
   if (type == "hold") {
     p.onlyKeys({"duration_s"});
-    const double d = p.number("duration_s", Range::positive());
+    const double d = p.number("duration_s", kDuration);
     return std::isfinite(d) ? makeHold(start, d) : nullptr;
   }
   if (type == "smooth_step") {
     p.onlyKeys({"duration_s", "to_deg"});
-    const double d = p.number("duration_s", Range::positive());
+    const double d = p.number("duration_s", kDuration);
     const double to = p.number("to_deg", angleRange(), deg);
     return std::isfinite(d + to) ? makeSmoothStep(start, to, d) : nullptr;
   }
   if (type == "ramp") {
     p.onlyKeys({"duration_s", "to_deg", "blend_s"});
-    const double d = p.number("duration_s", Range::positive());
+    const double d = p.number("duration_s", kDuration);
     const double to = p.number("to_deg", angleRange(), deg);
-    const double blend = p.numberOr("blend_s", 0.2 * d, Range::positive());
+    const double blend = p.numberOr("blend_s", 0.2 * d, kDuration);
     if (std::isfinite(d) && std::isfinite(blend) && blend > 0.5 * d) {
       p.errorAt("blend_s", fmt::format("must be at most half the duration ({:g} s), found {:g}", 0.5 * d, blend));
       return nullptr;
@@ -57,11 +64,11 @@ std::unique_ptr<TrajectorySegment> readSegment(const Node& item, double start) {
   }
   if (type == "sine") {
     p.onlyKeys({"duration_s", "amplitude_deg", "period_s", "phase_deg", "fade_s"});
-    const double d = p.number("duration_s", Range::positive());
+    const double d = p.number("duration_s", kDuration);
     const double a = p.number("amplitude_deg", angleRange(), deg);
-    const double period = p.number("period_s", Range::positive());
+    const double period = p.number("period_s", Range::closed(0.05, 3600));
     const double phase = p.numberOr("phase_deg", 0.0, Range::closed(-360, 360), deg);
-    const double fade = p.numberOr("fade_s", std::fmin(0.5 * d, period), Range::positive());
+    const double fade = p.numberOr("fade_s", std::fmin(0.5 * d, period), kDuration);
     if (std::isfinite(d) && std::isfinite(fade) && fade > 0.5 * d) {
       p.errorAt("fade_s", fmt::format("must be at most half the duration ({:g} s), found {:g}", 0.5 * d, fade));
       return nullptr;
@@ -72,7 +79,7 @@ std::unique_ptr<TrajectorySegment> readSegment(const Node& item, double start) {
   }
   if (type == "table") {
     p.onlyKeys({"time_s", "angle_deg"});
-    const std::vector<double> t = p.numbers("time_s", Range::nonNegative());
+    const std::vector<double> t = p.numbers("time_s", kTableTime);
     const std::vector<double> q = p.numbers("angle_deg", angleRange(), deg);
     if (t.size() != q.size()) {
       p.error(fmt::format("time_s has {} entries but angle_deg has {}", t.size(), q.size()));
@@ -89,8 +96,9 @@ std::unique_ptr<TrajectorySegment> readSegment(const Node& item, double start) {
       return nullptr;
     }
     for (std::size_t i = 1; i < t.size(); ++i)
-      if (!(t[i] > t[i - 1])) {
-        p.errorAt("time_s", fmt::format("times must increase: entry {} ({:g} s) follows {:g} s", i, t[i], t[i - 1]));
+      if (!(t[i] >= t[i - 1] + kMinTableStep)) {
+        p.errorAt("time_s", fmt::format("times must increase by at least {:g} s: entry {} ({:g} s) follows {:g} s",
+                                        kMinTableStep, i, t[i], t[i - 1]));
         return nullptr;
       }
     if (std::abs(q.front() - start) > 1e-9) {

@@ -9,6 +9,22 @@
 
 namespace ridersim {
 
+namespace {
+
+/// `e` with its errors that name no file located in the scenario: a subject that cannot reach the grips
+/// (in this posture, on this vehicle) at the subject's height, others at their key.
+InputError locatedInScenario(const InputError& e, const Scenario& scenario) {
+  std::vector<Diagnostic> located = e.diagnostics();
+  for (Diagnostic& d : located)
+    if (d.file.empty()) {
+      const bool reach = d.key == "grips" || d.key == "handlebar";
+      d = scenario.placeOf(reach ? "subject.height_m" : d.key, d.message);
+    }
+  return InputError(located);
+}
+
+}  // namespace
+
 BuiltModel buildModel(const Scenario& scenario) {
   BuiltModel m;
   LoadedVehicle loaded = loadVehicleSpec(scenario.vehicle.file);
@@ -53,10 +69,7 @@ BuiltModel buildModel(const Scenario& scenario) {
   try {
     m.vehicle.geometry.gripAboveAxle = fitHandlebar(m.vehicle.geometry, m.segments, postureFile).gripAboveAxle;
   } catch (const InputError& e) {
-    std::vector<Diagnostic> located = e.diagnostics();
-    for (Diagnostic& d : located)
-      if (d.file.empty()) d.file = scenario.driver.postureFile;
-    throw InputError(located);
+    throw locatedInScenario(e, scenario);
   }
 
   RigOptions options;
@@ -64,23 +77,27 @@ BuiltModel buildModel(const Scenario& scenario) {
   options.lumpedDriver = false;
   options.vehicle.gear = scenario.simulation.gear;
   m.rig = std::make_unique<Rig>(m.vehicle, options);
-  // The posture's ankle solved so that the subject stands with its COM over its feet.
-  driver::DriverPosture posture = balancedPosture(*m.rig, m.segments, postureFile);
-  if (scenario.driver.model == DriverKind::Rigid) {
-    m.driver = std::make_unique<RigidDriver>(addRigidDriver(*m.rig, m.segments, posture));
-  } else {
-    const MotionProfile motion = loadMotionProfile(scenario.driver.motionFile);
-    const DriverSpec& d = scenario.driver;
-    interface::DriverInterfaceSpec contact = interface::loadDriverInterface(d.interfaceFile);
-    if (d.handLoadDown) contact.standingHandLoadDown = *d.handLoadDown;
-    if (d.handLoadForward) contact.standingHandLoadForward = *d.handLoadForward;
-    contact.grip.stiffness *= d.stiffnessScale;
-    contact.grip.torsionalStiffness *= d.stiffnessScale;
-    contact.grip.damping *= d.dampingScale;
-    contact.grip.torsionalDamping *= d.dampingScale;
-    const driver::PassiveJointParameters joints =
-        driver::loadPassiveJoints(d.jointsFile).scaled(d.stiffnessScale, d.dampingScale);
-    m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion);
+  try {
+    // The posture's ankle solved so that the subject stands with its COM over its feet.
+    driver::DriverPosture posture = balancedPosture(*m.rig, m.segments, postureFile);
+    if (scenario.driver.model == DriverKind::Rigid) {
+      m.driver = std::make_unique<RigidDriver>(addRigidDriver(*m.rig, m.segments, posture));
+    } else {
+      const MotionProfile motion = loadMotionProfile(scenario.driver.motionFile);
+      const DriverSpec& d = scenario.driver;
+      interface::DriverInterfaceSpec contact = interface::loadDriverInterface(d.interfaceFile);
+      if (d.handLoadDown) contact.standingHandLoadDown = *d.handLoadDown;
+      if (d.handLoadForward) contact.standingHandLoadForward = *d.handLoadForward;
+      contact.grip.stiffness *= d.stiffnessScale;
+      contact.grip.torsionalStiffness *= d.stiffnessScale;
+      contact.grip.damping *= d.dampingScale;
+      contact.grip.torsionalDamping *= d.dampingScale;
+      const driver::PassiveJointParameters joints =
+          driver::loadPassiveJoints(d.jointsFile).scaled(d.stiffnessScale, d.dampingScale);
+      m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion);
+    }
+  } catch (const InputError& e) {
+    throw locatedInScenario(e, scenario);
   }
   return m;
 }

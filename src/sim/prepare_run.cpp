@@ -66,7 +66,18 @@ SpeedSetpoint speedSetpointFor(const SetpointSpec& s) {
 
 GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar) {
   GainChoice g;
-  g.design = designController(planar, sc.controller.poles);
+  try {
+    g.design = designController(planar, sc.controller.poles, "controller.poles");
+  } catch (const InputError& e) {
+    // Located where it comes from: the poles asked for, or the vehicle (and driver) whose model
+    // cannot be controlled or meet the default poles.
+    std::vector<Diagnostic> located;
+    for (const Diagnostic& d : e.diagnostics())
+      located.push_back(
+          sc.placeOf(d.key == "controller.poles" && sc.places.count("controller.poles") ? "controller.poles" : "vehicle.file",
+                     d.message));
+    throw InputError(located);
+  }
   for (int i = 0; i < 4; ++i) g.designed[i] = g.design.gains(i);
   g.source = sc.controller.gains ? "scenario" : "design";
   g.used = sc.controller.gains ? *sc.controller.gains : g.designed;

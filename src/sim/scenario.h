@@ -12,11 +12,13 @@
 // stay zero or empty.
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "control/controller_design.h"
+#include "core/diagnostics.h"
 #include "control/pole_placement.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
@@ -145,6 +147,20 @@ struct Scenario {
   SafetySpec safety;
   SimulationSpec simulation;
   OutputSpec outputs;
+  /// Where the keys that checks made while the model is built derive from (subject.height_m,
+  /// vehicle.file, driver.posture, controller.poles) were given: the file, line and column, or the `--set`
+  /// argument. Filled by the loader; empty for a Scenario built in C++.
+  std::map<std::string, Diagnostic> places;
+
+  /// An error at the place of `key` (the scenario file, without a line, if the loader did not record it).
+  Diagnostic placeOf(const std::string& key, const std::string& message) const {
+    const auto it = places.find(key);
+    Diagnostic d = it != places.end() ? it->second : Diagnostic{};
+    if (it == places.end()) d.file = sourceFile;
+    d.key = key;
+    d.message = message;
+    return d;
+  }
 };
 
 }  // namespace ridersim

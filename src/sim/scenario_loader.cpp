@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include <fmt/format.h>
 
 #include "anthropometry/scaling.h"
 #include "core/paths.h"
 #include "core/units.h"
+#include "core/utf8.h"
 #include "core/yaml_reader.h"
 #include "render/camera.h"
 
@@ -26,10 +28,24 @@ struct ProfileUnits {
   std::string table;  ///< key of a table's values, e.g. "speed_m_per_s"
   double toSI;        ///< value unit -> SI
   double limit;       ///< largest |value| accepted, in file units
+  double rateLimit;   ///< largest rate of change accepted, in file units (a step is the way to jump)
 };
 
-const ProfileUnits kSpeedUnits{"m_per_s", "m_per_s2", "speed_m_per_s", 1.0, 10.0};
-const ProfileUnits kYawUnits{"deg_per_s", "deg_per_s2", "yaw_rate_deg_per_s", units::kDegree, 360.0};
+const ProfileUnits kSpeedUnits{"m_per_s", "m_per_s2", "speed_m_per_s", 1.0, 10.0, 100.0};
+const ProfileUnits kYawUnits{"deg_per_s", "deg_per_s2", "yaw_rate_deg_per_s", units::kDegree, 360.0, 10000.0};
+
+/// A segment's duration [s]: from a millisecond (the controller's period) to an hour (the longest run).
+const Range kSegmentDuration = Range::closed(1e-3, 3600);
+/// Table times [s]: within the longest run, at least a millisecond apart.
+const Range kTableTime = Range::closed(0, 3600);
+constexpr double kMinTableStep = 1e-3;
+/// Most pictures a run draws (snapshot times and every_s, times the views): each takes about a second.
+constexpr double kMaxSnapshots = 1000;
+/// Most frames of a frame sequence.
+constexpr double kMaxFrames = 20000;
+/// Most recorded samples (duration × outputs.rate_Hz): states.csv stays below the 1 GiB that
+/// `ridersim render` reads back (core/input_file.h): an hour at the default 200 Hz is 720 000.
+constexpr double kMaxSamples = 1e6;
 
 void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfile& profile) {
   const std::vector<std::string> types{"hold", "ramp", "step", "table"};
@@ -44,7 +60,7 @@ void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfil
   const std::string to = "to_" + u.value, rate = "rate_" + u.rate;
   if (type == "hold") {
     p.onlyKeys({"duration_s"});
-    const double d = p.number("duration_s", Range::positive());
+    const double d = p.number("duration_s", kSegmentDuration);
     if (std::isfinite(d)) profile.hold(d);
   } else if (type == "ramp") {
     p.onlyKeys({to, rate, "duration_s"});
@@ -54,10 +70,10 @@ void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfil
       return;
     }
     if (p.has(rate)) {
-      const double r = p.number(rate, Range::positive(), u.toSI);
+      const double r = p.number(rate, Range::closed(1e-3, u.rateLimit), u.toSI);
       if (std::isfinite(target + r)) profile.rampAtRate(target, r);
     } else {
-      const double d = p.number("duration_s", Range::positive());
+      const double d = p.number("duration_s", kSegmentDuration);
       if (std::isfinite(target + d)) profile.rampOver(target, d);
     }
   } else if (type == "step") {
@@ -66,7 +82,7 @@ void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfil
     if (std::isfinite(target)) profile.step(target);
   } else if (type == "table") {
     p.onlyKeys({"time_s", u.table});
-    const std::vector<double> t = p.numbers("time_s", Range::nonNegative());
+    const std::vector<double> t = p.numbers("time_s", kTableTime);
     const std::vector<double> v = p.numbers(u.table, values, u.toSI);
     if (t.size() != v.size() || t.size() < 2) {
       p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", u.table));
@@ -75,8 +91,9 @@ void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfil
     for (std::size_t i = 0; i < t.size(); ++i)
       if (!std::isfinite(t[i] + v[i])) return;  // reported
     for (std::size_t i = 1; i < t.size(); ++i)
-      if (!(t[i] > t[i - 1])) {
-        p.errorAt("time_s", fmt::format("times must increase: entry {} ({:g} s) follows {:g} s", i, t[i], t[i - 1]));
+      if (!(t[i] >= t[i - 1] + kMinTableStep)) {
+        p.errorAt("time_s", fmt::format("times must increase by at least {:g} s: entry {} ({:g} s) follows {:g} s",
+                                        kMinTableStep, i, t[i], t[i - 1]));
         return;
       }
     if (t.front() != 0.0) {
@@ -127,7 +144,7 @@ DriverSpec readDriver(const Node& n, const std::string& file) {
       {"posture", &d.postureFile}, {"joints", &d.jointsFile}, {"interface", &d.interfaceFile}};
   for (const auto& [key, path] : files) {
     *path = n.has(key) ? resolveBeside(file, n.text(key)) : dataPath(fmt::format("bodies/driver-{}.yaml", key));
-    if (n.has(key) && !path->empty() && !fs::exists(*path)) n.errorAt(key, fmt::format("no such file '{}'", *path));
+    if (n.has(key)) n.checkFileAt(key, *path);
   }
   if (n.has("hand_load_percent_bw")) {
     const Node h = n.child("hand_load_percent_bw");
@@ -145,8 +162,7 @@ DriverSpec readDriver(const Node& n, const std::string& file) {
     n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
   if (d.model == DriverKind::Rigid && n.has("motion"))
     n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
-  if (!d.motionFile.empty() && !fs::exists(d.motionFile))
-    n.errorAt("motion", fmt::format("no such file '{}'", d.motionFile));
+  n.checkFileAt("motion", d.motionFile);
   return d;
 }
 
@@ -155,7 +171,7 @@ VehicleChoice readVehicle(const Node& n, const std::string& file) {
   VehicleChoice v;
   v.file = resolveBeside(file, n.text("file"));
   v.tireSet = n.textOr("tire_set", "");
-  if (!v.file.empty() && !fs::exists(v.file)) n.errorAt("file", fmt::format("no such file '{}'", v.file));
+  n.checkFileAt("file", v.file);
   return v;
 }
 
@@ -167,7 +183,7 @@ DriverLeanSetpoint readLean(const Node& n) {
   p.deadBand = n.number("dead_band_deg", Range::closed(0, 30), units::kDegree);
   p.maxSpeed = n.number("max_speed_m_per_s", Range::closed(0, 10));
   p.maxReverseSpeed = n.numberOr("max_reverse_speed_m_per_s", p.maxReverseSpeed, Range::closed(0, 10));
-  p.maxAcceleration = n.number("max_acceleration_m_per_s2", Range::positive());
+  p.maxAcceleration = n.number("max_acceleration_m_per_s2", Range::closed(0.01, 20));
   return p;
 }
 
@@ -209,7 +225,7 @@ ControllerSpec readController(const Node& n) {
     if (g.isScalar() && g.asText() == "design") {
       // designed at start-up
     } else {
-      const std::vector<double> values = n.numbers("gains", Range::any());
+      const std::vector<double> values = n.numbers("gains", Range::closed(-1e6, 1e6));
       if (values.size() != 4)
         n.errorAt("gains", fmt::format("expected 'design' or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, "
                                        "N·m·s/rad], found {} values", values.size()));
@@ -226,7 +242,7 @@ ControllerSpec readController(const Node& n) {
     }
   }
   c.includeRotorInertia = n.booleanOr("include_rotor_inertia", c.includeRotorInertia);
-  c.yawGain = n.numberOr("yaw_gain_Nm_per_rad_per_s", c.yawGain, Range::nonNegative());
+  c.yawGain = n.numberOr("yaw_gain_Nm_per_rad_per_s", c.yawGain, Range::closed(0, 1e4));
   if (n.has("sensors")) c.sensors = readSensors(n.child("sensors"));
   return c;
 }
@@ -236,7 +252,7 @@ SafetySpec readSafety(const Node& n) {
               "max_braking_pitch_deg"});
   SafetySpec s;
   s.enabled = n.booleanOr("enabled", s.enabled);
-  s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", s.forceRiseThreshold, Range::positive());
+  s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", s.forceRiseThreshold, Range::closed(1, 1e4));
   s.pitchLimit = n.numberOr("pitch_limit_deg", s.pitchLimit, Range::closed(0.5, 60), units::kDegree);
   s.brakingDeceleration = n.numberOr("braking_deceleration_m_per_s2", s.brakingDeceleration, Range::closed(0.01, 10));
   s.maxBrakingPitch = n.numberOr("max_braking_pitch_deg", s.maxBrakingPitch, Range::closed(0.5, 60), units::kDegree);
@@ -249,9 +265,9 @@ SimulationSpec readSimulation(const Node& n, double duration) {
   s.duration = duration;
   s.integrator = n.choiceOr("integrator", s.integrator);
   const bool automatic = !n.has("step_s") || (n.child("step_s").isScalar() && n.child("step_s").asText() == "auto");
-  if (!automatic) s.step = n.number("step_s", Range::closed(1e-6, 0.01));
+  if (!automatic) s.step = n.number("step_s", Range::closed(1e-5, 0.01));
   s.gear = n.choiceOr("gear_constraint", s.gear);
-  s.accuracy = n.numberOr("accuracy", s.accuracy, Range::closed(1e-12, 0.1));
+  s.accuracy = n.numberOr("accuracy", s.accuracy, Range::closed(1e-10, 0.1));
   s.fallPitch = n.numberOr("fall_pitch_deg", s.fallPitch, Range::closed(5, 89), units::kDegree);
   return s;
 }
@@ -265,21 +281,55 @@ void checkView(const Node& view) {
   }
 }
 
+/// The pictures asked for must be few enough to draw and must not share a file name (the time to 0.01 s):
+/// one would overwrite the other.
+void checkSnapshotCount(const Node& s, const SnapshotSpec& spec, double duration) {
+  const double periodic = spec.every > 0 && std::isfinite(spec.every) ? std::floor(duration / spec.every + 1e-9) + 1 : 0;
+  const double pictures = (static_cast<double>(spec.times.size()) + periodic) * static_cast<double>(spec.views.size());
+  if (pictures > kMaxSnapshots) {
+    s.errorAt(periodic > 0 ? "every_s" : "times_s",
+              fmt::format("{:g} pictures asked for ({} views); at most {:g} are drawn", pictures, spec.views.size(),
+                          kMaxSnapshots));
+    return;
+  }
+  std::map<std::string, double> names;  // the time part of the file name -> the first time given
+  std::vector<double> all = spec.times;
+  for (int k = 0; k < periodic; ++k) all.push_back(k * spec.every);
+  for (double t : all) {
+    const std::string name = fmt::format("{:.2f}", t);
+    const auto [at, inserted] = names.emplace(name, t);
+    if (!inserted && std::abs(at->second - t) > 1e-9)
+      s.errorAt("times_s", fmt::format("snapshots at {:g} s and {:g} s would both be written as '<view>-t{}.png' (the "
+                                       "name holds the time to 0.01 s): one would overwrite the other",
+                                       at->second, t, name));
+  }
+}
+
 OutputSpec readOutputs(const Node& n, double duration) {
   n.onlyKeys({"rate_Hz", "plots", "snapshots", "frames"});
   OutputSpec o;
   o.rate = n.numberOr("rate_Hz", o.rate, Range::closed(1, 10000));
+  if (std::isfinite(o.rate) && duration * o.rate > kMaxSamples)
+    n.errorAt("rate_Hz", fmt::format("{:g} Hz over the {:g} s run records {:g} samples; at most {:g} (states.csv "
+                                     "must stay readable by ridersim render)",
+                                     o.rate, duration, duration * o.rate, kMaxSamples));
   o.plots = n.booleanOr("plots", o.plots);
   if (n.has("snapshots")) {
     const Node s = n.child("snapshots");
     s.onlyKeys({"times_s", "every_s", "views", "width_px", "height_px"});
     if (s.has("times_s")) {
-      for (double t : s.numbers("times_s", Range::nonNegative())) {
+      for (double t : s.numbers("times_s", kTableTime)) {
         if (t <= duration) o.snapshots.times.push_back(t);
         else s.warningAt("times_s", fmt::format("snapshot at {:g} s is after the end of the run ({:g} s): skipped", t, duration));
       }
     }
-    o.snapshots.every = s.numberOr("every_s", o.snapshots.every, Range::nonNegative());
+    // 0 = no periodic snapshots; otherwise at least a millisecond, and at most kMaxSnapshots pictures.
+    o.snapshots.every = s.numberOr("every_s", o.snapshots.every, Range::closed(0, 3600));
+    // File names carry the time to 0.01 s: a shorter interval would name two pictures alike.
+    if (o.snapshots.every > 0 && o.snapshots.every < 0.01) {
+      s.errorAt("every_s", fmt::format("expected 0 (none) or a number in [0.01, 3600], found {:g}", o.snapshots.every));
+      o.snapshots.every = 0;  // reported: no count from it
+    }
     if (s.has("views")) {
       const Node views = s.child("views");
       o.snapshots.views.clear();
@@ -291,6 +341,7 @@ OutputSpec readOutputs(const Node& n, double duration) {
       if (!views.isSequence() || o.snapshots.views.empty())
         views.error("expected a list of view names, e.g. [side, three-quarter]");
     }
+    checkSnapshotCount(s, o.snapshots, duration);
     if (s.has("width_px")) o.snapshots.width = static_cast<int>(s.integer("width_px", Range::closed(16, 7680)));
     if (s.has("height_px")) o.snapshots.height = static_cast<int>(s.integer("height_px", Range::closed(16, 4320)));
   }
@@ -300,6 +351,12 @@ OutputSpec readOutputs(const Node& n, double duration) {
     // Frames come from the recorded configurations: no closer than the recording rate.
     o.frames.every = f.number("every_ms", Range::closed(1000.0 / o.rate, 60000), units::kMillisecond);
     o.frames.view = f.textOr("view", o.frames.view);
+    if (f.has("view") && f.child("view").isScalar()) checkView(f.child("view"));
+    const double frames = std::floor(duration / o.frames.every) + 1;
+    if (std::isfinite(o.frames.every) && frames > kMaxFrames)
+      f.errorAt("every_ms", fmt::format("{:g} ms over the {:g} s run makes {:g} frames; at most {:g} are drawn (a "
+                                        "longer interval, or a shorter run)",
+                                        o.frames.every / units::kMillisecond, duration, frames, kMaxFrames));
     if (f.has("width_px")) o.frames.width = static_cast<int>(f.integer("width_px", Range::closed(16, 3840)));
     if (f.has("height_px")) o.frames.height = static_cast<int>(f.integer("height_px", Range::closed(16, 2160)));
   }
@@ -329,6 +386,9 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   s.safety = readSafety(root.section("safety"));
   s.simulation = readSimulation(root.section("simulation"), duration);
   s.outputs = readOutputs(root.section("outputs"), durationBound);
+  for (const auto& [section, key] : {std::pair<const char*, const char*>{"subject", "height_m"},
+                                     {"vehicle", "file"}, {"driver", "posture"}, {"controller", "poles"}})
+    if (root.section(section).has(key)) s.places[std::string(section) + "." + key] = root.section(section).placeOf(key);
   out.warnings = doc.finish();
   return out;
 }
@@ -339,7 +399,7 @@ ScenarioOverride parseOverride(const std::string& text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", fmt::format("expected key=value (e.g. safety.force_rise_threshold_N=200), "
-                                          "found '{}'", text));
+                                          "found '{}'", utf8::printable(text)));
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 

@@ -51,12 +51,14 @@ PublishedStatistics readPublished(const Node& n, const std::string& unit, double
   n.onlyKeys(keys);
 
   PublishedStatistics s;
-  if (n.has(meanKey)) s.mean = n.number(meanKey, Range::positive(), toSI);
+  // Adult statures and masses, in the survey's unit.
+  const Range values = unit == "cm" ? Range::closed(50, 275) : Range::closed(10, 400);
+  if (n.has(meanKey)) s.mean = n.number(meanKey, values, toSI);
   double previous = -std::numeric_limits<double>::infinity();
   for (double rank : kPercentileRanks) {
     const std::string key = percentileKey(rank, unit);
     if (!n.has(key)) continue;
-    const double value = n.number(key, Range::positive(), toSI);
+    const double value = n.number(key, values, toSI);
     if (!std::isfinite(value)) continue;
     // A higher rank below a lower one is a transcription slip.
     if (value <= previous)
@@ -70,7 +72,7 @@ PublishedStatistics readPublished(const Node& n, const std::string& unit, double
 
 /// The correlation of H and ln M: a correlation of +-1 would make mass a function of height.
 double readCorrelation(const Node& n, const std::string& key) {
-  const double rho = n.number(key, Range::any());
+  const double rho = n.number(key, Range::closed(-1, 1));
   if (std::isfinite(rho) && !(std::abs(rho) < 1))
     n.errorAt(key, fmt::format("expected a number strictly between -1 and 1, found {:g}", rho));
   return rho;
@@ -121,8 +123,8 @@ std::optional<Bounds> readTruncation(const Node& root) {
   if (!n) return std::nullopt;
   n->onlyKeys({"height_m", "mass_kg"});
   Bounds b;
-  b.height = readInterval(*n, "height_m", Range::positive());
-  b.mass = readInterval(*n, "mass_kg", Range::positive());
+  b.height = readInterval(*n, "height_m", Range::closed(0.5, 2.75));
+  b.mass = readInterval(*n, "mass_kg", Range::closed(10, 400));
   return b;
 }
 

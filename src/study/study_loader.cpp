@@ -84,8 +84,7 @@ PopulationSpec readPopulation(const Node& n, const std::string& file) {
   n.onlyKeys({"model", "sexes", "count_per_sex", "percentiles", "seed", "height_range_m", "mass_range_kg"});
   PopulationSpec p;
   p.modelFile = resolveBeside(file, n.text("model"));
-  if (n.has("model") && !p.modelFile.empty() && !fs::is_regular_file(p.modelFile))
-    n.errorAt("model", fmt::format("no such file '{}'", p.modelFile));
+  if (n.has("model")) n.checkFileAt("model", p.modelFile);
   const Node sexes = n.child("sexes");
   if (sexes.valid() && (!sexes.isSequence() || sexes.size() == 0)) sexes.error("expected a list: [female, male]");
   else
@@ -113,8 +112,7 @@ StudySpec readStudy(yaml::Document& doc) {
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
   s.description = root.textOr("description", "");
   s.scenarioFile = resolveBeside(doc.file(), root.text("scenario"));
-  if (root.has("scenario") && !s.scenarioFile.empty() && !fs::is_regular_file(s.scenarioFile))
-    root.errorAt("scenario", fmt::format("no such file '{}'", s.scenarioFile));
+  if (root.has("scenario")) root.checkFileAt("scenario", s.scenarioFile);
   const Node set = root.section("set");
   for (const std::string& key : set.keys()) {
     s.fixed.push_back({key, set.child(key).asYaml()});

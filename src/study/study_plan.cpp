@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/diagnostics.h"
+#include "core/input_file.h"
 #include "sim/scenario_loader.h"
 #include "study/population.h"
 
@@ -94,12 +95,7 @@ std::vector<Variant> populationVariants(const PopulationSpec& p) {
   return out;
 }
 
-std::string readText(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string readText(const std::string& file) { return readInputFile(file, kMaxYamlBytes, "a YAML file"); }
 
 }  // namespace
 

@@ -21,15 +21,15 @@ MotorSpec readMotor(const Node& n) {
   n.onlyKeys({"rated_power_W", "rated_torque_Nm", "rated_speed_rpm", "peak_torque_Nm",
               "rotor_inertia_kgm2", "rotor_mass_kg", "speed_limit_taper_rpm"});
   MotorSpec m;
-  m.ratedPower = n.number("rated_power_W", Range::positive());
-  m.ratedTorque = n.number("rated_torque_Nm", Range::positive());
-  m.ratedSpeed = n.number("rated_speed_rpm", Range::positive(), units::kRpm);
-  m.peakTorque = n.number("peak_torque_Nm", Range::positive());
-  m.rotorInertia = n.number("rotor_inertia_kgm2", Range::nonNegative());
-  m.rotorMass = n.number("rotor_mass_kg", Range::nonNegative());
+  m.ratedPower = n.number("rated_power_W", Range::closed(10, 1e5));
+  m.ratedTorque = n.number("rated_torque_Nm", Range::closed(0.01, 1000));
+  m.ratedSpeed = n.number("rated_speed_rpm", Range::closed(10, 1e5), units::kRpm);
+  m.peakTorque = n.number("peak_torque_Nm", Range::closed(0.01, 5000));
+  m.rotorInertia = n.number("rotor_inertia_kgm2", Range::closed(0, 1));
+  m.rotorMass = n.number("rotor_mass_kg", Range::closed(0, 50));
   if (m.rotorInertia > 0 && m.rotorMass == 0)
     n.errorAt("rotor_mass_kg", "a rotor with inertia needs a mass > 0");
-  m.speedLimitTaper = n.number("speed_limit_taper_rpm", Range::positive(), units::kRpm);
+  m.speedLimitTaper = n.number("speed_limit_taper_rpm", Range::closed(1, 1e5), units::kRpm);
   if (m.speedLimitTaper > m.ratedSpeed)
     n.errorAt("speed_limit_taper_rpm",
               fmt::format("the taper band ({:g} rpm) must not exceed the rated speed ({:g} rpm)",
@@ -43,19 +43,19 @@ MotorSpec readMotor(const Node& n) {
 TransmissionSpec readTransmission(const Node& n) {
   n.onlyKeys({"gearbox_ratio", "belt_ratio"});
   TransmissionSpec t;
-  t.gearboxRatio = n.number("gearbox_ratio", Range::positive());
-  t.beltRatio = n.number("belt_ratio", Range::positive());
+  t.gearboxRatio = n.number("gearbox_ratio", Range::closed(0.1, 1000));
+  t.beltRatio = n.number("belt_ratio", Range::closed(0.1, 100));
   return t;
 }
 
 WheelSpec readWheel(const Node& n) {
   n.onlyKeys({"mass_kg", "spin_inertia_kgm2", "diameter_inertia_kgm2", "radius_m", "width_m"});
   WheelSpec w;
-  w.mass = n.number("mass_kg", Range::positive());
-  w.spinInertia = n.number("spin_inertia_kgm2", Range::positive());
-  w.diameterInertia = n.number("diameter_inertia_kgm2", Range::positive());
-  w.radius = n.number("radius_m", Range::positive());
-  w.width = n.number("width_m", Range::positive());
+  w.mass = n.number("mass_kg", Range::closed(0.1, 100));
+  w.spinInertia = n.number("spin_inertia_kgm2", Range::closed(1e-4, 50));
+  w.diameterInertia = n.number("diameter_inertia_kgm2", Range::closed(1e-4, 50));
+  w.radius = n.number("radius_m", Range::closed(0.02, 1.5));
+  w.width = n.number("width_m", Range::closed(0.005, 0.5));
   // A body's inertia must satisfy the triangle inequality: J_spin <= 2·J_diameter.
   if (std::isfinite(w.spinInertia) && std::isfinite(w.diameterInertia) &&
       w.spinInertia > 2 * w.diameterInertia * (1 + 1e-12))
@@ -69,9 +69,9 @@ WheelSpec readWheel(const Node& n) {
 LumpedBodySpec readLumped(const Node& n) {
   n.onlyKeys({"mass_kg", "inertia_kgm2", "com_above_axle_m"});
   LumpedBodySpec b;
-  b.mass = n.number("mass_kg", Range::positive());
-  b.inertia = n.number("inertia_kgm2", Range::positive());
-  b.comAboveAxle = n.number("com_above_axle_m", Range::positive());
+  b.mass = n.number("mass_kg", Range::closed(1, 2000));
+  b.inertia = n.number("inertia_kgm2", Range::closed(0.01, 5000));
+  b.comAboveAxle = n.number("com_above_axle_m", Range::closed(0.01, 3));
   return b;
 }
 
@@ -79,11 +79,11 @@ DriverLumpSpec readDriverLump(const Node& n) {
   n.onlyKeys({"mass_kg", "inertia_kgm2", "com_above_axle_m", "roll_inertia_kgm2",
               "yaw_inertia_kgm2"});
   DriverLumpSpec d;
-  d.mass = n.number("mass_kg", Range::positive());
-  d.inertia = n.number("inertia_kgm2", Range::positive());
-  d.comAboveAxle = n.number("com_above_axle_m", Range::any());
-  d.rollInertia = n.number("roll_inertia_kgm2", Range::positive());
-  d.yawInertia = n.number("yaw_inertia_kgm2", Range::positive());
+  d.mass = n.number("mass_kg", Range::closed(1, 500));
+  d.inertia = n.number("inertia_kgm2", Range::closed(0.01, 500));
+  d.comAboveAxle = n.number("com_above_axle_m", Range::closed(-1, 3));
+  d.rollInertia = n.number("roll_inertia_kgm2", Range::closed(0.01, 500));
+  d.yawInertia = n.number("yaw_inertia_kgm2", Range::closed(0.01, 500));
   // Principal moments of a body satisfy the triangle inequality (each <= the sum of the others).
   const double moments[3] = {d.rollInertia, d.yawInertia, d.inertia};
   const char* keys[3] = {"roll_inertia_kgm2", "yaw_inertia_kgm2", "inertia_kgm2"};
@@ -99,7 +99,8 @@ DriverLumpSpec readDriverLump(const Node& n) {
 SensorSpec readSensors(const Node& n) {
   n.onlyKeys({"encoder_counts_per_rev"});
   SensorSpec s;
-  s.encoderCountsPerRev = n.integer("encoder_counts_per_rev", Range::nonNegative());
+  // Checked as a whole number in range before it is narrowed to int: 2^32 + 1 is an error, not 1.
+  s.encoderCountsPerRev = static_cast<int>(n.integer("encoder_counts_per_rev", Range::closed(0, 1e7)));
   return s;
 }
 
@@ -110,8 +111,8 @@ void readStem(const Node& bar, VehicleGeometry& g) {
   if (!stem) return;
   stem->onlyKeys({"min_grip_above_axle_m", "max_grip_above_axle_m"});
   // Grips above the standing surface.
-  const Range above = std::isfinite(g.platformTopAboveAxle) ? Range::greaterThan(g.platformTopAboveAxle)
-                                                            : Range::positive();
+  const Range above = (std::isfinite(g.platformTopAboveAxle) ? Range::greaterThan(g.platformTopAboveAxle)
+                                                             : Range::positive()).atMost(3);
   g.gripAboveAxleMin = stem->number("min_grip_above_axle_m", above);
   g.gripAboveAxleMax = stem->number("max_grip_above_axle_m", above);
   if (!std::isfinite(g.gripAboveAxleMin) || !std::isfinite(g.gripAboveAxleMax)) return;
@@ -128,29 +129,29 @@ void readStem(const Node& bar, VehicleGeometry& g) {
 VehicleGeometry readGeometry(const Node& n) {
   n.onlyKeys({"track_width_m", "platform", "base", "handlebar", "imu_above_axle_m"});
   VehicleGeometry g;
-  g.trackWidth = n.number("track_width_m", Range::positive());
-  g.imuAboveAxle = n.number("imu_above_axle_m", Range::positive());
+  g.trackWidth = n.number("track_width_m", Range::closed(0.1, 3));
+  g.imuAboveAxle = n.number("imu_above_axle_m", Range::closed(0.01, 3));
 
   const Node platform = n.child("platform");
   platform.onlyKeys({"top_above_axle_m", "length_m", "width_m", "thickness_m"});
-  g.platformTopAboveAxle = platform.number("top_above_axle_m", Range::any());
-  g.platformLength = platform.number("length_m", Range::positive());
-  g.platformWidth = platform.number("width_m", Range::positive());
-  g.platformThickness = platform.number("thickness_m", Range::positive());
+  g.platformTopAboveAxle = platform.number("top_above_axle_m", Range::closed(-0.5, 1));
+  g.platformLength = platform.number("length_m", Range::closed(0.1, 2));
+  g.platformWidth = platform.number("width_m", Range::closed(0.05, 3));
+  g.platformThickness = platform.number("thickness_m", Range::closed(0.001, 0.3));
 
   const Node base = n.child("base");
   base.onlyKeys({"length_m", "height_m", "width_m"});
-  g.baseLength = base.number("length_m", Range::positive());
-  g.baseHeight = base.number("height_m", Range::positive());
-  g.baseWidth = base.number("width_m", Range::positive());
+  g.baseLength = base.number("length_m", Range::closed(0.01, 3));
+  g.baseHeight = base.number("height_m", Range::closed(0.01, 2));
+  g.baseWidth = base.number("width_m", Range::closed(0.01, 3));
 
   const Node bar = n.child("handlebar");
   bar.onlyKeys({"grip_forward_of_axle_m", "grip_above_axle_m", "grip_half_spacing_m",
                 "column_diameter_m", "stem"});
-  g.gripForward = bar.number("grip_forward_of_axle_m", Range::any());
-  g.gripAboveAxle = bar.number("grip_above_axle_m", Range::positive());
-  g.gripHalfSpacing = bar.number("grip_half_spacing_m", Range::positive());
-  g.columnDiameter = bar.number("column_diameter_m", Range::positive());
+  g.gripForward = bar.number("grip_forward_of_axle_m", Range::closed(-1, 1.5));
+  g.gripAboveAxle = bar.number("grip_above_axle_m", Range::closed(0.1, 3));
+  g.gripHalfSpacing = bar.number("grip_half_spacing_m", Range::closed(0.05, 1));
+  g.columnDiameter = bar.number("column_diameter_m", Range::closed(0.005, 0.3));
   readStem(bar, g);
 
   if (std::isfinite(g.platformWidth) && std::isfinite(g.trackWidth) &&
@@ -168,22 +169,22 @@ TireSpec readTire(const Node& n, const std::string& name) {
               "standstill_speed_mm_per_s"});
   TireSpec t;
   t.name = name;
-  t.verticalExponent = n.number("vertical_exponent", Range::positive());
+  t.verticalExponent = n.number("vertical_exponent", Range::closed(0.5, 3));
   // F = k·d^theta with k per mm^theta becomes k·1000^theta per m^theta.
-  const double kPerMm = n.number("vertical_stiffness_N_per_mm", Range::positive());
+  const double kPerMm = n.number("vertical_stiffness_N_per_mm", Range::closed(1, 1e5));
   t.verticalStiffness = kPerMm * std::pow(1.0 / units::kMillimetre, t.verticalExponent);
   t.verticalDamping =
-      n.number("vertical_damping_Ns_per_mm", Range::nonNegative(), units::kNewtonSecondPerMm);
+      n.number("vertical_damping_Ns_per_mm", Range::closed(0, 1000), units::kNewtonSecondPerMm);
   t.lateralStiffness =
-      n.number("lateral_stiffness_N_per_mm", Range::positive(), units::kNewtonPerMm);
+      n.number("lateral_stiffness_N_per_mm", Range::closed(0.1, 1e5), units::kNewtonPerMm);
   t.corneringCoefficient =
-      n.number("cornering_coefficient_N_per_deg", Range::positive(), 1.0 / units::kDegree);
-  t.muStatic = n.number("mu_static", Range::positive());
-  t.muDynamic = n.number("mu_dynamic", Range::positive());
-  t.vMuStatic = n.number("v_mu_static_mm_per_s", Range::positive(), units::kMillimetre);
-  t.vMuDynamic = n.number("v_mu_dynamic_mm_per_s", Range::positive(), units::kMillimetre);
-  t.rollingResistance = n.number("rolling_resistance", Range::nonNegative());
-  t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::positive(), units::kMillimetre);
+      n.number("cornering_coefficient_N_per_deg", Range::closed(0.1, 1e5), 1.0 / units::kDegree);
+  t.muStatic = n.number("mu_static", Range::closed(0.01, 3));
+  t.muDynamic = n.number("mu_dynamic", Range::closed(0.01, 3));
+  t.vMuStatic = n.number("v_mu_static_mm_per_s", Range::closed(0.1, 1e5), units::kMillimetre);
+  t.vMuDynamic = n.number("v_mu_dynamic_mm_per_s", Range::closed(0.1, 1e5), units::kMillimetre);
+  t.rollingResistance = n.number("rolling_resistance", Range::closed(0, 0.5));
+  t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::closed(0.1, 1e4), units::kMillimetre);
 
   if (t.vMuDynamic <= t.vMuStatic)
     n.errorAt("v_mu_dynamic_mm_per_s",
@@ -251,7 +252,7 @@ LoadedVehicle readVehicle(yaml::Document& doc) {
   VehicleSpec& spec = out.spec;
   spec.sourceFile = doc.file();
   spec.name = root.text("name");
-  spec.gravity = root.number("gravity_m_per_s2", Range::positive());
+  spec.gravity = root.number("gravity_m_per_s2", Range::closed(0.1, 30));
   spec.motor = readMotor(root.child("motor"));
   spec.transmission = readTransmission(root.child("transmission"));
   spec.wheel = readWheel(root.child("wheel"));
