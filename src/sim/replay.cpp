@@ -1,6 +1,8 @@
 #include "sim/replay.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/diagnostics.h"
+#include "core/input_file.h"
 #include "render/png_io.h"
 #include "report/run_folder.h"
 #include "sim/scenario_loader.h"
@@ -33,15 +36,16 @@ constexpr double kTimeTolerance = 1e-9;
 }
 
 nlohmann::json readSummary(const std::string& folder) {
-  if (!fs::is_directory(folder)) throw InputError("run", fmt::format("'{}' is not a folder", folder));
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError("run", fmt::format("'{}' is not a folder", folder));
   const std::string path = (fs::path(folder) / "summary.json").string();
-  std::ifstream in(path);
-  if (!in)
+  if (!fs::exists(fs::symlink_status(path, ec)))
     throw InputError("run", fmt::format("'{}' holds no finished run: there is no summary.json (a run writes it "
                                         "last; run `ridersim run SCENARIO --out {}` first)",
                                         folder, folder));
+  const std::string text = readInputFile(path, kMaxYamlBytes, "a summary.json file");
   try {
-    const nlohmann::json summary = nlohmann::json::parse(in);
+    const nlohmann::json summary = nlohmann::json::parse(text);
     if (!summary.contains("scenario_file") || !summary["scenario_file"].is_string())
       fileError(path, 0, "no \"scenario_file\": not a summary written by ridersim run");
     return summary;
@@ -58,9 +62,10 @@ Scenario scenarioOf(const nlohmann::json& summary, const std::string& summaryPat
       overrides.push_back(parseOverride(o.get<std::string>()));
     }
   const std::string file = summary["scenario_file"].get<std::string>();
-  if (!fs::is_regular_file(file))
+  if (const std::string problem = inputFileProblem(file, kMaxYamlBytes, "a YAML file"); !problem.empty())
     fileError(summaryPath, 0,
-              fmt::format("the run's scenario file '{}' is missing: the model cannot be rebuilt", file));
+              fmt::format("the run's scenario file '{}' cannot be read ({}): the model cannot be rebuilt", file,
+                          problem));
   return loadScenario(file, overrides).scenario;
 }
 
@@ -72,13 +77,33 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
-/// states.csv: a header "time_s,q0,...,q<nq-1>" and one row of numbers per recorded sample.
-std::vector<RecordedConfiguration> readStates(const std::string& path, int nq) {
-  std::ifstream in(path);
-  if (!in)
-    fileError(path, 0, "missing: the run did not finish (an interrupted run leaves only states.csv.part)");
+/// Largest |coordinate| accepted in states.csv: positions in metres and angles in radians of a run of at
+/// most an hour at at most 10 m/s stay far below it.
+constexpr double kMaxCoordinate = 1e6;
+
+/// One number of states.csv: a plain finite decimal (no NaN, no infinity, no spaces).
+double cellValue(const std::string& path, int lineNumber, std::size_t column, const std::string& cell) {
+  char* end = nullptr;
+  const double value = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || std::isspace(static_cast<unsigned char>(cell.front())) || *end != '\0')
+    fileError(path, lineNumber, fmt::format("column {}: '{}' is not a number", column + 1, cell));
+  if (!std::isfinite(value) || std::abs(value) > kMaxCoordinate)
+    fileError(path, lineNumber, fmt::format("column {}: expected a finite number within ±{:g}, found '{}'", column + 1,
+                                            kMaxCoordinate, cell));
+  return value;
+}
+
+}  // namespace
+
+std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq) {
   std::string line;
-  std::getline(in, line);
+  const auto nextLine = [&](int lineNumber) {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r')
+      fileError(path, lineNumber, "the line ends in CR LF (a Windows line ending): expected LF only");
+    return true;
+  };
+  nextLine(1);
   const std::vector<std::string> header = cells(line);
   if (header.empty() || header.front() != "time_s")
     fileError(path, 1, "expected the header \"time_s,q0,q1,...\"");
@@ -87,24 +112,36 @@ std::vector<RecordedConfiguration> readStates(const std::string& path, int nq) {
                                    "scenario or the files it names changed since the run",
                                    header.size() - 1, nq));
   std::vector<RecordedConfiguration> out;
-  for (int lineNumber = 2; std::getline(in, line); ++lineNumber) {
-    const std::vector<std::string> row = cells(line);
-    if (row.size() != header.size())
-      fileError(path, lineNumber, fmt::format("{} values for {} columns", row.size(), header.size()));
+  for (int lineNumber = 2; nextLine(lineNumber); ++lineNumber) {
+    std::vector<std::string> row = cells(line);
+    const std::size_t count = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (count != header.size()) fileError(path, lineNumber, fmt::format("{} values for {} columns", count, header.size()));
+    row.resize(count);  // getline(',') drops an empty last cell ("1,2,"): it is reported as not a number
     std::vector<double> values;
-    for (const std::string& cell : row) {
-      char* end = nullptr;
-      values.push_back(std::strtod(cell.c_str(), &end));
-      if (cell.empty() || *end != '\0') fileError(path, lineNumber, fmt::format("'{}' is not a number", cell));
-    }
+    for (std::size_t c = 0; c < row.size(); ++c) values.push_back(cellValue(path, lineNumber, c, row[c]));
+    if (values[0] < 0) fileError(path, lineNumber, fmt::format("time {:g} s is before the start (0 s)", values[0]));
+    if (!out.empty() && !(values[0] > out.back().first))
+      fileError(path, lineNumber, fmt::format("times must increase: {:g} s follows {:g} s", values[0], out.back().first));
     SimTK::Vector q(nq);
     for (int i = 0; i < nq; ++i) q[i] = values[i + 1];
-    if (!out.empty() && values[0] < out.back().first)
-      fileError(path, lineNumber, "times must not decrease");
     out.emplace_back(values[0], q);
   }
   if (out.empty()) fileError(path, 0, "no recorded configuration");
   return out;
+}
+
+namespace {
+
+/// states.csv of a run folder: a regular file of at most kMaxCsvBytes, read by parseStates.
+std::vector<RecordedConfiguration> readStates(const std::string& path, int nq) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec)))
+    fileError(path, 0, "missing: the run did not finish (an interrupted run leaves only states.csv.part)");
+  if (const std::string problem = inputFileProblem(path, kMaxCsvBytes, "a states.csv file"); !problem.empty())
+    fileError(path, 0, problem);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fileError(path, 0, "cannot open the file");
+  return parseStates(in, path, nq);
 }
 
 bool namesPngFile(const std::string& path) {

@@ -5,6 +5,7 @@
 // simulated: a picture of time t shows the recorded configuration nearest to t, drawn by the same
 // code as the run's own snapshots (sim/snapshots.h), so the same request gives the same bytes.
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct RecordedRun {
 /// summary.json, or no states.csv as after an interruption), if its scenario file cannot be read, or
 /// if states.csv does not match the rebuilt model (the scenario or its files changed since the run).
 RecordedRun loadRecordedRun(const std::string& folder);
+
+/// The configurations of a states.csv read from `in` (named `path` in messages) for a model with `nq`
+/// coordinates: the header "time_s,q0,...", then rows of finite numbers, lines ending in LF, times
+/// increasing from 0. Anything else throws InputError naming the file and the line.
+std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq);
 
 /// One picture drawn from a recorded run.
 struct ReplayPicture {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -128,6 +129,84 @@ TEST_F(RenderCommand, RunWithoutStatesIsExitStatus2) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("states.csv"), std::string::npos) << r.out;
   EXPECT_TRUE(pngsUnder(partial).empty());
+}
+
+/// A copy of the run whose states.csv is `edit` applied to the recorded lines.
+std::string runWithStates(const std::string& run, const std::string& name,
+                          const std::function<void(std::vector<std::string>&)>& edit) {
+  const std::string copy = (testRoot() / name).string();
+  fs::remove_all(copy);
+  fs::create_directories(copy);
+  fs::copy_file(run + "/summary.json", copy + "/summary.json");
+  std::vector<std::string> lines;
+  std::istringstream in(readAll(run + "/states.csv"));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  edit(lines);
+  std::ofstream out(copy + "/states.csv", std::ios::binary);
+  for (const std::string& line : lines) out << line << '\n';
+  return copy;
+}
+
+/// The value of column `column` (0 = time) of a CSV line replaced by `value`.
+std::string withCell(const std::string& line, int column, const std::string& value) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  cells.at(static_cast<std::size_t>(column)) = value;
+  std::string out;
+  for (const std::string& c : cells) out += (out.empty() ? "" : ",") + c;
+  return out;
+}
+
+// states.csv is input like any other: a damaged one is exit status 2 naming the file and the line,
+// never a picture of an infinite configuration with exit status 0.
+TEST_F(RenderCommand, DamagedStatesAreExitStatus2NamingTheFileAndLine) {
+  struct Damage {
+    const char* name;
+    std::function<void(std::vector<std::string>&)> edit;
+    const char* message;
+  };
+  const std::vector<Damage> damages = {
+      {"nan", [](auto& l) { l[5] = withCell(l[5], 3, "nan"); }, "states.csv:5: error: run: column 4: expected a finite number"},
+      {"infinity", [](auto& l) { l[5] = withCell(l[5], 2, "inf"); }, "states.csv:5: error: run: column 3: expected a finite number"},
+      {"huge", [](auto& l) { l[5] = withCell(l[5], 2, "1e300"); }, "states.csv:5: error: run: column 3: expected a finite number within"},
+      {"crlf", [](auto& l) { for (auto& x : l) x += "\r"; }, "states.csv:1: error: run: the line ends in CR LF"},
+      {"short-row", [](auto& l) { l[7] = l[7].substr(0, l[7].rfind(',')); }, "states.csv:7: error: run: "},
+      {"trailing-comma", [](auto& l) { l[7] += ","; }, "states.csv:7: error: run: "},
+      {"time-backwards", [](auto& l) { l[9] = withCell(l[9], 0, "0.001"); }, "states.csv:9: error: run: times must increase"},
+      {"time-repeated", [](auto& l) { l[9] = withCell(l[9], 0, l[8].substr(0, l[8].find(','))); },
+       "states.csv:9: error: run: times must increase"},
+      {"spaces", [](auto& l) { l[4] = withCell(l[4], 1, " 0.5"); }, "states.csv:4: error: run: column 2: ' 0.5' is not a number"},
+  };
+  for (const Damage& d : damages) {
+    const std::string copy = runWithStates(run_, std::string("damaged-") + d.name, d.edit);
+    const test::CliResult r = runCli("render '" + copy + "' --time 0.1 --view side --out '" + out(std::string("pictures-") + d.name) + "'");
+    EXPECT_EQ(r.status, 2) << d.name << "\n" << r.out;
+    EXPECT_NE(r.out.find(d.message), std::string::npos) << d.name << "\n" << r.out;
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out(std::string("pictures-") + d.name))) << d.name;
+  }
+}
+
+TEST_F(RenderCommand, StatesThatAreNotAFileAreExitStatus2) {
+  const std::string copy = out("states-not-a-file");
+  fs::remove_all(copy);
+  fs::create_directories(copy);
+  fs::copy_file(run_ + "/summary.json", copy + "/summary.json");
+  for (const auto& [target, message] : {std::pair<std::string, std::string>{"/dev/zero", "is a device"},
+                                        {copy + "/states.csv", "too many levels of symbolic links"}}) {
+    fs::remove(copy + "/states.csv");
+    fs::create_symlink(target, copy + "/states.csv");
+    const test::CliResult r = runCli("render '" + copy + "' --time 0.1 --view side --out '" + out("pictures-special") + "'");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("states.csv: error: run: " + message), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  }
+  fs::remove(copy + "/summary.json");
+  fs::create_symlink("/dev/zero", copy + "/summary.json");
+  const test::CliResult r = runCli("render '" + copy + "' --time 0.1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("summary.json: error: is a device"), std::string::npos) << r.out;
 }
 
 TEST_F(RenderCommand, TimeOutsideTheRunIsExitStatus2NamingTheRange) {
