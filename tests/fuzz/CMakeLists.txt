@@ -1,7 +1,8 @@
 # libFuzzer targets, one per loader (build with the `fuzz` preset: clang, -fsanitize=fuzzer).
 # tests/fuzz/run.sh runs each briefly on a seed corpus made of the shipped data files.
 # The order gives RIDERSIM_FUZZ_LOADER (fuzz_loaders.cpp): keep both in step.
-set(loaders vehicle motion scenario segment_table paper_table skeleton posture joints interface population)
+set(loaders vehicle motion scenario segment_table paper_table skeleton posture joints interface population override
+    states)
 set(index 1)
 foreach(loader IN LISTS loaders)
   add_executable(fuzz_${loader} fuzz_loaders.cpp)

@@ -1,10 +1,12 @@
-// libFuzzer target for every file loader. Built once per loader (RIDERSIM_FUZZ_LOADER selects which)
+// libFuzzer target for every file loader, the `--set` overrides and states.csv. Built once per loader (RIDERSIM_FUZZ_LOADER selects which)
 // so that each has its own corpus. A loader may reject any input, but only with InputError: any other
 // exception, crash, leak or hang is a bug.
 
 #include <cstddef>
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/diagnostics.h"
 #include "core/paths.h"
@@ -23,6 +25,11 @@
 #include "interface/interface_spec.h"
 #elif RIDERSIM_FUZZ_LOADER == 10
 #include "study/population.h"
+#elif RIDERSIM_FUZZ_LOADER == 11
+#include "core/input_file.h"
+#include "sim/scenario_loader.h"
+#elif RIDERSIM_FUZZ_LOADER == 12
+#include "sim/replay.h"
 #endif
 
 namespace {
@@ -74,6 +81,20 @@ void load(const std::string& text) {
   request.maleShare = population.sexes.count(st::Sex::Male) ? 1 : 0;
   st::drawSubjects(population, request);
   for (const auto& entry : population.sexes) st::percentileSubject(population, entry.first, 5);
+#elif RIDERSIM_FUZZ_LOADER == 11
+  // `--set` overrides: each line of the input is one "key=value" argument, applied to the shipped
+  // scenario A (Document::set, then the whole validation).
+  static const std::string file = ridersim::dataPath("scenarios/A-setpoint-still-driver.yaml");
+  static const std::string scenario = ridersim::readInputFile(file, ridersim::kMaxYamlBytes, "a YAML file");
+  std::vector<ridersim::ScenarioOverride> overrides;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) overrides.push_back(ridersim::parseOverride(line));
+  ridersim::parseScenario(scenario, file, overrides);
+#elif RIDERSIM_FUZZ_LOADER == 12
+  // states.csv as `ridersim render` reads it back, for a model of 3 coordinates (the header says how
+  // many were recorded; a mismatch is one more rejection path).
+  std::istringstream in(text);
+  ridersim::parseStates(in, "fuzz-states.csv", 3);
 #else
 #error "RIDERSIM_FUZZ_LOADER must select a loader"
 #endif

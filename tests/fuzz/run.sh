@@ -24,9 +24,11 @@ declare -A seeds=(
   [joints]="$root/bodies/driver-joints.yaml $broken/joints"
   [interface]="$root/bodies/driver-interface.yaml $broken/interface"
   [population]="$root/bodies/population"
+  [override]="$root/tests/fuzz/seeds/override"
+  [states]="$root/tests/fuzz/seeds/states"
 )
 # FUZZ_LOADERS selects some of them (default: all).
-for loader in ${FUZZ_LOADERS:-vehicle motion scenario segment_table paper_table skeleton posture joints interface population}; do
+for loader in ${FUZZ_LOADERS:-vehicle motion scenario segment_table paper_table skeleton posture joints interface population override states}; do
   corpus="$work/$loader"
   mkdir -p "$corpus"
   cp -r ${seeds[$loader]} "$corpus/" 2>/dev/null || true
