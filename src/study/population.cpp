@@ -72,7 +72,7 @@ PublishedStatistics readPublished(const Node& n, const std::string& unit, double
 
 /// The correlation of H and ln M: a correlation of +-1 would make mass a function of height.
 double readCorrelation(const Node& n, const std::string& key) {
-  const double rho = n.number(key, Range::closed(-1, 1));
+  const double rho = n.number(key, Range::any());  // bounded strictly below
   if (std::isfinite(rho) && !(std::abs(rho) < 1))
     n.errorAt(key, fmt::format("expected a number strictly between -1 and 1, found {:g}", rho));
   return rho;

@@ -69,7 +69,7 @@ TEST(DesignCommand, BadVehicleValuesExitWithStatus2NamingFileKeyAndLine) {
   const auto r = runCli("design --vehicle " + path);
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("negative_mass\\.yaml:[0-9]+:[0-9]+: error: "
-                                                  "lumped\\.mass_kg: expected a number > 0")))
+                                                  "lumped\\.mass_kg: expected a number in \\[1, 2000\\]")))
       << r.out;
 }
 

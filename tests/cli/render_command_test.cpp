@@ -158,7 +158,7 @@ std::string withCell(const std::string& line, int column, const std::string& val
   return out;
 }
 
-// states.csv is input like any other: a damaged one is exit status 2 naming the file and the line,
+// states.csv is input like any other (lines[i] is line i + 1 of the file): a damaged one is exit status 2 naming the file and the line,
 // never a picture of an infinite configuration with exit status 0.
 TEST_F(RenderCommand, DamagedStatesAreExitStatus2NamingTheFileAndLine) {
   struct Damage {
@@ -167,16 +167,16 @@ TEST_F(RenderCommand, DamagedStatesAreExitStatus2NamingTheFileAndLine) {
     const char* message;
   };
   const std::vector<Damage> damages = {
-      {"nan", [](auto& l) { l[5] = withCell(l[5], 3, "nan"); }, "states.csv:5: error: run: column 4: expected a finite number"},
-      {"infinity", [](auto& l) { l[5] = withCell(l[5], 2, "inf"); }, "states.csv:5: error: run: column 3: expected a finite number"},
-      {"huge", [](auto& l) { l[5] = withCell(l[5], 2, "1e300"); }, "states.csv:5: error: run: column 3: expected a finite number within"},
+      {"nan", [](auto& l) { l[5] = withCell(l[5], 3, "nan"); }, "states.csv:6: error: run: column 4: expected a finite number"},
+      {"infinity", [](auto& l) { l[5] = withCell(l[5], 2, "inf"); }, "states.csv:6: error: run: column 3: expected a finite number"},
+      {"huge", [](auto& l) { l[5] = withCell(l[5], 2, "1e300"); }, "states.csv:6: error: run: column 3: expected a finite number within"},
       {"crlf", [](auto& l) { for (auto& x : l) x += "\r"; }, "states.csv:1: error: run: the line ends in CR LF"},
-      {"short-row", [](auto& l) { l[7] = l[7].substr(0, l[7].rfind(',')); }, "states.csv:7: error: run: "},
-      {"trailing-comma", [](auto& l) { l[7] += ","; }, "states.csv:7: error: run: "},
-      {"time-backwards", [](auto& l) { l[9] = withCell(l[9], 0, "0.001"); }, "states.csv:9: error: run: times must increase"},
+      {"short-row", [](auto& l) { l[7] = l[7].substr(0, l[7].rfind(',')); }, "states.csv:8: error: run: 47 values for 48 columns"},
+      {"trailing-comma", [](auto& l) { l[7] += ","; }, "states.csv:8: error: run: 49 values for 48 columns"},
+      {"time-backwards", [](auto& l) { l[9] = withCell(l[9], 0, "0.001"); }, "states.csv:10: error: run: times must increase"},
       {"time-repeated", [](auto& l) { l[9] = withCell(l[9], 0, l[8].substr(0, l[8].find(','))); },
-       "states.csv:9: error: run: times must increase"},
-      {"spaces", [](auto& l) { l[4] = withCell(l[4], 1, " 0.5"); }, "states.csv:4: error: run: column 2: ' 0.5' is not a number"},
+       "states.csv:10: error: run: times must increase"},
+      {"spaces", [](auto& l) { l[4] = withCell(l[4], 1, " 0.5"); }, "states.csv:5: error: run: column 2: ' 0.5' is not a number"},
   };
   for (const Damage& d : damages) {
     const std::string copy = runWithStates(run_, std::string("damaged-") + d.name, d.edit);

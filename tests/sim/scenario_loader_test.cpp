@@ -135,7 +135,9 @@ TEST(ScenarioLoader, AnImpossibleBodyMassIndexAndAnUnknownViewAreErrorsOfTheFile
     loadScenario(scenarioPath(kExternalD), {{"subject.height_m", "1.6"}, {"subject.mass_kg", "230"}});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_GT(e.diagnostics().front().line, 0);
+    // The value came from an override: located at the argument, not at a line of the file.
+    EXPECT_EQ(e.diagnostics().front().file, "--set subject.mass_kg=230");
+    EXPECT_EQ(e.diagnostics().front().line, 0);
     EXPECT_NE(e.diagnostics().front().message.find("BMI"), std::string::npos);
   }
 }
