@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -132,10 +133,59 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BrokenInput, ::testing::ValuesIn(corpusFiles())
 
 TEST(BrokenInputs, TheCorpusCoversEveryKindOfFile) {
   const std::vector<std::string> files = corpusFiles();
-  EXPECT_GE(files.size(), 45u);
-  for (const char* kind : {"scenarios/", "vehicles/", "motions/", "anthropometry/", "posture/", "joints/", "interface/", "cli/"})
+  EXPECT_GE(files.size(), 190u);
+  for (const char* kind : {"scenarios/", "vehicles/", "motions/", "anthropometry/", "posture/", "joints/", "interface/", "cli/",
+                           "studies/"})
     EXPECT_TRUE(std::any_of(files.begin(), files.end(), [&](const std::string& f) { return f.rfind(kind, 0) == 0; }))
         << kind;
+}
+
+// Files that are not files, made in a temporary folder: a named pipe (which must not block the run
+// waiting for a writer), a loop of links, a dangling link and a file above the size cap, as the scenario
+// and as the vehicle file it names. Each is exit status 2 naming the file, before the output folder.
+TEST(BrokenInputs, SpecialFilesAreRejectedNamingTheFile) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("ridersim_special_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  fs::create_symlink(dir / "loop-b.yaml", dir / "loop-a.yaml");
+  fs::create_symlink(dir / "loop-a.yaml", dir / "loop-b.yaml");
+  fs::create_symlink(dir / "missing.yaml", dir / "dangling.yaml");
+  {
+    std::ofstream big(dir / "big.yaml");
+    big << "name: big\n";
+    for (int i = 0; i < 200000; ++i) big << "# a comment line that makes the file larger than its cap\n";
+  }
+  const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
+  struct Case {
+    std::string arguments, file, message;
+  };
+  const std::vector<Case> cases = {
+      {quoted((dir / "fifo.yaml").string()), "fifo.yaml", "is a named pipe (FIFO)"},
+      {quoted((dir / "loop-a.yaml").string()), "loop-a.yaml", "too many levels of symbolic links"},
+      {quoted((dir / "dangling.yaml").string()), "dangling.yaml", "no such file"},
+      {quoted((dir / "big.yaml").string()), "big.yaml", "larger than the 4 MiB accepted"},
+      {quoted(scenario) + " --set vehicle.file=" + quoted((dir / "fifo.yaml").string()), "--set vehicle.file=",
+       "is a named pipe (FIFO)"},
+      {quoted(scenario) + " --set vehicle.file=" + quoted((dir / "loop-a.yaml").string()), "--set vehicle.file=",
+       "too many levels of symbolic links"},
+      {quoted(scenario) + " --set driver.motion=" + quoted((dir / "big.yaml").string()), "--set driver.motion=",
+       "larger than the 4 MiB accepted"},
+  };
+  const std::string out = outputFolderFor("special-files");
+  for (const Case& c : cases) {
+    fs::remove_all(out);
+    const test::CliResult r = test::runCli("run " + c.arguments + " --out " + quoted(out));
+    SCOPED_TRACE(c.arguments + "\n" + r.out);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos);
+    const std::vector<std::string> errors = errorLines(r.out);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_LT(errors[0].find(c.file), errors[0].find("error: "));
+    EXPECT_NE(errors[0].find(c.message), std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+  }
+  fs::remove_all(dir);
 }
 
 // Bad input is found before the output folder is touched: a previous run there stays whole.

@@ -1,4 +1,4 @@
-# expect: status=2 key=variants.any.rows.forearm.radii_of_length[1] message=expected a number > 0, found 0
+# expect: status=2 key=variants.any.rows.forearm.radii_of_length[1] message=expected a number in [0.001, 5], found 0
 # command: scale --height 1.75 --mass 70 --table {file}
 name: winter
 format: segment-table

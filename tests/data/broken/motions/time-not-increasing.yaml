@@ -1,4 +1,4 @@
-# expect: status=2 key=joints.knee[0].table.time_s message=times must increase: entry 2 (1 s) follows 2 s
+# expect: status=2 key=joints.knee[0].table.time_s message=entry 2 (1 s) follows 2 s
 # command: run {data}/scenarios/B-setpoint-moving-driver.yaml --set driver.motion={file} --out {out}
 joints:
   knee:

@@ -1,4 +1,4 @@
-# expect: status=2 in=zero-wheel-mass.yaml key=wheel.mass_kg message=expected a number > 0, found 0
+# expect: status=2 in=zero-wheel-mass.yaml key=wheel.mass_kg message=expected a number in [0.1, 100], found 0
 name: broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}

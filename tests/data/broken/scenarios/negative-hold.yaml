@@ -1,4 +1,4 @@
-# expect: status=2 key=setpoint.speed[0].hold.duration_s message=expected a number > 0
+# expect: status=2 key=setpoint.speed[0].hold.duration_s message=expected a number in [0.001, 3600], found -1
 name: broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}

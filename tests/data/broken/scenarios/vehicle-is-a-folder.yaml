@@ -1,4 +1,4 @@
-# expect: status=2 in=vehicles message=is a folder, expected a YAML file
+# expect: status=2 key=vehicle.file message=is a folder, expected a YAML file
 name: broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}

@@ -1,4 +1,4 @@
-# expect: status=2 key=setpoint.speed[1].ramp.rate_m_per_s2 message=expected a number > 0, found 0
+# expect: status=2 key=setpoint.speed[1].ramp.rate_m_per_s2 message=expected a number in [0.001, 100], found 0
 name: broken
 duration_s: 2
 subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}

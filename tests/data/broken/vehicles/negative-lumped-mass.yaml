@@ -1,4 +1,4 @@
-# expect: status=2 key=lumped.mass_kg message=expected a number > 0, found -89
+# expect: status=2 key=lumped.mass_kg message=expected a number in [1, 2000], found -89
 # command: design --vehicle {file}
 name: Righettini et al. self-balancing vehicle prototype
 gravity_m_per_s2: 9.81

@@ -1,4 +1,4 @@
-# expect: status=2 key=motor.rotor_mass_kg message=expected a number >= 0, found -1.1
+# expect: status=2 key=motor.rotor_mass_kg message=expected a number in [0, 50], found -1.1
 # command: design --vehicle {file}
 name: Righettini et al. self-balancing vehicle prototype
 gravity_m_per_s2: 9.81

@@ -1,4 +1,4 @@
-# expect: status=2 key=geometry.handlebar.stem.min_grip_above_axle_m message=expected a number > 0.09, found -0.85
+# expect: status=2 key=geometry.handlebar.stem.min_grip_above_axle_m message=expected a number in (0.09, 3], found -0.85
 # command: design --vehicle {file}
 # ridersim vehicle: the two-wheeled self-balancing vehicle of
 #   P. Righettini, V. Lorenzi, B. Zappa, R. Strada, "Human Driver Interaction with Self-Balancing

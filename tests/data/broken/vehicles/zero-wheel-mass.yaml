@@ -1,4 +1,4 @@
-# expect: status=2 key=wheel.mass_kg message=expected a number > 0, found 0
+# expect: status=2 key=wheel.mass_kg message=expected a number in [0.1, 100], found 0
 # command: design --vehicle {file}
 name: Righettini et al. self-balancing vehicle prototype
 gravity_m_per_s2: 9.81

@@ -1,0 +1,10 @@
+# expect: status=2 key=controller.poles message=imaginary part within
+name: broken
+duration_s: 2
+subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
+driver: {model: rigid}
+vehicle: {file: ../../../../bodies/vehicle.yaml}
+setpoint:
+  speed:
+    - hold: {duration_s: 1}
+controller: {poles: "-5+-1e200i,-10+-2.03i"}

@@ -1,0 +1,10 @@
+# expect: status=2 key=setpoint.speed[1].ramp.rate_m_per_s2 message=expected a number in [0.001, 100]
+name: broken
+duration_s: 2
+subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
+driver: {model: rigid}
+vehicle: {file: ../../../../bodies/vehicle.yaml}
+setpoint:
+  speed:
+    - hold: {duration_s: 1}
+    - ramp: {to_m_per_s: 1, rate_m_per_s2: 1e300}
