@@ -43,7 +43,7 @@ constexpr double kMinTableStep = 1e-3;
 constexpr double kMaxSnapshots = 1000;
 /// Most frames of a frame sequence.
 constexpr double kMaxFrames = 20000;
-/// Most recorded samples (duration × outputs.rate_Hz): states.csv stays below the 1 GiB that
+/// Most recorded samples (duration × outputs.rate_Hz): states.csv stays below the 2 GiB that
 /// `ridersim render` reads back (core/input_file.h): an hour at the default 200 Hz is 720 000.
 constexpr double kMaxSamples = 1e6;
 
