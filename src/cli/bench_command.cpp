@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "core/diagnostics.h"
+#include "core/input_file.h"
 #include "core/paths.h"
 #include "report/output_file.h"
 #include "render/camera.h"
@@ -69,9 +71,15 @@ std::pair<double, double> snapshotTime(const Scenario& scenario, const std::stri
 /// cannot be read: a missing comparison is not an error.
 std::map<std::string, double> previousFigures(const std::string& file) {
   std::map<std::string, double> figures;
-  std::ifstream in(file);
-  if (!in) return figures;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  // Not a regular file of a sane size (a device, a pipe, a loop of links): no comparison either.
+  if (!inputFileProblem(file, kMaxYamlBytes, "bench.json").empty()) return figures;
+  std::string text;
+  try {
+    text = readInputFile(file, kMaxYamlBytes, "bench.json");
+  } catch (const InputError&) {
+    return figures;
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) return figures;
   for (const auto& [name, value] : j.items())
     if (value.is_number()) figures[name] = value.get<double>();

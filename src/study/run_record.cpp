@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/input_file.h"
 #include "report/output_file.h"
 #include "report/run_folder.h"
 
@@ -35,10 +36,11 @@ void ResultStore::create() const { createWritableFolder(folder_, "--out"); }
 std::string ResultStore::path(const std::string& id) const { return folder_ + "/" + id + ".json"; }
 
 std::optional<RunRecord> ResultStore::load(const std::string& id, const std::string& fingerprint) const {
-  std::ifstream in(path(id));
-  if (!in) return std::nullopt;
+  // A result that is not a regular file of a sane size (a device, a pipe, a loop of links) is treated
+  // as damaged, like one that does not parse: the run is done again.
+  if (!inputFileProblem(path(id), kMaxYamlBytes, "a result file").empty()) return std::nullopt;
   try {
-    RunRecord r = RunRecord::fromJson(nlohmann::json::parse(in));
+    RunRecord r = RunRecord::fromJson(nlohmann::json::parse(readInputFile(path(id), kMaxYamlBytes, "a result file")));
     if (r.id != id || r.fingerprint != fingerprint) return std::nullopt;
     return r;
   } catch (const std::exception&) {
