@@ -38,7 +38,13 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
     for (int k = 0; k * every <= duration + 1e-9; ++k) all.push_back(k * every);
   all.insert(all.end(), extraTimes.begin(), extraTimes.end());
   std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), all.end());
+  // Times that give the same file name (the time to 0.01 s) would overwrite each other: the first is
+  // kept. The scenario's own times are refused when they collide (scenario_loader.cpp); this catches an
+  // event's snapshot next to a scheduled one.
+  const auto sameName = [](double a, double b) {
+    return std::abs(a - b) < 1e-9 || snapshotFileName({a, ""}) == snapshotFileName({b, ""});
+  };
+  all.erase(std::unique(all.begin(), all.end(), sameName), all.end());
   std::vector<SnapshotRequest> out;
   for (double t : all)
     for (const std::string& v : views) out.push_back({t, v});
