@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -432,6 +433,38 @@ void checkUtf8(const YAML::Node& node, const std::string& path, const std::strin
   }
 }
 
+/// The 0-based line of a '---' (or of content after a '...') that starts a second document in `text`,
+/// or -1. Markers are recognised at the start of a line, as YAML defines them; yaml-cpp's LoadAll is
+/// not used because some malformed inputs make it loop, adding empty documents without end.
+int secondDocumentLine(const std::string& text) {
+  bool content = false, marker = false, ended = false;
+  int line = 0;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view l(text.data() + start, end - start);
+    start = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    const auto isMarker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t');
+    };
+    const std::size_t first = l.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (isMarker("---")) {
+      if (content || marker || ended) return line;
+      marker = true;
+      const std::size_t rest = l.find_first_not_of(" \t", 3);
+      content = rest != std::string_view::npos && l[rest] != '#';
+    } else if (isMarker("...")) {
+      ended = true;
+    } else if (!blank && !(l[0] == '%' && !content && !marker)) {  // a directive precedes the document
+      if (ended) return line;
+      content = true;
+    }
+  }
+  return -1;
+}
+
 [[noreturn]] void malformed(const std::string& name, const YAML::Mark& mark, const std::string& message) {
   Diagnostic d;
   d.file = name;
@@ -448,18 +481,21 @@ void checkUtf8(const YAML::Node& node, const std::string& path, const std::strin
 Document Document::parse(const std::string& text, const std::string& name) {
   auto context = std::make_shared<Context>();
   context->file = name;
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     malformed(name, e.mark, "malformed YAML: " + e.msg);
   }
-  // yaml-cpp's Load would read the first document and silently drop the others.
-  if (documents.size() > 1)
-    malformed(name, documents[1].Mark(),
+  // yaml-cpp's Load reads the first document and silently drops the others.
+  if (const int line = secondDocumentLine(text); line >= 0) {
+    YAML::Mark mark;
+    mark.line = line;
+    mark.column = 0;
+    malformed(name, mark,
               "a second YAML document ('---') starts here: a file holds one document (remove the '---' "
               "line, or the text after it)");
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  }
   checkUtf8(root, "", name, context->diagnostics);
   return Document(root, context);
 }
@@ -486,11 +522,10 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   };
   if (!utf8::valid(dottedKey)) fail("the key is " + utf8::problem(dottedKey));
   if (!utf8::valid(yamlValue)) fail("the value is " + utf8::problem(yamlValue));
+  if (secondDocumentLine(yamlValue) >= 0) fail("the value holds more than one YAML document ('---')");
   YAML::Node value;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yamlValue);
-    if (documents.size() > 1) fail("the value holds more than one YAML document ('---')");
-    if (!documents.empty()) value = documents.front();
+    value = YAML::Load(yamlValue);
   } catch (const YAML::Exception& e) {
     fail("the value is not valid YAML (" + e.msg + ")");
   }

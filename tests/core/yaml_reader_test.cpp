@@ -200,7 +200,7 @@ TEST(YamlReader, ASecondDocumentIsAnErrorAtItsLine) {
     Document::parse("a: 1\n---\nb: 2\n", "t.yaml");
     FAIL() << "second document ignored";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.diagnostics().at(0).line, 3);
+    EXPECT_EQ(e.diagnostics().at(0).line, 2);  // the "---" line
     EXPECT_NE(e.diagnostics().at(0).message.find("second YAML document"), std::string::npos);
   }
   EXPECT_NO_THROW(Document::parse("---\na: 1\n...\n", "t.yaml"));  // markers of one document
