@@ -8,14 +8,21 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
+
+#include "core/input_file.h"
+#include "core/utf8.h"
 
 namespace ridersim::yaml {
 
 struct Context {
   std::string file;
   Diagnostics diagnostics;
+  /// The `--set` overrides applied, as (dotted key, "key=value" argument): a diagnostic at or under one
+  /// of these keys is located at the argument, not in the file.
+  std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 // ---------------------------------------------------------------------------------------- Range
@@ -46,6 +53,13 @@ Range Range::greaterThan(double lo) {
   return r;
 }
 
+Range Range::atMost(double hi) const {
+  Range r = *this;
+  r.hi_ = hi;
+  r.hiOpen_ = false;
+  return r;
+}
+
 bool Range::contains(double value) const {
   if (!std::isfinite(value)) return false;
   const bool aboveLo = loOpen_ ? value > lo_ : value >= lo_;
@@ -55,7 +69,7 @@ bool Range::contains(double value) const {
 
 std::string Range::describe() const {
   const bool hasLo = lo_ > -1e299, hasHi = hi_ < 1e299;
-  if (hasLo && hasHi) return fmt::format("a number in [{:g}, {:g}]", lo_, hi_);
+  if (hasLo && hasHi) return fmt::format("a number in {}{:g}, {:g}{}", loOpen_ ? "(" : "[", lo_, hi_, hiOpen_ ? ")" : "]");
   if (hasLo) return fmt::format("a number {} {:g}", loOpen_ ? ">" : ">=", lo_);
   if (hasHi) return fmt::format("a number {} {:g}", hiOpen_ ? "<" : "<=", hi_);
   return "a finite number";
@@ -129,8 +143,18 @@ Diagnostic Node::locate(const YAML::Node& at, const std::string& path,
                         const std::string& message) const {
   Diagnostic d;
   d.file = context_->file;
+  // The longest `--set` key that this path is, or is inside of: the value came from that argument.
+  std::size_t longest = 0;
+  for (const auto& [key, argument] : context_->overrides) {
+    const bool inside = path == key || (path.size() > key.size() && path.compare(0, key.size(), key) == 0 &&
+                                        (path[key.size()] == '.' || path[key.size()] == '['));
+    if (inside && key.size() >= longest) {
+      longest = key.size();
+      d.file = "--set " + argument;
+    }
+  }
   const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
-  if (mark.line >= 0) {
+  if (longest == 0 && mark.line >= 0) {
     d.line = mark.line + 1;
     d.column = mark.column + 1;
   }
@@ -150,6 +174,11 @@ void Node::warning(const std::string& message) const {
   if (valid_) context_->diagnostics.warning(locate(node_, path_, message));
 }
 
+Diagnostic Node::placeOf(const std::string& key, const std::string& message) const {
+  const YAML::Node at = isMap() ? node_[key] : YAML::Node();
+  return locate(at, childPath(key), message);
+}
+
 void Node::errorAt(const std::string& key, const std::string& message) const {
   if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
@@ -160,6 +189,12 @@ void Node::warningAt(const std::string& key, const std::string& message) const {
   if (!valid_) return;
   const YAML::Node at = isMap() ? node_[key] : YAML::Node();
   context_->diagnostics.warning(locate(at, childPath(key), message));
+}
+
+void Node::checkFileAt(const std::string& key, const std::string& path) const {
+  if (path.empty()) return;
+  const std::string problem = inputFileProblem(path, kMaxYamlBytes, "a YAML file");
+  if (!problem.empty()) errorAt(key, fmt::format("'{}' {}", path, problem));
 }
 
 bool Node::isSequence() const { return valid_ && node_.IsSequence(); }
@@ -369,42 +404,104 @@ Node Node::element(std::size_t index) const {
 Document::Document(YAML::Node root, std::shared_ptr<Context> context)
     : root_(std::move(root)), context_(std::move(context)) {}
 
-Document Document::parse(const std::string& text, const std::string& name) {
-  auto context = std::make_shared<Context>();
-  context->file = name;
-  try {
-    YAML::Node root = YAML::Load(text);
-    return Document(root, context);
-  } catch (const YAML::Exception& e) {
+namespace {
+
+/// Records an error for every key and text value of `node` that is not valid UTF-8, at its place.
+void checkUtf8(const YAML::Node& node, const std::string& path, const std::string& file, Diagnostics& out) {
+  const auto record = [&](const YAML::Node& at, const std::string& where, const std::string& message) {
     Diagnostic d;
-    d.file = name;
-    if (e.mark.line >= 0) {
-      d.line = e.mark.line + 1;
-      d.column = e.mark.column + 1;
+    d.file = file;
+    if (at.Mark().line >= 0) {
+      d.line = at.Mark().line + 1;
+      d.column = at.Mark().column + 1;
     }
-    d.message = "malformed YAML: " + e.msg;
-    throw InputError({d});
+    d.key = where;
+    d.message = message;
+    out.error(d);
+  };
+  if (node.IsScalar()) {
+    if (!utf8::valid(node.Scalar())) record(node, path, utf8::problem(node.Scalar()) + "; save the file as UTF-8");
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) checkUtf8(node[i], fmt::format("{}[{}]", path, i), file, out);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+      const std::string where = path.empty() ? utf8::printable(key) : path + "." + utf8::printable(key);
+      if (!utf8::valid(key)) record(entry.first, where, "the key is " + utf8::problem(key) + "; save the file as UTF-8");
+      checkUtf8(entry.second, where, file, out);
+    }
   }
 }
 
+/// The 0-based line of a '---' (or of content after a '...') that starts a second document in `text`,
+/// or -1. Markers are recognised at the start of a line, as YAML defines them; yaml-cpp's LoadAll is
+/// not used because some malformed inputs make it loop, adding empty documents without end.
+int secondDocumentLine(const std::string& text) {
+  bool content = false, marker = false, ended = false;
+  int line = 0;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view l(text.data() + start, end - start);
+    start = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    const auto isMarker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t');
+    };
+    const std::size_t first = l.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (isMarker("---")) {
+      if (content || marker || ended) return line;
+      marker = true;
+      const std::size_t rest = l.find_first_not_of(" \t", 3);
+      content = rest != std::string_view::npos && l[rest] != '#';
+    } else if (isMarker("...")) {
+      ended = true;
+    } else if (!blank && !(l[0] == '%' && !content && !marker)) {  // a directive precedes the document
+      if (ended) return line;
+      content = true;
+    }
+  }
+  return -1;
+}
+
+[[noreturn]] void malformed(const std::string& name, const YAML::Mark& mark, const std::string& message) {
+  Diagnostic d;
+  d.file = name;
+  if (mark.line >= 0) {
+    d.line = mark.line + 1;
+    d.column = mark.column + 1;
+  }
+  d.message = message;
+  throw InputError({d});
+}
+
+}  // namespace
+
+Document Document::parse(const std::string& text, const std::string& name) {
+  auto context = std::make_shared<Context>();
+  context->file = name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    malformed(name, e.mark, "malformed YAML: " + e.msg);
+  }
+  // yaml-cpp's Load reads the first document and silently drops the others.
+  if (const int line = secondDocumentLine(text); line >= 0) {
+    YAML::Mark mark;
+    mark.line = line;
+    mark.column = 0;
+    malformed(name, mark,
+              "a second YAML document ('---') starts here: a file holds one document (remove the '---' "
+              "line, or the text after it)");
+  }
+  checkUtf8(root, "", name, context->diagnostics);
+  return Document(root, context);
+}
+
 Document Document::load(const std::string& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    Diagnostic d;
-    d.file = file;
-    d.message = "is a folder, expected a YAML file";
-    throw InputError({d});
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    Diagnostic d;
-    d.file = file;
-    d.message = "cannot open the file (does it exist and is it readable?)";
-    throw InputError({d});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file);
+  return parse(readInputFile(file, kMaxYamlBytes, "a YAML file"), file);
 }
 
 Node Document::root() const {
@@ -421,8 +518,11 @@ Node Document::root() const {
 
 void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   const auto fail = [&](const std::string& why) {
-    throw InputError("--set", fmt::format("cannot set '{}' in {}: {}", dottedKey, context_->file, why));
+    throw InputError("--set", fmt::format("cannot set '{}' in {}: {}", utf8::printable(dottedKey), context_->file, why));
   };
+  if (!utf8::valid(dottedKey)) fail("the key is " + utf8::problem(dottedKey));
+  if (!utf8::valid(yamlValue)) fail("the value is " + utf8::problem(yamlValue));
+  if (secondDocumentLine(yamlValue) >= 0) fail("the value holds more than one YAML document ('---')");
   YAML::Node value;
   try {
     value = YAML::Load(yamlValue);
@@ -439,6 +539,10 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   for (std::size_t i = 0; i <= dottedKey.size(); ++i) {
     const char c = i < dottedKey.size() ? dottedKey[i] : '.';
     if (c == '.' || c == '[') {
+      // A key is empty only right after a list index ("a[1].b", "a[1][2]"); "a..b", ".a" and "a." are
+      // mistakes, not paths.
+      const bool afterIndex = i > 0 && dottedKey[i - 1] == ']';
+      if (token.empty() && !afterIndex) fail("empty key in the path (two dots, or a dot at the start or end)");
       if (!token.empty()) steps.push_back({token});
       token.clear();
       if (c == '[') {
@@ -460,6 +564,7 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
     }
   }
   if (steps.empty() || steps.front().index >= 0) fail("expected a dotted key such as safety.enabled");
+  context_->overrides.emplace_back(dottedKey, dottedKey + "=" + yamlValue);
   YAML::Node current;
   current.reset(root_);
   for (std::size_t k = 0; k < steps.size(); ++k) {
