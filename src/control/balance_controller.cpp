@@ -1,6 +1,7 @@
 #include "control/balance_controller.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -40,26 +41,72 @@ std::array<double, 4> BalanceController::measure(const SimTK::State& state, std:
   return {pitch, wheelAngle + pitch, pitchRate, wheelSpeed + pitchRate};
 }
 
-SpeedReference BalanceController::nextReference(SimTK::State& state, double t, double pitch) const {
-  const ControllerMode mode = memory_.mode(state);
-  if (mode == ControllerMode::Riding) {
+SpeedReference BalanceController::nextReference(SimTK::State& state, double t, const std::array<double, 4>& z) const {
+  if (memory_.mode(state) == ControllerMode::Riding) {
     SpeedReference previous{memory_.speedReference(state), memory_.positionReference(state),
                             memory_.accelerationReference(state)};
-    return setpoint_.next(previous, t, pitch, settings_.period);
+    return capped(setpoint_.next(previous, t, z[0], settings_.period), previous, memory_.speedCap(state));
   }
-  // Braking: ramp the reference speed to zero at the safety deceleration, then hold it (Stopped).
-  const double v0 = memory_.brakingStartSpeed(state), a = settings_.brakingDeceleration;
-  const double stopAfter = std::abs(v0) / a;
-  const double tau = std::min(t - memory_.brakingStartTime(state), stopAfter);
+  return brakingReference(state, t, z);
+}
+
+SpeedReference BalanceController::capped(SpeedReference r, const SpeedReference& previous, double cap) const {
+  if (!std::isfinite(cap)) return r;
+  // Down to the cap at the safety deceleration, never faster. Once capped, the position integrates the
+  // capped speed (an external profile's own integral has run ahead).
+  const double dt = settings_.period, a = settings_.brakingDeceleration;
+  if (std::abs(r.speed) > cap)
+    r.speed = std::copysign(std::max(cap, std::min(std::abs(r.speed), std::abs(previous.speed) - a * dt)), r.speed);
+  r.acceleration = (r.speed - previous.speed) / dt;
+  r.position = previous.position + 0.5 * (previous.speed + r.speed) * dt;
+  return r;
+}
+
+/// Speed lost after tau [s] of braking from |v0| at deceleration a whose last `release` seconds bring
+/// the deceleration linearly down to zero (a shorter release for a small |v0|: a·release/2 <= |v0|).
+/// Returns {speed lost, deceleration now, total time}.
+BrakingProfile brakingProfile(double v0, double a, double release, double tau) {
+  const double speed = std::abs(v0);
+  const double T = std::min(release, 2 * speed / a);  // the release loses a·T/2 of speed
+  const double full = (speed - 0.5 * a * T) / a;     // at full deceleration before it
+  BrakingProfile p;
+  p.duration = full + T;
+  tau = std::clamp(tau, 0.0, p.duration);
+  if (tau <= full) {
+    p.lost = a * tau;
+    p.deceleration = tau < p.duration ? a : 0.0;
+  } else {
+    const double sigma = tau - full;
+    p.lost = a * full + a * (sigma - sigma * sigma / (2 * T));
+    p.deceleration = a * (1 - sigma / T);
+  }
+  return p;
+}
+
+SpeedReference BalanceController::brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const {
+  // The speed reference comes down to zero at the safety deceleration, easing off over the release
+  // time at the end (header: a real stop), then holds zero.
+  const double v0 = memory_.brakingStartSpeed(state);
   const double direction = v0 < 0 ? -1.0 : 1.0;
+  const double tau = t - memory_.brakingStartTime(state);
+  const BrakingProfile p = brakingProfile(v0, settings_.brakingDeceleration, settings_.brakingRelease, tau);
   SpeedReference r;
-  r.speed = direction * (std::abs(v0) - a * tau);
-  r.position = memory_.brakingStartPosition(state) + v0 * tau - direction * 0.5 * a * tau * tau;
-  r.acceleration = tau < stopAfter ? -direction * a : 0.0;
-  if (mode == ControllerMode::Braking && t - memory_.brakingStartTime(state) >= stopAfter) {
+  r.speed = direction * (std::abs(v0) - p.lost);
+  r.acceleration = -direction * p.deceleration;
+  const double previous = memory_.positionReference(state);
+  if (memory_.mode(state) != ControllerMode::Braking) {  // Stopped: hold where it came to rest
+    r.position = previous;
+    return r;
+  }
+  r.position = previous + 0.5 * (memory_.speedReference(state) + r.speed) * settings_.period;
+  const double speed = z[3] * settings_.rollingRadius;  // measured (odometry)
+  // (A sample time is count·period: the profile's end may sit a rounding error after its sample.)
+  if (tau >= p.duration - 1e-9 && std::abs(speed) < settings_.stopSpeed) {
     memory_.setMode(state, ControllerMode::Stopped);
-    log_->add(t, RunEventKind::Stopped, memory_.brakingStartSpeed(state),
-              fmt::format("speed reference reached zero after braking from {:.3f} m/s", v0));
+    r.position = z[1] * settings_.rollingRadius;  // hold where it came to rest
+    log_->add(t, RunEventKind::Stopped, v0,
+              fmt::format("at rest ({:.3f} m/s measured) after braking from {:.3f} m/s; holding the position",
+                          speed, v0));
   }
   return r;
 }
@@ -69,7 +116,12 @@ void BalanceController::sample(SimTK::State& state) const {
   const double t = state.getTime();
   const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period));
   const std::array<double, 4> z = measure(state, k);
-  const SpeedReference ref = nextReference(state, t, z[0]);
+  if (memory_.mode(state) == ControllerMode::Shutdown) {  // the balance has ended: no torque
+    memory_.setTorques(state, 0, 0);
+    for (Side side : kBothSides) vehicle_.motors().setCommand(state, side, 0);
+    return;
+  }
+  const SpeedReference ref = nextReference(state, t, z);
   memory_.setReference(state, ref.speed, ref.position, ref.acceleration);
 
   const double Re = settings_.rollingRadius;

@@ -12,8 +12,25 @@
 // the motors limit and report saturation (vehicle/motor_limits.h). The command is held until the next
 // sample (zero-order hold in the motors' discrete state).
 //
-// Modes (ControllerMemory): Riding follows the set-point; Braking (entered by the SafetyDetector)
-// ramps the speed reference to zero at the safety deceleration; Stopped holds zero speed.
+// Modes (ControllerMemory): Riding follows the set-point; Braking (entered by a safety mode) ramps the
+// speed reference to zero at the safety deceleration; Stopped holds the vehicle where it came to rest;
+// Shutdown commands no torque. While riding, a safety mode may cap the speed (ControllerMemory::
+// speedCap, the torque headroom's speed reduction): the reference then comes down to the cap at the
+// safety deceleration and stays at or below it.
+//
+// A real stop. Decelerating, the balanced vehicle leans back and runs ahead of the reference position
+// (only tracking errors lean it: about 0.25 m at 1 m/s² for scenario D's gains). To stand upright
+// again it must move its wheels back under its centre of mass, so a ramp that ends at full deceleration
+// ends with a roll-back: scenario D stopped 1.75 m after the trigger and then rolled back 0.25 m at up
+// to 0.5 m/s. So the braking eases off: over its last `brakingRelease` seconds the deceleration falls
+// linearly to zero, and the lean and the lead shrink while the vehicle still rolls forward. Braking
+// ends (Stopped, logged) at the first sample after the profile where the measured (odometry) speed is
+// below `stopSpeed`; the position reference is then the measured position, and the controller holds
+// it there. (A quasi-static estimate: with a lead of k per m/s² the vehicle still moves back by about
+// 0.94·(a/T)·k^1.5, 4 cm for k = 0.25 m/(m/s²), a = 1 m/s², T = 1.5 s. Two other fixes were tried and
+// dropped: keeping the position reference within 2 cm of the vehicle (with the position term
+// saturated the loop is unstable: scenario A oscillated to a fall), and the planar model's steady
+// lean as feedforward (a step in the pitch reference at the start of braking: saturation and a fall).)
 
 #include <array>
 #include <memory>
@@ -35,12 +52,24 @@ struct SensorImperfections {
   unsigned seed = 1;
 };
 
+/// Where a braking profile is after tau seconds (brakingProfile in balance_controller.cpp).
+struct BrakingProfile {
+  double lost = 0;          ///< speed lost so far [m/s]
+  double deceleration = 0;  ///< now [m/s²]
+  double duration = 0;      ///< from the start to zero speed [s]
+};
+
+/// Braking from |v0| at deceleration a, easing to zero over the last `release` seconds.
+BrakingProfile brakingProfile(double v0, double a, double release, double tau);
+
 struct BalanceControllerSettings {
   std::array<double, 4> gains{};   ///< G: C = -G·(z - z_ref) [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]
   double period = 1e-3;            ///< [s]
   double rollingRadius = 0;        ///< R_e [m]
   double yawGain = 0;              ///< K_yaw [N·m·s/rad]
   double brakingDeceleration = 1;  ///< speed-reference ramp in the Braking mode [m/s²]
+  double stopSpeed = 0.05;         ///< |measured speed| below which a braked vehicle is at rest [m/s]
+  double brakingRelease = 1.5;     ///< the braking's deceleration eases to zero over its last ... [s]
   SensorImperfections sensors;
 };
 
@@ -61,7 +90,10 @@ class BalanceController : public SimTK::PeriodicEventHandler {
 
  private:
   std::array<double, 4> measure(const SimTK::State& state, std::uint64_t sampleIndex) const;
-  SpeedReference nextReference(SimTK::State& state, double t, double pitch) const;
+  SpeedReference nextReference(SimTK::State& state, double t, const std::array<double, 4>& z) const;
+  /// The set-point's reference limited to a safety mode's speed cap (torque headroom).
+  SpeedReference capped(SpeedReference r, const SpeedReference& previous, double cap) const;
+  SpeedReference brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const;
 
   const VehicleModel& vehicle_;
   ControllerMemory memory_;

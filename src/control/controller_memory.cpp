@@ -1,5 +1,7 @@
 #include "control/controller_memory.h"
 
+#include <limits>
+
 namespace ridersim {
 
 namespace {
@@ -14,7 +16,7 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
     : mode_(variable(forces, 0)), speed_(variable(forces, initialSpeed)), position_(variable(forces, 0)),
       acceleration_(variable(forces, 0)), yawRate_(variable(forces, 0)), brakeTime_(variable(forces, 0)),
       brakeSpeed_(variable(forces, 0)), brakePosition_(variable(forces, 0)), torque_(variable(forces, 0)),
-      diffTorque_(variable(forces, 0)) {}
+      diffTorque_(variable(forces, 0)), speedCap_(variable(forces, std::numeric_limits<double>::infinity())) {}
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
   return static_cast<ControllerMode>(static_cast<int>(mode_.getValue(s)));

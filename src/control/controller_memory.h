@@ -7,12 +7,18 @@
 
 namespace ridersim {
 
-enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2 };
+/// Riding follows the set-point. The safety states: Braking ramps the speed reference to zero,
+/// Stopped holds the vehicle where it came to rest, Shutdown commands no torque (the balance ends).
+/// timeseries.csv's `mode` column is the number.
+enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2, Shutdown = 3 };
 
 template <>
 struct EnumNames<ControllerMode> {
-  static constexpr std::array<std::pair<ControllerMode, std::string_view>, 3> table{
-      {{ControllerMode::Riding, "riding"}, {ControllerMode::Braking, "braking"}, {ControllerMode::Stopped, "stopped"}}};
+  static constexpr std::array<std::pair<ControllerMode, std::string_view>, 4> table{
+      {{ControllerMode::Riding, "riding"},
+       {ControllerMode::Braking, "braking"},
+       {ControllerMode::Stopped, "stopped"},
+       {ControllerMode::Shutdown, "shutdown"}}};
 };
 
 class ControllerMemory {
@@ -22,6 +28,8 @@ class ControllerMemory {
 
   ControllerMode mode(const SimTK::State& s) const;
   void setMode(SimTK::State& s, ControllerMode mode) const;
+  /// A safety mode has taken over from the rider's set-point (what the recorder and the summary ask).
+  bool safetyActive(const SimTK::State& s) const { return mode(s) != ControllerMode::Riding; }
 
   double speedReference(const SimTK::State& s) const { return speed_.getValue(s); }
   double positionReference(const SimTK::State& s) const { return position_.getValue(s); }
@@ -38,6 +46,10 @@ class ControllerMemory {
   /// Enters the Braking mode at the state's time from the current reference.
   void startBraking(SimTK::State& s) const;
 
+  /// The largest |speed reference| a safety mode allows while riding [m/s] (no cap: +infinity).
+  double speedCap(const SimTK::State& s) const { return speedCap_.getValue(s); }
+  void setSpeedCap(SimTK::State& s, double cap) const { speedCap_.setValue(s, cap); }
+
   /// The last command: total and differential wheel torque [N·m].
   double totalTorque(const SimTK::State& s) const { return torque_.getValue(s); }
   double differentialTorque(const SimTK::State& s) const { return diffTorque_.getValue(s); }
@@ -45,7 +57,7 @@ class ControllerMemory {
 
  private:
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
-      brakeSpeed_, brakePosition_, torque_, diffTorque_;
+      brakeSpeed_, brakePosition_, torque_, diffTorque_, speedCap_;
 };
 
 }  // namespace ridersim

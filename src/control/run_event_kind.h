@@ -8,9 +8,16 @@
 namespace ridersim {
 
 enum class RunEventKind {
-  SafetyTriggerPlatformForce,  ///< the platform force rose past the safety threshold (safety_detector.h)
-  SafetyTriggerPitch,          ///< |chassis pitch| passed the safety limit
-  Stopped,                     ///< the braking reference reached zero speed (balance_controller.h)
+  SafetyTriggerPlatformForce,          ///< the platform force rose past the absolute threshold (safety_detector.h)
+  SafetyTriggerPlatformForceRelative,  ///< the rise passed its share of the standing force
+  SafetyTriggerPlatformForceRate,      ///< dF/dt stayed above its threshold for the debounce time
+  SafetyTriggerPitch,                  ///< |chassis pitch| passed the safety limit
+  PitchLimitShutdown,                  ///< the chassis pitched back past the shutdown limit (pitch_limit_shutdown.h)
+  RiderFootOff,                        ///< a load cell has read no foot for a while: a warning (rider_detection.h)
+  RiderAbsent,                         ///< neither has: the rider is gone, the vehicle stops
+  TorqueHeadroomWarning,               ///< the motors near saturation (torque_headroom.h)
+  TorqueHeadroomSpeedReduction,        ///< ... for longer: the speed is capped
+  Stopped,                             ///< braked to rest: the controller holds the vehicle there (balance_controller.h)
   GripRelease,                 ///< a hand let go of its grip (interface/grip_coupling.h)
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
   FootSlip,                    ///< a foot's shear exceeds friction
@@ -20,14 +27,23 @@ enum class RunEventKind {
 };
 
 /// The events that put the vehicle in its safety state, in the order a summary reports the first.
-inline constexpr RunEventKind kSafetyTriggers[] = {RunEventKind::SafetyTriggerPlatformForce,
-                                                  RunEventKind::SafetyTriggerPitch};
+inline constexpr RunEventKind kSafetyTriggers[] = {
+    RunEventKind::SafetyTriggerPlatformForce, RunEventKind::SafetyTriggerPlatformForceRelative,
+    RunEventKind::SafetyTriggerPlatformForceRate, RunEventKind::SafetyTriggerPitch, RunEventKind::RiderAbsent,
+    RunEventKind::PitchLimitShutdown};
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 9> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 16> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
+      {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
+      {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
       {RunEventKind::SafetyTriggerPitch, "safety_trigger_pitch"},
+      {RunEventKind::PitchLimitShutdown, "pitch_limit_shutdown"},
+      {RunEventKind::RiderFootOff, "rider_foot_off"},
+      {RunEventKind::RiderAbsent, "rider_absent"},
+      {RunEventKind::TorqueHeadroomWarning, "torque_headroom_warning"},
+      {RunEventKind::TorqueHeadroomSpeedReduction, "torque_headroom_speed_reduction"},
       {RunEventKind::Stopped, "stopped"},
       {RunEventKind::GripRelease, "grip_release"},
       {RunEventKind::FootLiftOff, "foot_lift_off"},

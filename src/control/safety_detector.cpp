@@ -1,5 +1,6 @@
 #include "control/safety_detector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -15,41 +16,67 @@ double crossingTime(const SampledExcess& before, const SampledExcess& after) {
   return before.time + (after.time - before.time) * (-before.value) / (after.value - before.value);
 }
 
+RunEventKind triggerEventOf(PanicDetectorKind kind) {
+  switch (kind) {
+    case PanicDetectorKind::Relative: return RunEventKind::SafetyTriggerPlatformForceRelative;
+    case PanicDetectorKind::Rate: return RunEventKind::SafetyTriggerPlatformForceRate;
+    default: return RunEventKind::SafetyTriggerPlatformForce;
+  }
+}
+
 SafetyDetector::SafetyDetector(const SimTK::MultibodySystem& system, const ControllerMemory& memory,
                                PlatformForceFunction force, const VehicleSensors& sensors, SafetySettings settings,
-                               double period, std::shared_ptr<EventLog> log)
-    : SimTK::PeriodicEventHandler(period),
+                               double period, std::shared_ptr<EventLog> log, std::shared_ptr<PanicDetectors> record)
+    : SafetyMode(memory, period, std::move(log)),
       system_(system),
-      memory_(memory),
       force_(std::move(force)),
       sensors_(sensors),
-      settings_(settings),
-      log_(std::move(log)) {}
+      settings_(std::move(settings)),
+      detectors_(std::move(record)) {}
+
+namespace {
+
+std::string describe(PanicDetectorKind kind, const PanicDetectors& d) {
+  const PanicDetectorRecord& r = d.record(kind);
+  const PanicDetectorSettings& s = d.settings();
+  switch (kind) {
+    case PanicDetectorKind::Relative:
+      return fmt::format("platform force rose {:.3f} of the standing {:.1f} N: threshold {:.3f}", r.valueAtFire,
+                         s.staticForce, s.relativeRise);
+    case PanicDetectorKind::Rate:
+      return fmt::format("platform force rose at {:.0f} N/s or more for {:.0f} ms: threshold {:.0f} N/s",
+                         r.valueAtFire, s.rateDebounce * 1e3, s.rate);
+    default:
+      return fmt::format("platform force rose {:.1f} N above standing ({:.1f} N): threshold {:.0f} N", r.valueAtFire,
+                         s.staticForce, s.absoluteRise);
+  }
+}
+
+}  // namespace
 
 void SafetyDetector::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
-  if (memory_.mode(state) != ControllerMode::Riding) return;  // fires once
+  if (memory().safetyActive(state)) return;  // acts once; the record is of the rider before any action
   system_.realize(state, SimTK::Stage::Acceleration);
   const double t = state.getTime();
-  const double rise = force_(state) - settings_.staticPlatformForce;
-  const double pitch = sensors_.imu(state).pitch;
-  const SampledExcess force{t, rise - settings_.forceRiseThreshold};
-  const SampledExcess tilt{t, std::abs(pitch) - settings_.pitchLimit};
-  const SampledExcess forceBefore = lastForce_.value_or(force), tiltBefore = lastPitch_.value_or(tilt);
-  lastForce_ = force;
-  lastPitch_ = tilt;
-  if (force.value >= 0) {
-    log_->add(crossingTime(forceBefore, force), RunEventKind::SafetyTriggerPlatformForce, rise,
-              fmt::format("platform force rose {:.1f} N above standing ({:.1f} N): threshold {:.0f} N; braking "
-                          "from the sample at {:.3f} s",
-                          rise, settings_.staticPlatformForce, settings_.forceRiseThreshold, t));
-  } else if (tilt.value >= 0) {
-    log_->add(crossingTime(tiltBefore, tilt), RunEventKind::SafetyTriggerPitch, pitch / kDegree,
-              fmt::format("chassis pitch {:.2f}° passed the {:.1f}° limit; braking from the sample at {:.3f} s",
-                          pitch / kDegree, settings_.pitchLimit / kDegree, t));
-  } else {
+  const std::vector<PanicDetectorKind> fired = detectors_->sample(t, force_(state));
+  for (PanicDetectorKind kind : fired) {
+    if (std::find(settings_.acting.begin(), settings_.acting.end(), kind) == settings_.acting.end()) continue;
+    act(state, SafetyAction::BrakeToStop, *detectors_->record(kind).fireTime, triggerEventOf(kind),
+        detectors_->record(kind).valueAtFire,
+        fmt::format("{} ({} detector); braking from the sample at {:.3f} s", describe(kind, *detectors_),
+                    nameOf(kind), t));
     return;
   }
-  memory_.startBraking(state);
+  if (!settings_.pitchLimit) return;
+  const double pitch = sensors_.imu(state).pitch;
+  const SampledExcess tilt{t, std::abs(pitch) - *settings_.pitchLimit};
+  const SampledExcess tiltBefore = lastPitch_.value_or(tilt);
+  lastPitch_ = tilt;
+  if (tilt.value >= 0)
+    act(state, SafetyAction::BrakeToStop, crossingTime(tiltBefore, tilt), RunEventKind::SafetyTriggerPitch,
+        pitch / kDegree,
+        fmt::format("chassis pitch {:.2f}° passed the {:.1f}° limit; braking from the sample at {:.3f} s",
+                    pitch / kDegree, *settings_.pitchLimit / kDegree, t));
 }
 
 }  // namespace ridersim

@@ -1,28 +1,27 @@
 #pragma once
-// SafetyDetector: a Simbody PeriodicEventHandler that watches for an emergency at the balance
-// controller's samples and puts the controller into its safety state (ControllerMode::Braking), as in
-// the paper's section VI.D.
+// SafetyDetector: the panic detectors of the driver's platform force (panic_detectors.h: absolute
+// rise, rise relative to the standing force, dF/dt with a debounce) and the pitch trigger, at the
+// balance controller's samples; the ones the scenario selects brake the vehicle to a stop, as in the
+// paper's section VI.D.
 //
-// Two detectors, read at every controller sample (a real vehicle's detector runs on the controller's
-// samples too):
-// - platform force: fires when the rise F(t) - F_static of the downward force the driver exerts on the
-//   platform passes the threshold (default 150 N, Fig. 18); F needs Stage::Acceleration;
-// - pitch: fires when |pitch| from the IMU passes the limit.
-// The trip is acted on at the sample that sees it (braking starts there, before the controller's
-// command of that sample); the logged trigger time is the crossing itself, interpolated linearly
-// between the two samples that bracket it. It fires once.
+// Every panic detector is evaluated at every sample until the first safety action, acting or not: the
+// run's summary gives each one's peak statistic and the time it would have fired. After an action the
+// force reflects the braking, not the rider, so the record stops there.
+// The trip is acted on from the controller's next sample; the logged trigger time is the crossing
+// itself, interpolated linearly between the two samples that bracket it. It acts once.
 //
 // Why not a TriggeredEventHandler: a witness needs Stage::Acceleration at every step and makes Simbody
-// localise the crossing by extra steps, while the controller acts only at its samples anyway. Register
-// the detector before the controller so that a trip changes that sample's command.
+// localise the crossing by extra steps, while the controller acts only at its samples anyway.
 
 #include <functional>
 #include <memory>
 #include <optional>
 
-#include "control/controller_memory.h"
+#include <vector>
+
+#include "control/panic_detectors.h"
+#include "control/safety_mode.h"
 #include "core/simbody.h"
-#include "control/event_log.h"
 #include "vehicle/vehicle_sensors.h"
 
 namespace ridersim {
@@ -31,9 +30,9 @@ namespace ridersim {
 using PlatformForceFunction = std::function<double(const SimTK::State&)>;
 
 struct SafetySettings {
-  double forceRiseThreshold = 150;  ///< [N]
-  double staticPlatformForce = 0;   ///< F_static [N], measured standing still
-  double pitchLimit = 0.26;         ///< [rad]
+  PanicDetectorSettings panic;                  ///< thresholds and F_static
+  std::vector<PanicDetectorKind> acting{PanicDetectorKind::Absolute};  ///< those that brake; others only record
+  std::optional<double> pitchLimit = 0.26;      ///< |pitch| that brakes [rad]; empty: none
 };
 
 /// How far a watched signal is past its limit: positive once tripped [the signal's unit].
@@ -46,22 +45,26 @@ struct SampledExcess {
 /// sample's time if the earlier one was already past the limit.
 double crossingTime(const SampledExcess& before, const SampledExcess& after);
 
-class SafetyDetector : public SimTK::PeriodicEventHandler {
+/// The event each panic detector logs when it acts.
+RunEventKind triggerEventOf(PanicDetectorKind kind);
+
+class SafetyDetector : public SafetyMode {
  public:
+  /// `record` receives every detector's statistics (the summary reads it after the run).
   SafetyDetector(const SimTK::MultibodySystem& system, const ControllerMemory& memory, PlatformForceFunction force,
-                 const VehicleSensors& sensors, SafetySettings settings, double period, std::shared_ptr<EventLog> log);
+                 const VehicleSensors& sensors, SafetySettings settings, double period, std::shared_ptr<EventLog> log,
+                 std::shared_ptr<PanicDetectors> record);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
  private:
   const SimTK::MultibodySystem& system_;
-  ControllerMemory memory_;
   PlatformForceFunction force_;
   const VehicleSensors& sensors_;
   SafetySettings settings_;
-  std::shared_ptr<EventLog> log_;
-  // The previous sample of each signal, for the crossing time. A run only moves forward in time and
-  // every sample is handled once, so the handler may keep them.
-  mutable std::optional<SampledExcess> lastForce_, lastPitch_;
+  // The detectors keep their last samples, for the crossing time and the rate. A run only moves
+  // forward in time and every sample is handled once, so the handler may keep them.
+  std::shared_ptr<PanicDetectors> detectors_;
+  mutable std::optional<SampledExcess> lastPitch_;
 };
 
 }  // namespace ridersim

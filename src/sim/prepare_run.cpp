@@ -5,7 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "control/pitch_limit_shutdown.h"
+#include "control/rider_detection.h"
 #include "control/safety_detector.h"
+#include "control/torque_headroom.h"
 #include "sim/interface_monitor.h"
 #include "sim/snapshots.h"
 
@@ -87,9 +90,66 @@ BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainCh
   cs.rollingRadius = rollingRadius;
   cs.yawGain = sc.controller.yawGain;
   cs.brakingDeceleration = sc.safety.brakingDeceleration;
+  cs.stopSpeed = sc.safety.stopSpeed;
+  cs.brakingRelease = sc.safety.brakingRelease;
   cs.sensors = {sc.controller.sensors.pitchNoise, sc.controller.sensors.rateNoise,
                 sc.controller.sensors.pitchBias, sc.controller.sensors.seed};
   return cs;
+}
+
+/// The panic detectors' thresholds from the scenario, measured from `staticForce`.
+PanicDetectorSettings panicSettingsFor(const SafetySpec& s, double staticForce) {
+  PanicDetectorSettings p;
+  p.absoluteRise = s.forceRiseThreshold;
+  p.relativeRise = s.relativeRiseThreshold;
+  p.rate = s.forceRateThreshold;
+  p.rateWindow = s.forceRateWindow;
+  p.rateDebounce = s.forceRateDebounce;
+  p.staticForce = staticForce;
+  return p;
+}
+
+/// The safety modes (control/safety_mode.h), after the controller: each reads the sample's state and
+/// acts from the controller's next sample. The panic detectors record in every run; with the safety
+/// disabled none of them acts.
+void addSafetyModes(PreparedRun& run) {
+  const Scenario& sc = run.scenario;
+  Rig& rig = *run.model.rig;
+  SimTK::MultibodySystem& system = rig.system();
+  const double period = run.controllerSettings.period;
+  SafetySettings ss;
+  ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
+  ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<PanicDetectorKind>{};
+  ss.pitchLimit = sc.safety.enabled ? std::optional<double>(sc.safety.pitchLimit) : std::nullopt;
+  run.panic = std::make_shared<PanicDetectors>(ss.panic);
+  const AttachedDriver* driver = run.model.driver.get();
+  system.addEventHandler(new SafetyDetector(
+      system, *run.memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
+      rig.vehicle().sensors(), ss, period, run.log, run.panic));
+  if (sc.safety.enabled && sc.safety.pitchShutdown.enabled)
+    system.addEventHandler(new PitchLimitShutdown(*run.memory, rig.vehicle().sensors(),
+                                                  {sc.safety.pitchShutdown.backward, sc.safety.pitchShutdown.forward},
+                                                  period, run.log));
+  // The rigid lump has no feet of its own: nothing on the load cells to watch.
+  if (sc.safety.enabled && sc.safety.riderDetection.enabled && driver->footSupport().hasSoles()) {
+    const RiderDetectionSpec& r = sc.safety.riderDetection;
+    system.addEventHandler(new RiderDetection(
+        system, *run.memory,
+        [driver](const SimTK::State& s) {
+          const ContactForces c = driver->contactForces(s);
+          return std::array<double, 2>{c.cells[0].normal, c.cells[1].normal};
+        },
+        {r.footThreshold, r.warningTime, r.absentTime}, period, run.log));
+  }
+  if (sc.safety.enabled && sc.safety.torqueHeadroom.enabled) {
+    const TorqueHeadroomSpec& h = sc.safety.torqueHeadroom;
+    const VehicleModel& v = rig.vehicle();
+    system.addEventHandler(new TorqueHeadroom(
+        *run.memory, {2 * v.gearRatio() * v.spec().motor.peakTorque, h.warningShare, h.reductionShare, h.holdTime,
+                      h.speedReduction},
+        period, run.log));
+  }
+  system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
 }
 
 /// The handlers, in the order Simbody calls them at a sample: first those that write the state (the
@@ -111,13 +171,7 @@ void addHandlers(PreparedRun& run) {
     log->add(t, RunEventKind::GripRelease, load,
              fmt::format("the {} hand lets go of its grip under {:.0f} N", sideName(kBothSides[side]), load));
   });
-  if (sc.safety.enabled) {
-    SafetySettings ss{sc.safety.forceRiseThreshold, run.staticPlatformForce, sc.safety.pitchLimit};
-    const AttachedDriver* driver = run.model.driver.get();
-    system.addEventHandler(new SafetyDetector(
-        system, *run.memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
-        rig.vehicle().sensors(), ss, cs.period, log));
-  }
+  addSafetyModes(run);
   if (run.model.driver->footSupport().hasSoles())
     system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period, log));
   system.addEventHandler(new FaultMonitor(rig, cs.period, sc.simulation.fallPitch, run.fault));

@@ -109,21 +109,10 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
   if (saturated) ++saturatedSamples_;
   peaks_.saturatedFraction = static_cast<double>(saturatedSamples_) / samples_;
   peaks_.maxAbsPitch = std::max(peaks_.maxAbsPitch, std::abs(imu.pitch));
-  if (memory_.mode(s) != ControllerMode::Riding)
+  if (memory_.safetyActive(s))
     peaks_.maxAbsPitchWhileBraking = std::max(peaks_.maxAbsPitchWhileBraking, std::abs(imu.pitch));
   peaks_.maxPlatformForceRise = std::max(peaks_.maxPlatformForceRise, rise);
-  if (memory_.mode(s) != ControllerMode::Riding) {
-    if (!peaks_.braking) {
-      peaks_.braking = true;
-      peaks_.brakingStartTime = s.getTime();
-      peaks_.brakingStart = SimTK::Vec3(p[0], 0, p[2]);
-    }
-    if (!peaks_.stopped && std::abs(speed) < kStoppedSpeed) {
-      peaks_.stopped = true;
-      peaks_.stopTime = s.getTime();
-      peaks_.stoppingDistance = (SimTK::Vec3(p[0], 0, p[2]) - peaks_.brakingStart).norm();
-    }
-  }
+  if (memory_.safetyActive(s)) peaks_.braking = true;
   last_ = {s.getTime(), p[0], p[2], speed, imu.yawRate};
   return row;
 }

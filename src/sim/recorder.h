@@ -38,17 +38,8 @@ struct RunPeaks {
   std::map<std::string, double> maxJointForce;   ///< |F| per "<joint>_<side>" [N]
   std::map<std::string, double> maxJointMoment;  ///< |M| per "<joint>_<side>" [N·m]
   std::map<std::string, double> maxActuatorTorque;  ///< |torque| per actuated joint [N·m]
-  // Braking, from the first sample in the safety state:
-  bool braking = false;
-  double brakingStartTime = 0;       ///< [s]
-  SimTK::Vec3 brakingStart{0};       ///< axle midpoint [m, Ground]
-  bool stopped = false;              ///< speed fell below the stop speed after braking began
-  double stopTime = 0;               ///< [s]
-  double stoppingDistance = 0;       ///< [m] on the ground from brakingStart
+  bool braking = false;              ///< a safety mode was active at a recorded sample (the stop: sim/stop_monitor.h)
 };
-
-/// Below this forward speed [m/s] a braking vehicle counts as stopped.
-inline constexpr double kStoppedSpeed = 0.05;
 
 /// The last recorded values of the vehicle's motion (for the summary).
 struct RecordedMotion {

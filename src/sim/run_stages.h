@@ -23,7 +23,9 @@
 #include "control/event_log.h"
 #include "model/integrator_settings.h"
 #include "model/planar_lumping.h"
+#include "control/panic_detectors.h"
 #include "sim/fault_monitor.h"
+#include "sim/stop_monitor.h"
 #include "sim/model_builder.h"
 #include "sim/recorder.h"
 #include "sim/run_status.h"
@@ -56,6 +58,8 @@ struct PreparedRun {
   BalanceController* controller = nullptr; ///< owned by the system
   Recorder* recorder = nullptr;            ///< owned by the system
   RunFault fault;                          ///< written by the fault monitor
+  std::shared_ptr<PanicDetectors> panic;   ///< every panic detector's record (the safety detector's)
+  StopRecord stop;                         ///< written by the stop monitor
   double prepareWallTime = 0;              ///< [s] loading the files and building the model
   bool simulated = false;                  ///< simulateRun() has consumed the starting state
 

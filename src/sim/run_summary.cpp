@@ -24,6 +24,43 @@ std::string scenarioFileForSummary(const std::string& file) {
   return std::filesystem::absolute(file, ec).lexically_normal().string();
 }
 
+/// Each panic detector's threshold, peak statistic and the time it would have fired (empty: never),
+/// whether it acted or not (control/panic_detectors.h): the trade-off over thresholds without rerunning.
+nlohmann::json panicDetectorsJson(const PanicDetectors& d) {
+  nlohmann::json out = nlohmann::json::object();
+  const char* units[] = {"N", "share_of_standing", "N_per_s"};
+  for (PanicDetectorKind k : kPanicDetectors) {
+    const PanicDetectorRecord& r = d.record(k);
+    const std::string unit = units[static_cast<int>(k)];
+    nlohmann::json e = {{"threshold_" + unit, d.threshold(k)},
+                        {"peak_" + unit, r.peak > -1e299 ? nlohmann::json(r.peak) : nlohmann::json(nullptr)},
+                        {"would_fire", r.fireTime.has_value()}};
+    if (r.fireTime) e["would_fire_time_s"] = *r.fireTime;
+    out[std::string(nameOf(k))] = e;
+  }
+  return out;
+}
+
+/// The braking and the stop, from the stop monitor (one source: the stop time is the `stopped` event's).
+nlohmann::json stopJson(const StopRecord& r, const SafetySpec& spec) {
+  nlohmann::json j = {{"braking_start_time_s", r.brakingStartTime},
+                      {"braking_deceleration_m_per_s2", spec.brakingDeceleration},
+                      {"stopped", r.stopped},
+                      {"distance_to_final_rest_m", r.restDistance}};
+  if (!r.stopped) return j;
+  j["stop_time_s"] = r.stopTime;
+  j["stopping_distance_m"] = r.stoppingDistance;
+  j["roll_back_m"] = r.rollBack;
+  j["max_distance_from_stop_m"] = r.maxExcursion;
+  j["hold_check_s"] = spec.holdCheckTime;
+  j["hold_tolerance_m"] = spec.holdTolerance;
+  j["observed_after_stop_s"] = r.observedAfterStop;
+  j["max_distance_from_stop_in_check_m"] = r.maxExcursionInWindow;
+  // Held: observed for the whole check and never further than the tolerance from the stop point.
+  j["held"] = r.observedAfterStop >= spec.holdCheckTime - 1e-9 && r.maxExcursionInWindow <= spec.holdTolerance;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, double wall,
@@ -62,11 +99,15 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
                 {"source", gains.source},
                 {"poles", complexList(sc.controller.poles)},
                 {"closed_loop_eigenvalues_of_design", complexList(gains.design.closedLoopEigenvalues)}};
+  nlohmann::json acting = nlohmann::json::array();
+  for (PanicDetectorKind k : sc.safety.detectors) acting.push_back(std::string(nameOf(k)));
   nlohmann::json safety = {{"enabled", sc.safety.enabled},
+                           {"detectors", acting},
                            {"force_rise_threshold_N", sc.safety.forceRiseThreshold},
                            {"pitch_limit_deg", sc.safety.pitchLimit * kDeg},
                            {"static_platform_force_N", staticForce},
                            {"peak_platform_force_rise_N", p.maxPlatformForceRise},
+                           {"panic_detectors", panicDetectorsJson(*run.panic)},
                            {"triggered", false}};
   for (RunEventKind kind : kSafetyTriggers)
     if (const RunEvent* e = log.first(kind); e && !safety["triggered"].get<bool>()) {
@@ -75,17 +116,17 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
       safety["trigger_time_s"] = e->time;
       safety["trigger_value"] = e->value;
     }
+  if (const RunEvent* e = log.first(RunEventKind::PitchLimitShutdown)) {
+    safety["shutdown"] = true;
+    safety["shutdown_time_s"] = e->time;
+    safety["shutdown_pitch_deg"] = e->value;
+  }
   if (p.braking) {
-    safety["braking_deceleration_m_per_s2"] = sc.safety.brakingDeceleration;
     safety["max_abs_pitch_while_braking_deg"] = p.maxAbsPitchWhileBraking * kDeg;
     safety["max_braking_pitch_deg"] = sc.safety.maxBrakingPitch * kDeg;
     safety["braking_pitch_within_limit"] = p.maxAbsPitchWhileBraking < sc.safety.maxBrakingPitch;
-    safety["stopped"] = p.stopped;
-    if (p.stopped) {
-      safety["stop_time_s"] = p.stopTime;
-      safety["stopping_distance_m"] = p.stoppingDistance;
-    }
   }
+  if (run.stop.braking) safety.update(stopJson(run.stop, sc.safety));
   j["safety"] = safety;
   nlohmann::json joints = nlohmann::json::object();
   for (const auto& [key, force] : p.maxJointForce)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "control/controller_design.h"
+#include "control/panic_detectors.h"
 #include "control/pole_placement.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
@@ -80,12 +81,51 @@ struct ControllerSpec {
   SensorNoiseSpec sensors;
 };
 
-struct SafetySpec {
+/// The backward and forward pitch beyond which the motors shut down (control/pitch_limit_shutdown.h).
+struct PitchShutdownSpec {
   bool enabled = true;
-  double forceRiseThreshold = 150;  ///< rise of the platform force above standing [N]
+  double backward = 20 * units::kDegree;  ///< [rad]
+  double forward = 30 * units::kDegree;   ///< [rad]
+};
+
+/// Is anyone on the platform (control/rider_detection.h)?
+struct RiderDetectionSpec {
+  bool enabled = true;
+  double footThreshold = 50;  ///< [N] a load cell below it reads no foot
+  double warningTime = 0.2;   ///< one foot off: a warning after [s]
+  double absentTime = 0.3;    ///< both off: stop after [s]
+};
+
+/// The motors near saturation: a warning, then a speed cap (control/torque_headroom.h). Off by
+/// default, so that the shipped scenarios ride as before.
+struct TorqueHeadroomSpec {
+  bool enabled = false;
+  double warningShare = 0.8;    ///< |command| / (2·N·peak) for the warning [1]
+  double reductionShare = 0.9;  ///< ... for the speed reduction [1]
+  double holdTime = 0.1;        ///< how long the share must be exceeded [s]
+  double speedReduction = 0.5;  ///< the cap, below the speed reference at the trip [m/s]
+};
+
+struct SafetySpec {
+  bool enabled = true;  ///< false: no safety mode acts (the panic detectors still record)
+  /// The panic detectors that brake (control/panic_detectors.h); any one of them trips. Every detector
+  /// records its statistics whether it acts or not.
+  std::vector<PanicDetectorKind> detectors{PanicDetectorKind::Absolute};
+  double forceRiseThreshold = 150;  ///< absolute: rise of the platform force above standing [N]
+  double relativeRiseThreshold = 0.20;  ///< relative: the rise as a share of the standing force [1]
+  double forceRateThreshold = 1500;     ///< rate: dF/dt [N/s]
+  double forceRateWindow = 0.02;        ///< rate: the finite difference's span [s]
+  double forceRateDebounce = 0.03;      ///< rate: how long dF/dt must stay above its threshold [s]
   double pitchLimit = 15 * units::kDegree;       ///< |pitch| that also triggers the safety state [rad]
   double brakingDeceleration = 1.0;              ///< set-point deceleration in the safety state [m/s²]
   double maxBrakingPitch = 20 * units::kDegree;  ///< |pitch| the braking must stay below (reported) [rad]
+  double stopSpeed = 0.05;          ///< |speed| below which a braked vehicle is at rest [m/s]
+  double brakingRelease = 1.5;      ///< the braking's deceleration eases to zero over its last ... [s]
+  double holdCheckTime = 2.0;       ///< after a stop, how long the vehicle must stay put (reported) [s]
+  double holdTolerance = 0.05;      ///< ... within this distance of where it stopped [m]
+  PitchShutdownSpec pitchShutdown;
+  TorqueHeadroomSpec torqueHeadroom;
+  RiderDetectionSpec riderDetection;
 };
 
 struct SimulationSpec {

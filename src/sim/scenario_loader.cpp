@@ -1,5 +1,6 @@
 #include "sim/scenario_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -231,15 +232,86 @@ ControllerSpec readController(const Node& n) {
   return c;
 }
 
+std::string commaList(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+PitchShutdownSpec readPitchShutdown(const Node& n) {
+  n.onlyKeys({"enabled", "backward_deg", "forward_deg"});
+  PitchShutdownSpec s;
+  s.enabled = n.booleanOr("enabled", s.enabled);
+  s.backward = n.numberOr("backward_deg", s.backward, Range::closed(1, 60), units::kDegree);
+  s.forward = n.numberOr("forward_deg", s.forward, Range::closed(1, 60), units::kDegree);
+  return s;
+}
+
+RiderDetectionSpec readRiderDetection(const Node& n) {
+  n.onlyKeys({"enabled", "foot_threshold_N", "warning_time_s", "absent_time_s"});
+  RiderDetectionSpec s;
+  s.enabled = n.booleanOr("enabled", s.enabled);
+  s.footThreshold = n.numberOr("foot_threshold_N", s.footThreshold, Range::closed(1, 500));
+  s.warningTime = n.numberOr("warning_time_s", s.warningTime, Range::closed(0, 5));
+  s.absentTime = n.numberOr("absent_time_s", s.absentTime, Range::closed(0, 5));
+  return s;
+}
+
+TorqueHeadroomSpec readTorqueHeadroom(const Node& n) {
+  n.onlyKeys({"enabled", "warning_percent_peak", "reduction_percent_peak", "hold_s", "speed_reduction_m_per_s"});
+  TorqueHeadroomSpec s;
+  s.enabled = n.booleanOr("enabled", s.enabled);
+  s.warningShare = n.numberOr("warning_percent_peak", s.warningShare, Range::closed(10, 100), 0.01);
+  s.reductionShare = n.numberOr("reduction_percent_peak", s.reductionShare, Range::closed(10, 100), 0.01);
+  s.holdTime = n.numberOr("hold_s", s.holdTime, Range::closed(0.001, 5));
+  s.speedReduction = n.numberOr("speed_reduction_m_per_s", s.speedReduction, Range::closed(0.01, 5));
+  return s;
+}
+
 SafetySpec readSafety(const Node& n) {
-  n.onlyKeys({"enabled", "force_rise_threshold_N", "pitch_limit_deg", "braking_deceleration_m_per_s2",
-              "max_braking_pitch_deg"});
+  n.onlyKeys({"enabled", "detectors", "force_rise_threshold_N", "force_rise_threshold_percent_standing",
+              "force_rate_threshold_N_per_s", "force_rate_window_s", "force_rate_debounce_s", "pitch_limit_deg",
+              "braking_deceleration_m_per_s2", "max_braking_pitch_deg", "stop_speed_m_per_s",
+              "braking_release_s", "hold_check_s", "hold_tolerance_m", "pitch_shutdown",
+              "torque_headroom", "rider_detection"});
   SafetySpec s;
   s.enabled = n.booleanOr("enabled", s.enabled);
-  s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", s.forceRiseThreshold, Range::positive());
+  if (n.has("detectors")) {
+    const Node list = n.child("detectors");
+    if (!list.isSequence()) {
+      list.error("expected a list of detectors, e.g. [absolute, rate]");
+    } else {
+      s.detectors.clear();
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const Node e = list.element(i);
+        const std::optional<PanicDetectorKind> kind = e.isScalar() ? parseName<PanicDetectorKind>(e.asText())
+                                                                   : std::nullopt;
+        if (!kind)
+          e.error("expected one of " + commaList(namesOf<PanicDetectorKind>()));
+        else if (std::find(s.detectors.begin(), s.detectors.end(), *kind) != s.detectors.end())
+          e.error(fmt::format("detector '{}' is listed twice", e.asText()));
+        else
+          s.detectors.push_back(*kind);
+      }
+    }
+  }
+  // The crouch of scenario D raises the platform force by 0.26-0.50 of body weight, 30-250 N (README).
+  s.forceRiseThreshold = n.numberOr("force_rise_threshold_N", s.forceRiseThreshold, Range::closed(1, 2000));
+  s.relativeRiseThreshold =
+      n.numberOr("force_rise_threshold_percent_standing", s.relativeRiseThreshold, Range::closed(1, 200), 0.01);
+  s.forceRateThreshold = n.numberOr("force_rate_threshold_N_per_s", s.forceRateThreshold, Range::closed(10, 1e5));
+  s.forceRateWindow = n.numberOr("force_rate_window_s", s.forceRateWindow, Range::closed(0.001, 0.5));
+  s.forceRateDebounce = n.numberOr("force_rate_debounce_s", s.forceRateDebounce, Range::closed(0, 0.5));
   s.pitchLimit = n.numberOr("pitch_limit_deg", s.pitchLimit, Range::closed(0.5, 60), units::kDegree);
   s.brakingDeceleration = n.numberOr("braking_deceleration_m_per_s2", s.brakingDeceleration, Range::closed(0.01, 10));
   s.maxBrakingPitch = n.numberOr("max_braking_pitch_deg", s.maxBrakingPitch, Range::closed(0.5, 60), units::kDegree);
+  s.stopSpeed = n.numberOr("stop_speed_m_per_s", s.stopSpeed, Range::closed(0.001, 0.5));
+  s.brakingRelease = n.numberOr("braking_release_s", s.brakingRelease, Range::closed(0, 10));
+  s.holdCheckTime = n.numberOr("hold_check_s", s.holdCheckTime, Range::closed(0.1, 60));
+  s.holdTolerance = n.numberOr("hold_tolerance_m", s.holdTolerance, Range::closed(0.001, 1));
+  s.pitchShutdown = readPitchShutdown(n.section("pitch_shutdown"));
+  s.torqueHeadroom = readTorqueHeadroom(n.section("torque_headroom"));
+  s.riderDetection = readRiderDetection(n.section("rider_detection"));
   return s;
 }
 

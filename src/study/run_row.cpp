@@ -61,6 +61,9 @@ const std::vector<Metric>& metrics() {
         number("max_abs_pitch_while_braking_deg", "safety/max_abs_pitch_while_braking_deg"),
         number("stop_time_s", "safety/stop_time_s"),
         number("stopping_distance_m", "safety/stopping_distance_m"),
+        number("distance_to_final_rest_m", "safety/distance_to_final_rest_m"),
+        number("roll_back_m", "safety/roll_back_m"),
+        number("max_distance_from_stop_in_check_m", "safety/max_distance_from_stop_in_check_m"),
         number("max_abs_motor_torque_Nm", "peaks/max_abs_motor_torque_Nm"),
         number("motor_saturated_fraction", "peaks/motor_saturated_fraction"),
         number("min_tire_load_N", "peaks/min_tire_load_N"),
@@ -72,6 +75,14 @@ const std::vector<Metric>& metrics() {
            return load && mass && *mass > 0 ? formatNumber(*load / (*mass * kGravity)) : std::string();
          }},
     };
+    // Every panic detector's peak statistic and would-fire time, acting or not (summary.json's
+    // safety.panic_detectors): the trade-off curve over thresholds comes from these columns.
+    for (const auto& [detector, unit] : {std::pair<std::string, std::string>{"absolute", "N"},
+                                         {"relative", "share_of_standing"}, {"rate", "N_per_s"}}) {
+      const std::string at = "safety/panic_detectors/" + detector + "/";
+      v.push_back(number(detector + "_peak_" + unit, at + "peak_" + unit));
+      v.push_back(number(detector + "_would_fire_time_s", at + "would_fire_time_s"));
+    }
     for (const std::string& joint : mainJoints()) {
       v.push_back({"max_" + joint + "_force_N", [joint](const Json& s) { return text(jointPeak(s, joint, "max_force_N")); }});
       v.push_back({"max_" + joint + "_moment_Nm", [joint](const Json& s) { return text(jointPeak(s, joint, "max_moment_Nm")); }});

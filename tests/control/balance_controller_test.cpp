@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -140,55 +141,133 @@ TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
 
 INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.15, -0.15));
 
-// Braking: the speed reference ramps from where it was (v0) to zero at the braking deceleration a,
-// towards zero from either side, then holds zero in the Stopped mode; the position reference ends
-// v0·|v0|/(2a) further on. A deceleration other than the default 1 m/s² (set with --set) shows that
-// the scenario's value is the one used.
+// Braking: the speed reference comes down from where it was (v0) to zero at the braking deceleration a,
+// towards zero from either side, easing off over the last T = 0.2 s (the release): the deceleration
+// falls linearly from a to 0, so that phase loses a·T/2 of speed and covers a·T²/6. Before it, full
+// deceleration for t1 = (|v0| - a·T/2)/a. The position reference integrates the speed reference.
+// The vehicle stands still, so at the first sample at or past t1 + T braking ends: Stopped, logged
+// once, and the position reference is the measured position (0), where the controller holds. A
+// deceleration other than the default 1 m/s² (set with --set) shows that the scenario's value is used.
 class BrakingFrom : public ::testing::TestWithParam<double> {};
 
-TEST_P(BrakingFrom, SpeedReferenceRampsToZeroAtTheDecelerationAndStops) {
-  const double a = 2.5;  // [m/s²]
-  const auto run = prepareShipped("A-setpoint-still-driver", {{"safety.braking_deceleration_m_per_s2", "2.5"}});
+TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndStops) {
+  const double a = 2.5, T = 0.2;  // [m/s²], [s]
+  const auto run = prepareShipped("A-setpoint-still-driver", {{"safety.braking_deceleration_m_per_s2", "2.5"},
+                                                              {"safety.braking_release_s", "0.2"}});
   ASSERT_DOUBLE_EQ(run->controllerSettings.brakingDeceleration, a);
+  ASSERT_DOUBLE_EQ(run->controllerSettings.brakingRelease, T);
   const ControllerMemory& memory = *run->memory;
 
-  const double v0 = GetParam(), x0 = 3.0, t0 = 2.0;
+  const double v0 = GetParam(), sign = v0 > 0 ? 1.0 : -1.0, x0 = 3.0, t0 = 2.0;
   SimTK::State s = run->model.rig->restingState(0);
   s.setTime(t0);
   memory.setReference(s, v0, x0, 0);
   memory.startBraking(s);
   ASSERT_EQ(memory.mode(s), ControllerMode::Braking);
 
-  const double stopAfter = std::abs(v0) / a, sign = v0 > 0 ? 1.0 : -1.0;
-  // Samples 7 ms apart: none falls on the stop time itself, where rounding could pick either mode.
-  const double h = 7e-3;
+  const double t1 = (std::abs(v0) - a * T / 2) / a, stopAfter = t1 + T;
+  const auto expectedSpeed = [&](double tau) {
+    if (tau <= t1) return std::abs(v0) - a * tau;
+    const double sigma = std::min(tau - t1, T);
+    return a * T / 2 - a * (sigma - sigma * sigma / (2 * T));
+  };
+  const double h = run->controllerSettings.period;
+  const int stopSample = static_cast<int>(std::ceil(stopAfter / h - 1e-9));
+  double x = x0;  // the trapezoids of the expected speeds
   int stoppedSamples = 0;
   for (int j = 1; j * h < stopAfter + 0.1; ++j) {
-    const double t = t0 + j * h;
+    const double t = t0 + j * h, tau = j * h;
     s.setTime(t);
     run->controller->sample(s);
-    const double tau = std::min(t - t0, stopAfter);
     const double v = memory.speedReference(s);
-    EXPECT_NEAR(v, sign * (std::abs(v0) - a * tau), 1e-12) << "t = " << t;
-    EXPECT_NEAR(memory.positionReference(s), x0 + v0 * tau - sign * 0.5 * a * tau * tau, 1e-12) << "t = " << t;
+    EXPECT_NEAR(v, sign * expectedSpeed(tau), 1e-9) << "t = " << t;
     EXPECT_GE(v * sign, -1e-12) << "the reference reversed at t = " << t;
-    const bool past = t - t0 >= stopAfter;
+    const bool past = j >= stopSample;
     EXPECT_EQ(memory.mode(s), past ? ControllerMode::Stopped : ControllerMode::Braking) << "t = " << t;
+    x += sign * 0.5 * (expectedSpeed(tau - h) + expectedSpeed(tau)) * h;
+    if (j == stopSample - 1) {  // the whole profile, to the trapezoids' error
+      const double covered = std::abs(v0) * t1 - a * t1 * t1 / 2 + a * T * T / 6;
+      EXPECT_NEAR(memory.positionReference(s), x0 + sign * covered, 1e-5);
+    }
+    if (!past) EXPECT_NEAR(memory.positionReference(s), x, 1e-9) << "t = " << t;
+    else EXPECT_NEAR(memory.positionReference(s), 0.0, 1e-12) << "t = " << t;  // held where it stands
     if (past) ++stoppedSamples;
   }
   ASSERT_GT(stoppedSamples, 3);  // it stayed stopped for several samples
   EXPECT_NEAR(memory.speedReference(s), 0, 1e-12);
-  EXPECT_NEAR(memory.positionReference(s), x0 + sign * v0 * v0 / (2 * a), 1e-12);
 
-  // The stop is logged once, at the first sample at or past t0 + |v0|/a, with the speed braked from.
+  // The stop is logged once, at the first sample at or past the profile's end, with the speed braked from.
   int stops = 0;
   for (const RunEvent& e : run->log->events()) {
     if (e.name != "stopped") continue;
     ++stops;
-    EXPECT_NEAR(e.time, t0 + std::ceil(stopAfter / h) * h, 1e-12);
+    EXPECT_NEAR(e.time, t0 + stopSample * h, 1e-9);
     EXPECT_DOUBLE_EQ(e.value, v0);
   }
   EXPECT_EQ(stops, 1);
+}
+
+// A braked vehicle that still rolls when the speed reference has reached zero is not at rest: braking
+// goes on until its measured speed (the encoders' wheel speed plus the pitch rate, times R_e) is below
+// the stop speed, and only then does the controller log the stop and hold.
+TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) {
+  const auto run = prepareShipped("A-setpoint-still-driver", {{"safety.stop_speed_m_per_s", "0.05"}});
+  const ControllerMemory& memory = *run->memory;
+  const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period;
+  SimTK::State s = run->model.rig->restingState(0);
+  s.setTime(1.0);
+  memory.setReference(s, 0.2, 0, 0);
+  memory.startBraking(s);  // 0.2 m/s at 1 m/s², all of it easing off (0.4 s < the 1.5 s release): 0.4 s
+  const auto sampleAt = [&](double t, double speed) {
+    s.setTime(t);
+    setPose(*run->model.rig, s, VehiclePose{0, 0, 0, speed / Re, 0});
+    run->controller->sample(s);
+  };
+  int j = 1;
+  for (; j * h <= 0.5; ++j) sampleAt(1.0 + j * h, 0.06);  // past the profile's end, still at 0.06 m/s
+  EXPECT_EQ(memory.mode(s), ControllerMode::Braking);
+  EXPECT_NEAR(memory.speedReference(s), 0, 1e-12);
+  EXPECT_EQ(run->log->first(RunEventKind::Stopped), nullptr);
+  sampleAt(1.0 + j * h, 0.04);
+  EXPECT_EQ(memory.mode(s), ControllerMode::Stopped);
+  ASSERT_NE(run->log->first(RunEventKind::Stopped), nullptr);
+  EXPECT_NEAR(run->log->first(RunEventKind::Stopped)->time, 1.0 + j * h, 1e-12);
+}
+
+// A speed cap (the torque headroom's action) while riding A's external set-point: at 2 s the profile
+// asks for 1.0 m/s and rises at 1 m/s²; capped at 0.5 m/s, the reference comes down from 1.0 m/s at the
+// safety deceleration (1 m/s²), reaches the cap at 2.5 s and stays there, and the position reference
+// integrates the capped speed (trapezoids of the 1 ms samples: exact for these piecewise-linear speeds).
+TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDeceleration) {
+  const auto run = prepareShipped("A-setpoint-still-driver");
+  const ControllerMemory& memory = *run->memory;
+  const double h = run->controllerSettings.period, cap = 0.5, t0 = 2.0, x0 = 0.5;
+  SimTK::State s = run->model.rig->restingState(0);
+  s.setTime(t0);
+  memory.setReference(s, 1.0, x0, 1.0);
+  memory.setSpeedCap(s, cap);
+  for (int j = 1; j <= 1000; ++j) {
+    const double t = t0 + j * h;
+    s.setTime(t);
+    run->controller->sample(s);
+    const double tau = t - t0;
+    EXPECT_NEAR(memory.speedReference(s), std::max(cap, 1.0 - tau), 1e-9) << "t = " << t;
+    const double expectedX = tau <= 0.5 ? x0 + tau - 0.5 * tau * tau : x0 + 0.375 + cap * (tau - 0.5);
+    EXPECT_NEAR(memory.positionReference(s), expectedX, 1e-9) << "t = " << t;
+  }
+  EXPECT_EQ(memory.mode(s), ControllerMode::Riding);
+}
+
+// Shutdown: no torque at all, whatever the state (the pitch limit has ended the balance).
+TEST(BalanceController, ShutdownCommandsNoTorque) {
+  const auto run = prepareShipped("A-setpoint-still-driver");
+  SimTK::State s = run->model.rig->restingState(0);
+  s.setTime(0.5);
+  setPose(*run->model.rig, s, VehiclePose{-0.3, -1.0, 0.2, 3.0, 0.1});
+  run->memory->setMode(s, ControllerMode::Shutdown);
+  run->controller->sample(s);
+  for (Side side : kBothSides) EXPECT_EQ(run->model.rig->vehicle().motors().output(s, side).commanded, 0.0);
+  EXPECT_EQ(run->memory->totalTorque(s), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BalanceController, BrakingFrom, ::testing::Values(1.2, -0.6));

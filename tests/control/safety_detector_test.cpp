@@ -34,11 +34,20 @@ struct Bench {
   SimTK::State state = run->model.rig->restingState(0);
 
   // Held by pointer: Simbody's event handlers own a private implementation and are not copyable.
-  std::unique_ptr<SafetyDetector> detector(std::function<double(double)> rise) const {
+  std::shared_ptr<PanicDetectors> record;
+  std::unique_ptr<SafetyDetector> detector(std::function<double(double)> rise,
+                                           std::vector<PanicDetectorKind> acting = {PanicDetectorKind::Absolute},
+                                           std::optional<double> pitchLimit = kPitchLimit) {
+    SafetySettings ss;
+    ss.panic.absoluteRise = kThreshold;
+    ss.panic.staticForce = kStaticForce;
+    ss.acting = std::move(acting);
+    ss.pitchLimit = pitchLimit;
+    record = std::make_shared<PanicDetectors>(ss.panic);
     return std::make_unique<SafetyDetector>(
         run->model.rig->system(), *run->memory,
         [rise](const SimTK::State& s) { return kStaticForce + rise(s.getTime()); },
-        run->model.rig->vehicle().sensors(), SafetySettings{kThreshold, kStaticForce, kPitchLimit}, kPeriod, log);
+        run->model.rig->vehicle().sensors(), ss, kPeriod, log, record);
   }
 
   /// Calls `d` at the samples t_j = j·kPeriod, j = 0..last, after `pose(t)` (if given) set the chassis.
@@ -62,7 +71,7 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
   // ramp, so the linear interpolation between them is exact (to rounding): the logged time is t*,
   // not the 37 ms sample, 0.03 ms later.
   Bench b;
-  const double t0 = 0.0203, slope = 3000;
+  const double t0 = 0.0203, slope = 3000;  // also the rate detector's: only the absolute one acts
   const auto rise = [=](double t) { return t < t0 ? 100.0 : 100.0 + slope * (t - t0); };
   const auto d = b.detector(rise);
   b.step(*d, 100);  // to 0.1 s, the force still rising: a second trip would show
@@ -127,6 +136,45 @@ TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SafetyDetector, PitchBeyondTheLimit, ::testing::Values(1.0, -1.0));
+
+}  // namespace
+}  // namespace ridersim
+
+namespace ridersim {
+namespace {
+
+// Selectable: a rise at 4000 N/s from 0.3 ms on a 600 N standing force passes the relative detector's
+// 20 % (120 N) at 30.3 ms and the absolute 150 N at 37.8 ms. With only the relative detector acting it
+// brakes, with its own event, from the sample that saw it (31 ms); the record stops at that action, so
+// the absolute detector, which only records, never reaches its crossing. With no detector acting
+// (safety disabled) every one records its crossing and none brakes.
+TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
+  const auto rise = [](double t) { return 4000 * std::max(0.0, t - 0.0003); };  // 120 N at 30.3 ms, 150 N at 37.8 ms
+  {
+    Bench b;
+    const auto d = b.detector(rise, {PanicDetectorKind::Relative});
+    b.step(*d, 100);
+    ASSERT_EQ(b.log->events().size(), 1u);
+    EXPECT_EQ(b.log->events().front().name, "safety_trigger_platform_force_relative");
+    EXPECT_NEAR(b.log->events().front().time, 0.0003 + 120 / 4000.0, 1e-12);
+    EXPECT_EQ(b.mode(), ControllerMode::Braking);
+    EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.031, 1e-12);
+    // The record stops at the action: the absolute detector's crossing (37.8 ms) came after it.
+    EXPECT_FALSE(b.record->record(PanicDetectorKind::Absolute).fireTime);
+    EXPECT_NEAR(b.record->record(PanicDetectorKind::Relative).peak, rise(0.031) / kStaticForce, 1e-12);
+  }
+  {
+    Bench b;
+    const auto d = b.detector(rise, {}, std::nullopt);
+    b.step(*d, 100);
+    EXPECT_TRUE(b.log->events().empty());
+    EXPECT_EQ(b.mode(), ControllerMode::Riding);
+    EXPECT_NEAR(*b.record->record(PanicDetectorKind::Absolute).fireTime, 0.0003 + 150 / 4000.0, 1e-12);
+    EXPECT_NEAR(*b.record->record(PanicDetectorKind::Relative).fireTime, 0.0003 + 120 / 4000.0, 1e-12);
+    EXPECT_NEAR(b.record->record(PanicDetectorKind::Absolute).peak, rise(0.1), 1e-9);
+    ASSERT_TRUE(b.record->record(PanicDetectorKind::Rate).fireTime);  // 4000 N/s held from 20.3 + 30 ms
+  }
+}
 
 }  // namespace
 }  // namespace ridersim

@@ -29,8 +29,8 @@ struct Sample {
   ControllerMode mode;
 };
 
-// Riding, then braking from the sample at 10 ms at x = 2 m; the speed falls below kStoppedSpeed
-// (0.05 m/s) at 20 ms at (2.5, 0.2): stopping distance |(0.5, 0, 0.2)| m. The largest |pitch| is
+// Riding, then braking from the sample at 10 ms at x = 2 m; the controller's Stopped mode from 20 ms at
+// (2.5, 0.2): stopping distance |(0.5, 0, 0.2)| m; then 0.1 m further forward (x = 2.6) by 25 ms. The largest |pitch| is
 // 0.06 rad while riding, 0.045 rad while braking.
 const std::vector<Sample> kSamples{
     {0.000, 0.010, 0.000, 0.0, 1.00, ControllerMode::Riding},
@@ -96,11 +96,6 @@ TEST(Recorder, PeaksAreTheExtremesOfTheRecordedSamples) {
   EXPECT_NEAR(p.maxAbsPitch, 0.060, 1e-12);
   EXPECT_NEAR(p.maxAbsPitchWhileBraking, 0.045, 1e-12);
   EXPECT_TRUE(p.braking);
-  EXPECT_DOUBLE_EQ(p.brakingStartTime, 0.010);
-  EXPECT_NEAR((p.brakingStart - SimTK::Vec3(2.0, 0, 0)).norm(), 0, 1e-12);
-  EXPECT_TRUE(p.stopped);
-  EXPECT_DOUBLE_EQ(p.stopTime, 0.020);
-  EXPECT_NEAR(p.stoppingDistance, std::sqrt(0.5 * 0.5 + 0.2 * 0.2), 1e-12);
   EXPECT_NEAR(recorder->last().x, 2.6, 1e-12);
   EXPECT_NEAR(recorder->last().speed, 0.0, 1e-12);
 
@@ -165,11 +160,29 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
   EXPECT_EQ(p.minFootNormal, q.minFootNormal);
   EXPECT_EQ(p.maxHandLoad, q.maxHandLoad);
   EXPECT_EQ(p.braking, q.braking);
-  EXPECT_EQ(p.brakingStartTime, q.brakingStartTime);
-  EXPECT_EQ(p.stopped, q.stopped);
-  EXPECT_EQ(p.stopTime, q.stopTime);
-  EXPECT_EQ(p.stoppingDistance, q.stoppingDistance);
-  EXPECT_TRUE(p.stopped);  // the comparison covers the braking fields, not only their defaults
+  EXPECT_TRUE(p.braking);  // the comparison covers the braking field, not only its default
+}
+
+// The stop monitor on the same samples: braking from the first sample in Braking (10 ms, x = 2 m), the
+// stop at the first in Stopped (20 ms, (2.5, 0.2)), then 0.1 m further forward: the roll-back is the
+// signed distance along the heading at the stop (the chassis points along +x: +0.1 m), the distance
+// from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
+TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
+  Bench b;
+  StopRecord r;
+  const StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0, r);
+  for (const SimTK::State& s : b.states) monitor.observe(s);
+  EXPECT_TRUE(r.braking);
+  EXPECT_DOUBLE_EQ(r.brakingStartTime, 0.010);
+  EXPECT_NEAR((r.brakingStart - SimTK::Vec3(2.0, 0, 0)).norm(), 0, 1e-12);
+  ASSERT_TRUE(r.stopped);
+  EXPECT_DOUBLE_EQ(r.stopTime, 0.020);
+  EXPECT_NEAR(r.stoppingDistance, std::sqrt(0.5 * 0.5 + 0.2 * 0.2), 1e-12);
+  EXPECT_NEAR(r.maxExcursion, 0.1, 1e-12);
+  EXPECT_NEAR(r.maxExcursionInWindow, 0.1, 1e-12);
+  EXPECT_NEAR(r.observedAfterStop, 0.005, 1e-12);
+  EXPECT_NEAR(r.restDistance, std::sqrt(0.6 * 0.6 + 0.2 * 0.2), 1e-12);
+  EXPECT_NEAR(r.rollBack, 0.1, 1e-12);  // heading: the chassis x axis on the ground, normalised
 }
 
 }  // namespace

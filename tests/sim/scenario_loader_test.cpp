@@ -71,6 +71,19 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   EXPECT_DOUBLE_EQ(d.safety.forceRiseThreshold, 150);
   EXPECT_NEAR(d.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
   EXPECT_NEAR(d.safety.pitchLimit, 15 * kDeg, 1e-12);
+  // The safety modes' keys, in SI (percentages as shares, degrees as radians).
+  EXPECT_EQ(d.safety.detectors, std::vector<PanicDetectorKind>{PanicDetectorKind::Absolute});
+  EXPECT_DOUBLE_EQ(d.safety.relativeRiseThreshold, 0.20);
+  EXPECT_DOUBLE_EQ(d.safety.forceRateThreshold, 1500);
+  EXPECT_DOUBLE_EQ(d.safety.forceRateWindow, 0.02);
+  EXPECT_DOUBLE_EQ(d.safety.forceRateDebounce, 0.03);
+  EXPECT_DOUBLE_EQ(d.safety.brakingRelease, 1.5);
+  EXPECT_NEAR(d.safety.pitchShutdown.backward, 20 * kDeg, 1e-12);
+  EXPECT_NEAR(d.safety.pitchShutdown.forward, 30 * kDeg, 1e-12);
+  EXPECT_FALSE(d.safety.torqueHeadroom.enabled);
+  EXPECT_DOUBLE_EQ(d.safety.torqueHeadroom.reductionShare, 0.9);
+  const Scenario both = loadScenario(scenarioPath("D-panic-crouch-safety"), {{"safety.detectors", "[rate, relative]"}}).scenario;
+  EXPECT_EQ(both.safety.detectors, (std::vector<PanicDetectorKind>{PanicDetectorKind::Rate, PanicDetectorKind::Relative}));
   EXPECT_DOUBLE_EQ(d.simulation.duration, 18);
   EXPECT_NE(d.driver.motionFile.find("lean-cruise-panic-crouch.yaml"), std::string::npos);
   // Paper Table V: category D's set-point is assigned by the driver, with C's lean law.

@@ -1,0 +1,45 @@
+#pragma once
+// RiderDetection: is anyone standing on the platform? The platform's load cells (one per foot,
+// interface/load_cells.h) are read at the controller's samples. A foot below the threshold for the
+// warning time: `rider_foot_off` (a warning, once per time a foot leaves); both feet below it for the
+// absent time: `rider_absent`, and the vehicle brakes to a stop and holds (SafetyAction::BrakeToStop),
+// as commercial vehicles stop when the rider steps off instead of riding away riderless.
+//
+// The cells are given as a function, so that the handler reads what a vehicle's load cells read and a
+// test can script them.
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "control/safety_mode.h"
+
+namespace ridersim {
+
+/// Each foot's normal force on its load cell [N] (left, right), at a state realized to Acceleration.
+using FootLoadFunction = std::function<std::array<double, 2>(const SimTK::State&)>;
+
+struct RiderDetectionSettings {
+  double footThreshold = 50;   ///< [N] a foot below it is off
+  double warningTime = 0.2;    ///< one foot off this long: warning [s]
+  double absentTime = 0.3;     ///< both feet off this long: the rider is gone, stop [s]
+};
+
+class RiderDetection : public SafetyMode {
+ public:
+  RiderDetection(const SimTK::MultibodySystem& system, const ControllerMemory& memory, FootLoadFunction feet,
+                 RiderDetectionSettings settings, double period, std::shared_ptr<EventLog> log);
+  void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
+
+ private:
+  const SimTK::MultibodySystem& system_;
+  FootLoadFunction feet_;
+  RiderDetectionSettings settings_;
+  // Since when each foot, and both, have been off (empty: on); whether this lift was warned about.
+  mutable std::array<std::optional<double>, 2> offSince_;
+  mutable std::array<bool, 2> warned_{false, false};
+  mutable std::optional<double> bothOffSince_;
+};
+
+}  // namespace ridersim

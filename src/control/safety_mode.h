@@ -1,0 +1,79 @@
+#pragma once
+// SafetyMode: the base of every safety mode, a Simbody PeriodicEventHandler at the controller's
+// samples that watches a signal and, when it trips, takes one of the vehicle's safety actions through
+// the controller's memory and logs the event.
+//
+// A new mode is one subclass (its trigger in handleEvent, calling act() when it trips) plus its spec
+// (sim/scenario.h, SafetySpec) and the line in prepare_run.cpp that adds it (README, "Adding a safety
+// mode"). The controller carries the actions out (balance_controller.h); the recorder and the summary
+// ask ControllerMemory::safetyActive() and read the event log, so neither changes for a new mode.
+//
+// Register modes after the controller: a mode reads the sample's state as the controller left it, and
+// its action takes effect from the controller's next sample (1 ms later), as on a vehicle whose
+// detector runs beside the controller.
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "control/controller_memory.h"
+#include "control/event_log.h"
+#include "core/named_enum.h"
+#include "core/simbody.h"
+
+namespace ridersim {
+
+/// What a safety mode can make the vehicle do.
+enum class SafetyAction {
+  BrakeToStop,  ///< ramp the speed reference to zero at the safety deceleration, then hold (today's)
+  Shutdown,     ///< command no torque: the balance ends (the pitch limit)
+  SpeedCap,     ///< limit the riding speed reference to the event's value [m/s] (the torque headroom)
+};
+
+template <>
+struct EnumNames<SafetyAction> {
+  static constexpr std::array<std::pair<SafetyAction, std::string_view>, 3> table{{{SafetyAction::BrakeToStop, "brake_to_stop"},
+                                                                            {SafetyAction::Shutdown, "shutdown"},
+                                                                            {SafetyAction::SpeedCap, "speed_cap"}}};
+};
+
+class SafetyMode : public SimTK::PeriodicEventHandler {
+ protected:
+  SafetyMode(const ControllerMemory& memory, double period, std::shared_ptr<EventLog> log)
+      : SimTK::PeriodicEventHandler(period), memory_(memory), log_(std::move(log)) {}
+
+  /// Logs the trip (at `time`, the crossing) and takes `action` at the state's time (SpeedCap: the cap
+  /// is `value`, in m/s). An action never
+  /// weakens one already taken: braking does not restart, and a shutdown stays a shutdown.
+  void act(SimTK::State& state, SafetyAction action, double time, RunEventKind kind, double value,
+           std::string detail) const {
+    act(state, action, RunEvent{time, std::string(nameOf(kind)), value, std::move(detail)});
+  }
+  /// The same with the event spelt out (a mode whose kind is not in RunEventKind's table, e.g. a test's).
+  void act(SimTK::State& state, SafetyAction action, RunEvent event) const {
+    event.detail += "; action: " + std::string(nameOf(action));
+    const double value = event.value;
+    log_->add(std::move(event));
+    const ControllerMode mode = memory_.mode(state);
+    switch (action) {
+      case SafetyAction::BrakeToStop:
+        if (mode == ControllerMode::Riding) memory_.startBraking(state);
+        break;
+      case SafetyAction::Shutdown:
+        memory_.setMode(state, ControllerMode::Shutdown);
+        break;
+      case SafetyAction::SpeedCap:
+        memory_.setSpeedCap(state, std::min(memory_.speedCap(state), value));
+        break;
+    }
+  }
+
+  const ControllerMemory& memory() const { return memory_; }
+  EventLog& log() const { return *log_; }
+
+ private:
+  ControllerMemory memory_;
+  std::shared_ptr<EventLog> log_;
+};
+
+}  // namespace ridersim

@@ -1,0 +1,47 @@
+#include "sim/stop_monitor.h"
+
+#include <algorithm>
+
+namespace ridersim {
+
+namespace {
+SimTK::Vec3 onGround(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
+}  // namespace
+
+StopMonitor::StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow,
+                         StopRecord& record)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow), record_(record) {}
+
+void StopMonitor::observe(const SimTK::State& s) const {
+  rig_.system().realize(s, SimTK::Stage::Position);
+  const ControllerMode mode = memory_.mode(s);
+  if (mode != ControllerMode::Braking && mode != ControllerMode::Stopped) return;
+  const SimTK::MobilizedBody& chassis = rig_.vehicle().chassis();
+  const SimTK::Vec3 p = onGround(chassis.getBodyOriginLocation(s));
+  StopRecord& r = record_;
+  if (!r.braking) {
+    r.braking = true;
+    r.brakingStartTime = s.getTime();
+    r.brakingStart = p;
+  }
+  if (mode == ControllerMode::Stopped && !r.stopped) {
+    r.stopped = true;
+    r.stopTime = s.getTime();
+    r.stopPoint = p;
+    r.stoppingDistance = (p - r.brakingStart).norm();
+    const SimTK::Vec3 x = onGround(chassis.getBodyRotation(s).x());
+    if (x.norm() > 0) r.heading = x / x.norm();
+  }
+  r.last = p;
+  r.restDistance = (p - r.brakingStart).norm();
+  if (!r.stopped) return;
+  const double away = (p - r.stopPoint).norm();
+  r.maxExcursion = std::max(r.maxExcursion, away);
+  if (s.getTime() - r.stopTime <= holdWindow_ + 1e-9) r.maxExcursionInWindow = std::max(r.maxExcursionInWindow, away);
+  r.observedAfterStop = s.getTime() - r.stopTime;
+  r.rollBack = ~(p - r.stopPoint) * r.heading;
+}
+
+void StopMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }
+
+}  // namespace ridersim
