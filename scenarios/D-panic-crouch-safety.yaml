@@ -43,7 +43,7 @@ safety:
   braking_deceleration_m_per_s2: 1.0 # emergency braking ramp of the set-point, [0.01, 10] m/s²
   max_braking_pitch_deg: 20          # the chassis incline braking must stay below (Fig. 21; reported), [0.5, 60]°
   stop_speed_m_per_s: 0.05           # |measured speed| at which a braked vehicle is at rest, [0.001, 0.5] m/s
-  braking_release_s: 1.5             # the deceleration eases to zero over the braking's last ..., [0, 10] s
+  braking_release_s: 3.0             # the deceleration eases to zero over the braking's last ..., [0, 10] s
   hold_check_s: 2                    # after the stop it must stay put this long (reported), [0.1, 60] s ...
   hold_tolerance_m: 0.05             # ... within this distance of where it stopped, [0.001, 1] m
   pitch_shutdown: {enabled: true, backward_deg: 20, forward_deg: 30}  # motors off beyond these, [1, 60]°

@@ -27,7 +27,8 @@
 // ends (Stopped, logged) at the first sample after the profile where the measured (odometry) speed is
 // below `stopSpeed`; the position reference is then the measured position, and the controller holds
 // it there. (A quasi-static estimate: with a lead of k per m/s² the vehicle still moves back by about
-// 0.94·(a/T)·k^1.5, 4 cm for k = 0.25 m/(m/s²), a = 1 m/s², T = 1.5 s. Two other fixes were tried and
+// 0.94·(a/T)·k^1.5, 4 cm for k = 0.25 m/(m/s²), a = 1 m/s², T = 3 s; scenario D: 12 cm at
+// T = 1.5 s, 3 cm at 3 s. Two other fixes were tried and
 // dropped: keeping the position reference within 2 cm of the vehicle (with the position term
 // saturated the loop is unstable: scenario A oscillated to a fall), and the planar model's steady
 // lean as feedforward (a step in the pitch reference at the start of braking: saturation and a fall).)
@@ -69,7 +70,7 @@ struct BalanceControllerSettings {
   double yawGain = 0;              ///< K_yaw [N·m·s/rad]
   double brakingDeceleration = 1;  ///< speed-reference ramp in the Braking mode [m/s²]
   double stopSpeed = 0.05;         ///< |measured speed| below which a braked vehicle is at rest [m/s]
-  double brakingRelease = 1.5;     ///< the braking's deceleration eases to zero over its last ... [s]
+  double brakingRelease = 3.0;     ///< the braking's deceleration eases to zero over its last ... [s]
   SensorImperfections sensors;
 };
 

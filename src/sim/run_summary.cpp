@@ -46,11 +46,12 @@ nlohmann::json stopJson(const StopRecord& r, const SafetySpec& spec) {
   nlohmann::json j = {{"braking_start_time_s", r.brakingStartTime},
                       {"braking_deceleration_m_per_s2", spec.brakingDeceleration},
                       {"stopped", r.stopped},
-                      {"distance_to_final_rest_m", r.restDistance}};
+                      {"distance_to_final_rest_m", r.restDistance},
+                      {"furthest_progress_m", r.furthest},
+                      {"roll_back_m", r.rollBack}};
   if (!r.stopped) return j;
   j["stop_time_s"] = r.stopTime;
   j["stopping_distance_m"] = r.stoppingDistance;
-  j["roll_back_m"] = r.rollBack;
   j["max_distance_from_stop_m"] = r.maxExcursion;
   j["hold_check_s"] = spec.holdCheckTime;
   j["hold_tolerance_m"] = spec.holdTolerance;

@@ -120,7 +120,7 @@ struct SafetySpec {
   double brakingDeceleration = 1.0;              ///< set-point deceleration in the safety state [m/s²]
   double maxBrakingPitch = 20 * units::kDegree;  ///< |pitch| the braking must stay below (reported) [rad]
   double stopSpeed = 0.05;          ///< |speed| below which a braked vehicle is at rest [m/s]
-  double brakingRelease = 1.5;      ///< the braking's deceleration eases to zero over its last ... [s]
+  double brakingRelease = 3.0;      ///< the braking's deceleration eases to zero over its last ... [s]
   double holdCheckTime = 2.0;       ///< after a stop, how long the vehicle must stay put (reported) [s]
   double holdTolerance = 0.05;      ///< ... within this distance of where it stopped [m]
   PitchShutdownSpec pitchShutdown;

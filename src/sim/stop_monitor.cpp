@@ -23,7 +23,12 @@ void StopMonitor::observe(const SimTK::State& s) const {
     r.braking = true;
     r.brakingStartTime = s.getTime();
     r.brakingStart = p;
+    const SimTK::Vec3 x = onGround(chassis.getBodyRotation(s).x());
+    if (x.norm() > 0) r.brakingHeading = x / x.norm();
   }
+  const double progress = ~(p - r.brakingStart) * r.brakingHeading;
+  r.furthest = std::max(r.furthest, progress);
+  r.rollBack = r.furthest - progress;
   if (mode == ControllerMode::Stopped && !r.stopped) {
     r.stopped = true;
     r.stopTime = s.getTime();
@@ -39,7 +44,6 @@ void StopMonitor::observe(const SimTK::State& s) const {
   r.maxExcursion = std::max(r.maxExcursion, away);
   if (s.getTime() - r.stopTime <= holdWindow_ + 1e-9) r.maxExcursionInWindow = std::max(r.maxExcursionInWindow, away);
   r.observedAfterStop = s.getTime() - r.stopTime;
-  r.rollBack = ~(p - r.stopPoint) * r.heading;
 }
 
 void StopMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }

@@ -6,8 +6,9 @@
 // braked vehicle's measured speed falls below the stop speed; this monitor, registered after the
 // controller, sees that mode at the same sample, so summary.json's stop time is the event's time.
 // After the stop it keeps the largest distance from the stop point (in the first `holdWindow` seconds
-// and over the rest of the run) and the last position: the roll-back is the signed distance from the
-// stop point to the final rest along the heading at the stop (negative: backwards).
+// and over the rest of the run) and the last position. From the braking start it keeps the furthest
+// progress along the heading then: the roll-back is how far the last position is behind it (a braked
+// vehicle that leans back must move its wheels back under itself to stand up: README "A real stop").
 
 #include "control/controller_memory.h"
 #include "core/simbody.h"
@@ -29,7 +30,11 @@ struct StopRecord {
   double observedAfterStop = 0;    ///< [s] simulated after the stop
   SimTK::Vec3 last{0};             ///< the last sample's position [m]
   double restDistance = 0;         ///< braking start to the last position [m]
-  double rollBack = 0;             ///< stop point to the last position along the heading [m], < 0 backwards
+  SimTK::Vec3 brakingHeading{1, 0, 0};  ///< forward on the ground at the braking start
+  double furthest = 0;             ///< the furthest progress along brakingHeading since the braking start [m]
+  /// How far back from its furthest point the vehicle is at the last sample, along brakingHeading
+  /// (>= 0): the roll-back while the vehicle stands up again at the end of braking and after [m].
+  double rollBack = 0;
 };
 
 class StopMonitor : public SimTK::PeriodicEventHandler {

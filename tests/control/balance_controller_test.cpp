@@ -217,7 +217,7 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
   SimTK::State s = run->model.rig->restingState(0);
   s.setTime(1.0);
   memory.setReference(s, 0.2, 0, 0);
-  memory.startBraking(s);  // 0.2 m/s at 1 m/s², all of it easing off (0.4 s < the 1.5 s release): 0.4 s
+  memory.startBraking(s);  // 0.2 m/s at 1 m/s², all of it easing off (0.4 s < the 3 s release): 0.4 s
   const auto sampleAt = [&](double t, double speed) {
     s.setTime(t);
     setPose(*run->model.rig, s, VehiclePose{0, 0, 0, speed / Re, 0});

@@ -164,9 +164,9 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
 }
 
 // The stop monitor on the same samples: braking from the first sample in Braking (10 ms, x = 2 m), the
-// stop at the first in Stopped (20 ms, (2.5, 0.2)), then 0.1 m further forward: the roll-back is the
-// signed distance along the heading at the stop (the chassis points along +x: +0.1 m), the distance
-// from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
+// stop at the first in Stopped (20 ms, (2.5, 0.2)), then 0.1 m further forward: no roll-back
+// (the furthest progress along the heading at the braking start, +x, is the last position's), the
+// distance from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
 TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   Bench b;
   StopRecord r;
@@ -182,7 +182,9 @@ TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   EXPECT_NEAR(r.maxExcursionInWindow, 0.1, 1e-12);
   EXPECT_NEAR(r.observedAfterStop, 0.005, 1e-12);
   EXPECT_NEAR(r.restDistance, std::sqrt(0.6 * 0.6 + 0.2 * 0.2), 1e-12);
-  EXPECT_NEAR(r.rollBack, 0.1, 1e-12);  // heading: the chassis x axis on the ground, normalised
+  // Progress along the heading at the braking start (+x): 0.5 at the stop, 0.6 at the end: no roll-back.
+  EXPECT_NEAR(r.furthest, 0.6, 1e-12);
+  EXPECT_NEAR(r.rollBack, 0.0, 1e-12);
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   EXPECT_DOUBLE_EQ(d.safety.forceRateThreshold, 1500);
   EXPECT_DOUBLE_EQ(d.safety.forceRateWindow, 0.02);
   EXPECT_DOUBLE_EQ(d.safety.forceRateDebounce, 0.03);
-  EXPECT_DOUBLE_EQ(d.safety.brakingRelease, 1.5);
+  EXPECT_DOUBLE_EQ(d.safety.brakingRelease, 3.0);
   EXPECT_NEAR(d.safety.pitchShutdown.backward, 20 * kDeg, 1e-12);
   EXPECT_NEAR(d.safety.pitchShutdown.forward, 30 * kDeg, 1e-12);
   EXPECT_FALSE(d.safety.torqueHeadroom.enabled);
