@@ -102,8 +102,10 @@ SpeedReference BalanceController::brakingReference(SimTK::State& state, double t
   const double speed = z[3] * settings_.rollingRadius;  // measured (odometry)
   // (A sample time is count·period: the profile's end may sit a rounding error after its sample.)
   if (tau >= p.duration - 1e-9 && std::abs(speed) < settings_.stopSpeed) {
+    // Hold at the profile's end, which the vehicle has nearly reached after the eased braking: moving
+    // the reference to the measured position here stepped the torque and lifted both heels for 5 ms
+    // in scenario D.
     memory_.setMode(state, ControllerMode::Stopped);
-    r.position = z[1] * settings_.rollingRadius;  // hold where it came to rest
     log_->add(t, RunEventKind::Stopped, v0,
               fmt::format("at rest ({:.3f} m/s measured) after braking from {:.3f} m/s; holding the position",
                           speed, v0));

@@ -25,10 +25,10 @@
 // to 0.5 m/s. So the braking eases off: over its last `brakingRelease` seconds the deceleration falls
 // linearly to zero, and the lean and the lead shrink while the vehicle still rolls forward. Braking
 // ends (Stopped, logged) at the first sample after the profile where the measured (odometry) speed is
-// below `stopSpeed`; the position reference is then the measured position, and the controller holds
-// it there. (A quasi-static estimate: with a lead of k per m/s² the vehicle still moves back by about
+// below `stopSpeed`; the controller then holds the position reference where the profile ended (the
+// vehicle is within a few centimetres of it). (A quasi-static estimate: with a lead of k per m/s² the vehicle still moves back by about
 // 0.94·(a/T)·k^1.5, 4 cm for k = 0.25 m/(m/s²), a = 1 m/s², T = 3 s; scenario D: 12 cm at
-// T = 1.5 s, 3 cm at 3 s. Two other fixes were tried and
+// T = 1.5 s, 5 cm at 3 s. Two other fixes were tried and
 // dropped: keeping the position reference within 2 cm of the vehicle (with the position term
 // saturated the loop is unstable: scenario A oscillated to a fall), and the planar model's steady
 // lean as feedforward (a step in the pitch reference at the start of braking: saturation and a fall).)

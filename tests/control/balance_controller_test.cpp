@@ -146,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.
 // falls linearly from a to 0, so that phase loses a·T/2 of speed and covers a·T²/6. Before it, full
 // deceleration for t1 = (|v0| - a·T/2)/a. The position reference integrates the speed reference.
 // The vehicle stands still, so at the first sample at or past t1 + T braking ends: Stopped, logged
-// once, and the position reference is the measured position (0), where the controller holds. A
+// once, and the position reference stays where the profile ended. A
 // deceleration other than the default 1 m/s² (set with --set) shows that the scenario's value is used.
 class BrakingFrom : public ::testing::TestWithParam<double> {};
 
@@ -189,8 +189,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
       const double covered = std::abs(v0) * t1 - a * t1 * t1 / 2 + a * T * T / 6;
       EXPECT_NEAR(memory.positionReference(s), x0 + sign * covered, 1e-5);
     }
-    if (!past) EXPECT_NEAR(memory.positionReference(s), x, 1e-9) << "t = " << t;
-    else EXPECT_NEAR(memory.positionReference(s), 0.0, 1e-12) << "t = " << t;  // held where it stands
+    EXPECT_NEAR(memory.positionReference(s), x, 1e-9) << "t = " << t;  // held once stopped
     if (past) ++stoppedSamples;
   }
   ASSERT_GT(stoppedSamples, 3);  // it stayed stopped for several samples

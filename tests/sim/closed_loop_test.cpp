@@ -213,10 +213,13 @@ double expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(const ScenarioRun& d)
   EXPECT_LT(std::abs(at(t, "speed_m_s", 17.9)), 0.05);
   EXPECT_LT(s["max_abs_pitch_while_braking_deg"].get<double>(), 20.0);
   EXPECT_LT(maxAbs(t, "pitch_deg", trigger, 18.0), 20.0);
-  // From the speed reference v0 at 1 m/s²: v0²/2 of braking reference; the vehicle follows it with a
-  // lag (about 0.3 m with the rider braced on its ankles and lightly on the grips).
-  const double v0 = at(t, "speed_setpoint_m_s", trigger);
-  EXPECT_NEAR(s["stopping_distance_m"].get<double>(), v0 * v0 / 2, 0.4);
+  // From the speed reference v0 at a = 1 m/s², easing off over the last T = 3 s (safety.braking_release_s):
+  // full deceleration for t1 = v0/a - T/2, then the deceleration falls linearly to zero, covering
+  // a·T²/6: v0·t1 - a·t1²/2 + a·T²/6 of braking reference; the vehicle follows it with a lag (a few cm
+  // at the end of an eased braking, README "A real stop").
+  const double v0 = at(t, "speed_setpoint_m_s", trigger), a = 1.0, T = std::min(3.0, 2 * v0 / a);
+  const double t1 = v0 / a - T / 2;
+  EXPECT_NEAR(s["stopping_distance_m"].get<double>(), v0 * t1 - a * t1 * t1 / 2 + a * T * T / 6, 0.2);
   EXPECT_LT(at(t, "driver_com_y_m", 13.0), at(t, "driver_com_y_m", 11.5) - 0.05);  // Fig. 20: crouched
   // A real crouch: the platform first unloads (the body drops) and then the legs catch it (the rise).
   double dip = 1e300;
