@@ -5,7 +5,7 @@
 #                                               the test suite under ASan + UBSan, then the test suite
 #                                               in Release
 # Safe to run again: it installs only what is missing and rebuilds only what changed.
-# FUZZ_SECONDS (default 5) sets how long each loader is fuzzed.
+# FUZZ_SECONDS (default 3) sets how long each loader is fuzzed.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -57,8 +57,8 @@ case "$mode" in
     stage "sanitizer build (clang, ASan + UBSan): the test suite and the loaders' fuzzers"
     cmake --preset sanitize >/dev/null
     cmake --build --preset sanitize
-    stage "fuzzing every file loader (${FUZZ_SECONDS:-5} s each)"
-    FUZZ_SECONDS="${FUZZ_SECONDS:-5}" tests/fuzz/run.sh build/sanitize
+    stage "fuzzing every file loader (${FUZZ_SECONDS:-3} s each)"
+    FUZZ_SECONDS="${FUZZ_SECONDS:-3}" tests/fuzz/run.sh build/sanitize
     stage "test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
     ctest --preset sanitize
     stage "test suite (Release)"

@@ -15,10 +15,17 @@ add_subdirectory(control)
 add_subdirectory(anthropometry)
 add_subdirectory(interface)
 add_subdirectory(driver)
-add_subdirectory(model)
 add_subdirectory(motion)
 add_subdirectory(render)
 add_subdirectory(report)
-add_subdirectory(sim)
+# The model and simulation suites are long numerical integrations (closed loops, energy balances,
+# whole scenarios), built and run in the Release stage only: under the sanitizers they would take a
+# third of CI's time, and every stage they cover (model building, simulating, recording, writing) runs
+# under the sanitizers anyway through the command-line tests (cli/), which drive the sanitized
+# executable through whole runs, studies and replays, and through the fuzzers.
+if(NOT RIDERSIM_SANITIZE)
+  add_subdirectory(model)
+  add_subdirectory(sim)
+endif()
 add_subdirectory(study)
 add_subdirectory(cli)
