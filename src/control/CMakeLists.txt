@@ -2,4 +2,5 @@
 ridersim_library(control LINKS vehicle
   SOURCES planar_model.cpp pole_placement.cpp controller_design.cpp reference_profile.cpp
           speed_setpoint.cpp sensor_noise.cpp controller_memory.cpp balance_controller.cpp
-          safety_detector.cpp panic_detectors.cpp pitch_limit_shutdown.cpp torque_headroom.cpp rider_detection.cpp)
+          safety_detector.cpp panic_detectors.cpp pitch_limit_shutdown.cpp torque_headroom.cpp rider_detection.cpp
+          speed_limiter.cpp vehicle_fault.cpp)

@@ -45,7 +45,10 @@ SpeedReference BalanceController::nextReference(SimTK::State& state, double t, c
   if (memory_.mode(state) == ControllerMode::Riding) {
     SpeedReference previous{memory_.speedReference(state), memory_.positionReference(state),
                             memory_.accelerationReference(state)};
-    return capped(setpoint_.next(previous, t, z[0], settings_.period), previous, memory_.speedCap(state));
+    // The driver's lean is read from the attitude the controller holds: a speed limiter's tilt-back
+    // moves that attitude back, so the same forward lean then asks for less (speed_limiter.h).
+    const double lean = z[0] - memory_.pitchReference(state);
+    return capped(setpoint_.next(previous, t, lean, settings_.period), previous, memory_.speedCap(state));
   }
   return brakingReference(state, t, z);
 }
@@ -83,13 +86,25 @@ BrakingProfile brakingProfile(double v0, double a, double release, double tau) {
   return p;
 }
 
+double decelerationToStopWithin(double v0, double deadline, double release, double maxDeceleration) {
+  const double speed = std::abs(v0);
+  if (!std::isfinite(deadline) || speed <= 0) return maxDeceleration;
+  // brakingProfile's duration: speed/a + release/2 while the release fits (a·release/2 <= speed,
+  // i.e. deadline >= release), else 2·speed/a.
+  const double needed = deadline >= release ? speed / (deadline - 0.5 * release) : 2 * speed / deadline;
+  return std::min(needed, maxDeceleration);
+}
+
 SpeedReference BalanceController::brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const {
-  // The speed reference comes down to zero at the safety deceleration, easing off over the release
-  // time at the end (header: a real stop), then holds zero.
+  // The speed reference comes down to zero at the safety deceleration (a controlled shutdown: the one
+  // that reaches rest by its deadline, never more), easing off over the release time at the end
+  // (header: a real stop), then holds zero.
   const double v0 = memory_.brakingStartSpeed(state);
   const double direction = v0 < 0 ? -1.0 : 1.0;
   const double tau = t - memory_.brakingStartTime(state);
-  const BrakingProfile p = brakingProfile(v0, settings_.brakingDeceleration, settings_.brakingRelease, tau);
+  const double a = decelerationToStopWithin(v0, memory_.brakingDeadline(state), settings_.brakingRelease,
+                                            settings_.brakingDeceleration);
+  const BrakingProfile p = brakingProfile(v0, a, settings_.brakingRelease, tau);
   SpeedReference r;
   r.speed = direction * (std::abs(v0) - p.lost);
   r.acceleration = -direction * p.deceleration;
@@ -106,6 +121,7 @@ SpeedReference BalanceController::brakingReference(SimTK::State& state, double t
     // the reference to the measured position here stepped the torque and lifted both heels for 5 ms
     // in scenario D.
     memory_.setMode(state, ControllerMode::Stopped);
+    memory_.setStopTime(state, t);
     log_->add(t, RunEventKind::Stopped, v0,
               fmt::format("at rest ({:.3f} m/s measured) after braking from {:.3f} m/s; holding the position",
                           speed, v0));
@@ -113,11 +129,21 @@ SpeedReference BalanceController::brakingReference(SimTK::State& state, double t
   return r;
 }
 
+void BalanceController::powerOffAfterControlledStop(SimTK::State& state, double t) const {
+  if (memory_.mode(state) != ControllerMode::Stopped || !std::isfinite(memory_.brakingDeadline(state))) return;
+  const double atRest = t - memory_.stopTime(state);
+  if (atRest < settings_.controlledShutdownHold - 1e-9) return;
+  memory_.setMode(state, ControllerMode::Shutdown);
+  log_->add(t, RunEventKind::PoweredOff, atRest,
+            fmt::format("controlled shutdown: the motors are switched off after {:.2f} s at rest", atRest));
+}
+
 void BalanceController::sample(SimTK::State& state) const {
   vehicle_.chassis().getMatterSubsystem().getSystem().realize(state, SimTK::Stage::Velocity);
   const double t = state.getTime();
   const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period));
   const std::array<double, 4> z = measure(state, k);
+  powerOffAfterControlledStop(state, t);
   if (memory_.mode(state) == ControllerMode::Shutdown) {  // the balance has ended: no torque
     memory_.setTorques(state, 0, 0);
     for (Side side : kBothSides) vehicle_.motors().setCommand(state, side, 0);
@@ -127,7 +153,7 @@ void BalanceController::sample(SimTK::State& state) const {
   memory_.setReference(state, ref.speed, ref.position, ref.acceleration);
 
   const double Re = settings_.rollingRadius;
-  const std::array<double, 4> zRef{0.0, ref.position / Re, 0.0, ref.speed / Re};
+  const std::array<double, 4> zRef{memory_.pitchReference(state), ref.position / Re, 0.0, ref.speed / Re};
   double C = 0;
   for (int i = 0; i < 4; ++i) C -= settings_.gains[i] * (z[i] - zRef[i]);
 

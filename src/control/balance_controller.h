@@ -5,8 +5,9 @@
 // encoders and the handlebar IMU, with optional quantisation, noise and bias), forms
 // z = [theta, phi, theta', phi'] (phi = wheel angle from the encoders, made absolute with the IMU
 // pitch), advances the speed set-point, and commands the total wheel torque
-//     C = -G·(z - z_ref),   z_ref = [0, x_ref/R_e, 0, v_ref/R_e]
-// (R_e: the tires' loaded rolling radius, as a real vehicle's odometry is calibrated), plus a
+//     C = -G·(z - z_ref),   z_ref = [theta_ref, x_ref/R_e, 0, v_ref/R_e]
+// (R_e: the tires' loaded rolling radius, as a real vehicle's odometry is calibrated; theta_ref = 0
+// but while a speed limiter tilts the platform back, ControllerMemory::pitchReference), plus a
 // differential torque dC = K_yaw·(r_ref - r) for the yaw-rate command r_ref. Each motor gets
 // (C ± dC)/2 / N at its shaft (right +: turning left, yaw > 0, needs the right wheel to push harder);
 // the motors limit and report saturation (vehicle/motor_limits.h). The command is held until the next
@@ -14,9 +15,11 @@
 //
 // Modes (ControllerMemory): Riding follows the set-point; Braking (entered by a safety mode) ramps the
 // speed reference to zero at the safety deceleration; Stopped holds the vehicle where it came to rest;
-// Shutdown commands no torque. While riding, a safety mode may cap the speed (ControllerMemory::
-// speedCap, the torque headroom's speed reduction): the reference then comes down to the cap at the
-// safety deceleration and stays at or below it.
+// Shutdown commands no torque. A controlled shutdown (a fault) brakes at the deceleration that brings the
+// vehicle to rest within its deadline (at most the safety deceleration), holds for
+// `controlledShutdownHold`, then shuts down (`powered_off`). While riding, a safety mode may cap the
+// speed (ControllerMemory::speedCap, the torque headroom's speed reduction): the reference then comes
+// down to the cap at the safety deceleration and stays at or below it.
 //
 // A real stop. Decelerating, the balanced vehicle leans back and runs ahead of the reference position
 // (only tracking errors lean it: about 0.25 m at 1 m/s² for scenario D's gains). To stand upright
@@ -63,6 +66,10 @@ struct BrakingProfile {
 /// Braking from |v0| at deceleration a, easing to zero over the last `release` seconds.
 BrakingProfile brakingProfile(double v0, double a, double release, double tau);
 
+/// The deceleration whose braking profile from |v0| is at rest `deadline` seconds later, at most
+/// `maxDeceleration` [m/s²] (no deadline, +infinity: `maxDeceleration`).
+double decelerationToStopWithin(double v0, double deadline, double release, double maxDeceleration);
+
 struct BalanceControllerSettings {
   std::array<double, 4> gains{};   ///< G: C = -G·(z - z_ref) [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]
   double period = 1e-3;            ///< [s]
@@ -71,6 +78,7 @@ struct BalanceControllerSettings {
   double brakingDeceleration = 1;  ///< speed-reference ramp in the Braking mode [m/s²]
   double stopSpeed = 0.05;         ///< |measured speed| below which a braked vehicle is at rest [m/s]
   double brakingRelease = 3.0;     ///< the braking's deceleration eases to zero over its last ... [s]
+  double controlledShutdownHold = 2.0;  ///< a controlled shutdown holds at rest this long, then powers off [s]
   SensorImperfections sensors;
 };
 
@@ -95,6 +103,8 @@ class BalanceController : public SimTK::PeriodicEventHandler {
   /// The set-point's reference limited to a safety mode's speed cap (torque headroom).
   SpeedReference capped(SpeedReference r, const SpeedReference& previous, double cap) const;
   SpeedReference brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const;
+  /// A controlled shutdown's end: the motors off once the vehicle has held at rest for the hold time.
+  void powerOffAfterControlledStop(SimTK::State& state, double t) const;
 
   const VehicleModel& vehicle_;
   ControllerMemory memory_;

@@ -15,8 +15,10 @@ SimTK::Measure_<double>::Variable variable(SimTK::GeneralForceSubsystem& forces,
 ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double initialSpeed)
     : mode_(variable(forces, 0)), speed_(variable(forces, initialSpeed)), position_(variable(forces, 0)),
       acceleration_(variable(forces, 0)), yawRate_(variable(forces, 0)), brakeTime_(variable(forces, 0)),
-      brakeSpeed_(variable(forces, 0)), brakePosition_(variable(forces, 0)), torque_(variable(forces, 0)),
-      diffTorque_(variable(forces, 0)), speedCap_(variable(forces, std::numeric_limits<double>::infinity())) {}
+      brakeSpeed_(variable(forces, 0)), brakePosition_(variable(forces, 0)),
+      brakeDeadline_(variable(forces, std::numeric_limits<double>::infinity())), stopTime_(variable(forces, 0)),
+      torque_(variable(forces, 0)), diffTorque_(variable(forces, 0)),
+      speedCap_(variable(forces, std::numeric_limits<double>::infinity())), pitchRef_(variable(forces, 0)) {}
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
   return static_cast<ControllerMode>(static_cast<int>(mode_.getValue(s)));
@@ -32,8 +34,9 @@ void ControllerMemory::setReference(SimTK::State& s, double speed, double positi
   acceleration_.setValue(s, acceleration);
 }
 
-void ControllerMemory::startBraking(SimTK::State& s) const {
+void ControllerMemory::startBraking(SimTK::State& s, double stopWithin) const {
   setMode(s, ControllerMode::Braking);
+  brakeDeadline_.setValue(s, stopWithin);
   brakeTime_.setValue(s, s.getTime());
   brakeSpeed_.setValue(s, speedReference(s));
   brakePosition_.setValue(s, positionReference(s));

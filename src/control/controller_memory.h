@@ -2,6 +2,8 @@
 // The controller's memory between samples, kept in the Simbody State (discrete variables) so that it
 // is part of the simulated system: reproducible, and consistent if Simbody re-handles a time.
 
+#include <limits>
+
 #include "core/named_enum.h"
 #include "core/simbody.h"
 
@@ -43,8 +45,20 @@ class ControllerMemory {
   double brakingStartTime(const SimTK::State& s) const { return brakeTime_.getValue(s); }
   double brakingStartSpeed(const SimTK::State& s) const { return brakeSpeed_.getValue(s); }
   double brakingStartPosition(const SimTK::State& s) const { return brakePosition_.getValue(s); }
-  /// Enters the Braking mode at the state's time from the current reference.
-  void startBraking(SimTK::State& s) const;
+  /// Enters the Braking mode at the state's time from the current reference. `stopWithin` [s]: a
+  /// controlled shutdown, which picks its deceleration to be at rest within that time and switches the
+  /// motors off after a hold at rest (balance_controller.h); +infinity: an ordinary stop that holds.
+  void startBraking(SimTK::State& s, double stopWithin = std::numeric_limits<double>::infinity()) const;
+  /// The controlled shutdown's time to rest [s] (+infinity: an ordinary stop).
+  double brakingDeadline(const SimTK::State& s) const { return brakeDeadline_.getValue(s); }
+  /// When the vehicle came to rest (entered Stopped) [s].
+  double stopTime(const SimTK::State& s) const { return stopTime_.getValue(s); }
+  void setStopTime(SimTK::State& s, double t) const { stopTime_.setValue(s, t); }
+
+  /// The chassis pitch the controller holds the vehicle at [rad], 0 but while a speed limiter tilts the
+  /// platform back (control/speed_limiter.h); the driver's lean set-point reads the pitch from it.
+  double pitchReference(const SimTK::State& s) const { return pitchRef_.getValue(s); }
+  void setPitchReference(SimTK::State& s, double pitch) const { pitchRef_.setValue(s, pitch); }
 
   /// The largest |speed reference| a safety mode allows while riding [m/s] (no cap: +infinity).
   double speedCap(const SimTK::State& s) const { return speedCap_.getValue(s); }
@@ -57,7 +71,7 @@ class ControllerMemory {
 
  private:
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
-      brakeSpeed_, brakePosition_, torque_, diffTorque_, speedCap_;
+      brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_;
 };
 
 }  // namespace ridersim

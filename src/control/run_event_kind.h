@@ -17,6 +17,9 @@ enum class RunEventKind {
   RiderAbsent,                         ///< neither has: the rider is gone, the vehicle stops
   TorqueHeadroomWarning,               ///< the motors near saturation (torque_headroom.h)
   TorqueHeadroomSpeedReduction,        ///< ... for longer: the speed is capped
+  SpeedLimitTiltBack,                  ///< over the speed limit: the platform tilts back (speed_limiter.h)
+  VehicleFault,                        ///< a fault the vehicle answers with a safety action (scripted_fault.h)
+  PoweredOff,                          ///< a controlled shutdown has switched the motors off at rest
   Stopped,                             ///< braked to rest: the controller holds the vehicle there (balance_controller.h)
   GripRelease,                 ///< a hand let go of its grip (interface/grip_coupling.h)
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
@@ -30,11 +33,11 @@ enum class RunEventKind {
 inline constexpr RunEventKind kSafetyTriggers[] = {
     RunEventKind::SafetyTriggerPlatformForce, RunEventKind::SafetyTriggerPlatformForceRelative,
     RunEventKind::SafetyTriggerPlatformForceRate, RunEventKind::SafetyTriggerPitch, RunEventKind::RiderAbsent,
-    RunEventKind::PitchLimitShutdown};
+    RunEventKind::PitchLimitShutdown, RunEventKind::VehicleFault};
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 16> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 19> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
       {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
       {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
@@ -44,6 +47,9 @@ struct EnumNames<RunEventKind> {
       {RunEventKind::RiderAbsent, "rider_absent"},
       {RunEventKind::TorqueHeadroomWarning, "torque_headroom_warning"},
       {RunEventKind::TorqueHeadroomSpeedReduction, "torque_headroom_speed_reduction"},
+      {RunEventKind::SpeedLimitTiltBack, "speed_limit_tilt_back"},
+      {RunEventKind::VehicleFault, "vehicle_fault"},
+      {RunEventKind::PoweredOff, "powered_off"},
       {RunEventKind::Stopped, "stopped"},
       {RunEventKind::GripRelease, "grip_release"},
       {RunEventKind::FootLiftOff, "foot_lift_off"},

@@ -18,33 +18,21 @@
 
 #include "control/controller_memory.h"
 #include "control/event_log.h"
+#include "control/safety_action.h"
 #include "core/named_enum.h"
 #include "core/simbody.h"
 
 namespace ridersim {
-
-/// What a safety mode can make the vehicle do.
-enum class SafetyAction {
-  BrakeToStop,  ///< ramp the speed reference to zero at the safety deceleration, then hold (today's)
-  Shutdown,     ///< command no torque: the balance ends (the pitch limit)
-  SpeedCap,     ///< limit the riding speed reference to the event's value [m/s] (the torque headroom)
-};
-
-template <>
-struct EnumNames<SafetyAction> {
-  static constexpr std::array<std::pair<SafetyAction, std::string_view>, 3> table{{{SafetyAction::BrakeToStop, "brake_to_stop"},
-                                                                            {SafetyAction::Shutdown, "shutdown"},
-                                                                            {SafetyAction::SpeedCap, "speed_cap"}}};
-};
 
 class SafetyMode : public SimTK::PeriodicEventHandler {
  protected:
   SafetyMode(const ControllerMemory& memory, double period, std::shared_ptr<EventLog> log)
       : SimTK::PeriodicEventHandler(period), memory_(memory), log_(std::move(log)) {}
 
-  /// Logs the trip (at `time`, the crossing) and takes `action` at the state's time (SpeedCap: the cap
-  /// is `value`, in m/s). An action never
-  /// weakens one already taken: braking does not restart, and a shutdown stays a shutdown.
+  /// Logs the trip (at `time`, the crossing) and takes `action` at the state's time with the event's
+  /// `value` (SpeedCap: the cap [m/s]; TiltBack: the pitch [rad]; ControlledShutdown: the time to rest
+  /// [s]). An action never weakens one already taken: braking does not restart, and a shutdown stays a
+  /// shutdown.
   void act(SimTK::State& state, SafetyAction action, double time, RunEventKind kind, double value,
            std::string detail) const {
     act(state, action, RunEvent{time, std::string(nameOf(kind)), value, std::move(detail)});
@@ -64,6 +52,12 @@ class SafetyMode : public SimTK::PeriodicEventHandler {
         break;
       case SafetyAction::SpeedCap:
         memory_.setSpeedCap(state, std::min(memory_.speedCap(state), value));
+        break;
+      case SafetyAction::TiltBack:
+        if (mode == ControllerMode::Riding) memory_.setPitchReference(state, value);
+        break;
+      case SafetyAction::ControlledShutdown:
+        if (mode == ControllerMode::Riding) memory_.startBraking(state, value);
         break;
     }
   }

@@ -8,7 +8,9 @@
 #include "control/pitch_limit_shutdown.h"
 #include "control/rider_detection.h"
 #include "control/safety_detector.h"
+#include "control/speed_limiter.h"
 #include "control/torque_headroom.h"
+#include "control/vehicle_fault.h"
 #include "sim/interface_monitor.h"
 #include "sim/snapshots.h"
 
@@ -103,6 +105,7 @@ BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainCh
   cs.brakingDeceleration = sc.safety.brakingDeceleration;
   cs.stopSpeed = sc.safety.stopSpeed;
   cs.brakingRelease = sc.safety.brakingRelease;
+  cs.controlledShutdownHold = sc.safety.fault.holdAtRest;
   cs.sensors = {sc.controller.sensors.pitchNoise, sc.controller.sensors.rateNoise,
                 sc.controller.sensors.pitchBias, sc.controller.sensors.seed};
   return cs;
@@ -159,6 +162,15 @@ void addSafetyModes(PreparedRun& run) {
         *run.memory, {2 * v.gearRatio() * v.spec().motor.peakTorque, h.warningShare, h.reductionShare, h.holdTime,
                       h.speedReduction},
         period, run.log));
+  }
+  if (sc.safety.enabled && sc.safety.tiltBack.enabled) {
+    const TiltBackSpec& b = sc.safety.tiltBack;
+    system.addEventHandler(
+        new SpeedLimiter(*run.memory, {b.speedLimit, b.gain, b.maxTilt, b.rate, b.integralTime, b.speedLimit - b.onsetMargin}, period, run.log));
+  }
+  if (sc.safety.enabled && sc.safety.fault.enabled) {
+    const VehicleFaultSpec& f = sc.safety.fault;
+    system.addEventHandler(new VehicleFault(*run.memory, {f.time, f.action, f.stopWithin, f.stopWithin - f.restMargin}, period, run.log));
   }
   system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
 }

@@ -29,7 +29,8 @@ std::string angleKey(const JointAngle& j) { return jointKey(j.joint, j.side) + "
 
 std::vector<std::string> timeseriesColumns() {
   std::vector<std::string> c{"time_s", "x_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg", "speed_m_s",
-                             "speed_setpoint_m_s", "yaw_rate_deg_s", "yaw_rate_setpoint_deg_s", "mode"};
+                             "speed_setpoint_m_s", "yaw_rate_deg_s", "yaw_rate_setpoint_deg_s", "mode",
+                             "pitch_reference_deg"};
   for (Side side : kBothSides) {
     const std::string s(sideName(side));
     for (const char* name : {"wheel_torque_", "motor_torque_"}) c.push_back(name + s + "_Nm");
@@ -75,7 +76,7 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
 
   std::vector<double> row{s.getTime(), p[0], p[2], imu.yaw * kDeg, imu.pitch * kDeg, imu.roll * kDeg, speed,
                           memory_.speedReference(s), imu.yawRate * kDeg, memory_.yawRateReference(s) * kDeg,
-                          static_cast<double>(static_cast<int>(memory_.mode(s)))};
+                          static_cast<double>(static_cast<int>(memory_.mode(s))), memory_.pitchReference(s) * kDeg};
   bool saturated = false;
   for (Side side : kBothSides) {
     const MotorOutput m = v.motors().output(s, side);
@@ -113,6 +114,10 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
     peaks_.maxAbsPitchWhileBraking = std::max(peaks_.maxAbsPitchWhileBraking, std::abs(imu.pitch));
   peaks_.maxPlatformForceRise = std::max(peaks_.maxPlatformForceRise, rise);
   if (memory_.safetyActive(s)) peaks_.braking = true;
+  const double tilt = -memory_.pitchReference(s);
+  if (tilt > 0 && !peaks_.firstTiltTime) peaks_.firstTiltTime = s.getTime();
+  peaks_.maxTilt = std::max(peaks_.maxTilt, tilt);
+  if (peaks_.firstTiltTime) peaks_.maxSpeedSinceTilt = std::max(peaks_.maxSpeedSinceTilt, speed);
   last_ = {s.getTime(), p[0], p[2], speed, imu.yawRate};
   return row;
 }

@@ -13,6 +13,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ struct RunPeaks {
   std::map<std::string, double> maxJointMoment;  ///< |M| per "<joint>_<side>" [N·m]
   std::map<std::string, double> maxActuatorTorque;  ///< |torque| per actuated joint [N·m]
   bool braking = false;              ///< a safety mode was active at a recorded sample (the stop: sim/stop_monitor.h)
+  /// The speed limiter (control/speed_limiter.h): when the platform was first tilted back (empty:
+  /// never), the deepest tilt [rad, > 0 back] and the highest forward speed from then on [m/s].
+  std::optional<double> firstTiltTime;
+  double maxTilt = 0;
+  double maxSpeedSinceTilt = 0;
 };
 
 /// The last recorded values of the vehicle's motion (for the summary).

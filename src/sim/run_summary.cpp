@@ -62,6 +62,34 @@ nlohmann::json stopJson(const StopRecord& r, const SafetySpec& spec) {
   return j;
 }
 
+/// The speed limiter: how far over its limit the speed went once the platform had tilted back.
+nlohmann::json tiltBackJson(const TiltBackSpec& spec, const RunPeaks& p) {
+  nlohmann::json j = {{"speed_limit_m_per_s", spec.speedLimit},
+                      {"tilted", p.firstTiltTime.has_value()},
+                      {"max_tilt_deg", p.maxTilt * kDeg}};
+  if (!p.firstTiltTime) return j;
+  j["first_tilt_time_s"] = *p.firstTiltTime;
+  j["max_speed_since_first_tilt_m_per_s"] = p.maxSpeedSinceTilt;
+  j["max_speed_over_limit_percent"] = 100 * (p.maxSpeedSinceTilt / spec.speedLimit - 1);
+  return j;
+}
+
+/// A scripted vehicle fault: when, what the vehicle did, and whether a controlled shutdown came to rest
+/// within its time and switched the motors off.
+nlohmann::json faultJson(const VehicleFaultSpec& spec, const StopRecord& stop, const EventLog& log) {
+  nlohmann::json j = {{"time_s", spec.time}, {"action", std::string(nameOf(spec.action))}};
+  if (spec.action != SafetyAction::ControlledShutdown) return j;
+  j["stop_within_s"] = spec.stopWithin;
+  j["hold_at_rest_s"] = spec.holdAtRest;
+  j["rest_margin_s"] = spec.restMargin;
+  if (stop.stopped) {
+    j["time_to_rest_s"] = stop.stopTime - spec.time;
+    j["at_rest_within_time"] = stop.stopTime - spec.time <= spec.stopWithin + 1e-6;
+  }
+  if (const RunEvent* e = log.first(RunEventKind::PoweredOff)) j["powered_off_time_s"] = e->time;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, double wall,
@@ -128,6 +156,8 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
     safety["braking_pitch_within_limit"] = p.maxAbsPitchWhileBraking < sc.safety.maxBrakingPitch;
   }
   if (run.stop.braking) safety.update(stopJson(run.stop, sc.safety));
+  if (sc.safety.tiltBack.enabled) safety["tilt_back"] = tiltBackJson(sc.safety.tiltBack, p);
+  if (sc.safety.fault.enabled) safety["fault"] = faultJson(sc.safety.fault, run.stop, log);
   j["safety"] = safety;
   nlohmann::json joints = nlohmann::json::object();
   for (const auto& [key, force] : p.maxJointForce)

@@ -22,6 +22,7 @@
 #include "control/panic_detectors.h"
 #include "control/pole_placement.h"
 #include "control/reference_profile.h"
+#include "control/safety_action.h"
 #include "control/speed_setpoint.h"
 #include "core/units.h"
 #include "model/driver_kind.h"
@@ -108,6 +109,29 @@ struct TorqueHeadroomSpec {
   double speedReduction = 0.5;  ///< the cap, below the speed reference at the trip [m/s]
 };
 
+/// Tilt-back over a speed limit (control/speed_limiter.h). Off by default; needs the driver's set-point.
+struct TiltBackSpec {
+  bool enabled = false;
+  double speedLimit = 2.5;                 ///< [m/s]
+  double gain = 20 * units::kDegree;       ///< tilt per speed over the limit [rad per m/s]
+  double maxTilt = 8 * units::kDegree;     ///< [rad]
+  double rate = 10 * units::kDegree;       ///< [rad/s]
+  double integralTime = 2;                 ///< T_i of the proportional-integral law [s]
+  double onsetMargin = 0.2;                ///< the tilt begins this much below the limit [m/s]
+};
+
+/// A fault the vehicle raises at a time (control/vehicle_fault.h); none unless given.
+struct VehicleFaultSpec {
+  bool enabled = false;
+  double time = 0;                                         ///< [s]
+  SafetyAction action = SafetyAction::ControlledShutdown;  ///< what the vehicle does
+  double stopWithin = 5;                                   ///< controlled shutdown: at rest within [s]
+  double holdAtRest = 2;                                   ///< ... held there, then the motors off [s]
+  /// The braking is planned to end this much before `stopWithin`: the balanced vehicle comes to rest a
+  /// little after its speed reference (0.12 s in scenario A from 1.8 m/s) [s].
+  double restMargin = 0.5;
+};
+
 struct SafetySpec {
   bool enabled = true;  ///< false: no safety mode acts (the panic detectors still record)
   /// The panic detectors that brake (control/panic_detectors.h); any one of them trips. Every detector
@@ -128,6 +152,8 @@ struct SafetySpec {
   PitchShutdownSpec pitchShutdown;
   TorqueHeadroomSpec torqueHeadroom;
   RiderDetectionSpec riderDetection;
+  TiltBackSpec tiltBack;
+  VehicleFaultSpec fault;
 };
 
 struct SimulationSpec {

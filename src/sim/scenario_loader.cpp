@@ -284,12 +284,47 @@ TorqueHeadroomSpec readTorqueHeadroom(const Node& n) {
   return s;
 }
 
-SafetySpec readSafety(const Node& n) {
+TiltBackSpec readTiltBack(const Node& n) {
+  n.onlyKeys({"enabled", "speed_limit_m_per_s", "gain_deg_per_m_per_s", "integral_time_s", "onset_below_limit_m_per_s",
+              "max_tilt_deg", "rate_deg_per_s"});
+  TiltBackSpec s;
+  s.enabled = n.booleanOr("enabled", s.enabled);
+  s.speedLimit = n.numberOr("speed_limit_m_per_s", s.speedLimit, Range::closed(0.1, 10));
+  s.gain = n.numberOr("gain_deg_per_m_per_s", s.gain, Range::closed(0.1, 200), units::kDegree);
+  s.integralTime = n.numberOr("integral_time_s", s.integralTime, Range::closed(0.1, 1e9));
+  s.onsetMargin = n.numberOr("onset_below_limit_m_per_s", s.onsetMargin, Range::closed(0, 5));
+  if (s.onsetMargin >= s.speedLimit)
+    n.errorAt("onset_below_limit_m_per_s", fmt::format("the tilt must begin above standstill: expected less than the "
+                                                       "speed limit ({:g} m/s), found {:g}", s.speedLimit, s.onsetMargin));
+  s.maxTilt = n.numberOr("max_tilt_deg", s.maxTilt, Range::closed(0.1, 15), units::kDegree);
+  s.rate = n.numberOr("rate_deg_per_s", s.rate, Range::closed(0.1, 100), units::kDegree);
+  return s;
+}
+
+VehicleFaultSpec readFault(const Node& n, double duration) {
+  VehicleFaultSpec s;
+  n.onlyKeys({"time_s", "action", "stop_within_s", "hold_at_rest_s", "rest_margin_s"});
+  s.enabled = true;
+  s.time = n.number("time_s", Range::closed(0, duration));
+  s.action = n.choiceOr("action", s.action);
+  s.stopWithin = n.numberOr("stop_within_s", s.stopWithin, Range::closed(0.1, 600));
+  s.holdAtRest = n.numberOr("hold_at_rest_s", s.holdAtRest, Range::closed(0, 600));
+  s.restMargin = n.numberOr("rest_margin_s", s.restMargin, Range::closed(0, 60));
+  if (s.restMargin >= s.stopWithin)
+    n.errorAt("rest_margin_s", fmt::format("expected less than stop_within_s ({:g} s), found {:g}", s.stopWithin,
+                                           s.restMargin));
+  if (s.action == SafetyAction::TiltBack || s.action == SafetyAction::SpeedCap)
+    n.errorAt("action", fmt::format("a fault stops the vehicle: expected brake_to_stop, controlled_shutdown or "
+                                    "shutdown, found '{}'", nameOf(s.action)));
+  return s;
+}
+
+SafetySpec readSafety(const Node& n, double duration) {
   n.onlyKeys({"enabled", "detectors", "force_rise_threshold_N", "force_rise_threshold_percent_standing",
               "force_rate_threshold_N_per_s", "force_rate_window_s", "force_rate_debounce_s", "pitch_limit_deg",
               "braking_deceleration_m_per_s2", "max_braking_pitch_deg", "stop_speed_m_per_s",
               "braking_release_s", "hold_check_s", "hold_tolerance_m", "pitch_shutdown",
-              "torque_headroom", "rider_detection"});
+              "torque_headroom", "rider_detection", "tilt_back", "fault"});
   SafetySpec s;
   s.enabled = n.booleanOr("enabled", s.enabled);
   if (n.has("detectors")) {
@@ -328,6 +363,8 @@ SafetySpec readSafety(const Node& n) {
   s.pitchShutdown = readPitchShutdown(n.section("pitch_shutdown"));
   s.torqueHeadroom = readTorqueHeadroom(n.section("torque_headroom"));
   s.riderDetection = readRiderDetection(n.section("rider_detection"));
+  s.tiltBack = readTiltBack(n.section("tilt_back"));
+  if (n.has("fault")) s.fault = readFault(n.child("fault"), duration);
   return s;
 }
 
@@ -458,7 +495,11 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   s.vehicle = readVehicle(root.child("vehicle"), file);
   s.setpoint = readSetpoint(root.child("setpoint"));
   s.controller = readController(root.section("controller"));
-  s.safety = readSafety(root.section("safety"));
+  s.safety = readSafety(root.section("safety"), durationBound);
+  if (s.safety.enabled && s.safety.tiltBack.enabled && !s.setpoint.driverAssigned)
+    root.section("safety").section("tilt_back").errorAt(
+        "enabled", "tilt-back slows a rider through the lean set-point (setpoint.driver_lean); with an external "
+                   "speed profile use the profile's own limit");
   s.simulation = readSimulation(root.section("simulation"), duration);
   s.outputs = readOutputs(root.section("outputs"), durationBound);
   for (const auto& [section, key] : {std::pair<const char*, const char*>{"subject", "height_m"},

@@ -1,0 +1,29 @@
+#pragma once
+// What a safety mode can make the vehicle do (control/safety_mode.h carries it out): a kind with one
+// name table, so that the scenario keys and the event log spell it alike. No Simbody here: the
+// scenario's specs include it.
+
+#include "core/named_enum.h"
+
+namespace ridersim {
+
+/// What a safety mode can make the vehicle do.
+enum class SafetyAction {
+  BrakeToStop,         ///< ramp the speed reference to zero at the safety deceleration, then hold (today's)
+  Shutdown,            ///< command no torque: the balance ends (the pitch limit)
+  SpeedCap,            ///< limit the riding speed reference to the event's value [m/s] (the torque headroom)
+  TiltBack,            ///< hold the chassis at the event's pitch [rad] (< 0: back; the speed limiter)
+  ControlledShutdown,  ///< be at rest within the event's value [s], hold, then command no torque (a fault)
+};
+
+template <>
+struct EnumNames<SafetyAction> {
+  static constexpr std::array<std::pair<SafetyAction, std::string_view>, 5> table{
+      {{SafetyAction::BrakeToStop, "brake_to_stop"},
+       {SafetyAction::Shutdown, "shutdown"},
+       {SafetyAction::SpeedCap, "speed_cap"},
+       {SafetyAction::TiltBack, "tilt_back"},
+       {SafetyAction::ControlledShutdown, "controlled_shutdown"}}};
+};
+
+}  // namespace ridersim
