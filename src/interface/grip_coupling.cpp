@@ -17,22 +17,9 @@ Vec3 rotationVector(const Rotation& R) {
 
 GripCoupling::GripCoupling(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::GeneralForceSubsystem& forces,
                            GripSpec spec, std::array<GripPoint, 2> grips)
-    : matter_(matter), forces_(forces), spec_(spec), grips_(grips) {}
+    : matter_(matter), spec_(spec), grips_(grips), memory_(forces) {}
 
-void GripCoupling::realizeTopology(State& state) const {
-  // Changing the offsets or letting go changes forces only: Dynamics is invalidated, not positions.
-  memoryIndex_ = state.allocateDiscreteVariable(forces_.getMySubsystemIndex(), SimTK::Stage::Dynamics,
-                                                new SimTK::Value<Memory>(Memory()));
-}
-
-const GripCoupling::Memory& GripCoupling::memory(const State& state) const {
-  return SimTK::Value<Memory>::downcast(state.getDiscreteVariable(forces_.getMySubsystemIndex(), memoryIndex_)).get();
-}
-
-GripCoupling::Memory& GripCoupling::updMemory(State& state) const {
-  return SimTK::Value<Memory>::updDowncast(state.updDiscreteVariable(forces_.getMySubsystemIndex(), memoryIndex_))
-      .upd();
-}
+void GripCoupling::realizeTopology(State& state) const { memory_.allocate(state); }
 
 GripCoupling::Deflection GripCoupling::deflection(const State& state, int side) const {
   const GripPoint& g = grips_[side];
@@ -58,9 +45,9 @@ GripLoad GripCoupling::loadOnHand(const State& state, int side) const {
   const GripPoint& g = grips_[side];
   GripLoad load;
   load.point = matter_.getMobilizedBody(g.hand).findStationLocationInGround(state, g.handStation);
-  if (memory(state).released[side]) return load;
+  if (memory_.get(state).released[side]) return load;
   const Deflection def = deflection(state, side);
-  const Vec3 f = spec_.stiffness.elementwiseMultiply(memory(state).restOffset[side] - def.d) -
+  const Vec3 f = spec_.stiffness.elementwiseMultiply(memory_.get(state).restOffset[side] - def.d) -
                  spec_.damping.elementwiseMultiply(def.dDot);
   const Vec3 m = -spec_.torsionalStiffness * def.theta - spec_.torsionalDamping * def.omega;
   load.force = def.R_GB * f;
@@ -70,20 +57,20 @@ GripLoad GripCoupling::loadOnHand(const State& state, int side) const {
 
 void GripCoupling::setStandingLoad(State& state, const Vec3& handOnBar) const {
   // At rest with d = 0 the hand feels K d0; it pushes the bar with the opposite.
-  Memory& mem = updMemory(state);
+  Memory& mem = memory_.upd(state);
   for (int side = 0; side < 2; ++side) {
     for (int k = 0; k < 3; ++k) mem.restOffset[side][k] = -handOnBar[k] / spec_.stiffness[k];
   }
 }
 
-bool GripCoupling::released(const State& state, int side) const { return memory(state).released[side]; }
+bool GripCoupling::released(const State& state, int side) const { return memory_.get(state).released[side]; }
 
-void GripCoupling::release(State& state, int side) const { updMemory(state).released[side] = true; }
+void GripCoupling::release(State& state, int side) const { memory_.upd(state).released[side] = true; }
 
 void GripCoupling::calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                              SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
   for (int side = 0; side < 2; ++side) {
-    if (memory(state).released[side]) continue;
+    if (memory_.get(state).released[side]) continue;
     const GripPoint& g = grips_[side];
     const GripLoad load = loadOnHand(state, side);
     const SimTK::MobilizedBody& hand = matter_.getMobilizedBody(g.hand);
@@ -99,9 +86,9 @@ void GripCoupling::calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVe
 SimTK::Real GripCoupling::calcPotentialEnergy(const State& state) const {
   SimTK::Real e = 0;
   for (int side = 0; side < 2; ++side) {
-    if (memory(state).released[side]) continue;
+    if (memory_.get(state).released[side]) continue;
     const Deflection def = deflection(state, side);
-    const Vec3 stretch = def.d - memory(state).restOffset[side];
+    const Vec3 stretch = def.d - memory_.get(state).restOffset[side];
     e += 0.5 * ~stretch * spec_.stiffness.elementwiseMultiply(stretch) +
          0.5 * spec_.torsionalStiffness * def.theta.normSqr();
   }

@@ -16,6 +16,7 @@
 
 #include <array>
 
+#include "core/force_memory.h"
 #include "core/simbody.h"
 
 namespace ridersim::interface {
@@ -74,8 +75,6 @@ class GripCoupling : public SimTK::Force::Custom::Implementation {
     std::array<SimTK::Vec3, 2> restOffset{{SimTK::Vec3(0), SimTK::Vec3(0)}};  ///< d0, handlebar axes
     std::array<bool, 2> released{{false, false}};
   };
-  const Memory& memory(const SimTK::State& state) const;
-  Memory& updMemory(SimTK::State& state) const;
   /// Hand point minus grip station, and its rate, in handlebar axes; hand rotation vector in the
   /// handlebar frame relative to R_BH0 and the relative angular velocity, handlebar axes.
   struct Deflection {
@@ -85,10 +84,9 @@ class GripCoupling : public SimTK::Force::Custom::Implementation {
   Deflection deflection(const SimTK::State& state, int side) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
-  const SimTK::GeneralForceSubsystem& forces_;
   GripSpec spec_;
   std::array<GripPoint, 2> grips_;
-  mutable SimTK::DiscreteVariableIndex memoryIndex_;
+  ForceMemory<Memory> memory_;
 };
 
 }  // namespace ridersim::interface
