@@ -26,6 +26,7 @@ SpatialVec DriverModel::constraintLoadOnDistal(const State& state, SimTK::Constr
   // Constraint forces are reported at each constrained body's origin with the constraint sign
   // (opposite to applied forces).
   const SimTK::Constraint& c = matter_->getConstraint(ix);
+  if (c.isDisabled(state)) return SpatialVec(Vec3(0), Vec3(0));
   const SimTK::Vector_<SpatialVec> forces = c.getConstrainedBodyForcesAsVector(state);
   for (SimTK::ConstrainedBodyIndex k(0); k < c.getNumConstrainedBodies(); ++k) {
     const SimTK::MobilizedBody& b = c.getMobilizedBodyFromConstrainedBody(k);
@@ -49,6 +50,7 @@ SpatialVec DriverModel::loadOnDistalAtCentre(const State& state, const JointReal
       break;
     case Kind::Constraint:
       load = constraintLoadOnDistal(state, j.constraint, j.distal, centre);
+      if (j.afterRelease.isValid()) load += constraintLoadOnDistal(state, j.afterRelease, j.distal, centre);
       break;
   }
   // The ankles' dorsiflexion lock acts across the joint itself, as a muscle would.
@@ -112,7 +114,8 @@ std::array<PointLoad, 2> DriverModel::handForces(const State& state) const {
 double DriverModel::fastestJointDampingRate() const {
   double fastest = 0;
   for (const JointRealisation& j : joints_) {
-    if (j.passive < 0 || j.joint.kind == JointKind::Ankle) continue;
+    // A welded foot does not turn on its ankle; a foot that can step off does.
+    if (j.passive < 0 || (j.joint.kind == JointKind::Ankle && !attachment_.releasableFeet)) continue;
     const anthropometry::Segment& seg = segments_.segments[j.distal];
     const Vec3 damping = passive_->joints()[j.passive].damping +
                          Vec3(j.joint.kind == JointKind::Wrist ? grip_->spec().torsionalDamping : 0.0);

@@ -55,10 +55,17 @@ class Builder {
 
   /// A segment welded to a support body at its reference pose; `X_support_S` is the stance frame
   /// in the support's frame.
-  void weld(int segment, SimTK::MobilizedBodyIndex support, const Transform& X_support_S) {
+  /// `releasable`: a Free mobilizer locked by default at q = 0, the same pose (DriverAttachment).
+  void weld(int segment, SimTK::MobilizedBodyIndex support, const Transform& X_support_S, bool releasable) {
     MobilizedBody& parent = matter_.updMobilizedBody(support);
-    mobod_[segment] = MobilizedBody::Weld(parent, X_support_S * pose_.X_SB[segment],
-                                          makeBody(set_.segments[segment]), Transform())
+    const Transform X_PF = X_support_S * pose_.X_SB[segment];
+    if (releasable) {
+      MobilizedBody::Free foot(parent, X_PF, makeBody(set_.segments[segment]), Transform());
+      foot.lockByDefault(SimTK::Motion::Position);
+      mobod_[segment] = foot.getMobilizedBodyIndex();
+      return;
+    }
+    mobod_[segment] = MobilizedBody::Weld(parent, X_PF, makeBody(set_.segments[segment]), Transform())
                           .getMobilizedBodyIndex();
   }
 
@@ -144,7 +151,7 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   Builder b(matter, set, model.pose_);
   const Side L = Side::Left, R = Side::Right;
   // Left leg, outboard to inboard from the welded foot.
-  b.weld(b.seg(K::Foot, L), at.platform, at.X_PS);
+  b.weld(b.seg(K::Foot, L), at.platform, at.X_PS, at.releasableFeet);
   b.joint<MobilizedBody::Ball>({JK::Ankle, L}, b.seg(K::Calf, L), b.seg(K::Foot, L), true);
   b.holdDorsiflexion();
   b.joint<MobilizedBody::Pin>({JK::Knee, L}, b.seg(K::Thigh, L), b.seg(K::Calf, L), true, true);
@@ -156,12 +163,17 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   // Right leg down to the calf; the right foot is welded on its own and closed at the ankle.
   b.joint<MobilizedBody::Pin>({JK::Hip, R}, b.seg(K::Pelvis), b.seg(K::Thigh, R), false);
   b.joint<MobilizedBody::Pin>({JK::Knee, R}, b.seg(K::Thigh, R), b.seg(K::Calf, R), false, true);
-  b.weld(b.seg(K::Foot, R), at.platform, at.X_PS);
+  b.weld(b.seg(K::Foot, R), at.platform, at.X_PS, at.releasableFeet);
   {
     const int calf = b.seg(K::Calf, R), foot = b.seg(K::Foot, R);
     SimTK::Constraint::PointOnLine ankle(b.upd(foot), SimTK::UnitVec3(0, 0, 1), Vec3(0), b.upd(calf),
                                          set.segments[calf].distal);
     b.closure({JK::Ankle, R}, calf, foot, ankle.getConstraintIndex());
+    if (at.releasableFeet) {
+      SimTK::Constraint::Ball ball(b.upd(foot), Vec3(0), b.upd(calf), set.segments[calf].distal);
+      ball.setDisabledByDefault(true);
+      b.joints().back().afterRelease = ball.getConstraintIndex();
+    }
     b.holdDorsiflexion();
   }
   b.lockAnkles(ankles);
@@ -235,10 +247,26 @@ double DriverModel::flexion(const SimTK::State& state, JointKind kind, Side side
   return a.referenceAngle + matter_->getMobilizedBody(a.mobilizer).getOneQ(state, 0);
 }
 
+void DriverModel::releaseFoot(SimTK::State& state, Side side) const {
+  if (!attachment_.releasableFeet) throw std::logic_error("releaseFoot: the feet are welded (DriverAttachment)");
+  matter_->getMobilizedBody(body(SegmentKind::Foot, side)).unlock(state);
+  // The foot's loop (if it closes one) is open now: its ankle becomes a plain ball.
+  const int foot = segments_.indexOf(SegmentKind::Foot, side);
+  for (const JointRealisation& j : joints_)
+    if (j.distal == foot && j.afterRelease.isValid()) {
+      matter_->getConstraint(j.constraint).disable(state);
+      matter_->getConstraint(j.afterRelease).enable(state);
+    }
+}
+
+bool DriverModel::footReleased(const SimTK::State& state, Side side) const {
+  return attachment_.releasableFeet && !matter_->getMobilizedBody(body(SegmentKind::Foot, side)).isLocked(state);
+}
+
 int DriverModel::numConstraintEquations(const SimTK::State& state) const {
   std::set<SimTK::ConstraintIndex> mine;
   for (const JointRealisation& j : joints_)
-    for (SimTK::ConstraintIndex ix : {j.constraint, j.lock})
+    for (SimTK::ConstraintIndex ix : {j.constraint, j.lock, j.afterRelease})
       if (ix.isValid()) mine.insert(ix);
   int n = 0;
   for (SimTK::ConstraintIndex ix : mine) {

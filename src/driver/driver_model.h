@@ -11,6 +11,9 @@
 //    ankle by a PointOnLine constraint between calf and foot along the foot's lateral axis (2
 //    equations: a Ball's third, along the ankle-to-ankle line, would repeat what the rigid
 //    pelvis-and-pins linkage already fixes);
+//  - with releasable feet (DriverAttachment::releasableFeet, a rider who steps off) each foot is a
+//    locked Free mobilizer instead of a Weld, and once the right foot has left, its loop is open and
+//    a Ball (disabled until then) takes over from the PointOnLine at the ankle;
 //  - both ankles' dorsiflexion follows a schedule (driver/ankle_lock.h: 1 equation on their mean,
 //    as the leg loop ties one ankle to the other; it shares the ankle moment equally): the synergy that keeps
 //    the COM over the feet as the knees and hips bend (reference_pose.h, ankleSynergy), plus the
@@ -55,6 +58,12 @@ struct DriverAttachment {
   /// Handlebar frame in the platform frame in the reference configuration (identity when they are
   /// one body).
   SimTK::Transform X_PH;
+  /// Feet that can leave (a rider who steps off, step_off.h): each foot is then a Free mobilizer on
+  /// the platform, locked at its standing pose (q = 0) until releaseFoot() unlocks it. A locked
+  /// mobilizer is prescribed, not a constraint: the same 3 equations, and its reaction (the load
+  /// cells' reading) is read as a weld's. Free mobilizers transmit nothing, so an unlocked foot's
+  /// driver moves as if its tree hung from Ground. False: the feet are Weld mobilizers.
+  bool releasableFeet = false;
 };
 
 /// A joint driven by a Motion: its mobilizer, reference angle and sign convention.
@@ -135,10 +144,15 @@ class DriverModel {
   const PassiveJointTorques& passiveJoints() const { return *passive_; }
   /// The fastest decay rate [1/s] of a joint damper on the segment it turns: damping over the
   /// distal segment's inertia about the joint, per axis, the grips' torsional damping added at the
-  /// wrists (the feet, welded, are left out). An explicit step must resolve it.
+  /// wrists (the feet, welded, are left out; releasable feet are in). An explicit step must resolve it.
   double fastestJointDampingRate() const;
   const interface::GripCoupling& grips() const { return *grip_; }
   const PosturalControlSpec& posturalControl() const { return postural_; }
+
+  /// Lets foot `side` leave the platform for the rest of the run (an Instance-stage change); only
+  /// with DriverAttachment::releasableFeet. footForces() reads zero for it from then on.
+  void releaseFoot(SimTK::State& state, Side side) const;
+  bool footReleased(const SimTK::State& state, Side side) const;
 
 
   /// How one anatomical joint is realised in the multibody system.
@@ -148,6 +162,9 @@ class DriverModel {
     int proximal = -1, distal = -1;          ///< segment indices
     SimTK::MobilizedBodyIndex mobilizer;     ///< the body whose mobilizer this joint is
     SimTK::ConstraintIndex constraint;       ///< Kind::Constraint: the loop closure
+    /// Kind::Constraint with releasable feet: the Ball that replaces the closure once the foot has
+    /// left the platform (a PointOnLine would let the foot slide off along its line).
+    SimTK::ConstraintIndex afterRelease;
     SimTK::ConstraintIndex lock;             ///< the ankles: the constraint holding dorsiflexion
     int passive = -1;                        ///< index in PassiveJointTorques, -1 if actuated
   };
