@@ -18,6 +18,7 @@ enum class RunEventKind {
   TorqueHeadroomWarning,               ///< the motors near saturation (torque_headroom.h)
   TorqueHeadroomSpeedReduction,        ///< ... for longer: the speed is capped
   Stopped,                             ///< braked to rest: the controller holds the vehicle there (balance_controller.h)
+  StepOff,                     ///< the rider lets go of the vehicle, a foot and the hands or the last foot (driver/step_off.h)
   GripRelease,                 ///< a hand let go of its grip (interface/grip_coupling.h)
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
   FootSlip,                    ///< a foot's shear exceeds friction
@@ -34,7 +35,7 @@ inline constexpr RunEventKind kSafetyTriggers[] = {
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 16> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 17> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
       {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
       {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
@@ -45,6 +46,7 @@ struct EnumNames<RunEventKind> {
       {RunEventKind::TorqueHeadroomWarning, "torque_headroom_warning"},
       {RunEventKind::TorqueHeadroomSpeedReduction, "torque_headroom_speed_reduction"},
       {RunEventKind::Stopped, "stopped"},
+      {RunEventKind::StepOff, "step_off"},
       {RunEventKind::GripRelease, "grip_release"},
       {RunEventKind::FootLiftOff, "foot_lift_off"},
       {RunEventKind::FootSlip, "foot_slip"},

@@ -95,6 +95,11 @@ class AttachedDriver {
   /// `period` [s]; `onGripRelease(time, side, load)` hears of a hand letting go.
   virtual void addEventHandlers(SimTK::MultibodySystem&, double /*period*/,
                                 std::function<void(double, int, double)> /*onGripRelease*/) const {}
+  /// Adds the rider's stepping off, if the scenario asks for it (driver/step_off.h);
+  /// `onLeave(time, what)` hears of each release.
+  virtual void addStepOff(SimTK::MultibodySystem&, std::function<void(double, const std::string&)> /*onLeave*/) const {}
+  /// Whether foot `side` still stands on the platform (false once it has stepped off).
+  virtual bool footOnPlatform(const SimTK::State&, Side) const { return true; }
 };
 
 }  // namespace ridersim

@@ -1,6 +1,9 @@
 #include "model/segmented_driver.h"
 
+#include <algorithm>
+
 #include "driver/postural_adaptation.h"
+#include "driver/step_off.h"
 #include "model/prescribed_motion.h"
 
 namespace ridersim {
@@ -44,9 +47,11 @@ driver::DriverPosture balancedPosture(const Rig& rig, const anthropometry::Segme
 
 SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segments,
                                  const driver::DriverPosture& posture, const driver::PassiveJointParameters& passive,
-                                 const interface::DriverInterfaceSpec& interface, const MotionProfile& motion)
-    : rig_(rig) {
-  const driver::DriverAttachment at = vehicleAttachment(rig, segments, posture);
+                                 const interface::DriverInterfaceSpec& interface, const MotionProfile& motion,
+                                 const std::optional<driver::StepOffSpec>& stepOff)
+    : rig_(rig), stepOff_(stepOff) {
+  driver::DriverAttachment at = vehicleAttachment(rig, segments, posture);
+  at.releasableFeet = stepOff.has_value();
   const double g = rig.vehicle().spec().gravity;
   // The ankles follow the knees and hips so that a crouch keeps the COM over the feet (both sides
   // move alike in every shipped motion; their mean drives both ankles), plus the driver's lean.
@@ -76,6 +81,14 @@ SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segm
       prescribe(mobod, motion.trajectory(joint, side));
     }
   const double weight = model_->totalMass() * g;
+  if (stepOff) {
+    const driver::DriverModel* model = model_.get();
+    auto* support = new driver::DismountSupport(
+        rig.matter(), rig.forces(), model_->body(anthropometry::SegmentKind::Pelvis), at.platform, at.X_PS,
+        [model](const SimTK::State& s) { return model->wholeBodyCom(s); }, weight, *stepOff);
+    SimTK::Force::Custom(rig.forces(), support);
+    dismount_ = support;
+  }
   standingHands_ = SimTK::Vec3(interface.standingHandLoadForward * weight, -interface.standingHandLoadDown * weight, 0);
   support_.frictionCoefficient = interface.feet.frictionCoefficient;
   for (Side side : kBothSides) {
@@ -97,6 +110,16 @@ void SegmentedDriver::prepareInitialState(SimTK::State& state) const {
 void SegmentedDriver::addEventHandlers(SimTK::MultibodySystem& system, double period,
                                        std::function<void(double, int, double)> onGripRelease) const {
   system.addEventHandler(new driver::PosturalAdaptation(*model_, standingHands_, period, std::move(onGripRelease)));
+}
+
+double SegmentedDriver::fastestDampingRate() const {
+  const double joints = model_->fastestJointDampingRate();
+  return dismount_ ? std::max(joints, dismount_->fastestDampingRate()) : joints;
+}
+
+void SegmentedDriver::addStepOff(SimTK::MultibodySystem& system,
+                                 std::function<void(double, const std::string&)> onLeave) const {
+  if (stepOff_) system.addEventHandler(new driver::StepOff(*model_, *dismount_, *stepOff_, std::move(onLeave)));
 }
 
 SimTK::Transform SegmentedDriver::stanceInGround(const SimTK::State& state) const {

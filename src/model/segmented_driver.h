@@ -6,7 +6,9 @@
 #include <memory>
 
 #include "anthropometry/segment_set.h"
+#include "driver/dismount_support.h"
 #include "driver/driver_model.h"
+#include "driver/step_off_spec.h"
 #include "interface/interface_spec.h"
 #include "model/attached_driver.h"
 #include "model/rig.h"
@@ -27,17 +29,20 @@ driver::DriverPosture balancedPosture(const Rig& rig, const anthropometry::Segme
 class SegmentedDriver final : public AttachedDriver {
  public:
   /// Adds the driver to `rig` (before its topology is realized) and prescribes its actuated joints.
+  /// With `stepOff` the feet are releasable and the rider leaves at its times (driver/step_off.h).
   SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segments, const driver::DriverPosture& posture,
                   const driver::PassiveJointParameters& passive, const interface::DriverInterfaceSpec& interface,
-                  const MotionProfile& motion);
+                  const MotionProfile& motion, const std::optional<driver::StepOffSpec>& stepOff = std::nullopt);
 
   /// Preloads the grips to the set hand share and solves the postural torques, so that the start
   /// is a static equilibrium with the hands carrying what the interface spec says.
   void prepareInitialState(SimTK::State& state) const override;
   FootSupport footSupport() const override { return support_; }
-  double fastestDampingRate() const override { return model_->fastestJointDampingRate(); }
+  double fastestDampingRate() const override;
   void addEventHandlers(SimTK::MultibodySystem& system, double period,
                         std::function<void(double, int, double)> onGripRelease) const override;
+  void addStepOff(SimTK::MultibodySystem& system, std::function<void(double, const std::string&)> onLeave) const override;
+  bool footOnPlatform(const SimTK::State& state, Side side) const override { return !model_->footReleased(state, side); }
 
   const driver::DriverModel& model() const { return *model_; }
 
@@ -57,6 +62,8 @@ class SegmentedDriver final : public AttachedDriver {
   std::unique_ptr<driver::DriverModel> model_;
   SimTK::Vec3 standingHands_{0};
   FootSupport support_;
+  std::optional<driver::StepOffSpec> stepOff_;
+  const driver::DismountSupport* dismount_ = nullptr;  ///< owned by the force subsystem; with stepOff_
 };
 
 }  // namespace ridersim

@@ -49,6 +49,7 @@ void InterfaceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) cons
   const ContactForces contact = driver_.contactForces(state);
   for (Side side : kBothSides) {
     const int k = sideIndex(side);
+    if (!driver_.footOnPlatform(state, side)) continue;  // stepped off: nothing to watch
     const interface::SoleOutline& sole = support_.soles[k];
     const FootContactState now = interface::classifyFoot(contact.cells[k], sole, support_.frictionCoefficient);
     if (now == last_[k]) continue;

@@ -94,7 +94,7 @@ BuiltModel buildModel(const Scenario& scenario) {
       contact.grip.torsionalDamping *= d.dampingScale;
       const driver::PassiveJointParameters joints =
           driver::loadPassiveJoints(d.jointsFile).scaled(d.stiffnessScale, d.dampingScale);
-      m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion);
+      m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
     }
   } catch (const InputError& e) {
     throw locatedInScenario(e, scenario);

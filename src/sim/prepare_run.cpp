@@ -182,6 +182,9 @@ void addHandlers(PreparedRun& run) {
     log->add(t, RunEventKind::GripRelease, load,
              fmt::format("the {} hand lets go of its grip under {:.0f} N", sideName(kBothSides[side]), load));
   });
+  run.model.driver->addStepOff(system, [log](double t, const std::string& what) {
+    log->add(t, RunEventKind::StepOff, 0, what);
+  });
   addSafetyModes(run);
   if (run.model.driver->footSupport().hasSoles())
     system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period, log));

@@ -24,6 +24,7 @@
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
 #include "core/units.h"
+#include "driver/step_off_spec.h"
 #include "model/driver_kind.h"
 #include "model/integrator_kind.h"
 #include "vehicle/gear_constraint.h"
@@ -49,6 +50,8 @@ struct DriverSpec {
   std::optional<double> handLoadDown, handLoadForward;
   double stiffnessScale = 1.0;     ///< times every joint, sway and grip stiffness of the files
   double dampingScale = 1.0;       ///< times every joint, sway and grip damping of the files
+  /// The rider steps off at a time (`driver.step_off`); empty: stays on, with welded feet.
+  std::optional<driver::StepOffSpec> stepOff;
 };
 
 struct VehicleChoice {

@@ -139,7 +139,7 @@ SubjectSpec readSubject(const Node& n) {
 
 DriverSpec readDriver(const Node& n, const std::string& file) {
   n.onlyKeys({"model", "motion", "posture", "joints", "interface", "hand_load_percent_bw", "stiffness_scale",
-              "damping_scale"});
+              "damping_scale", "step_off"});
   DriverSpec d;
   const std::pair<const char*, std::string*> files[] = {
       {"posture", &d.postureFile}, {"joints", &d.jointsFile}, {"interface", &d.interfaceFile}};
@@ -165,6 +165,34 @@ DriverSpec readDriver(const Node& n, const std::string& file) {
     n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
   n.checkFileAt("motion", d.motionFile);
   return d;
+}
+
+/// driver.step_off (driver/step_off_spec.h), on the driver node `d`: both feet leave within the run.
+std::optional<driver::StepOffSpec> readStepOff(const Node& d, DriverKind model, double duration) {
+  if (!d.has("step_off")) return std::nullopt;
+  if (model == DriverKind::Rigid) {
+    d.errorAt("step_off", "a rigid driver is welded to the chassis and cannot step off: use model: segmented");
+    return std::nullopt;
+  }
+  const Node n = d.child("step_off");
+  n.onlyKeys({"time_s", "second_foot_after_s", "step_back_m", "step_duration_s", "support_stiffness_N_per_m",
+              "support_damping_N_s_per_m", "support_torsional_stiffness_N_m_per_rad",
+              "support_torsional_damping_N_m_s_per_rad"});
+  driver::StepOffSpec s;
+  s.time = n.number("time_s", Range::closed(0, 3600));
+  s.secondFootDelay = n.numberOr("second_foot_after_s", s.secondFootDelay, Range::closed(0, 5));
+  s.stepBack = n.numberOr("step_back_m", s.stepBack, Range::closed(0, 3));
+  s.stepDuration = n.numberOr("step_duration_s", s.stepDuration, Range::closed(0.05, 10));
+  s.stiffness = n.numberOr("support_stiffness_N_per_m", s.stiffness, Range::closed(100, 1e6));
+  s.damping = n.numberOr("support_damping_N_s_per_m", s.damping, Range::closed(0, 1e5));
+  s.torsionalStiffness =
+      n.numberOr("support_torsional_stiffness_N_m_per_rad", s.torsionalStiffness, Range::closed(1, 1e5));
+  s.torsionalDamping = n.numberOr("support_torsional_damping_N_m_s_per_rad", s.torsionalDamping, Range::closed(0, 1e4));
+  if (s.time + s.secondFootDelay >= duration)
+    n.errorAt("time_s", fmt::format("the second foot would leave at {:g} s (time_s + second_foot_after_s), not "
+                                    "before the run ends at duration_s = {:g} s",
+                                    s.time + s.secondFootDelay, duration));
+  return s;
 }
 
 VehicleChoice readVehicle(const Node& n, const std::string& file) {
@@ -455,6 +483,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   const std::string& file = doc.file();
   s.subject = readSubject(root.child("subject"));
   s.driver = readDriver(root.child("driver"), file);
+  s.driver.stepOff = readStepOff(root.child("driver"), s.driver.model, durationBound);
   s.vehicle = readVehicle(root.child("vehicle"), file);
   s.setpoint = readSetpoint(root.child("setpoint"));
   s.controller = readController(root.section("controller"));
