@@ -128,8 +128,10 @@ void BalanceController::sample(SimTK::State& state) const {
 
   const double Re = settings_.rollingRadius;
   const std::array<double, 4> zRef{0.0, ref.position / Re, 0.0, ref.speed / Re};
+  const std::array<double, 4>& G =
+      settings_.riderlessGains && memory_.riderless(state) ? *settings_.riderlessGains : settings_.gains;
   double C = 0;
-  for (int i = 0; i < 4; ++i) C -= settings_.gains[i] * (z[i] - zRef[i]);
+  for (int i = 0; i < 4; ++i) C -= G[i] * (z[i] - zRef[i]);
 
   const bool riding = memory_.mode(state) == ControllerMode::Riding;
   const double yawRateRef = riding ? yawRate_.value(t) : 0.0;

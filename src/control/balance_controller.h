@@ -32,9 +32,17 @@
 // dropped: keeping the position reference within 2 cm of the vehicle (with the position term
 // saturated the loop is unstable: scenario A oscillated to a fall), and the planar model's steady
 // lean as feedforward (a step in the pitch reference at the start of braking: saturation and a fall).)
+//
+// The riderless mode. Gains designed for rider and vehicle are far too strong for the vehicle alone
+// (a tenth of the pitch inertia): after a rider stepped off, they held it upright only in a limit
+// cycle with both motors saturated nearly all the time (step-off-standstill, 98-100 % of the samples
+// with the rider's gains). Like commercial vehicles, which have a riderless mode, the controller then
+// switches to a second gain set, designed at start-up on the planar model of the vehicle alone with
+// the same poles (sim/prepare_run.cpp), from the sample after the rider detection's `rider_absent`.
 
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "control/controller_memory.h"
 #include "control/event_log.h"
@@ -65,6 +73,9 @@ BrakingProfile brakingProfile(double v0, double a, double release, double tau);
 
 struct BalanceControllerSettings {
   std::array<double, 4> gains{};   ///< G: C = -G·(z - z_ref) [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]
+  /// G for the vehicle alone, used once the rider detection finds nobody on the platform
+  /// (ControllerMemory::riderless); empty: `gains` throughout (header: the riderless mode).
+  std::optional<std::array<double, 4>> riderlessGains;
   double period = 1e-3;            ///< [s]
   double rollingRadius = 0;        ///< R_e [m]
   double yawGain = 0;              ///< K_yaw [N·m·s/rad]

@@ -16,7 +16,8 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
     : mode_(variable(forces, 0)), speed_(variable(forces, initialSpeed)), position_(variable(forces, 0)),
       acceleration_(variable(forces, 0)), yawRate_(variable(forces, 0)), brakeTime_(variable(forces, 0)),
       brakeSpeed_(variable(forces, 0)), brakePosition_(variable(forces, 0)), torque_(variable(forces, 0)),
-      diffTorque_(variable(forces, 0)), speedCap_(variable(forces, std::numeric_limits<double>::infinity())) {}
+      diffTorque_(variable(forces, 0)), speedCap_(variable(forces, std::numeric_limits<double>::infinity())),
+      riderless_(variable(forces, 0)) {}
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
   return static_cast<ControllerMode>(static_cast<int>(mode_.getValue(s)));

@@ -54,10 +54,14 @@ class ControllerMemory {
   double totalTorque(const SimTK::State& s) const { return torque_.getValue(s); }
   double differentialTorque(const SimTK::State& s) const { return diffTorque_.getValue(s); }
   void setTorques(SimTK::State& s, double total, double differential) const;
+  /// The rider detection found nobody on the platform: the controller balances the vehicle alone
+  /// (with its riderless gains, if it has them: balance_controller.h).
+  bool riderless(const SimTK::State& s) const { return riderless_.getValue(s) != 0; }
+  void setRiderless(SimTK::State& s) const { riderless_.setValue(s, 1); }
 
  private:
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
-      brakeSpeed_, brakePosition_, torque_, diffTorque_, speedCap_;
+      brakeSpeed_, brakePosition_, torque_, diffTorque_, speedCap_, riderless_;
 };
 
 }  // namespace ridersim

@@ -34,10 +34,12 @@ void RiderDetection::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
     return;
   }
   if (!bothOffSince_) bothOffSince_ = t;
-  if (t - *bothOffSince_ >= settings_.absentTime - 1e-9)
+  if (t - *bothOffSince_ >= settings_.absentTime - 1e-9) {
+    memory().setRiderless(state);
     act(state, SafetyAction::BrakeToStop, t, RunEventKind::RiderAbsent, load[0] + load[1],
         fmt::format("both load cells have read under {:.0f} N for {:.0f} ms: no rider", settings_.footThreshold,
                     settings_.absentTime * 1e3));
+  }
 }
 
 }  // namespace ridersim

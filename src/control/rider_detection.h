@@ -3,7 +3,8 @@
 // interface/load_cells.h) are read at the controller's samples. A foot below the threshold for the
 // warning time: `rider_foot_off` (a warning, once per time a foot leaves); both feet below it for the
 // absent time: `rider_absent`, and the vehicle brakes to a stop and holds (SafetyAction::BrakeToStop),
-// as commercial vehicles stop when the rider steps off instead of riding away riderless.
+// as commercial vehicles stop when the rider steps off instead of riding away riderless. The memory
+// is marked riderless too, so that a controller with a riderless gain set switches to it (balance_controller.h).
 //
 // The cells are given as a function, so that the handler reads what a vehicle's load cells read and a
 // test can script them.

@@ -2,13 +2,15 @@
 
 namespace ridersim {
 
-PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia) {
+PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
+                                      bool vehicleOnly) {
   const VehicleModel& v = rig.vehicle();
   const SimTK::SimbodyMatterSubsystem& matter = rig.matter();
   const SimTK::Vec3 axle = v.chassis().getBodyOriginLocation(state);
   const SimTK::UnitVec3 lateral(v.chassis().getBodyRotation(state).z());
 
-  // Mass, first and second moments of every body except Ground and the wheels.
+  // Mass, first and second moments of every body except Ground and the wheels (vehicle only: the
+  // chassis and the rotors).
   double M = 0;
   SimTK::Vec3 firstMoment(0);
   SimTK::Inertia aboutAxle(0);  // in Ground, about the axle point
@@ -16,6 +18,10 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
     const SimTK::MobilizedBody& b = matter.getMobilizedBody(i);
     if (i == v.wheel(Side::Left).getMobilizedBodyIndex() || i == v.wheel(Side::Right).getMobilizedBodyIndex())
       continue;
+    const bool vehicleBody = i == v.chassis().getMobilizedBodyIndex() ||
+                             (v.hasRotorBodies() && (i == v.rotor(Side::Left).getMobilizedBodyIndex() ||
+                                                     i == v.rotor(Side::Right).getMobilizedBodyIndex()));
+    if (vehicleOnly && !vehicleBody) continue;
     const SimTK::MassProperties mp = b.getBodyMassProperties(state);
     if (mp.getMass() == 0) continue;
     const SimTK::Vec3 com = b.findStationLocationInGround(state, mp.getMassCenter());

@@ -14,7 +14,9 @@
 
 namespace ridersim {
 
-/// `state` realized to Stage::Position.
-PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia);
+/// `state` realized to Stage::Position. `vehicleOnly`: the lumped body is the chassis and rotors
+/// alone, without the driver (the riderless vehicle, control/balance_controller.h).
+PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
+                                      bool vehicleOnly = false);
 
 }  // namespace ridersim

@@ -67,10 +67,12 @@ SpeedSetpoint speedSetpointFor(const SetpointSpec& s) {
   return s.driverAssigned ? SpeedSetpoint::driverLean(s.lean) : SpeedSetpoint::external(s.speed);
 }
 
-GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar) {
+GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar,
+                       const std::optional<PlanarParameters>& riderless) {
   GainChoice g;
   try {
     g.design = designController(planar, sc.controller.poles, "controller.poles");
+    if (riderless) g.riderless = designController(*riderless, sc.controller.poles, "controller.poles");
   } catch (const InputError& e) {
     // Located where it comes from: the poles asked for, or the vehicle (and driver) whose model
     // cannot be controlled or meet the default poles.
@@ -97,6 +99,9 @@ double averageDeflection(const Rig& rig, const SimTK::State& s) {
 BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainChoice& gains, double rollingRadius) {
   BalanceControllerSettings cs;
   cs.gains = gains.used;
+  if (gains.riderless)
+    cs.riderlessGains = std::array<double, 4>{gains.riderless->gains(0), gains.riderless->gains(1),
+                                              gains.riderless->gains(2), gains.riderless->gains(3)};
   cs.period = 1.0 / sc.controller.rate;
   cs.rollingRadius = rollingRadius;
   cs.yawGain = sc.controller.yawGain;
@@ -210,7 +215,12 @@ std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
   SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
   driver.prepareInitialState(designState);
   run->planar = lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
-  run->gains = chooseGains(sc, run->planar);
+  // A rider who steps off leaves the vehicle alone: its own gains, for after rider_absent.
+  const std::optional<PlanarParameters> riderless =
+      sc.driver.stepOff ? std::optional<PlanarParameters>(lumpPlanarParameters(rig, designState,
+                                                                               sc.controller.includeRotorInertia, true))
+                        : std::nullopt;
+  run->gains = chooseGains(sc, run->planar, riderless);
   // The standing platform force the safety detector measures the rise from (no motor torque yet).
   rig.system().realize(designState, SimTK::Stage::Acceleration);
   run->staticPlatformForce = driver.contactForces(designState).platformDown();

@@ -43,6 +43,9 @@ struct GainChoice {
   std::array<double, 4> designed{};
   std::string source;  ///< "design" or "scenario"
   ControllerDesign design;
+  /// A rider who steps off: the design on the vehicle alone, same poles (control/balance_controller.h,
+  /// the riderless mode); empty otherwise.
+  std::optional<ControllerDesign> riderless;
 };
 
 /// A scenario turned into its model, with the controller designed on it and every event handler in

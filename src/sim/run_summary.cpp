@@ -100,6 +100,14 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
                 {"source", gains.source},
                 {"poles", complexList(sc.controller.poles)},
                 {"closed_loop_eigenvalues_of_design", complexList(gains.design.closedLoopEigenvalues)}};
+  if (gains.riderless) {
+    const PlanarParameters& alone = gains.riderless->parameters;
+    std::array<double, 4> row;
+    for (int i = 0; i < 4; ++i) row[i] = gains.riderless->gains(i);
+    j["gains"]["riderless"] = {{"used_after_rider_absent", rowOf(row)},
+                               {"planar_model", {{"M_kg", alone.bodyMass}, {"J_kgm2", alone.bodyInertia},
+                                                 {"l_m", alone.comHeight}}}};
+  }
   nlohmann::json acting = nlohmann::json::array();
   for (PanicDetectorKind k : sc.safety.detectors) acting.push_back(std::string(nameOf(k)));
   nlohmann::json safety = {{"enabled", sc.safety.enabled},
