@@ -1,0 +1,122 @@
+// A rider who steps off (issue 13, rider detection; driver/step_off.h): the shipped step-off
+// scenarios at standstill and at 1 m/s. The left foot and the hands leave at 0.5 s, the right foot at
+// 0.8 s. The load cells must read nothing from each release on (they read the feet's mobilizer
+// reactions: a foot still welded would go on carrying the rider), rider_foot_off must come 0.2 s after
+// the first foot and rider_absent 0.3 s after the second, each within one controller sample, and the
+// riderless vehicle must stop, hold within 5 cm for 2 s and stay upright.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/prepared_run.h"
+#include "sim_test_support.h"
+
+namespace ridersim {
+namespace {
+
+/// The load cells at every controller sample: what the rider detection reads.
+class CellProbe : public SimTK::PeriodicEventHandler {
+ public:
+  struct Sample {
+    double time;
+    double left, right;
+  };
+  CellProbe(const SimTK::MultibodySystem& system, const AttachedDriver& driver, double period,
+            std::vector<Sample>& out)
+      : SimTK::PeriodicEventHandler(period), system_(system), driver_(driver), out_(out) {}
+  void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+    system_.realize(state, SimTK::Stage::Acceleration);
+    const ContactForces c = driver_.contactForces(state);
+    out_.push_back({state.getTime(), c.cells[0].normal, c.cells[1].normal});
+  }
+
+ private:
+  const SimTK::MultibodySystem& system_;
+  const AttachedDriver& driver_;
+  std::vector<Sample>& out_;
+};
+
+struct StepOffRun {
+  std::unique_ptr<PreparedRun> run;
+  SimulatedRun result;
+  std::vector<CellProbe::Sample> cells;
+};
+
+StepOffRun runShipped(const std::string& name) {
+  StepOffRun r;
+  r.run = test::prepareShipped(name);
+  r.run->model.rig->system().addEventHandler(new CellProbe(r.run->model.rig->system(), *r.run->model.driver,
+                                                           r.run->controllerSettings.period, r.cells));
+  r.result = simulateRun(*r.run, {});
+  return r;
+}
+
+const double kFirst = 0.5, kSecond = 0.8, kWarning = 0.2, kAbsent = 0.3, kThreshold = 50;
+
+/// What every step-off run must show; returns the summary's safety block.
+nlohmann::json checkStepOff(const StepOffRun& r) {
+  EXPECT_EQ(r.result.status, RunStatus::Complete) << r.result.message;
+  const double period = r.run->controllerSettings.period;
+  // Standing, each cell carries about half the rider; from its release on, nothing (no weld left): the
+  // check that fails if a foot were not released, at the release's own sample (0 ms).
+  double before = 0;
+  for (const CellProbe::Sample& s : r.cells) {
+    if (s.time < kFirst - 1e-9) before = s.left + s.right;
+    if (s.time >= kFirst - 1e-9) EXPECT_LT(std::abs(s.left), 1e-6) << "left cell at t = " << s.time;
+    if (s.time >= kSecond - 1e-9) EXPECT_LT(std::abs(s.right), 1e-6) << "right cell at t = " << s.time;
+    // Between the feet, the right foot carries the rider (no ground under the left).
+    if (s.time >= kFirst + 0.05 && s.time < kSecond - 1e-9) EXPECT_GT(s.right, kThreshold) << s.time;
+  }
+  EXPECT_GT(before, 600.0);  // a 70 kg rider standing (some of the weight on the hands)
+  // The detection: a warning per foot 0.2 s after it left, rider_absent 0.3 s after the second foot.
+  std::vector<double> warnings;
+  for (const RunEvent& e : r.run->log->events())
+    if (e.name == "rider_foot_off") warnings.push_back(e.time);
+  EXPECT_EQ(warnings.size(), 2u);
+  if (warnings.size() == 2) {
+    EXPECT_NEAR(warnings[0], kFirst + kWarning, period + 1e-9);
+    EXPECT_NEAR(warnings[1], kSecond + kWarning, period + 1e-9);
+  }
+  const RunEvent* absent = r.run->log->first(RunEventKind::RiderAbsent);
+  EXPECT_NE(absent, nullptr);
+  if (absent) {
+    EXPECT_NEAR(absent->time, kSecond + kAbsent, period + 1e-9);
+    EXPECT_LT(absent->value, 1e-6);  // both cells' sum at the trip
+  }
+  const nlohmann::json& s = r.result.summary["safety"];
+  EXPECT_TRUE(s["stopped"].get<bool>()) << s.dump(1);
+  EXPECT_TRUE(s["held"].get<bool>()) << s.dump(1);
+  EXPECT_LT(s["max_distance_from_stop_in_check_m"].get<double>(), 0.05);
+  return s;
+}
+
+TEST(StepOff, AtStandstillTheCellsEmptyTheDetectionFiresAndTheVehicleHolds) {
+  if (test::kSanitized) GTEST_SKIP() << "a 3.5 s closed-loop run of the segmented driver: the Release stage runs it";
+  const StepOffRun r = runShipped("step-off-standstill");
+  const nlohmann::json s = checkStepOff(r);
+  // Nothing to brake from: the vehicle rests within a few centimetres of where the rider left it.
+  EXPECT_LT(std::abs(s["stopping_distance_m"].get<double>()), 0.05) << s.dump(1);
+  EXPECT_LT(r.result.summary["peaks"]["max_abs_pitch_deg"].get<double>(), 10.0);
+}
+
+TEST(StepOff, At1mpsTheVehicleBrakesByTheProfileAndHolds) {
+  if (test::kSanitized) GTEST_SKIP() << "a 5.5 s closed-loop run of the segmented driver: the Release stage runs it";
+  const StepOffRun r = runShipped("step-off-1mps");
+  const nlohmann::json s = checkStepOff(r);
+  // Hand calculation (brakingProfile, control/balance_controller.h): from v0 = 1 m/s at a = 1 m/s²
+  // with the 3 s release, T = min(3, 2·v0/a) = 2 s: the whole braking eases off, the deceleration
+  // falling linearly to zero; the reference runs v0·T - a·T²/3 = 0.667 m in 2 s.
+  const double v0 = 1.0, a = 1.0, T = 2.0, reference = v0 * T - a * T * T / 3;
+  EXPECT_NEAR(s["stopping_distance_m"].get<double>(), reference, 0.15) << s.dump(1);
+  // The riderless vehicle (a tenth of the pitch inertia, its COM below the axle) swings forward while
+  // braking: 17.4° measured, within the braking pitch limit of 20°.
+  EXPECT_TRUE(s["braking_pitch_within_limit"].get<bool>()) << s.dump(1);
+  EXPECT_LT(r.result.summary["peaks"]["max_abs_pitch_deg"].get<double>(), 20.0);
+}
+
+}  // namespace
+}  // namespace ridersim
