@@ -18,7 +18,8 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
       brakeSpeed_(variable(forces, 0)), brakePosition_(variable(forces, 0)),
       brakeDeadline_(variable(forces, std::numeric_limits<double>::infinity())), stopTime_(variable(forces, 0)),
       torque_(variable(forces, 0)), diffTorque_(variable(forces, 0)),
-      speedCap_(variable(forces, std::numeric_limits<double>::infinity())), pitchRef_(variable(forces, 0)) {}
+      speedCap_(variable(forces, std::numeric_limits<double>::infinity())), pitchRef_(variable(forces, 0)),
+      riderless_(variable(forces, 0)) {}
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
   return static_cast<ControllerMode>(static_cast<int>(mode_.getValue(s)));

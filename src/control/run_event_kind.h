@@ -21,6 +21,7 @@ enum class RunEventKind {
   VehicleFault,                        ///< a fault the vehicle answers with a safety action (scripted_fault.h)
   PoweredOff,                          ///< a controlled shutdown has switched the motors off at rest
   Stopped,                             ///< braked to rest: the controller holds the vehicle there (balance_controller.h)
+  StepOff,                     ///< the rider lets go of the vehicle, a foot and the hands or the last foot (driver/step_off.h)
   GripRelease,                 ///< a hand let go of its grip (interface/grip_coupling.h)
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
   FootSlip,                    ///< a foot's shear exceeds friction
@@ -37,7 +38,7 @@ inline constexpr RunEventKind kSafetyTriggers[] = {
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 19> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 20> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
       {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
       {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
@@ -51,6 +52,7 @@ struct EnumNames<RunEventKind> {
       {RunEventKind::VehicleFault, "vehicle_fault"},
       {RunEventKind::PoweredOff, "powered_off"},
       {RunEventKind::Stopped, "stopped"},
+      {RunEventKind::StepOff, "step_off"},
       {RunEventKind::GripRelease, "grip_release"},
       {RunEventKind::FootLiftOff, "foot_lift_off"},
       {RunEventKind::FootSlip, "foot_slip"},
