@@ -13,6 +13,7 @@
 #include "report/html_report.h"
 #include "report/output_file.h"
 #include "report/plot.h"
+#include "study/detector_curves.h"
 #include "study/run_row.h"
 
 namespace ridersim::study {
@@ -155,6 +156,69 @@ std::vector<report::ReportImage> drawPlots(const StudyPlan& plan, const std::vec
   return images;
 }
 
+/// The column the detector curves are grouped by: the first grid key, else the first varied column, of
+/// text (the crouch's motion file, the sex) with 2 to 8 values; empty: one group.
+std::string curveGroupColumn(const StudyPlan& plan, const std::vector<std::vector<std::string>>& table) {
+  const std::vector<std::string>& header = table.front();
+  std::vector<std::string> candidates;
+  for (const GridAxis& axis : plan.spec.grid) candidates.push_back(axis.key);
+  candidates.insert(candidates.end(), plan.variedColumns.begin(), plan.variedColumns.end());
+  for (const std::string& name : candidates) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) continue;
+    const int c = static_cast<int>(it - header.begin());
+    const std::set<std::string> values = distinctValues(table, c);
+    const bool text = std::none_of(values.begin(), values.end(), isNumber);
+    if (text && values.size() >= 2 && values.size() <= 8) return name;
+  }
+  return {};
+}
+
+/// A group's name in a legend: a file's name without its folders.
+std::string legendOf(const std::string& group) {
+  return std::filesystem::path(group).filename().string();
+}
+
+/// Each panic detector's fire-rate curve against its threshold (study/detector_curves.h), one line per
+/// group: plots/detector-<name>.csv and .png.
+std::vector<report::ReportImage> drawDetectorCurves(const StudyPlan& plan, const std::vector<std::vector<std::string>>& table,
+                                                    const std::string& folder, std::vector<std::string>& notes) {
+  std::vector<report::ReportImage> images;
+  const std::string group = curveGroupColumn(plan, table);
+  const report::Plotter plotter;
+  std::filesystem::create_directories(folder + "/plots");
+  for (const DetectorCurves& d : detectorCurves(table, group)) {
+    const std::string stem = "plots/detector-" + d.detector;
+    std::string text = csvLine({"threshold", "share_firing", "group_code"});
+    report::PlotSpec spec;
+    spec.title = fmt::format("{} detector: share of runs that would fire, against its threshold", d.detector);
+    spec.xColumn = "threshold";
+    spec.xLabel = "threshold (" + d.peakColumn.substr(d.detector.size() + 6) + ")";
+    spec.yLabel = "share of runs firing";
+    for (std::size_t g = 0; g < d.curves.size(); ++g) {
+      for (const auto& [x, share] : d.curves[g].points)
+        text += csvLine({formatNumber(x), formatNumber(share), std::to_string(g)});
+      report::PlotSeries line;
+      line.column = "share_firing";
+      line.label = fmt::format("{} ({} runs)", legendOf(d.curves[g].group), d.curves[g].runs);
+      line.whereColumn = "group_code";
+      line.whereValue = static_cast<double>(g);
+      spec.series.push_back(line);
+    }
+    writeFileAtomically(folder + "/" + stem + ".csv", text);
+    const report::PlotResult r = plotter.plot(spec, folder + "/" + stem + ".csv", folder + "/" + stem + ".png");
+    if (!r.written()) {
+      if (notes.empty() || notes.back() != r.message) notes.push_back(r.message);
+      return images;  // gnuplot missing or failing: once is enough
+    }
+    images.push_back({stem + ".png", fmt::format("{} detector: the share of runs (per {}) in which it fires at each "
+                                                 "threshold; a normal-riding study's curve is its false-alarm rate, "
+                                                 "a panic study's its detection rate",
+                                                 d.detector, group.empty() ? "study" : group)});
+  }
+  return images;
+}
+
 std::string simbodyVersion() {
   int major = 0, minor = 0, build = 0;
   SimTK_version_simbody(&major, &minor, &build);
@@ -227,6 +291,7 @@ void writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, co
   report::HtmlReport page;
   page.title = "ridersim study: " + plan.spec.name;
   page.plots = drawPlots(plan, table, folder, page.notes);
+  for (report::ReportImage& image : drawDetectorCurves(plan, table, folder, page.notes)) page.plots.push_back(image);
   page.notes.push_back(fmt::format("sweep.csv: one row per run ({} runs); results/: each run's summary", records.size()));
   page.summary = summary;
   report::writeHtmlReport(page, folder);
