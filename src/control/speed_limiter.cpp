@@ -27,8 +27,9 @@ void SpeedLimiter::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
   const double next = now + std::clamp(target - now, -step, step);
   if (now == 0 && next < 0) {  // a tilt-back begins
     act(state, SafetyAction::TiltBack, state.getTime(), RunEventKind::SpeedLimitTiltBack, next,
-        fmt::format("{:.2f} m/s over the limit of {:.2f} m/s: the platform tilts back (up to {:.1f}°)", speed,
-                    settings_.speedLimit, settings_.maxTilt / units::kDegree));
+        fmt::format("set-point {:.2f} m/s, past the onset at {:.2f} m/s of the {:.2f} m/s limit: the platform tilts "
+                    "back (up to {:.1f}°)",
+                    speed, settings_.onsetSpeed, settings_.speedLimit, settings_.maxTilt / units::kDegree));
     return;
   }
   memory().setPitchReference(state, next);
