@@ -18,12 +18,12 @@ void SpeedLimiter::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
   const double speed = memory().speedReference(state), excess = speed - settings_.speedLimit;
   const double dt = getEventInterval();
   // The integral stops growing once the tilt is at its bound (no wind-up) and empties below the limit.
-  const double tiltNow = -memory().pitchReference(state);
-  if (riding && (excess < 0 || tiltNow < settings_.maxTilt)) integral_ = std::max(0.0, integral_ + excess * dt);
+  const double now = memory().pitchReference(state);  // <= 0: back
+  if (riding && (excess < 0 || -now < settings_.maxTilt)) integral_ = std::max(0.0, integral_ + excess * dt);
   if (!riding) integral_ = 0;
   const double law = settings_.gain * (speed - settings_.onsetSpeed + integral_ / settings_.integralTime);
   const double target = riding ? -std::clamp(law, 0.0, settings_.maxTilt) : 0.0;
-  const double now = -tiltNow, step = settings_.rate * dt;
+  const double step = settings_.rate * dt;
   const double next = now + std::clamp(target - now, -step, step);
   if (now == 0 && next < 0) {  // a tilt-back begins
     act(state, SafetyAction::TiltBack, state.getTime(), RunEventKind::SpeedLimitTiltBack, next,

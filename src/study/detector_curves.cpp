@@ -61,6 +61,7 @@ std::vector<DetectorCurves> detectorCurves(const std::vector<std::vector<std::st
     const int peak = columnStartingWith(header, d.detector + "_peak_");
     if (peak < 0) continue;
     d.peakColumn = header[peak];
+    d.unit = d.peakColumn.substr(d.detector.size() + std::string("_peak_").size());
     std::map<std::string, std::pair<std::vector<double>, std::size_t>> groups;  // peaks, runs
     for (std::size_t r = 1; r < table.size(); ++r) {
       const std::vector<std::string>& row = table[r];

@@ -23,6 +23,7 @@ struct FireRateCurve {
 struct DetectorCurves {
   std::string detector;    ///< "absolute", "relative", "rate"
   std::string peakColumn;  ///< the sweep column the curves come from
+  std::string unit;        ///< the threshold's unit, as the column spells it ("N", "share_of_standing")
   std::vector<FireRateCurve> curves;
 };
 

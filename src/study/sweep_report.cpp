@@ -193,7 +193,7 @@ std::vector<report::ReportImage> drawDetectorCurves(const StudyPlan& plan, const
     report::PlotSpec spec;
     spec.title = fmt::format("{} detector: share of runs that would fire, against its threshold", d.detector);
     spec.xColumn = "threshold";
-    spec.xLabel = "threshold (" + d.peakColumn.substr(d.detector.size() + 6) + ")";
+    spec.xLabel = "threshold (" + d.unit + ")";
     spec.yLabel = "share of runs firing";
     for (std::size_t g = 0; g < d.curves.size(); ++g) {
       for (const auto& [x, share] : d.curves[g].points)

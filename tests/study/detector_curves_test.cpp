@@ -24,6 +24,8 @@ TEST(DetectorCurves, EachPointIsTheShareOfTheGroupsRunsWhosePeakIsAtLeastTheThre
   ASSERT_EQ(curves.size(), 2u);  // absolute and relative; no rate column
   EXPECT_EQ(curves[0].detector, "absolute");
   EXPECT_EQ(curves[0].peakColumn, "absolute_peak_N");
+  EXPECT_EQ(curves[0].unit, "N");
+  EXPECT_EQ(curves[1].unit, "share_of_standing");
   ASSERT_EQ(curves[0].curves.size(), 2u);
   const FireRateCurve& crouch = curves[0].curves[0];
   EXPECT_EQ(crouch.group, "crouch.yaml");
