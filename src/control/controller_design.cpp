@@ -7,7 +7,8 @@ namespace ridersim {
 std::vector<Pole> paperPoles() { return {{-5, 1.02}, {-5, -1.02}, {-10, 2.03}, {-10, -2.03}}; }
 
 std::vector<ClosedLoopMode> closedLoopModes(const Eigen::Matrix4d& closedLoopA) {
-  Eigen::EigenSolver<Eigen::Matrix4d> solver(closedLoopA, true);
+  // Dynamic-size solvers here and below: the fixed-size instantiations take far longer to compile.
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(closedLoopA, true);
   std::vector<ClosedLoopMode> modes;
   for (int k = 0; k < 4; ++k) {
     const Pole lambda = solver.eigenvalues()(k);
@@ -33,7 +34,7 @@ std::vector<StiffnessMode> stiffnessModes(const LinearPlanarModel& model,
   const Eigen::Matrix2d closedStiffness =
       model.stiffness + model.input * gains.head<2>();  // K + B_f G_p
   const Eigen::Matrix2d D = model.mass.inverse() * closedStiffness;
-  Eigen::EigenSolver<Eigen::Matrix2d> solver(D, true);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(D, true);
   std::vector<StiffnessMode> modes;
   for (int k = 0; k < 2; ++k) {
     const std::complex<double> w2 = solver.eigenvalues()(k);

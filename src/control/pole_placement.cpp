@@ -48,8 +48,10 @@ double readNumber(const std::string& digits, const std::string& item, const std:
 Controllability checkControllability(const Eigen::Matrix4d& A, const Eigen::Vector4d& B) {
   // Rank by singular values relative to the largest one (numerical rank).
   Eigen::Matrix4d C = controllabilityMatrix(A, B);
-  Eigen::JacobiSVD<Eigen::Matrix4d> svd(C);
-  const Eigen::Vector4d s = svd.singularValues();
+  // Dynamic-size decompositions: the fixed-size 4x4 instantiations gave the same numbers but took
+  // most of this file's compile time (about 50 s at -O3).
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C);
+  const Eigen::VectorXd s = svd.singularValues();
   Controllability out;
   const double tolerance = s(0) * 1e-10;
   out.rank = static_cast<int>((s.array() > tolerance).count());
@@ -168,7 +170,7 @@ void verifyDesign(const Eigen::Matrix4d& A, const Eigen::Vector4d& B, const Eige
 std::vector<Pole> eigenvalues(const Eigen::Matrix4d& M) {
   // Eigen asserts on non-finite input: no such matrix may reach it.
   if (!M.allFinite()) return std::vector<Pole>(4, Pole(NAN, NAN));
-  Eigen::EigenSolver<Eigen::Matrix4d> solver(M, false);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(M, false);  // dynamic size: see checkControllability
   std::vector<Pole> out;
   for (int k = 0; k < 4; ++k) out.push_back(solver.eigenvalues()(k));
   std::sort(out.begin(), out.end(), [](const Pole& a, const Pole& b) {

@@ -14,6 +14,7 @@ inline constexpr double kNewtonPerMm = 1e3;              ///< N/m per N/mm
 inline constexpr double kNewtonSecondPerMm = 1e3;        ///< N·s/m per N·s/mm
 inline constexpr double kMillisecond = 1e-3;             ///< s per ms
 inline constexpr double kDegree = kPi / 180.0;           ///< rad per degree
+inline constexpr double kDegreesPerRadian = 180.0 / kPi;  ///< degree per rad (for outputs)
 inline constexpr double kRpm = 2.0 * kPi / 60.0;         ///< rad/s per rev/min
 
 /// Standard gravity [m/s²] (the value the paper's Adams model uses by default).

@@ -3,12 +3,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/units.h"
 
 namespace ridersim {
 
 namespace {
-
-constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian
 
 void appendVector(std::vector<std::string>& columns, const std::string& prefix, const char* unit) {
   for (const char* axis : {"x", "y", "z"}) columns.push_back(prefix + "_" + axis + "_" + unit);
@@ -74,9 +73,9 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
   heading = heading.norm() > 0 ? heading / heading.norm() : SimTK::Vec3(1, 0, 0);
   const double speed = ~vel * heading;
 
-  std::vector<double> row{s.getTime(), p[0], p[2], imu.yaw * kDeg, imu.pitch * kDeg, imu.roll * kDeg, speed,
-                          memory_.speedReference(s), imu.yawRate * kDeg, memory_.yawRateReference(s) * kDeg,
-                          static_cast<double>(static_cast<int>(memory_.mode(s))), memory_.pitchReference(s) * kDeg};
+  std::vector<double> row{s.getTime(), p[0], p[2], imu.yaw * units::kDegreesPerRadian, imu.pitch * units::kDegreesPerRadian, imu.roll * units::kDegreesPerRadian, speed,
+                          memory_.speedReference(s), imu.yawRate * units::kDegreesPerRadian, memory_.yawRateReference(s) * units::kDegreesPerRadian,
+                          static_cast<double>(static_cast<int>(memory_.mode(s))), memory_.pitchReference(s) * units::kDegreesPerRadian};
   bool saturated = false;
   for (Side side : kBothSides) {
     const MotorOutput m = v.motors().output(s, side);
@@ -168,14 +167,14 @@ std::vector<double> Recorder::jointLoadRow(const SimTK::State& s) const {
     const std::string key = jointKey(j.joint, j.side);
     peaks_.maxActuatorTorque[key] = std::max(peaks_.maxActuatorTorque[key], std::abs(j.torque));
   }
-  for (const JointAngle& j : jointAngles) row.push_back(j.angle * kDeg);
+  for (const JointAngle& j : jointAngles) row.push_back(j.angle * units::kDegreesPerRadian);
   return row;
 }
 
 std::vector<double> Recorder::angleRow(const SimTK::State& s) const {
   const ImuReading imu = rig_.vehicle().sensors().imu(s);
-  std::vector<double> angles{s.getTime(), imu.pitch * kDeg, imu.roll * kDeg, imu.yaw * kDeg};
-  for (const JointAngle& j : driver_.jointAngles(s)) angles.push_back(j.angle * kDeg);
+  std::vector<double> angles{s.getTime(), imu.pitch * units::kDegreesPerRadian, imu.roll * units::kDegreesPerRadian, imu.yaw * units::kDegreesPerRadian};
+  for (const JointAngle& j : driver_.jointAngles(s)) angles.push_back(j.angle * units::kDegreesPerRadian);
   return angles;
 }
 

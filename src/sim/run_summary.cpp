@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "core/units.h"
+
 namespace ridersim {
 
 namespace {
-
-constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian
 
 nlohmann::json complexList(const std::vector<Pole>& poles) {
   nlohmann::json out = nlohmann::json::array();
@@ -66,7 +66,7 @@ nlohmann::json stopJson(const StopRecord& r, const SafetySpec& spec) {
 nlohmann::json tiltBackJson(const TiltBackSpec& spec, const RunPeaks& p) {
   nlohmann::json j = {{"speed_limit_m_per_s", spec.speedLimit},
                       {"tilted", p.firstTiltTime.has_value()},
-                      {"max_tilt_deg", p.maxTilt * kDeg}};
+                      {"max_tilt_deg", p.maxTilt * units::kDegreesPerRadian}};
   if (!p.firstTiltTime) return j;
   j["first_tilt_time_s"] = *p.firstTiltTime;
   j["max_speed_since_first_tilt_m_per_s"] = p.maxSpeedSinceTilt;
@@ -141,7 +141,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   nlohmann::json safety = {{"enabled", sc.safety.enabled},
                            {"detectors", acting},
                            {"force_rise_threshold_N", sc.safety.forceRiseThreshold},
-                           {"pitch_limit_deg", sc.safety.pitchLimit * kDeg},
+                           {"pitch_limit_deg", sc.safety.pitchLimit * units::kDegreesPerRadian},
                            {"static_platform_force_N", staticForce},
                            {"peak_platform_force_rise_N", p.maxPlatformForceRise},
                            {"panic_detectors", panicDetectorsJson(*run.panic)},
@@ -159,8 +159,8 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
     safety["shutdown_pitch_deg"] = e->value;
   }
   if (p.braking) {
-    safety["max_abs_pitch_while_braking_deg"] = p.maxAbsPitchWhileBraking * kDeg;
-    safety["max_braking_pitch_deg"] = sc.safety.maxBrakingPitch * kDeg;
+    safety["max_abs_pitch_while_braking_deg"] = p.maxAbsPitchWhileBraking * units::kDegreesPerRadian;
+    safety["max_braking_pitch_deg"] = sc.safety.maxBrakingPitch * units::kDegreesPerRadian;
     safety["braking_pitch_within_limit"] = p.maxAbsPitchWhileBraking < sc.safety.maxBrakingPitch;
   }
   if (run.stop.braking) safety.update(stopJson(run.stop, sc.safety));
@@ -185,7 +185,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   }
   contact["feet_stood_throughout"] = !log.first(RunEventKind::FootLiftOff) && !log.first(RunEventKind::FootSlip);
   j["driver_interface"] = contact;
-  j["peaks"] = {{"max_abs_pitch_deg", p.maxAbsPitch * kDeg},
+  j["peaks"] = {{"max_abs_pitch_deg", p.maxAbsPitch * units::kDegreesPerRadian},
                 {"max_abs_motor_torque_Nm", p.maxAbsMotorTorque},
                 {"motor_saturated_fraction", p.saturatedFraction},
                 {"max_abs_wheel_slip_m_s", p.maxAbsSlipSpeed},
@@ -193,7 +193,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
                 {"joint_loads", joints},
                 {"prescribed_joint_torques_Nm", actuators}};
   j["final"] = {{"time_s", recorder.last().time}, {"x_m", recorder.last().x}, {"z_m", recorder.last().z},
-                {"speed_m_s", recorder.last().speed}, {"yaw_rate_deg_s", recorder.last().yawRate * kDeg}};
+                {"speed_m_s", recorder.last().speed}, {"yaw_rate_deg_s", recorder.last().yawRate * units::kDegreesPerRadian}};
   const double simulated = result.endTime;
   j["performance"] = {{"wall_time_s", wall},
                       {"simulated_s_per_wall_s", wall > 0 ? simulated / wall : 0.0},

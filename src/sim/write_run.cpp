@@ -7,19 +7,19 @@
 
 #include <fmt/format.h>
 
+#include "core/interrupt.h"
+#include "core/units.h"
 #include "report/csv_writer.h"
 #include "report/html_report.h"
 #include "report/output_file.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
 #include "sim/snapshots.h"
-#include "core/interrupt.h"
 
 namespace ridersim {
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian
 
 std::string csvQuoted(const std::string& text) {
   std::string out = "\"";
@@ -82,7 +82,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
     marks.staticPlatformForce = staticForce;
     if (sc.safety.enabled) marks.forceThreshold = sc.safety.forceRiseThreshold;
     marks.triggerTime = trigger;
-    if (trigger) marks.maxBrakingPitch = sc.safety.maxBrakingPitch * kDeg;
+    if (trigger) marks.maxBrakingPitch = sc.safety.maxBrakingPitch * units::kDegreesPerRadian;
     const report::RunPlotsResult plots = report::drawRunPlots(staged, marks, report::Plotter(), interrupt);
     page.plots = plots.images;
     page.notes = plots.notes;

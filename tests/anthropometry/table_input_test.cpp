@@ -14,9 +14,6 @@
 namespace ridersim::anthropometry {
 namespace {
 
-Subject subject(double height, double mass, const std::string& table, Sex sex = Sex::Male) {
-  return test::makeSubject(height, mass, table, sex);
-}
 
 /// All messages of the InputError `f` throws ("" if it throws none).
 template <class F>
@@ -50,10 +47,10 @@ std::string variantFile(const std::string& text, const std::string& pattern, con
 }
 
 TEST(TableInput, UnknownTableIsAnErrorWithASuggestion) {
-  const std::string text = inputErrorText([] { scale(subject(1.75, 70, "wintr")); });
+  const std::string text = inputErrorText([] { scale(test::makeSubject(1.75, 70, "wintr")); });
   EXPECT_NE(text.find("unknown segment table 'wintr'"), std::string::npos) << text;
   EXPECT_NE(text.find("did you mean 'winter'"), std::string::npos) << text;
-  EXPECT_NE(inputErrorText([] { scale(subject(1.75, 70, "/no/such/table.yaml")); }).find("cannot open"),
+  EXPECT_NE(inputErrorText([] { scale(test::makeSubject(1.75, 70, "/no/such/table.yaml")); }).find("cannot open"),
             std::string::npos);
 }
 
@@ -61,14 +58,14 @@ TEST(TableInput, UnknownSexIsAnError) {
   EXPECT_THROW(parseSex("other", "--sex"), InputError);
   EXPECT_EQ(parseSex("female", "--sex"), Sex::Female);
   // A table measured on one sex only refuses the other.
-  const std::string text = inputErrorText([] { scale(subject(1.65, 60, "zatsiorsky", Sex::Female)); });
+  const std::string text = inputErrorText([] { scale(test::makeSubject(1.65, 60, "zatsiorsky", Sex::Female)); });
   EXPECT_NE(text.find("no data for female"), std::string::npos) << text;
 }
 
 TEST(TableInput, MissingFieldInATableFileIsAnErrorNamingFileLineAndKey) {
   const std::string path = variantFile(shipped("bodies/anthropometry/winter.yaml"),
                                        "        com_fraction: 0.433\n", "", "no_com.yaml");
-  const std::string text = inputErrorText([&] { scale(subject(1.75, 70, path)); });
+  const std::string text = inputErrorText([&] { scale(test::makeSubject(1.75, 70, path)); });
   EXPECT_TRUE(std::regex_search(text, std::regex("no_com\\.yaml:[0-9]+:[0-9]+: error: "
                                                  "variants\\.any\\.rows\\.calf\\.com_fraction: "
                                                  "missing required key")))
@@ -88,14 +85,14 @@ TEST(TableInput, TableFileErrorsAreAllReportedTogether) {
 TEST(TableInput, MissingSegmentInThePaperTableIsAnError) {
   const std::string path = variantFile(shipped("bodies/driver-paper.yaml"), "  R_Hand: .*\n", "",
                                        "no_hand.yaml");
-  const std::string text = inputErrorText([&] { scale(subject(0, 0, path)); });
+  const std::string text = inputErrorText([&] { scale(test::makeSubject(0, 0, path)); });
   EXPECT_NE(text.find("segments.R_Hand: missing required key"), std::string::npos) << text;
 }
 
 TEST(TableInput, RegressionGivingANegativeMassIsAnErrorNamingTheRow) {
   // A 12 kg, 0.60 m child is a possible human, but Zatsiorsky's thigh equation gives
   // -2.649 + 0.1463 x 12 + 0.0137 x 60 = -0.07 kg.
-  const std::string text = inputErrorText([] { scale(subject(0.60, 12, "zatsiorsky")); });
+  const std::string text = inputErrorText([] { scale(test::makeSubject(0.60, 12, "zatsiorsky")); });
   EXPECT_NE(text.find("rows.thigh"), std::string::npos) << text;
   EXPECT_NE(text.find("a mass of -0.0"), std::string::npos) << text;
   EXPECT_NE(text.find("zatsiorsky.yaml"), std::string::npos) << text;
@@ -109,13 +106,13 @@ TEST(TableInput, ImpossibleSubjectsAreErrors) {
       {1.75, 400, "outside 10-300 kg"},        {1.0, 90, "BMI of 90.0"},
       {2.4, 50, "BMI of 8.7"}};
   for (const auto& c : cases) {
-    const std::string text = inputErrorText([&] { scale(subject(c.h, c.m, "winter")); });
+    const std::string text = inputErrorText([&] { scale(test::makeSubject(c.h, c.m, "winter")); });
     EXPECT_NE(text.find(c.what), std::string::npos) << c.h << " m, " << c.m << " kg: " << text;
   }
 }
 
 TEST(TableInput, SubjectsOutsideATablesPopulationGetAWarningNamingTheTable) {
-  const SegmentSet big = scale(subject(1.95, 110, "zatsiorsky"));
+  const SegmentSet big = scale(test::makeSubject(1.95, 110, "zatsiorsky"));
   ASSERT_GE(big.warnings.size(), 2u);
   bool height = false, mass = false;
   for (const Diagnostic& d : big.warnings) {
@@ -126,8 +123,8 @@ TEST(TableInput, SubjectsOutsideATablesPopulationGetAWarningNamingTheTable) {
   }
   EXPECT_TRUE(height);
   EXPECT_TRUE(mass);
-  EXPECT_TRUE(scale(subject(1.75, 70, "zatsiorsky")).warnings.empty());
-  const SegmentSet woman = scale(subject(1.62, 55, "deleva", Sex::Female));
+  EXPECT_TRUE(scale(test::makeSubject(1.75, 70, "zatsiorsky")).warnings.empty());
+  const SegmentSet woman = scale(test::makeSubject(1.62, 55, "deleva", Sex::Female));
   EXPECT_TRUE(woman.warnings.empty());
 }
 

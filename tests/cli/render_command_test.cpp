@@ -15,6 +15,7 @@
 #include "cli/run_cli.h"
 #include "core/paths.h"
 #include "render/png_io.h"
+#include "sim/sim_test_support.h"
 
 namespace ridersim {
 namespace {
@@ -22,12 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::runCli;
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readAll;
 
 fs::path testRoot() { return fs::path(::testing::TempDir()) / ("ridersim_render_" + std::to_string(getpid())); }
 

@@ -16,7 +16,7 @@
 namespace ridersim {
 namespace {
 
-constexpr double kPeriod = 1e-3;  // [s]
+constexpr double kSamplePeriod = 1e-3;  // [s]
 
 PanicDetectorSettings settings(double staticForce) {
   PanicDetectorSettings s;
@@ -29,10 +29,10 @@ PanicDetectorSettings settings(double staticForce) {
   return s;
 }
 
-/// Feeds F(t) = staticForce + rise(t) at the samples j·kPeriod, j = 0..last.
+/// Feeds F(t) = staticForce + rise(t) at the samples j·kSamplePeriod, j = 0..last.
 PanicDetectors feed(const PanicDetectorSettings& s, const std::function<double(double)>& rise, int last) {
   PanicDetectors d(s);
-  for (int j = 0; j <= last; ++j) d.sample(j * kPeriod, s.staticForce + rise(j * kPeriod));
+  for (int j = 0; j <= last; ++j) d.sample(j * kSamplePeriod, s.staticForce + rise(j * kSamplePeriod));
   return d;
 }
 

@@ -28,7 +28,7 @@ constexpr double kPitchLimit = 0.25;     // [rad]
 using units::kDegree;  // rad per degree
 
 /// A detector on a prepared run's model whose platform force is `rise(t)` above kStaticForce.
-struct Bench {
+struct DetectorBench {
   std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
   std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
   SimTK::State state = run->model.rig->restingState(0);
@@ -70,7 +70,7 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
   // t* = 20.3 ms + 50 N / 3000 N/s = 36.967 ms, between the samples at 36 and 37 ms. Both lie on the
   // ramp, so the linear interpolation between them is exact (to rounding): the logged time is t*,
   // not the 37 ms sample, 0.03 ms later.
-  Bench b;
+  DetectorBench b;
   const double t0 = 0.0203, slope = 3000;  // also the rate detector's: only the absolute one acts
   const auto rise = [=](double t) { return t < t0 ? 100.0 : 100.0 + slope * (t - t0); };
   const auto d = b.detector(rise);
@@ -93,7 +93,7 @@ TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
   // b = 61 ms. The chord through the two samples lies above a convex curve by k·(t - a)·(b - t),
   // k·h²/4 at t*, and rises at the chord's slope k·(a + b - 2·t0): it crosses the threshold earlier,
   // by exactly  delta = h² / (8·((a + b)/2 - t0))  = 2.5 µs here, 200 times closer than the sample.
-  Bench b;
+  DetectorBench b;
   const double t0 = 0.010, tStar = 0.0605, h = kPeriod;
   const double k = kThreshold / ((tStar - t0) * (tStar - t0));
   const auto d = b.detector([=](double t) { return t < t0 ? 0.0 : k * (t - t0) * (t - t0); });
@@ -108,7 +108,7 @@ TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
 
 TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
   // Rising towards 150 N but levelling off 0.01 N below it: never a trip, the controller rides on.
-  Bench b;
+  DetectorBench b;
   const auto d = b.detector([](double t) { return (kThreshold - 0.01) * (1 - std::exp(-t / 0.02)); });
   b.step(*d, 200);
   EXPECT_TRUE(b.log->events().empty());
@@ -121,7 +121,7 @@ TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
 class PitchBeyondTheLimit : public ::testing::TestWithParam<double> {};
 
 TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
-  Bench b;
+  DetectorBench b;
   const double sign = GetParam(), rate = 1.3;
   const auto pitch = [=](double t) { return sign * (0.2 + rate * t); };
   const auto d = b.detector([](double) { return 0.0; });
@@ -151,7 +151,7 @@ namespace {
 TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
   const auto rise = [](double t) { return 4000 * std::max(0.0, t - 0.0003); };  // 120 N at 30.3 ms, 150 N at 37.8 ms
   {
-    Bench b;
+    DetectorBench b;
     const auto d = b.detector(rise, {PanicDetectorKind::Relative});
     b.step(*d, 100);
     ASSERT_EQ(b.log->events().size(), 1u);
@@ -164,7 +164,7 @@ TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
     EXPECT_NEAR(b.record->record(PanicDetectorKind::Relative).peak, rise(0.031) / kStaticForce, 1e-12);
   }
   {
-    Bench b;
+    DetectorBench b;
     const auto d = b.detector(rise, {}, std::nullopt);
     b.step(*d, 100);
     EXPECT_TRUE(b.log->events().empty());

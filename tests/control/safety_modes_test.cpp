@@ -25,17 +25,17 @@ using test::setPose;
 using test::VehiclePose;
 using units::kDegree;
 
-constexpr double kPeriod = 1e-3;  // [s]
+constexpr double kControlPeriod = 1e-3;  // [s]
 
-struct Bench {
+struct ModeBench {
   std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
   std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
   SimTK::State state = run->model.rig->restingState(0);
 
-  /// Calls `h` at the samples j·kPeriod, j = 0..last, with the chassis at pitch(t).
+  /// Calls `h` at the samples j·kControlPeriod, j = 0..last, with the chassis at pitch(t).
   void step(const SimTK::PeriodicEventHandler& h, int last, const std::function<double(double)>& pitch) {
     for (int j = 0; j <= last; ++j) {
-      const double t = j * kPeriod;
+      const double t = j * kControlPeriod;
       state.setTime(t);
       setPose(*run->model.rig, state, VehiclePose{pitch(t), 0, 0, 0, 0});
       bool terminate = false;
@@ -52,9 +52,9 @@ TEST_P(PitchLimit, ShutsDownAtTheLimitBackwardsAndForwards) {
   const double sign = GetParam();                       // -1: backwards (limit 20°), +1: forwards (30°)
   const double limit = sign < 0 ? 20 * kDegree : 30 * kDegree;
   const double start = limit - 5 * kDegree, rate = 100 * kDegree;  // [rad], [rad/s]
-  Bench b;
+  ModeBench b;
   const PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
-                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kPeriod, b.log);
+                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 49, [&](double t) { return sign * (start + rate * t); });  // to 49 ms: 4.9° past start
   EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
@@ -71,9 +71,9 @@ INSTANTIATE_TEST_SUITE_P(SafetyModes, PitchLimit, ::testing::Values(-1.0, 1.0));
 
 TEST(SafetyModes, PitchInsideTheLimitsNeverShutsDown) {
   // Back to 19.9° and forward to 29.9°, slowly: no shutdown.
-  Bench b;
+  ModeBench b;
   const PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
-                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kPeriod, b.log);
+                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 400, [](double t) { return t < 0.2 ? -19.9 * kDegree : 29.9 * kDegree; });
   EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
@@ -85,14 +85,14 @@ TEST(SafetyModes, PitchInsideTheLimitsNeverShutsDown) {
 // absent and the vehicle brakes, riding at 1 m/s then. The right foot's warning comes at 800 ms; the
 // left's second lift at 700 ms.
 TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
-  Bench b;
+  ModeBench b;
   const auto feet = [](const SimTK::State& s) {
     const int ms = static_cast<int>(std::lround(s.getTime() * 1e3));
     const bool leftOff = (ms >= 100 && ms < 400) || ms >= 500, rightOff = ms >= 600;
     return std::array<double, 2>{leftOff ? 20.0 : 380.0, rightOff ? 10.0 : 360.0};
   };
   const RiderDetection h(b.run->model.rig->system(), *b.run->memory, feet, RiderDetectionSettings{50, 0.2, 0.3},
-                         kPeriod, b.log);
+                         kControlPeriod, b.log);
   b.run->memory->setReference(b.state, 1.0, 0, 0);
   b.step(h, 1000, [](double) { return 0.0; });
   std::vector<std::pair<std::string, double>> seen;
@@ -114,9 +114,9 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
 // once. At 95 % from 200 ms it is above the 90 % reduction share too: at 300 ms the speed is capped
 // 0.5 m/s below the reference then (2 m/s): 1.5 m/s. A dip below a share restarts its clock.
 TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
-  Bench b;
+  ModeBench b;
   const ControllerMemory& memory = *b.run->memory;
-  const TorqueHeadroom h(memory, TorqueHeadroomSettings{100, 0.8, 0.9, 0.1, 0.5}, kPeriod, b.log);
+  const TorqueHeadroom h(memory, TorqueHeadroomSettings{100, 0.8, 0.9, 0.1, 0.5}, kControlPeriod, b.log);
   memory.setReference(b.state, 2.0, 0, 0);
   const auto command = [](int ms) {
     if (ms < 10) return 50.0;
@@ -125,7 +125,7 @@ TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
     return 95.0;
   };
   for (int j = 0; j <= 400; ++j) {
-    b.state.setTime(j * kPeriod);
+    b.state.setTime(j * kControlPeriod);
     memory.setTorques(b.state, command(j), 0);
     bool terminate = false;
     h.handleEvent(b.state, 1e-3, terminate);
@@ -146,7 +146,7 @@ class ForwardPitchBrake : public SafetyMode {
  public:
   ForwardPitchBrake(const ControllerMemory& memory, const VehicleSensors& sensors, double limit,
                     std::shared_ptr<EventLog> log)
-      : SafetyMode(memory, kPeriod, std::move(log)), sensors_(sensors), limit_(limit) {}
+      : SafetyMode(memory, kControlPeriod, std::move(log)), sensors_(sensors), limit_(limit) {}
   void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
     if (memory().safetyActive(state)) return;
     const double pitch = sensors_.imu(state).pitch;
@@ -160,7 +160,7 @@ class ForwardPitchBrake : public SafetyMode {
 };
 
 TEST(SafetyModes, AModeDefinedOutsideTheLibraryBrakesThroughTheSameAction) {
-  Bench b;
+  ModeBench b;
   const ForwardPitchBrake h(*b.run->memory, b.run->model.rig->vehicle().sensors(), 5 * kDegree, b.log);
   b.state.setTime(0);
   b.run->memory->setReference(b.state, 1.2, 0.4, 0);  // riding at 1.2 m/s

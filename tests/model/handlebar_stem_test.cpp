@@ -12,6 +12,7 @@
 #include "anthropometry/scaling.h"
 #include "core/diagnostics.h"
 #include "core/paths.h"
+#include "core/units.h"
 #include "model/handlebar_stem.h"
 #include "sim/model_builder.h"
 #include "sim/scenario_loader.h"
@@ -25,7 +26,6 @@ using anthropometry::SegmentSet;
 using anthropometry::Sex;
 using anthropometry::test::makeSubject;
 
-const double kDeg = SimTK::Pi / 180;
 
 VehicleGeometry shippedGeometry() { return loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry; }
 
@@ -125,12 +125,12 @@ TEST(HandlebarStem, PaperScenariosBuildWithThePapersGrips) {
 
 TEST(HandlebarStem, UprightPostureIsUpright) {
   const driver::DriverPosture p = posture("bodies/driver-posture-upright.yaml");
-  EXPECT_GE(p.kneeFlexion, 10 * kDeg);
-  EXPECT_LE(p.kneeFlexion, 20 * kDeg);
+  EXPECT_GE(p.kneeFlexion, 10 * units::kDegree);
+  EXPECT_LE(p.kneeFlexion, 20 * units::kDegree);
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
   const HandlebarSetting s = fitHandlebar(shippedGeometry(), set, p);
-  EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Torso)), 10 * kDeg);
-  EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Head)), 10 * kDeg);
+  EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Torso)), 10 * units::kDegree);
+  EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Head)), 10 * units::kDegree);
   // Balanced over the feet: the whole-body COM between heel and toe, ahead of the ankles.
   const int foot = set.indexOf(SegmentKind::Foot, Side::Left);
   const SimTK::Vec3 ankle = s.pose.X_SB[foot].p();
@@ -159,15 +159,15 @@ TEST(HandlebarStem, AnUncomfortableFixedGripMovesTheStemTheLeast) {
   driver::DriverPosture p = posture("bodies/driver-posture.yaml");
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
   // The 1.75 m subject's elbows flex about 97 deg at the paper's grips.
-  p.handlebar.minElbowFlexion = 100 * kDeg;
+  p.handlebar.minElbowFlexion = 100 * units::kDegree;
   const HandlebarSetting higher = fitHandlebar(g, set, p);
   EXPECT_GT(higher.gripAboveAxle, 1.144);
-  EXPECT_NEAR(higher.pose.elbowFlexion[0], 100 * kDeg, 1e-6);
+  EXPECT_NEAR(higher.pose.elbowFlexion[0], 100 * units::kDegree, 1e-6);
   p.handlebar.minElbowFlexion = 0;
-  p.handlebar.maxElbowFlexion = 90 * kDeg;
+  p.handlebar.maxElbowFlexion = 90 * units::kDegree;
   const HandlebarSetting lower = fitHandlebar(g, set, p);
   EXPECT_LT(lower.gripAboveAxle, 1.144);
-  EXPECT_NEAR(lower.pose.elbowFlexion[0], 90 * kDeg, 1e-6);
+  EXPECT_NEAR(lower.pose.elbowFlexion[0], 90 * units::kDegree, 1e-6);
 }
 
 }  // namespace

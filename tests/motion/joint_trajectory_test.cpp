@@ -4,21 +4,21 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "motion/joint_trajectory.h"
 
 namespace ridersim {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 
 /// A trajectory that uses every segment type once.
 JointTrajectory everySegment() {
   JointTrajectory t(0.0);
   t.append(makeHold(t.endAngle(), 1.0));
-  t.append(makeSmoothStep(t.endAngle(), 30 * kDeg, 0.5));
-  t.append(makeRamp(t.endAngle(), 10 * kDeg, 2.0, 0.3));
-  t.append(makeSine(t.endAngle(), 12 * kDeg, 1.5, 0.4, 6.0, 1.0));
-  t.append(makeTable({0, 0.5, 1.2, 2.0}, {10 * kDeg, 20 * kDeg, 5 * kDeg, 15 * kDeg}));
+  t.append(makeSmoothStep(t.endAngle(), 30 * units::kDegree, 0.5));
+  t.append(makeRamp(t.endAngle(), 10 * units::kDegree, 2.0, 0.3));
+  t.append(makeSine(t.endAngle(), 12 * units::kDegree, 1.5, 0.4, 6.0, 1.0));
+  t.append(makeTable({0, 0.5, 1.2, 2.0}, {10 * units::kDegree, 20 * units::kDegree, 5 * units::kDegree, 15 * units::kDegree}));
   t.append(makeHold(t.endAngle(), 1.0));
   return t;
 }
@@ -52,12 +52,12 @@ TEST(JointTrajectory, IsTwiceContinuouslyDifferentiableAtJoins) {
 }
 
 TEST(JointTrajectory, SmoothStepReachesItsTargetAtRestWithPeakSpeedAtMidpoint) {
-  JointTrajectory t(5 * kDeg);
-  t.append(makeSmoothStep(5 * kDeg, 35 * kDeg, 0.4));
-  EXPECT_NEAR(t.sample(0.4).angle, 35 * kDeg, 1e-12);
-  EXPECT_NEAR(t.sample(0.2).angle, 20 * kDeg, 1e-12);
+  JointTrajectory t(5 * units::kDegree);
+  t.append(makeSmoothStep(5 * units::kDegree, 35 * units::kDegree, 0.4));
+  EXPECT_NEAR(t.sample(0.4).angle, 35 * units::kDegree, 1e-12);
+  EXPECT_NEAR(t.sample(0.2).angle, 20 * units::kDegree, 1e-12);
   // Minimum-jerk peak speed 1.875·Δ/T at the midpoint.
-  EXPECT_NEAR(t.sample(0.2).velocity, 1.875 * 30 * kDeg / 0.4, 1e-12);
+  EXPECT_NEAR(t.sample(0.2).velocity, 1.875 * 30 * units::kDegree / 0.4, 1e-12);
   EXPECT_NEAR(t.sample(0.4 - 1e-12).velocity, 0, 1e-9);
 }
 

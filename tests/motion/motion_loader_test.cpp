@@ -7,12 +7,12 @@
 
 #include "core/diagnostics.h"
 #include "core/paths.h"
+#include "core/units.h"
 #include "motion/motion_loader.h"
 
 namespace ridersim {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 
 std::vector<std::string> errorKeys(const std::string& text) {
   std::vector<std::string> keys;
@@ -47,7 +47,7 @@ TEST(MotionLoader, PanicCrouchStartsAtTwelveSecondsOnBothSides) {
     const JointTrajectory& knee = p.trajectory(ActuatedJoint::Knee, s);
     EXPECT_EQ(knee.sample(11.99).angle, 0.0);
     EXPECT_GT(knee.sample(12.1).velocity, 0.0);
-    EXPECT_NEAR(knee.sample(13).angle, 25 * kDeg, 1e-12);
+    EXPECT_NEAR(knee.sample(13).angle, 25 * units::kDegree, 1e-12);
   }
 }
 
@@ -57,7 +57,7 @@ TEST(MotionLoader, LeanCruisePanicCrouchEndsInThePanicCrouchFromTheReferencePost
   const MotionProfile d = loadMotionProfile(dataPath("motions/lean-cruise-panic-crouch.yaml"));
   const MotionProfile crouch = loadMotionProfile(dataPath("motions/panic-crouch.yaml"));
   for (Side s : kBothSides) {
-    EXPECT_GT(d.trajectory(ActuatedJoint::Hip, s).sample(5).angle, 5 * kDeg);  // leaning forward
+    EXPECT_GT(d.trajectory(ActuatedJoint::Hip, s).sample(5).angle, 5 * units::kDegree);  // leaning forward
     for (ActuatedJoint j : kActuatedJoints)
       for (double t = 10.0; t <= 13.0; t += 0.01) {
         EXPECT_NEAR(d.trajectory(j, s).sample(t).angle, crouch.trajectory(j, s).sample(t).angle, 1e-12) << t;
@@ -69,7 +69,7 @@ TEST(MotionLoader, LeanCruisePanicCrouchEndsInThePanicCrouchFromTheReferencePost
 TEST(MotionLoader, PerSideTrajectoriesAreKeptApart) {
   const MotionProfile p = parseMotionProfile(
       "joints:\n  knee_left:\n    - smooth_step: {duration_s: 1, to_deg: 10}\n", "m.yaml");
-  EXPECT_NEAR(p.trajectory(ActuatedJoint::Knee, Side::Left).endAngle(), 10 * kDeg, 1e-12);
+  EXPECT_NEAR(p.trajectory(ActuatedJoint::Knee, Side::Left).endAngle(), 10 * units::kDegree, 1e-12);
   EXPECT_EQ(p.trajectory(ActuatedJoint::Knee, Side::Right).endAngle(), 0.0);
 }
 

@@ -13,18 +13,13 @@
 #include "core/diagnostics.h"
 #include "report/csv_writer.h"
 #include "report/mot_writer.h"
+#include "sim/sim_test_support.h"
 
 namespace ridersim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readAll;
 
 std::string freshFolder(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("ridersim_" + name);

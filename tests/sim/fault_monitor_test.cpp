@@ -18,7 +18,7 @@ using test::VehiclePose;
 
 constexpr double kFallPitch = 0.3;  // [rad] this test's limit (the scenarios' default is 45°)
 
-struct Bench {
+struct FaultBench {
   std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
   RunFault fault;
   FaultMonitor monitor{*run->model.rig, 1e-3, kFallPitch, fault};
@@ -33,7 +33,7 @@ struct Bench {
 };
 
 TEST(FaultMonitor, NormalStateIsNoFault) {
-  Bench b;
+  FaultBench b;
   const SimTK::State s = b.standing(1.25, 0.29);  // leaning, but inside the limit
   EXPECT_FALSE(b.monitor.check(s).happened);
   SimTK::State handled = s;
@@ -44,7 +44,7 @@ TEST(FaultMonitor, NormalStateIsNoFault) {
 }
 
 TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
-  Bench b;
+  FaultBench b;
   SimTK::State s = b.standing(2.5);
   const int lastQ = s.getNQ() - 1;
   s.updQ()[lastQ] = std::numeric_limits<double>::quiet_NaN();
@@ -64,7 +64,7 @@ TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
 }
 
 TEST(FaultMonitor, PitchBeyondTheFallLimitHasFallen) {
-  Bench b;
+  FaultBench b;
   for (double pitch : {kFallPitch + 0.01, -(kFallPitch + 0.01)}) {
     const RunFault f = b.monitor.check(b.standing(3.0, pitch));
     EXPECT_TRUE(f.happened) << pitch;
@@ -78,7 +78,7 @@ TEST(FaultMonitor, BaseBelowTheGroundHasFallen) {
   // Upright, the bottom of the base is at the axle height plus
   // (platform top above the axle - platform thickness - base height) (vehicle/vehicle_spec.h): put
   // the axle 1 cm too low for that, then 1 cm clear of it.
-  Bench b;
+  FaultBench b;
   const VehicleGeometry& g = b.run->model.vehicle.geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;  // [m] from the axle
   const VehicleModel& v = b.run->model.rig->vehicle();
@@ -96,7 +96,7 @@ TEST(FaultMonitor, BaseBelowTheGroundHasFallen) {
 }
 
 TEST(FaultMonitor, HandlerKeepsTheFirstFaultAndEndsTheRun) {
-  Bench b;
+  FaultBench b;
   SimTK::State first = b.standing(5.0, kFallPitch + 0.05);
   bool terminate = false;
   b.monitor.handleEvent(first, 1e-3, terminate);

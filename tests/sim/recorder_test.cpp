@@ -41,7 +41,7 @@ const std::vector<Sample> kSamples{
     {0.025, 0.010, 2.600, 0.2, 0.00, ControllerMode::Stopped},
 };
 
-struct Bench {
+struct RecorderBench {
   std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
   std::vector<SimTK::State> states = makeStates();
 
@@ -89,7 +89,7 @@ struct Bench {
 };
 
 TEST(Recorder, PeaksAreTheExtremesOfTheRecordedSamples) {
-  Bench b;
+  RecorderBench b;
   const auto recorder = b.recordAll(nullptr);
   const RunPeaks& p = recorder->peaks();
 
@@ -109,7 +109,7 @@ TEST(Recorder, PeaksAreTheExtremesOfTheRecordedSamples) {
 }
 
 TEST(Recorder, ObserverGetsOneFullRowPerSample) {
-  Bench b;
+  RecorderBench b;
   RunTraces traces;
   const auto recorder = b.recordAll(&traces);
   recorder->record(b.states.back());  // the end of a run on a sample's time: not recorded twice
@@ -146,7 +146,7 @@ TEST(Recorder, ObserverGetsOneFullRowPerSample) {
 
 TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
   // A study records no rows; what it keeps must not depend on whether anyone listened.
-  Bench b;
+  RecorderBench b;
   RunTraces traces;
   const auto observed = b.recordAll(&traces), alone = b.recordAll(nullptr);
   const RunPeaks &p = observed->peaks(), &q = alone->peaks();
@@ -168,7 +168,7 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
 // (the furthest progress along the heading at the braking start, +x, is the last position's), the
 // distance from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
 TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
-  Bench b;
+  RecorderBench b;
   StopRecord r;
   const StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0, r);
   for (const SimTK::State& s : b.states) monitor.observe(s);

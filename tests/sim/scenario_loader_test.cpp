@@ -9,21 +9,17 @@
 
 #include "core/diagnostics.h"
 #include "core/paths.h"
+#include "core/units.h"
 #include "sim/scenario_loader.h"
+#include "sim_test_support.h"
 
 namespace ridersim {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 
 std::string scenarioPath(const std::string& name) { return dataPath("scenarios/" + name + ".yaml"); }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readAll;
 
 /// The external-set-point version of scenario D: the override tests below change its speed profile.
 constexpr const char* kExternalD = "D-external-setpoint-panic-crouch";
@@ -69,8 +65,8 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   const Scenario d = loadScenario(scenarioPath("D-panic-crouch-safety")).scenario;
   EXPECT_TRUE(d.safety.enabled);
   EXPECT_DOUBLE_EQ(d.safety.forceRiseThreshold, 150);
-  EXPECT_NEAR(d.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
-  EXPECT_NEAR(d.safety.pitchLimit, 15 * kDeg, 1e-12);
+  EXPECT_NEAR(d.safety.maxBrakingPitch, 20 * units::kDegree, 1e-12);
+  EXPECT_NEAR(d.safety.pitchLimit, 15 * units::kDegree, 1e-12);
   // The safety modes' keys, in SI (percentages as shares, degrees as radians).
   EXPECT_EQ(d.safety.detectors, std::vector<PanicDetectorKind>{PanicDetectorKind::Absolute});
   EXPECT_DOUBLE_EQ(d.safety.relativeRiseThreshold, 0.20);
@@ -78,8 +74,8 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   EXPECT_DOUBLE_EQ(d.safety.forceRateWindow, 0.02);
   EXPECT_DOUBLE_EQ(d.safety.forceRateDebounce, 0.03);
   EXPECT_DOUBLE_EQ(d.safety.brakingRelease, 3.0);
-  EXPECT_NEAR(d.safety.pitchShutdown.backward, 20 * kDeg, 1e-12);
-  EXPECT_NEAR(d.safety.pitchShutdown.forward, 30 * kDeg, 1e-12);
+  EXPECT_NEAR(d.safety.pitchShutdown.backward, 20 * units::kDegree, 1e-12);
+  EXPECT_NEAR(d.safety.pitchShutdown.forward, 30 * units::kDegree, 1e-12);
   EXPECT_FALSE(d.safety.torqueHeadroom.enabled);
   EXPECT_DOUBLE_EQ(d.safety.torqueHeadroom.reductionShare, 0.9);
   const Scenario both = loadScenario(scenarioPath("D-panic-crouch-safety"), {{"safety.detectors", "[rate, relative]"}}).scenario;
@@ -103,9 +99,9 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
 // Defaults of optional keys with units are SI too (a missing pitch limit once came out as 15 rad).
 TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
   const Scenario a = loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
-  EXPECT_NEAR(a.safety.pitchLimit, 15 * kDeg, 1e-12);
-  EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * kDeg, 1e-12);
-  EXPECT_NEAR(a.simulation.fallPitch, 45 * kDeg, 1e-12);
+  EXPECT_NEAR(a.safety.pitchLimit, 15 * units::kDegree, 1e-12);
+  EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * units::kDegree, 1e-12);
+  EXPECT_NEAR(a.simulation.fallPitch, 45 * units::kDegree, 1e-12);
   EXPECT_DOUBLE_EQ(a.outputs.rate, 200);
   EXPECT_DOUBLE_EQ(a.controller.yawGain, 120);
 }
@@ -239,10 +235,10 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_EQ(o.frames.height, want.outputs.frames.height);
 
   // The defaults are the documented ones (and none is the zero that divides).
-  EXPECT_DOUBLE_EQ(want.safety.pitchLimit, 15 * kDeg);
+  EXPECT_DOUBLE_EQ(want.safety.pitchLimit, 15 * units::kDegree);
   EXPECT_DOUBLE_EQ(want.safety.brakingDeceleration, 1.0);
-  EXPECT_DOUBLE_EQ(want.safety.maxBrakingPitch, 20 * kDeg);
-  EXPECT_DOUBLE_EQ(want.simulation.fallPitch, 45 * kDeg);
+  EXPECT_DOUBLE_EQ(want.safety.maxBrakingPitch, 20 * units::kDegree);
+  EXPECT_DOUBLE_EQ(want.simulation.fallPitch, 45 * units::kDegree);
   EXPECT_DOUBLE_EQ(want.controller.yawGain, 120.0);
   EXPECT_EQ(want.controller.poles.size(), 4u);
 }

@@ -22,12 +22,12 @@ using test::CsvTable;
 
 using test::kSanitized;
 
-struct FinishedRun {
+struct SummarizedRun {
   nlohmann::json summary;
   std::string folder;
 };
 
-FinishedRun runD(const std::string& tag, std::vector<ScenarioOverride> overrides) {
+SummarizedRun runD(const std::string& tag, std::vector<ScenarioOverride> overrides) {
   overrides.push_back({"outputs.plots", "false"});
   overrides.push_back({"outputs.snapshots.times_s", "[]"});
   const Scenario sc = loadScenario(dataPath("scenarios/D-panic-crouch-safety.yaml"), overrides).scenario;
@@ -48,8 +48,8 @@ double rmsDifference(const std::vector<double>& a, const std::vector<double>& b)
 
 TEST(Speed, ScenarioDWithTheDefaultIntegratorGivesTheAnswersOfTheAdaptiveReference) {
   if (kSanitized) GTEST_SKIP() << "numerics only, and two full runs: the Release stage runs it";
-  const FinishedRun fast = runD("default", {});
-  const FinishedRun reference = runD("rkm", {{"simulation.integrator", "rkm"}});
+  const SummarizedRun fast = runD("default", {});
+  const SummarizedRun reference = runD("rkm", {{"simulation.integrator", "rkm"}});
   ASSERT_EQ(fast.summary["performance"]["integrator"], "se2");
   ASSERT_EQ(reference.summary["performance"]["integrator"], "rkm");
 
