@@ -14,6 +14,19 @@
 # al. 2000, Clin Biomech 15:666); neck tens of N*m/rad; shoulder and wrist a few to tens of N*m/rad
 # in postural tasks. Damping is near critical for each segment's own inertia, so that the passive
 # joints settle within a few tenths of a second instead of ringing.
+#
+# The values below are for the reference adult of `reference_subject`. Another subject's are scaled
+# from them (PassiveJointParameters::forSubject): a joint's gravitational load, segment weight times
+# lever arm, grows as body mass times height, and so does quiet-standing ankle stiffness (it stays
+# near m*g*h, Loram & Lakie 2002), so every stiffness is multiplied by (m*h)/(m_ref*h_ref); the
+# segments' inertia grows as m*h^2, so every damping is multiplied by (m/m_ref)*(h/h_ref)^1.5, which
+# keeps each joint's damping ratio. Without the block the values hold for every subject as given.
+# Unscaled, a 145 kg rider stood on joints half as stiff, relative to his weight, as a 70 kg one,
+# and swayed with the vehicle after a braked stop (README, "Braking after a detected crouch").
+reference_subject:
+  body_mass_kg: 70
+  body_height_m: 1.75
+
 ankle:                          # only inversion/eversion and axial: dorsiflexion is braced
   stiffness_Nm_per_rad: [150, 60, 350]
   damping_Nms_per_rad: [5, 2, 10]

@@ -66,7 +66,7 @@ PassiveJointParameters readPassive(yaml::Document& doc) {
   const Node root = doc.root();
   const std::vector<JointKind> kinds = {JointKind::Ankle, JointKind::Lumbar, JointKind::Neck,
                                         JointKind::Head, JointKind::Shoulder, JointKind::Wrist};
-  std::vector<std::string> names{"postural_control"};
+  std::vector<std::string> names{"postural_control", "reference_subject"};
   for (JointKind k : kinds) names.push_back(jointKindName(k));
   root.onlyKeys(names);
   PassiveJointParameters out;
@@ -80,6 +80,12 @@ PassiveJointParameters readPassive(yaml::Document& doc) {
   c.onlyKeys({"hand_load_time_constant_s"});
   PosturalControlSpec& pc = out.control;
   pc.handLoadTimeConstant = c.number("hand_load_time_constant_s", Range::closed(0.05, 1000));
+  if (const std::optional<Node> r = root.optionalChild("reference_subject")) {
+    r->onlyKeys({"body_mass_kg", "body_height_m"});
+    // The ranges of the subjects the anthropometric tables accept (anthropometry/scaling.h), wide.
+    out.reference = ReferenceBuild{r->number("body_mass_kg", Range::closed(20, 250)),
+                                   r->number("body_height_m", Range::closed(1.0, 2.5))};
+  }
   doc.finish();
   return out;
 }
@@ -92,6 +98,20 @@ PassiveJointParameters PassiveJointParameters::scaled(double stiffness, double d
     spec.stiffness *= stiffness;
     spec.damping *= damping;
   }
+  return out;
+}
+
+double PassiveJointParameters::stiffnessFactorFor(double bodyMass, double bodyHeight) const {
+  if (!reference) return 1;
+  return (bodyMass * bodyHeight) / (reference->bodyMass * reference->bodyHeight);
+}
+
+PassiveJointParameters PassiveJointParameters::forSubject(double bodyMass, double bodyHeight) const {
+  if (!reference) return *this;
+  const double dampingFactor =
+      (bodyMass / reference->bodyMass) * std::pow(bodyHeight / reference->bodyHeight, 1.5);
+  PassiveJointParameters out = scaled(stiffnessFactorFor(bodyMass, bodyHeight), dampingFactor);
+  out.reference = ReferenceBuild{bodyMass, bodyHeight};  // the values now hold for this subject
   return out;
 }
 

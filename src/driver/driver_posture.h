@@ -58,13 +58,28 @@ struct PosturalControlSpec {
   double handLoadTimeConstant = 0;
 };
 
+/// The adult a joints file's values are for.
+struct ReferenceBuild {
+  double bodyMass = 0;    ///< [kg]
+  double bodyHeight = 0;  ///< [m]
+};
+
 /// Ankle, lumbar, neck, head, shoulder and wrist (the same for both sides), and the postural control.
 struct PassiveJointParameters {
   std::map<JointKind, PassiveJointSpec> joints;
   PosturalControlSpec control;
+  /// The adult the values are for (`reference_subject`); empty: they hold for every subject as given.
+  std::optional<ReferenceBuild> reference;
   const PassiveJointSpec& at(JointKind kind) const { return joints.at(kind); }
   /// Every stiffness times `stiffness`, every damping times `damping`.
   PassiveJointParameters scaled(double stiffness, double damping) const;
+  /// The values for a subject of `bodyMass` [kg] and `bodyHeight` [m], from those of the reference.
+  /// A joint's gravitational load (segment weight times lever arm) grows as m·h, so the stiffness
+  /// scales as m·h; the segments' inertia grows as m·h², so damping scaled as m·h^1.5 keeps every
+  /// joint's damping ratio. Without a reference, the values as they are.
+  PassiveJointParameters forSubject(double bodyMass, double bodyHeight) const;
+  /// The factor forSubject() applies to the stiffnesses (1 without a reference).
+  double stiffnessFactorFor(double bodyMass, double bodyHeight) const;
 };
 
 /// Readers; each throws InputError listing every problem of the file.

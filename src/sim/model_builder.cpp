@@ -92,8 +92,12 @@ BuiltModel buildModel(const Scenario& scenario) {
       contact.grip.torsionalStiffness *= d.stiffnessScale;
       contact.grip.damping *= d.dampingScale;
       contact.grip.torsionalDamping *= d.dampingScale;
+      // The joints file's values are for its reference adult: this subject's come from its own build.
+      const driver::PassiveJointParameters file = driver::loadPassiveJoints(d.jointsFile);
+      const double mass = m.segments.subject.mass, height = m.segments.subject.height;
       const driver::PassiveJointParameters joints =
-          driver::loadPassiveJoints(d.jointsFile).scaled(d.stiffnessScale, d.dampingScale);
+          file.forSubject(mass, height).scaled(d.stiffnessScale, d.dampingScale);
+      m.jointStiffnessFactor = file.stiffnessFactorFor(mass, height) * d.stiffnessScale;
       m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
     }
   } catch (const InputError& e) {

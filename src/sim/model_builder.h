@@ -20,6 +20,9 @@ struct BuiltModel {
   anthropometry::SegmentSet segments;  ///< the subject's driver
   std::unique_ptr<Rig> rig;
   std::unique_ptr<AttachedDriver> driver;
+  /// What the passive joints' stiffnesses of the joints file were multiplied by for this subject's
+  /// build and the scenario's `driver.stiffness_scale` (segmented driver; 1 for the rigid one).
+  double jointStiffnessFactor = 1;
   std::vector<Diagnostic> warnings;  ///< from the files read on the way
 };
 

@@ -118,7 +118,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   j["subject"] = {{"height_m", sc.subject.height}, {"mass_kg", sc.subject.mass}, {"sex", sc.subject.sex},
                   {"table", sc.subject.table}};
   j["driver"] = {{"model", m.driver->modelName()}, {"mass_kg", m.driver->mass()},
-                 {"motion", sc.driver.motionFile}};
+                 {"motion", sc.driver.motionFile}, {"joint_stiffness_factor", m.jointStiffnessFactor}};
   j["vehicle"] = {{"file", sc.vehicle.file}, {"tire_set", m.tireSet}};
   j["planar_model"] = {{"M_kg", planar.bodyMass},      {"J_kgm2", planar.bodyInertia},
                        {"l_m", planar.comHeight},      {"m_kg", planar.wheelMass},
