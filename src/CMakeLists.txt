@@ -1,7 +1,9 @@
 # One static library per folder, ridersim_<folder>, linked along the one-way chain of the pipeline:
 #
 #   core                                  units, diagnostics, YAML reading, name tables, Side
-#   vehicle, anthropometry, motion, render    each on core alone
+#   ground                                the surface the wheels roll on: heights, slopes, friction zones
+#   vehicle    -> ground                  the vehicle's bodies, tires, motors, sensors
+#   anthropometry, motion, render         each on core alone
 #   control    -> vehicle                 controller design and its event handlers
 #   interface  -> anthropometry           grips and feet
 #   driver     -> interface               the segmented driver's bodies and joints
@@ -44,6 +46,7 @@ function(ridersim_library folder)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(ground)
 add_subdirectory(vehicle)
 add_subdirectory(anthropometry)
 add_subdirectory(motion)

@@ -10,6 +10,7 @@ function(ridersim_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(ground)
 add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(anthropometry)

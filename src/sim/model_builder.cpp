@@ -1,6 +1,11 @@
 #include "sim/model_builder.h"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "anthropometry/scaling.h"
+#include "ground/ground_loader.h"
 #include "model/handlebar_stem.h"
 #include "model/rigid_driver.h"
 #include "model/segmented_driver.h"
@@ -21,6 +26,21 @@ InputError locatedInScenario(const InputError& e, const Scenario& scenario) {
       d = scenario.placeOf(reach ? "subject.height_m" : d.key, d.message);
     }
   return InputError(located);
+}
+
+/// The scenario's ground (null: flat), also copied to `spec`. A step or pothole at least as high as the
+/// wheel radius would meet the tire on its face, which the contact model does not cover.
+std::shared_ptr<const ground::GroundProfile> loadGroundFor(const Scenario& scenario, const VehicleSpec& vehicle,
+                                                           ground::GroundSpec& spec) {
+  if (scenario.groundFile.empty()) return nullptr;
+  spec = ground::loadGround(scenario.groundFile);
+  for (const ground::HeightFeature& f : spec.features)
+    if (f.shape != ground::HeightFeature::Shape::Bump && std::abs(f.height) >= 0.5 * vehicle.wheel.radius)
+      throw InputError({scenario.placeOf(
+          "ground", fmt::format("the ground '{}' has a step of {} m; the tire model covers steps up to half the "
+                                "wheel radius ({} m for this vehicle), which the wheel meets below its axle",
+                                scenario.groundFile, std::abs(f.height), 0.5 * vehicle.wheel.radius))});
+  return std::make_shared<const ground::GroundProfile>(spec);
 }
 
 }  // namespace
@@ -73,6 +93,7 @@ BuiltModel buildModel(const Scenario& scenario) {
   }
 
   RigOptions options;
+  options.vehicle.ground = loadGroundFor(scenario, m.vehicle, m.ground);
   options.vehicle.tireSet = m.tireSet;
   options.lumpedDriver = false;
   options.vehicle.gear = scenario.simulation.gear;

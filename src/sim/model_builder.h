@@ -7,6 +7,7 @@
 
 #include "anthropometry/segment_set.h"
 #include "core/diagnostics.h"
+#include "ground/ground_spec.h"
 #include "model/attached_driver.h"
 #include "model/rig.h"
 #include "sim/scenario.h"
@@ -16,6 +17,7 @@ namespace ridersim {
 
 struct BuiltModel {
   VehicleSpec vehicle;               ///< as loaded, SI, the handlebar stem set for this driver
+  ground::GroundSpec ground;         ///< as loaded (flat if the scenario names none)
   std::string tireSet;               ///< the tire set in use
   anthropometry::SegmentSet segments;  ///< the subject's driver
   std::unique_ptr<Rig> rig;

@@ -178,6 +178,8 @@ void addSafetyModes(PreparedRun& run) {
     system.addEventHandler(new VehicleFault(*run.memory, {f.time, f.action, f.stopWithin, f.stopWithin - f.restMargin}, period, run.log));
   }
   system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
+  if (!run.model.ground.features.empty())
+    system.addEventHandler(new GroundMonitor(rig, run.model.ground, period, run.ground));
 }
 
 /// The handlers, in the order Simbody calls them at a sample: first those that write the state (the

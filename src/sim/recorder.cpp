@@ -84,11 +84,11 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
     row.push_back(m.applied);
     row.push_back(m.saturated() ? 1.0 : 0.0);
     row.push_back(t.slipSpeed);
-    row.push_back(t.normalForce);
+    row.push_back(v.tire(side).load(s));  // every contact's: on a kerb the edge carries part
     saturated = saturated || m.saturated();
     peaks_.maxAbsMotorTorque = std::max(peaks_.maxAbsMotorTorque, std::abs(m.applied));
     peaks_.maxAbsSlipSpeed = std::max(peaks_.maxAbsSlipSpeed, std::abs(t.slipSpeed));
-    peaks_.minTireLoad = std::min(peaks_.minTireLoad, t.normalForce);
+    peaks_.minTireLoad = std::min(peaks_.minTireLoad, v.tire(side).load(s));
   }
   appendValues(row, contact.feet[0]);
   appendValues(row, contact.feet[1]);

@@ -28,6 +28,7 @@
 #include "report/run_folder.h"
 #include "control/panic_detectors.h"
 #include "sim/fault_monitor.h"
+#include "sim/ground_monitor.h"
 #include "sim/stop_monitor.h"
 #include "sim/model_builder.h"
 #include "sim/recorder.h"
@@ -66,6 +67,7 @@ struct PreparedRun {
   RunFault fault;                          ///< written by the fault monitor
   std::shared_ptr<PanicDetectors> panic;   ///< every panic detector's record (the safety detector's)
   StopRecord stop;                         ///< written by the stop monitor
+  std::vector<FeatureEncounter> ground;    ///< written by the ground monitor: one per step and pothole
   double prepareWallTime = 0;              ///< [s] loading the files and building the model
   bool simulated = false;                  ///< simulateRun() has consumed the starting state
 

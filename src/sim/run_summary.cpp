@@ -42,6 +42,41 @@ nlohmann::json panicDetectorsJson(const PanicDetectors& d) {
 }
 
 /// The braking and the stop, from the stop monitor (one source: the stop time is the `stopped` event's).
+/// What became of the vehicle at a step or pothole it reached but did not get past.
+std::string obstacleOutcome(const FeatureEncounter& e, RunStatus status) {
+  if (e.passed) return "passed";
+  if (!e.reached) return "not reached";
+  if (status == RunStatus::Fell) return "fell (pitch)";
+  if (e.motorsSaturated) return "stopped (torque limit)";
+  // A wheel spinning on its contact: more than a walking pace of slip.
+  if (e.maxSlipSpeed > 0.5) return "stopped (traction)";
+  return "stopped";
+}
+
+nlohmann::json groundJson(const std::string& file, const ground::GroundSpec& spec,
+                          const std::vector<FeatureEncounter>& encounters, RunStatus status) {
+  nlohmann::json features = nlohmann::json::array();
+  for (const FeatureEncounter& e : encounters) {
+    const ground::HeightFeature& f = spec.features[static_cast<std::size_t>(e.feature)];
+    nlohmann::json one = {{"shape", f.shape == ground::HeightFeature::Shape::Step ? "step" : "pothole"},
+                          {"x_m", f.x},
+                          {"height_m", f.height},
+                          {"outcome", obstacleOutcome(e, status)},
+                          {"reached", e.reached},
+                          {"passed", e.passed}};
+    if (e.reached)
+      one.update({{"reach_time_s", e.reachTime},
+                  {"wheel_load_before_N", e.loadBefore},
+                  {"peak_wheel_load_N", e.peakLoad},
+                  {"motors_saturated", e.motorsSaturated},
+                  {"max_slip_speed_m_per_s", e.maxSlipSpeed},
+                  {"max_abs_pitch_deg", e.maxAbsPitch * units::kDegreesPerRadian}});
+    if (e.passed) one["pass_time_s"] = e.passTime;
+    features.push_back(one);
+  }
+  return {{"file", file}, {"name", spec.name}, {"features", features}};
+}
+
 nlohmann::json stopJson(const StopRecord& r, const SafetySpec& spec) {
   nlohmann::json j = {{"braking_start_time_s", r.brakingStartTime},
                       {"braking_deceleration_m_per_s2", spec.brakingDeceleration},
@@ -120,6 +155,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   j["driver"] = {{"model", m.driver->modelName()}, {"mass_kg", m.driver->mass()},
                  {"motion", sc.driver.motionFile}, {"joint_stiffness_factor", m.jointStiffnessFactor}};
   j["vehicle"] = {{"file", sc.vehicle.file}, {"tire_set", m.tireSet}};
+  if (!sc.groundFile.empty()) j["ground"] = groundJson(sc.groundFile, m.ground, run.ground, result.status);
   j["planar_model"] = {{"M_kg", planar.bodyMass},      {"J_kgm2", planar.bodyInertia},
                        {"l_m", planar.comHeight},      {"m_kg", planar.wheelMass},
                        {"J_r_kgm2", planar.wheelInertia}, {"R_m", planar.wheelRadius}};

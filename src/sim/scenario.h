@@ -211,6 +211,7 @@ struct Scenario {
   SubjectSpec subject;
   DriverSpec driver;
   VehicleChoice vehicle;
+  std::string groundFile;  ///< `ground`: bodies/grounds/*.yaml; empty: flat ground
   SetpointSpec setpoint;
   ControllerSpec controller;
   SafetySpec safety;

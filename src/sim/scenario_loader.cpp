@@ -503,8 +503,8 @@ OutputSpec readOutputs(const Node& n, double duration) {
 LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverride>& overrides) {
   for (const ScenarioOverride& o : overrides) doc.set(o.key, o.value);
   const Node root = doc.root();
-  root.onlyKeys({"name", "description", "duration_s", "subject", "driver", "vehicle", "setpoint", "controller",
-                 "safety", "simulation", "outputs"});
+  root.onlyKeys({"name", "description", "duration_s", "subject", "driver", "vehicle", "ground", "setpoint",
+                 "controller", "safety", "simulation", "outputs"});
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.sourceFile = doc.file();
@@ -522,6 +522,11 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   s.driver = readDriver(root.child("driver"), file);
   s.driver.stepOff = readStepOff(root.child("driver"), s.driver.model, durationBound);
   s.vehicle = readVehicle(root.child("vehicle"), file);
+  if (root.has("ground")) {
+    s.groundFile = resolveBeside(file, root.text("ground"));
+    root.checkFileAt("ground", s.groundFile);
+    s.places["ground"] = root.placeOf("ground");
+  }
   s.setpoint = readSetpoint(root.child("setpoint"));
   s.controller = readController(root.section("controller"));
   s.safety = readSafety(root.section("safety"), durationBound);

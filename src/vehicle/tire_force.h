@@ -1,17 +1,30 @@
 #pragma once
-// The tire of one wheel on flat ground (the plane y = 0 of Ground) as a Simbody force element, using
-// TireLaw (tire_law.h) for the paper's eqs. 1-7.
+// The tire of one wheel on the ground (ground/ground_profile.h; flat: the plane y = 0 of Ground) as a
+// Simbody force element, using TireLaw (tire_law.h) for the paper's eqs. 1-7.
 //
-// Contact geometry, all in Ground: the wheel's spin axis is a (the wheel body's z axis); the lowest
-// point of its undeformed rim is P = C + R·d with d = unit(-Y + a_y·a) (straight down, projected into
-// the wheel plane). The deflection is d = -P_y. The contact point Q is P lifted onto the ground
-// (Q = P + d·Y), a point of the wheel body; all forces act on the wheel there. The heading is
-// e_x = unit(Y × a) (forward for a wheel whose axis points right) and the lateral axis e_y = e_x × Y.
-// Slip speeds are the velocity of the wheel's material point at Q along e_x (v_sx) and e_y, so the
-// effective rolling radius is the loaded one, R - d. The forward speed in the slip angle is the wheel
-// centre's velocity along e_x. The rolling surface speed w is the wheel's absolute spin about -a times R.
+// Contact geometry, all in Ground, for a surface with unit normal n through a point G: the wheel's
+// spin axis is a (the wheel body's z axis); the lowest point of its undeformed rim toward the surface
+// is P = C + R·d with d = unit(-n + (a·n)·a) (-n projected into the wheel plane). The deflection is
+// d = (G - P)·n. The contact point Q is P lifted onto the surface (Q = P + d·n), a point of the wheel
+// body; all forces act on the wheel there. The heading is e_x = unit(n × a) (forward for a wheel whose
+// axis points right) and the lateral axis e_y = e_x × n. Slip speeds are the velocity of the wheel's
+// material point at Q along e_x (v_sx) and e_y, so the effective rolling radius is the loaded one, R - d.
+// The forward speed in the slip angle is the wheel centre's velocity along e_x. The rolling surface
+// speed w is the wheel's absolute spin about -a times R. On flat ground n = Y and G is below C.
+// The surfaces a wheel can touch at once:
+// - the smooth ground: n and G from its tangent plane at P (found in two fixed-point passes, since P
+//   depends on n);
+// - each sharp edge (kerb corner, pothole rim) within a wheel radius of its centre, approached from its
+//   lower side: Q is the corner line's point nearest to the centre, n = unit(C - Q) (the corner pushes
+//   toward the centre), d = R - |C - Q|.
+// Each contact has its own normal force, friction (with the friction zone's mu at Q) and rolling
+// moment; the wheel receives their sum.
+
+#include <memory>
+#include <vector>
 
 #include "core/simbody.h"
+#include "ground/ground_profile.h"
 #include "vehicle/tire_law.h"
 
 namespace ridersim {
@@ -20,6 +33,9 @@ namespace ridersim {
 struct TireContact {
   bool touching = false;
   SimTK::Vec3 point{0};            ///< Q, on the ground [m, Ground]
+  SimTK::Vec3 normal{0, 1, 0};     ///< n, the surface's (or the edge's) push direction [Ground]
+  bool edge = false;               ///< on a sharp edge rather than the smooth surface
+  int frictionZone = -1;           ///< the ground's friction zone at Q (-1: the tire set's mu)
   SimTK::Vec3 stationOnWheel{0};   ///< Q in the wheel's body frame [m]
   SimTK::Vec3 heading{1, 0, 0};    ///< e_x [Ground]
   SimTK::Vec3 lateral{0, 0, 1};    ///< e_y [Ground]
@@ -30,7 +46,7 @@ struct TireContact {
   double forwardSpeed = 0;         ///< wheel centre along e_x [m/s]
   double slipAngle = 0;            ///< alpha [rad]
   double rollingSpeed = 0;         ///< w = Omega·R [m/s]
-  double normalForce = 0;          ///< F_z [N], along +Y
+  double normalForce = 0;          ///< F_z [N], along n
   double longitudinalForce = 0;    ///< F_x [N], along e_x
   double lateralForce = 0;         ///< F_y [N], along e_y
   double rollingMoment = 0;        ///< M_y [N·m], signed like the rolling (applied opposite)
@@ -50,11 +66,16 @@ class TireForce : public SimTK::Force::Custom {
   /// the body also stands for the rotor: vehicle_model.h, ReducedDrivetrain, where it is 1/s). The
   /// contact's velocity and the rolling speed use the true wheel's spin, and the force's moment about
   /// the axle does its virtual work on that spin (a mobility force corrects the body's share).
+  /// `ground`: the surface it rolls on (null: flat, with the tire set's friction everywhere).
   TireForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& wheel, const TireLaw& law,
-            double spinScale = 1);
+            double spinScale = 1, std::shared_ptr<const ground::GroundProfile> ground = nullptr);
 
-  /// The contact at `state` (realized to Stage::Velocity).
+  /// Every contact at `state` (realized to Stage::Velocity): none, the ground's, and any edge's.
+  std::vector<TireContact> contacts(const SimTK::State& state) const;
+  /// The contact carrying the largest normal force (an untouching one if there is none).
   TireContact contact(const SimTK::State& state) const;
+  /// The sum of the contacts' normal forces: the wheel's load [N].
+  double load(const SimTK::State& state) const;
   const TireLaw& law() const;
 
   class Implementation;

@@ -107,7 +107,7 @@ VehicleModel::VehicleModel(const VehicleSpec& spec, SimTK::SimbodyMatterSubsyste
                            : (options.tireSet.empty() ? spec.defaultTire() : spec.tireSet(options.tireSet));
   const TireLaw law(tireSpec, spec.wheel.radius, options.tireSwitches);
   for (Side side : kBothSides)
-    tires_[sideIndex(side)] = TireForce(forces, wheel(side), law, 1.0 / reduced_.spinScale);
+    tires_[sideIndex(side)] = TireForce(forces, wheel(side), law, 1.0 / reduced_.spinScale, options.ground);
 
   const double n = gearRatio();
   SimTK::MobilizedBody shafts[2];

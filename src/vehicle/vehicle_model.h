@@ -23,6 +23,7 @@
 // - forces: one TireForce per wheel, the two motors (MotorTorques).
 // Gravity is the system's business (model/rig.h).
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -66,6 +67,8 @@ struct VehicleModelOptions {
   TireSwitches tireSwitches;
   GearConstraint gear = GearConstraint::CoordinateCoupler;  ///< how a rotor is coupled to its wheel
   bool rotorBodies = true;  ///< false: treat the rotors as massless whatever the spec says
+  /// The surface the wheels roll on; null: flat ground with the tire set's friction.
+  std::shared_ptr<const ground::GroundProfile> ground;
 };
 
 class VehicleModel {

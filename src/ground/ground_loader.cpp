@@ -1,0 +1,171 @@
+#include "ground/ground_loader.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/named_enum.h"
+#include "core/yaml_reader.h"
+#include "ground/ground_profile.h"
+
+namespace ridersim {
+
+template <>
+struct EnumNames<ground::HeightFeature::Shape> {
+  static constexpr std::array<std::pair<ground::HeightFeature::Shape, std::string_view>, 3> table{
+      {{ground::HeightFeature::Shape::Step, "step"},
+       {ground::HeightFeature::Shape::Pothole, "pothole"},
+       {ground::HeightFeature::Shape::Bump, "bump"}}};
+};
+
+namespace ground {
+
+namespace {
+
+using yaml::Node;
+using yaml::Range;
+
+constexpr double kPercent = 0.01;
+const Range kPosition = Range::closed(-1e4, 1e4);      // [m] along or across the path
+const Range kGradePercent = Range::closed(-50, 50);    // steeper is a wall, not a road
+const Range kMu = Range::closed(0.01, 2);
+const Range kFeatureHeight = Range::closed(-0.15, 0.15);  // [m] kerbs and steps a wheel can meet
+const Range kFeatureLength = Range::closed(0.01, 100);    // [m]
+
+/// `{x_m: [...], percent: [...]}`: x strictly increasing, one value per x.
+std::vector<ProfilePoint> readProfile(const Node& n) {
+  n.onlyKeys({"x_m", "percent"});
+  const std::vector<double> x = n.numbers("x_m", kPosition);
+  const std::vector<double> v = n.numbers("percent", kGradePercent, kPercent);
+  if (!n.valid() || x.empty() || x.size() != v.size()) {
+    if (n.valid() && x.size() != v.size())
+      n.errorAt("percent", fmt::format("expected one value per x_m ({}), found {}", x.size(), v.size()));
+    else if (n.valid() && x.empty())
+      n.errorAt("x_m", "expected at least one point");
+    return {};
+  }
+  std::vector<ProfilePoint> out;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (i > 0 && !(x[i] > x[i - 1])) {
+      n.errorAt("x_m", fmt::format("must increase from point to point; {} m follows {} m", x[i], x[i - 1]));
+      return {};
+    }
+    out.push_back({x[i], v[i]});
+  }
+  return out;
+}
+
+/// `[lo, hi]` with lo < hi [m].
+bool readInterval(const Node& n, const std::string& key, double& lo, double& hi) {
+  const std::vector<double> v = n.numbers(key, kPosition);
+  if (!n.valid() || !n.has(key)) return false;
+  if (v.size() != 2 || !(v[0] < v[1])) {
+    n.errorAt(key, "expected [from, to] in metres with from < to");
+    return false;
+  }
+  lo = v[0];
+  hi = v[1];
+  return true;
+}
+
+FrictionZone readZone(const Node& n) {
+  n.onlyKeys({"name", "x_m", "z_m", "mu_static", "mu_dynamic"});
+  FrictionZone z;
+  z.name = n.textOr("name", "");
+  readInterval(n, "x_m", z.x0, z.x1);
+  z.z0 = -1e9;
+  z.z1 = 1e9;
+  if (n.has("z_m")) readInterval(n, "z_m", z.z0, z.z1);
+  z.muStatic = n.number("mu_static", kMu);
+  z.muDynamic = n.number("mu_dynamic", kMu);
+  if (z.muDynamic > z.muStatic)
+    n.errorAt("mu_dynamic", fmt::format("the sliding friction {} exceeds the static {}: expected mu_dynamic <= "
+                                        "mu_static", z.muDynamic, z.muStatic));
+  return z;
+}
+
+HeightFeature readFeature(const Node& n) {
+  using Shape = HeightFeature::Shape;
+  HeightFeature f;
+  f.shape = n.choiceOr("shape", Shape::Step);
+  if (!n.has("shape")) n.errorAt("shape", "expected the feature's shape: step, pothole or bump");
+  const bool pothole = f.shape == Shape::Pothole;
+  n.onlyKeys(f.shape == Shape::Step ? std::vector<std::string>{"shape", "x_m", "height_m", "z_m"}
+             : pothole              ? std::vector<std::string>{"shape", "x_m", "length_m", "depth_m", "z_m"}
+                                    : std::vector<std::string>{"shape", "x_m", "length_m", "height_m", "z_m"});
+  f.x = n.number("x_m", kPosition);
+  if (pothole) {
+    f.height = -n.number("depth_m", Range::closed(0.001, 0.15));
+  } else {
+    f.height = n.number("height_m", kFeatureHeight);
+    if (n.valid() && f.height == 0) n.errorAt("height_m", "must not be 0 (a feature of no height)");
+  }
+  if (f.shape != Shape::Step) f.length = n.number("length_m", kFeatureLength);
+  if (n.has("z_m")) readInterval(n, "z_m", f.z0, f.z1);
+  return f;
+}
+
+/// The vehicle is placed at rest at x = 0 on level ground: no grade, cross slope or feature there.
+void checkStart(const Node& root, const GroundSpec& g) {
+  // Both profiles are linear between their points: 0 at the stretch's ends and at every point inside
+  // it means 0 all along it.
+  const GroundProfile profile(g);
+  auto levelOver = [&](const std::vector<ProfilePoint>& points, double (GroundProfile::*value)(double) const) {
+    std::vector<double> xs{-kStartStretch, kStartStretch};
+    for (const ProfilePoint& q : points)
+      if (std::abs(q.x) < kStartStretch) xs.push_back(q.x);
+    for (double x : xs)
+      if ((profile.*value)(x) != 0) return false;
+    return true;
+  };
+  const std::string why = fmt::format("the vehicle starts at rest at x = 0 on level ground: expected 0 from "
+                                      "x = {} m to {} m", -kStartStretch, kStartStretch);
+  if (!levelOver(g.grade, &GroundProfile::grade)) root.errorAt("grade", why);
+  if (!levelOver(g.crossSlope, &GroundProfile::crossSlope)) root.errorAt("cross_slope", why);
+  for (std::size_t i = 0; i < g.features.size(); ++i) {
+    const HeightFeature& f = g.features[i];
+    const double end = f.shape == HeightFeature::Shape::Step ? 1e300 : f.x + f.length;
+    if (f.x <= kStartStretch && end >= -kStartStretch)
+      root.child("features").element(i).errorAt(
+          "x_m", fmt::format("the vehicle starts at x = 0: a feature must lie beyond {} m of it", kStartStretch));
+  }
+}
+
+GroundSpec readGround(yaml::Document& doc) {
+  const Node root = doc.root();
+  root.onlyKeys({"name", "description", "grade", "cross_slope", "friction_zones", "features"});
+  GroundSpec g;
+  g.sourceFile = doc.file();
+  g.name = root.textOr("name", "");
+  root.textOr("description", "");
+  if (const std::optional<Node> n = root.optionalChild("grade")) g.grade = readProfile(*n);
+  if (const std::optional<Node> n = root.optionalChild("cross_slope")) g.crossSlope = readProfile(*n);
+  for (const char* key : {"friction_zones", "features"}) {
+    const std::optional<Node> list = root.optionalChild(key);
+    if (!list) continue;
+    if (!list->isSequence()) {
+      list->error("expected a list");
+      continue;
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      if (std::string(key) == "friction_zones")
+        g.frictionZones.push_back(readZone(list->element(i)));
+      else
+        g.features.push_back(readFeature(list->element(i)));
+    }
+  }
+  checkStart(root, g);
+  doc.finish();
+  return g;
+}
+
+}  // namespace
+
+GroundSpec loadGround(const std::string& file) { return yaml::readFile(file, readGround); }
+
+GroundSpec parseGround(const std::string& text, const std::string& name) {
+  return yaml::readText(text, name, readGround);
+}
+
+}  // namespace ground
+}  // namespace ridersim

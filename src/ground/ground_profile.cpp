@@ -1,0 +1,145 @@
+#include "ground/ground_profile.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridersim::ground {
+
+namespace {
+
+/// The profile's value at x: linear between points, constant beyond the ends (0 if there are none).
+double valueAt(const std::vector<ProfilePoint>& p, double x) {
+  if (p.empty()) return 0;
+  if (x <= p.front().x) return p.front().value;
+  if (x >= p.back().x) return p.back().value;
+  const auto next = std::upper_bound(p.begin(), p.end(), x, [](double v, const ProfilePoint& q) { return v < q.x; });
+  const ProfilePoint& b = *next;
+  const ProfilePoint& a = *(next - 1);
+  return a.value + (b.value - a.value) * (x - a.x) / (b.x - a.x);
+}
+
+/// d/dx of valueAt (0 beyond the ends).
+double slopeAt(const std::vector<ProfilePoint>& p, double x) {
+  if (p.size() < 2 || x <= p.front().x || x >= p.back().x) return 0;
+  const auto next = std::upper_bound(p.begin(), p.end(), x, [](double v, const ProfilePoint& q) { return v < q.x; });
+  return (next->value - (next - 1)->value) / (next->x - (next - 1)->x);
+}
+
+/// ∫ from the first point to x of the profile, with `atPoints` the integral at each point.
+double integralAt(const std::vector<ProfilePoint>& p, const std::vector<double>& atPoints, double x) {
+  if (p.empty()) return 0;
+  if (x <= p.front().x) return p.front().value * (x - p.front().x);
+  if (x >= p.back().x) return atPoints.back() + p.back().value * (x - p.back().x);
+  const auto next = std::upper_bound(p.begin(), p.end(), x, [](double v, const ProfilePoint& q) { return v < q.x; });
+  const std::size_t i = static_cast<std::size_t>(next - p.begin()) - 1;
+  const double t = x - p[i].x, length = p[i + 1].x - p[i].x;
+  return atPoints[i] + p[i].value * t + (p[i + 1].value - p[i].value) * t * t / (2 * length);
+}
+
+bool within(double v, double lo, double hi) { return v >= lo && v <= hi; }
+
+}  // namespace
+
+GroundProfile::GroundProfile(GroundSpec spec) : spec_(std::move(spec)), flat_(spec_.flat()) {
+  const std::vector<ProfilePoint>& g = spec_.grade;
+  gradeHeights_.assign(g.size(), 0.0);
+  for (std::size_t i = 1; i < g.size(); ++i)
+    gradeHeights_[i] = gradeHeights_[i - 1] + 0.5 * (g[i - 1].value + g[i].value) * (g[i].x - g[i - 1].x);
+  // H(0) = 0: the vehicle starts at the height of Ground's origin.
+  heightAtOrigin_ = integralAt(g, gradeHeights_, 0.0);
+  for (std::size_t k = 0; k < spec_.features.size(); ++k) {
+    const HeightFeature& f = spec_.features[k];
+    const int index = static_cast<int>(k);
+    if (f.shape == HeightFeature::Shape::Step)
+      edges_.push_back({f.x, f.z0, f.z1, f.height > 0 ? -1 : +1, index});
+    if (f.shape == HeightFeature::Shape::Pothole) {
+      edges_.push_back({f.x, f.z0, f.z1, +1, index});
+      edges_.push_back({f.x + f.length, f.z0, f.z1, -1, index});
+    }
+  }
+}
+
+double GroundProfile::smoothHeight(double x, double z) const {
+  const double H = integralAt(spec_.grade, gradeHeights_, x) - heightAtOrigin_;
+  return H + valueAt(spec_.crossSlope, x) * z;
+}
+
+double GroundProfile::featureHeight(int k, double x, double z, double sideOf) const {
+  const HeightFeature& f = spec_.features[static_cast<std::size_t>(k)];
+  if (!within(z, f.z0, f.z1)) return 0;
+  switch (f.shape) {
+    case HeightFeature::Shape::Step:
+      return sideOf >= f.x ? f.height : 0.0;
+    case HeightFeature::Shape::Pothole:
+      return within(sideOf, f.x, f.x + f.length) ? f.height : 0.0;
+    case HeightFeature::Shape::Bump: {
+      if (!within(x, f.x, f.x + f.length)) return 0;
+      return 0.5 * f.height * (1 - std::cos(2 * SimTK::Pi * (x - f.x) / f.length));
+    }
+  }
+  return 0;
+}
+
+double GroundProfile::featureSlope(int k, double x, double z) const {
+  const HeightFeature& f = spec_.features[static_cast<std::size_t>(k)];
+  if (f.shape != HeightFeature::Shape::Bump || !within(z, f.z0, f.z1) || !within(x, f.x, f.x + f.length)) return 0;
+  return f.height * SimTK::Pi / f.length * std::sin(2 * SimTK::Pi * (x - f.x) / f.length);
+}
+
+double GroundProfile::height(double x, double z, std::optional<double> sideOf) const {
+  if (flat_) return 0;
+  double h = smoothHeight(x, z);
+  for (std::size_t k = 0; k < spec_.features.size(); ++k)
+    h += featureHeight(static_cast<int>(k), x, z, sideOf.value_or(x));
+  return h;
+}
+
+double GroundProfile::grade(double x) const { return valueAt(spec_.grade, x); }
+
+double GroundProfile::crossSlope(double x) const { return valueAt(spec_.crossSlope, x); }
+
+SurfacePlane GroundProfile::plane(double x, double z, std::optional<double> sideOf) const {
+  SurfacePlane p;
+  p.point = SimTK::Vec3(x, height(x, z, sideOf), z);
+  if (flat_) return p;
+  // h = H(x) + c(x)·z + features: dh/dx = g(x) + c'(x)·z + bumps', dh/dz = c(x).
+  double dhdx = valueAt(spec_.grade, x) + slopeAt(spec_.crossSlope, x) * z;
+  for (std::size_t k = 0; k < spec_.features.size(); ++k) dhdx += featureSlope(static_cast<int>(k), x, z);
+  const double dhdz = valueAt(spec_.crossSlope, x);
+  const SimTK::Vec3 n(-dhdx, 1, -dhdz);
+  p.normal = n / n.norm();
+  return p;
+}
+
+int GroundProfile::zoneAt(double x, double z) const {
+  for (std::size_t i = 0; i < spec_.frictionZones.size(); ++i) {
+    const FrictionZone& f = spec_.frictionZones[i];
+    if (within(x, f.x0, f.x1) && within(z, f.z0, f.z1)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<Edge> GroundProfile::edgesBetween(double x0, double x1) const {
+  std::vector<Edge> out;
+  for (const Edge& e : edges_)
+    if (within(e.x, x0, x1)) out.push_back(e);
+  return out;
+}
+
+SimTK::Vec3 GroundProfile::corner(const Edge& edge, double z) const {
+  // Every other feature as at the edge; this one on its higher side.
+  double y = smoothHeight(edge.x, z);
+  for (std::size_t k = 0; k < spec_.features.size(); ++k) {
+    const int index = static_cast<int>(k);
+    if (index == edge.feature) {
+      const double before = featureHeight(index, edge.x, z, std::nextafter(edge.x, -1e300));
+      const double after = featureHeight(index, edge.x, z, std::nextafter(edge.x, 1e300));
+      y += std::max(before, after);
+    } else {
+      y += featureHeight(index, edge.x, z, edge.x);
+    }
+  }
+  return {edge.x, y, z};
+}
+
+}  // namespace ridersim::ground

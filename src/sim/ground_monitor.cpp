@@ -1,0 +1,56 @@
+#include "sim/ground_monitor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridersim {
+
+GroundMonitor::GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period,
+                             std::vector<FeatureEncounter>& encounters)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), encounters_(encounters) {
+  encounters_.clear();
+  for (std::size_t k = 0; k < ground.features.size(); ++k) {
+    const ground::HeightFeature& f = ground.features[k];
+    if (f.shape == ground::HeightFeature::Shape::Bump) continue;  // smooth: no edge to meet
+    encounters_.push_back({static_cast<int>(k)});
+    first_.push_back(f.x);
+    last_.push_back(f.shape == ground::HeightFeature::Shape::Pothole ? f.x + f.length : f.x);
+  }
+}
+
+void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
+  const VehicleModel& v = rig_.vehicle();
+  rig_.system().realize(s, SimTK::Stage::Velocity);
+  const double R = v.spec().wheel.radius;
+  double front = -1e300, back = 1e300, load = 0, slip = 0;
+  bool saturated = false;
+  for (Side side : kBothSides) {
+    const double x = v.wheel(side).getBodyOriginLocation(s)[0];
+    front = std::max(front, x);
+    back = std::min(back, x);
+    load = std::max(load, v.tire(side).load(s));
+    for (const TireContact& c : v.tire(side).contacts(s)) slip = std::max(slip, std::abs(c.slipSpeed));
+    saturated = saturated || v.motors().output(s, side).saturated();
+  }
+  const double pitch = std::abs(v.sensors().imu(s).pitch);
+  for (std::size_t k = 0; k < encounters_.size(); ++k) {
+    FeatureEncounter& e = encounters_[k];
+    if (e.passed) continue;
+    if (!e.reached && front >= first_[k] - R) {
+      e.reached = true;
+      e.reachTime = s.getTime();
+      e.loadBefore = load;
+    }
+    if (!e.reached) continue;
+    e.peakLoad = std::max(e.peakLoad, load);
+    e.motorsSaturated = e.motorsSaturated || saturated;
+    e.maxSlipSpeed = std::max(e.maxSlipSpeed, slip);
+    e.maxAbsPitch = std::max(e.maxAbsPitch, pitch);
+    if (back >= last_[k] + R) {
+      e.passed = true;
+      e.passTime = s.getTime();
+    }
+  }
+}
+
+}  // namespace ridersim

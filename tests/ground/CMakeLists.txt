@@ -1,0 +1,1 @@
+ridersim_add_test(ground_test ground_profile_test.cpp)

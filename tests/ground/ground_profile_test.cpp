@@ -1,0 +1,142 @@
+// The ground profile against hand calculations: heights as the integral of the grade (vertical
+// curves included), the normal as the gradient, steps and their corners, friction zones, and the
+// loader's refusals.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/diagnostics.h"
+#include "core/paths.h"
+#include "ground/ground_loader.h"
+#include "ground/ground_profile.h"
+
+namespace ridersim::ground {
+namespace {
+
+GroundProfile shipped(const std::string& name) { return GroundProfile(loadGround(dataPath("bodies/grounds/" + name))); }
+
+TEST(GroundProfile, HeightIsTheIntegralOfTheGradeWithItsVerticalCurves) {
+  // 0 % to 3 m, up to 10 % at 5 m, 10 % to 14 m, down to -10 % at 18 m, -10 % to 27 m, 0 % from 29 m.
+  const GroundProfile g = shipped("slope-10pct-up-down.yaml");
+  EXPECT_DOUBLE_EQ(g.height(0, 0), 0);
+  EXPECT_DOUBLE_EQ(g.height(3, 0), 0);
+  // Over the 2 m vertical curve the grade rises linearly from 0 to 0.1: h = 0.1·t²/(2·2).
+  EXPECT_NEAR(g.height(4, 0), 0.1 * 1 / 4, 1e-12);
+  EXPECT_NEAR(g.height(5, 0), 0.1, 1e-12);          // the trapezoid 2 m × 0.05
+  EXPECT_NEAR(g.height(14, 0), 0.1 + 0.9, 1e-12);   // 9 m at 10 %
+  EXPECT_NEAR(g.height(16, 0), 1.0 + 0.1, 1e-12);   // half of the crest curve: 2 m × 0.05
+  EXPECT_NEAR(g.height(18, 0), 1.0, 1e-12);         // the crest curve is symmetric
+  EXPECT_NEAR(g.height(29, 0), 0.0, 1e-12);         // down as far as up
+  EXPECT_NEAR(g.height(40, 0), 0.0, 1e-12);         // level beyond the last point
+  EXPECT_NEAR(g.height(-5, 0), 0.0, 1e-12);
+  EXPECT_NEAR(g.grade(10), 0.1, 1e-15);
+  EXPECT_NEAR(g.grade(16), 0.0, 1e-15);
+}
+
+TEST(GroundProfile, NormalIsTheUnitGradientAndAgreesWithTheHeights) {
+  GroundSpec spec;
+  spec.grade = {{2, 0}, {4, 0.08}};
+  spec.crossSlope = {{2, 0}, {6, 0.05}};
+  spec.features.push_back({HeightFeature::Shape::Bump, 7, 0.05, 0.5});
+  const GroundProfile g(spec);
+  for (double x : {3.0, 5.0, 7.1, 7.3}) {
+    for (double z : {-0.26, 0.4}) {
+      SCOPED_TRACE(testing::Message() << "x " << x << " z " << z);
+      const SurfacePlane p = g.plane(x, z);
+      const double e = 1e-6;
+      const double dhdx = (g.height(x + e, z) - g.height(x - e, z)) / (2 * e);
+      const double dhdz = (g.height(x, z + e) - g.height(x, z - e)) / (2 * e);
+      EXPECT_NEAR(p.normal.norm(), 1, 1e-12);
+      EXPECT_NEAR(-p.normal[0] / p.normal[1], dhdx, 1e-7);
+      EXPECT_NEAR(-p.normal[2] / p.normal[1], dhdz, 1e-7);
+      EXPECT_DOUBLE_EQ(p.point[1], g.height(x, z));
+    }
+  }
+  // A constant 10 % grade: n = (-0.1, 1, 0)/sqrt(1.01).
+  const GroundProfile ramp(GroundSpec{"", "", {{2, 0.1}}, {}, {}, {}});
+  const SurfacePlane p = ramp.plane(10, 0);
+  EXPECT_NEAR(p.normal[0], -0.1 / std::sqrt(1.01), 1e-15);
+  EXPECT_NEAR(p.normal[1], 1 / std::sqrt(1.01), 1e-15);
+}
+
+TEST(GroundProfile, AStepIsTakenOnTheReferenceSideAndItsCornerIsOnTheHighSide) {
+  const GroundProfile g = shipped("kerb-3cm.yaml");
+  EXPECT_DOUBLE_EQ(g.height(3.99, 0), 0);
+  EXPECT_DOUBLE_EQ(g.height(4.01, 0), 0.03);
+  EXPECT_DOUBLE_EQ(g.height(4.01, 0, 3.9), 0);  // seen from a wheel centre before the kerb
+  const std::vector<Edge> edges = g.edgesBetween(3.8, 4.2);
+  ASSERT_EQ(edges.size(), 1u);
+  EXPECT_EQ(edges[0].lowerSide, -1);  // reached from smaller x
+  EXPECT_DOUBLE_EQ(g.corner(edges[0], 0.26)[1], 0.03);
+  EXPECT_TRUE(g.edgesBetween(4.1, 5).empty());
+
+  GroundSpec hole;
+  hole.features.push_back({HeightFeature::Shape::Pothole, 5, -0.04, 0.3, 0, 1});
+  const GroundProfile p(hole);
+  EXPECT_DOUBLE_EQ(p.height(5.1, 0.5), -0.04);
+  EXPECT_DOUBLE_EQ(p.height(5.1, -0.5), 0);  // beside the pothole
+  const std::vector<Edge> rims = p.edgesBetween(4, 6);
+  ASSERT_EQ(rims.size(), 2u);
+  EXPECT_EQ(rims[0].lowerSide, +1);
+  EXPECT_EQ(rims[1].lowerSide, -1);
+  EXPECT_DOUBLE_EQ(p.corner(rims[0], 0.5)[1], 0);  // both rims at the road's level
+  EXPECT_DOUBLE_EQ(p.corner(rims[1], 0.5)[1], 0);
+}
+
+TEST(GroundProfile, FrictionZonesHoldTheirPatchOnly) {
+  const GroundProfile g = shipped("wet-tiles-right.yaml");
+  EXPECT_EQ(g.zoneAt(3, 0.26), 0);    // right wheel on the wet tiles
+  EXPECT_EQ(g.zoneAt(3, -0.26), -1);  // left wheel on the dry road
+  EXPECT_EQ(g.zoneAt(10, -0.26), 1);
+  EXPECT_EQ(g.zoneAt(0, 0.26), 0);  // from the start
+  EXPECT_EQ(g.zoneAt(7, 0.26), -1);
+  EXPECT_DOUBLE_EQ(g.spec().frictionZones[0].muStatic, 0.3);
+}
+
+/// The single diagnostic `text` (a ground file) is refused with.
+Diagnostic refusal(const std::string& text) {
+  try {
+    parseGround(text, "ground.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().size(), 1u) << e.what();
+    return e.diagnostics().front();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return {};
+}
+
+TEST(GroundLoader, RefusesWhatCannotBeAGround) {
+  EXPECT_EQ(refusal("grade: {x_m: [0, 5, 4], percent: [0, 1, 2]}").key, "grade.x_m");
+  EXPECT_EQ(refusal("grade: {x_m: [2, 5], percent: [0]}").key, "grade.percent");
+  EXPECT_EQ(refusal("grade: {x_m: [2, 5], percent: [0, 80]}").key, "grade.percent[1]");
+  EXPECT_EQ(refusal("grade: {x_m: [0.5, 3], percent: [0, 5]}").key, "grade");  // not level at the start
+  EXPECT_EQ(refusal("cross_slope: {x_m: [0], percent: [2]}").key, "cross_slope");
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: 0.5, height_m: 0.03}]").key, "features[0].x_m");
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: -3, height_m: 0.03}]").key, "features[0].x_m");  // under the start
+  EXPECT_EQ(refusal("features: [{shape: kerb, x_m: 4, height_m: 0.03}]").key, "features[0].shape");
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: 4, height_m: 0}]").key, "features[0].height_m");
+  EXPECT_EQ(refusal("features: [{shape: pothole, x_m: 4, length_m: 0.3, depth_m: 0.03, height_m: 0.03}]").key,
+            "features[0].height_m");
+  EXPECT_EQ(refusal("friction_zones: [{x_m: [3, 2], mu_static: 0.3, mu_dynamic: 0.2}]").key,
+            "friction_zones[0].x_m");
+  EXPECT_EQ(refusal("friction_zones: [{x_m: [2, 3], mu_static: 0.3, mu_dynamic: 0.4}]").key,
+            "friction_zones[0].mu_dynamic");
+  const Diagnostic d = refusal("grades: {x_m: [2], percent: [1]}");
+  EXPECT_EQ(d.file, "ground.yaml");
+  EXPECT_NE(d.message.find("did you mean 'grade'"), std::string::npos) << d.message;
+}
+
+TEST(GroundLoader, ReadsThePercentAsRiseOverRun) {
+  const GroundSpec g = parseGround("grade: {x_m: [2, 4], percent: [0, 12.5]}\n"
+                                   "cross_slope: {x_m: [2, 4], percent: [0, -3]}\n",
+                                   "ground.yaml");
+  ASSERT_EQ(g.grade.size(), 2u);
+  EXPECT_DOUBLE_EQ(g.grade[1].value, 0.125);
+  EXPECT_DOUBLE_EQ(g.crossSlope[1].value, -0.03);
+  EXPECT_FALSE(g.flat());
+  EXPECT_TRUE(parseGround("name: level\n", "ground.yaml").flat());
+}
+
+}  // namespace
+}  // namespace ridersim::ground
