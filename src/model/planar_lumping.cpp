@@ -18,7 +18,7 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
     const SimTK::MobilizedBody& b = matter.getMobilizedBody(i);
     if (i == v.wheel(Side::Left).getMobilizedBodyIndex() || i == v.wheel(Side::Right).getMobilizedBodyIndex())
       continue;
-    const bool vehicleBody = i == v.chassis().getMobilizedBodyIndex() ||
+    const bool vehicleBody = i == v.chassis().getMobilizedBodyIndex() || rig.carriedByVehicle(i) ||
                              (v.hasRotorBodies() && (i == v.rotor(Side::Left).getMobilizedBodyIndex() ||
                                                      i == v.rotor(Side::Right).getMobilizedBodyIndex()));
     if (vehicleOnly && !vehicleBody) continue;

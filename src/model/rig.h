@@ -8,7 +8,9 @@
 // commands through `vehicle().motors()` and read `vehicle().sensors()`; outputs read
 // `vehicle().tire(side).contact(state)`.
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "core/simbody.h"
 #include "vehicle/vehicle_model.h"
@@ -50,12 +52,20 @@ class Rig {
   /// The whole system's mass [kg] (vehicle, driver and anything attached); `state` at Stage::Instance.
   double totalMass(const SimTK::State& state) const { return matter_.calcSystemMass(state); }
 
+  /// Declares `body` carried by the vehicle (a payload on the chassis: model/payload.h), so that the
+  /// planar model of the vehicle alone (the riderless design) counts it with the chassis.
+  void addVehicleBody(SimTK::MobilizedBodyIndex body) { vehicleBodies_.push_back(body); }
+  bool carriedByVehicle(SimTK::MobilizedBodyIndex body) const {
+    return std::find(vehicleBodies_.begin(), vehicleBodies_.end(), body) != vehicleBodies_.end();
+  }
+
  private:
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::unique_ptr<VehicleModel> vehicle_;
   SimTK::MobilizedBody driver_;
+  std::vector<SimTK::MobilizedBodyIndex> vehicleBodies_;
 };
 
 }  // namespace ridersim
