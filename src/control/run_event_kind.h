@@ -23,6 +23,8 @@ enum class RunEventKind {
   Stopped,                             ///< braked to rest: the controller holds the vehicle there (balance_controller.h)
   StepOff,                     ///< the rider lets go of the vehicle, a foot and the hands or the last foot (driver/step_off.h)
   GripRelease,                 ///< a hand let go of its grip (interface/grip_coupling.h)
+  DisturbanceStart,            ///< a push or a gust begins (model/disturbance_schedule.h)
+  DisturbanceEnd,              ///< ... its force is back to zero
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
   FootSlip,                    ///< a foot's shear exceeds friction
   FootContactRestored,         ///< a foot stands again after lifting or slipping
@@ -38,7 +40,7 @@ inline constexpr RunEventKind kSafetyTriggers[] = {
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 20> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 22> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
       {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
       {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
@@ -54,6 +56,8 @@ struct EnumNames<RunEventKind> {
       {RunEventKind::Stopped, "stopped"},
       {RunEventKind::StepOff, "step_off"},
       {RunEventKind::GripRelease, "grip_release"},
+      {RunEventKind::DisturbanceStart, "disturbance_start"},
+      {RunEventKind::DisturbanceEnd, "disturbance_end"},
       {RunEventKind::FootLiftOff, "foot_lift_off"},
       {RunEventKind::FootSlip, "foot_slip"},
       {RunEventKind::FootContactRestored, "foot_contact_restored"},

@@ -98,8 +98,12 @@ BuiltModel buildModel(const Scenario& scenario) {
       const driver::PassiveJointParameters joints =
           file.forSubject(mass, height).scaled(d.stiffnessScale, d.dampingScale);
       m.jointStiffnessFactor = file.stiffnessFactorFor(mass, height) * d.stiffnessScale;
-      m.driver = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
+      auto segmented = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
+      m.disturbances = addDisturbances(*m.rig, &segmented->model(), m.segments, scenario.disturbances);
+      m.driver = std::move(segmented);
     }
+    if (scenario.driver.model == DriverKind::Rigid)
+      m.disturbances = addDisturbances(*m.rig, nullptr, m.segments, scenario.disturbances);
   } catch (const InputError& e) {
     throw locatedInScenario(e, scenario);
   }

@@ -8,6 +8,7 @@
 #include "anthropometry/segment_set.h"
 #include "core/diagnostics.h"
 #include "model/attached_driver.h"
+#include "model/disturbances.h"
 #include "model/rig.h"
 #include "sim/scenario.h"
 #include "vehicle/vehicle_spec.h"
@@ -24,6 +25,7 @@ struct BuiltModel {
   /// build and the scenario's `driver.stiffness_scale` (segmented driver; 1 for the rigid one).
   double jointStiffnessFactor = 1;
   std::vector<Diagnostic> warnings;  ///< from the files read on the way
+  BuiltDisturbances disturbances;    ///< the scenario's pushes, gusts and payloads in the model
 };
 
 /// Loads the vehicle (and the driver's files) named by the scenario and assembles the model.

@@ -11,6 +11,7 @@
 #include "control/speed_limiter.h"
 #include "control/torque_headroom.h"
 #include "control/vehicle_fault.h"
+#include "model/disturbance_schedule.h"
 #include "sim/interface_monitor.h"
 #include "sim/snapshots.h"
 
@@ -180,6 +181,28 @@ void addSafetyModes(PreparedRun& run) {
   system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
 }
 
+/// The pushes' and gusts' starts and ends (logged), and the monitor of the vehicle's answer, a reader
+/// after the controller. Nothing without them: other runs keep their handlers.
+void addDisturbanceHandlers(PreparedRun& run) {
+  const ExternalForces* forces = run.model.disturbances.forces;
+  if (!forces) return;
+  SimTK::MultibodySystem& system = run.model.rig->system();
+  std::shared_ptr<EventLog> log = run.log;
+  const std::vector<ExternalForceSpec> specs = run.scenario.disturbances.forces;
+  system.addEventHandler(new DisturbanceSchedule(system, *forces, [log, specs](double t, int k, bool started) {
+    const ExternalForceSpec& f = specs[k];
+    const std::string kind(nameOf(f.kind));
+    if (started)
+      log->add(t, RunEventKind::DisturbanceStart, f.pulse.magnitude,
+               fmt::format("{} {} of {:g} N (impulse {:g} N·s) begins", f.key, kind, f.pulse.magnitude,
+                           f.pulse.impulse()));
+    else
+      log->add(t, RunEventKind::DisturbanceEnd, f.pulse.impulse(), fmt::format("{} {} is over", f.key, kind));
+  }));
+  system.addEventHandler(new DisturbanceMonitor(*run.model.rig, *run.memory, *forces, specs,
+                                                run.controllerSettings.period, run.disturbanceResponses));
+}
+
 /// The handlers, in the order Simbody calls them at a sample: first those that write the state (the
 /// controller's command, the driver's slow postural control), then those that only read it (the
 /// safety detector, the watch on the feet, the fault monitor), the recorder last. The readers realize
@@ -203,10 +226,13 @@ void addHandlers(PreparedRun& run) {
     log->add(t, RunEventKind::StepOff, 0, what);
   });
   addSafetyModes(run);
+  addDisturbanceHandlers(run);
   if (run.model.driver->footSupport().hasSoles())
     system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period, log));
   system.addEventHandler(new FaultMonitor(rig, cs.period, sc.simulation.fallPitch, run.fault));
   run.recorder = new Recorder(rig, *run.model.driver, *run.memory, sc.outputs.rate, run.staticPlatformForce, nullptr);
+  if (const ExternalForces* forces = run.model.disturbances.forces)
+    run.recorder->recordDisturbanceForce([forces](const SimTK::State& s) { return forces->total(s); });
   system.addEventHandler(run.recorder);  // last: see recorder.h
 }
 
@@ -236,6 +262,7 @@ std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
   // The standing platform force the safety detector measures the rise from (no motor torque yet).
   rig.system().realize(designState, SimTK::Stage::Acceleration);
   run->staticPlatformForce = driver.contactForces(designState).platformDown();
+  run->totalMass = rig.totalMass(designState);
   const double rollingRadius = run->model.vehicle.wheel.radius - averageDeflection(rig, designState);
   // The stiffest rate an explicit step must resolve: the tires' slip or a damper of the driver on
   // its lightest segment (a small subject's hand spinning on its wrist).

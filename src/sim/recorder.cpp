@@ -26,7 +26,7 @@ std::string angleKey(const JointAngle& j) { return jointKey(j.joint, j.side) + "
 
 }  // namespace
 
-std::vector<std::string> timeseriesColumns() {
+std::vector<std::string> timeseriesColumns(bool disturbanceForce) {
   std::vector<std::string> c{"time_s", "x_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg", "speed_m_s",
                              "speed_setpoint_m_s", "yaw_rate_deg_s", "yaw_rate_setpoint_deg_s", "mode",
                              "pitch_reference_deg"};
@@ -49,6 +49,10 @@ std::vector<std::string> timeseriesColumns() {
     const std::string s(sideName(side));
     for (const char* name : {"normal_", "shear_x_", "shear_z_"}) c.push_back("load_cell_" + std::string(name) + s + "_N");
     for (const char* name : {"cop_x_", "cop_z_"}) c.push_back("load_cell_" + std::string(name) + s + "_m");
+  }
+  if (disturbanceForce) {
+    c.push_back("disturbance_force_N");
+    appendVector(c, "disturbance_force", "N");
   }
   return c;
 }
@@ -104,6 +108,11 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
     peaks_.minFootNormal[k] = std::min(peaks_.minFootNormal[k], cell.normal);
   }
   peaks_.maxHandLoad = std::max(peaks_.maxHandLoad, (contact.hands[0] + contact.hands[1]).norm());
+  if (disturbanceForce_) {
+    const SimTK::Vec3 f = disturbanceForce_(s);
+    row.push_back(f.norm());
+    appendValues(row, f);
+  }
 
   ++samples_;
   if (saturated) ++saturatedSamples_;
@@ -123,7 +132,7 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
 
 RecordedColumns Recorder::columns(const SimTK::State& s) const {
   RecordedColumns c;
-  c.timeseries = timeseriesColumns();
+  c.timeseries = timeseriesColumns(static_cast<bool>(disturbanceForce_));
   const std::vector<JointLoad> loads = driver_.jointLoads(s);
   const std::vector<ActuatedJointState> actuated = driver_.actuatedJoints(s);
   const std::vector<JointAngle> jointAngles = driver_.jointAngles(s);

@@ -11,6 +11,7 @@
 // its realization is the one that step reuses.
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -65,6 +66,9 @@ class Recorder : public SimTK::PeriodicEventHandler {
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Sets who receives the samples (null: nobody, peaks only), before the first sample.
   void observe(RecordingObserver* observer) { observer_ = observer; }
+  /// Records the pushes' and gusts' total force [N, Ground] (timeseries.csv's disturbance_force
+  /// columns, which a run without them does not have), before the first sample.
+  void recordDisturbanceForce(std::function<SimTK::Vec3(const SimTK::State&)> force) { disturbanceForce_ = std::move(force); }
   /// Records `state` now (the first and the last sample of a run).
   void record(const SimTK::State& state) const;
 
@@ -84,6 +88,7 @@ class Recorder : public SimTK::PeriodicEventHandler {
   ControllerMemory memory_;
   double staticPlatformForce_;
   RecordingObserver* observer_;
+  std::function<SimTK::Vec3(const SimTK::State&)> disturbanceForce_;
   mutable bool begun_ = false;
   mutable RunPeaks peaks_;
   mutable RecordedMotion last_;
@@ -92,7 +97,8 @@ class Recorder : public SimTK::PeriodicEventHandler {
   mutable double lastRecordedTime_ = -1;
 };
 
-/// Column names of timeseries.csv, with units.
-std::vector<std::string> timeseriesColumns();
+/// Column names of timeseries.csv, with units; `disturbanceForce`: with the pushes' and gusts' force
+/// (its magnitude and components in Ground) last.
+std::vector<std::string> timeseriesColumns(bool disturbanceForce = false);
 
 }  // namespace ridersim

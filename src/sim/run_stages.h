@@ -27,6 +27,7 @@
 #include "model/planar_lumping.h"
 #include "report/run_folder.h"
 #include "control/panic_detectors.h"
+#include "sim/disturbance_monitor.h"
 #include "sim/fault_monitor.h"
 #include "sim/stop_monitor.h"
 #include "sim/model_builder.h"
@@ -66,6 +67,9 @@ struct PreparedRun {
   RunFault fault;                          ///< written by the fault monitor
   std::shared_ptr<PanicDetectors> panic;   ///< every panic detector's record (the safety detector's)
   StopRecord stop;                         ///< written by the stop monitor
+  /// Per push or gust, in the scenario's order: the vehicle's answer (sim/disturbance_monitor.h).
+  std::vector<DisturbanceResponse> disturbanceResponses;
+  double totalMass = 0;                    ///< vehicle, driver and payloads [kg]
   double prepareWallTime = 0;              ///< [s] loading the files and building the model
   bool simulated = false;                  ///< simulateRun() has consumed the starting state
 

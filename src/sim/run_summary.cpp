@@ -90,6 +90,62 @@ nlohmann::json faultJson(const VehicleFaultSpec& spec, const StopRecord& stop, c
   return j;
 }
 
+nlohmann::json vec3Json(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+std::string segmentText(const SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
+
+/// One push or gust: what it was (its impulse from its pulse, force_pulse.h), the hand estimate of
+/// the speed change it gives the whole system (J / total mass), and the response the monitor measured.
+nlohmann::json forceJson(const ExternalForceSpec& f, const AppliedForce& a, const DisturbanceResponse& r,
+                         double totalMass) {
+  const double deg = units::kDegreesPerRadian;
+  nlohmann::json j = {{"key", f.key},
+                      {"kind", std::string(nameOf(f.kind))},
+                      {"segment", segmentText(f.segment)},
+                      {"point_m", vec3Json(a.station)},
+                      {"force_N", f.pulse.magnitude},
+                      {"start_s", f.pulse.start},
+                      {"rise_s", f.pulse.rise},
+                      {"hold_s", f.pulse.hold},
+                      {"fall_s", f.pulse.fall},
+                      {"end_s", f.pulse.end()},
+                      {"impulse_N_s", f.pulse.impulse()},
+                      {"direction", vec3Json(r.direction)},
+                      {"hand_estimate_speed_change_m_per_s", f.pulse.impulse() / totalMass}};
+  if (!r.observed) return j;
+  j["response"] = {{"window_end_s", r.lastTime},
+                   {"peak_pitch_change_deg", r.peakPitch * deg},
+                   {"peak_pitch_time_s", r.peakPitchTime},
+                   {"peak_speed_change_m_per_s", r.peakSpeedChange},
+                   {"travel_m", r.travel},
+                   {"travel_time_s", r.travelTime},
+                   {"final_offset_m", r.finalOffset},
+                   {"settled", settled(r, f)},
+                   {"settle_speed_m_per_s", f.settleSpeed},
+                   {"settle_pitch_deg", f.settlePitch * deg}};
+  if (settled(r, f)) j["response"]["settling_time_s"] = r.lastUnsettled - r.start;
+  return j;
+}
+
+nlohmann::json disturbancesJson(const PreparedRun& run) {
+  const DisturbanceSpec& spec = run.scenario.disturbances;
+  nlohmann::json forces = nlohmann::json::array();
+  if (const ExternalForces* applied = run.model.disturbances.forces)
+    for (std::size_t k = 0; k < spec.forces.size(); ++k)
+      forces.push_back(forceJson(spec.forces[k], applied->applied()[k], run.disturbanceResponses[k], run.totalMass));
+  nlohmann::json payloads = nlohmann::json::array();
+  for (const PayloadSpec& p : spec.payloads)
+    payloads.push_back({{"key", p.key},
+                        {"mass_kg", p.mass},
+                        {"attached_to", p.mount == PayloadMount::Segment ? segmentText(p.segment)
+                                                                         : std::string(nameOf(p.mount))},
+                        {"position_m", {p.position[0], p.position[1], p.position[2]}}});
+  return {{"forces", forces},
+          {"payloads", payloads},
+          {"payload_mass_kg", run.model.disturbances.payloadMass},
+          {"total_mass_kg", run.totalMass}};
+}
+
 }  // namespace
 
 nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, double wall,
@@ -192,6 +248,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
                 {"min_tire_load_N", p.minTireLoad},
                 {"joint_loads", joints},
                 {"prescribed_joint_torques_Nm", actuators}};
+  if (!sc.disturbances.empty()) j["disturbances"] = disturbancesJson(run);
   j["final"] = {{"time_s", recorder.last().time}, {"x_m", recorder.last().x}, {"z_m", recorder.last().z},
                 {"speed_m_s", recorder.last().speed}, {"yaw_rate_deg_s", recorder.last().yawRate * units::kDegreesPerRadian}};
   const double simulated = result.endTime;

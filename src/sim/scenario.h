@@ -26,6 +26,7 @@
 #include "control/speed_setpoint.h"
 #include "core/units.h"
 #include "driver/step_off_spec.h"
+#include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
 #include "model/integrator_kind.h"
 #include "vehicle/gear_constraint.h"
@@ -216,6 +217,8 @@ struct Scenario {
   SafetySpec safety;
   SimulationSpec simulation;
   OutputSpec outputs;
+  /// Pushes, gusts and payloads (`disturbances`, model/disturbance_spec.h); empty: none.
+  DisturbanceSpec disturbances;
   /// Where the keys that checks made while the model is built derive from (subject.height_m,
   /// vehicle.file, driver.posture, controller.poles) were given: the file, line and column, or the `--set`
   /// argument. Filled by the loader; empty for a Scenario built in C++.

@@ -1,6 +1,7 @@
 #include "sim/scenario_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "anthropometry/scaling.h"
+#include "anthropometry/yaml_vec3.h"
 #include "core/paths.h"
 #include "core/units.h"
 #include "core/utf8.h"
@@ -193,6 +195,199 @@ std::optional<driver::StepOffSpec> readStepOff(const Node& d, DriverKind model, 
                                     "before the run ends at duration_s = {:g} s",
                                     s.time + s.secondFootDelay, duration));
   return s;
+}
+
+// ---- disturbances (model/disturbance_spec.h) ----
+
+/// Largest force of a push or gust [N]: a hard shove of a person is a few hundred newtons.
+const Range kDisturbanceForce = Range::closed(0.1, 1e4);
+/// A point on a segment, a payload's position [m]: within the vehicle's and a person's size.
+const Range kBodyOffset = Range::closed(-3, 3);
+
+std::string lowerCase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The driver's 16 segments by Table III's name ("Torso", "L_Thigh", ...).
+std::vector<SegmentRef> allSegments() {
+  using anthropometry::SegmentKind;
+  std::vector<SegmentRef> out;
+  for (SegmentKind k : {SegmentKind::Pelvis, SegmentKind::Torso, SegmentKind::Neck, SegmentKind::Head})
+    out.push_back({k, anthropometry::kMidline});
+  for (SegmentKind k : {SegmentKind::UpperArm, SegmentKind::Forearm, SegmentKind::Hand, SegmentKind::Thigh,
+                        SegmentKind::Calf, SegmentKind::Foot})
+    for (Side side : kBothSides) out.push_back({k, side});
+  return out;
+}
+
+/// The segment called `name` (Table III's spelling, any case), if there is one.
+std::optional<SegmentRef> segmentCalled(const std::string& name) {
+  for (const SegmentRef& s : allSegments())
+    if (lowerCase(anthropometry::segmentName(s.kind, s.side)) == lowerCase(name)) return s;
+  return std::nullopt;
+}
+
+std::string segmentChoices() {
+  std::string out;
+  for (const SegmentRef& s : allSegments()) out += (out.empty() ? "" : ", ") + anthropometry::segmentName(s.kind, s.side);
+  return out;
+}
+
+/// `key` of `n` as a driver segment; only a segmented driver has segments to push.
+SegmentRef readSegment(const Node& n, const std::string& key, DriverKind model, SegmentRef fallback) {
+  if (!n.has(key)) return fallback;
+  if (model == DriverKind::Rigid) {
+    n.errorAt(key, "a rigid driver is one body welded to the chassis, without segments: use driver.model: segmented");
+    return fallback;
+  }
+  const std::string name = n.text(key);
+  const std::optional<SegmentRef> s = segmentCalled(name);
+  if (!s) n.errorAt(key, fmt::format("expected a segment of the driver ({}), found '{}'", segmentChoices(), name));
+  return s.value_or(fallback);
+}
+
+/// `direction`: forward/backward/left/right (horizontal, relative to the heading at the start) or a
+/// vector in Ground, normalised.
+void readDirection(const Node& n, ExternalForceSpec& f) {
+  if (!n.has("direction")) return;
+  const Node d = n.child("direction");
+  if (d.isScalar()) {
+    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
+                      "vector [x, y, z] in Ground");
+    f.direction = dir.value_or(f.direction);
+    return;
+  }
+  const SimTK::Vec3 v = yaml::vec3(n, "direction", Range::closed(-1e3, 1e3));
+  if (!v.isFinite()) return;
+  if (v.norm() < 1e-9) {
+    d.error("expected a direction: the vector [x, y, z] has no length");
+    return;
+  }
+  const SimTK::Vec3 u = v / v.norm();
+  f.direction = ForceDirection::Ground;
+  f.groundDirection = {u[0], u[1], u[2]};
+}
+
+/// `point` (com or a landmark of the segment) or `point_m` (segment frame), not both.
+void readPoint(const Node& n, ExternalForceSpec& f) {
+  if (n.has("point") && n.has("point_m")) n.errorAt("point_m", "give one of point (com or a landmark) and point_m");
+  if (n.has("point")) f.pointName = n.text("point");
+  if (n.has("point_m")) {
+    const SimTK::Vec3 p = yaml::vec3(n, "point_m", kBodyOffset);
+    f.pointName.clear();
+    f.point = {p[0], p[1], p[2]};
+  }
+}
+
+/// What a push and a gust share: the force, its start, where it acts and how the response is judged.
+void readForceCommon(const Node& n, ExternalForceSpec& f, DriverKind model, double duration) {
+  f.pulse.magnitude = n.number("force_N", kDisturbanceForce);
+  f.pulse.start = n.number("start_s", Range::closed(0, duration));
+  if (f.pulse.start >= duration)
+    n.errorAt("start_s", fmt::format("the {} must begin before the run ends at duration_s = {:g} s, found {:g}",
+                                     nameOf(f.kind), duration, f.pulse.start));
+  // A rigid driver has no segments: the force needs the segmented one even with the default segment.
+  if (model == DriverKind::Rigid && !n.has("segment"))
+    n.error(fmt::format("a {} acts on a segment of the driver; a rigid driver has none: use driver.model: segmented",
+                        nameOf(f.kind)));
+  f.segment = readSegment(n, "segment", model, f.segment);
+  readPoint(n, f);
+  readDirection(n, f);
+  f.settleSpeed = n.numberOr("settle_speed_m_per_s", f.settleSpeed, Range::closed(0.001, 1));
+  f.settlePitch = n.numberOr("settle_pitch_deg", f.settlePitch, Range::closed(0.01, 10), units::kDegree);
+  f.settleHold = n.numberOr("settle_hold_s", f.settleHold, Range::closed(0, 60));
+}
+
+const std::vector<std::string> kForceKeys{"force_N", "start_s", "segment", "point", "point_m", "direction",
+                                          "settle_speed_m_per_s", "settle_pitch_deg", "settle_hold_s"};
+
+std::vector<std::string> withForceKeys(std::vector<std::string> own) {
+  own.insert(own.end(), kForceKeys.begin(), kForceKeys.end());
+  return own;
+}
+
+/// A push: `force_N` for `duration_s` (its width at half force) with raised-cosine edges of `edge_s`,
+/// so its impulse is force_N·duration_s (model/force_pulse.h).
+ExternalForceSpec readPush(const Node& n, const std::string& key, DriverKind model, double duration) {
+  n.onlyKeys(withForceKeys({"duration_s", "edge_s"}));
+  ExternalForceSpec f;
+  f.key = key;
+  f.kind = ExternalForceKind::Push;
+  readForceCommon(n, f, model, duration);
+  const double width = n.number("duration_s", Range::closed(0.002, 60));
+  const double edge = n.numberOr("edge_s", f.pulse.rise, Range::closed(0.001, 10));
+  if (std::isfinite(width) && edge > width)
+    n.errorAt("edge_s", fmt::format("the edges must fit in the push: expected at most duration_s ({:g} s), found {:g}",
+                                    width, edge));
+  f.pulse.rise = f.pulse.fall = edge;
+  f.pulse.hold = std::max(0.0, width - edge);
+  return f;
+}
+
+/// A gust: `force_N` reached over `rise_s`, held for `hold_s`, gone over `fall_s` (a wind force,
+/// ½·rho·v²·C_d·A: README, "Disturbances").
+ExternalForceSpec readGust(const Node& n, const std::string& key, DriverKind model, double duration) {
+  n.onlyKeys(withForceKeys({"rise_s", "hold_s", "fall_s"}));
+  ExternalForceSpec f;
+  f.key = key;
+  f.kind = ExternalForceKind::Gust;
+  readForceCommon(n, f, model, duration);
+  f.pulse.rise = n.number("rise_s", Range::closed(0.001, 3600));
+  f.pulse.hold = n.number("hold_s", Range::closed(0, 3600));
+  f.pulse.fall = n.number("fall_s", Range::closed(0.001, 3600));
+  return f;
+}
+
+/// A payload: `mass_kg` at `position_m` on the chassis, the handlebar (from the grips' midpoint) or a
+/// segment of the driver (a backpack: Torso).
+PayloadSpec readPayload(const Node& n, const std::string& key, DriverKind model) {
+  n.onlyKeys({"mass_kg", "attached_to", "position_m"});
+  PayloadSpec p;
+  p.key = key;
+  p.mass = n.number("mass_kg", Range::closed(0.01, 200));
+  const std::string to = n.text("attached_to");
+  if (const std::optional<PayloadMount> mount = parseName<PayloadMount>(lowerCase(to))) {
+    p.mount = *mount;
+  } else if (n.has("attached_to") && n.child("attached_to").isScalar()) {
+    p.mount = PayloadMount::Segment;
+    if (segmentCalled(to))
+      p.segment = readSegment(n, "attached_to", model, p.segment);
+    else
+      n.errorAt("attached_to", fmt::format("expected chassis, handlebar or a segment of the driver ({}), found '{}'",
+                                           segmentChoices(), to));
+  }
+  if (n.has("position_m")) {
+    const SimTK::Vec3 at = yaml::vec3(n, "position_m", kBodyOffset);
+    p.position = {at[0], at[1], at[2]};
+  }
+  return p;
+}
+
+/// `disturbances`: a list, each item a map with one key, push, gust or payload.
+DisturbanceSpec readDisturbances(const Node& root, DriverKind model, double duration) {
+  DisturbanceSpec d;
+  if (!root.has("disturbances")) return d;
+  const Node list = root.child("disturbances");
+  if (!list.isSequence()) {
+    list.error("expected a list of disturbances, each one of push, gust or payload");
+    return d;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Node item = list.element(i);
+    if (!item.isMap() || item.size() != 1) {
+      item.error("expected one disturbance written as a map with one key: push, gust or payload");
+      continue;
+    }
+    item.onlyKeys({"push", "gust", "payload"});
+    const std::string type = item.keys().front();
+    const std::string key = fmt::format("disturbances[{}].{}", i, type);
+    if (type == "push") d.forces.push_back(readPush(item.child(type), key, model, duration));
+    else if (type == "gust") d.forces.push_back(readGust(item.child(type), key, model, duration));
+    else if (type == "payload") d.payloads.push_back(readPayload(item.child(type), key, model));
+  }
+  return d;
 }
 
 VehicleChoice readVehicle(const Node& n, const std::string& file) {
@@ -504,7 +699,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   for (const ScenarioOverride& o : overrides) doc.set(o.key, o.value);
   const Node root = doc.root();
   root.onlyKeys({"name", "description", "duration_s", "subject", "driver", "vehicle", "setpoint", "controller",
-                 "safety", "simulation", "outputs"});
+                 "safety", "simulation", "outputs", "disturbances"});
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.sourceFile = doc.file();
@@ -531,6 +726,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
                    "speed profile use the profile's own limit");
   s.simulation = readSimulation(root.section("simulation"), duration);
   s.outputs = readOutputs(root.section("outputs"), durationBound);
+  s.disturbances = readDisturbances(root, s.driver.model, durationBound);
   for (const auto& [section, key] : {std::pair<const char*, const char*>{"subject", "height_m"},
                                      {"vehicle", "file"}, {"driver", "posture"}, {"controller", "poles"}})
     if (root.section(section).has(key)) s.places[std::string(section) + "." + key] = root.section(section).placeOf(key);

@@ -1,0 +1,87 @@
+#include "sim/disturbance_monitor.h"
+
+#include <cmath>
+#include <limits>
+
+namespace ridersim {
+
+namespace {
+
+constexpr double kSameSample = 1e-9;
+
+/// The chassis' forward axis on the ground, unit.
+SimTK::Vec3 forwardOnGround(const SimTK::MobilizedBody& chassis, const SimTK::State& s) {
+  const SimTK::Vec3 x = chassis.getBodyRotation(s).x();
+  const SimTK::Vec3 h(x[0], 0, x[2]);
+  return h.norm() > 0 ? h / h.norm() : SimTK::Vec3(1, 0, 0);
+}
+
+SimTK::Vec3 groundPoint(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
+
+}  // namespace
+
+DisturbanceMonitor::DisturbanceMonitor(const Rig& rig, const ControllerMemory& memory, const ExternalForces& forces,
+                                       std::vector<ExternalForceSpec> specs, double period,
+                                       std::vector<DisturbanceResponse>& out)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), forces_(forces), specs_(std::move(specs)), out_(out) {
+  out_.assign(specs_.size(), DisturbanceResponse{});
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    DisturbanceResponse& r = out_[k];
+    r.start = specs_[k].pulse.start;
+    r.end = specs_[k].pulse.end();
+    r.windowEnd = std::numeric_limits<double>::infinity();
+    for (const ExternalForceSpec& other : specs_)
+      if (other.pulse.start > r.start + kSameSample) r.windowEnd = std::min(r.windowEnd, other.pulse.start);
+  }
+}
+
+void DisturbanceMonitor::observeOne(const SimTK::State& s, int k) const {
+  DisturbanceResponse& r = out_[k];
+  const double t = s.getTime();
+  if (t < r.start - kSameSample || t > r.windowEnd + kSameSample) return;
+  const SimTK::MobilizedBody& chassis = rig_.vehicle().chassis();
+  const double pitch = rig_.vehicle().sensors().imu(s).pitch;
+  const SimTK::Vec3 p = groundPoint(chassis.getBodyOriginLocation(s));
+  const double speed = ~chassis.getBodyOriginVelocity(s) * forwardOnGround(chassis, s);
+  const double speedError = speed - memory_.speedReference(s), reference = memory_.positionReference(s);
+  if (!r.observed) {
+    r.observed = true;
+    r.pitch0 = pitch;
+    r.speedError0 = speedError;
+    r.reference0 = reference;
+    r.position0 = p;
+    r.heading0 = forwardOnGround(chassis, s);
+    r.lastUnsettled = t;
+  }
+  const SimTK::Vec3 f = forces_.force(s, k);
+  if (r.direction.norm() == 0 && f.norm() > 0) r.direction = f / f.norm();
+  const double dPitch = pitch - r.pitch0, dSpeed = speedError - r.speedError0;
+  const double offset = ~(p - r.position0) * r.heading0 - (reference - r.reference0);
+  if (std::abs(dPitch) > r.peakPitch) {
+    r.peakPitch = std::abs(dPitch);
+    r.peakPitchTime = t;
+  }
+  r.peakSpeedChange = std::max(r.peakSpeedChange, std::abs(dSpeed));
+  if (std::abs(offset) > r.travel) {
+    r.travel = std::abs(offset);
+    r.travelTime = t;
+  }
+  const ExternalForceSpec& spec = specs_[k];
+  if (t <= r.end + kSameSample || std::abs(dSpeed) >= spec.settleSpeed || std::abs(dPitch) >= spec.settlePitch)
+    r.lastUnsettled = t;
+  r.lastTime = t;
+  r.finalOffset = offset;
+}
+
+void DisturbanceMonitor::observe(const SimTK::State& s) const {
+  rig_.system().realize(s, SimTK::Stage::Velocity);
+  for (int k = 0; k < static_cast<int>(out_.size()); ++k) observeOne(s, k);
+}
+
+void DisturbanceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }
+
+bool settled(const DisturbanceResponse& r, const ExternalForceSpec& spec) {
+  return r.observed && r.lastTime - r.lastUnsettled >= spec.settleHold - kSameSample;
+}
+
+}  // namespace ridersim
