@@ -1,0 +1,12 @@
+# expect: status=2 key=disturbances[1].push.segment message=expected a segment of the driver (Pelvis, Torso, Neck, Head, L_UpperArm
+name: broken
+duration_s: 2
+subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
+driver: {model: segmented, motion: ../../../../motions/still.yaml}
+vehicle: {file: ../../../../bodies/vehicle.yaml}
+setpoint:
+  speed:
+    - hold: {duration_s: 1}
+disturbances:
+  - payload: {mass_kg: 3, attached_to: handlebar}
+  - push: {force_N: 100, duration_s: 0.2, start_s: 1, segment: Back}
