@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +16,7 @@
 
 #include "core/diagnostics.h"
 #include "core/yaml_reader.h"
+#include "report/child_process.h"
 #include "render/png_io.h"
 
 extern char** environ;
@@ -71,14 +71,6 @@ bool usesRightAxis(const PlotSpec& spec) {
   return false;
 }
 
-struct SpawnActions {
-  posix_spawn_file_actions_t actions;
-  SpawnActions() { posix_spawn_file_actions_init(&actions); }
-  ~SpawnActions() { posix_spawn_file_actions_destroy(&actions); }
-  SpawnActions(const SpawnActions&) = delete;
-  SpawnActions& operator=(const SpawnActions&) = delete;
-};
-
 // Runs `executable script` with stdin and stdout on /dev/null and stderr into `errorLog`.
 // Returns the spawn error (0 if it started) and sets `exitStatus` (-1 if killed by a signal).
 int runScript(const std::string& executable, const std::string& script, const std::string& errorLog,
@@ -98,17 +90,6 @@ int runScript(const std::string& executable, const std::string& script, const st
   }
   exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return 0;
-}
-
-std::string firstLines(const std::string& path, int count) {
-  std::ifstream in(path);
-  std::string line, out;
-  for (int k = 0; k < count && std::getline(in, line);)
-    if (!line.empty()) {
-      out += (out.empty() ? "" : " | ") + line;
-      ++k;
-    }
-  return out;
 }
 
 // Removes the temporary files of one plot however the function returns.
