@@ -34,6 +34,8 @@ td { font-family: ui-monospace, "DejaVu Sans Mono", monospace; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(460px, 1fr)); gap: 1.2rem; }
 figure { margin: 0; background: #fff; border: 1px solid #e3e3e3; border-radius: 4px; padding: 0.5rem; }
 figure img { width: 100%; height: auto; display: block; }
+.film { display: inline-block; }
+.film video { max-width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.88rem; color: #555; margin-top: 0.4rem; }
 .notes li { color: #8a4b00; }
 )";
@@ -97,6 +99,17 @@ void writeGallery(std::ostringstream& html, const std::string& heading, const st
   html << "</div>\n</section>\n";
 }
 
+// The film at its own size (or the page's width, if narrower); the link is for browsers without a
+// player for H.264.
+void writeFilmSection(std::ostringstream& html, const ReportFilm& film, const std::string& runFolder) {
+  const std::string url = htmlEscape(relativeUrl(film.path, runFolder));
+  const std::string caption = htmlEscape(film.caption);
+  html << "<section>\n<h2>Film</h2>\n<figure class=\"film\"><video controls preload=\"metadata\" src=\"" << url
+       << "\" width=\"" << film.width << "\" height=\"" << film.height << "\">"
+       << "<a href=\"" << url << "\">" << caption << "</a></video><figcaption>" << caption
+       << "</figcaption></figure>\n</section>\n";
+}
+
 }  // namespace
 
 std::string htmlEscape(const std::string& text) {
@@ -135,6 +148,7 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
   }
   writeGallery(html, "Plots", report.plots, runFolder);
   writeGallery(html, "Snapshots", report.snapshots, runFolder);
+  if (report.film) writeFilmSection(html, *report.film, runFolder);
   if (!report.notes.empty()) {
     html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";
     for (const std::string& note : report.notes) html << "<li>" << htmlEscape(note) << "</li>\n";

@@ -1,8 +1,9 @@
 #pragma once
 // report.html: one self-contained page per run folder (no external CSS, scripts or fonts) with the
-// run's summary table, its plots and its snapshots, linked by paths relative to the folder so that
+// run's summary table, its plots, its snapshots and its film, linked by paths relative to the folder so that
 // the folder can be moved or archived whole.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,13 @@ struct ReportImage {
   std::string caption;  ///< shown under the image and as its alternative text
 };
 
+/// A film shown on the page with the browser's own player (an HTML5 <video> element).
+struct ReportFilm {
+  std::string path;     ///< relative to the run folder (e.g. "run.mp4"), as ReportImage::path
+  std::string caption;  ///< shown under the player
+  int width = 0, height = 0;  ///< [px]
+};
+
 /// What the page shows, top to bottom.
 struct HtmlReport {
   std::string title;
@@ -25,6 +33,8 @@ struct HtmlReport {
   nlohmann::json summary = nlohmann::json::object();
   std::vector<ReportImage> plots;
   std::vector<ReportImage> snapshots;
+  /// The run's film; none when it was not written (the notes say why).
+  std::optional<ReportFilm> film;
   /// Remarks for the reader, e.g. why plots are missing ("gnuplot not found").
   std::vector<std::string> notes;
 };

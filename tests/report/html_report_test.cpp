@@ -100,5 +100,17 @@ TEST(HtmlReport, ABadSummaryIsAnInputErrorAndAMissingFolderAnIoError) {
   EXPECT_TRUE(folder.entries().empty());
 }
 
+// The film plays in the page with the browser's player, linked relatively; without one, no player.
+TEST(HtmlReport, ShowsTheFilmInAVideoElementOnlyWhenThereIsOne) {
+  HtmlReport report = sampleReport();
+  EXPECT_FALSE(contains(renderHtml(report, "."), "<video"));
+  report.film = ReportFilm{"run.mp4", "follow view, 11 frames at 25 fps <0.44 s>", 640, 360};
+  const std::string html = renderHtml(report, ".");
+  EXPECT_TRUE(contains(html, "<video controls preload=\"metadata\" src=\"run.mp4\" width=\"640\" height=\"360\">"))
+      << html;
+  EXPECT_TRUE(contains(html, "<figcaption>follow view, 11 frames at 25 fps &lt;0.44 s&gt;</figcaption>"));
+  EXPECT_TRUE(contains(html, "<h2>Film</h2>"));
+}
+
 }  // namespace
 }  // namespace ridersim::report
