@@ -188,11 +188,20 @@ struct FrameSpec {
   int width = 640, height = 360;     ///< [px]
 };
 
+/// A film of the run, run.mp4: one picture every 1/fps seconds from t = 0 to the end, in one view,
+/// encoded by ffmpeg (report/video_encoder.h).
+struct VideoSpec {
+  int fps = 0;                       ///< frames per second [1/s]; 0 = no film
+  std::string view = "follow";       ///< camera view
+  int width = 640, height = 360;     ///< [px]; even (H.264 in yuv420p)
+};
+
 struct OutputSpec {
   double rate = 200;  ///< recording rate [Hz]
   bool plots = true;
   SnapshotSpec snapshots;
   FrameSpec frames;
+  VideoSpec video;
 };
 
 /// One `--set key=value` override: a dotted key path into the scenario file and a YAML value.

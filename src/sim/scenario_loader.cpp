@@ -44,6 +44,14 @@ constexpr double kMinTableStep = 1e-3;
 constexpr double kMaxSnapshots = 1000;
 /// Most frames of a frame sequence.
 constexpr double kMaxFrames = 20000;
+/// Most frames of a film: an hour at 25 frames per second. Each frame is drawn and encoded (0.1-0.2 s
+/// at 640x360 on two busy cores), so such a film takes hours, but only the MP4 grows on disk.
+constexpr double kMaxVideoFrames = 90000;
+/// Highest film frame rate [1/s]: beyond what players show.
+constexpr double kMaxVideoFps = 120;
+/// Largest film frame [px]: 4K UHD.
+constexpr double kMaxVideoWidth = 3840, kMaxVideoHeight = 2160;
+
 /// Most recorded samples (duration × outputs.rate_Hz): states.csv stays below the 2 GiB that
 /// `ridersim render` reads back (core/input_file.h): an hour at the default 200 Hz is 720 000.
 constexpr double kMaxSamples = 1e6;
@@ -442,8 +450,40 @@ void checkSnapshotCount(const Node& s, const SnapshotSpec& spec, double duration
   }
 }
 
+/// A film frame size [px]: even, because yuv420p (the H.264 pixel format browsers play) stores colour
+/// for 2x2 pixel blocks.
+int evenPixels(const Node& v, const std::string& key, int fallback, double largest) {
+  if (!v.has(key)) return fallback;
+  const long long pixels = v.integer(key, Range::closed(16, largest));
+  if (pixels % 2 != 0)
+    v.errorAt(key, fmt::format("expected an even number of pixels (H.264 in yuv420p, which browsers play, stores "
+                               "colour per 2x2 block), found {}", pixels));
+  return static_cast<int>(pixels);
+}
+
+/// outputs.video: drawn from the recorded configurations, so no more frames per second than samples.
+VideoSpec readVideo(const Node& v, double rate, double duration) {
+  v.onlyKeys({"fps", "view", "width_px", "height_px"});
+  VideoSpec video;
+  video.fps = static_cast<int>(v.integer("fps", Range::closed(1, kMaxVideoFps)));
+  if (video.fps > rate)
+    v.errorAt("fps", fmt::format("{} frames per second is more than outputs.rate_Hz = {:g} recorded samples per "
+                                 "second: frames would repeat samples (raise rate_Hz or lower fps)",
+                                 video.fps, rate));
+  const double frames = std::floor(duration * video.fps + 1e-9) + 1;
+  if (video.fps > 0 && frames > kMaxVideoFrames)
+    v.errorAt("fps", fmt::format("{} frames per second over the {:g} s run makes {:g} frames; at most {:g} are drawn "
+                                 "(a lower fps, or a shorter run)",
+                                 video.fps, duration, frames, kMaxVideoFrames));
+  video.view = v.textOr("view", video.view);
+  if (v.has("view") && v.child("view").isScalar()) checkView(v.child("view"));
+  video.width = evenPixels(v, "width_px", video.width, kMaxVideoWidth);
+  video.height = evenPixels(v, "height_px", video.height, kMaxVideoHeight);
+  return video;
+}
+
 OutputSpec readOutputs(const Node& n, double duration) {
-  n.onlyKeys({"rate_Hz", "plots", "snapshots", "frames"});
+  n.onlyKeys({"rate_Hz", "plots", "snapshots", "frames", "video"});
   OutputSpec o;
   o.rate = n.numberOr("rate_Hz", o.rate, Range::closed(1, 10000));
   if (std::isfinite(o.rate) && duration * o.rate > kMaxSamples)
@@ -497,6 +537,7 @@ OutputSpec readOutputs(const Node& n, double duration) {
     if (f.has("width_px")) o.frames.width = static_cast<int>(f.integer("width_px", Range::closed(16, 3840)));
     if (f.has("height_px")) o.frames.height = static_cast<int>(f.integer("height_px", Range::closed(16, 2160)));
   }
+  if (n.has("video")) o.video = readVideo(n.child("video"), o.rate, duration);
   return o;
 }
 

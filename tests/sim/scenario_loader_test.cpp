@@ -151,6 +151,46 @@ TEST(ScenarioLoader, AnImpossibleBodyMassIndexAndAnUnknownViewAreErrorsOfTheFile
   }
 }
 
+TEST(ScenarioLoader, AFilmTakesItsFrameRateViewAndEvenSize) {
+  const VideoSpec v = loadScenario(scenarioPath(kExternalD),
+                                   {{"outputs.video", "{fps: 30, view: side, width_px: 320, height_px: 180}"}})
+                          .scenario.outputs.video;
+  EXPECT_EQ(v.fps, 30);
+  EXPECT_EQ(v.view, "side");
+  EXPECT_EQ(v.width, 320);
+  EXPECT_EQ(v.height, 180);
+  const VideoSpec byDefault = loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25}"}}).scenario.outputs.video;
+  EXPECT_EQ(byDefault.view, "follow");
+  EXPECT_EQ(byDefault.width, 640);
+  EXPECT_EQ(byDefault.height, 360);
+  EXPECT_EQ(loadScenario(scenarioPath(kExternalD)).scenario.outputs.video.fps, 0);  // no film unless asked
+}
+
+TEST(ScenarioLoader, BadFilmSettingsNameTheirKeys) {
+  using Keys = std::vector<std::string>;
+  for (const char* fps : {"0", "-25", "2.5", "121", "fast", "[25]"})
+    EXPECT_EQ(errorKeysWith({{"outputs.video", std::string("{fps: ") + fps + "}"}}), Keys{"outputs.video.fps"}) << fps;
+  EXPECT_EQ(errorKeysWith({{"outputs.video", "{view: side}"}}), Keys{"outputs.video.fps"});  // fps is required
+  // More frames per second than recorded samples would show the same sample twice.
+  EXPECT_EQ(errorKeysWith({{"outputs.rate_Hz", "50"}, {"outputs.video", "{fps: 60}"}}), Keys{"outputs.video.fps"});
+  // An hour at 30 fps is more frames than are drawn.
+  EXPECT_EQ(errorKeysWith({{"duration_s", "3600"}, {"outputs.video", "{fps: 30}"}}), Keys{"outputs.video.fps"});
+  for (const char* width : {"641", "0", "-640", "640.5", "7680", "wide"})
+    EXPECT_EQ(errorKeysWith({{"outputs.video", std::string("{fps: 25, width_px: ") + width + "}"}}),
+              Keys{"outputs.video.width_px"})
+        << width;
+  EXPECT_EQ(errorKeysWith({{"outputs.video", "{fps: 25, height_px: 361}"}}), Keys{"outputs.video.height_px"});
+  EXPECT_EQ(errorKeysWith({{"outputs.video", "{fps: 25, view: sidewards}"}}), Keys{"outputs.video.view"});
+  EXPECT_EQ(errorKeysWith({{"outputs.video", "{fps: 25, every_ms: 40}"}}), Keys{"outputs.video.every_ms"});
+  EXPECT_EQ(errorKeysWith({{"outputs.video", "true"}}).size(), 1u);
+  try {
+    loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25, width_px: 641}"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.diagnostics().front().message.find("even"), std::string::npos) << e.diagnostics().front().message;
+  }
+}
+
 TEST(ScenarioLoader, AllErrorsOfAFileComeTogether) {
   const auto keys = errorKeysWith({{"duration_s", "-1"}, {"subject.mass_kg", "x"}, {"outputs.rate_Hz", "0"}});
   EXPECT_EQ(keys.size(), 3u);
@@ -233,6 +273,10 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_EQ(o.frames.view, want.outputs.frames.view);
   EXPECT_EQ(o.frames.width, want.outputs.frames.width);
   EXPECT_EQ(o.frames.height, want.outputs.frames.height);
+  EXPECT_EQ(o.video.fps, want.outputs.video.fps);
+  EXPECT_EQ(o.video.view, want.outputs.video.view);
+  EXPECT_EQ(o.video.width, want.outputs.video.width);
+  EXPECT_EQ(o.video.height, want.outputs.video.height);
 
   // The defaults are the documented ones (and none is the zero that divides).
   EXPECT_DOUBLE_EQ(want.safety.pitchLimit, 15 * units::kDegree);
