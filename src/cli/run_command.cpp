@@ -51,6 +51,9 @@ void addRunCommand(CLI::App& app) {
     if (r.summary.contains(speed))  // not if stopped before the simulation
       std::cerr << fmt::format("{}: {} at t = {:.3f} s; {:.2f} simulated s per wall s\n", sc.name, nameOf(r.status),
                                r.endTime, r.summary.at(speed).get<double>());
+    const nlohmann::json::json_pointer film("/pictures/video");
+    if (r.summary.contains(film) && r.summary.at(film).value("status", "") != "written")
+      std::cerr << "warning: " << r.summary.at(film).value("reason", "") << "\n";
     if (r.status == RunStatus::IoError)
       throw IoError(r.summary.at("io_error").at("file").get<std::string>(),
                     r.summary.at("io_error").at("reason").get<std::string>() + " (the run's status is io_error)");

@@ -112,7 +112,7 @@ struct WrittenRun {
 };
 
 /// Writes the run into `folder` (held and locked by the caller): timeseries.csv, joint_loads.csv,
-/// states.csv, joint_angles.mot, events.csv, then (unless interrupted) snapshots, plots and
+/// states.csv, joint_angles.mot, events.csv, then (unless interrupted) snapshots, plots, the film and
 /// report.html, and summary.json last; then switches them in (report/run_folder.h), replacing the
 /// previous run. `traces` are the run's (simulated with them as the observer). Once `interrupt` (may be
 /// null) is set, no further picture is drawn and the run ends "interrupted". A write that fails stops

@@ -100,22 +100,39 @@ std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<Recorde
   return files;
 }
 
+int frameCount(double every, double end) {
+  // The tolerance keeps a last frame that falls on the end but is a rounding error past it.
+  return every > 0 ? static_cast<int>(std::floor(end / every + 1e-9)) + 1 : 0;
+}
+
+int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, double every,
+               const std::string& view, int width, int height,
+               const std::function<bool(int, const render::Image&)>& onFrame, const std::atomic<bool>* interrupt) {
+  if (configurations.empty()) return 0;
+  const int count = frameCount(every, configurations.back().first);
+  render::Renderer renderer(width, height);
+  SimTK::State state = rig.system().getDefaultState();
+  int k = 0;
+  for (; k < count && !interrupted(interrupt); ++k) {
+    const render::Image image =
+        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
+    if (!onFrame(k, image)) break;
+  }
+  return k;
+}
+
 std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                     double every, const std::string& view, int width, int height,
                                     const std::string& folder, const std::atomic<bool>* interrupt) {
   std::vector<std::string> files;
   if (every <= 0 || configurations.empty()) return files;
   std::filesystem::create_directories(std::filesystem::path(folder) / "frames");
-  render::Renderer renderer(width, height);
-  SimTK::State state = rig.system().getDefaultState();
-  const double end = configurations.back().first;
-  for (int k = 0; k * every <= end + 1e-9 && !interrupted(interrupt); ++k) {
-    const render::Image image =
-        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
+  drawFrames(rig, configurations, every, view, width, height, [&](int k, const render::Image& image) {
     const std::string name = fmt::format("frames/frame-{:05d}.png", k);
     render::writePng(image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);
-  }
+    return true;
+  }, interrupt);
   return files;
 }
 

@@ -2,6 +2,7 @@
 // Offscreen snapshots of recorded configurations of a run: snapshots/<view>-t<time>.png.
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,19 @@ std::string snapshotFileName(const SnapshotRequest& request);
 std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
+
+/// The number of frames of a film, one every `every` seconds [s] from 0 to `end` [s], both ends
+/// included: floor(end / every) + 1 (0 if `every` is not positive).
+int frameCount(double every, double end);
+
+/// Draws the frames of a film, one every `every` seconds [s] from 0 to the last recorded time (see
+/// frameCount), each of the nearest recorded configuration in view `view`, and hands frame k (at
+/// k·every) to `onFrame`. Stops early when `onFrame` returns false or `interrupt` (may be null) is
+/// set; returns the number of frames `onFrame` accepted.
+int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, double every,
+               const std::string& view, int width, int height,
+               const std::function<bool(int, const render::Image&)>& onFrame,
+               const std::atomic<bool>* interrupt = nullptr);
 
 /// A frame sequence for a film: one picture every `every` seconds [s] from 0 to the last recorded
 /// time, each of the nearest recorded configuration in view `view`, written as

@@ -14,6 +14,7 @@
 #include "report/output_file.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
+#include "sim/film.h"
 #include "sim/snapshots.h"
 
 namespace ridersim {
@@ -56,7 +57,22 @@ std::vector<std::string> writeTraces(const RunFolder& folder, const RunTraces& t
   return files;
 }
 
-/// Snapshots, plots and report.html of a finished run; returns what the summary lists of them.
+/// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
+/// what the summary says of it.
+nlohmann::json addFilm(const VideoSpec& video, const Rig& rig, const RunTraces& traces, const std::string& staged,
+                       report::HtmlReport& page, const std::atomic<bool>* interrupt) {
+  const FilmOutcome film = writeFilm(rig, traces.configurations, video, staged, interrupt);
+  if (film.result.written())
+    page.film = report::ReportFilm{kFilmName,
+                                   fmt::format("{} view, {} frames at {} fps ({:.2f} s)", video.view,
+                                               film.result.frames, video.fps, film.duration),
+                                   video.width, video.height};
+  else
+    page.notes.push_back(film.result.message);
+  return film.summary(video);
+}
+
+/// Snapshots, plots, the film and report.html of a finished run; returns what the summary lists of them.
 nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
                              const RunFolder& folder, double staticForce, nlohmann::json summary,
                              const std::atomic<bool>* interrupt) {
@@ -96,6 +112,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   if (!frames.empty())
     lists["frames"] = {{"count", frames.size()}, {"files", "frames/frame-%05d.png"}, {"every_s", film.every},
                        {"view", film.view}};
+  if (sc.outputs.video.fps > 0) lists["video"] = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
   for (const auto& p : page.plots) lists["plots"].push_back(p.path);
   for (const auto& p : page.snapshots) lists["snapshots"].push_back(p.path);
   lists["notes"] = page.notes;

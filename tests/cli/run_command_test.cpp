@@ -89,5 +89,20 @@ TEST(RunCommand, ExitStatusIs1ForAFallAnd2ForBadInput) {
   EXPECT_EQ(runCli("run " + scenario + " --out /proc/ridersim-cannot-write-here").status, 2);
 }
 
+// Without ffmpeg on PATH a run with a film still completes (exit status 0) and says it skipped the film.
+TEST(RunCommand, AFilmWithoutFfmpegIsSkippedWithAWarningNotAnError) {
+  const std::string folder = freshFolder("film_without_ffmpeg");
+  const std::string emptyBin = freshFolder("film_empty_bin");
+  fs::create_directories(emptyBin);
+  const auto r = test::runCommand("PATH='" + emptyBin + "' '" + RIDERSIM_CLI + "' run " +
+                                  dataPath("scenarios/A-setpoint-still-driver.yaml") + " --out " + folder +
+                                  " --set duration_s=0.1 --set outputs.plots=false --set 'outputs.video={fps: 25}'");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: film 'run.mp4' skipped: ffmpeg not found"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(folder + "/run.mp4"));
+  const nlohmann::json s = nlohmann::json::parse(readAll(folder + "/summary.json"));
+  EXPECT_EQ(s["pictures"]["video"]["status"], "skipped");
+}
+
 }  // namespace
 }  // namespace ridersim

@@ -1,0 +1,41 @@
+#include "sim/film.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/interrupt.h"
+#include "sim/snapshots.h"
+
+namespace ridersim {
+
+nlohmann::json FilmOutcome::summary(const VideoSpec& spec) const {
+  using Status = report::VideoResult::Status;
+  if (result.written())
+    return {{"status", "written"}, {"file", kFilmName},      {"frames", result.frames}, {"fps", fps},
+            {"duration_s", duration}, {"view", spec.view}, {"width_px", spec.width}, {"height_px", spec.height},
+            {"encode_wall_s", encodeWall}};
+  const char* status = result.status == Status::ToolMissing ? "skipped"
+                       : result.status == Status::Aborted   ? "interrupted"
+                                                            : "failed";
+  return {{"status", status}, {"reason", result.message}};
+}
+
+FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, const VideoSpec& spec,
+                      const std::string& folder, const std::atomic<bool>* interrupt, const std::string& ffmpeg) {
+  const auto start = std::chrono::steady_clock::now();
+  FilmOutcome outcome;
+  outcome.fps = spec.fps;
+  report::VideoEncoder encoder((std::filesystem::path(folder) / kFilmName).string(), spec.width, spec.height,
+                               spec.fps, ffmpeg);
+  // Without ffmpeg nothing is drawn: the frames would have nowhere to go.
+  if (encoder.running())
+    drawFrames(rig, configurations, 1.0 / spec.fps, spec.view, spec.width, spec.height,
+               [&](int, const render::Image& frame) { return encoder.addFrame(frame); }, interrupt);
+  outcome.result =
+      encoder.running() && interrupted(interrupt) ? encoder.abort("interrupted by a signal") : encoder.finish();
+  outcome.duration = static_cast<double>(outcome.result.frames) / spec.fps;
+  outcome.encodeWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace ridersim

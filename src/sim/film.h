@@ -1,0 +1,41 @@
+#pragma once
+// run.mp4: the film of a run (outputs.video), drawn from its recorded configurations by the snapshot
+// renderer and encoded by ffmpeg (report/video_encoder.h). Without ffmpeg the run goes on and the
+// outcome says the film was skipped.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/rig.h"
+#include "report/video_encoder.h"
+#include "sim/run_traces.h"
+#include "sim/scenario.h"
+
+namespace ridersim {
+
+/// The film's name in the run folder.
+inline constexpr const char* kFilmName = "run.mp4";
+
+/// What became of a film.
+struct FilmOutcome {
+  report::VideoResult result;
+  int fps = 0;
+  double duration = 0;  ///< of the film [s]: frames / fps (each frame is shown for 1/fps)
+  double encodeWall = 0;  ///< drawing and encoding [wall s]
+  /// For summary.json: {"status": "written", "file", "frames", "fps", "duration_s", ...} or
+  /// {"status": "skipped" | "failed" | "interrupted", "reason"}.
+  nlohmann::json summary(const VideoSpec& spec) const;
+};
+
+/// Draws and encodes `folder`/run.mp4: frames at t = 0, 1/fps, 2/fps, ... up to the last recorded time
+/// (sim/snapshots.h, frameCount). `ffmpeg` is a name looked up on PATH, or a path. Stops, without a
+/// film, once `interrupt` (may be null) is set. Throws IoError only if the finished film cannot be
+/// moved into place.
+FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, const VideoSpec& spec,
+                      const std::string& folder, const std::atomic<bool>* interrupt = nullptr,
+                      const std::string& ffmpeg = "ffmpeg");
+
+}  // namespace ridersim
