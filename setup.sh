@@ -13,7 +13,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libsimbody-dev libeigen3-dev libyaml-cpp-dev libosmesa6-dev libpng-dev
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  gnuplot-nox clang libclang-rt-14-dev
+  gnuplot-nox ffmpeg clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
 )
 
