@@ -86,9 +86,10 @@ VideoEncoder::VideoEncoder(std::string path, int width, int height, int fps, std
     pid_ = -1;
     removeTemporaries();
     result_ = {VideoResult::Status::ToolMissing,
-               fmt::format("film '{}' skipped: ffmpeg not found: cannot run '{}' ({}); install ffmpeg (Debian: apt "
-                           "install ffmpeg) to get films",
-                           fileName(path_), executable_, std::strerror(spawnError))};
+               fmt::format("film '{}' skipped: {}: cannot run '{}' ({}); install ffmpeg (Debian: apt install ffmpeg) "
+                           "to get films",
+                           fileName(path_), spawnError == ENOENT ? "ffmpeg not found" : "ffmpeg cannot be started",
+                           executable_, std::strerror(spawnError))};
   }
 }
 
