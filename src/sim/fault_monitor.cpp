@@ -39,9 +39,11 @@ RunFault FaultMonitor::check(const SimTK::State& s) const {
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;
   for (double x : {-0.5 * g.baseLength, 0.5 * g.baseLength}) {
     const SimTK::Vec3 corner = v.chassis().findStationLocationInGround(s, SimTK::Vec3(x, baseBottom, 0));
-    if (corner[1] < 0)
+    const double ground = v.ground().height(corner[0], corner[2]);
+    if (corner[1] < ground)
       return fault(RunEventKind::Fell, f.time,
-                   fmt::format("the chassis base touches the ground (corner at y = {:.3f} m)", corner[1]));
+                   fmt::format("the chassis base touches the ground (corner {:.3f} m below its surface)",
+                               ground - corner[1]));
   }
   f.happened = false;
   return f;

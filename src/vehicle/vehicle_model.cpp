@@ -106,6 +106,7 @@ VehicleModel::VehicleModel(const VehicleSpec& spec, SimTK::SimbodyMatterSubsyste
       options.tireOverride ? *options.tireOverride
                            : (options.tireSet.empty() ? spec.defaultTire() : spec.tireSet(options.tireSet));
   const TireLaw law(tireSpec, spec.wheel.radius, options.tireSwitches);
+  ground_ = options.ground ? options.ground : std::make_shared<const ground::GroundProfile>();
   for (Side side : kBothSides)
     tires_[sideIndex(side)] = TireForce(forces, wheel(side), law, 1.0 / reduced_.spinScale, options.ground);
 

@@ -97,6 +97,8 @@ class VehicleModel {
   const SimTK::Constraint& gear(Side side) const { return gears_[sideIndex(side)]; }
 
   const TireForce& tire(Side side) const { return tires_[sideIndex(side)]; }
+  /// The surface the wheels roll on (flat unless the options named one).
+  const ground::GroundProfile& ground() const { return *ground_; }
   const TireLaw& tireLaw() const { return tires_[0].law(); }
   const MotorTorques& motors() const { return motors_; }
   const VehicleSensors& sensors() const { return *sensors_; }
@@ -122,6 +124,7 @@ class VehicleModel {
   ReducedDrivetrain reduced_;
   SimTK::Constraint gears_[2];
   TireForce tires_[2];
+  std::shared_ptr<const ground::GroundProfile> ground_;
   MotorTorques motors_;
   std::optional<VehicleSensors> sensors_;
 };
