@@ -82,7 +82,8 @@ TEST(PassiveJointScaling, LumbarStiffnessKeepsItsShareOfTheGravitationalStiffnes
   for (const auto& [mass, height] : {std::pair{145.0, 1.64}, {138.0, 1.93}, {45.0, 1.55}, {60.0, 1.95}}) {
     SCOPED_TRACE(testing::Message() << mass << " kg, " << height << " m");
     const UpperBody body = upperBody(subject(mass, height));
-    const PassiveJointSpec& lumbar = file.forSubject(mass, height).at(JointKind::Lumbar);
+    const PassiveJointParameters scaled = file.forSubject(mass, height);
+    const PassiveJointSpec& lumbar = scaled.at(JointKind::Lumbar);
     // Unscaled, the share would move by the ratio of the gravitational stiffnesses (up to 2x here).
     EXPECT_NEAR(lumbar.stiffness[2] / body.gravitationalStiffness / refShare, 1.0, 0.06);
     EXPECT_NEAR(lumbar.damping[2] / (2 * std::sqrt(lumbar.stiffness[2] * body.inertia)) / refZeta, 1.0, 0.06);
