@@ -28,8 +28,12 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
     const double x = v.wheel(side).getBodyOriginLocation(s)[0];
     front = std::max(front, x);
     back = std::min(back, x);
-    load = std::max(load, v.tire(side).load(s));
-    for (const TireContact& c : v.tire(side).contacts(s)) slip = std::max(slip, std::abs(c.slipSpeed));
+    double wheelLoad = 0;  // every contact's, as TireForce::load()
+    for (const TireContact& c : v.tire(side).contacts(s)) {
+      wheelLoad += c.normalForce;
+      slip = std::max(slip, std::abs(c.slipSpeed));
+    }
+    load = std::max(load, wheelLoad);
     saturated = saturated || v.motors().output(s, side).saturated();
   }
   const double pitch = std::abs(v.sensors().imu(s).pitch);

@@ -84,15 +84,16 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
   for (Side side : kBothSides) {
     const MotorOutput m = v.motors().output(s, side);
     const TireContact t = v.tire(side).contact(s);
+    const double load = v.tire(side).load(s);  // every contact's: on a kerb the edge carries part
     row.push_back(m.applied * v.gearRatio());
     row.push_back(m.applied);
     row.push_back(m.saturated() ? 1.0 : 0.0);
     row.push_back(t.slipSpeed);
-    row.push_back(v.tire(side).load(s));  // every contact's: on a kerb the edge carries part
+    row.push_back(load);
     saturated = saturated || m.saturated();
     peaks_.maxAbsMotorTorque = std::max(peaks_.maxAbsMotorTorque, std::abs(m.applied));
     peaks_.maxAbsSlipSpeed = std::max(peaks_.maxAbsSlipSpeed, std::abs(t.slipSpeed));
-    peaks_.minTireLoad = std::min(peaks_.minTireLoad, v.tire(side).load(s));
+    peaks_.minTireLoad = std::min(peaks_.minTireLoad, load);
   }
   appendValues(row, contact.feet[0]);
   appendValues(row, contact.feet[1]);
