@@ -1,0 +1,87 @@
+#pragma once
+// Fields declared once: a settings or result struct lists its fields in one member template,
+//
+//   struct TorqueHeadroomSettings {
+//     bool enabled = false;
+//     double warningShare = 0.8;  // [1]
+//     template <class V> void fields(V& v) {
+//       v.flag({"enabled", "warn, then cap the speed, when the motors near saturation"}, enabled);
+//       v.number(fields::Info{"warning_percent_peak", "|command| / peak torque for the warning"}
+//                    .in("%", 0.01).within(yaml::Range::closed(10, 100)), warningShare);
+//     }
+//   };
+//
+// and every use walks that list with a visitor: reading YAML (core/field_yaml.h: the file's keys, ranges
+// and messages), writing JSON (core/field_json.h: a scenario written back into summary.json, a result),
+// listing the reference of every key (core/field_reference.h: `ridersim keys`), the columns of a table.
+// The default of a setting is its member initialiser, so a struct built in C++ is a valid one; the
+// key, its unit, its range and its meaning stand beside it here and nowhere else (Drake's
+// `Serialize(Archive*)` is the same idea).
+//
+// A visitor has one member per kind of field, each taking the field's Info and a reference:
+//   number(Info, double&)                    a quantity; `in(unit, toSI)` converts at the file boundary
+//   optionalNumber(Info, std::optional<double>&)   absent: empty (the default is someone else's)
+//   integer(Info, Int&)                      any integral type (whole numbers within the range)
+//   optionalInteger(Info, std::optional<Int>&)
+//   flag(Info, bool&)
+//   text(Info, std::string&)
+//   path(Info, std::string&)                 a file, resolved beside the file that names it
+//   choice(Info, E&)                         an enumeration with a name table (core/named_enum.h)
+//   choices(Info, std::vector<E>&)           a list of such values
+//   section(Info, S&)                        a nested struct with its own fields()
+//   optionalSection(Info, std::optional<S>&) absent: empty
+//   custom(Info, T&)                         a value with its own read/write (see below)
+// Writers take the struct as const and call fields() on a const_cast copy of the reference: a writer
+// never modifies (visitConst below).
+//
+// A custom value (a speed profile, a list of disturbances, poles) provides, found by argument-dependent
+// lookup beside its type: `void readField(const yaml::Node& parent, const std::string& key, T&)`,
+// `nlohmann::json fieldJson(const T&)` and `std::string fieldKind(const T*)` (what the reference says
+// the value is, e.g. "a list of segments: hold, ramp, step, table").
+
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "core/yaml_reader.h"
+
+namespace ridersim::fields {
+
+/// What one field is: its key in files and outputs, its meaning, the unit its file value is in and the
+/// factor to SI, the range a file value must lie in, and whether a file must give it.
+struct Info {
+  std::string key;
+  std::string meaning;
+  std::string unit;      ///< as written in files ("m/s", "deg", "%", "N"); empty: none or [1]
+  double toSI = 1;       ///< file value × toSI = the value inside ridersim
+  yaml::Range range = yaml::Range::any();  ///< of the file value
+  bool required = false;
+
+  Info(std::string key_, std::string meaning_) : key(std::move(key_)), meaning(std::move(meaning_)) {}
+  /// The unit a file gives the value in and its factor to SI (e.g. "deg", units::kDegree).
+  Info in(std::string unit_, double toSI_ = 1) const {
+    Info i = *this;
+    i.unit = std::move(unit_);
+    i.toSI = toSI_;
+    return i;
+  }
+  Info within(const yaml::Range& r) const {
+    Info i = *this;
+    i.range = r;
+    return i;
+  }
+  /// A file must give it: it has no meaningful default (a subject's height, a run's duration).
+  Info mustGive() const {
+    Info i = *this;
+    i.required = true;
+    return i;
+  }
+};
+
+/// Calls `s.fields(v)` on a struct held as const, for visitors that only read the values.
+template <class S, class V>
+void visitConst(const S& s, V& v) {
+  const_cast<S&>(s).fields(v);
+}
+
+}  // namespace ridersim::fields
