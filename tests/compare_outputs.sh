@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Are two builds' answers the same? Runs every shipped scenario (scenarios/*.yaml) and every case of the
+# broken-input corpus (tests/data/broken/) with two ridersim binaries on this checkout's data, then
+# compares:
+#   - timeseries.csv, joint_loads.csv and events.csv byte for byte;
+#   - summary.json value for value, less wall-clock times (keys containing "wall") and the files
+#     written beside it; keys only the new build writes are allowed (and listed);
+#   - everything a broken input prints (its diagnostics), and its exit status.
+#
+#   tests/compare_outputs.sh OLD_RIDERSIM NEW_RIDERSIM [WORK_FOLDER]
+#
+# For a refactoring that must not change any answer: build the old commit, keep its binary, build the
+# new one, run this. Exit 0 when everything matches, 1 with a list of differences otherwise.
+# Pictures are not drawn (outputs.plots=false, no snapshots; no shipped scenario asks for a film): they follow from the states,
+# which timeseries.csv and the summary cover, and drawing them would triple the time.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+if [ $# -lt 2 ]; then
+  echo "usage: tests/compare_outputs.sh OLD_RIDERSIM NEW_RIDERSIM [WORK_FOLDER]" >&2
+  exit 2
+fi
+old="$(realpath "$1")"
+new="$(realpath "$2")"
+work="${3:-$(mktemp -d)}"
+mkdir -p "$work"
+work="$(realpath "$work")"
+export RIDERSIM_DATA_DIR="$PWD"
+no_pictures=(--set outputs.plots=false --set 'outputs.snapshots.times_s=[]' --set outputs.snapshots.every_s=0)
+status=0
+
+# ---- shipped scenarios
+for scenario in scenarios/*.yaml; do
+  name="$(basename "$scenario" .yaml)"
+  for side in old new; do
+    bin="$old"; [ "$side" = new ] && bin="$new"
+    rm -rf "$work/$side/$name"
+    # A fall is a valid answer (exit 1): compare it like any other.
+    "$bin" run "$scenario" --out "$work/$side/$name" "${no_pictures[@]}" >"$work/$side-$name.log" 2>&1 || true
+  done
+  for table in timeseries.csv joint_loads.csv events.csv; do
+    if [ -f "$work/old/$name/$table" ] || [ -f "$work/new/$name/$table" ]; then
+      if ! cmp -s "$work/old/$name/$table" "$work/new/$name/$table"; then
+        echo "DIFFERS: $name/$table"
+        status=1
+      fi
+    fi
+  done
+  if ! python3 - "$work/old/$name/summary.json" "$work/new/$name/summary.json" "$name" <<'EOF'
+import json, sys
+old_file, new_file, name = sys.argv[1:4]
+try:
+    old = json.load(open(old_file))
+    new = json.load(open(new_file))
+except OSError as e:
+    print(f"DIFFERS: {name}/summary.json: {e}")
+    sys.exit(1)
+ignored = ("wall", "breakdown_s", "pictures", "files")
+diffs, added = [], []
+def walk(a, b, path):
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in a:
+            if any(w in k for w in ignored):
+                continue
+            if k not in b:
+                diffs.append(f"{path}{k}: missing in the new summary")
+            else:
+                walk(a[k], b[k], f"{path}{k}.")
+        added.extend(f"{path}{k}" for k in b if k not in a and not any(w in k for w in ignored))
+    elif a != b:
+        diffs.append(f"{path[:-1]}: {json.dumps(a)[:80]} -> {json.dumps(b)[:80]}")
+walk(old, new, "")
+for d in diffs[:20]:
+    print(f"DIFFERS: {name}/summary.json {d}")
+if len(diffs) > 20:
+    print(f"DIFFERS: {name}/summary.json and {len(diffs) - 20} more")
+if added:
+    print(f"added in {name}/summary.json: {', '.join(added[:12])}" + (" ..." if len(added) > 12 else ""))
+sys.exit(1 if diffs else 0)
+EOF
+  then status=1; fi
+done
+
+# ---- broken inputs: the same diagnostics and exit status
+corpus_differs=0
+while IFS= read -r -d '' case_file; do
+  command="$(sed -n '2s/^# command: //p' "$case_file")"
+  [ -n "$command" ] || command='run {file} --out {out}'
+  outputs=()
+  for side in old new; do
+    bin="$old"; [ "$side" = new ] && bin="$new"
+    out="$work/broken-out"
+    cwd="$work/broken-cwd"
+    rm -rf "$out" "$cwd"
+    mkdir -p "$cwd"
+    line="${command//\{file\}/\'$PWD/$case_file\'}"
+    line="${line//\{data\}/\'$PWD\'}"
+    line="${line//\{out\}/\'$out\'}"
+    set +e
+    text="$(cd "$cwd" && eval "'$bin' $line" 2>&1)"
+    code=$?
+    set -e
+    outputs+=("$code: $text")
+  done
+  if [ "${outputs[0]}" != "${outputs[1]}" ]; then
+    echo "DIFFERS: ${case_file#tests/data/broken/}"
+    diff <(printf '%s\n' "${outputs[0]}") <(printf '%s\n' "${outputs[1]}") | head -6 | sed 's/^/    /'
+    corpus_differs=$((corpus_differs + 1))
+    status=1
+  fi
+done < <(find tests/data/broken -type f -print0 | sort -z)
+
+cases=$(find tests/data/broken -type f | wc -l)
+echo "scenarios compared: $(ls scenarios/*.yaml | wc -l); broken inputs compared: $cases, differing: $corpus_differs"
+[ $status -eq 0 ] && echo "outputs unchanged" || echo "outputs DIFFER"
+exit $status
