@@ -53,7 +53,7 @@ std::vector<int> pendingRuns(const StudyPlan& plan, const ResultStore& store, st
   return pending;
 }
 
-bool failed(const RunRecord& r) { return outcomeOf(r) == "failed"; }
+bool failed(const RunRecord& r) { return outcomeOf(r) == RunOutcome::Failed; }
 
 std::string studyFolder(const SweepOptionsCli& o, const StudyPlan& plan) {
   return o.out.empty() ? (std::filesystem::path("out") / plan.spec.name).string() : o.out;

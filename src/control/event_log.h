@@ -11,7 +11,7 @@ namespace ridersim {
 
 struct RunEvent {
   double time = 0;     ///< [s]
-  std::string name;    ///< nameOf(RunEventKind), e.g. "safety_trigger_platform_force"
+  RunEventKind kind = RunEventKind::Stopped;  ///< events.csv writes its name (run_event_kind.h)
   double value = 0;    ///< the triggering value, in the unit the name or detail gives
   std::string detail;  ///< a sentence for people
 };
@@ -20,16 +20,21 @@ class EventLog {
  public:
   void add(RunEvent e) { events_.push_back(std::move(e)); }
   void add(double time, RunEventKind kind, double value, std::string detail) {
-    add({time, std::string(nameOf(kind)), value, std::move(detail)});
+    add({time, kind, value, std::move(detail)});
   }
   const std::vector<RunEvent>& events() const { return events_; }
-  /// The first event called `name`, or nullptr.
-  const RunEvent* first(const std::string& name) const {
+  /// The first event of `kind`, or nullptr.
+  const RunEvent* first(RunEventKind kind) const {
     for (const RunEvent& e : events_)
-      if (e.name == name) return &e;
+      if (e.kind == kind) return &e;
     return nullptr;
   }
-  const RunEvent* first(RunEventKind kind) const { return first(std::string(nameOf(kind))); }
+  /// How many events of `kind` there were.
+  int count(RunEventKind kind) const {
+    int n = 0;
+    for (const RunEvent& e : events_) n += e.kind == kind;
+    return n;
+  }
 
  private:
   std::vector<RunEvent> events_;

@@ -35,9 +35,9 @@ class SafetyMode : public SimTK::PeriodicEventHandler {
   /// shutdown.
   void act(SimTK::State& state, SafetyAction action, double time, RunEventKind kind, double value,
            std::string detail) const {
-    act(state, action, RunEvent{time, std::string(nameOf(kind)), value, std::move(detail)});
+    act(state, action, RunEvent{time, kind, value, std::move(detail)});
   }
-  /// The same with the event spelt out (a mode whose kind is not in RunEventKind's table, e.g. a test's).
+  /// The same with the event spelt out.
   void act(SimTK::State& state, SafetyAction action, RunEvent event) const {
     event.detail += "; action: " + std::string(nameOf(action));
     const double value = event.value;

@@ -31,6 +31,19 @@
 //   section(Info, S&)                        a nested struct with its own fields()
 //   optionalSection(Info, std::optional<S>&) absent: empty
 //   custom(Info, T&)                         a value with its own read/write (see below)
+// Results (written, never read from a file) have four more kinds, which only writers implement:
+//   value(Info, T&)                          anything nlohmann::json converts (a row of gains, a map of
+//                                            peaks by joint, a list of warnings)
+//   sections(Info, std::vector<S>&)          a list of structs (one per step of the ground, per push)
+//   sectionMap(Info, M&)                     structs by name, M a map or a vector of (name, struct)
+//                                            pairs (per joint, per wheel, per detector)
+//   optionalChoice(Info, std::optional<E>&)  an enumeration or nothing
+//   optionalGroup(Info, std::optional<S>&)   fields present together or not at all, written into the
+//                                            enclosing object (the group's key names it nowhere else)
+// and three flags on Info: `column(rank, name)` / `columns(rank, prefix)` make a field (or a section's
+// marked fields) columns of a table of runs (core/field_columns.h); `out(unit, fromSI)` writes SI × fromSI (an output unit's own factor, e.g.
+// units::kDegreesPerRadian, so the number is the one computed by that multiplication), and
+// `orAbsent()` leaves an empty optional out of the output instead of writing null.
 // Writers take the struct as const and call fields() on a const_cast copy of the reference: a writer
 // never modifies (visitConst below).
 //
@@ -56,6 +69,15 @@ struct Info {
   double toSI = 1;       ///< file value × toSI = the value inside ridersim
   yaml::Range range = yaml::Range::any();  ///< of the file value
   bool required = false;
+  double fromSI = 0;     ///< results: written as value × fromSI when set (else value / toSI)
+  bool absentWhenEmpty = false;  ///< results: an empty optional is left out, not written as null
+  /// Results: a column of a table of runs (a study's sweep.csv, core/field_columns.h), named
+  /// `columnName` (empty: the key) after the prefixes of the sections around it, placed by `columnRank`
+  /// (a section's rank is its fields'; equal ranks keep the declaration order).
+  bool isColumn = false;
+  std::string columnName;
+  std::string columnPrefix;  ///< of a section's (a list's first element's, a map's entries') columns
+  int columnRank = 0;
 
   Info(std::string key_, std::string meaning_) : key(std::move(key_)), meaning(std::move(meaning_)) {}
   /// The unit a file gives the value in and its factor to SI (e.g. "deg", units::kDegree).
@@ -70,6 +92,37 @@ struct Info {
     i.range = r;
     return i;
   }
+  /// A result written in `unit_` as SI value × `fromSI_` (e.g. "deg", units::kDegreesPerRadian).
+  Info out(std::string unit_, double fromSI_) const {
+    Info i = *this;
+    i.unit = std::move(unit_);
+    i.fromSI = fromSI_;
+    i.toSI = 1 / fromSI_;
+    return i;
+  }
+  /// An empty optional is left out of a written result (rather than written as null).
+  Info orAbsent() const {
+    Info i = *this;
+    i.absentWhenEmpty = true;
+    return i;
+  }
+  /// A result that is a column of a table of runs (see isColumn).
+  Info column(int rank = 0, std::string name = "") const {
+    Info i = *this;
+    i.isColumn = true;
+    i.columnRank = rank;
+    i.columnName = std::move(name);
+    return i;
+  }
+  /// A section whose columns are ranked `rank` (unless they say otherwise) and named after `prefix`.
+  Info columns(int rank, std::string prefix = "") const {
+    Info i = *this;
+    i.columnRank = rank;
+    i.columnPrefix = std::move(prefix);
+    return i;
+  }
+  /// A value in SI as its file or output unit gives it.
+  double fileValue(double si) const { return fromSI != 0 ? si * fromSI : si / toSI; }
   /// A file must give it: it has no meaningful default (a subject's height, a run's duration).
   Info mustGive() const {
     Info i = *this;

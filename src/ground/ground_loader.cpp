@@ -8,17 +8,7 @@
 #include "core/yaml_reader.h"
 #include "ground/ground_profile.h"
 
-namespace ridersim {
-
-template <>
-struct EnumNames<ground::HeightFeature::Shape> {
-  static constexpr std::array<std::pair<ground::HeightFeature::Shape, std::string_view>, 3> table{
-      {{ground::HeightFeature::Shape::Step, "step"},
-       {ground::HeightFeature::Shape::Pothole, "pothole"},
-       {ground::HeightFeature::Shape::Bump, "bump"}}};
-};
-
-namespace ground {
+namespace ridersim::ground {
 
 namespace {
 
@@ -167,5 +157,4 @@ GroundSpec parseGround(const std::string& text, const std::string& name) {
   return yaml::readText(text, name, readGround);
 }
 
-}  // namespace ground
-}  // namespace ridersim
+}  // namespace ridersim::ground

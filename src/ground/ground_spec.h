@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/named_enum.h"
+
 namespace ridersim::ground {
 
 /// A quantity given at points along x, linear between them and constant beyond the ends.
@@ -55,3 +57,16 @@ struct GroundSpec {
 };
 
 }  // namespace ridersim::ground
+
+namespace ridersim {
+
+/// A feature's shape as ground files and summary.json spell it.
+template <>
+struct EnumNames<ground::HeightFeature::Shape> {
+  static constexpr std::array<std::pair<ground::HeightFeature::Shape, std::string_view>, 3> table{
+      {{ground::HeightFeature::Shape::Step, "step"},
+       {ground::HeightFeature::Shape::Pothole, "pothole"},
+       {ground::HeightFeature::Shape::Bump, "bump"}}};
+};
+
+}  // namespace ridersim

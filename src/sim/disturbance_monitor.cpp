@@ -1,5 +1,6 @@
 #include "sim/disturbance_monitor.h"
 
+#include "anthropometry/segment.h"
 #include "vehicle/chassis_heading.h"
 
 #include <cmath>
@@ -81,6 +82,45 @@ void DisturbanceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) co
 
 bool settled(const DisturbanceResponse& r, const ExternalForceSpec& spec) {
   return r.observed && r.lastTime - r.lastUnsettled >= spec.settleHold - kSameSample;
+}
+
+namespace {
+
+std::array<double, 3> arrayOf(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+std::string segmentText(const SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
+
+ForceResult forceResultOf(const ExternalForceSpec& f, const AppliedForce& a, const DisturbanceResponse& r,
+                          double totalMass) {
+  ForceResult out{f.key,           segmentText(f.segment), f.kind,          arrayOf(a.station),
+                  arrayOf(r.direction), f.pulse.magnitude, f.pulse.start, f.pulse.rise,
+                  f.pulse.hold,    f.pulse.fall,          f.pulse.end(),   f.pulse.impulse(),
+                  f.pulse.impulse() / totalMass, {}};
+  if (!r.observed) return out;
+  const bool calm = settled(r, f);
+  out.response = ResponseResult{r.lastTime,   r.peakPitch,     r.peakPitchTime, r.peakSpeedChange,
+                                r.travel,     r.travelTime,    r.finalOffset,   calm,
+                                f.settleSpeed, f.settlePitch,  {}};
+  if (calm) out.response->settlingTime = r.lastUnsettled - r.start;
+  return out;
+}
+
+}  // namespace
+
+DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, const ExternalForces* applied,
+                                        const std::vector<DisturbanceResponse>& responses, double payloadMass,
+                                        double totalMass) {
+  DisturbancesResult out;
+  if (applied)
+    for (std::size_t k = 0; k < spec.forces.size(); ++k)
+      out.forces.push_back(forceResultOf(spec.forces[k], applied->applied()[k], responses[k], totalMass));
+  for (const PayloadSpec& p : spec.payloads)
+    out.payloads.push_back({p.key,
+                            p.mount == PayloadMount::Segment ? segmentText(p.segment) : std::string(nameOf(p.mount)),
+                            p.mass, p.position});
+  out.payloadMass = payloadMass;
+  out.totalMass = totalMass;
+  return out;
 }
 
 }  // namespace ridersim

@@ -12,7 +12,7 @@ FaultMonitor::FaultMonitor(const Rig& rig, double period, double fallPitch, RunF
 namespace {
 /// A fault that ends the run, with the name of its event (events.csv, the run status).
 RunFault fault(RunEventKind kind, double time, std::string message) {
-  return {true, std::string(nameOf(kind)), time, std::move(message)};
+  return {true, kind, time, std::move(message)};
 }
 }  // namespace
 

@@ -13,7 +13,7 @@ namespace ridersim {
 
 struct RunFault {
   bool happened = false;
-  std::string status;   ///< nameOf(RunEventKind::Fell) or nameOf(RunEventKind::Diverged)
+  RunEventKind kind = RunEventKind::Fell;  ///< Fell or Diverged: its event, and the run's status
   double time = 0;      ///< [s]
   std::string message;
 };

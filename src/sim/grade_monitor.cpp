@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/side.h"
+#include "sim/grade_statics.h"
+
 namespace ridersim {
 
 GradeClass classifyGrade(double grade) {
@@ -50,6 +53,61 @@ void GradeMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
     saturated = saturated || m.saturated();
   }
   if (saturated) ++g.saturatedSamples;
+}
+
+namespace {
+
+/// The statics the grade report is read against, from the model's vehicle and the run's total mass
+/// (payloads included): r is R less the tire's static deflection under half the whole weight.
+GradeStatics gradeStaticsOf(const VehicleModel& v, double totalMass) {
+  const double weight = totalMass * v.spec().gravity, R = v.spec().wheel.radius;
+  return {weight, R - v.tireLaw().staticDeflection(weight / 2), R, v.tireLaw().spec().rollingResistance};
+}
+
+GradeStretchResult stretchResultOf(const GradeStretch& g, double period, const DriveLimits& drive,
+                                   const GradeStatics& statics) {
+  GradeStretchResult r{g.samples, g.samples * period, {}};
+  if (g.samples == 0) return r;
+  const double n = g.samples, meanGrade = g.gradeSum / n;
+  GradeStretchFigures f;
+  f.steepestGrade = g.steepestGrade;
+  f.meanGrade = meanGrade;
+  for (Side side : kBothSides) {
+    const int k = sideIndex(side);
+    f.wheels[sideName(side)] = {g.peakAbsTorque[k], g.peakAbsTorque[k] / drive.peakTorque,
+                                g.peakAbsTorque[k] / drive.ratedTorque, g.torqueSum[k] / n};
+  }
+  f.meanWheelTorque = (g.torqueSum[0] + g.torqueSum[1]) / (2 * n);
+  f.staticsTorqueAtMean = statics.torqueOn(meanGrade) / 2;
+  f.staticsTorqueAtSteepest = statics.torqueOn(g.steepestGrade) / 2;
+  f.meanMotorPower = g.powerSum / (2 * n);
+  f.peakDrivingPower = g.peakDrivingPower;
+  f.peakDrivingShare = g.peakDrivingPower / drive.ratedPower;
+  f.peakBrakingPower = g.peakBrakingPower;
+  f.peakBrakingShare = -g.peakBrakingPower / drive.ratedPower;
+  f.saturatedFraction = g.saturatedSamples / n;
+  r.figures = f;
+  return r;
+}
+
+}  // namespace
+
+GradesResult gradesResultOf(const GradeRecord& record, const VehicleModel& v, double totalMass) {
+  const MotorSpec& motor = v.spec().motor;
+  const GradeStatics statics = gradeStaticsOf(v, totalMass);
+  GradesResult r;
+  r.drive = {motor.peakTorque * v.gearRatio(), motor.ratedTorque * v.gearRatio(), motor.ratedPower};
+  // What the tire set's grip holds (a friction zone's may differ), for when the drive is not the
+  // limit: the contacts carry the weight's component along the slope, W·sin(beta), on the normal load
+  // W·cos(beta), so tan(beta) <= mu_s (the rolling resistance is a moment about the axle, not a
+  // contact force).
+  r.statics = {statics.weight, statics.wheelRadius, statics.loadedRadius, statics.rollingResistance,
+               statics.steepestGrade(2 * r.drive.ratedTorque), statics.steepestGrade(2 * r.drive.peakTorque),
+               v.tireLaw().spec().muStatic};
+  r.uphill = stretchResultOf(record.of(GradeClass::Uphill), record.period, r.drive, statics);
+  r.downhill = stretchResultOf(record.of(GradeClass::Downhill), record.period, r.drive, statics);
+  r.level = stretchResultOf(record.of(GradeClass::Level), record.period, r.drive, statics);
+  return r;
 }
 
 }  // namespace ridersim

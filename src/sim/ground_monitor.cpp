@@ -77,4 +77,42 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
   }
 }
 
+namespace {
+
+ObstacleOutcome obstacleOutcome(const FeatureEncounter& e, RunStatus status) {
+  if (!e.reached) return ObstacleOutcome::NotReached;
+  if (status == RunStatus::Fell && !e.settled) return ObstacleOutcome::Fell;
+  return e.passed ? ObstacleOutcome::Passed : ObstacleOutcome::Stopped;
+}
+
+std::vector<ObstacleReason> obstacleReasons(const FeatureEncounter& e, RunStatus status) {
+  std::vector<ObstacleReason> out;
+  if (!e.reached || (e.passed && (e.settled || status != RunStatus::Fell))) return out;
+  if (e.airborneTime > 0) out.push_back(ObstacleReason::Airborne);
+  // A wheel spinning on its contact: more than a walking pace of slip.
+  if (e.maxSlipSpeed > 0.5) out.push_back(ObstacleReason::Traction);
+  if (e.motorsSaturated) out.push_back(ObstacleReason::TorqueLimit);
+  if (status == RunStatus::Fell) out.push_back(ObstacleReason::Pitch);
+  return out;
+}
+
+}  // namespace
+
+FeatureResult featureResultOf(const FeatureEncounter& e, const ground::HeightFeature& f, RunStatus status) {
+  FeatureResult r;
+  r.shape = f.shape;
+  r.x = f.x;
+  r.height = f.height;
+  r.outcome = obstacleOutcome(e, status);
+  r.reasons = obstacleReasons(e, status);
+  r.reached = e.reached;
+  r.passed = e.passed;
+  if (e.reached)
+    r.encounter = ReachedFeature{e.reachTime,    e.loadBefore,   e.peakLoad,     e.motorsSaturated,
+                                 e.maxSlipSpeed, e.maxAbsPitch,  e.airborneTime, e.settled};
+  if (e.passed) r.passTime = e.passTime;
+  if (e.settled) r.settleTime = e.settleTime;
+  return r;
+}
+
 }  // namespace ridersim

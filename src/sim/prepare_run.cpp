@@ -87,7 +87,7 @@ GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar,
     throw InputError(located);
   }
   for (int i = 0; i < 4; ++i) g.designed[i] = g.design.gains(i);
-  g.source = sc.controller.gains ? "scenario" : "design";
+  g.source = sc.controller.gains ? GainSource::Scenario : GainSource::Design;
   g.used = sc.controller.gains ? *sc.controller.gains : g.designed;
   return g;
 }

@@ -29,6 +29,7 @@
 #include "control/panic_detectors.h"
 #include "sim/disturbance_monitor.h"
 #include "sim/fault_monitor.h"
+#include "sim/gain_source.h"
 #include "sim/grade_monitor.h"
 #include "sim/ground_monitor.h"
 #include "sim/stop_monitor.h"
@@ -44,7 +45,7 @@ namespace ridersim {
 struct GainChoice {
   std::array<double, 4> used{};
   std::array<double, 4> designed{};
-  std::string source;  ///< "design" or "scenario"
+  GainSource source = GainSource::Design;
   ControllerDesign design;
   /// A rider who steps off: the design on the vehicle alone, same poles (control/balance_controller.h,
   /// the riderless mode); empty otherwise.

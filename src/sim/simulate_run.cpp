@@ -51,9 +51,9 @@ SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options) {
       break;
     }
     if (run.fault.happened) {
-      result.status = run.fault.status == nameOf(RunEventKind::Fell) ? RunStatus::Fell : RunStatus::Diverged;
+      result.status = run.fault.kind == RunEventKind::Fell ? RunStatus::Fell : RunStatus::Diverged;
       result.message = run.fault.message;
-      run.log->add({run.fault.time, run.fault.status, 0.0, run.fault.message});
+      run.log->add({run.fault.time, run.fault.kind, 0.0, run.fault.message});
       break;
     }
     if (integ->isSimulationOver() && integ->getTerminationReason() != SimTK::Integrator::ReachedFinalTime &&

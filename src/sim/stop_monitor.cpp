@@ -48,4 +48,13 @@ void StopMonitor::observe(const SimTK::State& s) const {
 
 void StopMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }
 
+StopResult stopResultOf(const StopRecord& r, double deceleration, double holdCheck, double holdTolerance) {
+  StopResult out{r.brakingStartTime, deceleration, r.stopped, r.restDistance, r.furthest, r.rollBack, {}};
+  if (r.stopped)
+    out.hold = StopHold{r.stopTime, r.stoppingDistance, r.maxExcursion, holdCheck, holdTolerance, r.observedAfterStop,
+                        r.maxExcursionInWindow,
+                        r.observedAfterStop >= holdCheck - 1e-9 && r.maxExcursionInWindow <= holdTolerance};
+  return out;
+}
+
 }  // namespace ridersim

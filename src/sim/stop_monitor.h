@@ -10,7 +10,10 @@
 // progress along the heading then: the roll-back is how far the last position is behind it (a braked
 // vehicle that leans back must move its wheels back under itself to stand up: README "A real stop").
 
+#include <optional>
+
 #include "control/controller_memory.h"
+#include "core/fields.h"
 #include "core/simbody.h"
 #include "model/rig.h"
 
@@ -36,6 +39,53 @@ struct StopRecord {
   /// (>= 0): the roll-back while the vehicle stands up again at the end of braking and after [m].
   double rollBack = 0;
 };
+
+/// What summary.json's safety section says of the stop, once the vehicle came to rest.
+struct StopHold {
+  double stopTime = 0, stoppingDistance = 0, maxExcursion = 0;
+  double holdCheck = 0, holdTolerance = 0, observedAfterStop = 0, maxExcursionInCheck = 0;
+  bool held = false;  ///< observed for the whole check and never further than the tolerance from the stop point
+
+  template <class V>
+  void fields(V& v) {
+    v.number(fields::Info{"stop_time_s", "when the braked vehicle came to rest (the stopped event)"}.column(31), stopTime);
+    v.number(fields::Info{"stopping_distance_m", "from the braking start to the stop point"}.column(31),
+             stoppingDistance);
+    v.number({"max_distance_from_stop_m", "the largest distance from the stop point after the stop"}, maxExcursion);
+    v.number({"hold_check_s", "how long after the stop the hold is checked"}, holdCheck);
+    v.number({"hold_tolerance_m", "how far from the stop point a held vehicle may move"}, holdTolerance);
+    v.number({"observed_after_stop_s", "simulated after the stop"}, observedAfterStop);
+    v.number(fields::Info{"max_distance_from_stop_in_check_m", "the largest distance from the stop point in the check"}
+                 .column(33),
+             maxExcursionInCheck);
+    v.flag({"held", "stayed within the tolerance for the whole check"}, held);
+  }
+};
+
+/// The braking and the stop, as the monitor saw them.
+struct StopResult {
+  double brakingStartTime = 0, brakingDeceleration = 0;
+  bool stopped = false;
+  double restDistance = 0, furthest = 0, rollBack = 0;
+  std::optional<StopHold> hold;  ///< empty: never came to rest
+
+  template <class V>
+  void fields(V& v) {
+    v.number({"braking_start_time_s", "the first sample in the safety state"}, brakingStartTime);
+    v.number({"braking_deceleration_m_per_s2", "the deceleration the braking asks"}, brakingDeceleration);
+    v.flag({"stopped", "the braked vehicle came to rest"}, stopped);
+    v.number(fields::Info{"distance_to_final_rest_m", "from the braking start to the last position"}.column(32),
+             restDistance);
+    v.number({"furthest_progress_m", "the furthest progress along the braking heading"}, furthest);
+    v.number(fields::Info{"roll_back_m", "how far the last position is behind the furthest progress"}.column(32),
+             rollBack);
+    v.optionalGroup({"hold", "the stop and the check that the vehicle stayed there"}, hold);
+  }
+};
+
+/// The result of a braked run: `deceleration`, `holdCheck` [s] and `holdTolerance` [m] are the
+/// scenario's safety settings the stop is judged by.
+StopResult stopResultOf(const StopRecord& r, double deceleration, double holdCheck, double holdTolerance);
 
 class StopMonitor : public SimTK::PeriodicEventHandler {
  public:

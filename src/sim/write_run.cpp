@@ -32,7 +32,7 @@ void writeEvents(const std::string& path, const EventLog& log) {
   std::ostringstream out;
   out << "time_s,event,value,detail\n";
   for (const RunEvent& e : log.events())
-    out << fmt::format("{:.6f},{},{:.6g},{}\n", e.time, e.name, e.value, csvQuoted(e.detail));
+    out << fmt::format("{:.6f},{},{:.6g},{}\n", e.time, nameOf(e.kind), e.value, csvQuoted(e.detail));
   writeFileAtomically(path, out.str());
 }
 
@@ -80,7 +80,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   std::optional<double> trigger;
   for (const RunEvent& e : log.events())
     if (std::any_of(std::begin(kSafetyTriggers), std::end(kSafetyTriggers),
-                    [&](RunEventKind k) { return e.name == nameOf(k); })) {
+                    [&](RunEventKind k) { return e.kind == k; })) {
       eventTimes.push_back(e.time);
       if (!trigger) trigger = e.time;
     }

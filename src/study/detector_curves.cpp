@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <optional>
 
 #include "control/panic_detectors.h"
+#include "sim/run_status.h"
 
 namespace ridersim::study {
 
@@ -21,8 +23,11 @@ int columnStartingWith(const std::vector<std::string>& header, const std::string
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
 }
 
+/// A run that was simulated to its end or to a fall (not one that failed or was interrupted).
 bool counted(const std::vector<std::string>& row, int status) {
-  return status < 0 || row[status] == "complete" || row[status] == "fell";
+  if (status < 0) return true;
+  const std::optional<RunStatus> s = parseName<RunStatus>(row[status]);
+  return s == RunStatus::Complete || s == RunStatus::Fell;
 }
 
 FireRateCurve curveOf(std::string group, std::vector<double> peaks, std::size_t runs) {

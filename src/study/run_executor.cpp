@@ -56,7 +56,7 @@ RunRecord recordOf(const ExecuteOptions& options, const PlannedRun& run, const s
   r.index = run.index;
   r.id = run.id;
   r.fingerprint = fingerprint;
-  r.status = "crashed";
+  r.failure = RunFailure::Crashed;
   r.message = deathOf(status);
   return r;
 }
@@ -77,24 +77,24 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
     simulate.interrupt = options.interrupt;
     if (!options.runsFolder.empty()) simulate.observer = &traces;
     const SimulatedRun simulated = simulateRun(*prepared, simulate);
-    r.status = std::string(nameOf(simulated.status));
+    r.status = simulated.status;
     r.message = simulated.message;
     r.summary = simulated.summary;
     if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted) {
       RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
       const WrittenRun written = writeRun(*prepared, simulated, traces, folder, options.interrupt);
-      r.status = std::string(nameOf(written.status));
+      r.status = written.status;
       r.message = written.message;
       r.summary = written.summary;
     }
   } catch (const InputError& e) {
-    r.status = "bad_input";
+    r.failure = RunFailure::BadInput;
     r.message = e.what();
   } catch (const IoError& e) {
-    r.status = std::string(nameOf(RunStatus::IoError));
+    r.status = RunStatus::IoError;
     r.message = e.what();
   } catch (const std::exception& e) {
-    r.status = "error";
+    r.failure = RunFailure::Error;
     r.message = e.what();
   }
   r.wallTime = std::chrono::duration<double>(Clock::now() - start).count();

@@ -11,7 +11,7 @@
 namespace ridersim::study {
 
 nlohmann::json RunRecord::toJson() const {
-  return {{"index", index},     {"id", id},           {"fingerprint", fingerprint}, {"status", status},
+  return {{"index", index},     {"id", id},           {"fingerprint", fingerprint}, {"status", statusName()},
           {"message", message}, {"summary", summary}, {"wall_time_s", wallTime}};
 }
 
@@ -21,7 +21,10 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j) {
     r.index = j.at("index").get<int>();
     r.id = j.at("id").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
-    r.status = j.at("status").get<std::string>();
+    const std::string status = j.at("status").get<std::string>();
+    if (const std::optional<RunFailure> failure = parseName<RunFailure>(status)) r.failure = *failure;
+    else if (const std::optional<RunStatus> s = parseName<RunStatus>(status)) r.status = *s;
+    else throw std::runtime_error("not a run record: unknown status '" + status + "'");
     r.message = j.at("message").get<std::string>();
     r.summary = j.at("summary");
     r.wallTime = j.at("wall_time_s").get<double>();

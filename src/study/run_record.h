@@ -12,19 +12,45 @@
 
 namespace ridersim::study {
 
+/// Why a run of a study has no simulation status: the scenario or model refused the run's values
+/// (bad input), an unexpected exception (error), its process died (crashed).
+enum class RunFailure { None, BadInput, Error, Crashed };
+
+}  // namespace ridersim::study
+
+namespace ridersim {
+
+template <>
+struct EnumNames<study::RunFailure> {
+  static constexpr std::array<std::pair<study::RunFailure, std::string_view>, 3> table{{
+      {study::RunFailure::BadInput, "bad_input"},
+      {study::RunFailure::Error, "error"},
+      {study::RunFailure::Crashed, "crashed"},
+  }};
+};
+
+}  // namespace ridersim
+
+namespace ridersim::study {
+
 struct RunRecord {
   int index = 0;
   std::string id;
   std::string fingerprint;  ///< study/study_plan.h runFingerprint(): what the run computed
-  /// A run status (sim/run_status.h), or "bad_input" (the scenario or model refused the
-  /// run's values), "error" (an unexpected exception), "crashed" (its process died).
-  std::string status;
+  RunStatus status = RunStatus::Complete;  ///< the simulation's, if it ran (no failure)
+  RunFailure failure = RunFailure::None;
+  /// The simulation's status, or the failure's name: sweep.csv's and the record file's "status".
+  std::string statusName() const {
+    return std::string(failure == RunFailure::None ? nameOf(status) : nameOf(failure));
+  }
+  /// The run was simulated and ended with `s`.
+  bool ended(RunStatus s) const { return failure == RunFailure::None && status == s; }
   std::string message;
   nlohmann::json summary;   ///< the run's summary.json; null if it did not start
   double wallTime = 0;      ///< [s] in the worker, from loading the scenario to the summary
 
   /// Stopped by a signal: not a result (the run is done again on resume).
-  bool interrupted() const { return status == nameOf(RunStatus::Interrupted); }
+  bool interrupted() const { return ended(RunStatus::Interrupted); }
 
   nlohmann::json toJson() const;
   /// Throws std::runtime_error for a record that is not one (a damaged file).

@@ -20,13 +20,14 @@ namespace ridersim::study {
 
 namespace {
 
-/// The outcomes, in the order of the plots' legends, with their colours and codes in the plot data.
+/// The outcomes, in the order of the plots' legends (their codes in the plot data), with their colours.
 struct Outcome {
-  const char* name;
+  RunOutcome outcome;
   const char* color;
+  std::string name() const { return std::string(nameOf(outcome)); }
 };
-constexpr Outcome kOutcomes[] = {{"triggered", "#1b9e77"}, {"not_triggered", "#d95f02"}, {"fell", "#e7298a"},
-                                 {"failed", "#7f7f7f"}};
+constexpr Outcome kOutcomes[] = {{RunOutcome::Triggered, "#1b9e77"}, {RunOutcome::NotTriggered, "#d95f02"},
+                                 {RunOutcome::Fell, "#e7298a"}, {RunOutcome::Failed, "#7f7f7f"}};
 
 std::string csvCell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
@@ -82,7 +83,7 @@ std::string writePlotData(const std::vector<std::vector<std::string>>& table, co
     if (r == 0) cells.push_back("outcome_code");
     else
       for (std::size_t k = 0; k < std::size(kOutcomes); ++k)
-        if (table[r][outcomeColumn] == kOutcomes[k].name) cells.push_back(std::to_string(k));
+        if (table[r][outcomeColumn] == kOutcomes[k].name()) cells.push_back(std::to_string(k));
     text += csvLine(cells);
   }
   writeFileAtomically(path, text);
@@ -104,10 +105,10 @@ report::PlotSpec scatter(const std::string& x, const std::string& y, const std::
   spec.xLabel = x;
   spec.yLabel = y;
   for (std::size_t k = 0; k < std::size(kOutcomes); ++k)
-    if (outcomes.count(kOutcomes[k].name)) {
+    if (outcomes.count(kOutcomes[k].name())) {
       report::PlotSeries s;
       s.column = y;
-      s.label = kOutcomes[k].name;
+      s.label = kOutcomes[k].name();
       s.color = kOutcomes[k].color;
       s.points = true;
       s.whereColumn = "outcome_code";
@@ -229,8 +230,8 @@ nlohmann::json totals(const StudyPlan& plan, const std::vector<RunRecord>& recor
   std::map<std::string, int> statuses, outcomes;
   double runsWall = 0;
   for (const RunRecord& r : records) {
-    ++statuses[r.status];
-    ++outcomes[outcomeOf(r)];
+    ++statuses[r.statusName()];
+    ++outcomes[std::string(nameOf(outcomeOf(r)))];
     runsWall += r.wallTime;
   }
   const double capacity = e.wallTime * e.workers;
@@ -257,11 +258,12 @@ nlohmann::json totals(const StudyPlan& plan, const std::vector<RunRecord>& recor
 
 }  // namespace
 
-std::string outcomeOf(const RunRecord& r) {
-  if (r.status == nameOf(RunStatus::Fell)) return "fell";
-  if (r.status != nameOf(RunStatus::Complete) || !r.summary.is_object()) return "failed";
+RunOutcome outcomeOf(const RunRecord& r) {
+  if (r.ended(RunStatus::Fell)) return RunOutcome::Fell;
+  if (!r.ended(RunStatus::Complete) || !r.summary.is_object()) return RunOutcome::Failed;
   const nlohmann::json::json_pointer triggered("/safety/triggered");
-  return r.summary.contains(triggered) && r.summary.at(triggered).get<bool>() ? "triggered" : "not_triggered";
+  return r.summary.contains(triggered) && r.summary.at(triggered).get<bool>() ? RunOutcome::Triggered
+                                                                               : RunOutcome::NotTriggered;
 }
 
 std::vector<std::string> sweepColumns(const StudyPlan& plan) {
@@ -275,8 +277,8 @@ std::vector<std::string> sweepColumns(const StudyPlan& plan) {
 std::vector<std::string> sweepRow(const PlannedRun& run, const RunRecord& record) {
   std::vector<std::string> row{run.id};
   for (const VariedValue& v : run.varied) row.push_back(v.value);
-  row.push_back(outcomeOf(record));
-  const std::vector<std::string> metrics = metricValues(record.status, record.message, record.summary, record.wallTime);
+  row.push_back(std::string(nameOf(outcomeOf(record))));
+  const std::vector<std::string> metrics = metricValues(record.statusName(), record.message, record.summary, record.wallTime);
   row.insert(row.end(), metrics.begin(), metrics.end());
   return row;
 }

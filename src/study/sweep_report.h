@@ -11,6 +11,29 @@
 
 namespace ridersim::study {
 
+/// What a run's row says about it, for the plots' colours and the map: failed (no result: bad input,
+/// integrator failure, crash), fell, triggered (the safety detector fired) or not triggered. In the
+/// order of the plots' legends.
+enum class RunOutcome { Triggered, NotTriggered, Fell, Failed };
+
+}  // namespace ridersim::study
+
+namespace ridersim {
+
+template <>
+struct EnumNames<study::RunOutcome> {
+  static constexpr std::array<std::pair<study::RunOutcome, std::string_view>, 4> table{{
+      {study::RunOutcome::Triggered, "triggered"},
+      {study::RunOutcome::NotTriggered, "not_triggered"},
+      {study::RunOutcome::Fell, "fell"},
+      {study::RunOutcome::Failed, "failed"},
+  }};
+};
+
+}  // namespace ridersim
+
+namespace ridersim::study {
+
 /// How the study ran (for sweep.json; none of it enters sweep.csv but the runs' wall times).
 struct SweepExecution {
   std::string where;         ///< "local" or "mpi"
@@ -19,10 +42,8 @@ struct SweepExecution {
   int resumed = 0;           ///< runs whose results an earlier invocation had saved
 };
 
-/// What a run's row says about it, for the plots' colours and the map: "failed" (no result: bad
-/// input, integrator failure, crash), "fell", "triggered" (the safety detector fired) or
-/// "not_triggered".
-std::string outcomeOf(const RunRecord& record);
+/// The outcome of a run, from its record.
+RunOutcome outcomeOf(const RunRecord& record);
 
 /// The header and rows of sweep.csv, as text cells.
 std::vector<std::string> sweepColumns(const StudyPlan& plan);

@@ -198,7 +198,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
   // The stop is logged once, at the first sample at or past the profile's end, with the speed braked from.
   int stops = 0;
   for (const RunEvent& e : run->log->events()) {
-    if (e.name != "stopped") continue;
+    if (e.kind != RunEventKind::Stopped) continue;
     ++stops;
     EXPECT_NEAR(e.time, t0 + stopSample * h, 1e-9);
     EXPECT_DOUBLE_EQ(e.value, v0);

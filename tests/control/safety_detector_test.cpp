@@ -79,7 +79,7 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
   const double tStar = t0 + (kThreshold - 100) / slope, tSample = 0.037;
   ASSERT_EQ(b.log->events().size(), 1u);
   const RunEvent& e = b.log->events().front();
-  EXPECT_EQ(e.name, "safety_trigger_platform_force");
+  EXPECT_EQ(e.kind, RunEventKind::SafetyTriggerPlatformForce);
   EXPECT_NEAR(e.time, tStar, 1e-12);
   EXPECT_NEAR(e.value, rise(tSample), 1e-9);  // the rise seen at the sample that tripped
   // Braking starts at that sample, from the reference then (standing still: 0 m/s).
@@ -101,7 +101,7 @@ TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
 
   const double delta = h * h / (8 * (tStar - t0));
   ASSERT_EQ(b.log->events().size(), 1u);
-  EXPECT_EQ(b.log->events().front().name, "safety_trigger_platform_force");
+  EXPECT_EQ(b.log->events().front().kind, RunEventKind::SafetyTriggerPlatformForce);
   EXPECT_NEAR(b.log->events().front().time, tStar - delta, 1e-12);
   EXPECT_EQ(b.mode(), ControllerMode::Braking);
 }
@@ -129,7 +129,7 @@ TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
 
   ASSERT_EQ(b.log->events().size(), 1u);
   const RunEvent& e = b.log->events().front();
-  EXPECT_EQ(e.name, "safety_trigger_pitch");
+  EXPECT_EQ(e.kind, RunEventKind::SafetyTriggerPitch);
   EXPECT_NEAR(e.time, (kPitchLimit - 0.2) / rate, 1e-12);
   EXPECT_NEAR(e.value, pitch(0.039) / kDegree, 1e-9);  // the pitch [deg] at the sample that tripped
   EXPECT_EQ(b.mode(), ControllerMode::Braking);
@@ -155,7 +155,7 @@ TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
     const auto d = b.detector(rise, {PanicDetectorKind::Relative});
     b.step(*d, 100);
     ASSERT_EQ(b.log->events().size(), 1u);
-    EXPECT_EQ(b.log->events().front().name, "safety_trigger_platform_force_relative");
+    EXPECT_EQ(b.log->events().front().kind, RunEventKind::SafetyTriggerPlatformForceRelative);
     EXPECT_NEAR(b.log->events().front().time, 0.0003 + 120 / 4000.0, 1e-12);
     EXPECT_EQ(b.mode(), ControllerMode::Braking);
     EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.031, 1e-12);

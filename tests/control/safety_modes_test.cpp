@@ -62,7 +62,7 @@ TEST_P(PitchLimit, ShutsDownAtTheLimitBackwardsAndForwards) {
   EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Shutdown);
   ASSERT_EQ(b.log->events().size(), 1u);  // once
   const RunEvent& e = b.log->events().front();
-  EXPECT_EQ(e.name, "pitch_limit_shutdown");
+  EXPECT_EQ(e.kind, RunEventKind::PitchLimitShutdown);
   EXPECT_NEAR(e.time, 0.050, 1e-9);
   EXPECT_NEAR(e.value, sign * limit / kDegree, 0.11);  // the pitch at the sample that saw it
 }
@@ -96,7 +96,7 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
   b.run->memory->setReference(b.state, 1.0, 0, 0);
   b.step(h, 1000, [](double) { return 0.0; });
   std::vector<std::pair<std::string, double>> seen;
-  for (const RunEvent& e : b.log->events()) seen.emplace_back(e.name, e.time);
+  for (const RunEvent& e : b.log->events()) seen.emplace_back(std::string(nameOf(e.kind)), e.time);
   const std::vector<std::pair<std::string, double>> expected{
       {"rider_foot_off", 0.300}, {"rider_foot_off", 0.700}, {"rider_foot_off", 0.800}, {"rider_absent", 0.900}};
   ASSERT_EQ(seen.size(), expected.size());
@@ -131,9 +131,9 @@ TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
     h.handleEvent(b.state, 1e-3, terminate);
   }
   ASSERT_EQ(b.log->events().size(), 2u);
-  EXPECT_EQ(b.log->events()[0].name, "torque_headroom_warning");
+  EXPECT_EQ(b.log->events()[0].kind, RunEventKind::TorqueHeadroomWarning);
   EXPECT_NEAR(b.log->events()[0].time, 0.110, 1e-12);
-  EXPECT_EQ(b.log->events()[1].name, "torque_headroom_speed_reduction");
+  EXPECT_EQ(b.log->events()[1].kind, RunEventKind::TorqueHeadroomSpeedReduction);
   EXPECT_NEAR(b.log->events()[1].time, 0.352, 1e-12);
   EXPECT_DOUBLE_EQ(b.log->events()[1].value, 1.5);
   EXPECT_DOUBLE_EQ(memory.speedCap(b.state), 1.5);
@@ -141,7 +141,8 @@ TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
 }
 
 /// A mode that exists only in this test: brake to a stop when the chassis pitches forward past a
-/// limit, logged under its own event name. Nothing else in the code knows about it.
+/// limit, logged as a vehicle fault (events are a closed set: control/run_event_kind.h). Nothing else
+/// in the code knows about the mode.
 class ForwardPitchBrake : public SafetyMode {
  public:
   ForwardPitchBrake(const ControllerMemory& memory, const VehicleSensors& sensors, double limit,
@@ -151,7 +152,7 @@ class ForwardPitchBrake : public SafetyMode {
     if (memory().safetyActive(state)) return;
     const double pitch = sensors_.imu(state).pitch;
     if (pitch > limit_)
-      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), "test_forward_pitch", pitch, "leaning forward"});
+      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), RunEventKind::VehicleFault, pitch, "leaning forward"});
   }
 
  private:
@@ -170,7 +171,7 @@ TEST(SafetyModes, AModeDefinedOutsideTheLibraryBrakesThroughTheSameAction) {
   EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.011, 1e-12);
   EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 1.2);
   ASSERT_EQ(b.log->events().size(), 1u);
-  EXPECT_EQ(b.log->events().front().name, "test_forward_pitch");
+  EXPECT_EQ(b.log->events().front().kind, RunEventKind::VehicleFault);
   EXPECT_NE(b.log->events().front().detail.find("action: brake_to_stop"), std::string::npos);
 }
 

@@ -93,8 +93,8 @@ TEST(Disturbance, APushAtStandstillIsRejectedAndTheVehicleComesBackToRest) {
   EXPECT_NEAR(integral(t, fx), 20.0, 0.02);  // forward, horizontal: all of it along x
   std::vector<double> starts, ends;
   for (const RunEvent& e : r->run->log->events()) {
-    if (e.name == "disturbance_start") starts.push_back(e.time);
-    if (e.name == "disturbance_end") ends.push_back(e.time);
+    if (e.kind == RunEventKind::DisturbanceStart) starts.push_back(e.time);
+    if (e.kind == RunEventKind::DisturbanceEnd) ends.push_back(e.time);
   }
   ASSERT_EQ(starts.size(), 1u);
   ASSERT_EQ(ends.size(), 1u);

@@ -50,7 +50,7 @@ TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
   s.updQ()[lastQ] = std::numeric_limits<double>::quiet_NaN();
   RunFault f = b.monitor.check(s);  // reads q and u before anything that needs a realized state
   EXPECT_TRUE(f.happened);
-  EXPECT_EQ(f.status, "diverged");
+  EXPECT_EQ(f.kind, RunEventKind::Diverged);
   EXPECT_DOUBLE_EQ(f.time, 2.5);
   EXPECT_EQ(f.message, "generalized coordinate " + std::to_string(lastQ) + " is not finite");
 
@@ -58,7 +58,7 @@ TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
   t.updU()[2] = -std::numeric_limits<double>::infinity();
   f = b.monitor.check(t);
   EXPECT_TRUE(f.happened);
-  EXPECT_EQ(f.status, "diverged");
+  EXPECT_EQ(f.kind, RunEventKind::Diverged);
   EXPECT_DOUBLE_EQ(f.time, 2.75);
   EXPECT_EQ(f.message, "generalized speed 2 is not finite");
 }
@@ -68,7 +68,7 @@ TEST(FaultMonitor, PitchBeyondTheFallLimitHasFallen) {
   for (double pitch : {kFallPitch + 0.01, -(kFallPitch + 0.01)}) {
     const RunFault f = b.monitor.check(b.standing(3.0, pitch));
     EXPECT_TRUE(f.happened) << pitch;
-    EXPECT_EQ(f.status, "fell");
+    EXPECT_EQ(f.kind, RunEventKind::Fell);
     EXPECT_DOUBLE_EQ(f.time, 3.0);
     EXPECT_NE(f.message.find("fall limit"), std::string::npos) << f.message;
   }
@@ -89,7 +89,7 @@ TEST(FaultMonitor, BaseBelowTheGroundHasFallen) {
     const RunFault f = b.monitor.check(s);
     EXPECT_EQ(f.happened, clearance < 0) << clearance;
     if (clearance < 0) {
-      EXPECT_EQ(f.status, "fell");
+      EXPECT_EQ(f.kind, RunEventKind::Fell);
       EXPECT_NE(f.message.find("base touches the ground"), std::string::npos) << f.message;
     }
   }
@@ -102,7 +102,7 @@ TEST(FaultMonitor, HandlerKeepsTheFirstFaultAndEndsTheRun) {
   b.monitor.handleEvent(first, 1e-3, terminate);
   EXPECT_TRUE(terminate);
   ASSERT_TRUE(b.fault.happened);
-  EXPECT_EQ(b.fault.status, "fell");
+  EXPECT_EQ(b.fault.kind, RunEventKind::Fell);
   EXPECT_DOUBLE_EQ(b.fault.time, 5.0);
 
   // A later fault (the handler may be called again before the run stops) does not replace it.

@@ -24,14 +24,13 @@ class StopButton : public SafetyMode {
       : SafetyMode(memory, period, std::move(log)), at_(at) {}
   void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
     if (!memory().safetyActive(state) && state.getTime() >= at_ - 1e-9)
-      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), "test_stop_button", 0, "pressed"});
+      // Events are a closed set (control/run_event_kind.h): the button is a vehicle fault that brakes.
+      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), RunEventKind::VehicleFault, 0, "stop button pressed"});
   }
 
  private:
   double at_;
 };
-
-const RunEvent* eventNamed(const EventLog& log, const std::string& name) { return log.first(name); }
 
 TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   if (test::kSanitized) GTEST_SKIP() << "an 8.5 s closed-loop run: the Release stage runs it";
@@ -48,7 +47,7 @@ TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   const SimulatedRun result = simulateRun(*run, {});
   ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
 
-  const RunEvent* pressed = eventNamed(*run->log, "test_stop_button");
+  const RunEvent* pressed = run->log->first(RunEventKind::VehicleFault);
   ASSERT_NE(pressed, nullptr);
   EXPECT_NEAR(pressed->time, press, 1e-9);
   const nlohmann::json& s = result.summary["safety"];

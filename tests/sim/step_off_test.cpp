@@ -75,7 +75,7 @@ nlohmann::json checkStepOff(const StepOffRun& r) {
   // The detection: a warning per foot 0.2 s after it left, rider_absent 0.3 s after the second foot.
   std::vector<double> warnings;
   for (const RunEvent& e : r.run->log->events())
-    if (e.name == "rider_foot_off") warnings.push_back(e.time);
+    if (e.kind == RunEventKind::RiderFootOff) warnings.push_back(e.time);
   EXPECT_EQ(warnings.size(), 2u);
   if (warnings.size() == 2) {
     EXPECT_NEAR(warnings[0], kFirst + kWarning, period + 1e-9);

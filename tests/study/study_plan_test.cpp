@@ -151,15 +151,18 @@ TEST(StudyLoader, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(errorOf("grid:\n  keys:\n    a: {from: 0, to: 1, step: 1e-9}\n").find("at most"), std::string::npos);
 }
 
-TEST(RunRow, MetricsComeFromTheSummaryWithTheHandsShareOfBodyWeight) {
+// The row reads the summary's fields marked as columns (sim/run_results.h); the joints' both-sides
+// peaks and the hands' share of body weight are the run's results (sim/run_summary.cpp), tested with
+// a real run in tests/sim/run_results_test.cpp.
+TEST(RunRow, MetricsComeFromTheSummarysColumnFields) {
   const nlohmann::json summary = nlohmann::json::parse(R"({
     "safety": {"triggered": true, "trigger_event": "safety_trigger_platform_force", "trigger_time_s": 12.25,
-               "static_platform_force_N": 666.0, "peak_platform_force_rise_N": 248.5, "stopping_distance_m": 1.7},
-    "peaks": {"max_abs_pitch_deg": 12.5, "joint_loads": {"knee_left": {"max_force_N": 900, "max_moment_Nm": 80},
-                                                         "knee_right": {"max_force_N": 950, "max_moment_Nm": 70},
-                                                         "neck": {"max_force_N": 60, "max_moment_Nm": 2}}},
+               "static_platform_force_N": 666.0, "peak_platform_force_rise_N": 248.5, "stopping_distance_m": 1.7,
+               "panic_detectors": {"relative": {"peak_share_of_standing": 0.375}}},
+    "peaks": {"max_abs_pitch_deg": 12.5, "main_joints": {"knee": {"max_force_N": 950, "max_moment_Nm": 80},
+                                                         "neck": {"max_force_N": 60, "max_moment_Nm": null}}},
     "driver": {"mass_kg": 80.0},
-    "driver_interface": {"max_hand_load_N": 78.48},
+    "driver_interface": {"max_hand_load_N": 78.48, "max_hand_load_share_bw": 0.1},
     "ground": {"features": [{"outcome": "fell", "airborne_s": 0.194}]},
     "disturbances": {"forces": [{"response": {"travel_m": 0.231, "settling_time_s": 4.29}}]}})");
   const std::vector<std::string>& columns = metricColumns();
@@ -170,10 +173,13 @@ TEST(RunRow, MetricsComeFromTheSummaryWithTheHandsShareOfBodyWeight) {
   };
   EXPECT_EQ(value("status"), "complete");
   EXPECT_EQ(value("trigger_time_s"), "12.25");
-  EXPECT_EQ(value("max_knee_force_N"), "950");    // the larger side
-  EXPECT_EQ(value("max_knee_moment_Nm"), "80");   // each peak on its own
-  EXPECT_EQ(value("max_neck_force_N"), "60");     // unpaired
-  EXPECT_EQ(value("max_hand_load_share_bw"), "0.1");  // 78.48 N / (80 kg · 9.81 m/s²)
+  EXPECT_EQ(value("trigger_event"), "safety_trigger_platform_force");
+  EXPECT_EQ(value("max_knee_force_N"), "950");    // a map's entry: <prefix><name>_<column>
+  EXPECT_EQ(value("max_knee_moment_Nm"), "80");
+  EXPECT_EQ(value("max_neck_moment_Nm"), "");     // null: empty
+  EXPECT_EQ(value("relative_peak_share_of_standing"), "0.375");
+  EXPECT_EQ(value("max_hand_load_share_bw"), "0.1");
+  EXPECT_EQ(value("driver_mass_kg"), "80");       // a column named apart from its key
   EXPECT_EQ(value("stop_time_s"), "");            // not in the summary: empty, not 0
   EXPECT_EQ(value("obstacle_outcome"), "fell");   // a text
   EXPECT_EQ(value("obstacle_airborne_s"), "0.194");

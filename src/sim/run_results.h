@@ -1,0 +1,473 @@
+#pragma once
+// What a run gives, as summary.json holds it: one struct per section, each declaring its fields once
+// (core/fields.h: key, meaning, output unit), composed into RunResults. summary.json is
+// `fields::toJson(results)`, and a study's columns (study/run_row.h) read the same declarations.
+//
+// A new result is a field in the struct of the monitor or subsystem that measures it; a new monitor
+// is its result struct and one section line below (and where sim/run_summary.cpp fills it).
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/panic_detectors.h"
+#include "control/run_event_kind.h"
+#include "control/safety_action.h"
+#include "core/fields.h"
+#include "core/units.h"
+#include "model/integrator_settings.h"
+#include "sim/disturbance_monitor.h"
+#include "sim/grade_monitor.h"
+#include "sim/ground_monitor.h"
+#include "sim/gain_source.h"
+#include "sim/run_status.h"
+#include "sim/stop_monitor.h"
+
+namespace ridersim {
+
+inline constexpr double kDeg = units::kDegreesPerRadian;  ///< results in degrees: SI × this
+
+struct SubjectResult {
+  double height = 0, mass = 0;
+  std::string sex, table;
+  template <class V>
+  void fields(V& v) {
+    v.number({"height_m", "the subject's height"}, height);
+    v.number({"mass_kg", "the subject's mass"}, mass);
+    v.text({"sex", "the subject's sex"}, sex);
+    v.text({"table", "the anthropometric table"}, table);
+  }
+};
+
+struct DriverResult {
+  std::string model, motion;
+  double mass = 0, jointStiffnessFactor = 1;
+  template <class V>
+  void fields(V& v) {
+    v.text({"model", "the driver model"}, model);
+    v.number(fields::Info{"mass_kg", "the driver model's mass"}.column(50, "driver_mass_kg"), mass);
+    v.text({"motion", "the motion file"}, motion);
+    v.number({"joint_stiffness_factor", "on the passive joint stiffnesses"}, jointStiffnessFactor);
+  }
+};
+
+struct VehicleResult {
+  std::string file, tireSet;
+  template <class V>
+  void fields(V& v) {
+    v.text({"file", "the vehicle file"}, file);
+    v.text({"tire_set", "the tire set in use"}, tireSet);
+  }
+};
+
+struct GroundResult {
+  std::string file, name;
+  std::vector<FeatureResult> features;  ///< one per step and pothole
+  std::optional<GradesResult> grades;   ///< empty on flat ground
+  template <class V>
+  void fields(V& v) {
+    v.text({"file", "the ground file"}, file);
+    v.text({"name", "the ground's name"}, name);
+    v.sections(fields::Info{"features", "each step and pothole and how the vehicle met it"}.columns(80, "obstacle_"),
+               features);
+    v.optionalSection(fields::Info{"grades", "what the motors did on the grades"}.orAbsent(), grades);
+  }
+};
+
+/// The lumped planar body the gains are designed on (control/planar_model.h).
+struct LumpedBody {
+  double M = 0, J = 0, l = 0;
+  template <class V>
+  void fields(V& v) {
+    v.number({"M_kg", "the lumped body's mass"}, M);
+    v.number({"J_kgm2", "its pitch inertia about its centre of mass"}, J);
+    v.number({"l_m", "its centre of mass's height over the axle"}, l);
+  }
+};
+
+struct PlanarResult {
+  LumpedBody body;
+  double m = 0, Jr = 0, R = 0;
+  template <class V>
+  void fields(V& v) {
+    body.fields(v);
+    v.number({"m_kg", "the wheels' mass"}, m);
+    v.number({"J_r_kgm2", "the wheels' inertia, rotors through the gear included"}, Jr);
+    v.number({"R_m", "the wheel radius"}, R);
+  }
+};
+
+using Row4 = std::array<double, 4>;
+using ComplexList = std::vector<std::array<double, 2>>;  ///< [real, imaginary] pairs
+
+struct RiderlessResult {
+  Row4 used{};
+  LumpedBody planar;
+  template <class V>
+  void fields(V& v) {
+    v.value({"used_after_rider_absent", "the gains once the rider is gone"}, used);
+    v.section({"planar_model", "the vehicle alone"}, planar);
+  }
+};
+
+struct GainsResult {
+  Row4 used{}, designed{};
+  GainSource source = GainSource::Design;
+  ComplexList poles, closedLoop;
+  std::optional<RiderlessResult> riderless;
+  template <class V>
+  void fields(V& v) {
+    v.value({"used", "the gains the controller used"}, used);
+    v.value({"designed", "the gains pole placement gives"}, designed);
+    v.choice({"source", "where the used gains come from"}, source);
+    v.value({"poles", "the poles asked for"}, poles);
+    v.value({"closed_loop_eigenvalues_of_design", "the design's closed-loop eigenvalues"}, closedLoop);
+    v.optionalSection(fields::Info{"riderless", "the design on the vehicle alone"}.orAbsent(), riderless);
+  }
+};
+
+/// One panic detector's threshold, peak statistic and the time it would have fired (empty: never),
+/// whether it acted or not (control/panic_detectors.h): the trade-off over thresholds without rerunning.
+struct PanicDetectorResult {
+  std::string unit;  ///< the detector's unit, in its keys ("N", "share_of_standing", "N_per_s")
+  double threshold = 0;
+  std::optional<double> peak;  ///< empty: no sample
+  bool wouldFire = false;
+  std::optional<double> fireTime;
+  template <class V>
+  void fields(V& v) {
+    v.number({"threshold_" + unit, "the detector's threshold"}, threshold);
+    v.optionalNumber(fields::Info{"peak_" + unit, "the largest statistic"}.column(), peak);
+    v.flag({"would_fire", "the statistic crossed the threshold"}, wouldFire);
+    v.optionalNumber(fields::Info{"would_fire_time_s", "when it would have fired"}.orAbsent().column(), fireTime);
+  }
+};
+
+/// The first safety trigger, in kSafetyTriggers' order.
+/// Each detector's unit, in its keys (control/panic_detectors.h's statistics), in kPanicDetectors order.
+inline constexpr const char* kPanicDetectorUnits[] = {"N", "share_of_standing", "N_per_s"};
+
+using PanicDetectorResults = std::vector<std::pair<std::string, PanicDetectorResult>>;
+
+/// One empty result per panic detector, by name, in kPanicDetectors order.
+inline PanicDetectorResults panicDetectorSlots() {
+  PanicDetectorResults out;
+  for (PanicDetectorKind k : kPanicDetectors)
+    out.push_back({std::string(nameOf(k)), PanicDetectorResult{kPanicDetectorUnits[static_cast<int>(k)], 0, {}, false, {}}});
+  return out;
+}
+
+struct SafetyTrigger {
+  RunEventKind event = RunEventKind::SafetyTriggerPlatformForce;
+  double time = 0, value = 0;
+  template <class V>
+  void fields(V& v) {
+    v.choice(fields::Info{"trigger_event", "the first trigger's event"}.column(), event);
+    v.number(fields::Info{"trigger_time_s", "its time"}.column(), time);
+    v.number({"trigger_value", "its value, in the unit its event gives"}, value);
+  }
+};
+
+struct PitchShutdown {
+  bool shutdown = true;
+  double time = 0, pitch = 0;  ///< the event's value
+  template <class V>
+  void fields(V& v) {
+    v.flag({"shutdown", "the chassis pitched back past the shutdown limit"}, shutdown);
+    v.number({"shutdown_time_s", "when"}, time);
+    v.number({"shutdown_pitch_deg", "the pitch then"}, pitch);
+  }
+};
+
+struct BrakingPitch {
+  double maxAbsPitch = 0, limit = 0;
+  bool withinLimit = false;
+  template <class V>
+  void fields(V& v) {
+    v.number(fields::Info{"max_abs_pitch_while_braking_deg", "from the safety trigger on"}.out("deg", kDeg).column(30),
+             maxAbsPitch);
+    v.number(fields::Info{"max_braking_pitch_deg", "the limit"}.out("deg", kDeg), limit);
+    v.flag({"braking_pitch_within_limit", "the pitch stayed within it"}, withinLimit);
+  }
+};
+
+/// After the platform first tilted back: how far over its limit the speed went.
+struct TiltedFigures {
+  double firstTime = 0, maxSpeed = 0, overLimit = 0;  ///< overLimit: max speed / limit - 1
+  template <class V>
+  void fields(V& v) {
+    v.number({"first_tilt_time_s", "when the platform first tilted back"}, firstTime);
+    v.number({"max_speed_since_first_tilt_m_per_s", "the highest forward speed since"}, maxSpeed);
+    v.number(fields::Info{"max_speed_over_limit_percent", "... over the limit"}.out("%", 100), overLimit);
+  }
+};
+
+/// The speed limiter (control/speed_limiter.h).
+struct TiltBackResult {
+  double speedLimit = 0, maxTilt = 0;
+  bool tilted = false;
+  std::optional<TiltedFigures> figures;
+  template <class V>
+  void fields(V& v) {
+    v.number({"speed_limit_m_per_s", "the speed limit"}, speedLimit);
+    v.flag({"tilted", "the platform tilted back"}, tilted);
+    v.number(fields::Info{"max_tilt_deg", "the deepest tilt, back positive"}.out("deg", kDeg), maxTilt);
+    v.optionalGroup({"tilted_figures", "after the first tilt"}, figures);
+  }
+};
+
+struct AtRest {
+  double timeToRest = 0;
+  bool withinTime = false;
+  template <class V>
+  void fields(V& v) {
+    v.number({"time_to_rest_s", "from the fault to rest"}, timeToRest);
+    v.flag({"at_rest_within_time", "at rest within the time asked"}, withinTime);
+  }
+};
+
+/// A controlled shutdown: whether it came to rest within its time and switched the motors off.
+struct ShutdownResult {
+  double stopWithin = 0, holdAtRest = 0, restMargin = 0;
+  std::optional<AtRest> atRest;  ///< empty: never at rest
+  std::optional<double> poweredOff;
+  template <class V>
+  void fields(V& v) {
+    v.number({"stop_within_s", "at rest within"}, stopWithin);
+    v.number({"hold_at_rest_s", "held there, then the motors off"}, holdAtRest);
+    v.number({"rest_margin_s", "the braking ends this much before"}, restMargin);
+    v.optionalGroup({"at_rest", "the vehicle came to rest"}, atRest);
+    v.optionalNumber(fields::Info{"powered_off_time_s", "when the motors were switched off"}.orAbsent(), poweredOff);
+  }
+};
+
+/// A scripted vehicle fault: when, and what the vehicle did.
+struct FaultResult {
+  double time = 0;
+  SafetyAction action = SafetyAction::ControlledShutdown;
+  std::optional<ShutdownResult> shutdown;  ///< a controlled shutdown's figures
+  template <class V>
+  void fields(V& v) {
+    v.number({"time_s", "when the fault happens"}, time);
+    v.choice({"action", "what the vehicle does"}, action);
+    v.optionalGroup({"shutdown", "a controlled shutdown's figures"}, shutdown);
+  }
+};
+
+struct SafetyResult {
+  bool enabled = true;
+  std::vector<PanicDetectorKind> detectors;
+  double forceRiseThreshold = 0, pitchLimit = 0, staticPlatformForce = 0, peakPlatformForceRise = 0;
+  PanicDetectorResults panicDetectors = panicDetectorSlots();
+  bool triggered = false;
+  std::optional<SafetyTrigger> trigger;
+  std::optional<PitchShutdown> shutdown;
+  std::optional<BrakingPitch> braking;
+  std::optional<StopResult> stop;
+  std::optional<TiltBackResult> tiltBack;
+  std::optional<FaultResult> fault;
+  template <class V>
+  void fields(V& v) {
+    v.optionalGroup(fields::Info{"trigger", "the first trigger"}.columns(10), trigger);
+    v.flag({"enabled", "safety modes act"}, enabled);
+    v.choices({"detectors", "the panic detectors that brake"}, detectors);
+    v.number({"force_rise_threshold_N", "the absolute detector's threshold"}, forceRiseThreshold);
+    v.number(fields::Info{"pitch_limit_deg", "the safety pitch limit"}.out("deg", kDeg), pitchLimit);
+    v.number(fields::Info{"static_platform_force_N", "standing, before any motor torque"}.column(10),
+             staticPlatformForce);
+    v.number(fields::Info{"peak_platform_force_rise_N", "above the static value"}.column(10), peakPlatformForceRise);
+    v.sectionMap(fields::Info{"panic_detectors", "every detector, acting or not"}.columns(100), panicDetectors);
+    v.flag({"triggered", "a safety trigger fired"}, triggered);
+    v.optionalGroup({"pitch_shutdown", "the pitch-limit shutdown"}, shutdown);
+    v.optionalGroup({"braking_pitch", "the pitch while braking"}, braking);
+    v.optionalGroup({"stop", "the braking and the stop"}, stop);
+    v.optionalSection(fields::Info{"tilt_back", "the speed limiter"}.orAbsent(), tiltBack);
+    v.optionalSection(fields::Info{"fault", "the scripted vehicle fault"}.orAbsent(), fault);
+  }
+};
+
+struct FeetLoads {
+  double left = 0, right = 0;
+  template <class V>
+  void fields(V& v) {
+    v.number({"left", "the left foot"}, left);
+    v.number({"right", "the right foot"}, right);
+  }
+};
+
+/// How often an interface event happened and when first.
+struct InterfaceEvents {
+  RunEventKind kind;
+  int count = 0;
+  std::optional<double> first;
+  template <class V>
+  void fields(V& v) {
+    const std::string name(nameOf(kind));
+    v.integer({name + "_events", "how many " + name + " events"}, count);
+    v.optionalNumber(fields::Info{"first_" + name + "_s", "the first one's time"}.orAbsent(), first);
+  }
+};
+
+/// How the driver stood on the vehicle: the least each foot pressed on its load cells, the most the
+/// hands carried, and the interface events (a foot that would lift or slide, a hand letting go).
+struct DriverInterfaceResult {
+  FeetLoads minFootNormal;
+  double maxHandLoad = 0;
+  std::optional<double> maxHandLoadShare;  ///< of the driver's weight; empty: a driver without mass
+  std::array<InterfaceEvents, 3> events{{{RunEventKind::FootLiftOff, 0, {}},
+                                         {RunEventKind::FootSlip, 0, {}},
+                                         {RunEventKind::GripRelease, 0, {}}}};
+  bool feetStoodThroughout = true;
+  template <class V>
+  void fields(V& v) {
+    v.section({"min_foot_normal_force_N", "the least load-cell normal force per foot"}, minFootNormal);
+    v.number({"max_hand_load_N", "|both hands' force on the handlebar|"}, maxHandLoad);
+    v.optionalNumber(fields::Info{"max_hand_load_share_bw", "... as a share of the driver model's weight"}.column(60),
+                     maxHandLoadShare);
+    for (InterfaceEvents& e : events) e.fields(v);
+    v.flag({"feet_stood_throughout", "no foot lifted or slipped"}, feetStoodThroughout);
+  }
+};
+
+struct JointLoadPeak {
+  double force = 0, moment = 0;
+  template <class V>
+  void fields(V& v) {
+    v.number({"max_force_N", "the largest |reaction force|"}, force);
+    v.number({"max_moment_Nm", "the largest |reaction moment|"}, moment);
+  }
+};
+
+/// The larger of a joint's two sides (or the joint itself when unpaired); empty: no such joint.
+struct JointPeak {
+  std::optional<double> force, moment;
+  template <class V>
+  void fields(V& v) {
+    v.optionalNumber(fields::Info{"max_force_N", "the largest |reaction force|"}.column(0, "force_N"), force);
+    v.optionalNumber(fields::Info{"max_moment_Nm", "the largest |reaction moment|"}.column(0, "moment_Nm"), moment);
+  }
+};
+
+using JointPeaks = std::vector<std::pair<std::string, JointPeak>>;
+
+/// The joints whose peaks a study compares, both sides taken together, in the order of its columns.
+inline JointPeaks mainJointSlots() {
+  JointPeaks out;
+  for (const char* joint : {"ankle", "knee", "hip", "shoulder", "elbow", "neck"}) out.push_back({joint, {}});
+  return out;
+}
+
+struct PeaksResult {
+  double maxAbsPitch = 0, maxAbsMotorTorque = 0, saturatedFraction = 0, maxAbsSlipSpeed = 0;
+  double maxFrictionUse = 0, maxAbsYaw = 0, minTireLoad = 0;
+  std::map<std::string, JointLoadPeak> jointLoads;            ///< by "<joint>_<side>" or "<joint>"
+  std::map<std::string, double> prescribedJointTorques;  ///< [N·m] by actuated joint
+  JointPeaks mainJoints = mainJointSlots();
+  template <class V>
+  void fields(V& v) {
+    v.number(fields::Info{"max_abs_pitch_deg", "the largest |chassis pitch|"}.out("deg", kDeg).column(20), maxAbsPitch);
+    v.number(fields::Info{"max_abs_motor_torque_Nm", "applied, at the shaft"}.column(40), maxAbsMotorTorque);
+    v.number(fields::Info{"motor_saturated_fraction", "share of samples with a motor saturated"}.column(40),
+             saturatedFraction);
+    v.number(fields::Info{"min_tire_load_N", "the least tire load"}.column(40), minTireLoad);
+    v.number(fields::Info{"max_friction_use", "of a wheel's grip"}.column(70), maxFrictionUse);
+    v.number(fields::Info{"max_abs_yaw_deg", "heading away from the start's"}.out("deg", kDeg).column(70), maxAbsYaw);
+    v.number(fields::Info{"max_abs_wheel_slip_m_s", "the largest |slip speed|"}.column(70), maxAbsSlipSpeed);
+    v.sectionMap({"joint_loads", "per joint and side"}, jointLoads);
+    v.sectionMap(fields::Info{"main_joints", "per joint, both sides together"}.columns(110, "max_"), mainJoints);
+    v.value({"prescribed_joint_torques_Nm", "the largest |torque| per actuated joint"}, prescribedJointTorques);
+  }
+};
+
+struct FinalResult {
+  double time = 0, x = 0, z = 0, speed = 0, yawRate = 0;
+  template <class V>
+  void fields(V& v) {
+    v.number({"time_s", "the last sample's time"}, time);
+    v.number({"x_m", "axle midpoint on the ground"}, x);
+    v.number({"z_m", "axle midpoint on the ground"}, z);
+    v.number({"speed_m_s", "forward speed"}, speed);
+    v.number(fields::Info{"yaw_rate_deg_s", "yaw rate"}.out("deg/s", kDeg), yawRate);
+  }
+};
+
+struct WallBreakdown {
+  double controller = 0, recording = 0, dynamics = 0;
+  template <class V>
+  void fields(V& v) {
+    v.number({"controller_events", "in the controller's events"}, controller);
+    v.number({"recording", "in the recorder"}, recording);
+    v.number({"dynamics_and_integration", "the rest"}, dynamics);
+  }
+};
+
+struct PerformanceResult {
+  double wallTime = 0, speed = 0, step = 0, stiffestRate = 0;
+  IntegratorKind integrator = IntegratorKind::SemiExplicitEuler2;
+  int steps = 0, attempted = 0, realizations = 0, projections = 0, errorTestFailures = 0;
+  WallBreakdown breakdown;
+  template <class V>
+  void fields(V& v) {
+    v.number({"wall_time_s", "the whole run's wall time"}, wallTime);
+    v.number({"simulated_s_per_wall_s", "simulated time per wall time"}, speed);
+    v.choice({"integrator", "the integrator"}, integrator);
+    v.number({"step_s", "its fixed step (0: automatic)"}, step);
+    v.number({"stiffest_rate_1_s", "for the automatic step"}, stiffestRate);
+    v.integer({"steps", "steps taken"}, steps);
+    v.integer({"steps_attempted", "steps attempted"}, attempted);
+    v.integer({"realizations", "realizations"}, realizations);
+    v.integer({"projections", "projections"}, projections);
+    v.integer({"error_test_failures", "error test failures"}, errorTestFailures);
+    v.section({"breakdown_s", "where the wall time went"}, breakdown);
+  }
+};
+
+/// summary.json, but for the lists of files and pictures that writeRun() adds.
+struct RunResults {
+  std::string scenario, description, scenarioFile, message;
+  std::vector<std::string> overrides;  ///< "key=value"
+  RunStatus status = RunStatus::Complete;
+  double endTime = 0, duration = 0;
+  SubjectResult subject;
+  DriverResult driver;
+  VehicleResult vehicle;
+  std::optional<GroundResult> ground;
+  PlanarResult planar;
+  GainsResult gains;
+  SafetyResult safety;
+  DriverInterfaceResult driverInterface;
+  PeaksResult peaks;
+  std::optional<DisturbancesResult> disturbances;
+  FinalResult final;
+  PerformanceResult performance;
+  std::vector<std::string> warnings;
+
+  template <class V>
+  void fields(V& v) {
+    v.text({"scenario", "the scenario's name"}, scenario);
+    v.text({"description", "the scenario's description"}, description);
+    v.text({"scenario_file", "the scenario file, absolute"}, scenarioFile);
+    v.value({"overrides", "the --set overrides, key=value"}, overrides);
+    v.choice({"status", "how the run ended"}, status);
+    v.text({"message", "why, for a run that did not complete"}, message);
+    v.number({"end_time_s", "simulated time reached"}, endTime);
+    v.number({"duration_s", "the scenario's duration"}, duration);
+    v.section({"subject", "the subject"}, subject);
+    v.section({"driver", "the driver model"}, driver);
+    v.section({"vehicle", "the vehicle"}, vehicle);
+    v.optionalSection(fields::Info{"ground", "the ground, when the scenario names one"}.orAbsent(), ground);
+    v.section({"planar_model", "the planar model the gains are designed on"}, planar);
+    v.section({"gains", "the balance controller's gains"}, gains);
+    v.section({"safety", "the safety detector, its modes and the stop"}, safety);
+    v.section({"driver_interface", "how the driver stood on the vehicle"}, driverInterface);
+    v.section({"peaks", "the run's peaks"}, peaks);
+    v.optionalSection(fields::Info{"disturbances", "pushes, gusts and payloads"}.orAbsent(), disturbances);
+    v.section({"final", "the last sample"}, final);
+    v.section({"performance", "how fast it ran"}, performance);
+    v.value({"warnings", "from the files read on the way"}, warnings);
+  }
+};
+
+}  // namespace ridersim
