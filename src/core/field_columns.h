@@ -11,11 +11,10 @@
 // a run without the value has an empty cell.
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/fields.h"
 
@@ -39,23 +38,41 @@ class ColumnLister {
       : prefix_(std::move(prefix)), rank_(rank), at_(std::move(at)), out_(out) {}
 
   template <class T>
-  void number(const Info& i, const T&) const { add(i); }
+  void number(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void optionalNumber(const Info& i, const T&) const { add(i); }
+  void optionalNumber(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void integer(const Info& i, const T&) const { add(i); }
+  void integer(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void optionalInteger(const Info& i, const T&) const { add(i); }
+  void optionalInteger(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void flag(const Info& i, const T&) const { add(i); }
+  void flag(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void text(const Info& i, const T&) const { add(i); }
+  void text(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void path(const Info& i, const T&) const { add(i); }
+  void path(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void choice(const Info& i, const T&) const { add(i); }
+  void choice(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
-  void optionalChoice(const Info& i, const T&) const { add(i); }
+  void optionalChoice(const Info& i, const T&) const {
+    add(i);
+  }
   template <class T>
   void choices(const Info&, const T&) const {}
   template <class T>
@@ -63,9 +80,13 @@ class ColumnLister {
   template <class T>
   void custom(const Info&, const T&) const {}
   template <class S>
-  void section(const Info& i, const S& s) const { listColumns(s, prefix_ + i.columnPrefix, rankOf(i), at_ / i.key, out_); }
+  void section(const Info& i, const S& s) const {
+    listColumns(s, prefix_ + i.columnPrefix, rankOf(i), at_ / i.key, out_);
+  }
   template <class S>
-  void optionalSection(const Info& i, const std::optional<S>& s) const { section(i, s.value_or(S{})); }
+  void optionalSection(const Info& i, const std::optional<S>& s) const {
+    section(i, s.value_or(S{}));
+  }
   template <class S>
   void optionalGroup(const Info& i, const std::optional<S>& s) const {
     listColumns(s.value_or(S{}), prefix_ + i.columnPrefix, rankOf(i), at_, out_);

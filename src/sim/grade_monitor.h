@@ -74,7 +74,8 @@ struct GradeStretchFigures {
 
   template <class V>
   void fields(V& v) {
-    v.number(fields::Info{"steepest_grade_percent", "the steepest grade met, with its sign"}.out("%", 100), steepestGrade);
+    v.number(fields::Info{"steepest_grade_percent", "the steepest grade met, with its sign"}.out("%", 100),
+             steepestGrade);
     v.number(fields::Info{"mean_grade_percent", "the mean grade"}.out("%", 100), meanGrade);
     v.sectionMap({"wheels", "per wheel"}, wheels);
     v.number({"mean_wheel_torque_Nm", "both wheels' mean torque"}, meanWheelTorque);
@@ -128,8 +129,9 @@ struct GradeStaticsResult {
     v.number({"wheel_radius_m", "R"}, wheelRadius);
     v.number({"loaded_radius_m", "R less the tire's static deflection under half the weight"}, loadedRadius);
     v.number({"rolling_resistance", "the tire set's coefficient"}, rollingResistance);
-    v.optionalNumber(fields::Info{"steepest_grade_at_rated_torque_percent", "both wheels at rated torque"}.out("%", 100),
-                     steepestAtRated);
+    v.optionalNumber(
+        fields::Info{"steepest_grade_at_rated_torque_percent", "both wheels at rated torque"}.out("%", 100),
+        steepestAtRated);
     v.optionalNumber(fields::Info{"steepest_grade_at_peak_torque_percent", "both wheels at peak torque"}.out("%", 100),
                      steepestAtPeak);
     v.number(fields::Info{"steepest_grade_at_static_friction_percent", "what the tire set's grip holds"}.out("%", 100),

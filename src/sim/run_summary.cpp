@@ -79,9 +79,11 @@ SafetyResult safetyOf(const PreparedRun& run) {
   for (RunEventKind kind : kSafetyTriggers)
     if (const RunEvent* e = log.first(kind); e && !s.trigger) s.trigger = SafetyTrigger{kind, e->time, e->value};
   s.triggered = s.trigger.has_value();
-  if (const RunEvent* e = log.first(RunEventKind::PitchLimitShutdown)) s.shutdown = PitchShutdown{true, e->time, e->value};
+  if (const RunEvent* e = log.first(RunEventKind::PitchLimitShutdown))
+    s.shutdown = PitchShutdown{true, e->time, e->value};
   if (p.braking)
-    s.braking = BrakingPitch{p.maxAbsPitchWhileBraking, spec.maxBrakingPitch, p.maxAbsPitchWhileBraking < spec.maxBrakingPitch};
+    s.braking =
+        BrakingPitch{p.maxAbsPitchWhileBraking, spec.maxBrakingPitch, p.maxAbsPitchWhileBraking < spec.maxBrakingPitch};
   if (run.stop.braking)
     s.stop = stopResultOf(run.stop, spec.brakingDeceleration, spec.holdCheckTime, spec.holdTolerance);
   if (spec.tiltBack.enabled) s.tiltBack = tiltBackOf(spec.tiltBack, p);
@@ -107,8 +109,9 @@ DriverInterfaceResult driverInterfaceOf(const RunPeaks& p, const EventLog& log, 
 }
 
 PeaksResult peaksOf(const RunPeaks& p) {
-  PeaksResult r{p.maxAbsPitch, p.maxAbsMotorTorque, p.saturatedFraction, p.maxAbsSlipSpeed, p.maxFrictionUse,
-                p.maxAbsYaw,   p.minTireLoad,       {},                  p.maxActuatorTorque};
+  PeaksResult r{p.maxAbsPitch,      p.maxAbsMotorTorque, p.saturatedFraction, p.maxAbsSlipSpeed,
+                p.maxFrictionUse,   p.maxAbsYaw,         p.minTireLoad,       {},
+                p.maxActuatorTorque};
   for (const auto& [key, force] : p.maxJointForce) r.jointLoads[key] = {force, p.maxJointMoment.at(key)};
   for (auto& [joint, peak] : r.mainJoints)
     for (const std::string& key : {joint, joint + "_left", joint + "_right"})
@@ -163,7 +166,9 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.jointStiffnessFactor};
   r.vehicle = {sc.vehicle.file, m.tireSet};
   if (!sc.groundFile.empty()) r.ground = groundOf(run, result.status);
-  r.planar = {{planar.bodyMass, planar.bodyInertia, planar.comHeight}, planar.wheelMass, planar.wheelInertia,
+  r.planar = {{planar.bodyMass, planar.bodyInertia, planar.comHeight},
+              planar.wheelMass,
+              planar.wheelInertia,
               planar.wheelRadius};
   r.gains = gainsOf(run.gains, sc.controller.poles);
   r.safety = safetyOf(run);

@@ -48,7 +48,8 @@ struct StopHold {
 
   template <class V>
   void fields(V& v) {
-    v.number(fields::Info{"stop_time_s", "when the braked vehicle came to rest (the stopped event)"}.column(31), stopTime);
+    v.number(fields::Info{"stop_time_s", "when the braked vehicle came to rest (the stopped event)"}.column(31),
+             stopTime);
     v.number(fields::Info{"stopping_distance_m", "from the braking start to the stop point"}.column(31),
              stoppingDistance);
     v.number({"max_distance_from_stop_m", "the largest distance from the stop point after the stop"}, maxExcursion);

@@ -278,7 +278,8 @@ std::vector<std::string> sweepRow(const PlannedRun& run, const RunRecord& record
   std::vector<std::string> row{run.id};
   for (const VariedValue& v : run.varied) row.push_back(v.value);
   row.push_back(std::string(nameOf(outcomeOf(record))));
-  const std::vector<std::string> metrics = metricValues(record.statusName(), record.message, record.summary, record.wallTime);
+  const std::vector<std::string> metrics =
+      metricValues(record.statusName(), record.message, record.summary, record.wallTime);
   row.insert(row.end(), metrics.begin(), metrics.end());
   return row;
 }
