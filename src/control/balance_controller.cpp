@@ -1,12 +1,12 @@
 #include "control/balance_controller.h"
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "control/sensor_noise.h"
+#include "core/side.h"
 
 namespace ridersim {
 
@@ -14,46 +14,36 @@ namespace {
 enum NoiseChannel : std::uint64_t { kPitchNoise = 0, kPitchRateNoise = 1, kYawRateNoise = 2 };
 }
 
-BalanceController::BalanceController(const VehicleModel& vehicle, const ControllerMemory& memory,
-                                     BalanceControllerSettings settings, SpeedSetpoint setpoint,
-                                     ReferenceProfile yawRate, std::shared_ptr<EventLog> log)
-    : SimTK::PeriodicEventHandler(settings.period),
-      vehicle_(vehicle),
-      memory_(memory),
-      settings_(settings),
-      setpoint_(std::move(setpoint)),
-      yawRate_(std::move(yawRate)),
-      log_(std::move(log)) {}
+BalanceLaw::BalanceLaw(BalanceControllerSettings settings, SpeedSetpoint setpoint, ReferenceProfile yawRate,
+                       double gearRatio)
+    : settings_(settings), setpoint_(std::move(setpoint)), yawRate_(std::move(yawRate)), gearRatio_(gearRatio) {}
 
-std::array<double, 4> BalanceController::measure(const SimTK::State& state, std::uint64_t k) const {
-  const VehicleSensors& sensors = vehicle_.sensors();
-  const ImuReading imu = sensors.imu(state);
+std::array<double, 4> BalanceLaw::measure(const SensorReadings& in, std::uint64_t k) const {
   const SensorImperfections& e = settings_.sensors;
-  const double pitch = imu.pitch + e.pitchBias + e.pitchNoise * gaussianNoise(e.seed, k, kPitchNoise);
-  const double pitchRate = imu.pitchRate + e.rateNoise * gaussianNoise(e.seed, k, kPitchRateNoise);
+  const double pitch = in.pitch + e.pitchBias + e.pitchNoise * gaussianNoise(e.seed, k, kPitchNoise);
+  const double pitchRate = in.pitchRate + e.rateNoise * gaussianNoise(e.seed, k, kPitchRateNoise);
   // The encoders measure the wheels relative to the chassis; the planar model's phi is absolute.
   double wheelAngle = 0, wheelSpeed = 0;
-  for (Side side : kBothSides) {
-    const EncoderReading r = sensors.encoder(state, side);
-    wheelAngle += 0.5 * r.wheelAngle;
-    wheelSpeed += 0.5 * r.wheelSpeed;
+  for (int i = 0; i < 2; ++i) {
+    wheelAngle += 0.5 * in.wheelAngle[i];
+    wheelSpeed += 0.5 * in.wheelSpeed[i];
   }
   return {pitch, wheelAngle + pitch, pitchRate, wheelSpeed + pitchRate};
 }
 
-SpeedReference BalanceController::nextReference(SimTK::State& state, double t, const std::array<double, 4>& z) const {
-  if (memory_.mode(state) == ControllerMode::Riding) {
-    SpeedReference previous{memory_.speedReference(state), memory_.positionReference(state),
-                            memory_.accelerationReference(state)};
+SpeedReference BalanceLaw::nextReference(ControllerMemoryValues& m, double t, const std::array<double, 4>& z,
+                                         EventLog& log) const {
+  if (m.mode == ControllerMode::Riding) {
+    SpeedReference previous{m.speedReference, m.positionReference, m.accelerationReference};
     // The driver's lean is read from the attitude the controller holds: a speed limiter's tilt-back
     // moves that attitude back, so the same forward lean then asks for less (speed_limiter.h).
-    const double lean = z[0] - memory_.pitchReference(state);
-    return capped(setpoint_.next(previous, t, lean, settings_.period), previous, memory_.speedCap(state));
+    const double lean = z[0] - m.pitchReference;
+    return capped(setpoint_.next(previous, t, lean, settings_.period), previous, m.speedCap);
   }
-  return brakingReference(state, t, z);
+  return brakingReference(m, t, z, log);
 }
 
-SpeedReference BalanceController::capped(SpeedReference r, const SpeedReference& previous, double cap) const {
+SpeedReference BalanceLaw::capped(SpeedReference r, const SpeedReference& previous, double cap) const {
   if (!std::isfinite(cap)) return r;
   // Down to the cap at the safety deceleration, never faster. Once capped, the position integrates the
   // capped speed (an external profile's own integral has run ahead).
@@ -95,87 +85,85 @@ double decelerationToStopWithin(double v0, double deadline, double release, doub
   return std::min(needed, maxDeceleration);
 }
 
-SpeedReference BalanceController::brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const {
+SpeedReference BalanceLaw::brakingReference(ControllerMemoryValues& m, double t, const std::array<double, 4>& z,
+                                            EventLog& log) const {
   // The speed reference comes down to zero at the safety deceleration (a controlled shutdown: the one
   // that reaches rest by its deadline, never more), easing off over the release time at the end
   // (header: a real stop), then holds zero.
-  const double v0 = memory_.brakingStartSpeed(state);
+  const double v0 = m.brakingStartSpeed;
   const double direction = v0 < 0 ? -1.0 : 1.0;
-  const double tau = t - memory_.brakingStartTime(state);
-  const double a = decelerationToStopWithin(v0, memory_.brakingDeadline(state), settings_.brakingRelease,
+  const double tau = t - m.brakingStartTime;
+  const double a = decelerationToStopWithin(v0, m.brakingDeadline, settings_.brakingRelease,
                                             settings_.brakingDeceleration);
   const BrakingProfile p = brakingProfile(v0, a, settings_.brakingRelease, tau);
   SpeedReference r;
   r.speed = direction * (std::abs(v0) - p.lost);
   r.acceleration = -direction * p.deceleration;
-  const double previous = memory_.positionReference(state);
-  if (memory_.mode(state) != ControllerMode::Braking) {  // Stopped: hold where it came to rest
+  const double previous = m.positionReference;
+  if (m.mode != ControllerMode::Braking) {  // Stopped: hold where it came to rest
     r.position = previous;
     return r;
   }
-  r.position = previous + 0.5 * (memory_.speedReference(state) + r.speed) * settings_.period;
+  r.position = previous + 0.5 * (m.speedReference + r.speed) * settings_.period;
   const double speed = z[3] * settings_.rollingRadius;  // measured (odometry)
   // (A sample time is count·period: the profile's end may sit a rounding error after its sample.)
   if (tau >= p.duration - 1e-9 && std::abs(speed) < settings_.stopSpeed) {
     // Hold at the profile's end, which the vehicle has nearly reached after the eased braking: moving
     // the reference to the measured position here stepped the torque and lifted both heels for 5 ms
     // in scenario D.
-    memory_.setMode(state, ControllerMode::Stopped);
-    memory_.setStopTime(state, t);
-    log_->add(t, RunEventKind::Stopped, v0,
+    m.mode = ControllerMode::Stopped;
+    m.stopTime = t;
+    log.add(t, RunEventKind::Stopped, v0,
               fmt::format("at rest ({:.3f} m/s measured) after braking from {:.3f} m/s; holding the position",
                           speed, v0));
   }
   return r;
 }
 
-void BalanceController::powerOffAfterControlledStop(SimTK::State& state, double t) const {
-  if (memory_.mode(state) != ControllerMode::Stopped || !std::isfinite(memory_.brakingDeadline(state))) return;
-  const double atRest = t - memory_.stopTime(state);
+void BalanceLaw::powerOffAfterControlledStop(ControllerMemoryValues& m, double t, EventLog& log) const {
+  if (m.mode != ControllerMode::Stopped || !std::isfinite(m.brakingDeadline)) return;
+  const double atRest = t - m.stopTime;
   if (atRest < settings_.controlledShutdownHold - 1e-9) return;
-  memory_.setMode(state, ControllerMode::Shutdown);
-  log_->add(t, RunEventKind::PoweredOff, atRest,
-            fmt::format("controlled shutdown: the motors are switched off after {:.2f} s at rest", atRest));
+  m.mode = ControllerMode::Shutdown;
+  log.add(t, RunEventKind::PoweredOff, atRest,
+          fmt::format("controlled shutdown: the motors are switched off after {:.2f} s at rest", atRest));
 }
 
-void BalanceController::sample(SimTK::State& state) const {
-  vehicle_.chassis().getMatterSubsystem().getSystem().realize(state, SimTK::Stage::Velocity);
-  const double t = state.getTime();
+MotorCommands BalanceLaw::sample(const SensorReadings& in, ControllerMemoryValues& m, EventLog& log) const {
+  const double t = in.time;
   const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period));
-  const std::array<double, 4> z = measure(state, k);
-  powerOffAfterControlledStop(state, t);
-  if (memory_.mode(state) == ControllerMode::Shutdown) {  // the balance has ended: no torque
-    memory_.setTorques(state, 0, 0);
-    for (Side side : kBothSides) vehicle_.motors().setCommand(state, side, 0);
-    return;
+  const std::array<double, 4> z = measure(in, k);
+  powerOffAfterControlledStop(m, t, log);
+  if (m.mode == ControllerMode::Shutdown) {  // the balance has ended: no torque
+    m.totalTorque = 0;
+    m.differentialTorque = 0;
+    return {};
   }
-  const SpeedReference ref = nextReference(state, t, z);
-  memory_.setReference(state, ref.speed, ref.position, ref.acceleration);
+  const SpeedReference ref = nextReference(m, t, z, log);
+  m.speedReference = ref.speed;
+  m.positionReference = ref.position;
+  m.accelerationReference = ref.acceleration;
 
   const double Re = settings_.rollingRadius;
-  const std::array<double, 4> zRef{memory_.pitchReference(state), ref.position / Re, 0.0, ref.speed / Re};
-  const std::array<double, 4>& G =
-      settings_.riderlessGains && memory_.riderless(state) ? *settings_.riderlessGains : settings_.gains;
+  const std::array<double, 4> zRef{m.pitchReference, ref.position / Re, 0.0, ref.speed / Re};
+  const std::array<double, 4>& G = settings_.riderlessGains && m.riderless ? *settings_.riderlessGains : settings_.gains;
   double C = 0;
   for (int i = 0; i < 4; ++i) C -= G[i] * (z[i] - zRef[i]);
 
-  const bool riding = memory_.mode(state) == ControllerMode::Riding;
+  const bool riding = m.mode == ControllerMode::Riding;
   const double yawRateRef = riding ? yawRate_.value(t) : 0.0;
   const SensorImperfections& e = settings_.sensors;
-  const double yawRate = vehicle_.sensors().imu(state).yawRate + e.rateNoise * gaussianNoise(e.seed, k, kYawRateNoise);
+  const double yawRate = in.yawRate + e.rateNoise * gaussianNoise(e.seed, k, kYawRateNoise);
   const double dC = settings_.yawGain * (yawRateRef - yawRate);
-  memory_.setYawRateReference(state, yawRateRef);
-  memory_.setTorques(state, C, dC);
+  m.yawRateReference = yawRateRef;
+  m.totalTorque = C;
+  m.differentialTorque = dC;
 
-  const double N = vehicle_.gearRatio();
-  vehicle_.motors().setCommand(state, Side::Left, 0.5 * (C - dC) / N);
-  vehicle_.motors().setCommand(state, Side::Right, 0.5 * (C + dC) / N);
-}
-
-void BalanceController::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
-  const auto start = std::chrono::steady_clock::now();
-  sample(state);
-  wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double N = gearRatio_;
+  MotorCommands out;
+  out.shaftTorque[sideIndex(Side::Left)] = 0.5 * (C - dC) / N;
+  out.shaftTorque[sideIndex(Side::Right)] = 0.5 * (C + dC) / N;
+  return out;
 }
 
 }  // namespace ridersim

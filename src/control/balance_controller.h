@@ -1,8 +1,13 @@
 #pragma once
-// BalanceController: the vehicle's sampled state-feedback controller as a Simbody PeriodicEventHandler.
+// BalanceLaw: the vehicle's sampled state-feedback controller, as a plain function of its inputs: the
+// sensor readings of one sample and the controller's memory in, the motors' torque commands, the
+// updated memory and the events out. No Simbody: a test feeds it fixed readings. In a run the event
+// handler BalanceController (control/balance_controller_handler.h) reads the sensors from the State,
+// calls the law and applies its commands.
 //
-// At every sample t_k (period T_s, default 1 ms) it reads the sensors the real vehicle has (motor
-// encoders and the handlebar IMU, with optional quantisation, noise and bias), forms
+// At every sample t_k (period T_s, default 1 ms) it takes the sensors the real vehicle has (motor
+// encoders, quantised by the vehicle's sensors, and the handlebar IMU, with optional noise and bias
+// added here), forms
 // z = [theta, phi, theta', phi'] (phi = wheel angle from the encoders, made absolute with the IMU
 // pitch), advances the speed set-point, and commands the total wheel torque
 //     C = -G·(z - z_ref),   z_ref = [theta_ref, x_ref/R_e, 0, v_ref/R_e]
@@ -44,15 +49,13 @@
 // the same poles (sim/prepare_run.cpp), from the sample after the rider detection's `rider_absent`.
 
 #include <array>
-#include <memory>
+#include <cstdint>
 #include <optional>
 
-#include "control/controller_memory.h"
+#include "control/controller_memory_values.h"
 #include "control/event_log.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
-#include "core/simbody.h"
-#include "vehicle/vehicle_model.h"
 
 namespace ridersim {
 
@@ -93,37 +96,50 @@ struct BalanceControllerSettings {
   SensorImperfections sensors;
 };
 
-class BalanceController : public SimTK::PeriodicEventHandler {
+/// What the vehicle's sensors read at one sample (vehicle/vehicle_sensors.h: signs and frames), ideal:
+/// the law adds the imperfections of its settings. Per side: indexed by sideIndex().
+struct SensorReadings {
+  double time = 0;                   ///< the sample's time t_k [s]
+  double pitch = 0;                  ///< IMU chassis pitch theta [rad]
+  double pitchRate = 0;              ///< IMU [rad/s]
+  double yawRate = 0;                ///< IMU [rad/s]
+  std::array<double, 2> wheelAngle{};  ///< encoders: each wheel relative to the chassis [rad]
+  std::array<double, 2> wheelSpeed{};  ///< encoders [rad/s]
+};
+
+/// The law's output to the motors: each one's commanded shaft torque [N·m], by sideIndex() (the
+/// motors limit them: vehicle/motor_limits.h).
+struct MotorCommands {
+  std::array<double, 2> shaftTorque{};
+};
+
+class BalanceLaw {
  public:
-  BalanceController(const VehicleModel& vehicle, const ControllerMemory& memory,
-                    BalanceControllerSettings settings, SpeedSetpoint setpoint, ReferenceProfile yawRate,
-                    std::shared_ptr<EventLog> log);
+  /// `gearRatio`: N, motor shaft turns per wheel turn.
+  BalanceLaw(BalanceControllerSettings settings, SpeedSetpoint setpoint, ReferenceProfile yawRate, double gearRatio);
 
-  void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
-
-  /// Runs one sample now (at state's time): used to set the first command at t = 0.
-  void sample(SimTK::State& state) const;
+  /// One sample at `in.time`: advances `memory` (mode, references, torques), appends what happened to
+  /// `log`, and returns the motors' commands (zero once shut down).
+  MotorCommands sample(const SensorReadings& in, ControllerMemoryValues& memory, EventLog& log) const;
 
   const BalanceControllerSettings& settings() const { return settings_; }
-  /// Wall-clock time spent in the controller's samples [s] (for the benchmark's breakdown).
-  double wallTime() const { return wallTime_; }
 
  private:
-  std::array<double, 4> measure(const SimTK::State& state, std::uint64_t sampleIndex) const;
-  SpeedReference nextReference(SimTK::State& state, double t, const std::array<double, 4>& z) const;
+  /// z = [theta, phi, theta', phi'] with the sensor imperfections of sample k.
+  std::array<double, 4> measure(const SensorReadings& in, std::uint64_t sampleIndex) const;
+  SpeedReference nextReference(ControllerMemoryValues& m, double t, const std::array<double, 4>& z,
+                               EventLog& log) const;
   /// The set-point's reference limited to a safety mode's speed cap (torque headroom).
   SpeedReference capped(SpeedReference r, const SpeedReference& previous, double cap) const;
-  SpeedReference brakingReference(SimTK::State& state, double t, const std::array<double, 4>& z) const;
+  SpeedReference brakingReference(ControllerMemoryValues& m, double t, const std::array<double, 4>& z,
+                                  EventLog& log) const;
   /// A controlled shutdown's end: the motors off once the vehicle has held at rest for the hold time.
-  void powerOffAfterControlledStop(SimTK::State& state, double t) const;
+  void powerOffAfterControlledStop(ControllerMemoryValues& m, double t, EventLog& log) const;
 
-  const VehicleModel& vehicle_;
-  ControllerMemory memory_;
   BalanceControllerSettings settings_;
   SpeedSetpoint setpoint_;
   ReferenceProfile yawRate_;
-  std::shared_ptr<EventLog> log_;
-  mutable double wallTime_ = 0;
+  double gearRatio_;
 };
 
 }  // namespace ridersim

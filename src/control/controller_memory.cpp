@@ -48,4 +48,32 @@ void ControllerMemory::setTorques(SimTK::State& s, double total, double differen
   diffTorque_.setValue(s, differential);
 }
 
+ControllerMemoryValues ControllerMemory::values(const SimTK::State& s) const {
+  ControllerMemoryValues v;
+  v.mode = mode(s);
+  v.speedReference = speedReference(s);
+  v.positionReference = positionReference(s);
+  v.accelerationReference = accelerationReference(s);
+  v.yawRateReference = yawRateReference(s);
+  v.brakingStartTime = brakingStartTime(s);
+  v.brakingStartSpeed = brakingStartSpeed(s);
+  v.brakingStartPosition = brakingStartPosition(s);
+  v.brakingDeadline = brakingDeadline(s);
+  v.stopTime = stopTime(s);
+  v.totalTorque = totalTorque(s);
+  v.differentialTorque = differentialTorque(s);
+  v.speedCap = speedCap(s);
+  v.pitchReference = pitchReference(s);
+  v.riderless = riderless(s);
+  return v;
+}
+
+void ControllerMemory::setSampleValues(SimTK::State& s, const ControllerMemoryValues& v) const {
+  setMode(s, v.mode);
+  setReference(s, v.speedReference, v.positionReference, v.accelerationReference);
+  setYawRateReference(s, v.yawRateReference);
+  setStopTime(s, v.stopTime);
+  setTorques(s, v.totalTorque, v.differentialTorque);
+}
+
 }  // namespace ridersim

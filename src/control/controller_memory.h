@@ -4,24 +4,10 @@
 
 #include <limits>
 
-#include "core/named_enum.h"
+#include "control/controller_memory_values.h"
 #include "core/simbody.h"
 
 namespace ridersim {
-
-/// Riding follows the set-point. The safety states: Braking ramps the speed reference to zero,
-/// Stopped holds the vehicle where it came to rest, Shutdown commands no torque (the balance ends).
-/// timeseries.csv's `mode` column is the number.
-enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2, Shutdown = 3 };
-
-template <>
-struct EnumNames<ControllerMode> {
-  static constexpr std::array<std::pair<ControllerMode, std::string_view>, 4> table{
-      {{ControllerMode::Riding, "riding"},
-       {ControllerMode::Braking, "braking"},
-       {ControllerMode::Stopped, "stopped"},
-       {ControllerMode::Shutdown, "shutdown"}}};
-};
 
 class ControllerMemory {
  public:
@@ -72,6 +58,13 @@ class ControllerMemory {
   /// (with its riderless gains, if it has them: balance_controller.h).
   bool riderless(const SimTK::State& s) const { return riderless_.getValue(s) != 0; }
   void setRiderless(SimTK::State& s) const { riderless_.setValue(s, 1); }
+
+  /// All of the above at once: what the balance law takes and gives back at a sample.
+  ControllerMemoryValues values(const SimTK::State& s) const;
+  /// Writes back what a controller sample may change: the mode, the references, the stop time and the
+  /// torques (the braking start, the cap, the pitch reference and the rider flag belong to the safety
+  /// modes and the rider detection, which set them through the accessors above).
+  void setSampleValues(SimTK::State& s, const ControllerMemoryValues& v) const;
 
  private:
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "control/balance_controller.h"
+#include "control/balance_controller_handler.h"
 #include "control/controller_design.h"
 #include "control/controller_memory.h"
 #include "control/event_log.h"

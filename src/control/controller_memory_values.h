@@ -1,0 +1,40 @@
+#pragma once
+// The controller's memory between samples as plain values: what the balance law reads and updates at
+// each sample (control/balance_controller.h). A run keeps them in the Simbody State
+// (control/controller_memory.h); a test of the law keeps them in a local variable.
+
+#include <limits>
+
+#include "core/named_enum.h"
+
+namespace ridersim {
+
+/// Riding follows the set-point. The safety states: Braking ramps the speed reference to zero,
+/// Stopped holds the vehicle where it came to rest, Shutdown commands no torque (the balance ends).
+/// timeseries.csv's `mode` column is the number.
+enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2, Shutdown = 3 };
+
+template <>
+struct EnumNames<ControllerMode> {
+  static constexpr std::array<std::pair<ControllerMode, std::string_view>, 4> table{
+      {{ControllerMode::Riding, "riding"},
+       {ControllerMode::Braking, "braking"},
+       {ControllerMode::Stopped, "stopped"},
+       {ControllerMode::Shutdown, "shutdown"}}};
+};
+
+/// The values ControllerMemory keeps (its accessors say what each means).
+struct ControllerMemoryValues {
+  ControllerMode mode = ControllerMode::Riding;
+  double speedReference = 0, positionReference = 0, accelerationReference = 0;  ///< [m/s, m, m/s²]
+  double yawRateReference = 0;                                                  ///< [rad/s]
+  double brakingStartTime = 0, brakingStartSpeed = 0, brakingStartPosition = 0;  ///< [s, m/s, m]
+  double brakingDeadline = std::numeric_limits<double>::infinity();             ///< [s]
+  double stopTime = 0;                                                          ///< [s]
+  double totalTorque = 0, differentialTorque = 0;                               ///< [N·m]
+  double speedCap = std::numeric_limits<double>::infinity();                    ///< [m/s]
+  double pitchReference = 0;                                                    ///< [rad]
+  bool riderless = false;
+};
+
+}  // namespace ridersim
