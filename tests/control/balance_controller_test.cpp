@@ -1,8 +1,10 @@
-// BalanceController, one sample at a time, on the model of shipped scenario A (vehicle + rigid
-// driver) with ideal sensors: the commanded motor torques are the paper's state feedback
+// BalanceController, the law's Simbody adapter, one sample at a time on the vehicle alone
+// (bodies/vehicle.yaml, no driver, no scenario) with ideal sensors: it reads the pose the test sets
+// through the vehicle's sensors, and the commanded motor torques are the paper's state feedback
 // C = -G·(z - z_ref) (eqs. 18-20) split over the two motors as control/balance_controller.h defines it,
-// limited at the motor's peak torque; in the safety state the speed reference ramps to zero at the
-// braking deceleration and stays there.
+// limited at the motor's peak torque; in the safety state the speed reference, kept in the State
+// between samples, ramps to zero at the braking deceleration and stays there. (The law alone, on
+// fixed readings: balance_law_test.cpp.)
 //
 // Every expected value is written out from the law's definition and the state the test sets, never
 // read from a run.
@@ -12,20 +14,60 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
 
-#include "../support/prepared_run.h"
+#include "../support/vehicle_pose.h"
+#include "control/balance_controller_handler.h"
+#include "core/paths.h"
+#include "model/rig.h"
+#include "vehicle/vehicle_loader.h"
 
 namespace ridersim {
 namespace {
 
-using test::prepareShipped;
 using test::setPose;
 using test::VehiclePose;
 
-// Scenario A's external set-point (scenarios/A-setpoint-still-driver.yaml): hold 0 m/s for 1 s, then
-// ramp at 1 m/s² (to 1.8 m/s, reached at 2.8 s).
+// The external set-point of the tests (as scenario A's): hold 0 m/s for 1 s, then ramp at 1 m/s²
+// (to 1.8 m/s, reached at 2.8 s).
 constexpr double kHoldEnd = 1.0;  // [s]
 constexpr double kRampRate = 1.0;  // [m/s²]
+
+/// The vehicle alone with the controller's memory in its forces and a controller on it (not added to
+/// the system: the tests call its samples). Settings: the paper's gains, a yaw gain, the loaded
+/// rolling radius of the vehicle standing, the rest default (`adjust` may change them).
+struct ControlledVehicle {
+  std::unique_ptr<Rig> rig;
+  std::optional<ControllerMemory> memory;
+  BalanceControllerSettings controllerSettings;
+  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
+  std::unique_ptr<BalanceController> controller;
+};
+
+std::unique_ptr<ControlledVehicle> controlledVehicle(
+    const std::function<void(BalanceControllerSettings&)>& adjust = {}) {
+  auto v = std::make_unique<ControlledVehicle>();
+  RigOptions options;
+  options.lumpedDriver = false;
+  v->rig = std::make_unique<Rig>(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
+  v->memory.emplace(v->rig->forces());
+  const SimTK::State resting = v->rig->restingState(0);
+  const VehicleModel& vehicle = v->rig->vehicle();
+  BalanceControllerSettings& cs = v->controllerSettings;
+  cs.gains = {-6423, -709, -2215, -409};
+  cs.yawGain = 20;
+  const double wheelLoad = v->rig->totalMass(resting) * vehicle.spec().gravity / 2;
+  cs.rollingRadius = vehicle.spec().wheel.radius - vehicle.tireLaw().staticDeflection(wheelLoad);
+  if (adjust) adjust(cs);
+  ReferenceProfile setpoint(0);
+  setpoint.hold(kHoldEnd);
+  setpoint.rampAtRate(1.8, kRampRate);
+  v->controller = std::make_unique<BalanceController>(vehicle, *v->memory, cs, SpeedSetpoint::external(setpoint),
+                                                      ReferenceProfile(0), v->log);
+  return v;
+}
 
 /// Per-motor shaft torques [N·m].
 struct MotorPair {
@@ -50,9 +92,9 @@ MotorPair expectedCommands(const BalanceControllerSettings& cs, double gearRatio
 TEST(BalanceController, TheSensorsReadThePoseTheTestsSet) {
   // The helper every test below relies on: if it set the wrong coordinates, each hand calculation
   // would be checked against a state other than the one it assumes.
-  const auto run = prepareShipped("A-setpoint-still-driver");
-  const Rig& rig = *run->model.rig;
-  SimTK::State s = run->model.rig->restingState(0);
+  const auto run = controlledVehicle();
+  const Rig& rig = *run->rig;
+  SimTK::State s = run->rig->restingState(0);
   const VehiclePose pose{0.07, -0.3, 0.9, 2.5, 0.4};
   setPose(rig, s, pose);
   const ImuReading imu = rig.vehicle().sensors().imu(s);
@@ -68,17 +110,17 @@ TEST(BalanceController, TheSensorsReadThePoseTheTestsSet) {
 }
 
 TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) {
-  const auto run = prepareShipped("A-setpoint-still-driver");
-  const Rig& rig = *run->model.rig;
+  const auto run = controlledVehicle();
+  const Rig& rig = *run->rig;
   const BalanceControllerSettings& cs = run->controllerSettings;
   const double N = rig.vehicle().gearRatio();
   // Every term of the law is exercised: each gain, a nonzero reference (x_ref, v_ref through R_e) and
-  // the yaw term (scenario A commands no yaw rate, so dC = -K_yaw·r).
+  // the yaw term (no yaw rate is commanded, so dC = -K_yaw·r).
   ASSERT_GT(cs.yawGain, 0);
-  ASSERT_GT(cs.rollingRadius, 0.9 * run->model.vehicle.wheel.radius);  // loaded radius: a few mm less
-  ASSERT_LT(cs.rollingRadius, run->model.vehicle.wheel.radius);
+  ASSERT_GT(cs.rollingRadius, 0.9 * run->rig->vehicle().spec().wheel.radius);  // loaded radius: a few mm less
+  ASSERT_LT(cs.rollingRadius, run->rig->vehicle().spec().wheel.radius);
 
-  SimTK::State s = run->model.rig->restingState(0);
+  SimTK::State s = run->rig->restingState(0);
   const double t = 1.5;  // half a second into the ramp
   s.setTime(t);
   const VehiclePose pose{0.01, 0.05, 0.6, 2.4, 0.2};
@@ -98,7 +140,7 @@ TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) 
   // left motor pushes harder than the right.
   EXPECT_GT(expected.left, expected.right);
   // Below the peak torque and far from the rated speed, the drive applies what was commanded.
-  const double peak = run->model.vehicle.motor.peakTorque;
+  const double peak = run->rig->vehicle().spec().motor.peakTorque;
   ASSERT_LT(std::max(std::abs(expected.left), std::abs(expected.right)), peak);
   for (Side side : kBothSides) {
     const MotorOutput out = motors.output(s, side);
@@ -113,13 +155,13 @@ TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) 
 class SaturatingLean : public ::testing::TestWithParam<double> {};
 
 TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
-  const auto run = prepareShipped("A-setpoint-still-driver");
-  const Rig& rig = *run->model.rig;
+  const auto run = controlledVehicle();
+  const Rig& rig = *run->rig;
   const BalanceControllerSettings& cs = run->controllerSettings;
-  const double N = rig.vehicle().gearRatio(), peak = run->model.vehicle.motor.peakTorque;
+  const double N = rig.vehicle().gearRatio(), peak = run->rig->vehicle().spec().motor.peakTorque;
   const double pitch = GetParam();
 
-  SimTK::State s = run->model.rig->restingState(0);
+  SimTK::State s = run->rig->restingState(0);
   s.setTime(0.5);  // holding still: x_ref = v_ref = 0
   setPose(rig, s, VehiclePose{pitch, 0, 0, 0, 0});
   run->controller->sample(s);
@@ -147,19 +189,21 @@ INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.
 // deceleration for t1 = (|v0| - a·T/2)/a. The position reference integrates the speed reference.
 // The vehicle stands still, so at the first sample at or past t1 + T braking ends: Stopped, logged
 // once, and the position reference stays where the profile ended. A
-// deceleration other than the default 1 m/s² (set with --set) shows that the scenario's value is used.
+// deceleration other than the default 1 m/s² shows that the settings' value is used.
 class BrakingFrom : public ::testing::TestWithParam<double> {};
 
 TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndStops) {
   const double a = 2.5, T = 0.2;  // [m/s²], [s]
-  const auto run = prepareShipped("A-setpoint-still-driver", {{"safety.braking_deceleration_m_per_s2", "2.5"},
-                                                              {"safety.braking_release_s", "0.2"}});
+  const auto run = controlledVehicle([&](BalanceControllerSettings& cs) {
+    cs.brakingDeceleration = a;
+    cs.brakingRelease = T;
+  });
   ASSERT_DOUBLE_EQ(run->controllerSettings.brakingDeceleration, a);
   ASSERT_DOUBLE_EQ(run->controllerSettings.brakingRelease, T);
   const ControllerMemory& memory = *run->memory;
 
   const double v0 = GetParam(), sign = v0 > 0 ? 1.0 : -1.0, x0 = 3.0, t0 = 2.0;
-  SimTK::State s = run->model.rig->restingState(0);
+  SimTK::State s = run->rig->restingState(0);
   s.setTime(t0);
   memory.setReference(s, v0, x0, 0);
   memory.startBraking(s);
@@ -210,16 +254,16 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
 // goes on until its measured speed (the encoders' wheel speed plus the pitch rate, times R_e) is below
 // the stop speed, and only then does the controller log the stop and hold.
 TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) {
-  const auto run = prepareShipped("A-setpoint-still-driver", {{"safety.stop_speed_m_per_s", "0.05"}});
+  const auto run = controlledVehicle([](BalanceControllerSettings& cs) { cs.stopSpeed = 0.05; });
   const ControllerMemory& memory = *run->memory;
   const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period;
-  SimTK::State s = run->model.rig->restingState(0);
+  SimTK::State s = run->rig->restingState(0);
   s.setTime(1.0);
   memory.setReference(s, 0.2, 0, 0);
   memory.startBraking(s);  // 0.2 m/s at 1 m/s², all of it easing off (0.4 s < the 3 s release): 0.4 s
   const auto sampleAt = [&](double t, double speed) {
     s.setTime(t);
-    setPose(*run->model.rig, s, VehiclePose{0, 0, 0, speed / Re, 0});
+    setPose(*run->rig, s, VehiclePose{0, 0, 0, speed / Re, 0});
     run->controller->sample(s);
   };
   int j = 1;
@@ -233,15 +277,15 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
   EXPECT_NEAR(run->log->first(RunEventKind::Stopped)->time, 1.0 + j * h, 1e-12);
 }
 
-// A speed cap (the torque headroom's action) while riding A's external set-point: at 2 s the profile
+// A speed cap (the torque headroom's action) while riding the external set-point: at 2 s the profile
 // asks for 1.0 m/s and rises at 1 m/s²; capped at 0.5 m/s, the reference comes down from 1.0 m/s at the
 // safety deceleration (1 m/s²), reaches the cap at 2.5 s and stays there, and the position reference
 // integrates the capped speed (trapezoids of the 1 ms samples: exact for these piecewise-linear speeds).
 TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDeceleration) {
-  const auto run = prepareShipped("A-setpoint-still-driver");
+  const auto run = controlledVehicle();
   const ControllerMemory& memory = *run->memory;
   const double h = run->controllerSettings.period, cap = 0.5, t0 = 2.0, x0 = 0.5;
-  SimTK::State s = run->model.rig->restingState(0);
+  SimTK::State s = run->rig->restingState(0);
   s.setTime(t0);
   memory.setReference(s, 1.0, x0, 1.0);
   memory.setSpeedCap(s, cap);
@@ -259,13 +303,13 @@ TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDecelerati
 
 // Shutdown: no torque at all, whatever the state (the pitch limit has ended the balance).
 TEST(BalanceController, ShutdownCommandsNoTorque) {
-  const auto run = prepareShipped("A-setpoint-still-driver");
-  SimTK::State s = run->model.rig->restingState(0);
+  const auto run = controlledVehicle();
+  SimTK::State s = run->rig->restingState(0);
   s.setTime(0.5);
-  setPose(*run->model.rig, s, VehiclePose{-0.3, -1.0, 0.2, 3.0, 0.1});
+  setPose(*run->rig, s, VehiclePose{-0.3, -1.0, 0.2, 3.0, 0.1});
   run->memory->setMode(s, ControllerMode::Shutdown);
   run->controller->sample(s);
-  for (Side side : kBothSides) EXPECT_EQ(run->model.rig->vehicle().motors().output(s, side).commanded, 0.0);
+  for (Side side : kBothSides) EXPECT_EQ(run->rig->vehicle().motors().output(s, side).commanded, 0.0);
   EXPECT_EQ(run->memory->totalTorque(s), 0.0);
 }
 
