@@ -1,5 +1,6 @@
-// SafetyDetector, stepped over controller samples by hand on the model of shipped scenario A, with a
-// stand-in platform force (a scripted function of time) instead of the driver's: it fires once, logs
+// SafetyDetector, stepped over controller samples by hand on the smallest system its sensors need (a
+// chassis with two wheels, no ground, no driver, no scenario), with a stand-in platform force (a
+// scripted function of time) instead of the driver's: it fires once, logs
 // the crossing interpolated between the bracketing samples, puts the controller into Braking at the
 // sample that sees the trip, and stays quiet for a force that stays just below the threshold. The
 // pitch detector likewise, in both directions.
@@ -10,16 +11,13 @@
 #include <functional>
 #include <memory>
 
-#include "../support/prepared_run.h"
-#include "core/units.h"
+#include "control/controller_memory.h"
 #include "control/safety_detector.h"
+#include "core/simbody.h"
+#include "core/units.h"
 
 namespace ridersim {
 namespace {
-
-using test::prepareShipped;
-using test::setPose;
-using test::VehiclePose;
 
 constexpr double kPeriod = 1e-3;         // [s] the controller's samples
 constexpr double kStaticForce = 600;     // [N] F_static, an arbitrary standing value
@@ -27,11 +25,38 @@ constexpr double kThreshold = 150;       // [N] the paper's rise threshold
 constexpr double kPitchLimit = 0.25;     // [rad]
 using units::kDegree;  // rad per degree
 
-/// A detector on a prepared run's model whose platform force is `rise(t)` above kStaticForce.
+/// What the detector reads besides the force: a chassis (its pitch, by the IMU) with two wheels on
+/// pins (the encoders), and the controller's memory it brakes through. Free in space: the detector
+/// realizes the state but no force acts.
+struct SensedChassis {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  ControllerMemory memory{forces};
+  SimTK::MobilizedBody::Free chassis{matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(20, SimTK::Vec3(0), SimTK::Inertia(1)))};
+  SimTK::MobilizedBody wheels[2] = {wheel(-0.25), wheel(0.25)};
+  VehicleSensors sensors = makeSensors();
+
+  SimTK::MobilizedBody wheel(double z) {
+    return SimTK::MobilizedBody::Pin(chassis, SimTK::Transform(SimTK::Vec3(0, 0, z)),
+                                     SimTK::Body::Rigid(SimTK::MassProperties(2, SimTK::Vec3(0), SimTK::Inertia(0.05))),
+                                     SimTK::Transform());
+  }
+  VehicleSensors makeSensors() const {
+    const double ratios[2] = {1, 1};
+    return VehicleSensors(chassis, wheels, ratios, 1, 0);
+  }
+  /// Pitches the chassis (about -z, vehicle_sensors.h).
+  void setPitch(SimTK::State& s, double pitch) const {
+    chassis.setQToFitRotation(s, SimTK::Rotation(-pitch, SimTK::ZAxis));
+  }
+};
+
+/// A detector on a SensedChassis whose platform force is `rise(t)` above kStaticForce.
 struct DetectorBench {
-  std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  std::unique_ptr<SensedChassis> rig = std::make_unique<SensedChassis>();
   std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
-  SimTK::State state = run->model.rig->restingState(0);
+  SimTK::State state = rig->system.realizeTopology();
 
   // Held by pointer: Simbody's event handlers own a private implementation and are not copyable.
   std::shared_ptr<PanicDetectors> record;
@@ -45,24 +70,23 @@ struct DetectorBench {
     ss.pitchLimit = pitchLimit;
     record = std::make_shared<PanicDetectors>(ss.panic);
     return std::make_unique<SafetyDetector>(
-        run->model.rig->system(), *run->memory,
-        [rise](const SimTK::State& s) { return kStaticForce + rise(s.getTime()); },
-        run->model.rig->vehicle().sensors(), ss, kPeriod, log, record);
+        rig->system, rig->memory, [rise](const SimTK::State& s) { return kStaticForce + rise(s.getTime()); },
+        rig->sensors, ss, kPeriod, log, record);
   }
 
-  /// Calls `d` at the samples t_j = j·kPeriod, j = 0..last, after `pose(t)` (if given) set the chassis.
-  void step(const SafetyDetector& d, int last, const std::function<VehiclePose(double)>& pose = {}) {
+  /// Calls `d` at the samples t_j = j·kPeriod, j = 0..last, after `pitch(t)` (if given) set the chassis.
+  void step(const SafetyDetector& d, int last, const std::function<double(double)>& pitch = {}) {
     for (int j = 0; j <= last; ++j) {
       const double t = j * kPeriod;
       state.setTime(t);
-      if (pose) setPose(*run->model.rig, state, pose(t));
+      if (pitch) rig->setPitch(state, pitch(t));
       bool terminate = false;
       d.handleEvent(state, 1e-3, terminate);
       EXPECT_FALSE(terminate);  // a trip brakes the vehicle; it never ends the run
     }
   }
 
-  ControllerMode mode() const { return run->memory->mode(state); }
+  ControllerMode mode() const { return rig->memory.mode(state); }
 };
 
 TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
@@ -84,8 +108,8 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
   EXPECT_NEAR(e.value, rise(tSample), 1e-9);  // the rise seen at the sample that tripped
   // Braking starts at that sample, from the reference then (standing still: 0 m/s).
   EXPECT_EQ(b.mode(), ControllerMode::Braking);
-  EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), tSample, 1e-12);
-  EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 0);
+  EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), tSample, 1e-12);
+  EXPECT_DOUBLE_EQ(b.rig->memory.brakingStartSpeed(b.state), 0);
 }
 
 TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
@@ -125,7 +149,7 @@ TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
   const double sign = GetParam(), rate = 1.3;
   const auto pitch = [=](double t) { return sign * (0.2 + rate * t); };
   const auto d = b.detector([](double) { return 0.0; });
-  b.step(*d, 60, [&](double t) { return VehiclePose{pitch(t), 0, 0, 0, 0}; });
+  b.step(*d, 60, pitch);
 
   ASSERT_EQ(b.log->events().size(), 1u);
   const RunEvent& e = b.log->events().front();
@@ -158,7 +182,7 @@ TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
     EXPECT_EQ(b.log->events().front().name, "safety_trigger_platform_force_relative");
     EXPECT_NEAR(b.log->events().front().time, 0.0003 + 120 / 4000.0, 1e-12);
     EXPECT_EQ(b.mode(), ControllerMode::Braking);
-    EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.031, 1e-12);
+    EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), 0.031, 1e-12);
     // The record stops at the action: the absolute detector's crossing (37.8 ms) came after it.
     EXPECT_FALSE(b.record->record(PanicDetectorKind::Absolute).fireTime);
     EXPECT_NEAR(b.record->record(PanicDetectorKind::Relative).peak, rise(0.031) / kStaticForce, 1e-12);
