@@ -1,4 +1,4 @@
-// FaultMonitor on hand-made states of shipped scenario A's model: a state that is no longer finite is
+// FaultMonitor on hand-made states of the vehicle alone (no driver, no scenario): a state that is no longer finite is
 // "diverged", a chassis pitched beyond the fall limit or with its base below the ground has "fell",
 // and a normal state is nothing; the handler records the first fault only and ends the run.
 
@@ -6,28 +6,28 @@
 
 #include <limits>
 
-#include "../support/prepared_run.h"
+#include "../support/vehicle_pose.h"
 #include "sim/fault_monitor.h"
+#include "vehicle_alone.h"
 
 namespace ridersim {
 namespace {
 
-using test::prepareShipped;
 using test::setPose;
 using test::VehiclePose;
 
 constexpr double kFallPitch = 0.3;  // [rad] this test's limit (the scenarios' default is 45°)
 
 struct FaultBench {
-  std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  std::unique_ptr<Rig> rig = test::vehicleAlone();
   RunFault fault;
-  FaultMonitor monitor{*run->model.rig, 1e-3, kFallPitch, fault};
+  FaultMonitor monitor{*rig, 1e-3, kFallPitch, fault};
 
   /// The standing vehicle at time `t`, pitched by `pitch`.
   SimTK::State standing(double t, double pitch = 0) const {
-    SimTK::State s = run->model.rig->restingState(0);
+    SimTK::State s = rig->restingState(0);
     s.setTime(t);
-    setPose(*run->model.rig, s, VehiclePose{pitch, 0, 0, 0, 0});
+    setPose(*rig, s, VehiclePose{pitch, 0, 0, 0, 0});
     return s;
   }
 };
@@ -79,13 +79,13 @@ TEST(FaultMonitor, BaseBelowTheGroundHasFallen) {
   // (platform top above the axle - platform thickness - base height) (vehicle/vehicle_spec.h): put
   // the axle 1 cm too low for that, then 1 cm clear of it.
   FaultBench b;
-  const VehicleGeometry& g = b.run->model.vehicle.geometry;
+  const VehicleGeometry& g = b.rig->vehicle().spec().geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;  // [m] from the axle
-  const VehicleModel& v = b.run->model.rig->vehicle();
+  const VehicleModel& v = b.rig->vehicle();
   for (double clearance : {-0.01, 0.01}) {
     SimTK::State s = b.standing(4.0);
     v.chassis().setQToFitTranslation(s, SimTK::Vec3(0, -baseBottom + clearance, 0));
-    b.run->model.rig->system().realize(s, SimTK::Stage::Velocity);
+    b.rig->system().realize(s, SimTK::Stage::Velocity);
     const RunFault f = b.monitor.check(s);
     EXPECT_EQ(f.happened, clearance < 0) << clearance;
     if (clearance < 0) {
