@@ -110,6 +110,7 @@ TEST(BalanceController, TheSensorsReadThePoseTheTestsSet) {
 }
 
 TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) {
+  // Guards the adapter's wiring: each sensor into the law, each command onto its own motor.
   const auto run = controlledVehicle();
   const Rig& rig = *run->rig;
   const BalanceControllerSettings& cs = run->controllerSettings;
@@ -155,6 +156,7 @@ TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) 
 class SaturatingLean : public ::testing::TestWithParam<double> {};
 
 TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
+  // Guards that the law's full command reaches the drive, which limits it.
   const auto run = controlledVehicle();
   const Rig& rig = *run->rig;
   const BalanceControllerSettings& cs = run->controllerSettings;
@@ -193,6 +195,7 @@ INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.
 class BrakingFrom : public ::testing::TestWithParam<double> {};
 
 TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndStops) {
+  // Guards the memory's round trip through the State between samples (references, mode, the stop).
   const double a = 2.5, T = 0.2;  // [m/s²], [s]
   const auto run = controlledVehicle([&](BalanceControllerSettings& cs) {
     cs.brakingDeceleration = a;
@@ -254,6 +257,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
 // goes on until its measured speed (the encoders' wheel speed plus the pitch rate, times R_e) is below
 // the stop speed, and only then does the controller log the stop and hold.
 TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) {
+  // Guards the measured speed the adapter hands the law (the encoders' wheel speed).
   const auto run = controlledVehicle([](BalanceControllerSettings& cs) { cs.stopSpeed = 0.05; });
   const ControllerMemory& memory = *run->memory;
   const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period;
@@ -282,6 +286,7 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
 // safety deceleration (1 m/s²), reaches the cap at 2.5 s and stays there, and the position reference
 // integrates the capped speed (trapezoids of the 1 ms samples: exact for these piecewise-linear speeds).
 TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDeceleration) {
+  // Guards the speed cap, which the adapter reads from the State's memory.
   const auto run = controlledVehicle();
   const ControllerMemory& memory = *run->memory;
   const double h = run->controllerSettings.period, cap = 0.5, t0 = 2.0, x0 = 0.5;
@@ -303,6 +308,7 @@ TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDecelerati
 
 // Shutdown: no torque at all, whatever the state (the pitch limit has ended the balance).
 TEST(BalanceController, ShutdownCommandsNoTorque) {
+  // Guards that a shutdown leaves both motors at zero.
   const auto run = controlledVehicle();
   SimTK::State s = run->rig->restingState(0);
   s.setTime(0.5);

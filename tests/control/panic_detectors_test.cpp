@@ -37,6 +37,7 @@ PanicDetectors feed(const PanicDetectorSettings& s, const std::function<double(d
 }
 
 TEST(PanicDetectors, AbsoluteAndRelativeFireAtTheirInterpolatedCrossings) {
+  // Guards the thresholds and the crossing time: firing early (at the sample before) or late shows.
   // A ramp of 2000 N/s from 0.1003 s on a 700 N rider: the rise reaches 150 N at 0.1753 s and 20 % of
   // 700 N = 140 N at 0.1703 s, each between two samples on the ramp (linear: interpolated exactly).
   const double t0 = 0.1003, slope = 2000;
@@ -52,6 +53,7 @@ TEST(PanicDetectors, AbsoluteAndRelativeFireAtTheirInterpolatedCrossings) {
 }
 
 TEST(PanicDetectors, TheRelativeThresholdScalesWithTheRider) {
+  // Guards the relative statistic's division by the standing force.
   // The same 120 N rise (below the absolute 150 N) is 30 % of a 400 N rider's standing force and 12 %
   // of a 1000 N rider's: the relative detector (20 %) fires for the light rider only.
   const auto rise = [](double t) { return t < 0.05 ? 0.0 : std::min(120.0, 4000 * (t - 0.05)); };
@@ -66,6 +68,7 @@ TEST(PanicDetectors, TheRelativeThresholdScalesWithTheRider) {
 }
 
 TEST(PanicDetectors, RateFiresAfterTheDebounceOnASustainedRise) {
+  // Guards the rate's window (the finite difference's span) and the debounce's hold time.
   // From t0 the force rises at 3000 N/s. Over a 20 ms window the estimate is 3000·(t - t0)/20 ms until
   // the window lies on the ramp: it reaches 1500 N/s at t0 + 10 ms, and has stayed there for the 30 ms
   // debounce at t0 + 40 ms. The held statistic (the window's minimum) is the estimate 30 ms earlier,
@@ -79,6 +82,7 @@ TEST(PanicDetectors, RateFiresAfterTheDebounceOnASustainedRise) {
 }
 
 TEST(PanicDetectors, TheDebounceRejectsAShortSpike) {
+  // Guards the debounce: without it, the spike's 3000 N/s would fire.
   // A 20 ms ramp at 3000 N/s (60 N), then flat: the 20 ms estimate is a triangle, 0 at t0, 3000 N/s at
   // t0 + 20 ms, 0 again at t0 + 40 ms: twice the threshold at its top. The largest minimum over any
   // 30 ms window is at the triangle's flanks 15 ms either side of the top: 3000·5/20 = 750 N/s, half

@@ -90,6 +90,7 @@ struct DetectorBench {
 };
 
 TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
+  // Guards the trip: once, at the interpolated crossing, braking from the sample that saw it.
   // 100 N above standing, then rising at 3000 N/s from 20.3 ms: the rise reaches 150 N at
   // t* = 20.3 ms + 50 N / 3000 N/s = 36.967 ms, between the samples at 36 and 37 ms. Both lie on the
   // ramp, so the linear interpolation between them is exact (to rounding): the logged time is t*,
@@ -113,6 +114,7 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
 }
 
 TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
+  // Guards the interpolation between the two bracketing samples (not the later sample's time).
   // rise = k·(t - t0)², reaching 150 N at t* = 60.5 ms, mid-way between the samples a = 60 ms and
   // b = 61 ms. The chord through the two samples lies above a convex curve by k·(t - a)·(b - t),
   // k·h²/4 at t*, and rises at the chord's slope k·(a + b - 2·t0): it crosses the threshold earlier,
@@ -131,6 +133,7 @@ TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
 }
 
 TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
+  // Guards against firing before the threshold is crossed.
   // Rising towards 150 N but levelling off 0.01 N below it: never a trip, the controller rides on.
   DetectorBench b;
   const auto d = b.detector([](double t) { return (kThreshold - 0.01) * (1 - std::exp(-t / 0.02)); });
@@ -145,6 +148,7 @@ TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
 class PitchBeyondTheLimit : public ::testing::TestWithParam<double> {};
 
 TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
+  // Guards the pitch trigger on |pitch|, both signs.
   DetectorBench b;
   const double sign = GetParam(), rate = 1.3;
   const auto pitch = [=](double t) { return sign * (0.2 + rate * t); };
@@ -173,6 +177,7 @@ namespace {
 // the absolute detector, which only records, never reaches its crossing. With no detector acting
 // (safety disabled) every one records its crossing and none brakes.
 TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
+  // Guards which detectors act (the selection) against which only record.
   const auto rise = [](double t) { return 4000 * std::max(0.0, t - 0.0003); };  // 120 N at 30.3 ms, 150 N at 37.8 ms
   {
     DetectorBench b;
