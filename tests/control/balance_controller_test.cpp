@@ -185,6 +185,26 @@ TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
 
 INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.15, -0.15));
 
+// Guards that each encoder is read: the law's phi is the mean of the two wheels, so turning the right
+// wheel alone by delta (its rotor with it) moves C by -G_phi·delta/2 and each motor's command by a
+// quarter of that over N.
+TEST(BalanceController, BothEncodersEnterTheWheelAngle) {
+  const auto run = controlledVehicle();
+  const VehicleModel& v = run->rig->vehicle();
+  const double N = v.gearRatio(), delta = 0.2;  // [rad]
+  SimTK::State s = run->rig->restingState(0);
+  s.setTime(0.5);  // holding still: x_ref = v_ref = 0
+  setPose(*run->rig, s, VehiclePose{0.01, 0, 0.3, 0, 0});
+  run->controller->sample(s);
+  const double before = v.motors().command(s, Side::Left);
+  v.wheel(Side::Right).setOneQ(s, SimTK::MobilizerQIndex(0), v.wheelSpinScale() * (0.3 + delta));
+  if (v.hasRotorBodies()) v.rotor(Side::Right).setOneQ(s, SimTK::MobilizerQIndex(0), N * (0.3 + delta));
+  run->rig->system().realize(s, SimTK::Stage::Velocity);
+  run->controller->sample(s);
+  const double expected = -run->controllerSettings.gains[1] * delta / 2 / 2 / N;
+  EXPECT_NEAR(v.motors().command(s, Side::Left) - before, expected, 1e-9);
+}
+
 // Braking: the speed reference comes down from where it was (v0) to zero at the braking deceleration a,
 // towards zero from either side, easing off over the last T = 0.2 s (the release): the deceleration
 // falls linearly from a to 0, so that phase loses a·T/2 of speed and covers a·T²/6. Before it, full
