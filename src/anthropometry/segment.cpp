@@ -64,13 +64,10 @@ const Segment& SegmentSet::get(SegmentKind kind, std::optional<Side> side) const
   return segments[indexOf(kind, side)];
 }
 
-std::string sexName(Sex sex) { return sex == Sex::Female ? "female" : "male"; }
-
 Sex parseSex(const std::string& text, const std::string& key) {
-  if (text == "male") return Sex::Male;
-  if (text == "female") return Sex::Female;
-  throw InputError(key, fmt::format("'{}' is not a sex the tables know; expected 'male' or 'female'",
-                                    text));
+  if (const std::optional<Sex> sex = parseName<Sex>(text)) return *sex;
+  throw InputError(key, fmt::format("'{}' is not a sex the tables know; expected {}", text,
+                                    joinNames(namesOf<Sex>())));
 }
 
 }  // namespace ridersim::anthropometry

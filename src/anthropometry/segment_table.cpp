@@ -132,9 +132,8 @@ Population readPopulation(const Node& n) {
   const Node sexes = n.child("sexes");
   for (std::size_t i = 0; i < sexes.size(); ++i) {
     const std::string s = sexes.element(i).asText();
-    if (s == "male") p.sexes.push_back(Sex::Male);
-    else if (s == "female") p.sexes.push_back(Sex::Female);
-    else sexes.element(i).error(fmt::format("'{}' is not 'male' or 'female'", s));
+    if (const std::optional<Sex> sex = parseName<Sex>(s)) p.sexes.push_back(*sex);
+    else sexes.element(i).error(fmt::format("'{}' is not {}", s, joinNames(namesOf<Sex>())));
   }
   if (p.sexes.empty()) sexes.error("expected a list of the sexes the table applies to");
   auto range = [&](const std::string& key, const Range& bounds, double& lo, double& hi) {
@@ -162,9 +161,11 @@ SegmentTable readTable(yaml::Document& doc) {
   t.title = root.text("title");
   t.population = readPopulation(root.child("population"));
   const Node variants = root.child("variants");
-  variants.onlyKeys({"male", "female", "any"});
+  std::vector<std::string> variantKeys = namesOf<Sex>();
+  variantKeys.push_back(kAnySex);
+  variants.onlyKeys(variantKeys);
   for (const std::string& key : variants.keys()) t.variants[key] = readVariant(variants.child(key));
-  if (variants.valid() && t.variants.empty()) variants.error("expected 'male', 'female' or 'any'");
+  if (variants.valid() && t.variants.empty()) variants.error("expected " + joinNames(variantKeys));
   doc.finish();
   return t;
 }
@@ -198,7 +199,7 @@ const TableVariant& SegmentTable::variantFor(Sex sex) const {
                        population.sexes.end();
   const auto exact = variants.find(sexName(sex));
   if (applies && exact != variants.end()) return exact->second;
-  const auto any = variants.find("any");
+  const auto any = variants.find(kAnySex);
   if (applies && any != variants.end()) return any->second;
   throw InputError("sex", fmt::format("table '{}' ({}) has no data for {} subjects: {}", name, file,
                                       sexName(sex), population.description));

@@ -57,7 +57,10 @@ struct RowValues {
   SimTK::Vec3 inertia;        ///< principal moments about x, y, z [kg·m²]
 };
 
-/// The rows for one sex (or for both, key "any").
+/// The key of the rows that serve every sex the table applies to (beside one key per sex).
+inline constexpr const char* kAnySex = "any";
+
+/// The rows for one sex (or for both, key kAnySex).
 struct TableVariant {
   TableKind kind = TableKind::Proportional;
   double sampleHeight = 0;  ///< [m] the sample's mean stature, 0 if not given
@@ -86,7 +89,7 @@ struct SegmentTable {
   std::string title;
   std::string file;
   Population population;
-  std::map<std::string, TableVariant> variants;  ///< "male", "female" or "any"
+  std::map<std::string, TableVariant> variants;  ///< nameOf(sex) or kAnySex
 
   /// The variant for `sex`; throws InputError if the table has none for it.
   const TableVariant& variantFor(Sex sex) const;

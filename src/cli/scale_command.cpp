@@ -25,7 +25,7 @@ using anthropometry::SegmentSet;
 struct ScaleOptions {
   double height = 0;
   double mass = 0;
-  std::string sex = "male";
+  std::string sex{nameOf(anthropometry::Sex::Male)};
   std::string table = "winter";
   std::string format = "table";
   std::string units = "si";
@@ -199,7 +199,7 @@ void addScaleCommand(CLI::App& app) {
       "scale", "Scale the 16-segment driver to a subject and print its segments");
   cmd->add_option("--height", o->height, "Stature [m] (not needed for --table paper)");
   cmd->add_option("--mass", o->mass, "Body mass [kg] (not needed for --table paper)");
-  cmd->add_option("--sex", o->sex, "male or female")->capture_default_str();
+  cmd->add_option("--sex", o->sex, joinNames(namesOf<anthropometry::Sex>(), " or ", ""))->capture_default_str();
   cmd->add_option("--table", o->table,
                   "Segment table: winter, zatsiorsky, deleva, paper, or a table file (.yaml)")
       ->capture_default_str();

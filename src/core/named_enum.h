@@ -51,4 +51,16 @@ std::vector<std::string> namesOf() {
   return out;
 }
 
+/// Names as a message lists them: joinNames({"a", "b", "c"}) is "'a', 'b' or 'c'"; `last` joins the
+/// final two (", " to list them all), `quote` encloses each.
+inline std::string joinNames(const std::vector<std::string>& names, std::string_view last = " or ",
+                             std::string_view quote = "'") {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? last : std::string_view(", ");
+    out.append(quote).append(names[i]).append(quote);
+  }
+  return out;
+}
+
 }  // namespace ridersim

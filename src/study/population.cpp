@@ -139,11 +139,12 @@ Population readPopulation(yaml::Document& doc) {
   p.source = root.text("source");
 
   const Node sexes = root.child("sexes");
-  sexes.onlyKeys({"male", "female"});
-  for (const Sex sex : {Sex::Male, Sex::Female})
-    if (sexes.has(anthropometry::sexName(sex)))
-      p.sexes[sex] = readSex(sexes.child(anthropometry::sexName(sex)));
-  if (sexes.valid() && p.sexes.empty()) sexes.error("expected a block for 'male', 'female' or both");
+  const std::vector<std::string> sexNames = namesOf<Sex>();
+  sexes.onlyKeys(sexNames);
+  for (const auto& [sex, name] : EnumNames<Sex>::table)
+    if (sexes.has(std::string(name))) p.sexes[sex] = readSex(sexes.child(std::string(name)));
+  if (sexes.valid() && p.sexes.empty())
+    sexes.error(fmt::format("expected a block for {} or both", joinNames(sexNames, ", ")));
 
   p.truncation = readTruncation(root);
   doc.finish();

@@ -86,13 +86,15 @@ PopulationSpec readPopulation(const Node& n, const std::string& file) {
   p.modelFile = resolveBeside(file, n.text("model"));
   if (n.has("model")) n.checkFileAt("model", p.modelFile);
   const Node sexes = n.child("sexes");
-  if (sexes.valid() && (!sexes.isSequence() || sexes.size() == 0)) sexes.error("expected a list: [female, male]");
+  const std::vector<std::string> sexNames = namesOf<anthropometry::Sex>();
+  if (sexes.valid() && (!sexes.isSequence() || sexes.size() == 0))
+    sexes.error(fmt::format("expected a list: [{}]", joinNames(sexNames, ", ", "")));
   else
     for (std::size_t i = 0; i < sexes.size(); ++i) {
       const Node v = sexes.element(i);
       const std::string sex = v.isScalar() ? v.asText() : "";
-      if (sex != "female" && sex != "male") v.error(fmt::format("expected female or male, found '{}'", sex));
-      else p.sexes.push_back(sex);
+      if (const auto known = parseName<anthropometry::Sex>(sex)) p.sexes.push_back(*known);
+      else v.error(fmt::format("expected {}, found '{}'", joinNames(sexNames, " or ", ""), sex));
     }
   if (n.has("count_per_sex") == n.has("percentiles"))
     n.error("expected exactly one of count_per_sex (subjects drawn) and percentiles (the percentile subjects)");

@@ -73,16 +73,14 @@ std::vector<Variant> populationVariants(const PopulationSpec& p) {
   const Population population = loadPopulation(p.modelFile);
   std::vector<Variant> out;
   if (!p.percentiles.empty()) {
-    for (const std::string& sexName : p.sexes)
-      for (double percentile : p.percentiles) {
-        const Sex sex = anthropometry::parseSex(sexName, "population.sexes");
+    for (const Sex sex : p.sexes)
+      for (double percentile : p.percentiles)
         out.push_back(subjectVariant(percentileSubject(population, sex, percentile),
-                                     fmt::format("{}-p{:g}", sexName, percentile)));
-      }
+                                     fmt::format("{}-p{:g}", nameOf(sex), percentile)));
     return out;
   }
-  const bool male = std::count(p.sexes.begin(), p.sexes.end(), "male") > 0;
-  const bool female = std::count(p.sexes.begin(), p.sexes.end(), "female") > 0;
+  const bool male = std::count(p.sexes.begin(), p.sexes.end(), Sex::Male) > 0;
+  const bool female = std::count(p.sexes.begin(), p.sexes.end(), Sex::Female) > 0;
   DrawRequest request;
   request.count = p.count * static_cast<int>(male + female);
   request.seed = p.seed;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "anthropometry/subject.h"
 #include "sim/scenario.h"
 
 namespace ridersim::study {
@@ -24,7 +25,7 @@ enum class Combine { Factorial, Zip };
 /// N subjects drawn from a population model, or the model's percentile subjects.
 struct PopulationSpec {
   std::string modelFile;                  ///< bodies/population/*.yaml
-  std::vector<std::string> sexes;         ///< "female", "male": each gets `count` subjects
+  std::vector<anthropometry::Sex> sexes;  ///< as the file lists them: each gets `count` subjects
   int count = 0;                          ///< subjects per sex, drawn; 0 with percentiles given
   std::vector<double> percentiles;        ///< [%] matched height and mass percentiles, instead of draws
   unsigned long long seed = 1;            ///< of the draws: the same seed, the same subjects

@@ -5,6 +5,7 @@
 
 #include <set>
 
+#include "anthropometry/subject.h"
 #include "control/controller_memory.h"
 #include "control/run_event_kind.h"
 #include "core/side.h"
@@ -37,6 +38,7 @@ TEST(NamedEnum, EveryTableReadsBackItsNames) {
   expectConsistentTable<ControllerMode>();
   expectConsistentTable<RunStatus>();
   expectConsistentTable<RunEventKind>();
+  expectConsistentTable<anthropometry::Sex>();
 }
 
 TEST(NamedEnum, TheSpellingsOfFilesAndOutputsStay) {
@@ -45,10 +47,20 @@ TEST(NamedEnum, TheSpellingsOfFilesAndOutputsStay) {
   EXPECT_EQ(namesOf<DriverKind>(), (std::vector<std::string>{"segmented", "rigid"}));
   EXPECT_EQ(namesOf<RunStatus>(),
             (std::vector<std::string>{"complete", "fell", "diverged", "integrator_failed", "interrupted", "io_error"}));
+  EXPECT_EQ(namesOf<anthropometry::Sex>(), (std::vector<std::string>{"male", "female"}));
   EXPECT_EQ(nameOf(Side::Left), "left");
   EXPECT_EQ(nameOf(RunEventKind::SafetyTriggerPlatformForce), "safety_trigger_platform_force");
   // A value only code uses has no name.
   EXPECT_EQ(nameOf(GearConstraint::SpeedCoupler), "?");
+}
+
+TEST(NamedEnum, MessagesListNamesQuotedWithTheLastTwoJoinedAsAsked) {
+  EXPECT_EQ(joinNames({"male", "female"}), "'male' or 'female'");
+  EXPECT_EQ(joinNames({"male", "female", "any"}), "'male', 'female' or 'any'");
+  EXPECT_EQ(joinNames({"male", "female"}, ", "), "'male', 'female'");
+  EXPECT_EQ(joinNames({"male", "female"}, " or ", ""), "male or female");
+  EXPECT_EQ(joinNames({"rk3"}), "'rk3'");
+  EXPECT_EQ(joinNames({}), "");
 }
 
 TEST(NamedEnum, ALoaderReadsAnEnumByItsNamesAndListsThemWhenWrong) {
