@@ -4,9 +4,9 @@
 #   ground                                the surface the wheels roll on: heights, slopes, friction zones
 #   vehicle    -> ground                  the vehicle's bodies, tires, motors, sensors
 #   anthropometry, motion, render         each on core alone
+#   interface                             grips and feet, on core alone
 #   control    -> vehicle                 controller design and its event handlers
-#   interface  -> anthropometry           grips and feet
-#   driver     -> interface               the segmented driver's bodies and joints
+#   driver     -> anthropometry interface the segmented driver's bodies and joints
 #   report     -> render                  output files, plots, the HTML report
 #   model      -> control driver motion   the vehicle and its driver in one MultibodySystem
 #   sim        -> model report            scenarios, runs, recording, replay

@@ -6,8 +6,8 @@
 
 #include "anthropometry/segment.h"
 #include "anthropometry/segment_set.h"
-#include "anthropometry/yaml_vec3.h"
 #include "core/units.h"
+#include "core/yaml_vec3.h"
 
 namespace ridersim::anthropometry {
 

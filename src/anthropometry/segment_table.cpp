@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "anthropometry/yaml_vec3.h"
 #include "core/diagnostics.h"
 #include "core/units.h"
+#include "core/yaml_vec3.h"
 
 namespace ridersim::anthropometry {
 

@@ -1,6 +1,6 @@
 #include "anthropometry/skeleton.h"
 
-#include "anthropometry/yaml_vec3.h"
+#include "core/yaml_vec3.h"
 
 namespace ridersim::anthropometry {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
-#include "anthropometry/yaml_vec3.h"
 #include "core/units.h"
+#include "core/yaml_vec3.h"
 
 namespace ridersim::driver {
 

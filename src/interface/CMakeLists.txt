@@ -1,1 +1,1 @@
-ridersim_library(interface LINKS anthropometry SOURCES grip_coupling.cpp interface_loader.cpp load_cells.cpp)
+ridersim_library(interface LINKS core SOURCES grip_coupling.cpp interface_loader.cpp load_cells.cpp)

@@ -1,7 +1,7 @@
 #include "interface/interface_spec.h"
 
-#include "anthropometry/yaml_vec3.h"
 #include "core/yaml_reader.h"
+#include "core/yaml_vec3.h"
 
 namespace ridersim::interface {
 
