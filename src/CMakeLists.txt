@@ -1,6 +1,6 @@
 # One static library per folder, ridersim_<folder>, linked along the one-way chain of the pipeline:
 #
-#   core                                  units, diagnostics, YAML reading, name tables, Side
+#   core                                  units, diagnostics, YAML reading, name tables, Side, event kinds
 #   ground                                the surface the wheels roll on: heights, slopes, friction zones
 #   vehicle    -> ground                  the vehicle's bodies, tires, motors, sensors
 #   anthropometry, motion, render         each on core alone

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "control/run_event_kind.h"
+#include "core/run_event_kind.h"
 
 namespace ridersim {
 

@@ -1,9 +1,10 @@
 #pragma once
 // What a safety mode can make the vehicle do (control/safety_mode.h carries it out): a kind with one
-// name table, so that the scenario keys and the event log spell it alike. No Simbody here: the
-// scenario's specs include it.
+// name table, so that the scenario keys and the event log spell it alike; and the events that call
+// for it. No Simbody here: the scenario's specs include it.
 
 #include "core/named_enum.h"
+#include "core/run_event_kind.h"
 
 namespace ridersim {
 
@@ -25,5 +26,11 @@ struct EnumNames<SafetyAction> {
        {SafetyAction::TiltBack, "tilt_back"},
        {SafetyAction::ControlledShutdown, "controlled_shutdown"}}};
 };
+
+/// The events that put the vehicle in its safety state, in the order a summary reports the first.
+inline constexpr RunEventKind kSafetyTriggers[] = {
+    RunEventKind::SafetyTriggerPlatformForce, RunEventKind::SafetyTriggerPlatformForceRelative,
+    RunEventKind::SafetyTriggerPlatformForceRate, RunEventKind::SafetyTriggerPitch, RunEventKind::RiderAbsent,
+    RunEventKind::PitchLimitShutdown, RunEventKind::VehicleFault};
 
 }  // namespace ridersim

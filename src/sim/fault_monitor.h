@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "control/run_event_kind.h"
+#include "core/run_event_kind.h"
 #include "core/simbody.h"
 #include "model/rig.h"
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "control/safety_action.h"
 #include "core/units.h"
 #include "sim/grade_statics.h"
 

@@ -7,7 +7,7 @@
 
 #include "anthropometry/subject.h"
 #include "control/controller_memory.h"
-#include "control/run_event_kind.h"
+#include "core/run_event_kind.h"
 #include "core/side.h"
 #include "core/yaml_reader.h"
 #include "model/driver_kind.h"
