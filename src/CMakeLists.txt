@@ -9,8 +9,10 @@
 #   driver     -> anthropometry interface the segmented driver's bodies and joints
 #   report     -> render                  output files, plots, the HTML report
 #   model      -> control driver motion   the vehicle and its driver in one MultibodySystem
-#   sim        -> model report            scenarios, runs, recording, replay
-#   study      -> sim                     studies of many runs: plans, populations, local and MPI workers
+#   sim        -> model report            scenarios, preparing and simulating a run, its monitors and traces
+#   pictures   -> sim                     snapshots, frames and the film of a run; replaying a run folder
+#   outputs    -> pictures                writing a run's folder; the single run in one call
+#   study      -> outputs                 studies of many runs: plans, populations, local and MPI workers
 #   (cli, the front end, on top of all: it links `ridersim`)
 #
 # A library may include only its own headers and those of the libraries it links (and theirs), so an
@@ -57,6 +59,8 @@ add_subdirectory(driver)
 add_subdirectory(report)
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(pictures)
+add_subdirectory(outputs)
 add_subdirectory(study)
 
 add_library(ridersim INTERFACE)

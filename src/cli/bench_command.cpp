@@ -16,13 +16,13 @@
 #include "core/diagnostics.h"
 #include "core/input_file.h"
 #include "core/paths.h"
-#include "report/output_file.h"
+#include "outputs/single_run.h"
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
+#include "report/output_file.h"
 #include "sim/model_builder.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 
 namespace ridersim::cli {
 

@@ -9,9 +9,9 @@
 
 #include "cli/commands.h"
 #include "core/interrupt.h"
-#include "report/run_folder.h"
+#include "pictures/replay.h"
 #include "render/renderer.h"
-#include "sim/replay.h"
+#include "report/run_folder.h"
 
 namespace ridersim::cli {
 

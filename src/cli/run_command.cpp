@@ -8,8 +8,8 @@
 #include "cli/commands.h"
 #include "cli/print_diagnostics.h"
 #include "core/interrupt.h"
+#include "outputs/single_run.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 
 namespace ridersim::cli {
 

@@ -1,4 +1,4 @@
-#include "sim/simulation.h"
+#include "outputs/single_run.h"
 
 #include "core/interrupt.h"
 #include "report/run_folder.h"

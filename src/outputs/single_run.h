@@ -1,5 +1,5 @@
 #pragma once
-// A single run: the scenario's three stages (sim/run_stages.h) in one call, writing the outputs of the
+// A single run: the scenario's three stages (sim/run_stages.h, outputs/write_run.h) in one call, writing the outputs of the
 // run into one folder (timeseries.csv, joint_loads.csv, events.csv, joint_angles.mot, pictures,
 // summary.json last).
 
@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "outputs/write_run.h"
 #include "sim/run_stages.h"
 #include "sim/scenario.h"
 

@@ -1,4 +1,4 @@
-#include "sim/run_stages.h"
+#include "outputs/write_run.h"
 
 #include <chrono>
 #include <filesystem>
@@ -7,15 +7,16 @@
 
 #include <fmt/format.h>
 
+#include "control/safety_action.h"
 #include "core/interrupt.h"
 #include "core/units.h"
+#include "pictures/film.h"
+#include "pictures/snapshots.h"
 #include "report/csv_writer.h"
 #include "report/html_report.h"
 #include "report/output_file.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
-#include "sim/film.h"
-#include "sim/snapshots.h"
 
 namespace ridersim {
 

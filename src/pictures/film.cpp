@@ -1,10 +1,10 @@
-#include "sim/film.h"
+#include "pictures/film.h"
 
 #include <chrono>
 #include <filesystem>
 
 #include "core/interrupt.h"
-#include "sim/snapshots.h"
+#include "pictures/snapshots.h"
 
 namespace ridersim {
 

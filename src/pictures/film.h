@@ -31,7 +31,7 @@ struct FilmOutcome {
 };
 
 /// Draws and encodes `folder`/run.mp4: frames at t = 0, 1/fps, 2/fps, ... up to the last recorded time
-/// (sim/snapshots.h, frameCount). `ffmpeg` is a name looked up on PATH, or a path. Stops, without a
+/// (pictures/snapshots.h, frameCount). `ffmpeg` is a name looked up on PATH, or a path. Stops, without a
 /// film, once `interrupt` (may be null) is set. Throws IoError only if the finished film cannot be
 /// moved into place.
 FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, const VideoSpec& spec,

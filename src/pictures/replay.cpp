@@ -1,4 +1,4 @@
-#include "sim/replay.h"
+#include "pictures/replay.h"
 
 #include <algorithm>
 #include <cctype>
@@ -193,7 +193,7 @@ std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::
                                              const ReplayOutput& output, const std::atomic<bool>* interrupt) {
   std::vector<std::string> views;
   for (const SnapshotRequest& r : requests) views.push_back(r.view);
-  validateViews(views, "--view");
+  render::validateViews(views, "--view");
   checkTimes(run, requests);
   render::Renderer renderer(output.width, output.height);  // refuses a bad size before anything is written
   const std::vector<std::string> files = outputFiles(output, requests);

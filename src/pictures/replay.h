@@ -3,16 +3,16 @@
 // `scenario_file` and `overrides`), and the configurations it recorded (states.csv: time and every
 // generalized coordinate q, with all digits), drawn again at chosen times and views. Nothing is
 // simulated: a picture of time t shows the recorded configuration nearest to t, drawn by the same
-// code as the run's own snapshots (sim/snapshots.h), so the same request gives the same bytes.
+// code as the run's own snapshots (pictures/snapshots.h), so the same request gives the same bytes.
 
 #include <atomic>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "pictures/snapshots.h"
 #include "sim/model_builder.h"
 #include "sim/scenario.h"
-#include "sim/snapshots.h"
 
 namespace ridersim {
 

@@ -1,4 +1,4 @@
-#include "sim/snapshots.h"
+#include "pictures/snapshots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,16 +20,6 @@ constexpr double kTargetAboveAxle = 0.6;
 constexpr double kCameraDistance = 3.6;
 
 }  // namespace
-
-void validateViews(const std::vector<std::string>& views, const std::string& key) {
-  for (const std::string& v : views) {
-    try {
-      render::cameraForView(v, SimTK::Vec3(0));
-    } catch (const InputError& e) {
-      throw InputError(key, e.diagnostics().front().message);
-    }
-  }
-}
 
 std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, double every, double duration,
                                               const std::vector<std::string>& views,

@@ -21,9 +21,6 @@ struct SnapshotRequest {
   std::string view;  ///< a render/camera.h view name
 };
 
-/// Throws InputError naming `key` for an unknown view (checked before a run starts).
-void validateViews(const std::vector<std::string>& views, const std::string& key);
-
 /// The requests of a scenario: each listed time and every `every` seconds, in every view, plus one
 /// at each extra time (e.g. safety events).
 std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, double every, double duration,

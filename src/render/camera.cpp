@@ -122,6 +122,16 @@ CameraSpec cameraForView(const std::string& name, const SimTK::Vec3& target_G, c
   return camera;
 }
 
+void validateViews(const std::vector<std::string>& views, const std::string& key) {
+  for (const std::string& v : views) {
+    try {
+      cameraForView(v, SimTK::Vec3(0));
+    } catch (const InputError& e) {
+      throw InputError(key, e.diagnostics().front().message);
+    }
+  }
+}
+
 double headingOf(const SimTK::Rotation& R_GB) {
   const SimTK::Vec3 x = R_GB.x();
   if (std::hypot(x[0], x[2]) < 1e-9) return 0;

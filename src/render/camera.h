@@ -68,6 +68,10 @@ const std::vector<std::string>& knownViewNames();
 /// for an unknown name, listing the known ones and suggesting the closest.
 CameraSpec cameraForView(const std::string& name, const SimTK::Vec3& target_G, const ViewOptions& options = {});
 
+/// Throws InputError naming `key` for an unknown view among `views` (checked before a run starts, and
+/// before a replay draws anything).
+void validateViews(const std::vector<std::string>& views, const std::string& key);
+
 /// The heading of a body for the follow view: the angle about Ground +y from Ground +x to the body's
 /// x axis projected on the ground plane [rad]; 0 when that axis is vertical.
 double headingOf(const SimTK::Rotation& R_GB);

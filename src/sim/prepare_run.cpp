@@ -12,8 +12,8 @@
 #include "control/torque_headroom.h"
 #include "control/vehicle_fault.h"
 #include "model/disturbance_schedule.h"
+#include "render/camera.h"
 #include "sim/interface_monitor.h"
-#include "sim/snapshots.h"
 
 namespace ridersim {
 
@@ -247,8 +247,8 @@ void addHandlers(PreparedRun& run) {
 
 std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
   const auto start = std::chrono::steady_clock::now();
-  validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
-  if (sc.outputs.frames.every > 0) validateViews({sc.outputs.frames.view}, "outputs.frames.view");
+  render::validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
+  if (sc.outputs.frames.every > 0) render::validateViews({sc.outputs.frames.view}, "outputs.frames.view");
   auto run = std::make_unique<PreparedRun>();
   run->scenario = sc;
   run->model = buildModel(sc);

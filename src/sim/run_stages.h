@@ -7,12 +7,13 @@
 //   RunFolder folder("out/D");                                       // locked: one run per folder
 //   writeRun(*run, result, traces, folder);                          // staged, then switched in
 //
-// A single run (sim/simulation.h) makes the three calls in this order; a study (study/) makes the
-// first two for each of its runs and keeps only the summary, writing a folder on request.
+// The first two are the simulation, here; writeRun() (outputs/write_run.h) is the stage above the
+// pictures it draws. A single run (outputs/single_run.h) makes the three calls in this order; a study
+// (study/) makes the first two for each of its runs and keeps only the summary, writing a folder on
+// request.
 
 #include <array>
 #include <atomic>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,7 +26,6 @@
 #include "control/event_log.h"
 #include "model/integrator_settings.h"
 #include "model/planar_lumping.h"
-#include "report/run_folder.h"
 #include "control/panic_detectors.h"
 #include "sim/disturbance_monitor.h"
 #include "sim/fault_monitor.h"
@@ -86,10 +86,6 @@ struct PreparedRun {
 /// bad input; writes nothing.
 std::unique_ptr<PreparedRun> prepareRun(const Scenario& scenario);
 
-/// Told the name of each phase of a run as it starts ("simulating", "writing", "drawing"), e.g. to show
-/// progress; may be empty.
-using PhaseListener = std::function<void(const char* phase)>;
-
 struct SimulateOptions {
   const std::atomic<bool>* interrupt = nullptr;  ///< set (by a signal handler) to stop the run early
   double chunk = 0.05;                           ///< [s] simulated between checks of `interrupt`
@@ -109,25 +105,5 @@ struct SimulatedRun {
 /// std::logic_error). A run that fails ends with its status; it never throws for a failure of the
 /// simulation itself.
 SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options);
-
-/// What writing a run's folder gives back: the run's final status (a complete simulation whose
-/// pictures were interrupted, or whose files could not be written, ends "interrupted" or "io_error")
-/// and the summary as written.
-struct WrittenRun {
-  RunStatus status = RunStatus::Complete;
-  std::string message;
-  nlohmann::json summary;
-};
-
-/// Writes the run into `folder` (held and locked by the caller): timeseries.csv, joint_loads.csv,
-/// states.csv, joint_angles.mot, events.csv, then (unless interrupted) snapshots, plots, the film and
-/// report.html, and summary.json last; then switches them in (report/run_folder.h), replacing the
-/// previous run. `traces` are the run's (simulated with them as the observer). Once `interrupt` (may be
-/// null) is set, no further picture is drawn and the run ends "interrupted". A write that fails stops
-/// the writing; the run ends "io_error" with a summary that names the file, if the summary itself can
-/// still be written (otherwise IoError is thrown and the previous run stays as it was).
-WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces,
-                    RunFolder& folder, const std::atomic<bool>* interrupt = nullptr,
-                    const PhaseListener& onPhase = {});
 
 }  // namespace ridersim

@@ -3,7 +3,7 @@
 //
 // The Recorder (sim/recorder.h) turns each sample into rows of four tables and hands them to a
 // RecordingObserver. A single run keeps every row in RunTraces and writes them into its folder after
-// the simulation (sim/run_writer.h); a study that only wants the peaks passes no observer and keeps
+// the simulation (outputs/write_run.h); a study that only wants the peaks passes no observer and keeps
 // nothing, so thousands of runs cost no memory and no disk.
 
 #include <string>

@@ -13,6 +13,7 @@
 
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
+#include "outputs/write_run.h"
 #include "sim/run_stages.h"
 #include "sim/scenario_loader.h"
 

@@ -19,7 +19,7 @@
 #include "driver/driver_posture.h"
 #include "interface/interface_spec.h"
 #include "motion/motion_loader.h"
-#include "sim/replay.h"
+#include "pictures/replay.h"
 #include "sim/scenario_loader.h"
 #include "study/population.h"
 #include "vehicle/vehicle_loader.h"

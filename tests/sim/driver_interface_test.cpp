@@ -14,9 +14,9 @@
 
 #include "core/diagnostics.h"
 #include "core/paths.h"
+#include "outputs/single_run.h"
 #include "sim/model_builder.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

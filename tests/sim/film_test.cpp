@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "outputs/single_run.h"
 #include "report/film_probe.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

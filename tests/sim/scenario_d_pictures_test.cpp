@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "outputs/single_run.h"
+#include "pictures/replay.h"
 #include "render/camera.h"
 #include "render/png_io.h"
-#include "sim/replay.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

@@ -12,8 +12,8 @@
 
 #include "control/controller_design.h"
 #include "core/paths.h"
+#include "outputs/single_run.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 #include "sim_test_support.h"
 
 namespace ridersim {
@@ -155,7 +155,7 @@ TEST(ScenarioRun, NoisySensorsAreReproducibleFromTheirSeed) {
   EXPECT_NEAR(speed.back(), 1.8, 0.1);
 }
 
-// The run advances in chunks that end on controller samples (sim/simulation.cpp): a chunk that is not a
+// The run advances in chunks that end on controller samples (sim/simulate_run.cpp): a chunk that is not a
 // whole number of samples gives the same run, step for step; one shorter than half a sample, which
 // rounds to no sample at all, still advances to the end.
 TEST(ScenarioRun, ChunksEndOnControllerSamples) {

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "outputs/single_run.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 #include "sim_test_support.h"
 
 namespace ridersim {
