@@ -142,7 +142,7 @@ void addBenchCommand(CLI::App& app) {
       if (best.status == RunStatus::Complete) figures[key] = bestSpeed;
     }
     std::filesystem::create_directories(options->out);
-    writeFileAtomically(figuresFile, figures.dump(2) + "\n");
+    report::writeFileAtomically(figuresFile, figures.dump(2) + "\n");
     std::cout << "dynamics = integration, the model's forces and the 1 kHz monitors; control = the 1 kHz\n"
                  "controller samples; record = the 200 Hz recorder; previous = the last bench into the same --out\n"
                  "folder. One core, Release build, whole process.\n";

@@ -45,7 +45,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->callback([options] {
     // The run folder is held while it is read and drawn into: a run switching its files in meanwhile
     // would mix two runs' configurations and scenario.
-    std::optional<FolderLock> lock;
+    std::optional<report::FolderLock> lock;
     if (std::filesystem::is_directory(options->run)) lock.emplace(options->run, "run");
     const RecordedRun run = loadRecordedRun(options->run);
     if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the run was loaded");
@@ -63,7 +63,7 @@ void addRenderCommand(CLI::App& app) {
       const std::filesystem::path relative = std::filesystem::path(p.file).lexically_relative(options->run);
       if (!relative.empty() && *relative.begin() != "..") inRunFolder.push_back(relative.generic_string());
     }
-    if (lock) addToManifest(*lock, inRunFolder);
+    if (lock) report::addToManifest(*lock, inRunFolder);
     if (pictures.size() < requests.size())
       throw SimulationError(fmt::format("interrupted by a signal after {} of {} pictures", pictures.size(),
                                         requests.size()));

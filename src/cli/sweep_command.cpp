@@ -73,7 +73,7 @@ ExecuteOptions executeOptions(const SweepOptionsCli& o, const StudyPlan& plan) {
 int lead(const SweepOptionsCli& o, const StudyPlan& plan, const MpiSession* mpi) {
   const auto start = Clock::now();
   const std::string folder = studyFolder(o, plan);
-  const FolderLock lock(folder, "--out");  // one study per folder: two would mix their results
+  const report::FolderLock lock(folder, "--out");  // one study per folder: two would mix their results
   const ResultStore store(folder + "/results");
   store.create();
   std::vector<RunRecord> records(plan.runs.size());

@@ -16,7 +16,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   // Locked before the simulation (a second run into the folder stops at once), replaced only after
   // it: bad input and a failed simulation's predecessor both leave a previous run untouched until
   // there is a new one to switch in.
-  RunFolder folder(options.outputFolder, "--out");
+  report::RunFolder folder(options.outputFolder, "--out");
   RunTraces traces;
   SimulateOptions simulate;
   simulate.interrupt = options.interrupt;

@@ -34,27 +34,27 @@ void writeEvents(const std::string& path, const EventLog& log) {
   out << "time_s,event,value,detail\n";
   for (const RunEvent& e : log.events())
     out << fmt::format("{:.6f},{},{:.6g},{}\n", e.time, e.name, e.value, csvQuoted(e.detail));
-  writeFileAtomically(path, out.str());
+  report::writeFileAtomically(path, out.str());
 }
 
 /// Writes a table; an interrupted run's stays a ".part" file, which nobody mistakes for a result.
 void writeTable(const std::string& path, const Table& table, int digits, bool complete) {
-  CsvWriter csv(path, table.columns, digits);
+  report::CsvWriter csv(path, table.columns, digits);
   for (const std::vector<double>& row : table.rows) csv.row(row);
   if (complete) csv.commit();
   else csv.flush();
 }
 
 /// The recorded tables; returns their names.
-std::vector<std::string> writeTraces(const RunFolder& folder, const RunTraces& traces, bool complete) {
+std::vector<std::string> writeTraces(const report::RunFolder& folder, const RunTraces& traces, bool complete) {
   std::vector<std::string> files{"timeseries.csv", "joint_angles.mot", "states.csv"};
-  writeTable(folder.file("timeseries.csv"), traces.timeseries, kTableDigits, complete);
+  writeTable(folder.file("timeseries.csv"), traces.timeseries, report::kTableDigits, complete);
   if (!traces.jointLoads.columns.empty()) {
-    writeTable(folder.file("joint_loads.csv"), traces.jointLoads, kTableDigits, complete);
+    writeTable(folder.file("joint_loads.csv"), traces.jointLoads, report::kTableDigits, complete);
     files.push_back("joint_loads.csv");
   }
-  writeTable(folder.file("states.csv"), traces.states, kExactDigits, complete);
-  if (complete) writeMot(folder.file("joint_angles.mot"), traces.angles);
+  writeTable(folder.file("states.csv"), traces.states, report::kExactDigits, complete);
+  if (complete) report::writeMot(folder.file("joint_angles.mot"), traces.angles);
   return files;
 }
 
@@ -75,7 +75,7 @@ nlohmann::json addFilm(const VideoSpec& video, const Rig& rig, const RunTraces& 
 
 /// Snapshots, plots, the film and report.html of a finished run; returns what the summary lists of them.
 nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
-                             const RunFolder& folder, double staticForce, nlohmann::json summary,
+                             const report::RunFolder& folder, double staticForce, nlohmann::json summary,
                              const std::atomic<bool>* interrupt) {
   std::vector<double> eventTimes;
   std::optional<double> trigger;
@@ -125,7 +125,7 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
 
 }  // namespace
 
-WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces, RunFolder& folder,
+WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces, report::RunFolder& folder,
                     const std::atomic<bool>* interrupt, const PhaseListener& onPhase) {
   const auto phase = [&](const char* name) {
     if (onPhase) onPhase(name);
@@ -176,7 +176,7 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
     summary["partial_outputs"] = true;
   }
   // Invalid UTF-8 (validated away at loading, but never worth losing a run over) is replaced, not thrown.
-  writeFileAtomically(folder.file("summary.json"),
+  report::writeFileAtomically(folder.file("summary.json"),
                       summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   folder.commit();
   return written;

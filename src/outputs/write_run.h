@@ -36,7 +36,7 @@ struct WrittenRun {
 /// the writing; the run ends "io_error" with a summary that names the file, if the summary itself can
 /// still be written (otherwise IoError is thrown and the previous run stays as it was).
 WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces,
-                    RunFolder& folder, const std::atomic<bool>* interrupt = nullptr,
+                    report::RunFolder& folder, const std::atomic<bool>* interrupt = nullptr,
                     const PhaseListener& onPhase = {});
 
 }  // namespace ridersim

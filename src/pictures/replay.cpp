@@ -167,11 +167,11 @@ std::vector<std::string> outputFiles(const ReplayOutput& output, const std::vect
       throw InputError("--out", fmt::format("'{}' names one file, but {} pictures were asked for: give a folder",
                                             output.path, requests.size()));
     const fs::path parent = fs::path(output.path).parent_path();
-    createWritableFolder(parent.empty() ? std::string(".") : parent.string(), "--out");
+    report::createWritableFolder(parent.empty() ? std::string(".") : parent.string(), "--out");
     files.push_back(output.path);
     return files;
   }
-  createWritableFolder(output.path, "--out");
+  report::createWritableFolder(output.path, "--out");
   for (const SnapshotRequest& r : requests) files.push_back((fs::path(output.path) / snapshotFileName(r)).string());
   return files;
 }

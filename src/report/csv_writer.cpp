@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::report {
 
 namespace {
 // fmt's "g" is C's %g (correctly rounded like glibc's printf) at a fraction of the cost: the recorder
@@ -46,4 +46,4 @@ void CsvWriter::row(const std::vector<double>& values) {
   ++rows_;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -7,7 +7,7 @@
 
 #include "report/output_file.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 /// Significant digits of the tables people read (time series, loads).
 inline constexpr int kTableDigits = 9;
@@ -41,4 +41,4 @@ class CsvWriter {
 /// either zero as "0".
 std::string formatNumber(double value, int significantDigits = kTableDigits);
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -16,7 +16,7 @@
 
 #include "core/diagnostics.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 namespace fs = std::filesystem;
 
@@ -81,4 +81,4 @@ FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the lock
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::report

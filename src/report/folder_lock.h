@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace ridersim {
+namespace ridersim::report {
 
 class FolderLock {
  public:
@@ -29,4 +29,4 @@ class FolderLock {
   int fd_ = -1;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -6,7 +6,7 @@
 #include "report/csv_writer.h"
 #include "report/output_file.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 void writeMot(const std::string& path, const MotTable& table) {
   std::ostringstream out;
@@ -24,4 +24,4 @@ void writeMot(const std::string& path, const MotTable& table) {
   writeFileAtomically(path, out.str());
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace ridersim {
+namespace ridersim::report {
 
 struct MotTable {
   std::string name;                      ///< first header line
@@ -17,4 +17,4 @@ struct MotTable {
 /// Writes the table atomically to `path`.
 void writeMot(const std::string& path, const MotTable& table);
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -9,7 +9,7 @@
 
 #include "core/diagnostics.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 namespace {
 
@@ -65,4 +65,4 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   file.commit();
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-namespace ridersim {
+namespace ridersim::report {
 
 class OutputFile {
  public:
@@ -40,4 +40,4 @@ class OutputFile {
 /// Writes `text` to `path` atomically (temporary name, then rename).
 void writeFileAtomically(const std::string& path, const std::string& text);
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -14,7 +14,7 @@
 #include "core/diagnostics.h"
 #include "report/output_file.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 namespace fs = std::filesystem;
 
@@ -195,4 +195,4 @@ void addToManifest(const FolderLock& lock, const std::vector<std::string>& files
   writeManifest(lock.folder(), all);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::report

@@ -22,7 +22,7 @@
 
 #include "report/folder_lock.h"
 
-namespace ridersim {
+namespace ridersim::report {
 
 class RunFolder {
  public:
@@ -72,4 +72,4 @@ void createWritableFolder(const std::string& path, const std::string& key);
 /// command (ridersim render) wrote into a run's folder, so that the next run may replace them.
 void addToManifest(const FolderLock& folder, const std::vector<std::string>& files);
 
-}  // namespace ridersim
+}  // namespace ridersim::report

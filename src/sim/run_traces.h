@@ -55,7 +55,7 @@ class RunTraces : public RecordingObserver {
 
   Table timeseries;
   Table jointLoads;   ///< no columns for a driver without joints
-  MotTable angles;
+  report::MotTable angles;
   Table states;       ///< time and q, written with every digit (a replay draws what the run drew)
   std::vector<RecordedConfiguration> configurations;
 };

@@ -82,7 +82,7 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
     r.message = simulated.message;
     r.summary = simulated.summary;
     if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted) {
-      RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
+      report::RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
       const WrittenRun written = writeRun(*prepared, simulated, traces, folder, options.interrupt);
       r.status = std::string(nameOf(written.status));
       r.message = written.message;

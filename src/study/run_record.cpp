@@ -31,7 +31,7 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j) {
   }
 }
 
-void ResultStore::create() const { createWritableFolder(folder_, "--out"); }
+void ResultStore::create() const { report::createWritableFolder(folder_, "--out"); }
 
 std::string ResultStore::path(const std::string& id) const { return folder_ + "/" + id + ".json"; }
 
@@ -49,7 +49,7 @@ std::optional<RunRecord> ResultStore::load(const std::string& id, const std::str
 }
 
 void ResultStore::save(const RunRecord& record) const {
-  writeFileAtomically(path(record.id), record.toJson().dump() + "\n");
+  report::writeFileAtomically(path(record.id), record.toJson().dump() + "\n");
 }
 
 }  // namespace ridersim::study

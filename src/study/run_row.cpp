@@ -27,7 +27,7 @@ std::optional<double> numberAt(const Json& j, const std::string& path) {
   return j.at(pointer).get<double>();
 }
 
-std::string text(std::optional<double> value) { return value ? formatNumber(*value) : std::string(); }
+std::string text(std::optional<double> value) { return value ? report::formatNumber(*value) : std::string(); }
 
 /// The larger of the joint's sides (or the joint itself when unpaired), force or moment.
 std::optional<double> jointPeak(const Json& summary, const std::string& joint, const char* what) {
@@ -80,7 +80,7 @@ const std::vector<Metric>& metrics() {
          [](const Json& s) {
            const auto load = numberAt(s, "driver_interface/max_hand_load_N");
            const auto mass = numberAt(s, "driver/mass_kg");
-           return load && mass && *mass > 0 ? formatNumber(*load / (*mass * kGravity)) : std::string();
+           return load && mass && *mass > 0 ? report::formatNumber(*load / (*mass * kGravity)) : std::string();
          }},
     };
     // The ground (issue 15): the grip used and the yaw, and the first step or pothole's outcome.
@@ -126,7 +126,7 @@ std::vector<std::string> metricValues(const std::string& status, const std::stri
                                       double wallTime) {
   std::vector<std::string> values{status, message};
   for (const Metric& m : metrics()) values.push_back(summary.is_object() ? m.read(summary) : std::string());
-  values.push_back(formatNumber(wallTime));
+  values.push_back(report::formatNumber(wallTime));
   return values;
 }
 

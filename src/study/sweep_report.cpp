@@ -85,7 +85,7 @@ std::string writePlotData(const std::vector<std::vector<std::string>>& table, co
         if (table[r][outcomeColumn] == kOutcomes[k].name) cells.push_back(std::to_string(k));
     text += csvLine(cells);
   }
-  writeFileAtomically(path, text);
+  report::writeFileAtomically(path, text);
   return path;
 }
 
@@ -197,7 +197,7 @@ std::vector<report::ReportImage> drawDetectorCurves(const StudyPlan& plan, const
     spec.yLabel = "share of runs firing";
     for (std::size_t g = 0; g < d.curves.size(); ++g) {
       for (const auto& [x, share] : d.curves[g].points)
-        text += csvLine({formatNumber(x), formatNumber(share), std::to_string(g)});
+        text += csvLine({report::formatNumber(x), report::formatNumber(share), std::to_string(g)});
       report::PlotSeries line;
       line.column = "share_firing";
       line.label = fmt::format("{} ({} runs)", legendOf(d.curves[g].group), d.curves[g].runs);
@@ -205,7 +205,7 @@ std::vector<report::ReportImage> drawDetectorCurves(const StudyPlan& plan, const
       line.whereValue = static_cast<double>(g);
       spec.series.push_back(line);
     }
-    writeFileAtomically(folder + "/" + stem + ".csv", text);
+    report::writeFileAtomically(folder + "/" + stem + ".csv", text);
     const report::PlotResult r = plotter.plot(spec, folder + "/" + stem + ".csv", folder + "/" + stem + ".png");
     if (!r.written()) {
       if (notes.empty() || notes.back() != r.message) notes.push_back(r.message);
@@ -286,7 +286,7 @@ void writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, co
   const std::vector<std::vector<std::string>> table = sweepTable(plan, records);
   std::string csv;
   for (const std::vector<std::string>& row : table) csv += csvLine(row);
-  writeFileAtomically(folder + "/sweep.csv", csv);
+  report::writeFileAtomically(folder + "/sweep.csv", csv);
   nlohmann::json summary = totals(plan, records, execution);
   report::HtmlReport page;
   page.title = "ridersim study: " + plan.spec.name;
@@ -296,7 +296,7 @@ void writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, co
   page.summary = summary;
   report::writeHtmlReport(page, folder);
   summary["outputs"] = {"sweep.csv", "report.html", "plots/", "results/"};
-  writeFileAtomically(folder + "/sweep.json", summary.dump(2) + "\n");  // last: the study is complete
+  report::writeFileAtomically(folder + "/sweep.json", summary.dump(2) + "\n");  // last: the study is complete
 }
 
 }  // namespace ridersim::study

@@ -15,7 +15,7 @@
 #include "sim/sim_test_support.h"
 #include "support/temp_folder.h"
 
-namespace ridersim {
+namespace ridersim::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -157,4 +157,4 @@ TEST(OutputFile, AFailedWriteIsAnIoErrorNamingTheFileAndLeavesNoPartialFile) {
 }
 
 }  // namespace
-}  // namespace ridersim
+}  // namespace ridersim::report

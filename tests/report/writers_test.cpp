@@ -15,7 +15,7 @@
 #include "report/mot_writer.h"
 #include "sim/sim_test_support.h"
 
-namespace ridersim {
+namespace ridersim::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -72,4 +72,4 @@ TEST(MotWriter, WritesTheOpenSimStorageHeader) {
 }
 
 }  // namespace
-}  // namespace ridersim
+}  // namespace ridersim::report
