@@ -1,16 +1,18 @@
 # One static library per folder, ridersim_<folder>, linked along the one-way chain of the pipeline:
 #
-#   core                                  units, diagnostics, YAML reading, name tables, Side
+#   core                                  units, diagnostics, YAML reading, name tables, Side, event kinds
 #   ground                                the surface the wheels roll on: heights, slopes, friction zones
 #   vehicle    -> ground                  the vehicle's bodies, tires, motors, sensors
 #   anthropometry, motion, render         each on core alone
+#   interface                             grips and feet, on core alone
 #   control    -> vehicle                 controller design and its event handlers
-#   interface  -> anthropometry           grips and feet
-#   driver     -> interface               the segmented driver's bodies and joints
+#   driver     -> anthropometry interface the segmented driver's bodies and joints
 #   report     -> render                  output files, plots, the HTML report
 #   model      -> control driver motion   the vehicle and its driver in one MultibodySystem
-#   sim        -> model report            scenarios, runs, recording, replay
-#   study      -> sim                     studies of many runs: plans, populations, local and MPI workers
+#   sim        -> model report            scenarios, preparing and simulating a run, its monitors and traces
+#   pictures   -> sim                     snapshots, frames and the film of a run; replaying a run folder
+#   outputs    -> pictures                writing a run's folder; the single run in one call
+#   study      -> outputs                 studies of many runs: plans, populations, local and MPI workers
 #   (cli, the front end, on top of all: it links `ridersim`)
 #
 # A library may include only its own headers and those of the libraries it links (and theirs), so an
@@ -57,6 +59,8 @@ add_subdirectory(driver)
 add_subdirectory(report)
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(pictures)
+add_subdirectory(outputs)
 add_subdirectory(study)
 
 add_library(ridersim INTERFACE)

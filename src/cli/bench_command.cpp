@@ -16,13 +16,13 @@
 #include "core/diagnostics.h"
 #include "core/input_file.h"
 #include "core/paths.h"
-#include "report/output_file.h"
+#include "outputs/single_run.h"
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
+#include "report/output_file.h"
 #include "sim/model_builder.h"
 #include "sim/scenario_loader.h"
-#include "sim/simulation.h"
 
 namespace ridersim::cli {
 
@@ -142,7 +142,7 @@ void addBenchCommand(CLI::App& app) {
       if (best.status == RunStatus::Complete) figures[key] = bestSpeed;
     }
     std::filesystem::create_directories(options->out);
-    writeFileAtomically(figuresFile, figures.dump(2) + "\n");
+    report::writeFileAtomically(figuresFile, figures.dump(2) + "\n");
     std::cout << "dynamics = integration, the model's forces and the 1 kHz monitors; control = the 1 kHz\n"
                  "controller samples; record = the 200 Hz recorder; previous = the last bench into the same --out\n"
                  "folder. One core, Release build, whole process.\n";

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "control/run_event_kind.h"
+#include "core/run_event_kind.h"
 #include "core/fields.h"
 #include "core/units.h"
 #include "model/integrator_settings.h"

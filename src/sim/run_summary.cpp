@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/field_json.h"
+#include "control/safety_action.h"
 
 namespace ridersim {
 

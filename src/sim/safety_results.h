@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "control/panic_detectors.h"
-#include "control/run_event_kind.h"
+#include "core/run_event_kind.h"
 #include "control/safety_action.h"
 #include "core/fields.h"
 #include "core/units.h"

@@ -13,6 +13,7 @@
 
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
+#include "outputs/write_run.h"
 #include "sim/run_stages.h"
 #include "sim/scenario_loader.h"
 
@@ -81,7 +82,7 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
     r.message = simulated.message;
     r.summary = simulated.summary;
     if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted) {
-      RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
+      report::RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
       const WrittenRun written = writeRun(*prepared, simulated, traces, folder, options.interrupt);
       r.status = written.status;
       r.message = written.message;

@@ -17,7 +17,7 @@ const std::vector<fields::Column>& resultColumns() {
 std::string cellAt(const nlohmann::json& summary, const nlohmann::json::json_pointer& at) {
   if (!summary.is_object() || !summary.contains(at)) return {};
   const nlohmann::json& value = summary.at(at);
-  if (value.is_number()) return formatNumber(value.get<double>());
+  if (value.is_number()) return report::formatNumber(value.get<double>());
   if (value.is_string()) return value.get<std::string>();
   return {};
 }
@@ -45,7 +45,7 @@ std::vector<std::string> metricValues(const std::string& status, const std::stri
   std::vector<std::string> values{status, message};
   const std::vector<std::string> cells = cellsOf(resultColumns(), summary);
   values.insert(values.end(), cells.begin(), cells.end());
-  values.push_back(formatNumber(wallTime));
+  values.push_back(report::formatNumber(wallTime));
   return values;
 }
 

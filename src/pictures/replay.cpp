@@ -1,4 +1,4 @@
-#include "sim/replay.h"
+#include "pictures/replay.h"
 
 #include <algorithm>
 #include <cctype>
@@ -167,11 +167,11 @@ std::vector<std::string> outputFiles(const ReplayOutput& output, const std::vect
       throw InputError("--out", fmt::format("'{}' names one file, but {} pictures were asked for: give a folder",
                                             output.path, requests.size()));
     const fs::path parent = fs::path(output.path).parent_path();
-    createWritableFolder(parent.empty() ? std::string(".") : parent.string(), "--out");
+    report::createWritableFolder(parent.empty() ? std::string(".") : parent.string(), "--out");
     files.push_back(output.path);
     return files;
   }
-  createWritableFolder(output.path, "--out");
+  report::createWritableFolder(output.path, "--out");
   for (const SnapshotRequest& r : requests) files.push_back((fs::path(output.path) / snapshotFileName(r)).string());
   return files;
 }
@@ -193,7 +193,7 @@ std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::
                                              const ReplayOutput& output, const std::atomic<bool>* interrupt) {
   std::vector<std::string> views;
   for (const SnapshotRequest& r : requests) views.push_back(r.view);
-  validateViews(views, "--view");
+  render::validateViews(views, "--view");
   checkTimes(run, requests);
   render::Renderer renderer(output.width, output.height);  // refuses a bad size before anything is written
   const std::vector<std::string> files = outputFiles(output, requests);
