@@ -9,7 +9,8 @@
 #   driver     -> interface               the segmented driver's bodies and joints
 #   report     -> render                  output files, plots, the HTML report
 #   model      -> control driver motion   the vehicle and its driver in one MultibodySystem
-#   sim        -> model report            scenarios, runs, recording, replay
+#   scenario   -> model render            a scenario file read and checked: the settings of one run
+#   sim        -> scenario report         runs, recording, replay
 #   study      -> sim                     studies of many runs: plans, populations, local and MPI workers
 #   (cli, the front end, on top of all: it links `ridersim`)
 #
@@ -56,6 +57,7 @@ add_subdirectory(interface)
 add_subdirectory(driver)
 add_subdirectory(report)
 add_subdirectory(model)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(study)
 

@@ -21,7 +21,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "sim/model_builder.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 
 namespace ridersim::cli {

@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/print_diagnostics.h"
 #include "core/interrupt.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 
 namespace ridersim::cli {

@@ -11,7 +11,7 @@
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
 #include "report/folder_lock.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "study/mpi_executor.h"
 #include "study/progress.h"
 #include "study/run_executor.h"

@@ -12,7 +12,7 @@ namespace ridersim {
 /// largest shipped file is about 20 KiB.
 constexpr std::uintmax_t kMaxYamlBytes = 4u << 20;
 /// Largest CSV a run wrote that is read back (states.csv in `ridersim render`): 2 GiB, above the most a
-/// run may record (10^6 samples of the model's coordinates, sim/scenario_loader.cpp). Rows are read one
+/// run may record (10^6 samples of the model's coordinates, scenario/scenario_loader.cpp). Rows are read one
 /// at a time; only the configurations are kept.
 constexpr std::uintmax_t kMaxCsvBytes = std::uintmax_t{2} << 30;
 

@@ -12,7 +12,7 @@
 #include "model/rig.h"
 #include "report/video_encoder.h"
 #include "sim/run_traces.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

@@ -11,7 +11,7 @@
 #include "model/attached_driver.h"
 #include "model/disturbances.h"
 #include "model/rig.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "vehicle/vehicle_spec.h"
 
 namespace ridersim {

@@ -16,7 +16,7 @@
 #include "core/input_file.h"
 #include "render/png_io.h"
 #include "report/run_folder.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim/model_builder.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/snapshots.h"
 
 namespace ridersim {

@@ -36,7 +36,7 @@
 #include "sim/recorder.h"
 #include "sim/run_status.h"
 #include "sim/run_traces.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/run_stages.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

@@ -14,7 +14,7 @@
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
 #include "sim/run_stages.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim::study {
 

@@ -9,7 +9,7 @@
 
 #include "core/diagnostics.h"
 #include "core/input_file.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "study/population.h"
 
 namespace ridersim::study {

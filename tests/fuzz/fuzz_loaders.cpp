@@ -20,7 +20,7 @@
 #include "interface/interface_spec.h"
 #include "motion/motion_loader.h"
 #include "sim/replay.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "study/population.h"
 #include "vehicle/vehicle_loader.h"
 

@@ -15,7 +15,7 @@
 #include "core/units.h"
 #include "model/handlebar_stem.h"
 #include "sim/model_builder.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "vehicle/vehicle_loader.h"
 
 namespace ridersim {

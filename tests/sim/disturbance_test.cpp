@@ -14,7 +14,7 @@
 
 #include "../support/prepared_run.h"
 #include "core/diagnostics.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

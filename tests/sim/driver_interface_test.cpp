@@ -15,7 +15,7 @@
 #include "core/diagnostics.h"
 #include "core/paths.h"
 #include "sim/model_builder.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 

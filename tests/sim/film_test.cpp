@@ -11,7 +11,7 @@
 
 #include "core/paths.h"
 #include "report/film_probe.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 

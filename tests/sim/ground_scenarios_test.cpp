@@ -24,7 +24,7 @@
 #include "ground/ground_loader.h"
 #include "ground/ground_profile.h"
 #include "sim/grade_monitor.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 #include "vehicle/tire_law.h"

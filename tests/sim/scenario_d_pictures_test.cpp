@@ -18,7 +18,7 @@
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "sim/replay.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 

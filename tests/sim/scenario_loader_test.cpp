@@ -10,7 +10,7 @@
 #include "core/diagnostics.h"
 #include "core/paths.h"
 #include "core/units.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 
 namespace ridersim {
@@ -211,7 +211,7 @@ TEST(ScenarioLoader, SpeedProfileSegmentsAreChecked) {
 }
 
 // A file that gives only what it must loads with the defaults of a default-constructed Scenario: the
-// defaults live in sim/scenario.h alone, and a Scenario built in C++ runs as the file would.
+// defaults live in scenario/scenario.h alone, and a Scenario built in C++ runs as the file would.
 TEST(ScenarioLoader, AMinimalFileLoadsTheDefaultsOfAScenarioBuiltInCode) {
   const char* minimal = R"(
 duration_s: 1

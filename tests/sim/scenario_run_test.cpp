@@ -12,7 +12,7 @@
 
 #include "control/controller_design.h"
 #include "core/paths.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim_test_support.h"
 

@@ -16,7 +16,7 @@
 #include "core/paths.h"
 #include "core/simbody.h"
 #include "sim/run_stages.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim::test {
 

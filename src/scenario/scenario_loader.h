@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

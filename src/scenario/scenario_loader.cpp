@@ -1,4 +1,4 @@
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 #include <algorithm>
 #include <cctype>
