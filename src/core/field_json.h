@@ -36,6 +36,11 @@ class JsonWriter {
   void optionalInteger(const Info& i, const std::optional<Int>& v) const {
     out_[i.key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   }
+  void numbers(const Info& i, const std::vector<double>& v) const {
+    nlohmann::json list = nlohmann::json::array();
+    for (double x : v) list.push_back(x / i.toSI);
+    out_[i.key] = list;
+  }
   void flag(const Info& i, const bool& v) const { out_[i.key] = v; }
   void text(const Info& i, const std::string& v) const { out_[i.key] = v; }
   void path(const Info& i, const std::string& v) const { out_[i.key] = v; }
@@ -52,6 +57,10 @@ class JsonWriter {
   template <class S>
   void optionalSection(const Info& i, const std::optional<S>& s) const {
     out_[i.key] = s ? toJson(*s) : nlohmann::json(nullptr);
+  }
+  template <class S>
+  void givenSection(const Info& i, const S& s, const bool& given) const {
+    out_[i.key] = given ? toJson(s) : nlohmann::json(nullptr);
   }
   /// A value with its own writer, `fieldJson(value)`, found beside its type.
   template <class T>

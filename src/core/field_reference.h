@@ -42,8 +42,15 @@ class ReferenceLister {
   void optionalInteger(const Info& i, const std::optional<Int>& v) const {
     add(i, "whole number", i.range.describe(), v ? fmt::format("{}", *v) : "none");
   }
+  void numbers(const Info& i, const std::vector<double>& v) const {
+    std::string d;
+    for (double x : v) d += (d.empty() ? "" : ", ") + format(x / i.toSI);
+    add(i, "list of numbers", i.range.describe(), "[" + d + "]");
+  }
   void flag(const Info& i, const bool& v) const { add(i, "true/false", "", v ? "true" : "false"); }
-  void text(const Info& i, const std::string& v) const { add(i, "text", "", v.empty() ? "none" : v); }
+  void text(const Info& i, const std::string& v) const {
+    add(i, i.names.empty() ? "text" : "one of: " + join(i.names), "", v.empty() ? "none" : v);
+  }
   void path(const Info& i, const std::string& v) const { add(i, "file", "", v.empty() ? "none" : v); }
   template <class E>
   void choice(const Info& i, const E& v) const { add(i, "one of: " + names<E>(), "", std::string(nameOf(v))); }
@@ -60,6 +67,11 @@ class ReferenceLister {
     add(i, "section (optional)", "", s ? "given" : "none");
     listKeys(s.value_or(S{}), prefix_ + i.key + ".", rows_);
   }
+  template <class S>
+  void givenSection(const Info& i, const S& s, const bool& given) const {
+    add(i, "section (optional)", "", given ? "given" : "none");
+    listKeys(s, prefix_ + i.key + ".", rows_);
+  }
   /// A value with its own description, `fieldKind(const T*)`, found beside its type.
   template <class T>
   void custom(const Info& i, const T& v) const {
@@ -72,12 +84,13 @@ class ReferenceLister {
                      i.required ? "required" : std::move(value), i.meaning});
   }
   static std::string format(double v) { return fmt::format("{:.6g}", v); }
-  template <class E>
-  static std::string names() {
+  static std::string join(const std::vector<std::string>& names) {
     std::string out;
-    for (const std::string& n : namesOf<E>()) out += (out.empty() ? "" : ", ") + n;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
     return out;
   }
+  template <class E>
+  static std::string names() { return join(namesOf<E>()); }
   std::string prefix_;
   std::vector<KeyRow>& rows_;
 };

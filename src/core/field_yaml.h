@@ -34,6 +34,8 @@ class KeyCollector {
   template <class T>
   void optionalInteger(const Info& i, T&) { keys.push_back(i.key); }
   template <class T>
+  void numbers(const Info& i, T&) { keys.push_back(i.key); }
+  template <class T>
   void flag(const Info& i, T&) { keys.push_back(i.key); }
   template <class T>
   void text(const Info& i, T&) { keys.push_back(i.key); }
@@ -47,6 +49,8 @@ class KeyCollector {
   void section(const Info& i, T&) { keys.push_back(i.key); }
   template <class T>
   void optionalSection(const Info& i, T&) { keys.push_back(i.key); }
+  template <class T>
+  void givenSection(const Info& i, T&, bool&) { keys.push_back(i.key); }
   template <class T>
   void custom(const Info& i, T&) { keys.push_back(i.key); }
 };
@@ -73,8 +77,16 @@ class YamlReader {
   void optionalInteger(const Info& i, std::optional<Int>& v) const {
     if (node_.has(i.key)) v = static_cast<Int>(node_.integer(i.key, i.range));
   }
+  void numbers(const Info& i, std::vector<double>& v) const {
+    if (i.required || node_.has(i.key)) v = node_.numbers(i.key, i.range, i.toSI);
+  }
   void flag(const Info& i, bool& v) const { v = i.required ? node_.boolean(i.key) : node_.booleanOr(i.key, v); }
-  void text(const Info& i, std::string& v) const { v = i.required ? node_.text(i.key) : node_.textOr(i.key, v); }
+  void text(const Info& i, std::string& v) const {
+    if (!i.names.empty())
+      v = i.required ? node_.choice(i.key, i.names) : node_.choiceOr(i.key, v, i.names);
+    else
+      v = i.required ? node_.text(i.key) : node_.textOr(i.key, v);
+  }
   /// A file named relative to the file that names it; checked to be a readable file.
   void path(const Info& i, std::string& v) const {
     if (!i.required && !node_.has(i.key)) return;
@@ -97,7 +109,7 @@ class YamlReader {
     }
     const yaml::Node list = node_.child(i.key);
     if (!list.isSequence()) {
-      list.error("expected a list of " + describe<E>());
+      list.error("expected a list of " + (i.item.empty() ? describe<E>() : i.item + "s, e.g. " + i.example));
       return;
     }
     v.clear();
@@ -107,7 +119,7 @@ class YamlReader {
       if (!value)
         e.error("expected one of " + describe<E>());
       else if (std::find(v.begin(), v.end(), *value) != v.end())
-        e.error("'" + e.asText() + "' is listed twice");
+        e.error((i.item.empty() ? "" : i.item + " ") + "'" + e.asText() + "' is listed twice");
       else
         v.push_back(*value);
     }
@@ -123,10 +135,16 @@ class YamlReader {
     read(node_.child(i.key), value);
     s = std::move(value);
   }
+  template <class S>
+  void givenSection(const Info& i, S& s, bool& given) const {
+    if (!node_.has(i.key)) return;
+    given = true;
+    read(node_.child(i.key), s);
+  }
   /// A value with its own reader, `readField(parent, key, value)`, found beside its type.
   template <class T>
   void custom(const Info& i, T& v) const {
-    if (i.required || node_.has(i.key)) readField(node_, i.key, v);
+    if (i.required || i.readWhenAbsent || node_.has(i.key)) readField(node_, i.key, v);
   }
 
  private:

@@ -23,13 +23,16 @@
 //   optionalNumber(Info, std::optional<double>&)   absent: empty (the default is someone else's)
 //   integer(Info, Int&)                      any integral type (whole numbers within the range)
 //   optionalInteger(Info, std::optional<Int>&)
+//   numbers(Info, std::vector<double>&)      a list of quantities, each within the range
 //   flag(Info, bool&)
-//   text(Info, std::string&)
+//   text(Info, std::string&)                 free text, or one of `Info::among(names)` (a list known at run time)
 //   path(Info, std::string&)                 a file, resolved beside the file that names it
 //   choice(Info, E&)                         an enumeration with a name table (core/named_enum.h)
 //   choices(Info, std::vector<E>&)           a list of such values
 //   section(Info, S&)                        a nested struct with its own fields()
 //   optionalSection(Info, std::optional<S>&) absent: empty
+//   givenSection(Info, S&, bool& given)      absent: S's defaults and given = false; present: given = true
+//                                            (a component whose section switches it on: a vehicle fault)
 //   custom(Info, T&)                         a value with its own read/write (see below)
 // Writers take the struct as const and call fields() on a const_cast copy of the reference: a writer
 // never modifies (visitConst below).
@@ -42,6 +45,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "core/yaml_reader.h"
 
@@ -56,6 +60,15 @@ struct Info {
   double toSI = 1;       ///< file value × toSI = the value inside ridersim
   yaml::Range range = yaml::Range::any();  ///< of the file value
   bool required = false;
+  /// A text field's accepted values (empty: any text); for names known only at run time, such as the
+  /// shipped tables. An enumeration is a choice() instead.
+  std::vector<std::string> names;
+  /// A list's item, for messages ("detector": "expected a list of detectors, e.g. [absolute, rate]",
+  /// "detector 'rate' is listed twice"); empty: the list is described by its names.
+  std::string item, example;
+  /// A custom value whose reader runs even when its key is absent (it sets its own default from other
+  /// settings, or checks that exactly one of two keys is given).
+  bool readWhenAbsent = false;
 
   Info(std::string key_, std::string meaning_) : key(std::move(key_)), meaning(std::move(meaning_)) {}
   /// The unit a file gives the value in and its factor to SI (e.g. "deg", units::kDegree).
@@ -68,6 +81,22 @@ struct Info {
   Info within(const yaml::Range& r) const {
     Info i = *this;
     i.range = r;
+    return i;
+  }
+  Info among(std::vector<std::string> names_) const {
+    Info i = *this;
+    i.names = std::move(names_);
+    return i;
+  }
+  Info listed(std::string item_, std::string example_) const {
+    Info i = *this;
+    i.item = std::move(item_);
+    i.example = std::move(example_);
+    return i;
+  }
+  Info readEvenIfAbsent() const {
+    Info i = *this;
+    i.readWhenAbsent = true;
     return i;
   }
   /// A file must give it: it has no meaningful default (a subject's height, a run's duration).
