@@ -26,16 +26,7 @@
 
 namespace ridersim::anthropometry {
 
-/// Limits beyond which a subject is not a human adult or child at all: an InputError, whatever the
-/// table. (Narrower, table-specific ranges give warnings.)
-struct SubjectLimits {
-  static constexpr double kMinHeight = 0.5, kMaxHeight = 2.5;  ///< [m]
-  static constexpr double kMinMass = 10, kMaxMass = 300;       ///< [kg]
-  static constexpr double kMinBmi = 10, kMaxBmi = 80;          ///< [kg/m²]
-};
 
-/// Names of the shipped tables.
-const std::vector<std::string>& knownTables();
 /// The file of a table: a shipped table's name, or a path ending in .yaml. Throws InputError (with
 /// "did you mean") for an unknown name.
 std::string tableFile(const std::string& nameOrPath);

@@ -47,21 +47,38 @@
 #include <memory>
 #include <optional>
 
+#include "control/braking_settings.h"
 #include "control/controller_memory.h"
 #include "control/event_log.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
+#include "core/fields.h"
 #include "core/simbody.h"
+#include "core/units.h"
 #include "vehicle/vehicle_model.h"
 
 namespace ridersim {
 
 /// What the controller's sensors get wrong (all zero: ideal sensors; encoder counts are the vehicle's).
+/// What the controller's IMU gets wrong (all zero: an ideal sensor).
 struct SensorImperfections {
   double pitchNoise = 0;  ///< IMU pitch noise, standard deviation [rad]
   double rateNoise = 0;   ///< IMU rate noise, standard deviation [rad/s]
   double pitchBias = 0;   ///< [rad]
-  unsigned seed = 1;
+  unsigned seed = 1;      ///< noise generator seed (fixed: runs are reproducible)
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    v.number(Info{"imu_pitch_noise_deg", "IMU pitch noise, standard deviation"}.in("deg", units::kDegree)
+                 .within(Range::closed(0, 10)), pitchNoise);
+    v.number(Info{"imu_rate_noise_deg_per_s", "IMU rate noise, standard deviation"}.in("deg/s", units::kDegree)
+                 .within(Range::closed(0, 100)), rateNoise);
+    v.number(Info{"imu_pitch_bias_deg", "constant IMU pitch bias"}.in("deg", units::kDegree)
+                 .within(Range::closed(-10, 10)), pitchBias);
+    v.integer(Info{"seed", "noise generator seed"}.within(Range::closed(0, 4294967295.0)), seed);
+  }
 };
 
 /// Where a braking profile is after tau seconds (brakingProfile in balance_controller.cpp).
@@ -78,7 +95,8 @@ BrakingProfile brakingProfile(double v0, double a, double release, double tau);
 /// `maxDeceleration` [m/s²] (no deadline, +infinity: `maxDeceleration`).
 double decelerationToStopWithin(double v0, double deadline, double release, double maxDeceleration);
 
-struct BalanceControllerSettings {
+/// The braking (BrakingSettings) is the scenario's safety section's.
+struct BalanceControllerSettings : BrakingSettings {
   std::array<double, 4> gains{};   ///< G: C = -G·(z - z_ref) [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]
   /// G for the vehicle alone, used once the rider detection finds nobody on the platform
   /// (ControllerMemory::riderless); empty: `gains` throughout (header: the riderless mode).
@@ -86,9 +104,6 @@ struct BalanceControllerSettings {
   double period = 1e-3;            ///< [s]
   double rollingRadius = 0;        ///< R_e [m]
   double yawGain = 0;              ///< K_yaw [N·m·s/rad]
-  double brakingDeceleration = 1;  ///< speed-reference ramp in the Braking mode [m/s²]
-  double stopSpeed = 0.05;         ///< |measured speed| below which a braked vehicle is at rest [m/s]
-  double brakingRelease = 3.0;     ///< the braking's deceleration eases to zero over its last ... [s]
   double controlledShutdownHold = 2.0;  ///< a controlled shutdown holds at rest this long, then powers off [s]
   SensorImperfections sensors;
 };

@@ -18,9 +18,9 @@ PanicDetectors::PanicDetectors(PanicDetectorSettings settings) : settings_(setti
 
 double PanicDetectors::threshold(PanicDetectorKind k) const {
   switch (k) {
-    case PanicDetectorKind::Absolute: return settings_.absoluteRise;
-    case PanicDetectorKind::Relative: return settings_.relativeRise;
-    case PanicDetectorKind::Rate: return settings_.rate;
+    case PanicDetectorKind::Absolute: return settings_.forceRiseThreshold;
+    case PanicDetectorKind::Relative: return settings_.relativeRiseThreshold;
+    case PanicDetectorKind::Rate: return settings_.forceRateThreshold;
   }
   return 0;
 }
@@ -30,15 +30,15 @@ std::vector<PanicDetectorKind> PanicDetectors::sample(double t, double force) {
   // dF/dt over the window: from the earliest kept sample at or after t - window; none until a whole
   // window has been seen.
   forces_.emplace_back(t, force);
-  while (forces_.size() > 1 && forces_[1].first <= t - settings_.rateWindow + kTimeSlack) forces_.pop_front();
+  while (forces_.size() > 1 && forces_[1].first <= t - settings_.forceRateWindow + kTimeSlack) forces_.pop_front();
   const double span = t - forces_.front().first;
-  const bool windowFull = span >= settings_.rateWindow - kTimeSlack;
+  const bool windowFull = span >= settings_.forceRateWindow - kTimeSlack;
   const double rate = windowFull ? (force - forces_.front().second) / span : kNone;
   // The smallest rate over the last debounce window: at or above a threshold iff the rate has stayed
   // there for the whole debounce.
   rates_.emplace_back(t, rate);
-  while (rates_.size() > 1 && rates_[1].first <= t - settings_.rateDebounce + kTimeSlack) rates_.pop_front();
-  const bool debounceFull = t - rates_.front().first >= settings_.rateDebounce - kTimeSlack;
+  while (rates_.size() > 1 && rates_[1].first <= t - settings_.forceRateDebounce + kTimeSlack) rates_.pop_front();
+  const bool debounceFull = t - rates_.front().first >= settings_.forceRateDebounce - kTimeSlack;
   double heldRate = kNone;
   if (debounceFull)
     for (const auto& r : rates_) heldRate = heldRate == kNone ? r.second : std::min(heldRate, r.second);

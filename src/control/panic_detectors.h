@@ -22,6 +22,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/fields.h"
 #include "core/named_enum.h"
 
 namespace ridersim {
@@ -39,13 +40,32 @@ struct EnumNames<PanicDetectorKind> {
 inline constexpr PanicDetectorKind kPanicDetectors[] = {PanicDetectorKind::Absolute, PanicDetectorKind::Relative,
                                                         PanicDetectorKind::Rate};
 
+/// The detectors' thresholds (keys of a scenario's `safety` section) and the standing force they are
+/// measured from.
 struct PanicDetectorSettings {
-  double absoluteRise = 150;     ///< [N]
-  double relativeRise = 0.20;    ///< share of the standing force [1]
-  double rate = 1500;            ///< [N/s]
-  double rateWindow = 0.02;      ///< the finite difference's span [s]
-  double rateDebounce = 0.03;    ///< how long the rate must stay at or above its threshold [s]
-  double staticForce = 0;        ///< F_static [N], measured standing still
+  double forceRiseThreshold = 150;      ///< absolute: rise of the platform force above standing [N]
+  double relativeRiseThreshold = 0.20;  ///< relative: the rise as a share of the standing force [1]
+  double forceRateThreshold = 1500;     ///< rate: dF/dt [N/s]
+  double forceRateWindow = 0.02;        ///< rate: the finite difference's span [s]
+  double forceRateDebounce = 0.03;      ///< rate: how long dF/dt must stay at or above its threshold [s]
+  double staticForce = 0;               ///< F_static [N], measured standing still (not a setting)
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    // The crouch of scenario D raises the platform force by 0.26-0.50 of body weight, 30-250 N (README).
+    v.number(Info{"force_rise_threshold_N", "absolute detector: rise of the platform force above standing"}.in("N")
+                 .within(Range::closed(1, 1e4)), forceRiseThreshold);
+    v.number(Info{"force_rise_threshold_percent_standing", "relative detector: the rise as a share of standing"}
+                 .in("%", 0.01).within(Range::closed(1, 200)), relativeRiseThreshold);
+    v.number(Info{"force_rate_threshold_N_per_s", "rate detector: dF/dt"}.in("N/s").within(Range::closed(10, 1e5)),
+             forceRateThreshold);
+    v.number(Info{"force_rate_window_s", "rate detector: the finite difference's span"}.in("s")
+                 .within(Range::closed(0.001, 0.5)), forceRateWindow);
+    v.number(Info{"force_rate_debounce_s", "rate detector: how long dF/dt must stay above its threshold"}.in("s")
+                 .within(Range::closed(0, 0.5)), forceRateDebounce);
+  }
 };
 
 /// One detector's record over a run.

@@ -12,13 +12,27 @@
 
 #include "control/safety_detector.h"
 #include "control/safety_mode.h"
+#include "core/fields.h"
+#include "core/units.h"
 #include "vehicle/vehicle_sensors.h"
 
 namespace ridersim {
 
+/// A scenario's `safety.pitch_shutdown`.
 struct PitchLimitSettings {
-  double backward = 20 * SimTK::Pi / 180;  ///< [rad] > 0: shut down at pitch <= -backward
-  double forward = 30 * SimTK::Pi / 180;   ///< [rad] > 0: shut down at pitch >= forward
+  double backward = 20 * units::kDegree;  ///< [rad] > 0: shut down at pitch <= -backward
+  double forward = 30 * units::kDegree;   ///< [rad] > 0: shut down at pitch >= forward
+  bool enabled = true;                    ///< whether the run adds the shutdown at all
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.flag(Info{"enabled", "shut the motors down beyond the pitch limits"}, enabled);
+    v.number(Info{"backward_deg", "backward pitch that shuts the motors down"}.in("deg", units::kDegree)
+                 .within(yaml::Range::closed(1, 60)), backward);
+    v.number(Info{"forward_deg", "forward pitch that shuts the motors down"}.in("deg", units::kDegree)
+                 .within(yaml::Range::closed(1, 60)), forward);
+  }
 };
 
 class PitchLimitShutdown : public SafetyMode {

@@ -2,6 +2,7 @@
 // A piecewise-linear reference signal r(t) (a speed set-point [m/s] or a yaw-rate command [rad/s])
 // with its integral and slope, built from holds, ramps, steps and tables.
 
+#include <utility>
 #include <vector>
 
 namespace ridersim {
@@ -28,6 +29,12 @@ class ReferenceProfile {
   double endTime() const { return knots_.back().t; }
   double endValue() const { return knots_.back().v; }
   double maxAbsValue() const;
+  /// The (time, value) corners the profile runs through, from t = 0: what it is, for outputs.
+  std::vector<std::pair<double, double>> corners() const {
+    std::vector<std::pair<double, double>> out;
+    for (const Knot& k : knots_) out.emplace_back(k.t, k.v);
+    return out;
+  }
 
  private:
   struct Knot {

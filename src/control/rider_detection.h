@@ -15,16 +15,31 @@
 #include <optional>
 
 #include "control/safety_mode.h"
+#include "core/fields.h"
 
 namespace ridersim {
 
 /// Each foot's normal force on its load cell [N] (left, right), at a state realized to Acceleration.
 using FootLoadFunction = std::function<std::array<double, 2>(const SimTK::State&)>;
 
+/// A scenario's `safety.rider_detection`.
 struct RiderDetectionSettings {
   double footThreshold = 50;   ///< [N] a foot below it is off
   double warningTime = 0.2;    ///< one foot off this long: warning [s]
   double absentTime = 0.3;     ///< both feet off this long: the rider is gone, stop [s]
+  bool enabled = true;         ///< whether the run watches the load cells at all
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.flag(Info{"enabled", "stop when the rider leaves the platform"}, enabled);
+    v.number(Info{"foot_threshold_N", "a load cell below it reads no foot"}.in("N").within(yaml::Range::closed(1, 500)),
+             footThreshold);
+    v.number(Info{"warning_time_s", "one foot off this long: a warning"}.in("s").within(yaml::Range::closed(0, 5)),
+             warningTime);
+    v.number(Info{"absent_time_s", "both feet off this long: brake to a stop"}.in("s")
+                 .within(yaml::Range::closed(0, 5)), absentTime);
+  }
 };
 
 class RiderDetection : public SafetyMode {

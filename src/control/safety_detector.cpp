@@ -42,13 +42,13 @@ std::string describe(PanicDetectorKind kind, const PanicDetectors& d) {
   switch (kind) {
     case PanicDetectorKind::Relative:
       return fmt::format("platform force rose {:.3f} of the standing {:.1f} N: threshold {:.3f}", r.valueAtFire,
-                         s.staticForce, s.relativeRise);
+                         s.staticForce, s.relativeRiseThreshold);
     case PanicDetectorKind::Rate:
       return fmt::format("platform force rose at {:.0f} N/s or more for {:.0f} ms: threshold {:.0f} N/s",
-                         r.valueAtFire, s.rateDebounce * 1e3, s.rate);
+                         r.valueAtFire, s.forceRateDebounce * 1e3, s.forceRateThreshold);
     default:
       return fmt::format("platform force rose {:.1f} N above standing ({:.1f} N): threshold {:.0f} N", r.valueAtFire,
-                         s.staticForce, s.absoluteRise);
+                         s.staticForce, s.forceRiseThreshold);
   }
 }
 

@@ -32,7 +32,7 @@ using PlatformForceFunction = std::function<double(const SimTK::State&)>;
 struct SafetySettings {
   PanicDetectorSettings panic;                  ///< thresholds and F_static
   std::vector<PanicDetectorKind> acting{PanicDetectorKind::Absolute};  ///< those that brake; others only record
-  std::optional<double> pitchLimit = 0.26;      ///< |pitch| that brakes [rad]; empty: none
+  std::optional<double> pitchLimit;             ///< |pitch| that brakes [rad]; empty: none (a run: the scenario's)
 };
 
 /// How far a watched signal is past its limit: positive once tripped [the signal's unit].

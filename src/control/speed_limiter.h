@@ -26,16 +26,42 @@
 #include <memory>
 
 #include "control/safety_mode.h"
+#include "core/fields.h"
+#include "core/units.h"
 
 namespace ridersim {
 
+/// A scenario's `safety.tilt_back`. Off by default; needs the driver's set-point.
 struct SpeedLimiterSettings {
-  double speedLimit = 0;     ///< forward speed above which the platform tilts back [m/s]
-  double gain = 0;           ///< tilt per speed above the limit [rad per m/s]
-  double maxTilt = 0;        ///< the largest tilt [rad] > 0
-  double rate = 0;           ///< how fast the tilt may change [rad/s]
-  double integralTime = 0;   ///< T_i [s]; +infinity: proportional only
-  double onsetSpeed = 0;     ///< v_onset <= speedLimit: where the tilt begins [m/s]
+  double speedLimit = 2.5;                ///< forward speed above which the platform tilts back [m/s]
+  double gain = 20 * units::kDegree;      ///< tilt per speed above the limit [rad per m/s]
+  double maxTilt = 8 * units::kDegree;    ///< the largest tilt [rad] > 0
+  double rate = 10 * units::kDegree;      ///< how fast the tilt may change [rad/s]
+  double integralTime = 2;                ///< T_i [s]; +infinity: proportional only
+  double onsetMargin = 0.2;               ///< the tilt begins this much below the limit [m/s], < speedLimit
+  bool enabled = false;                   ///< whether the run limits the speed at all
+
+  /// v_onset: where the tilt begins [m/s].
+  double onsetSpeed() const { return speedLimit - onsetMargin; }
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    v.flag(Info{"enabled", "tilt the platform back over a speed limit"}, enabled);
+    v.number(Info{"speed_limit_m_per_s", "forward speed above which the platform tilts back"}.in("m/s")
+                 .within(Range::closed(0.1, 10)), speedLimit);
+    v.number(Info{"gain_deg_per_m_per_s", "tilt per speed over the limit"}.in("deg per m/s", units::kDegree)
+                 .within(Range::closed(0.1, 200)), gain);
+    v.number(Info{"integral_time_s", "T_i of the proportional-integral law"}.in("s").within(Range::closed(0.1, 1e9)),
+             integralTime);
+    v.number(Info{"onset_below_limit_m_per_s", "the tilt begins this much below the limit (less than the limit)"}
+                 .in("m/s").within(Range::closed(0, 5)), onsetMargin);
+    v.number(Info{"max_tilt_deg", "the largest tilt"}.in("deg", units::kDegree).within(Range::closed(0.1, 15)),
+             maxTilt);
+    v.number(Info{"rate_deg_per_s", "how fast the tilt may change"}.in("deg/s", units::kDegree)
+                 .within(Range::closed(0.1, 100)), rate);
+  }
 };
 
 class SpeedLimiter : public SafetyMode {

@@ -6,6 +6,8 @@
 // forward beyond a dead band commands a forward acceleration proportional to the excess pitch.
 
 #include "control/reference_profile.h"
+#include "core/fields.h"
+#include "core/units.h"
 
 namespace ridersim {
 
@@ -16,6 +18,23 @@ struct DriverLeanSetpoint {
   double maxSpeed = 0;         ///< forward speed limit [m/s]
   double maxReverseSpeed = 0;  ///< backward speed limit [m/s], >= 0
   double maxAcceleration = 0;  ///< |commanded acceleration| limit [m/s²]
+
+  /// A scenario's `setpoint.driver_lean`: a file gives all but the reverse limit.
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    v.number(Info{"gain_m_per_s2_per_deg", "commanded acceleration per degree of pitch beyond the dead band"}
+                 .in("m/s² per deg", 1.0 / units::kDegree).within(Range::closed(-100, 100)).mustGive(), gain);
+    v.number(Info{"dead_band_deg", "|pitch| below which no acceleration is commanded"}.in("deg", units::kDegree)
+                 .within(Range::closed(0, 30)).mustGive(), deadBand);
+    v.number(Info{"max_speed_m_per_s", "forward speed limit"}.in("m/s").within(Range::closed(0, 10)).mustGive(),
+             maxSpeed);
+    v.number(Info{"max_reverse_speed_m_per_s", "backward speed limit"}.in("m/s").within(Range::closed(0, 10)),
+             maxReverseSpeed);
+    v.number(Info{"max_acceleration_m_per_s2", "|commanded acceleration| limit"}.in("m/s²")
+                 .within(Range::closed(0.01, 20)).mustGive(), maxAcceleration);
+  }
 };
 
 /// The reference the controller tracks at one sample.

@@ -13,9 +13,9 @@ void VehicleFault::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
   if (raised_ || state.getTime() < settings_.time - 1e-9) return;
   raised_ = true;
   const bool timed = settings_.action == SafetyAction::ControlledShutdown;
-  act(state, settings_.action, state.getTime(), RunEventKind::VehicleFault, timed ? settings_.brakingTime : 0.0,
+  act(state, settings_.action, state.getTime(), RunEventKind::VehicleFault, timed ? settings_.brakingTime() : 0.0,
       timed ? fmt::format("a vehicle fault: to rest within {:.2f} s (braking planned over {:.2f} s), then the motors off",
-                          settings_.stopWithin, settings_.brakingTime)
+                          settings_.stopWithin, settings_.brakingTime())
             : std::string("a vehicle fault"));
 }
 

@@ -3,13 +3,16 @@
 //
 // It names the subject, the vehicle file, the driver's motion file, the set-point, the controller,
 // the safety detector, the simulation settings and the outputs. Paths are resolved relative to the
-// scenario file. Nothing here knows about Simbody: the model stage reads a Scenario.
+// scenario file. Nothing here builds a Simbody system: the model stage reads a Scenario.
 //
-// Every optional value holds its default here, as a member initialiser in SI units, and nowhere else:
-// the loader starts from a default-constructed struct and keeps a member when its key is absent, so a
-// Scenario built in C++ runs with the same settings as a file that leaves them out. Values a file
-// must give (the subject's height and mass, the duration, the files) have no meaningful default and
-// stay zero or empty.
+// Every optional value holds its default as a member initialiser in SI units, and nowhere else: in the
+// component's own settings struct where a component reads it (control/*.h, driver/step_off_spec.h,
+// anthropometry/subject.h), here otherwise. Each such struct declares its keys, units, ranges and
+// meanings beside its members (`fields(V&)`, core/fields.h), and the Scenario holds those structs,
+// not copies. The loader starts from a default-constructed struct and keeps a member when its key is
+// absent, so a Scenario built in C++ runs with the same settings as a file that leaves them out.
+// Values a file must give (the subject's height and mass, the duration, the files) have no
+// meaningful default and stay zero or empty.
 
 #include <array>
 #include <map>
@@ -17,29 +20,31 @@
 #include <string>
 #include <vector>
 
+#include "anthropometry/subject.h"
+#include "control/balance_controller.h"
+#include "control/braking_settings.h"
 #include "control/controller_design.h"
-#include "core/diagnostics.h"
 #include "control/panic_detectors.h"
+#include "control/pitch_limit_shutdown.h"
 #include "control/pole_placement.h"
 #include "control/reference_profile.h"
+#include "control/rider_detection.h"
 #include "control/safety_action.h"
+#include "control/speed_limiter.h"
 #include "control/speed_setpoint.h"
+#include "control/torque_headroom.h"
+#include "control/vehicle_fault.h"
+#include "core/diagnostics.h"
+#include "core/fields.h"
 #include "core/units.h"
 #include "driver/step_off_spec.h"
 #include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
 #include "model/integrator_kind.h"
+#include "scenario/setting_views.h"
 #include "vehicle/gear_constraint.h"
 
 namespace ridersim {
-
-/// The person on the vehicle (validated further by the anthropometry stage).
-struct SubjectSpec {
-  double height = 0;             ///< [m], required
-  double mass = 0;               ///< [kg], required
-  std::string sex = "male";      ///< "male" | "female"
-  std::string table = "winter";  ///< "winter" | "zatsiorsky" | "deleva" | "paper"
-};
 
 struct DriverSpec {
   DriverKind model = DriverKind::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
@@ -54,11 +59,52 @@ struct DriverSpec {
   double dampingScale = 1.0;       ///< times every joint, sway and grip damping of the files
   /// The rider steps off at a time (`driver.step_off`); empty: stays on, with welded feet.
   std::optional<driver::StepOffSpec> stepOff;
+
+  /// The two hand-load shares, which a file gives in one map.
+  struct HandLoad {
+    std::optional<double>& down;
+    std::optional<double>& forward;
+    template <class V>
+    void fields(V& v) {
+      using fields::Info;
+      v.optionalNumber(Info{"down", "share of body weight both hands press down; none: the interface file's"}
+                           .in("%", 0.01).within(yaml::Range::closed(0, 30)), down);
+      v.optionalNumber(Info{"forward", "... and push forward; none: the interface file's"}.in("%", 0.01)
+                           .within(yaml::Range::closed(-10, 10)), forward);
+    }
+  };
+
+  /// A file's posture, joints and interface default to bodies/driver-<key>.yaml (set by the loader:
+  /// the data folder is known at run time).
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    const yaml::Range scale = yaml::Range::closed(0.1, 10);
+    v.choice(Info{"model", "segmented: 16 jointed segments; rigid: one body welded onto the chassis"}, model);
+    v.path(Info{"motion", "prescribed elbow, hip and knee motion (a segmented driver needs one)"}, motionFile);
+    v.path(Info{"posture", "reference posture on the vehicle; none: bodies/driver-posture.yaml"}, postureFile);
+    v.path(Info{"joints", "passive joint properties; none: bodies/driver-joints.yaml"}, jointsFile);
+    v.path(Info{"interface", "grips and feet; none: bodies/driver-interface.yaml"}, interfaceFile);
+    HandLoad hands{handLoadDown, handLoadForward};
+    v.section(Info{"hand_load_percent_bw", "the hands' load on the handlebar standing still"}, hands);
+    // Sensitivity to what is not known about a person.
+    v.number(Info{"stiffness_scale", "times every joint, sway and grip stiffness of the files"}.within(scale),
+             stiffnessScale);
+    v.number(Info{"damping_scale", "times every joint, sway and grip damping of the files"}.within(scale),
+             dampingScale);
+    v.optionalSection(Info{"step_off", "the rider steps off at a time (segmented only); none: stays on"}, stepOff);
+  }
 };
 
 struct VehicleChoice {
   std::string file;     ///< vehicle YAML
   std::string tireSet;  ///< empty: the file's default set
+
+  template <class V>
+  void fields(V& v) {
+    v.path(fields::Info{"file", "the vehicle file (bodies/vehicle.yaml)"}.mustGive(), file);
+    v.text(fields::Info{"tire_set", "one of the vehicle file's tire sets; none: its default"}, tireSet);
+  }
 };
 
 struct SetpointSpec {
@@ -67,16 +113,36 @@ struct SetpointSpec {
   DriverLeanSetpoint lean;         ///< driver-assigned parameters
   double initialSpeed = 0;         ///< [m/s] speed the run starts with
   ReferenceProfile yawRate;        ///< [rad/s], zero unless given
+
+  /// Exactly one of `speed` and `driver_lean` (checked with the speed).
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.number(Info{"initial_speed_m_per_s", "speed the run starts with"}.in("m/s")
+                 .within(yaml::Range::closed(-10, 10)), initialSpeed);
+    ProfileView speedProfile{speed, ProfileQuantity::Speed, initialSpeed, "driver_lean"};
+    v.custom(Info{"speed", "an external speed profile, from the initial speed (or driver_lean)"}.in("m/s")
+                 .readEvenIfAbsent(), speedProfile);
+    v.givenSection(Info{"driver_lean", "the speed set by the driver's lean"}, lean, driverAssigned);
+    const double still = 0;
+    ProfileView yaw{yawRate, ProfileQuantity::YawRate, still};
+    v.custom(Info{"yaw_rate", "a yaw-rate profile; none: straight ahead"}.in("deg/s", units::kDegree), yaw);
+  }
 };
 
-/// Sensor imperfections the controller sees (all zero: ideal sensors).
-struct SensorNoiseSpec {
+/// Sensor imperfections the controller sees (all zero: ideal sensors): the IMU's (the controller's own
+/// settings) and the encoder's, which replaces the vehicle file's.
+struct SensorNoiseSpec : SensorImperfections {
   /// Motor-shaft encoder resolution, replacing the vehicle file's; 0 = ideal; empty = the file's.
   std::optional<int> encoderCountsPerRev;
-  double pitchNoise = 0;        ///< IMU pitch noise, standard deviation [rad]
-  double rateNoise = 0;         ///< IMU rate noise, standard deviation [rad/s]
-  double pitchBias = 0;         ///< constant IMU pitch bias [rad]
-  unsigned seed = 1;            ///< noise generator seed (fixed: runs are reproducible)
+
+  template <class V>
+  void fields(V& v) {
+    v.optionalInteger(fields::Info{"encoder_counts_per_rev", "motor-shaft encoder resolution, replacing the "
+                                   "vehicle file's; 0: ideal"}.within(yaml::Range::closed(0, 1e7)),
+                      encoderCountsPerRev);
+    SensorImperfections::fields(v);
+  }
 };
 
 struct ControllerSpec {
@@ -86,79 +152,66 @@ struct ControllerSpec {
   bool includeRotorInertia = false;           ///< design on J_r + reflected rotor inertia
   double yawGain = 120;                       ///< differential torque per yaw-rate error [N·m·s/rad]
   SensorNoiseSpec sensors;
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.number(Info{"rate_Hz", "sampling rate"}.in("Hz").within(yaml::Range::closed(50, 20000)), rate);
+    GainsView given{gains};
+    v.custom(Info{"gains", "'design' (at start-up, from the poles) or the four gains"}, given);
+    PolesView design{poles};
+    v.custom(Info{"poles", "design poles; none: the paper's -5±1.02i, -10±2.03i"}.in("1/s"), design);
+    v.flag(Info{"include_rotor_inertia", "design on J_r plus the reflected rotor inertia"}, includeRotorInertia);
+    v.number(Info{"yaw_gain_Nm_per_rad_per_s", "differential torque per yaw-rate error"}.in("N·m·s/rad")
+                 .within(yaml::Range::closed(0, 1e4)), yawGain);
+    v.section(Info{"sensors", "sensor imperfections the controller sees; none: ideal"}, sensors);
+  }
 };
 
-/// The backward and forward pitch beyond which the motors shut down (control/pitch_limit_shutdown.h).
-struct PitchShutdownSpec {
-  bool enabled = true;
-  double backward = 20 * units::kDegree;  ///< [rad]
-  double forward = 30 * units::kDegree;   ///< [rad]
-};
 
-/// Is anyone on the platform (control/rider_detection.h)?
-struct RiderDetectionSpec {
-  bool enabled = true;
-  double footThreshold = 50;  ///< [N] a load cell below it reads no foot
-  double warningTime = 0.2;   ///< one foot off: a warning after [s]
-  double absentTime = 0.3;    ///< both off: stop after [s]
-};
-
-/// The motors near saturation: a warning, then a speed cap (control/torque_headroom.h). Off by
-/// default, so that the shipped scenarios ride as before.
-struct TorqueHeadroomSpec {
-  bool enabled = false;
-  double warningShare = 0.8;    ///< |command| / (2·N·peak) for the warning [1]
-  double reductionShare = 0.9;  ///< ... for the speed reduction [1]
-  double holdTime = 0.1;        ///< how long the share must be exceeded [s]
-  double speedReduction = 0.5;  ///< the cap, below the speed reference at the trip [m/s]
-};
-
-/// Tilt-back over a speed limit (control/speed_limiter.h). Off by default; needs the driver's set-point.
-struct TiltBackSpec {
-  bool enabled = false;
-  double speedLimit = 2.5;                 ///< [m/s]
-  double gain = 20 * units::kDegree;       ///< tilt per speed over the limit [rad per m/s]
-  double maxTilt = 8 * units::kDegree;     ///< [rad]
-  double rate = 10 * units::kDegree;       ///< [rad/s]
-  double integralTime = 2;                 ///< T_i of the proportional-integral law [s]
-  double onsetMargin = 0.2;                ///< the tilt begins this much below the limit [m/s]
-};
-
-/// A fault the vehicle raises at a time (control/vehicle_fault.h); none unless given.
-struct VehicleFaultSpec {
-  bool enabled = false;
-  double time = 0;                                         ///< [s]
-  SafetyAction action = SafetyAction::ControlledShutdown;  ///< what the vehicle does
-  double stopWithin = 5;                                   ///< controlled shutdown: at rest within [s]
-  double holdAtRest = 2;                                   ///< ... held there, then the motors off [s]
-  /// The braking is planned to end this much before `stopWithin`: the balanced vehicle comes to rest a
-  /// little after its speed reference (0.12 s in scenario A from 1.8 m/s) [s].
-  double restMargin = 0.5;
-};
-
-struct SafetySpec {
+/// The `safety` section: the panic detectors' thresholds and the braking are those components' own
+/// settings (the bases); the safety modes' sections are theirs.
+struct SafetySpec : PanicDetectorSettings, BrakingSettings {
   bool enabled = true;  ///< false: no safety mode acts (the panic detectors still record)
   /// The panic detectors that brake (control/panic_detectors.h); any one of them trips. Every detector
   /// records its statistics whether it acts or not.
   std::vector<PanicDetectorKind> detectors{PanicDetectorKind::Absolute};
-  double forceRiseThreshold = 150;  ///< absolute: rise of the platform force above standing [N]
-  double relativeRiseThreshold = 0.20;  ///< relative: the rise as a share of the standing force [1]
-  double forceRateThreshold = 1500;     ///< rate: dF/dt [N/s]
-  double forceRateWindow = 0.02;        ///< rate: the finite difference's span [s]
-  double forceRateDebounce = 0.03;      ///< rate: how long dF/dt must stay above its threshold [s]
   double pitchLimit = 15 * units::kDegree;       ///< |pitch| that also triggers the safety state [rad]
-  double brakingDeceleration = 1.0;              ///< set-point deceleration in the safety state [m/s²]
-  double maxBrakingPitch = 20 * units::kDegree;  ///< |pitch| the braking must stay below (reported) [rad]
-  double stopSpeed = 0.05;          ///< |speed| below which a braked vehicle is at rest [m/s]
-  double brakingRelease = 3.0;      ///< the braking's deceleration eases to zero over its last ... [s]
   double holdCheckTime = 2.0;       ///< after a stop, how long the vehicle must stay put (reported) [s]
   double holdTolerance = 0.05;      ///< ... within this distance of where it stopped [m]
-  PitchShutdownSpec pitchShutdown;
-  TorqueHeadroomSpec torqueHeadroom;
-  RiderDetectionSpec riderDetection;
-  TiltBackSpec tiltBack;
-  VehicleFaultSpec fault;
+  PitchLimitSettings pitchShutdown;
+  TorqueHeadroomSettings torqueHeadroom;
+  RiderDetectionSettings riderDetection;
+  SpeedLimiterSettings tiltBack;
+  /// Given by a `fault` section (whose time is checked against the run's duration by the loader).
+  VehicleFaultSettings fault;
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    v.flag(Info{"enabled", "false: no safety mode acts (the panic detectors still record)"}, enabled);
+    v.choices(Info{"detectors", "the panic detectors that brake; any one of them trips"}
+                  .listed("detector", "[absolute, rate]"), detectors);
+    PanicDetectorSettings::fields(v);
+    v.number(Info{"pitch_limit_deg", "|pitch| that also triggers the safety state"}.in("deg", units::kDegree)
+                 .within(Range::closed(0.5, 60)), pitchLimit);
+    BrakingSettings::fields(v);
+    v.number(Info{"hold_check_s", "after a stop, how long the vehicle must stay put (reported)"}.in("s")
+                 .within(Range::closed(0.1, 60)), holdCheckTime);
+    v.number(Info{"hold_tolerance_m", "... within this distance of where it stopped"}.in("m")
+                 .within(Range::closed(0.001, 1)), holdTolerance);
+    v.section(Info{"pitch_shutdown", "the motors shut down beyond a backward and a forward pitch"}, pitchShutdown);
+    v.section(Info{"torque_headroom", "the motors near saturation: a warning, then a speed cap"}, torqueHeadroom);
+    v.section(Info{"rider_detection", "is anyone on the platform? (the load cells)"}, riderDetection);
+    v.section(Info{"tilt_back", "tilt-back over a speed limit (needs setpoint.driver_lean)"}, tiltBack);
+    v.givenSection(Info{"fault", "a fault the vehicle raises at a time; none unless given"}, fault, fault.enabled);
+  }
 };
+
+/// Old names of the safety modes' settings, for the summary's writers (sim/run_summary.cpp).
+using TiltBackSpec = SpeedLimiterSettings;
+using VehicleFaultSpec = VehicleFaultSettings;
 
 struct SimulationSpec {
   double duration = 0;                ///< [s], required (the file's top-level duration_s)
@@ -173,6 +226,21 @@ struct SimulationSpec {
   /// rotor, vehicle/vehicle_model.h, ReducedDrivetrain; no constraint equation), "speed" (rotor bodies
   /// and the paper's eq. 8, u_rotor = N·u_wheel) or "coordinate" (q_rotor = N·q_wheel).
   GearConstraint gear = GearConstraint::ReducedInertia;
+
+  /// The `simulation` section (the duration is the file's top-level duration_s: Scenario::fields).
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.choice(Info{"integrator", "se2: semi-explicit Euler, 2 half steps; rk2, rk3; rkm: Runge-Kutta-Merson, "
+                  "adaptive"}, integrator);
+    StepView fixed{step};
+    v.custom(Info{"step_s", "fixed step of se2, rk2, rk3; auto: the controller period, divided for stability"}
+                 .in("s"), fixed);
+    v.number(Info{"accuracy", "rkm relative accuracy"}.within(yaml::Range::closed(1e-10, 0.1)), accuracy);
+    v.number(Info{"fall_pitch_deg", "|pitch| at which the vehicle has fallen"}.in("deg", units::kDegree)
+                 .within(yaml::Range::closed(5, 89)), fallPitch);
+    v.choice(Info{"gear_constraint", "rotor-wheel coupling: reduced (no rotor bodies), speed or coordinate"}, gear);
+  }
 };
 
 struct SnapshotSpec {
@@ -180,6 +248,19 @@ struct SnapshotSpec {
   double every = 0;                  ///< also one every `every` seconds; 0 = none
   std::vector<std::string> views{"three-quarter"};  ///< camera views, at least one
   int width = 1280, height = 720;    ///< [px]
+
+  /// Times after the run, too many pictures and names alike are the loader's checks.
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.numbers(Info{"times_s", "pictures at these times"}.in("s").within(yaml::Range::closed(0, 3600)), times);
+    v.number(Info{"every_s", "also one every ... seconds; 0: none, else at least 0.01"}.in("s")
+                 .within(yaml::Range::closed(0, 3600)), every);
+    ViewListView list{views};
+    v.custom(Info{"views", "camera views, at least one"}, list);
+    v.integer(Info{"width_px", "picture width"}.in("px").within(yaml::Range::closed(16, 7680)), width);
+    v.integer(Info{"height_px", "picture height"}.in("px").within(yaml::Range::closed(16, 4320)), height);
+  }
 };
 
 /// A frame sequence for a film of the run: one picture every `every` seconds, in one view.
@@ -187,6 +268,17 @@ struct FrameSpec {
   double every = 0;                  ///< [s]; 0 = no frames
   std::string view = "follow";       ///< camera view
   int width = 640, height = 360;     ///< [px]
+
+  /// Frames come from the recorded configurations: no closer than the recording rate `rate` [Hz].
+  template <class V>
+  void fields(V& v, double rate) {
+    using fields::Info;
+    v.number(Info{"every_ms", "one frame every ...; at least one recorded sample apart"}.in("ms", units::kMillisecond)
+                 .within(yaml::Range::closed(1000.0 / rate, 60000)).mustGive(), every);
+    v.text(Info{"view", "camera view"}, view);
+    v.integer(Info{"width_px", "frame width"}.in("px").within(yaml::Range::closed(16, 3840)), width);
+    v.integer(Info{"height_px", "frame height"}.in("px").within(yaml::Range::closed(16, 2160)), height);
+  }
 };
 
 /// A film of the run, run.mp4: one picture every 1/fps seconds from t = 0 to the end, in one view,
@@ -195,6 +287,21 @@ struct VideoSpec {
   int fps = 0;                       ///< frames per second [1/s]; 0 = no film
   std::string view = "follow";       ///< camera view
   int width = 640, height = 360;     ///< [px]; even (H.264 in yuv420p)
+
+  /// The film's frame count and its rate against the recording's, and even sizes, are the loader's checks.
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.integer(Info{"fps", "frames per second, at most outputs.rate_Hz"}.in("1/s")
+                  .within(yaml::Range::closed(1, kMaxFps)).mustGive(), fps);
+    v.text(Info{"view", "camera view"}, view);
+    v.integer(Info{"width_px", "frame width, even"}.in("px").within(yaml::Range::closed(16, kMaxWidth)), width);
+    v.integer(Info{"height_px", "frame height, even"}.in("px").within(yaml::Range::closed(16, kMaxHeight)), height);
+  }
+  /// Highest film frame rate [1/s]: beyond what players show.
+  static constexpr double kMaxFps = 120;
+  /// Largest film frame [px]: 4K UHD.
+  static constexpr double kMaxWidth = 3840, kMaxHeight = 2160;
 };
 
 struct OutputSpec {
@@ -203,6 +310,27 @@ struct OutputSpec {
   SnapshotSpec snapshots;
   FrameSpec frames;
   VideoSpec video;
+
+  /// The frames at the recording rate read before them.
+  struct FramesAtRate {
+    FrameSpec& frames;
+    const double& rate;
+    template <class V>
+    void fields(V& v) { frames.fields(v, rate); }
+  };
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.number(Info{"rate_Hz", "recording rate"}.in("Hz").within(yaml::Range::closed(1, 10000)), rate);
+    v.flag(Info{"plots", "draw the run's plots"}, plots);
+    v.section(Info{"snapshots", "pictures of the run at times"}, snapshots);
+    FramesAtRate sequence{frames, rate};
+    bool framesGiven = frames.every > 0;
+    v.givenSection(Info{"frames", "a frame sequence of the run; none unless given"}, sequence, framesGiven);
+    bool videoGiven = video.fps > 0;
+    v.givenSection(Info{"video", "a film of the run, run.mp4 (ffmpeg); none unless given"}, video, videoGiven);
+  }
 };
 
 /// One `--set key=value` override: a dotted key path into the scenario file and a YAML value.
@@ -218,7 +346,7 @@ struct Scenario {
   /// The overrides applied on top of the file, in order (a run records them, so that its model can
   /// be rebuilt later, see sim/replay.h).
   std::vector<ScenarioOverride> overrides;
-  SubjectSpec subject;
+  anthropometry::Subject subject;
   DriverSpec driver;
   VehicleChoice vehicle;
   std::string groundFile;  ///< `ground`: bodies/grounds/*.yaml; empty: flat ground
@@ -233,6 +361,28 @@ struct Scenario {
   /// vehicle.file, driver.posture, controller.poles) were given: the file, line and column, or the `--set`
   /// argument. Filled by the loader; empty for a Scenario built in C++.
   std::map<std::string, Diagnostic> places;
+
+  /// Every key of a scenario file. The name defaults to the file's stem (set by the loader first).
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    FolderNameView folder{name};
+    v.custom(Info{"name", "names the default output folder out/<name>; none: the file's name"}, folder);
+    v.text(Info{"description", "what the scenario shows"}, description);
+    v.number(Info{"duration_s", "simulated time"}.in("s").within(yaml::Range::closed(0.001, 3600)).mustGive(),
+             simulation.duration);
+    v.section(Info{"subject", "the person on the vehicle"}.mustGive(), subject);
+    v.section(Info{"driver", "the driver model and its files"}.mustGive(), driver);
+    v.section(Info{"vehicle", "the vehicle file"}.mustGive(), vehicle);
+    v.path(Info{"ground", "a ground file (bodies/grounds/); none: flat ground"}, groundFile);
+    v.section(Info{"setpoint", "what speed the vehicle is asked to ride"}.mustGive(), setpoint);
+    v.section(Info{"controller", "the balance controller"}, controller);
+    v.section(Info{"safety", "the safety modes"}, safety);
+    v.section(Info{"simulation", "the integrator"}, simulation);
+    v.section(Info{"outputs", "what a run writes besides its tables"}, outputs);
+    DisturbancesView extra{disturbances, driver.model, simulation.duration};
+    v.custom(Info{"disturbances", "pushes, gusts and payloads; none unless given"}, extra);
+  }
 
   /// An error at the place of `key` (the scenario file, without a line, if the loader did not record it).
   Diagnostic placeOf(const std::string& key, const std::string& message) const {

@@ -63,11 +63,7 @@ BuiltModel buildModel(const Scenario& scenario) {
   if (scenario.controller.sensors.encoderCountsPerRev)
     m.vehicle.sensors.encoderCountsPerRev = *scenario.controller.sensors.encoderCountsPerRev;
 
-  anthropometry::Subject subject;
-  subject.height = scenario.subject.height;
-  subject.mass = scenario.subject.mass;
-  subject.sex = anthropometry::parseSex(scenario.subject.sex, "subject.sex");
-  subject.table = scenario.subject.table;
+  const anthropometry::Subject& subject = scenario.subject;
   anthropometry::checkSubject(subject, "subject.height_m", "subject.mass_kg");
   try {
     m.segments = anthropometry::scale(subject);

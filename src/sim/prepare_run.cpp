@@ -108,23 +108,15 @@ BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainCh
   cs.period = 1.0 / sc.controller.rate;
   cs.rollingRadius = rollingRadius;
   cs.yawGain = sc.controller.yawGain;
-  cs.brakingDeceleration = sc.safety.brakingDeceleration;
-  cs.stopSpeed = sc.safety.stopSpeed;
-  cs.brakingRelease = sc.safety.brakingRelease;
+  static_cast<BrakingSettings&>(cs) = sc.safety;
   cs.controlledShutdownHold = sc.safety.fault.holdAtRest;
-  cs.sensors = {sc.controller.sensors.pitchNoise, sc.controller.sensors.rateNoise,
-                sc.controller.sensors.pitchBias, sc.controller.sensors.seed};
+  cs.sensors = sc.controller.sensors;
   return cs;
 }
 
 /// The panic detectors' thresholds from the scenario, measured from `staticForce`.
 PanicDetectorSettings panicSettingsFor(const SafetySpec& s, double staticForce) {
-  PanicDetectorSettings p;
-  p.absoluteRise = s.forceRiseThreshold;
-  p.relativeRise = s.relativeRiseThreshold;
-  p.rate = s.forceRateThreshold;
-  p.rateWindow = s.forceRateWindow;
-  p.rateDebounce = s.forceRateDebounce;
+  PanicDetectorSettings p = s;
   p.staticForce = staticForce;
   return p;
 }
@@ -147,36 +139,29 @@ void addSafetyModes(PreparedRun& run) {
       system, *run.memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
       rig.vehicle().sensors(), ss, period, run.log, run.panic));
   if (sc.safety.enabled && sc.safety.pitchShutdown.enabled)
-    system.addEventHandler(new PitchLimitShutdown(*run.memory, rig.vehicle().sensors(),
-                                                  {sc.safety.pitchShutdown.backward, sc.safety.pitchShutdown.forward},
-                                                  period, run.log));
+    system.addEventHandler(
+        new PitchLimitShutdown(*run.memory, rig.vehicle().sensors(), sc.safety.pitchShutdown, period, run.log));
   // The rigid lump has no feet of its own: nothing on the load cells to watch.
   if (sc.safety.enabled && sc.safety.riderDetection.enabled && driver->footSupport().hasSoles()) {
-    const RiderDetectionSpec& r = sc.safety.riderDetection;
     system.addEventHandler(new RiderDetection(
         system, *run.memory,
         [driver](const SimTK::State& s) {
           const ContactForces c = driver->contactForces(s);
           return std::array<double, 2>{c.cells[0].normal, c.cells[1].normal};
         },
-        {r.footThreshold, r.warningTime, r.absentTime}, period, run.log));
+        sc.safety.riderDetection, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.torqueHeadroom.enabled) {
-    const TorqueHeadroomSpec& h = sc.safety.torqueHeadroom;
+    TorqueHeadroomSettings h = sc.safety.torqueHeadroom;
     const VehicleModel& v = rig.vehicle();
-    system.addEventHandler(new TorqueHeadroom(
-        *run.memory, {2 * v.gearRatio() * v.spec().motor.peakTorque, h.warningShare, h.reductionShare, h.holdTime,
-                      h.speedReduction},
-        period, run.log));
+    h.peakWheelTorque = 2 * v.gearRatio() * v.spec().motor.peakTorque;
+    system.addEventHandler(new TorqueHeadroom(*run.memory, h, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.tiltBack.enabled) {
-    const TiltBackSpec& b = sc.safety.tiltBack;
-    system.addEventHandler(
-        new SpeedLimiter(*run.memory, {b.speedLimit, b.gain, b.maxTilt, b.rate, b.integralTime, b.speedLimit - b.onsetMargin}, period, run.log));
+    system.addEventHandler(new SpeedLimiter(*run.memory, sc.safety.tiltBack, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.fault.enabled) {
-    const VehicleFaultSpec& f = sc.safety.fault;
-    system.addEventHandler(new VehicleFault(*run.memory, {f.time, f.action, f.stopWithin, f.stopWithin - f.restMargin}, period, run.log));
+    system.addEventHandler(new VehicleFault(*run.memory, sc.safety.fault, period, run.log));
   }
   system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
   if (!run.model.ground.features.empty())

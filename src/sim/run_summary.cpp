@@ -301,8 +301,8 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   j["message"] = result.message;
   j["end_time_s"] = result.endTime;
   j["duration_s"] = sc.simulation.duration;
-  j["subject"] = {{"height_m", sc.subject.height}, {"mass_kg", sc.subject.mass}, {"sex", sc.subject.sex},
-                  {"table", sc.subject.table}};
+  j["subject"] = {{"height_m", sc.subject.height}, {"mass_kg", sc.subject.mass},
+                  {"sex", std::string(nameOf(sc.subject.sex))}, {"table", sc.subject.table}};
   j["driver"] = {{"model", m.driver->modelName()}, {"mass_kg", m.driver->mass()},
                  {"motion", sc.driver.motionFile}, {"joint_stiffness_factor", m.jointStiffnessFactor}};
   j["vehicle"] = {{"file", sc.vehicle.file}, {"tire_set", m.tireSet}};

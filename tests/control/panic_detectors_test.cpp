@@ -20,11 +20,11 @@ constexpr double kSamplePeriod = 1e-3;  // [s]
 
 PanicDetectorSettings settings(double staticForce) {
   PanicDetectorSettings s;
-  s.absoluteRise = 150;
-  s.relativeRise = 0.20;
-  s.rate = 1500;
-  s.rateWindow = 0.020;
-  s.rateDebounce = 0.030;
+  s.forceRiseThreshold = 150;
+  s.relativeRiseThreshold = 0.20;
+  s.forceRateThreshold = 1500;
+  s.forceRateWindow = 0.020;
+  s.forceRateDebounce = 0.030;
   s.staticForce = staticForce;
   return s;
 }
@@ -105,7 +105,9 @@ TEST(PanicDetectors, FiresWithAThresholdExactlyWhenTheThresholdIsAtMostThePeak) 
     const double peak = measured.record(k).peak;
     for (double factor : {1 - 1e-9, 1 + 1e-9}) {
       PanicDetectorSettings s = base;
-      (k == PanicDetectorKind::Absolute ? s.absoluteRise : k == PanicDetectorKind::Relative ? s.relativeRise : s.rate) =
+      (k == PanicDetectorKind::Absolute   ? s.forceRiseThreshold
+       : k == PanicDetectorKind::Relative ? s.relativeRiseThreshold
+                                          : s.forceRateThreshold) =
           peak * factor;
       EXPECT_EQ(feed(s, rise, 800).record(k).fireTime.has_value(), factor < 1) << nameOf(k) << " x" << factor;
     }

@@ -39,7 +39,7 @@ struct DetectorBench {
                                            std::vector<PanicDetectorKind> acting = {PanicDetectorKind::Absolute},
                                            std::optional<double> pitchLimit = kPitchLimit) {
     SafetySettings ss;
-    ss.panic.absoluteRise = kThreshold;
+    ss.panic.forceRiseThreshold = kThreshold;
     ss.panic.staticForce = kStaticForce;
     ss.acting = std::move(acting);
     ss.pitchLimit = pitchLimit;

@@ -1,0 +1,75 @@
+#include "scenario/setting_views.h"
+
+#include "anthropometry/segment.h"
+#include "core/units.h"
+
+namespace ridersim {
+
+namespace {
+
+/// A profile's file unit per SI unit: speeds are in m/s, yaw rates in degrees per second.
+double fileUnitOf(ProfileQuantity q) { return q == ProfileQuantity::Speed ? 1.0 : units::kDegree; }
+
+nlohmann::json segmentJson(const SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
+
+nlohmann::json forceJson(const ExternalForceSpec& f) {
+  nlohmann::json j = {{"force_N", f.pulse.magnitude}, {"start_s", f.pulse.start}, {"rise_s", f.pulse.rise},
+                      {"hold_s", f.pulse.hold},      {"fall_s", f.pulse.fall},   {"segment", segmentJson(f.segment)},
+                      {"direction", std::string(nameOf(f.direction))}};
+  if (f.pointName.empty()) j["point_m"] = f.point;
+  else j["point"] = f.pointName;
+  if (f.direction == ForceDirection::Ground) j["direction"] = f.groundDirection;
+  return {{std::string(nameOf(f.kind)), j}};
+}
+
+nlohmann::json payloadJson(const PayloadSpec& p) {
+  const nlohmann::json to = p.mount == PayloadMount::Segment ? segmentJson(p.segment)
+                                                              : nlohmann::json(std::string(nameOf(p.mount)));
+  return {{"payload", {{"mass_kg", p.mass}, {"attached_to", to}, {"position_m", p.position}}}};
+}
+
+}  // namespace
+
+nlohmann::json fieldJson(const FolderNameView& v) { return v.name; }
+
+nlohmann::json fieldJson(const ProfileView& v) {
+  // The corners of the profile as a table (time_s, value in the file's unit): how it ran, whatever
+  // segments gave it.
+  nlohmann::json times = nlohmann::json::array(), values = nlohmann::json::array();
+  for (const auto& [t, value] : v.profile.corners()) {
+    times.push_back(t);
+    values.push_back(value / fileUnitOf(v.quantity));
+  }
+  return {{"time_s", times}, {"value", values}};
+}
+
+nlohmann::json fieldJson(const GainsView& v) {
+  return v.gains ? nlohmann::json(*v.gains) : nlohmann::json("design");
+}
+
+nlohmann::json fieldJson(const PolesView& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Pole& p : v.poles) out.push_back({p.real(), p.imag()});
+  return out;
+}
+
+nlohmann::json fieldJson(const StepView& v) { return v.step > 0 ? nlohmann::json(v.step) : nlohmann::json("auto"); }
+
+nlohmann::json fieldJson(const ViewListView& v) { return v.views; }
+
+nlohmann::json fieldJson(const DisturbancesView& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ExternalForceSpec& f : v.disturbances.forces) out.push_back(forceJson(f));
+  for (const PayloadSpec& p : v.disturbances.payloads) out.push_back(payloadJson(p));
+  return out;
+}
+
+std::string fieldKind(const FolderNameView*) { return "text: a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)"; }
+std::string fieldKind(const ProfileView*) { return "list of segments: hold, ramp, step, table"; }
+std::string fieldKind(const GainsView*) { return "design, or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]"; }
+std::string fieldKind(const PolesView*) { return "text: four poles, complex ones in conjugate pairs (-5 ± 1.02i, ...)"; }
+std::string fieldKind(const StepView*) { return "auto, or " + kFixedStepRange.describe(); }
+std::string fieldKind(const ViewListView*) { return "list of camera views: side, front, three-quarter, top, follow"; }
+std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (README, \"Disturbances\")"; }
+
+}  // namespace ridersim

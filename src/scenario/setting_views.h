@@ -1,0 +1,99 @@
+#pragma once
+// The scenario's values that are not one number, flag, name or section (core/fields.h, `custom`): each
+// is a view, built in a struct's fields() over the members it fills and the settings read before it
+// that it depends on (a speed profile starts at the initial speed), with its reader, its JSON and the
+// reference's description beside it. The readers are scenario_loader.cpp's; the writers are in
+// setting_views.cpp.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "control/pole_placement.h"
+#include "control/reference_profile.h"
+#include "core/yaml_reader.h"
+#include "model/disturbance_spec.h"
+#include "model/driver_kind.h"
+
+namespace ridersim {
+
+struct OutputSpec;
+
+/// `name`: it names the default output folder out/<name>, so it must be a plain folder name.
+struct FolderNameView {
+  std::string& name;
+};
+
+/// Which reference profile a list of segments gives: its keys' units.
+enum class ProfileQuantity { Speed, YawRate };
+
+/// `setpoint.speed` or `setpoint.yaw_rate`: a list of segments (hold, ramp, step, table) from `initial`;
+/// absent: `initial` throughout.
+struct ProfileView {
+  ReferenceProfile& profile;
+  ProfileQuantity quantity;
+  const double& initial;  ///< [SI] the value the profile starts from
+  /// The key that sets the same reference another way (the speed: driver_lean); empty: none. A file
+  /// gives exactly one of the two.
+  std::string alternative = {};
+};
+
+/// `controller.gains`: 'design' (at start-up) or the four gains.
+struct GainsView {
+  std::optional<std::array<double, 4>>& gains;
+};
+
+/// `controller.poles`: "a ± bi, ..." text of four design poles.
+struct PolesView {
+  std::vector<Pole>& poles;
+};
+
+/// A fixed step's range [s]: at least 10 µs (the tire's stiffest mode needs no less), at most 10 ms.
+inline const yaml::Range kFixedStepRange = yaml::Range::closed(1e-5, 0.01);
+
+/// `simulation.step_s`: a fixed step [s] or 'auto' (0).
+struct StepView {
+  double& step;
+};
+
+/// A list of camera views (`outputs.snapshots.views`), each one the renderer knows.
+struct ViewListView {
+  std::vector<std::string>& views;
+};
+
+/// `disturbances`: pushes, gusts and payloads; a segment needs the segmented driver and a force must
+/// begin within the run.
+struct DisturbancesView {
+  DisturbanceSpec& disturbances;
+  const DriverKind& driver;
+  const double& duration;  ///< [s] the run's (its largest allowed value if the file's is bad)
+};
+
+void readField(const yaml::Node& parent, const std::string& key, FolderNameView& v);
+void readField(const yaml::Node& parent, const std::string& key, ProfileView& v);
+void readField(const yaml::Node& parent, const std::string& key, GainsView& v);
+void readField(const yaml::Node& parent, const std::string& key, PolesView& v);
+void readField(const yaml::Node& parent, const std::string& key, StepView& v);
+void readField(const yaml::Node& parent, const std::string& key, ViewListView& v);
+void readField(const yaml::Node& parent, const std::string& key, DisturbancesView& v);
+
+nlohmann::json fieldJson(const FolderNameView& v);
+nlohmann::json fieldJson(const ProfileView& v);
+nlohmann::json fieldJson(const GainsView& v);
+nlohmann::json fieldJson(const PolesView& v);
+nlohmann::json fieldJson(const StepView& v);
+nlohmann::json fieldJson(const ViewListView& v);
+nlohmann::json fieldJson(const DisturbancesView& v);
+
+std::string fieldKind(const FolderNameView*);
+std::string fieldKind(const ProfileView*);
+std::string fieldKind(const GainsView*);
+std::string fieldKind(const PolesView*);
+std::string fieldKind(const StepView*);
+std::string fieldKind(const ViewListView*);
+std::string fieldKind(const DisturbancesView*);
+
+}  // namespace ridersim
