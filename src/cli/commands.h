@@ -12,5 +12,6 @@ void addRenderCommand(CLI::App& app);
 void addScaleCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addKeysCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ridersim::cli::addRenderCommand(app);
   ridersim::cli::addBenchCommand(app);
   ridersim::cli::addSweepCommand(app);
+  ridersim::cli::addKeysCommand(app);
 
   try {
     app.parse(argc, argv);
