@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/field_json.h"
 #include "core/units.h"
 #include "sim/grade_statics.h"
 
@@ -297,6 +298,7 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   nlohmann::json overrides = nlohmann::json::array();
   for (const ScenarioOverride& o : sc.overrides) overrides.push_back(o.key + "=" + o.value);
   j["overrides"] = overrides;
+  j["scenario_settings"] = fields::toJson(sc);  // every declared setting, in the file's keys and units
   j["status"] = std::string(nameOf(result.status));
   j["message"] = result.message;
   j["end_time_s"] = result.endTime;
