@@ -9,7 +9,8 @@
 #   driver     -> anthropometry interface the segmented driver's bodies and joints
 #   report     -> render                  output files, plots, the HTML report
 #   model      -> control driver motion   the vehicle and its driver in one MultibodySystem
-#   sim        -> model report            scenarios, preparing and simulating a run, its monitors and traces
+#   scenario   -> model render            a scenario file read and checked: the settings of one run
+#   sim        -> scenario report         preparing and simulating a run, its monitors and traces
 #   pictures   -> sim                     snapshots, frames and the film of a run; replaying a run folder
 #   outputs    -> pictures                writing a run's folder; the single run in one call
 #   study      -> outputs                 studies of many runs: plans, populations, local and MPI workers
@@ -58,6 +59,7 @@ add_subdirectory(interface)
 add_subdirectory(driver)
 add_subdirectory(report)
 add_subdirectory(model)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(pictures)
 add_subdirectory(outputs)

@@ -22,7 +22,8 @@
 #include "render/renderer.h"
 #include "report/output_file.h"
 #include "sim/model_builder.h"
-#include "sim/scenario_loader.h"
+#include "outputs/single_run.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim::cli {
 

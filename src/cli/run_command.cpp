@@ -9,7 +9,7 @@
 #include "cli/print_diagnostics.h"
 #include "core/interrupt.h"
 #include "outputs/single_run.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim::cli {
 

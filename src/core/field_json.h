@@ -39,6 +39,11 @@ class JsonWriter {
     if (v) out_[i.key] = *v;
     else if (!i.absentWhenEmpty) out_[i.key] = nullptr;
   }
+  void numbers(const Info& i, const std::vector<double>& v) const {
+    nlohmann::json list = nlohmann::json::array();
+    for (double x : v) list.push_back(x / i.toSI);
+    out_[i.key] = list;
+  }
   void flag(const Info& i, const bool& v) const { out_[i.key] = v; }
   void text(const Info& i, const std::string& v) const { out_[i.key] = v; }
   void path(const Info& i, const std::string& v) const { out_[i.key] = v; }
@@ -79,6 +84,10 @@ class JsonWriter {
   template <class S>
   void optionalGroup(const Info&, const std::optional<S>& s) const {
     if (s) visitConst(*s, *this);
+  }
+  template <class S>
+  void givenSection(const Info& i, const S& s, const bool& given) const {
+    out_[i.key] = given ? toJson(s) : nlohmann::json(nullptr);
   }
   /// A value with its own writer, `fieldJson(value)`, found beside its type.
   template <class T>

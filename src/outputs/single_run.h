@@ -10,7 +10,7 @@
 
 #include "outputs/write_run.h"
 #include "sim/run_stages.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

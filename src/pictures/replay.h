@@ -12,7 +12,7 @@
 
 #include "pictures/snapshots.h"
 #include "sim/model_builder.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim {
 

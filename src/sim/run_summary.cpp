@@ -163,7 +163,7 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.message = result.message;
   r.endTime = result.endTime;
   r.duration = sc.simulation.duration;
-  r.subject = {sc.subject.height, sc.subject.mass, sc.subject.sex, sc.subject.table};
+  r.subject = {sc.subject.height, sc.subject.mass, std::string(nameOf(sc.subject.sex)), sc.subject.table};
   r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.jointStiffnessFactor};
   r.vehicle = {sc.vehicle.file, m.tireSet};
   if (!sc.groundFile.empty()) r.ground = groundOf(run, result.status);
@@ -186,7 +186,9 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
 
 nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, double wall,
                          const SimTK::Integrator& integ) {
-  return fields::toJson(resultsOf(run, result, wall, integ));
+  nlohmann::json summary = fields::toJson(resultsOf(run, result, wall, integ));
+  summary["scenario_settings"] = fields::toJson(run.scenario);  // every setting, in the file's keys and units
+  return summary;
 }
 
 }  // namespace ridersim

@@ -15,7 +15,7 @@
 #include "core/interrupt.h"
 #include "outputs/write_run.h"
 #include "sim/run_stages.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 namespace ridersim::study {
 

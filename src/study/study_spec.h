@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "anthropometry/subject.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace ridersim::study {
 

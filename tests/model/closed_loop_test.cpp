@@ -15,7 +15,7 @@ namespace {
 using testing::accurate;
 using testing::advance;
 using testing::PaperFeedback;
-using testing::SpeedSetpoint;
+using testing::SpeedRamp;
 
 struct Trace {
   std::vector<double> time, pitch, speed;
@@ -45,7 +45,7 @@ std::array<double, 4> planarDerivative(const PlanarBody& p, const std::array<dou
 }
 
 /// Classical RK4 with 10 substeps per 1 ms controller sample, torque held between samples.
-Trace integratePlanar(const PlanarBody& p, const SpeedSetpoint& setpoint, double duration, double sample) {
+Trace integratePlanar(const PlanarBody& p, const SpeedRamp& setpoint, double duration, double sample) {
   Trace out;
   std::array<double, 4> z = {0, 0, 0, 0};
   const int samples = static_cast<int>(std::lround(duration / 1e-3)), substeps = 10;
@@ -96,7 +96,7 @@ TEST(ClosedLoop, ReducedModelFollowsTheIndependentPlanarIntegration) {
   options.vehicle.rotorBodies = false;
   Rig rig(spec, options);
   const VehicleModel& v = rig.vehicle();
-  const SpeedSetpoint setpoint = testing::rampSetpoint(1.0, 1.0, 1.8);
+  const SpeedRamp setpoint = testing::rampSetpoint(1.0, 1.0, 1.8);
   const double duration = 5.0, sample = 0.01;
   auto* feedback = new PaperFeedback(v, setpoint, 1e-3);
   rig.system().addEventHandler(feedback);
@@ -140,7 +140,7 @@ BalanceRun balanceFromLean(const std::string& tireSet, double duration,
   options.vehicle.tireSet = tireSet;
   Rig rig(testing::shippedVehicle(), options);
   const VehicleModel& v = rig.vehicle();
-  auto* feedback = new PaperFeedback(v, SpeedSetpoint{}, 1e-3);
+  auto* feedback = new PaperFeedback(v, SpeedRamp{}, 1e-3);
   rig.system().addEventHandler(feedback);
   SimTK::State s = rig.restingState();
   // 0.5° asks the wheels for C = 6423·0.0087 = 56 N·m, well within the traction mu_s·m·g·R = 195 N·m

@@ -19,16 +19,16 @@ namespace ridersim::testing {
 /// The gains the paper prints (section V) for its poles -5 ± 1.02i, -10 ± 2.03i.
 inline constexpr std::array<double, 4> kPaperGains = {-6423, -709, -2215, -409};
 
-/// A speed set-point: v_ref(t) [m/s] and its integral [m].
-struct SpeedSetpoint {
+/// A speed set-point for these tests: v_ref(t) [m/s] and its integral [m].
+struct SpeedRamp {
   std::function<double(double)> speed = [](double) { return 0.0; };
   std::function<double(double)> distance = [](double) { return 0.0; };
 };
 
 /// 0 until `start`, then rising at `acceleration` until `speed` (the paper's Fig. 9 set-point as a ramp).
-inline SpeedSetpoint rampSetpoint(double start, double acceleration, double speed) {
+inline SpeedRamp rampSetpoint(double start, double acceleration, double speed) {
   const double end = start + speed / acceleration;
-  SpeedSetpoint s;
+  SpeedRamp s;
   s.speed = [=](double t) { return t < start ? 0.0 : t < end ? acceleration * (t - start) : speed; };
   s.distance = [=](double t) {
     if (t < start) return 0.0;
@@ -45,13 +45,13 @@ inline double paperTorque(const std::array<double, 4>& z, const std::array<doubl
   return c;
 }
 
-inline std::array<double, 4> referenceState(const SpeedSetpoint& setpoint, double radius, double t) {
+inline std::array<double, 4> referenceState(const SpeedRamp& setpoint, double radius, double t) {
   return {0.0, setpoint.distance(t) / radius, 0.0, setpoint.speed(t) / radius};
 }
 
 class PaperFeedback : public SimTK::PeriodicEventHandler {
  public:
-  PaperFeedback(const VehicleModel& vehicle, SpeedSetpoint setpoint, double period)
+  PaperFeedback(const VehicleModel& vehicle, SpeedRamp setpoint, double period)
       : SimTK::PeriodicEventHandler(period), vehicle_(vehicle), setpoint_(std::move(setpoint)) {}
 
   /// Samples the sensors and sets both motor commands (also usable for the first sample at t = 0).
@@ -70,7 +70,7 @@ class PaperFeedback : public SimTK::PeriodicEventHandler {
 
  private:
   const VehicleModel& vehicle_;
-  SpeedSetpoint setpoint_;
+  SpeedRamp setpoint_;
 };
 
 }  // namespace ridersim::testing

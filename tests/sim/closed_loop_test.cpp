@@ -13,7 +13,7 @@
 
 #include "core/paths.h"
 #include "outputs/single_run.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

@@ -12,7 +12,7 @@
 #include "core/paths.h"
 #include "outputs/single_run.h"
 #include "report/film_probe.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

@@ -25,7 +25,7 @@
 #include "ground/ground_profile.h"
 #include "outputs/single_run.h"
 #include "sim/grade_monitor.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 #include "vehicle/tire_law.h"
 #include "vehicle/vehicle_loader.h"

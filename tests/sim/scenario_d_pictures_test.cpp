@@ -19,7 +19,7 @@
 #include "pictures/replay.h"
 #include "render/camera.h"
 #include "render/png_io.h"
-#include "sim/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
 
 namespace ridersim {

@@ -1,0 +1,597 @@
+#include "scenario/scenario_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "anthropometry/scaling.h"
+#include "core/yaml_vec3.h"
+#include "core/field_yaml.h"
+#include "core/paths.h"
+#include "core/units.h"
+#include "core/utf8.h"
+#include "core/yaml_reader.h"
+#include "render/camera.h"
+
+namespace ridersim {
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Node;
+using yaml::Range;
+
+/// Units of one kind of reference profile, as they appear in its keys.
+struct ProfileUnits {
+  std::string value;  ///< key suffix of a value, e.g. "m_per_s"
+  std::string rate;   ///< key suffix of a rate of change, e.g. "m_per_s2"
+  std::string table;  ///< key of a table's values, e.g. "speed_m_per_s"
+  double toSI;        ///< value unit -> SI
+  double limit;       ///< largest |value| accepted, in file units
+  double rateLimit;   ///< largest rate of change accepted, in file units (a step is the way to jump)
+};
+
+const ProfileUnits kSpeedUnits{"m_per_s", "m_per_s2", "speed_m_per_s", 1.0, 10.0, 100.0};
+const ProfileUnits kYawUnits{"deg_per_s", "deg_per_s2", "yaw_rate_deg_per_s", units::kDegree, 360.0, 10000.0};
+
+/// A segment's duration [s]: from a millisecond (the controller's period) to an hour (the longest run).
+const Range kSegmentDuration = Range::closed(1e-3, 3600);
+/// Table times [s]: within the longest run, at least a millisecond apart.
+const Range kTableTime = Range::closed(0, 3600);
+constexpr double kMinTableStep = 1e-3;
+/// Most pictures a run draws (snapshot times and every_s, times the views): each takes about a second.
+constexpr double kMaxSnapshots = 1000;
+/// Most frames of a frame sequence.
+constexpr double kMaxFrames = 20000;
+/// Most frames of a film: an hour at 25 frames per second. Each frame is drawn and encoded (0.1-0.2 s
+/// at 640x360 on two busy cores), so such a film takes hours, but only the MP4 grows on disk.
+constexpr double kMaxVideoFrames = 90000;
+
+/// Most recorded samples (duration × outputs.rate_Hz): states.csv stays below the 2 GiB that
+/// `ridersim render` reads back (core/input_file.h): an hour at the default 200 Hz is 720 000.
+constexpr double kMaxSamples = 1e6;
+
+/// The longest run [s] (duration_s): what checks against a duration use when the file's is bad.
+constexpr double kLongestRun = 3600;
+
+void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfile& profile) {
+  const std::vector<std::string> types{"hold", "ramp", "step", "table"};
+  if (!item.isMap() || item.size() != 1) {
+    item.error("expected one segment written as a map with one key: hold, ramp, step or table");
+    return;
+  }
+  item.onlyKeys(types);
+  const std::string type = item.keys().front();
+  const Node p = item.child(type);
+  const Range values = Range::closed(-u.limit, u.limit);
+  const std::string to = "to_" + u.value, rate = "rate_" + u.rate;
+  if (type == "hold") {
+    p.onlyKeys({"duration_s"});
+    const double d = p.number("duration_s", kSegmentDuration);
+    if (std::isfinite(d)) profile.hold(d);
+  } else if (type == "ramp") {
+    p.onlyKeys({to, rate, "duration_s"});
+    const double target = p.number(to, values, u.toSI);
+    if (p.has(rate) == p.has("duration_s")) {
+      p.error(fmt::format("give exactly one of '{}' and 'duration_s'", rate));
+      return;
+    }
+    if (p.has(rate)) {
+      const double r = p.number(rate, Range::closed(1e-3, u.rateLimit), u.toSI);
+      if (std::isfinite(target + r)) profile.rampAtRate(target, r);
+    } else {
+      const double d = p.number("duration_s", kSegmentDuration);
+      if (std::isfinite(target + d)) profile.rampOver(target, d);
+    }
+  } else if (type == "step") {
+    p.onlyKeys({to});
+    const double target = p.number(to, values, u.toSI);
+    if (std::isfinite(target)) profile.step(target);
+  } else if (type == "table") {
+    p.onlyKeys({"time_s", u.table});
+    const std::vector<double> t = p.numbers("time_s", kTableTime);
+    const std::vector<double> v = p.numbers(u.table, values, u.toSI);
+    if (t.size() != v.size() || t.size() < 2) {
+      p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", u.table));
+      return;
+    }
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (!std::isfinite(t[i] + v[i])) return;  // reported
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (!(t[i] >= t[i - 1] + kMinTableStep)) {
+        p.errorAt("time_s", fmt::format("times must increase by at least {:g} s: entry {} ({:g} s) follows {:g} s",
+                                        kMinTableStep, i, t[i], t[i - 1]));
+        return;
+      }
+    if (t.front() != 0.0) {
+      p.errorAt("time_s", "must start at 0 (time from the start of the table)");
+      return;
+    }
+    profile.table(t, v);
+  }
+}
+
+ReferenceProfile readProfile(const Node& list, const ProfileUnits& u, double initial) {
+  ReferenceProfile profile(initial);
+  if (!list.isSequence()) {
+    list.error("expected a list of segments (hold, ramp, step, table)");
+    return profile;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) readProfileSegment(list.element(i), u, profile);
+  return profile;
+}
+
+// ---- disturbances (model/disturbance_spec.h) ----
+
+/// Largest force of a push or gust [N]: a hard shove of a person is a few hundred newtons.
+const Range kDisturbanceForce = Range::closed(0.1, 1e4);
+/// A point on a segment, a payload's position [m]: within the vehicle's and a person's size.
+const Range kBodyOffset = Range::closed(-3, 3);
+
+std::string lowerCase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The driver's 16 segments by Table III's name ("Torso", "L_Thigh", ...).
+std::vector<SegmentRef> allSegments() {
+  using anthropometry::SegmentKind;
+  std::vector<SegmentRef> out;
+  for (SegmentKind k : {SegmentKind::Pelvis, SegmentKind::Torso, SegmentKind::Neck, SegmentKind::Head})
+    out.push_back({k, anthropometry::kMidline});
+  for (SegmentKind k : {SegmentKind::UpperArm, SegmentKind::Forearm, SegmentKind::Hand, SegmentKind::Thigh,
+                        SegmentKind::Calf, SegmentKind::Foot})
+    for (Side side : kBothSides) out.push_back({k, side});
+  return out;
+}
+
+/// The segment called `name` (Table III's spelling, any case), if there is one.
+std::optional<SegmentRef> segmentCalled(const std::string& name) {
+  for (const SegmentRef& s : allSegments())
+    if (lowerCase(anthropometry::segmentName(s.kind, s.side)) == lowerCase(name)) return s;
+  return std::nullopt;
+}
+
+std::string segmentChoices() {
+  std::string out;
+  for (const SegmentRef& s : allSegments()) out += (out.empty() ? "" : ", ") + anthropometry::segmentName(s.kind, s.side);
+  return out;
+}
+
+/// `key` of `n` as a driver segment; only a segmented driver has segments to push.
+SegmentRef readSegment(const Node& n, const std::string& key, DriverKind model, SegmentRef fallback) {
+  if (!n.has(key)) return fallback;
+  if (model == DriverKind::Rigid) {
+    n.errorAt(key, "a rigid driver is one body welded to the chassis, without segments: use driver.model: segmented");
+    return fallback;
+  }
+  const std::string name = n.text(key);
+  const std::optional<SegmentRef> s = segmentCalled(name);
+  if (!s) n.errorAt(key, fmt::format("expected a segment of the driver ({}), found '{}'", segmentChoices(), name));
+  return s.value_or(fallback);
+}
+
+/// `direction`: forward/backward/left/right (horizontal, relative to the heading at the start) or a
+/// vector in Ground, normalised.
+void readDirection(const Node& n, ExternalForceSpec& f) {
+  if (!n.has("direction")) return;
+  const Node d = n.child("direction");
+  if (d.isScalar()) {
+    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
+                      "vector [x, y, z] in Ground");
+    f.direction = dir.value_or(f.direction);
+    return;
+  }
+  const SimTK::Vec3 v = yaml::vec3(n, "direction", Range::closed(-1e3, 1e3));
+  if (!v.isFinite()) return;
+  if (v.norm() < 1e-9) {
+    d.error("expected a direction: the vector [x, y, z] has no length");
+    return;
+  }
+  const SimTK::Vec3 u = v / v.norm();
+  f.direction = ForceDirection::Ground;
+  f.groundDirection = {u[0], u[1], u[2]};
+}
+
+/// `point` (com or a landmark of the segment) or `point_m` (segment frame), not both.
+void readPoint(const Node& n, ExternalForceSpec& f) {
+  if (n.has("point") && n.has("point_m")) n.errorAt("point_m", "give one of point (com or a landmark) and point_m");
+  if (n.has("point")) f.pointName = n.text("point");
+  if (n.has("point_m")) {
+    const SimTK::Vec3 p = yaml::vec3(n, "point_m", kBodyOffset);
+    f.pointName.clear();
+    f.point = {p[0], p[1], p[2]};
+  }
+}
+
+/// What a push and a gust share: the force, its start, where it acts and how the response is judged.
+void readForceCommon(const Node& n, ExternalForceSpec& f, DriverKind model, double duration) {
+  f.pulse.magnitude = n.number("force_N", kDisturbanceForce);
+  f.pulse.start = n.number("start_s", Range::closed(0, duration));
+  if (f.pulse.start >= duration)
+    n.errorAt("start_s", fmt::format("the {} must begin before the run ends at duration_s = {:g} s, found {:g}",
+                                     nameOf(f.kind), duration, f.pulse.start));
+  // A rigid driver has no segments: the force needs the segmented one even with the default segment.
+  if (model == DriverKind::Rigid && !n.has("segment"))
+    n.error(fmt::format("a {} acts on a segment of the driver; a rigid driver has none: use driver.model: segmented",
+                        nameOf(f.kind)));
+  f.segment = readSegment(n, "segment", model, f.segment);
+  readPoint(n, f);
+  readDirection(n, f);
+  f.settleSpeed = n.numberOr("settle_speed_m_per_s", f.settleSpeed, Range::closed(0.001, 1));
+  f.settlePitch = n.numberOr("settle_pitch_deg", f.settlePitch, Range::closed(0.01, 10), units::kDegree);
+  f.settleHold = n.numberOr("settle_hold_s", f.settleHold, Range::closed(0, 60));
+}
+
+const std::vector<std::string> kForceKeys{"force_N", "start_s", "segment", "point", "point_m", "direction",
+                                          "settle_speed_m_per_s", "settle_pitch_deg", "settle_hold_s"};
+
+std::vector<std::string> withForceKeys(std::vector<std::string> own) {
+  own.insert(own.end(), kForceKeys.begin(), kForceKeys.end());
+  return own;
+}
+
+/// A push: `force_N` for `duration_s` (its width at half force) with raised-cosine edges of `edge_s`,
+/// so its impulse is force_N·duration_s (model/force_pulse.h).
+ExternalForceSpec readPush(const Node& n, const std::string& key, DriverKind model, double duration) {
+  n.onlyKeys(withForceKeys({"duration_s", "edge_s"}));
+  ExternalForceSpec f;
+  f.key = key;
+  f.kind = ExternalForceKind::Push;
+  readForceCommon(n, f, model, duration);
+  const double width = n.number("duration_s", Range::closed(0.002, 60));
+  const double edge = n.numberOr("edge_s", f.pulse.rise, Range::closed(0.001, 10));
+  if (std::isfinite(width) && edge > width)
+    n.errorAt("edge_s", fmt::format("the edges must fit in the push: expected at most duration_s ({:g} s), found {:g}",
+                                    width, edge));
+  f.pulse.rise = f.pulse.fall = edge;
+  f.pulse.hold = std::max(0.0, width - edge);
+  return f;
+}
+
+/// A gust: `force_N` reached over `rise_s`, held for `hold_s`, gone over `fall_s` (a wind force,
+/// ½·rho·v²·C_d·A: README, "Disturbances").
+ExternalForceSpec readGust(const Node& n, const std::string& key, DriverKind model, double duration) {
+  n.onlyKeys(withForceKeys({"rise_s", "hold_s", "fall_s"}));
+  ExternalForceSpec f;
+  f.key = key;
+  f.kind = ExternalForceKind::Gust;
+  readForceCommon(n, f, model, duration);
+  f.pulse.rise = n.number("rise_s", Range::closed(0.001, 3600));
+  f.pulse.hold = n.number("hold_s", Range::closed(0, 3600));
+  f.pulse.fall = n.number("fall_s", Range::closed(0.001, 3600));
+  return f;
+}
+
+/// A payload: `mass_kg` at `position_m` on the chassis, the handlebar (from the grips' midpoint) or a
+/// segment of the driver (a backpack: Torso).
+PayloadSpec readPayload(const Node& n, const std::string& key, DriverKind model) {
+  n.onlyKeys({"mass_kg", "attached_to", "position_m"});
+  PayloadSpec p;
+  p.key = key;
+  p.mass = n.number("mass_kg", Range::closed(0.01, 200));
+  const std::string to = n.text("attached_to");
+  if (const std::optional<PayloadMount> mount = parseName<PayloadMount>(lowerCase(to))) {
+    p.mount = *mount;
+  } else if (n.has("attached_to") && n.child("attached_to").isScalar()) {
+    p.mount = PayloadMount::Segment;
+    if (segmentCalled(to))
+      p.segment = readSegment(n, "attached_to", model, p.segment);
+    else
+      n.errorAt("attached_to", fmt::format("expected chassis, handlebar or a segment of the driver ({}), found '{}'",
+                                           segmentChoices(), to));
+  }
+  if (n.has("position_m")) {
+    const SimTK::Vec3 at = yaml::vec3(n, "position_m", kBodyOffset);
+    p.position = {at[0], at[1], at[2]};
+  }
+  return p;
+}
+
+/// `disturbances`: a list, each item a map with one key, push, gust or payload.
+DisturbanceSpec readDisturbances(const Node& root, DriverKind model, double duration) {
+  DisturbanceSpec d;
+  if (!root.has("disturbances")) return d;
+  const Node list = root.child("disturbances");
+  if (!list.isSequence()) {
+    list.error("expected a list of disturbances, each one of push, gust or payload");
+    return d;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Node item = list.element(i);
+    if (!item.isMap() || item.size() != 1) {
+      item.error("expected one disturbance written as a map with one key: push, gust or payload");
+      continue;
+    }
+    item.onlyKeys({"push", "gust", "payload"});
+    const std::string type = item.keys().front();
+    const std::string key = fmt::format("disturbances[{}].{}", i, type);
+    if (type == "push") d.forces.push_back(readPush(item.child(type), key, model, duration));
+    else if (type == "gust") d.forces.push_back(readGust(item.child(type), key, model, duration));
+    else if (type == "payload") d.payloads.push_back(readPayload(item.child(type), key, model));
+  }
+  return d;
+}
+
+/// A snapshot view must be one the renderer knows: checked with the file, not after the run.
+void checkView(const Node& view) {
+  try {
+    render::cameraForView(view.asText(), SimTK::Vec3(0));
+  } catch (const InputError& e) {
+    view.error(e.diagnostics().front().message);
+  }
+}
+
+/// The pictures asked for must be few enough to draw and must not share a file name (the time to 0.01 s):
+/// one would overwrite the other.
+void checkSnapshotCount(const Node& s, const SnapshotSpec& spec, double duration) {
+  const double periodic = spec.every > 0 && std::isfinite(spec.every) ? std::floor(duration / spec.every + 1e-9) + 1 : 0;
+  const double pictures = (static_cast<double>(spec.times.size()) + periodic) * static_cast<double>(spec.views.size());
+  if (pictures > kMaxSnapshots) {
+    s.errorAt(periodic > 0 ? "every_s" : "times_s",
+              fmt::format("{:g} pictures asked for ({} views); at most {:g} are drawn", pictures, spec.views.size(),
+                          kMaxSnapshots));
+    return;
+  }
+  std::map<std::string, double> names;  // the time part of the file name -> the first time given
+  std::vector<double> all = spec.times;
+  for (int k = 0; k < periodic; ++k) all.push_back(k * spec.every);
+  for (double t : all) {
+    const std::string name = fmt::format("{:.2f}", t);
+    const auto [at, inserted] = names.emplace(name, t);
+    if (!inserted && std::abs(at->second - t) > 1e-9)
+      s.errorAt("times_s", fmt::format("snapshots at {:g} s and {:g} s would both be written as '<view>-t{}.png' (the "
+                                       "name holds the time to 0.01 s): one would overwrite the other",
+                                       at->second, t, name));
+  }
+}
+
+}  // namespace
+
+// ---- the custom values (setting_views.h) ----
+
+namespace {
+
+/// The name of a scenario, given or the file's (then `key` is absent and `n` the file's root).
+void checkFolderName(const Node& n, const std::string& key, const std::string& name) {
+  if (const std::string problem = folderNameProblem(name); !problem.empty())
+    n.errorAt(key, "the scenario's name " + problem + ": it names the default output folder out/<name>, so it "
+                   "must be a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)");
+}
+
+}  // namespace
+
+void readField(const Node& parent, const std::string& key, FolderNameView& v) {
+  v.name = parent.textOr(key, v.name);  // not text: reported, and the file's name is checked instead
+  checkFolderName(parent, key, v.name);
+}
+
+void readField(const Node& parent, const std::string& key, ProfileView& v) {
+  if (!v.alternative.empty() && parent.has(key) == parent.has(v.alternative))
+    parent.error(fmt::format("give exactly one of '{}' (an external profile) and '{}' (set by the driver)", key,
+                             v.alternative));
+  if (!parent.has(key)) {
+    v.profile = ReferenceProfile(v.initial);
+    return;
+  }
+  v.profile = readProfile(parent.child(key), v.quantity == ProfileQuantity::Speed ? kSpeedUnits : kYawUnits, v.initial);
+}
+
+void readField(const Node& parent, const std::string& key, GainsView& v) {
+  const Node g = parent.child(key);
+  if (g.isScalar() && g.asText() == "design") return;  // designed at start-up
+  const std::vector<double> values = parent.numbers(key, Range::closed(-1e6, 1e6));
+  if (values.size() != 4)
+    parent.errorAt(key, fmt::format("expected 'design' or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, "
+                                    "N·m·s/rad], found {} values", values.size()));
+  else
+    v.gains = std::array<double, 4>{values[0], values[1], values[2], values[3]};
+}
+
+void readField(const Node& parent, const std::string& key, PolesView& v) {
+  const std::string where = "controller." + key;
+  try {
+    v.poles = parsePoles(parent.text(key), where);
+    validatePoles(v.poles, where);
+  } catch (const InputError& e) {
+    parent.errorAt(key, e.diagnostics().front().message);
+  }
+}
+
+void readField(const Node& parent, const std::string& key, StepView& v) {
+  const Node step = parent.child(key);
+  if (step.isScalar() && step.asText() == "auto") return;
+  v.step = parent.number(key, kFixedStepRange);
+}
+
+void readField(const Node& parent, const std::string& key, ViewListView& v) {
+  const Node views = parent.child(key);
+  v.views.clear();
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const Node view = views.element(i);
+    v.views.push_back(view.asText());
+    if (view.isScalar()) checkView(view);
+  }
+  if (!views.isSequence() || v.views.empty()) views.error("expected a list of view names, e.g. [side, three-quarter]");
+}
+
+void readField(const Node& parent, const std::string&, DisturbancesView& v) {
+  // A bad duration is reported once; checks against it use the largest allowed one.
+  v.disturbances = readDisturbances(parent, v.driver, std::isfinite(v.duration) ? v.duration : kLongestRun);
+}
+
+namespace {
+
+// ---- the checks that relate keys to one another, to the run's duration or to other files ----
+
+void checkSubject(const Node& n, const anthropometry::Subject& s) {
+  if (!std::isfinite(s.height) || !std::isfinite(s.mass)) return;  // reported
+  // Height and mass each in range can still make no human (BMI); reported here, with the file's
+  // line, rather than when the model is built.
+  try {
+    anthropometry::checkSubject(s, "height_m", "mass_kg");
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics()) n.errorAt(d.key, d.message);
+  }
+}
+
+void checkDriver(const Node& n, DriverSpec& d, double duration) {
+  for (const auto& [key, path] : {std::pair<const char*, std::string*>{"posture", &d.postureFile},
+                                  {"joints", &d.jointsFile}, {"interface", &d.interfaceFile}})
+    if (path->empty()) *path = dataPath(fmt::format("bodies/driver-{}.yaml", key));
+  if (d.model == DriverKind::Segmented && d.motionFile.empty())
+    n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
+  if (d.model == DriverKind::Rigid && n.has("motion"))
+    n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
+  if (!d.stepOff) return;
+  if (d.model == DriverKind::Rigid) {
+    n.errorAt("step_off", "a rigid driver is welded to the chassis and cannot step off: use model: segmented");
+    d.stepOff.reset();
+    return;
+  }
+  const driver::StepOffSpec& s = *d.stepOff;
+  if (s.time + s.secondFootDelay >= duration)
+    n.child("step_off").errorAt("time_s", fmt::format("the second foot would leave at {:g} s (time_s + "
+                                                      "second_foot_after_s), not before the run ends at duration_s "
+                                                      "= {:g} s", s.time + s.secondFootDelay, duration));
+}
+
+/// The checks of `safety` that relate its keys to one another, to the set-point or to the run's duration.
+void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoint, double duration) {
+  const SpeedLimiterSettings& b = s.tiltBack;
+  if (b.onsetMargin >= b.speedLimit)
+    n.section("tilt_back").errorAt("onset_below_limit_m_per_s",
+                                   fmt::format("the tilt must begin above standstill: expected less than the speed "
+                                               "limit ({:g} m/s), found {:g}", b.speedLimit, b.onsetMargin));
+  if (s.enabled && b.enabled && !setpoint.driverAssigned)
+    n.section("tilt_back").errorAt(
+        "enabled", "tilt-back slows a rider through the lean set-point (setpoint.driver_lean); with an external "
+                   "speed profile use the profile's own limit");
+  if (!s.fault.enabled) return;
+  const VehicleFaultSettings& f = s.fault;
+  const Node fault = n.child("fault");
+  // The declared range of time_s is the longest run's; this run ends sooner.
+  const Range within = Range::closed(0, duration);
+  if (std::isfinite(f.time) && !within.contains(f.time))
+    fault.child("time_s").error(
+        fmt::format("expected {}, found {}", within.describe(), fault.child("time_s").asText()));
+  if (f.restMargin >= f.stopWithin)
+    fault.errorAt("rest_margin_s", fmt::format("expected less than stop_within_s ({:g} s), found {:g}", f.stopWithin,
+                                               f.restMargin));
+  if (f.action == SafetyAction::TiltBack || f.action == SafetyAction::SpeedCap)
+    fault.errorAt("action", fmt::format("a fault stops the vehicle: expected brake_to_stop, controlled_shutdown or "
+                                        "shutdown, found '{}'", nameOf(f.action)));
+}
+
+/// Snapshots after the end of the run are skipped (a warning); every_s, when given, is at least 0.01 s.
+void checkSnapshots(const Node& s, SnapshotSpec& spec, double duration) {
+  std::vector<double> kept;
+  for (double t : spec.times) {
+    if (t <= duration) kept.push_back(t);
+    else
+      s.warningAt("times_s",
+                  fmt::format("snapshot at {:g} s is after the end of the run ({:g} s): skipped", t, duration));
+  }
+  spec.times = kept;
+  // File names carry the time to 0.01 s: a shorter interval would name two pictures alike.
+  if (spec.every > 0 && spec.every < 0.01) {
+    s.errorAt("every_s", fmt::format("expected 0 (none) or a number in [0.01, 3600], found {:g}", spec.every));
+    spec.every = 0;  // reported: no count from it
+  }
+  checkSnapshotCount(s, spec, duration);
+}
+
+/// A film frame size [px]: even, because yuv420p (the H.264 pixel format browsers play) stores colour
+/// for 2x2 pixel blocks.
+void checkEvenPixels(const Node& v, const std::string& key, int pixels) {
+  if (v.has(key) && pixels % 2 != 0)
+    v.errorAt(key, fmt::format("expected an even number of pixels (H.264 in yuv420p, which browsers play, stores "
+                               "colour per 2x2 block), found {}", pixels));
+}
+
+/// outputs.video: drawn from the recorded configurations, so no more frames per second than samples.
+void checkVideo(const Node& v, const VideoSpec& video, double rate, double duration) {
+  if (video.fps > rate)
+    v.errorAt("fps", fmt::format("{} frames per second is more than outputs.rate_Hz = {:g} recorded samples per "
+                                 "second: frames would repeat samples (raise rate_Hz or lower fps)",
+                                 video.fps, rate));
+  const double frames = std::floor(duration * video.fps + 1e-9) + 1;
+  if (video.fps > 0 && frames > kMaxVideoFrames)
+    v.errorAt("fps", fmt::format("{} frames per second over the {:g} s run makes {:g} frames; at most {:g} are drawn "
+                                 "(a lower fps, or a shorter run)",
+                                 video.fps, duration, frames, kMaxVideoFrames));
+  if (v.has("view") && v.child("view").isScalar()) checkView(v.child("view"));
+  checkEvenPixels(v, "width_px", video.width);
+  checkEvenPixels(v, "height_px", video.height);
+}
+
+void checkOutputs(const Node& n, OutputSpec& o, double duration) {
+  if (std::isfinite(o.rate) && duration * o.rate > kMaxSamples)
+    n.errorAt("rate_Hz", fmt::format("{:g} Hz over the {:g} s run records {:g} samples; at most {:g} (states.csv "
+                                     "must stay readable by ridersim render)",
+                                     o.rate, duration, duration * o.rate, kMaxSamples));
+  if (n.has("snapshots")) checkSnapshots(n.child("snapshots"), o.snapshots, duration);
+  if (n.has("frames")) {
+    const Node f = n.child("frames");
+    if (f.has("view") && f.child("view").isScalar()) checkView(f.child("view"));
+    const double frames = std::floor(duration / o.frames.every) + 1;
+    if (std::isfinite(o.frames.every) && frames > kMaxFrames)
+      f.errorAt("every_ms", fmt::format("{:g} ms over the {:g} s run makes {:g} frames; at most {:g} are drawn (a "
+                                        "longer interval, or a shorter run)",
+                                        o.frames.every / units::kMillisecond, duration, frames, kMaxFrames));
+  }
+  if (n.has("video")) checkVideo(n.child("video"), o.video, o.rate, duration);
+}
+
+LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverride>& overrides) {
+  for (const ScenarioOverride& o : overrides) doc.set(o.key, o.value);
+  const Node root = doc.root();
+  LoadedScenario out;
+  Scenario& s = out.scenario;
+  s.sourceFile = doc.file();
+  s.overrides = overrides;
+  s.name = fs::path(doc.file()).stem().string();
+  fields::read(root, s);
+  if (!root.has("name")) checkFolderName(root, "name", s.name);
+  // A bad duration is reported once; later checks against it use the largest allowed one.
+  const double duration = std::isfinite(s.simulation.duration) ? s.simulation.duration : kLongestRun;
+  checkSubject(root.child("subject"), s.subject);
+  checkDriver(root.child("driver"), s.driver, duration);
+  checkSafety(root.section("safety"), s.safety, s.setpoint, duration);
+  checkOutputs(root.section("outputs"), s.outputs, duration);
+
+  for (const auto& [section, key] : {std::pair<const char*, const char*>{"subject", "height_m"},
+                                     {"vehicle", "file"}, {"driver", "posture"}, {"controller", "poles"}})
+    if (root.section(section).has(key)) s.places[std::string(section) + "." + key] = root.section(section).placeOf(key);
+  if (root.has("ground")) s.places["ground"] = root.placeOf("ground");
+  out.warnings = doc.finish();
+  return out;
+}
+
+}  // namespace
+
+ScenarioOverride parseOverride(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", fmt::format("expected key=value (e.g. safety.force_rise_threshold_N=200), "
+                                          "found '{}'", utf8::printable(text)));
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+LoadedScenario loadScenario(const std::string& file, const std::vector<ScenarioOverride>& overrides) {
+  yaml::Document doc = yaml::Document::load(file);
+  return readScenario(doc, overrides);
+}
+
+LoadedScenario parseScenario(const std::string& text, const std::string& name,
+                             const std::vector<ScenarioOverride>& overrides) {
+  yaml::Document doc = yaml::Document::parse(text, name);
+  return readScenario(doc, overrides);
+}
+
+}  // namespace ridersim
