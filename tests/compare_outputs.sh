@@ -104,7 +104,7 @@ while IFS= read -r -d '' case_file; do
   done
   if [ "${outputs[0]}" != "${outputs[1]}" ]; then
     echo "DIFFERS: ${case_file#tests/data/broken/}"
-    diff <(printf '%s\n' "${outputs[0]}") <(printf '%s\n' "${outputs[1]}") | head -6 | sed 's/^/    /'
+    diff <(printf '%s\n' "${outputs[0]}") <(printf '%s\n' "${outputs[1]}") | head -6 | sed 's/^/    /' || true
     corpus_differs=$((corpus_differs + 1))
     status=1
   fi
