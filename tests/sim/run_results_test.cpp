@@ -61,8 +61,14 @@ TEST(RunResults, TheComposedSummaryHasTheHandBuiltOnesKeysAndOnlyTheAddedOnesBes
                             ShortRun{"I-push-standstill", "1.5"}, ShortRun{"tilt-back-speed-limit", "0.5"}}) {
     const std::set<std::string> before = keysOnFile(r.scenario);
     ASSERT_GT(before.size(), 50u) << r.scenario;
+    nlohmann::json summary = summaryOfShortRun(r.scenario, r.duration);
+    // The scenario written back (every declared setting) is a section of its own, tested with the
+    // settings (tests/cli/scenario_settings_test.cpp); it must be there.
+    ASSERT_TRUE(summary.contains("scenario_settings")) << r.scenario;
+    EXPECT_EQ(summary["scenario_settings"]["duration_s"].get<double>(), std::stod(r.duration)) << r.scenario;
+    summary.erase("scenario_settings");
     std::set<std::string> now;
-    leavesOf(summaryOfShortRun(r.scenario, r.duration), "", now);
+    leavesOf(summary, "", now);
     std::set<std::string> expected = before;
     for (const std::string& k : addedKeys()) expected.insert(k);
     std::vector<std::string> missing, extra;
