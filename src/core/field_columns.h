@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/fields.h"
@@ -117,6 +119,99 @@ void listColumns(const S& s, const std::string& prefix, int rank, const nlohmann
                  std::vector<Column>& out) {
   ColumnLister lister(prefix, rank, at, out);
   visitConst(s, lister);
+}
+
+/// Finds where one field lies in a struct's JSON by its address: the field a caller names in C++
+/// (`r.safety.triggered`) rather than by a path string that can drift from the declarations. The type
+/// is compared with the address: a section and its first field share one.
+template <class Target>
+class FieldLocator {
+ public:
+  FieldLocator(const Target* target, nlohmann::json::json_pointer at, std::optional<nlohmann::json::json_pointer>& found)
+      : target_(target), at_(std::move(at)), found_(found) {}
+
+  template <class T>
+  void number(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void optionalNumber(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void integer(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void optionalInteger(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void numbers(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void flag(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void text(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void path(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void choice(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void optionalChoice(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void choices(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void value(const Info& i, const T& v) const { leaf(i, v); }
+  template <class T>
+  void custom(const Info& i, const T& v) const { leaf(i, v); }
+  template <class S>
+  void section(const Info& i, const S& s) const {
+    leaf(i, s);
+    within(s, at_ / i.key);
+  }
+  template <class S>
+  void optionalSection(const Info& i, const std::optional<S>& s) const {
+    leaf(i, s);
+    if (s) within(*s, at_ / i.key);
+  }
+  template <class S>
+  void givenSection(const Info& i, const S& s, const bool&) const { section(i, s); }
+  template <class S>
+  void optionalGroup(const Info&, const std::optional<S>& s) const {
+    if (s) within(*s, at_);
+  }
+  template <class S>
+  void sections(const Info& i, const std::vector<S>& list) const {
+    leaf(i, list);
+    for (std::size_t k = 0; k < list.size(); ++k) within(list[k], at_ / i.key / k);
+  }
+  template <class M>
+  void sectionMap(const Info& i, const M& named) const {
+    leaf(i, named);
+    for (const auto& [name, s] : named) within(s, at_ / i.key / name);
+  }
+
+ private:
+  template <class T>
+  void leaf(const Info& i, const T& v) const {
+    if constexpr (std::is_same_v<T, Target>)
+      if (&v == target_) found_ = at_ / i.key;
+  }
+  template <class S>
+  void within(const S& s, const nlohmann::json::json_pointer& at) const {
+    FieldLocator inner(target_, at, found_);
+    visitConst(s, inner);
+  }
+  const Target* target_;
+  nlohmann::json::json_pointer at_;
+  std::optional<nlohmann::json::json_pointer>& found_;
+};
+
+/// Where `member`, a field of `whole` (or of a section within it), lies in `fields::toJson(whole)`:
+///
+///   static const RunResults r;
+///   static const auto at = fields::pointerTo(r, r.safety.triggered);  // "/safety/triggered"
+///
+/// Throws std::logic_error when `member` is no declared field of `whole`.
+template <class S, class T>
+nlohmann::json::json_pointer pointerTo(const S& whole, const T& member) {
+  std::optional<nlohmann::json::json_pointer> found;
+  FieldLocator<T> locator(&member, nlohmann::json::json_pointer(), found);
+  visitConst(whole, locator);
+  if (!found) throw std::logic_error("pointerTo: not a declared field of the struct");
+  return *found;
 }
 
 /// The columns of `prototype`'s marked fields, ordered by rank (declaration order within a rank).

@@ -69,6 +69,12 @@ class JsonWriter {
   }
   template <class T>
   void value(const Info& i, const T& v) const { out_[i.key] = v; }
+  /// An optional value: null when empty, or left out (Info::orAbsent).
+  template <class T>
+  void value(const Info& i, const std::optional<T>& v) const {
+    if (v) out_[i.key] = *v;
+    else if (!i.absentWhenEmpty) out_[i.key] = nullptr;
+  }
   template <class S>
   void sections(const Info& i, const std::vector<S>& list) const {
     nlohmann::json out = nlohmann::json::array();

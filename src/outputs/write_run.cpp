@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "control/safety_action.h"
+#include "core/field_json.h"
 #include "core/interrupt.h"
 #include "core/units.h"
 #include "pictures/film.h"
@@ -17,11 +18,11 @@
 #include "report/output_file.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
+#include "outputs/written_outputs.h"
 
 namespace ridersim {
 
 namespace {
-
 
 std::string csvQuoted(const std::string& text) {
   std::string out = "\"";
@@ -73,8 +74,9 @@ nlohmann::json addFilm(const VideoSpec& video, const Rig& rig, const RunTraces& 
   return film.summary(video);
 }
 
-/// Snapshots, plots, the film and report.html of a finished run; returns what the summary lists of them.
-nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
+/// Snapshots, plots, the film and report.html of a finished run (whose page shows `summary` with them);
+/// returns what the summary lists of them.
+PicturesResult writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
                              const report::RunFolder& folder, double staticForce, nlohmann::json summary,
                              const std::atomic<bool>* interrupt) {
   std::vector<double> eventTimes;
@@ -109,18 +111,22 @@ nlohmann::json writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   const FrameSpec& film = sc.outputs.frames;
   const std::vector<std::string> frames =
       takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, staged, interrupt);
-  nlohmann::json lists = {{"plots", nlohmann::json::array()}, {"snapshots", nlohmann::json::array()}};
-  if (!frames.empty())
-    lists["frames"] = {{"count", frames.size()}, {"files", "frames/frame-%05d.png"}, {"every_s", film.every},
-                       {"view", film.view}};
-  if (sc.outputs.video.fps > 0) lists["video"] = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
-  for (const auto& p : page.plots) lists["plots"].push_back(p.path);
-  for (const auto& p : page.snapshots) lists["snapshots"].push_back(p.path);
-  lists["notes"] = page.notes;
-  summary["pictures"] = lists;
+  PicturesResult pictures;
+  if (!frames.empty()) pictures.frames = FramesResult{frames.size(), FramesResult{}.files, film.every, film.view};
+  if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
+  for (const auto& p : page.plots) pictures.plots.push_back(p.path);
+  for (const auto& p : page.snapshots) pictures.snapshots.push_back(p.path);
+  pictures.notes = page.notes;
+  summary["pictures"] = fields::toJson(pictures);
   page.summary = summary;
   report::writeHtmlReport(page, staged);
-  return lists;
+  return pictures;
+}
+
+/// The run's summary with what writing its folder added.
+nlohmann::json withOutputs(nlohmann::json summary, const WrittenOutputs& outputs) {
+  summary.merge_patch(fields::toJson(outputs));  // no null in it (every empty field is left out): adds only
+  return summary;
 }
 
 }  // namespace
@@ -132,11 +138,17 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
   };
   WrittenRun written{result.status, result.message, result.summary};
   nlohmann::json& summary = written.summary;
+  WrittenOutputs outputs;
   const auto endAs = [&](RunStatus status, const std::string& message) {
     written.status = status;
     written.message = message;
     summary["status"] = std::string(nameOf(status));
     summary["message"] = message;
+  };
+  const auto failedWriting = [&](const std::string& file, const std::string& reason) {
+    endAs(RunStatus::IoError, "cannot write '" + file + "': " + reason);
+    outputs.ioError = IoErrorResult{file, reason};
+    outputs.partial = true;
   };
   try {
     const bool complete = result.status != RunStatus::Interrupted;
@@ -144,37 +156,32 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
     std::vector<std::string> files = writeTraces(folder, traces, complete);
     writeEvents(folder.file("events.csv"), *run.log);
     files.push_back("events.csv");
-    summary["outputs"] = files;
+    outputs.files = files;
     if (!complete) {
-      summary["partial_outputs"] = true;
+      outputs.partial = true;
     } else if (interrupted(interrupt)) {
       endAs(RunStatus::Interrupted, "interrupted by a signal before the pictures were drawn");
-      summary["partial_outputs"] = true;
+      outputs.partial = true;
     } else {
       phase("drawing");
       const auto picturesStart = std::chrono::steady_clock::now();
-      summary["pictures"] = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
-                                          run.staticPlatformForce, summary, interrupt);
-      summary["performance"]["pictures_wall_s"] =
+      outputs.pictures = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
+                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt);
+      outputs.performance.picturesWall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
       if (interrupted(interrupt)) {
         endAs(RunStatus::Interrupted, "interrupted by a signal while the pictures were drawn");
-        summary["partial_outputs"] = true;
+        outputs.partial = true;
       }
     }
   } catch (const IoError& e) {
     // The first failed write ends the writing; the summary, small, may still fit and says so. The file
     // is named where the user will look for it, not in the staging folder.
-    const std::string file = folder.finalPath(e.path());
-    endAs(RunStatus::IoError, "cannot write '" + file + "': " + e.reason());
-    summary["io_error"] = {{"file", file}, {"reason", e.reason()}};
-    summary["partial_outputs"] = true;
+    failedWriting(folder.finalPath(e.path()), e.reason());
   } catch (const std::filesystem::filesystem_error& e) {  // a folder that could not be created
-    const std::string file = folder.finalPath(e.path1().string());
-    endAs(RunStatus::IoError, "cannot write '" + file + "': " + e.code().message());
-    summary["io_error"] = {{"file", file}, {"reason", e.code().message()}};
-    summary["partial_outputs"] = true;
+    failedWriting(folder.finalPath(e.path1().string()), e.code().message());
   }
+  summary = withOutputs(summary, outputs);
   // Invalid UTF-8 (validated away at loading, but never worth losing a run over) is replaced, not thrown.
   report::writeFileAtomically(folder.file("summary.json"),
                       summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

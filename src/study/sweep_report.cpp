@@ -8,11 +8,13 @@
 
 #include <fmt/format.h>
 
+#include "core/field_columns.h"
 #include "core/simbody.h"
 #include "report/csv_writer.h"
 #include "report/html_report.h"
 #include "report/output_file.h"
 #include "report/plot.h"
+#include "sim/run_results.h"
 #include "study/detector_curves.h"
 #include "study/run_row.h"
 
@@ -261,7 +263,8 @@ nlohmann::json totals(const StudyPlan& plan, const std::vector<RunRecord>& recor
 RunOutcome outcomeOf(const RunRecord& r) {
   if (r.ended(RunStatus::Fell)) return RunOutcome::Fell;
   if (!r.ended(RunStatus::Complete) || !r.summary.is_object()) return RunOutcome::Failed;
-  const nlohmann::json::json_pointer triggered("/safety/triggered");
+  static const RunResults declared;
+  static const nlohmann::json::json_pointer triggered = fields::pointerTo(declared, declared.safety.triggered);
   return r.summary.contains(triggered) && r.summary.at(triggered).get<bool>() ? RunOutcome::Triggered
                                                                                : RunOutcome::NotTriggered;
 }
