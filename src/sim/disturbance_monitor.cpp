@@ -1,6 +1,8 @@
 #include "sim/disturbance_monitor.h"
 
 #include "anthropometry/segment.h"
+#include "sim/run_results.h"
+#include "sim/run_stages.h"
 #include "vehicle/chassis_heading.h"
 
 #include <cmath>
@@ -21,9 +23,8 @@ SimTK::Vec3 groundPoint(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
 }  // namespace
 
 DisturbanceMonitor::DisturbanceMonitor(const Rig& rig, const ControllerMemory& memory, const ExternalForces& forces,
-                                       std::vector<ExternalForceSpec> specs, double period,
-                                       std::vector<DisturbanceResponse>& out)
-    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), forces_(forces), specs_(std::move(specs)), out_(out) {
+                                       std::vector<ExternalForceSpec> specs, double period)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), forces_(forces), specs_(std::move(specs)) {
   out_.assign(specs_.size(), DisturbanceResponse{});
   for (std::size_t k = 0; k < specs_.size(); ++k) {
     DisturbanceResponse& r = out_[k];
@@ -107,13 +108,14 @@ ForceResult forceResultOf(const ExternalForceSpec& f, const AppliedForce& a, con
 
 }  // namespace
 
-DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, const ExternalForces* applied,
-                                        const std::vector<DisturbanceResponse>& responses, double payloadMass,
-                                        double totalMass) {
+void DisturbanceMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus) const {
+  if (!results.disturbances) return;
+  for (std::size_t k = 0; k < specs_.size(); ++k)
+    results.disturbances->forces.push_back(forceResultOf(specs_[k], forces_.applied()[k], out_[k], run.totalMass));
+}
+
+DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, double payloadMass, double totalMass) {
   DisturbancesResult out;
-  if (applied)
-    for (std::size_t k = 0; k < spec.forces.size(); ++k)
-      out.forces.push_back(forceResultOf(spec.forces[k], applied->applied()[k], responses[k], totalMass));
   for (const PayloadSpec& p : spec.payloads)
     out.payloads.push_back({p.key,
                             p.mount == PayloadMount::Segment ? segmentText(p.segment) : std::string(nameOf(p.mount)),

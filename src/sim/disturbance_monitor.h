@@ -28,6 +28,7 @@
 #include "model/disturbance_spec.h"
 #include "model/external_forces.h"
 #include "model/rig.h"
+#include "sim/run_monitor.h"
 
 namespace ridersim {
 
@@ -46,11 +47,15 @@ struct DisturbanceResponse {
   double finalOffset = 0;                    ///< the offset at the last sample [m]
 };
 
-class DisturbanceMonitor : public SimTK::PeriodicEventHandler {
+class DisturbanceMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
   DisturbanceMonitor(const Rig& rig, const ControllerMemory& memory, const ExternalForces& forces,
-                     std::vector<ExternalForceSpec> specs, double period, std::vector<DisturbanceResponse>& out);
+                     std::vector<ExternalForceSpec> specs, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
+  /// Per push or gust, in the scenario's order: the vehicle's answer.
+  const std::vector<DisturbanceResponse>& responses() const { return out_; }
+  /// disturbances.forces: each push or gust as applied, and the vehicle's answer.
+  void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
   /// Takes the sample `state` (realized to Velocity at least).
   void observe(const SimTK::State& state) const;
 
@@ -61,7 +66,7 @@ class DisturbanceMonitor : public SimTK::PeriodicEventHandler {
   ControllerMemory memory_;
   const ExternalForces& forces_;
   std::vector<ExternalForceSpec> specs_;
-  std::vector<DisturbanceResponse>& out_;
+  mutable std::vector<DisturbanceResponse> out_;
 };
 
 /// Whether the response settled within its window (see the header comment), given its force's spec.
@@ -155,9 +160,7 @@ struct DisturbancesResult {
   }
 };
 
-/// The disturbances' result: `applied` the model's forces (null: none), `responses` one per force.
-DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, const ExternalForces* applied,
-                                        const std::vector<DisturbanceResponse>& responses, double payloadMass,
-                                        double totalMass);
+/// The disturbances' result but for the forces, which their monitor adds (DisturbanceMonitor::writeResults).
+DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, double payloadMass, double totalMass);
 
 }  // namespace ridersim

@@ -5,6 +5,8 @@
 
 #include "core/side.h"
 #include "sim/grade_statics.h"
+#include "sim/run_results.h"
+#include "sim/run_stages.h"
 
 namespace ridersim {
 
@@ -14,9 +16,7 @@ GradeClass classifyGrade(double grade) {
   return GradeClass::Level;
 }
 
-GradeMonitor::GradeMonitor(const Rig& rig, double period, GradeRecord& record)
-    : SimTK::PeriodicEventHandler(period), rig_(rig), record_(record) {
-  record_ = GradeRecord{};
+GradeMonitor::GradeMonitor(const Rig& rig, double period) : SimTK::PeriodicEventHandler(period), rig_(rig) {
   record_.period = period;
 }
 
@@ -108,6 +108,10 @@ GradesResult gradesResultOf(const GradeRecord& record, const VehicleModel& v, do
   r.downhill = stretchResultOf(record.of(GradeClass::Downhill), record.period, r.drive, statics);
   r.level = stretchResultOf(record.of(GradeClass::Level), record.period, r.drive, statics);
   return r;
+}
+
+void GradeMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus) const {
+  if (results.ground) results.ground->grades = gradesResultOf(record_, rig_.vehicle(), run.totalMass);
 }
 
 }  // namespace ridersim

@@ -18,6 +18,7 @@
 #include "core/fields.h"
 #include "core/simbody.h"
 #include "model/rig.h"
+#include "sim/run_monitor.h"
 
 namespace ridersim {
 
@@ -160,18 +161,21 @@ struct GradesResult {
 /// The grades' result of a run on `vehicle`, of `totalMass` (payloads included) [kg].
 GradesResult gradesResultOf(const GradeRecord& record, const VehicleModel& vehicle, double totalMass);
 
-class GradeMonitor : public SimTK::PeriodicEventHandler {
+class GradeMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  /// Samples every `period` into `record` (cleared here).
-  GradeMonitor(const Rig& rig, double period, GradeRecord& record);
+  /// Samples every `period`.
+  GradeMonitor(const Rig& rig, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
+  const GradeRecord& record() const { return record_; }
+  /// ground.grades, against the drive's limits and the run's total mass.
+  void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
   /// +1 travelling (or, at rest, facing) toward +x, -1 toward -x.
   double travelSign(const SimTK::State& state) const;
 
   const Rig& rig_;
-  GradeRecord& record_;
+  mutable GradeRecord record_;
 };
 
 }  // namespace ridersim

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/run_results.h"
+#include "sim/run_stages.h"
+
 namespace ridersim {
 
 namespace {
@@ -12,10 +15,8 @@ namespace {
 constexpr double kSettleTime = 1.0;  // [s]
 }  // namespace
 
-GroundMonitor::GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period,
-                             std::vector<FeatureEncounter>& encounters)
-    : SimTK::PeriodicEventHandler(period), rig_(rig), period_(period), encounters_(encounters) {
-  encounters_.clear();
+GroundMonitor::GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), period_(period) {
   for (std::size_t k = 0; k < ground.features.size(); ++k) {
     const ground::HeightFeature& f = ground.features[k];
     if (f.shape == ground::HeightFeature::Shape::Bump) continue;  // smooth: no edge to meet
@@ -113,6 +114,13 @@ FeatureResult featureResultOf(const FeatureEncounter& e, const ground::HeightFea
   if (e.passed) r.passTime = e.passTime;
   if (e.settled) r.settleTime = e.settleTime;
   return r;
+}
+
+void GroundMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const {
+  if (!results.ground) return;  // a scenario without a ground file has no section to fill
+  const std::vector<ground::HeightFeature>& features = run.model.ground.features;
+  for (const FeatureEncounter& e : encounters_)
+    results.ground->features.push_back(featureResultOf(e, features[static_cast<std::size_t>(e.feature)], status));
 }
 
 }  // namespace ridersim

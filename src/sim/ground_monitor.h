@@ -19,6 +19,7 @@
 #include "core/units.h"
 #include "ground/ground_spec.h"
 #include "model/rig.h"
+#include "sim/run_monitor.h"
 #include "sim/run_status.h"
 
 namespace ridersim {
@@ -117,12 +118,14 @@ struct FeatureResult {
 /// The encounter `e` with `feature` in a run that ended `status`.
 FeatureResult featureResultOf(const FeatureEncounter& e, const ground::HeightFeature& feature, RunStatus status);
 
-class GroundMonitor : public SimTK::PeriodicEventHandler {
+class GroundMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  /// One encounter per step and pothole of `ground`, in `encounters` (filled by the constructor).
-  GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period,
-                std::vector<FeatureEncounter>& encounters);
+  /// One encounter per step and pothole of `ground` (all listed by the constructor).
+  GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
+  const std::vector<FeatureEncounter>& encounters() const { return encounters_; }
+  /// ground.features: each encounter, judged with the run's ending.
+  void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
   const Rig& rig_;
@@ -131,7 +134,7 @@ class GroundMonitor : public SimTK::PeriodicEventHandler {
   /// Since when both wheels have been loaded and gripping [s] (-1: not now), per encounter: the
   /// handler's own bookkeeping between samples.
   mutable std::vector<double> grippingSince_;
-  std::vector<FeatureEncounter>& encounters_;
+  mutable std::vector<FeatureEncounter> encounters_;
 };
 
 }  // namespace ridersim

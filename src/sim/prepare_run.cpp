@@ -7,13 +7,13 @@
 
 #include "control/pitch_limit_shutdown.h"
 #include "control/rider_detection.h"
-#include "control/safety_detector.h"
 #include "control/speed_limiter.h"
 #include "control/torque_headroom.h"
 #include "control/vehicle_fault.h"
 #include "model/disturbance_schedule.h"
 #include "render/camera.h"
 #include "sim/interface_monitor.h"
+#include "sim/safety_monitor.h"
 
 namespace ridersim {
 
@@ -114,6 +114,14 @@ BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainCh
   return cs;
 }
 
+/// Registers `monitor` with the run's system (which owns it) and in the run's list of monitors, whose
+/// results the summary composes: one line per monitor, in the order Simbody calls them.
+template <class Monitor>
+void addMonitor(PreparedRun& run, Monitor* monitor) {
+  run.model.rig->system().addEventHandler(monitor);
+  run.monitors.push_back(monitor);
+}
+
 /// The panic detectors' thresholds from the scenario, measured from `staticForce`.
 PanicDetectorSettings panicSettingsFor(const SafetySpec& s, double staticForce) {
   PanicDetectorSettings p = s;
@@ -133,11 +141,11 @@ void addSafetyModes(PreparedRun& run) {
   ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
   ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<PanicDetectorKind>{};
   ss.pitchLimit = sc.safety.enabled ? std::optional<double>(sc.safety.pitchLimit) : std::nullopt;
-  run.panic = std::make_shared<PanicDetectors>(ss.panic);
   const AttachedDriver* driver = run.model.driver.get();
-  system.addEventHandler(new SafetyDetector(
-      system, *run.memory, [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
-      rig.vehicle().sensors(), ss, period, run.log, run.panic));
+  addMonitor(run, new SafetyMonitor(
+                      system, *run.memory,
+                      [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
+                      rig.vehicle().sensors(), ss, period, run.log));
   if (sc.safety.enabled && sc.safety.pitchShutdown.enabled)
     system.addEventHandler(
         new PitchLimitShutdown(*run.memory, rig.vehicle().sensors(), sc.safety.pitchShutdown, period, run.log));
@@ -163,14 +171,10 @@ void addSafetyModes(PreparedRun& run) {
   if (sc.safety.enabled && sc.safety.fault.enabled) {
     system.addEventHandler(new VehicleFault(*run.memory, sc.safety.fault, period, run.log));
   }
-  system.addEventHandler(new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime, run.stop));
-  if (!run.model.ground.features.empty())
-    system.addEventHandler(new GroundMonitor(rig, run.model.ground, period, run.ground));
+  addMonitor(run, new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime));
+  if (!run.model.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.ground, period));
   // Flat ground has no grade to report, and its runs keep exactly the handlers they had.
-  if (!run.model.ground.flat()) {
-    run.grades.emplace();
-    system.addEventHandler(new GradeMonitor(rig, period, *run.grades));
-  }
+  if (!run.model.ground.flat()) addMonitor(run, new GradeMonitor(rig, period));
 }
 
 /// The pushes' and gusts' starts and ends (logged), and the monitor of the vehicle's answer, a reader
@@ -191,8 +195,7 @@ void addDisturbanceHandlers(PreparedRun& run) {
     else
       log->add(t, RunEventKind::DisturbanceEnd, f.pulse.impulse(), fmt::format("{} {} is over", f.key, kind));
   }));
-  system.addEventHandler(new DisturbanceMonitor(*run.model.rig, *run.memory, *forces, specs,
-                                                run.controllerSettings.period, run.disturbanceResponses));
+  addMonitor(run, new DisturbanceMonitor(*run.model.rig, *run.memory, *forces, specs, run.controllerSettings.period));
 }
 
 /// The handlers, in the order Simbody calls them at a sample: first those that write the state (the

@@ -3,8 +3,9 @@
 // (core/fields.h: key, meaning, output unit), composed into RunResults. summary.json is
 // `fields::toJson(results)`, and a study's columns (study/run_row.h) read the same declarations.
 //
-// A new result is a field in the struct of the monitor or subsystem that measures it; a new monitor
-// is its result struct and one section line below (and where sim/run_summary.cpp fills it).
+// A new result is a field in the struct of the monitor or subsystem that measures it. A new monitor
+// (sim/run_monitor.h) fills its section in its own writeResults(): it is its header, its source, the
+// line in sim/prepare_run.cpp that adds it, and, for a section of its own, one section line below.
 
 #include <array>
 #include <map>

@@ -35,6 +35,7 @@
 #include "sim/stop_monitor.h"
 #include "sim/model_builder.h"
 #include "sim/recorder.h"
+#include "sim/run_monitor.h"
 #include "sim/run_status.h"
 #include "sim/run_traces.h"
 #include "scenario/scenario.h"
@@ -67,13 +68,9 @@ struct PreparedRun {
   std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
   BalanceController* controller = nullptr; ///< owned by the system
   Recorder* recorder = nullptr;            ///< owned by the system
-  RunFault fault;                          ///< written by the fault monitor
-  std::shared_ptr<PanicDetectors> panic;   ///< every panic detector's record (the safety detector's)
-  StopRecord stop;                         ///< written by the stop monitor
-  std::vector<FeatureEncounter> ground;    ///< written by the ground monitor: one per step and pothole
-  std::optional<GradeRecord> grades;       ///< written by the grade monitor; empty on flat ground
-  /// Per push or gust, in the scenario's order: the vehicle's answer (sim/disturbance_monitor.h).
-  std::vector<DisturbanceResponse> disturbanceResponses;
+  RunFault fault;                          ///< written by the fault monitor: how the run ends
+  /// The monitors, in registration order, owned by the system; each writes its section of the results.
+  std::vector<const RunMonitor*> monitors;
   double totalMass = 0;                    ///< vehicle, driver and payloads [kg]
   double prepareWallTime = 0;              ///< [s] loading the files and building the model
   bool simulated = false;                  ///< simulateRun() has consumed the starting state

@@ -35,19 +35,6 @@ GainsResult gainsOf(const GainChoice& g, const std::vector<Pole>& poles) {
   return r;
 }
 
-PanicDetectorResults panicDetectorsOf(const PanicDetectors& d) {
-  PanicDetectorResults out = panicDetectorSlots();
-  for (PanicDetectorKind k : kPanicDetectors) {
-    const PanicDetectorRecord& r = d.record(k);
-    PanicDetectorResult& slot = out[static_cast<std::size_t>(k)].second;
-    slot.threshold = d.threshold(k);
-    if (r.peak > -1e299) slot.peak = r.peak;  // no sample: no peak
-    slot.wouldFire = r.fireTime.has_value();
-    slot.fireTime = r.fireTime;
-  }
-  return out;
-}
-
 TiltBackResult tiltBackOf(const TiltBackSpec& spec, const RunPeaks& p) {
   TiltBackResult r{spec.speedLimit, p.maxTilt, p.firstTiltTime.has_value(), {}};
   if (p.firstTiltTime)
@@ -55,11 +42,11 @@ TiltBackResult tiltBackOf(const TiltBackSpec& spec, const RunPeaks& p) {
   return r;
 }
 
-FaultResult faultOf(const VehicleFaultSpec& spec, const StopRecord& stop, const EventLog& log) {
+/// The scripted fault; its time to rest is the stop monitor's (StopMonitor::writeResults).
+FaultResult faultOf(const VehicleFaultSpec& spec, const EventLog& log) {
   FaultResult r{spec.time, spec.action, {}};
   if (spec.action != SafetyAction::ControlledShutdown) return r;
   ShutdownResult s{spec.stopWithin, spec.holdAtRest, spec.restMargin, {}, {}};
-  if (stop.stopped) s.atRest = AtRest{stop.stopTime - spec.time, stop.stopTime - spec.time <= spec.stopWithin + 1e-6};
   if (const RunEvent* e = log.first(RunEventKind::PoweredOff)) s.poweredOff = e->time;
   r.shutdown = s;
   return r;
@@ -76,7 +63,6 @@ SafetyResult safetyOf(const PreparedRun& run) {
   s.pitchLimit = spec.pitchLimit;
   s.staticPlatformForce = run.staticPlatformForce;
   s.peakPlatformForceRise = p.maxPlatformForceRise;
-  s.panicDetectors = panicDetectorsOf(*run.panic);
   for (RunEventKind kind : kSafetyTriggers)
     if (const RunEvent* e = log.first(kind); e && !s.trigger) s.trigger = SafetyTrigger{kind, e->time, e->value};
   s.triggered = s.trigger.has_value();
@@ -85,10 +71,8 @@ SafetyResult safetyOf(const PreparedRun& run) {
   if (p.braking)
     s.braking =
         BrakingPitch{p.maxAbsPitchWhileBraking, spec.maxBrakingPitch, p.maxAbsPitchWhileBraking < spec.maxBrakingPitch};
-  if (run.stop.braking)
-    s.stop = stopResultOf(run.stop, spec.brakingDeceleration, spec.holdCheckTime, spec.holdTolerance);
   if (spec.tiltBack.enabled) s.tiltBack = tiltBackOf(spec.tiltBack, p);
-  if (spec.fault.enabled) s.fault = faultOf(spec.fault, run.stop, log);
+  if (spec.fault.enabled) s.fault = faultOf(spec.fault, log);
   return s;
 }
 
@@ -121,15 +105,6 @@ PeaksResult peaksOf(const RunPeaks& p) {
         peak.moment = std::max(peak.moment.value_or(it->second.moment), it->second.moment);
       }
   return r;
-}
-
-GroundResult groundOf(const PreparedRun& run, RunStatus status) {
-  const ground::GroundSpec& spec = run.model.ground;
-  GroundResult g{run.scenario.groundFile, spec.name, {}, {}};
-  for (const FeatureEncounter& e : run.ground)
-    g.features.push_back(featureResultOf(e, spec.features[static_cast<std::size_t>(e.feature)], status));
-  if (run.grades) g.grades = gradesResultOf(*run.grades, run.model.rig->vehicle(), run.totalMass);
-  return g;
 }
 
 PerformanceResult performanceOf(const PreparedRun& run, double simulated, double wall, const SimTK::Integrator& integ) {
@@ -166,7 +141,7 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.subject = {sc.subject.height, sc.subject.mass, std::string(nameOf(sc.subject.sex)), sc.subject.table};
   r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.jointStiffnessFactor};
   r.vehicle = {sc.vehicle.file, m.tireSet};
-  if (!sc.groundFile.empty()) r.ground = groundOf(run, result.status);
+  if (!sc.groundFile.empty()) r.ground = GroundResult{sc.groundFile, m.ground.name, {}, {}};
   r.planar = {{planar.bodyMass, planar.bodyInertia, planar.comHeight},
               planar.wheelMass,
               planar.wheelInertia,
@@ -176,11 +151,11 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.driverInterface = driverInterfaceOf(run.recorder->peaks(), *run.log, m.driver->mass());
   r.peaks = peaksOf(run.recorder->peaks());
   if (!sc.disturbances.empty())
-    r.disturbances = disturbancesResultOf(sc.disturbances, m.disturbances.forces, run.disturbanceResponses,
-                                          m.disturbances.payloadMass, run.totalMass);
+    r.disturbances = disturbancesResultOf(sc.disturbances, m.disturbances.payloadMass, run.totalMass);
   r.final = {last.time, last.x, last.z, last.speed, last.yawRate};
   r.performance = performanceOf(run, result.endTime, wall, integ);
   for (const Diagnostic& d : m.warnings) r.warnings.push_back(d.format());
+  for (const RunMonitor* monitor : run.monitors) monitor->writeResults(r, run, result.status);
   return r;
 }
 

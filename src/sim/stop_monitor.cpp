@@ -2,15 +2,28 @@
 
 #include <algorithm>
 
+#include "sim/run_results.h"
+#include "sim/run_stages.h"
+
 namespace ridersim {
 
 namespace {
 SimTK::Vec3 onGround(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
 }  // namespace
 
-StopMonitor::StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow,
-                         StopRecord& record)
-    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow), record_(record) {}
+StopMonitor::StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow) {}
+
+void StopMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus) const {
+  const SafetySpec& spec = run.scenario.safety;
+  if (record_.braking)
+    results.safety.stop = stopResultOf(record_, spec.brakingDeceleration, spec.holdCheckTime, spec.holdTolerance);
+  // A scripted controlled shutdown is judged by when the vehicle came to rest after the fault.
+  if (!results.safety.fault || !results.safety.fault->shutdown || !record_.stopped) return;
+  ShutdownResult& shutdown = *results.safety.fault->shutdown;
+  const double toRest = record_.stopTime - spec.fault.time;
+  shutdown.atRest = AtRest{toRest, toRest <= spec.fault.stopWithin + 1e-6};
+}
 
 void StopMonitor::observe(const SimTK::State& s) const {
   rig_.system().realize(s, SimTK::Stage::Position);

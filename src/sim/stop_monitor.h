@@ -16,6 +16,7 @@
 #include "core/fields.h"
 #include "core/simbody.h"
 #include "model/rig.h"
+#include "sim/run_monitor.h"
 
 namespace ridersim {
 
@@ -88,18 +89,21 @@ struct StopResult {
 /// scenario's safety settings the stop is judged by.
 StopResult stopResultOf(const StopRecord& r, double deceleration, double holdCheck, double holdTolerance);
 
-class StopMonitor : public SimTK::PeriodicEventHandler {
+class StopMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow, StopRecord& record);
+  StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Takes the sample `state` (realized to Position at least).
   void observe(const SimTK::State& state) const;
+  const StopRecord& record() const { return record_; }
+  /// safety.stop, judged by the scenario's safety settings, and a scripted shutdown's time to rest.
+  void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
   const Rig& rig_;
   ControllerMemory memory_;
   double holdWindow_;
-  StopRecord& record_;
+  mutable StopRecord record_;
 };
 
 }  // namespace ridersim

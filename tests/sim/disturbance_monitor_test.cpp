@@ -64,8 +64,8 @@ struct PushedVehicle {
 // the settling time counted from the last sample outside the band.
 TEST(DisturbanceMonitor, MeasuresEachPushFromItsStartUntilTheNext) {
   PushedVehicle v;
-  std::vector<DisturbanceResponse> out;
-  const DisturbanceMonitor monitor(*v.rig, v.memory, *v.forces, v.specs, 1e-3, out);
+  const DisturbanceMonitor monitor(*v.rig, v.memory, *v.forces, v.specs, 1e-3);
+  const std::vector<DisturbanceResponse>& out = monitor.responses();
   ASSERT_EQ(out.size(), 2u);
   EXPECT_DOUBLE_EQ(out[0].windowEnd, 3.0);
   EXPECT_DOUBLE_EQ(out[0].end, 1.14);

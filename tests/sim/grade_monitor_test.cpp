@@ -25,8 +25,8 @@ std::shared_ptr<const ground::GroundProfile> upThenDown() {
 // downhill for a vehicle rolling backwards, and a grade below 0.5 % is level.
 TEST(GradeMonitor, ClassesEachSampleByTheGradeInTheDirectionOfTravel) {
   const auto rig = test::vehicleAlone(upThenDown());
-  GradeRecord record;
-  const GradeMonitor monitor(*rig, 0.01, record);
+  const GradeMonitor monitor(*rig, 0.01);
+  const GradeRecord& record = monitor.record();
 
   SimTK::State forward = rig->restingState(1.0);
   moveTo(*rig, forward, 1.0);  // +6 %, rolling forward: uphill
@@ -59,8 +59,8 @@ TEST(GradeMonitor, ClassesEachSampleByTheGradeInTheDirectionOfTravel) {
 TEST(GradeMonitor, KeepsTheWheelTorquesAndTheMotorsPowerOfItsClass) {
   const auto rig = test::vehicleAlone(upThenDown());
   const VehicleModel& v = rig->vehicle();
-  GradeRecord record;
-  const GradeMonitor monitor(*rig, 0.01, record);
+  const GradeMonitor monitor(*rig, 0.01);
+  const GradeRecord& record = monitor.record();
   SimTK::State s = rig->restingState(1.0);
   moveTo(*rig, s, 1.0);
   v.motors().setCommand(s, Side::Left, 2.0);

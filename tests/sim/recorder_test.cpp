@@ -169,8 +169,8 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
 // distance from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
 TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   RecorderBench b;
-  StopRecord r;
-  const StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0, r);
+  const StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0);
+  const StopRecord& r = monitor.record();
   for (const SimTK::State& s : b.states) monitor.observe(s);
   EXPECT_TRUE(r.braking);
   EXPECT_DOUBLE_EQ(r.brakingStartTime, 0.010);

@@ -62,7 +62,9 @@ TEST(RunResults, TheComposedSummaryHasTheHandBuiltOnesKeysAndOnlyTheAddedOnesBes
     const std::set<std::string> before = keysOnFile(r.scenario);
     ASSERT_GT(before.size(), 50u) << r.scenario;
     std::set<std::string> now;
-    leavesOf(summaryOfShortRun(r.scenario, r.duration), "", now);
+    nlohmann::json summary = summaryOfShortRun(r.scenario, r.duration);
+    summary.erase("scenario_settings");  // the settings written back, not results (tests/cli/scenario_settings_test.cpp)
+    leavesOf(summary, "", now);
     std::set<std::string> expected = before;
     for (const std::string& k : addedKeys()) expected.insert(k);
     std::vector<std::string> missing, extra;
