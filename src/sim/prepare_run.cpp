@@ -12,7 +12,11 @@
 #include "control/vehicle_fault.h"
 #include "model/disturbance_schedule.h"
 #include "render/camera.h"
+#include "sim/disturbance_monitor.h"
+#include "sim/grade_monitor.h"
+#include "sim/ground_monitor.h"
 #include "sim/interface_monitor.h"
+#include "sim/stop_monitor.h"
 #include "sim/safety_monitor.h"
 
 namespace ridersim {

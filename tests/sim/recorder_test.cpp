@@ -13,6 +13,7 @@
 
 #include "../support/prepared_run.h"
 #include "core/units.h"
+#include "sim/stop_monitor.h"
 
 namespace ridersim {
 namespace {
