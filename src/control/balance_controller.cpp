@@ -38,7 +38,7 @@ SpeedReference BalanceLaw::nextReference(ControllerMemoryValues& m, double t, co
     // The driver's lean is read from the attitude the controller holds: a speed limiter's tilt-back
     // moves that attitude back, so the same forward lean then asks for less (speed_limiter.h).
     const double lean = z[0] - m.pitchReference;
-    return capped(setpoint_.next(previous, t, lean, settings_.period), previous, m.speedCap);
+    return capped(setpoint_.next(previous, t, lean, settings_.period()), previous, m.speedCap);
   }
   return brakingReference(m, t, z, log);
 }
@@ -47,7 +47,7 @@ SpeedReference BalanceLaw::capped(SpeedReference r, const SpeedReference& previo
   if (!std::isfinite(cap)) return r;
   // Down to the cap at the safety deceleration, never faster. Once capped, the position integrates the
   // capped speed (an external profile's own integral has run ahead).
-  const double dt = settings_.period, a = settings_.brakingDeceleration;
+  const double dt = settings_.period(), a = settings_.brakingDeceleration;
   if (std::abs(r.speed) > cap)
     r.speed = std::copysign(std::max(cap, std::min(std::abs(r.speed), std::abs(previous.speed) - a * dt)), r.speed);
   r.acceleration = (r.speed - previous.speed) / dt;
@@ -104,7 +104,7 @@ SpeedReference BalanceLaw::brakingReference(ControllerMemoryValues& m, double t,
     r.position = previous;
     return r;
   }
-  r.position = previous + 0.5 * (m.speedReference + r.speed) * settings_.period;
+  r.position = previous + 0.5 * (m.speedReference + r.speed) * settings_.period();
   const double speed = z[3] * settings_.rollingRadius;  // measured (odometry)
   // (A sample time is count·period: the profile's end may sit a rounding error after its sample.)
   if (tau >= p.duration - 1e-9 && std::abs(speed) < settings_.stopSpeed) {
@@ -131,7 +131,7 @@ void BalanceLaw::powerOffAfterControlledStop(ControllerMemoryValues& m, double t
 
 MotorCommands BalanceLaw::sample(const SensorReadings& in, ControllerMemoryValues& m, EventLog& log) const {
   const double t = in.time;
-  const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period));
+  const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period()));
   const std::array<double, 4> z = measure(in, k);
   powerOffAfterControlledStop(m, t, log);
   if (m.mode == ControllerMode::Shutdown) {  // the balance has ended: no torque

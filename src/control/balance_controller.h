@@ -57,6 +57,7 @@
 #include "control/event_log.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
+#include "control/vehicle_fault_settings.h"
 #include "core/fields.h"
 #include "core/units.h"
 
@@ -98,17 +99,34 @@ BrakingProfile brakingProfile(double v0, double a, double release, double tau);
 /// `maxDeceleration` [m/s²] (no deadline, +infinity: `maxDeceleration`).
 double decelerationToStopWithin(double v0, double deadline, double release, double maxDeceleration);
 
-/// The braking (BrakingSettings) is the scenario's safety section's.
+/// The balance controller's settings. Its own keys, the scenario's `controller.rate_Hz` and
+/// `controller.yaw_gain_Nm_per_rad_per_s`, are declared here (fields()); the scenario holds this struct
+/// (scenario/scenario.h, ControllerSpec), and the IMU's imperfections are read into `sensors` by its
+/// `controller.sensors` section. The braking (the base) is the scenario's safety section's; the gains,
+/// the rolling radius and the hold are fixed at the run's start (sim/prepare_run.cpp).
 struct BalanceControllerSettings : BrakingSettings {
+  double rate = 1000;              ///< sampling rate [Hz]
+  double yawGain = 120;            ///< K_yaw: differential torque per yaw-rate error [N·m·s/rad]
+  SensorImperfections sensors;
   std::array<double, 4> gains{};   ///< G: C = -G·(z - z_ref) [N·m/rad, N·m/rad, N·m·s/rad, N·m·s/rad]
   /// G for the vehicle alone, used once the rider detection finds nobody on the platform
   /// (ControllerMemory::riderless); empty: `gains` throughout (header: the riderless mode).
   std::optional<std::array<double, 4>> riderlessGains;
-  double period = 1e-3;            ///< [s]
   double rollingRadius = 0;        ///< R_e [m]
-  double yawGain = 0;              ///< K_yaw [N·m·s/rad]
-  double controlledShutdownHold = 2.0;  ///< a controlled shutdown holds at rest this long, then powers off [s]
-  SensorImperfections sensors;
+  /// A controlled shutdown holds at rest this long, then powers off [s]: the vehicle fault's
+  /// `hold_at_rest_s`, whose default this is.
+  double controlledShutdownHold = VehicleFaultSettings{}.holdAtRest;
+
+  /// The sampling period T_s [s] (computed as the run always has: 1 / rate).
+  double period() const { return 1.0 / rate; }
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    v.number(Info{"rate_Hz", "sampling rate"}.in("Hz").within(yaml::Range::closed(50, 20000)), rate);
+    v.number(Info{"yaw_gain_Nm_per_rad_per_s", "differential torque per yaw-rate error"}.in("N·m·s/rad")
+                 .within(yaml::Range::closed(0, 1e4)), yawGain);
+  }
 };
 
 /// What the vehicle's sensors read at one sample (vehicle/vehicle_sensors.h: signs and frames), ideal:

@@ -7,7 +7,7 @@ namespace ridersim {
 BalanceController::BalanceController(const VehicleModel& vehicle, const ControllerMemory& memory,
                                      BalanceControllerSettings settings, SpeedSetpoint setpoint,
                                      ReferenceProfile yawRate, std::shared_ptr<EventLog> log)
-    : SimTK::PeriodicEventHandler(settings.period),
+    : SimTK::PeriodicEventHandler(settings.period()),
       vehicle_(vehicle),
       memory_(memory),
       law_(settings, std::move(setpoint), std::move(yawRate), vehicle.gearRatio()),

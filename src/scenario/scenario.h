@@ -130,40 +130,40 @@ struct SetpointSpec {
   }
 };
 
-/// Sensor imperfections the controller sees (all zero: ideal sensors): the IMU's (the controller's own
-/// settings) and the encoder's, which replaces the vehicle file's.
-struct SensorNoiseSpec : SensorImperfections {
-  /// Motor-shaft encoder resolution, replacing the vehicle file's; 0 = ideal; empty = the file's.
-  std::optional<int> encoderCountsPerRev;
-
-  template <class V>
-  void fields(V& v) {
-    v.optionalInteger(fields::Info{"encoder_counts_per_rev", "motor-shaft encoder resolution, replacing the "
-                                   "vehicle file's; 0: ideal"}.within(yaml::Range::closed(0, 1e7)),
-                      encoderCountsPerRev);
-    SensorImperfections::fields(v);
-  }
-};
-
+/// The `controller` section: the balance controller's own settings (control/balance_controller.h),
+/// which it declares, and how its gains are found.
 struct ControllerSpec {
-  double rate = 1000;                         ///< sampling rate [Hz]
+  BalanceControllerSettings balance;          ///< rate, yaw gain, IMU imperfections
   std::optional<std::array<double, 4>> gains; ///< given gains; empty = designed at start-up
   std::vector<Pole> poles = paperPoles();     ///< design poles [1/s]: the paper's -5±1.02i, -10±2.03i
   bool includeRotorInertia = false;           ///< design on J_r + reflected rotor inertia
-  double yawGain = 120;                       ///< differential torque per yaw-rate error [N·m·s/rad]
-  SensorNoiseSpec sensors;
+  /// Motor-shaft encoder resolution, replacing the vehicle file's; 0 = ideal; empty = the file's.
+  std::optional<int> encoderCountsPerRev;
+
+  /// `controller.sensors`: what the sensors get wrong, the encoder's (the vehicle's) and the IMU's
+  /// (the controller's); all zero: ideal sensors.
+  struct Sensors {
+    std::optional<int>& encoderCountsPerRev;
+    SensorImperfections& imu;
+    template <class V>
+    void fields(V& v) {
+      v.optionalInteger(fields::Info{"encoder_counts_per_rev", "motor-shaft encoder resolution, replacing the "
+                                     "vehicle file's; 0: ideal"}.within(yaml::Range::closed(0, 1e7)),
+                        encoderCountsPerRev);
+      imu.fields(v);
+    }
+  };
 
   template <class V>
   void fields(V& v) {
     using fields::Info;
-    v.number(Info{"rate_Hz", "sampling rate"}.in("Hz").within(yaml::Range::closed(50, 20000)), rate);
+    balance.fields(v);
     GainsView given{gains};
     v.custom(Info{"gains", "'design' (at start-up, from the poles) or the four gains"}, given);
     PolesView design{poles};
     v.custom(Info{"poles", "design poles; none: the paper's -5±1.02i, -10±2.03i"}.in("1/s"), design);
     v.flag(Info{"include_rotor_inertia", "design on J_r plus the reflected rotor inertia"}, includeRotorInertia);
-    v.number(Info{"yaw_gain_Nm_per_rad_per_s", "differential torque per yaw-rate error"}.in("N·m·s/rad")
-                 .within(yaml::Range::closed(0, 1e4)), yawGain);
+    Sensors sensors{encoderCountsPerRev, balance.sensors};
     v.section(Info{"sensors", "sensor imperfections the controller sees; none: ideal"}, sensors);
   }
 };

@@ -60,8 +60,8 @@ BuiltModel buildModel(const Scenario& scenario) {
     d.key = "vehicle.tire_set";
     throw InputError({d});
   }
-  if (scenario.controller.sensors.encoderCountsPerRev)
-    m.vehicle.sensors.encoderCountsPerRev = *scenario.controller.sensors.encoderCountsPerRev;
+  if (scenario.controller.encoderCountsPerRev)
+    m.vehicle.sensors.encoderCountsPerRev = *scenario.controller.encoderCountsPerRev;
 
   const anthropometry::Subject& subject = scenario.subject;
   anthropometry::checkSubject(subject, "subject.height_m", "subject.mass_kg");

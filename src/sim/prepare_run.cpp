@@ -98,19 +98,17 @@ double averageDeflection(const Rig& rig, const SimTK::State& s) {
   return d;
 }
 
-/// The controller's settings from the scenario and the model at its start.
+/// The controller's settings as the scenario gives them, with what the run's start fixes: the gains
+/// and the rolling radius; the braking and the hold at rest are the safety section's.
 BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainChoice& gains, double rollingRadius) {
-  BalanceControllerSettings cs;
+  BalanceControllerSettings cs = sc.controller.balance;
   cs.gains = gains.used;
   if (gains.riderless)
     cs.riderlessGains = std::array<double, 4>{gains.riderless->gains(0), gains.riderless->gains(1),
                                               gains.riderless->gains(2), gains.riderless->gains(3)};
-  cs.period = 1.0 / sc.controller.rate;
   cs.rollingRadius = rollingRadius;
-  cs.yawGain = sc.controller.yawGain;
   static_cast<BrakingSettings&>(cs) = sc.safety;
   cs.controlledShutdownHold = sc.safety.fault.holdAtRest;
-  cs.sensors = sc.controller.sensors;
   return cs;
 }
 
@@ -128,7 +126,7 @@ void addSafetyModes(PreparedRun& run) {
   const Scenario& sc = run.scenario;
   Rig& rig = *run.model.rig;
   SimTK::MultibodySystem& system = rig.system();
-  const double period = run.controllerSettings.period;
+  const double period = run.controllerSettings.period();
   SafetySettings ss;
   ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
   ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<PanicDetectorKind>{};
@@ -192,7 +190,7 @@ void addDisturbanceHandlers(PreparedRun& run) {
       log->add(t, RunEventKind::DisturbanceEnd, f.pulse.impulse(), fmt::format("{} {} is over", f.key, kind));
   }));
   system.addEventHandler(new DisturbanceMonitor(*run.model.rig, *run.memory, *forces, specs,
-                                                run.controllerSettings.period, run.disturbanceResponses));
+                                                run.controllerSettings.period(), run.disturbanceResponses));
 }
 
 /// The handlers, in the order Simbody calls them at a sample: first those that write the state (the
@@ -210,7 +208,7 @@ void addHandlers(PreparedRun& run) {
   run.controller = new BalanceController(rig.vehicle(), *run.memory, cs, speedSetpointFor(sc.setpoint),
                                          sc.setpoint.yawRate, log);
   system.addEventHandler(run.controller);
-  run.model.driver->addEventHandlers(system, cs.period, [log](double t, int side, double load) {
+  run.model.driver->addEventHandlers(system, cs.period(), [log](double t, int side, double load) {
     log->add(t, RunEventKind::GripRelease, load,
              fmt::format("the {} hand lets go of its grip under {:.0f} N", sideName(kBothSides[side]), load));
   });
@@ -220,8 +218,8 @@ void addHandlers(PreparedRun& run) {
   addSafetyModes(run);
   addDisturbanceHandlers(run);
   if (run.model.driver->footSupport().hasSoles())
-    system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period, log));
-  system.addEventHandler(new FaultMonitor(rig, cs.period, sc.simulation.fallPitch, run.fault));
+    system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period(), log));
+  system.addEventHandler(new FaultMonitor(rig, cs.period(), sc.simulation.fallPitch, run.fault));
   run.recorder = new Recorder(rig, *run.model.driver, *run.memory, sc.outputs.rate, run.staticPlatformForce, nullptr);
   if (const ExternalForces* forces = run.model.disturbances.forces)
     run.recorder->recordDisturbanceForce([forces](const SimTK::State& s) { return forces->total(s); });
@@ -261,7 +259,7 @@ std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
   run->stiffestRate = std::max(wheelSlipRate(rig, designState), driver.fastestDampingRate());
   // Event handlers change the system's topology: designState is not used past this point.
   run->controllerSettings = controllerSettingsFor(sc, run->gains, rollingRadius);
-  run->integration = integratorFor(sc.simulation, run->controllerSettings.period, run->stiffestRate);
+  run->integration = integratorFor(sc.simulation, run->controllerSettings.period(), run->stiffestRate);
   addHandlers(*run);
   run->prepareWallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -36,7 +36,7 @@ SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options) {
   SimTK::TimeStepper stepper(rig.system(), *integ);
   stepper.initialize(state);
   SimulatedRun result;
-  const double duration = sc.simulation.duration, period = run.controllerSettings.period;
+  const double duration = sc.simulation.duration, period = run.controllerSettings.period();
   while (integ->getTime() < duration - 1e-12) {
     if (options.interrupt && options.interrupt->load()) {
       result.status = RunStatus::Interrupted;

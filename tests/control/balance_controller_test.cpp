@@ -238,7 +238,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
     const double sigma = std::min(tau - t1, T);
     return a * T / 2 - a * (sigma - sigma * sigma / (2 * T));
   };
-  const double h = run->controllerSettings.period;
+  const double h = run->controllerSettings.period();
   const int stopSample = static_cast<int>(std::ceil(stopAfter / h - 1e-9));
   double x = x0;  // the trapezoids of the expected speeds
   int stoppedSamples = 0;
@@ -280,7 +280,7 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
   // Guards the measured speed the adapter hands the law (the encoders' wheel speed).
   const auto run = controlledVehicle([](BalanceControllerSettings& cs) { cs.stopSpeed = 0.05; });
   const ControllerMemory& memory = *run->memory;
-  const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period;
+  const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period();
   SimTK::State s = run->rig->restingState(0);
   s.setTime(1.0);
   memory.setReference(s, 0.2, 0, 0);
@@ -309,7 +309,7 @@ TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDecelerati
   // Guards the speed cap, which the adapter reads from the State's memory.
   const auto run = controlledVehicle();
   const ControllerMemory& memory = *run->memory;
-  const double h = run->controllerSettings.period, cap = 0.5, t0 = 2.0, x0 = 0.5;
+  const double h = run->controllerSettings.period(), cap = 0.5, t0 = 2.0, x0 = 0.5;
   SimTK::State s = run->rig->restingState(0);
   s.setTime(t0);
   memory.setReference(s, 1.0, x0, 1.0);

@@ -43,7 +43,7 @@ TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   const double reference = v0 * full - a * full * full / 2 + a * release * release / 6;
   auto run = test::prepareShipped("A-setpoint-still-driver", {{"duration_s", "8.5"}});
   run->model.rig->system().addEventHandler(
-      new StopButton(*run->memory, run->controllerSettings.period, press, run->log));
+      new StopButton(*run->memory, run->controllerSettings.period(), press, run->log));
   const SimulatedRun result = simulateRun(*run, {});
   ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
 

@@ -57,7 +57,7 @@ TEST(ScenarioLoader, ScenarioAHoldsThePapersRampAndPoles) {
   EXPECT_FALSE(a.controller.gains.has_value());
   ASSERT_EQ(a.controller.poles.size(), 4u);
   EXPECT_EQ(a.controller.poles[0], Pole(-5, 1.02));
-  EXPECT_DOUBLE_EQ(a.controller.rate, 1000);
+  EXPECT_DOUBLE_EQ(a.controller.balance.rate, 1000);
   EXPECT_TRUE(std::filesystem::exists(a.vehicle.file));
 }
 
@@ -103,7 +103,7 @@ TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
   EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * units::kDegree, 1e-12);
   EXPECT_NEAR(a.simulation.fallPitch, 45 * units::kDegree, 1e-12);
   EXPECT_DOUBLE_EQ(a.outputs.rate, 200);
-  EXPECT_DOUBLE_EQ(a.controller.yawGain, 120);
+  EXPECT_DOUBLE_EQ(a.controller.balance.yawGain, 120);
 }
 
 TEST(ScenarioLoader, OverridesReplaceValuesBeforeValidation) {
@@ -238,16 +238,16 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_EQ(got.setpoint.yawRate.value(0.5), want.setpoint.yawRate.value(0.5));
 
   const ControllerSpec& c = got.controller;
-  EXPECT_EQ(c.rate, want.controller.rate);
+  EXPECT_EQ(c.balance.rate, want.controller.balance.rate);
   EXPECT_EQ(c.gains, want.controller.gains);
   EXPECT_EQ(c.poles, want.controller.poles);
   EXPECT_EQ(c.includeRotorInertia, want.controller.includeRotorInertia);
-  EXPECT_EQ(c.yawGain, want.controller.yawGain);
-  EXPECT_EQ(c.sensors.encoderCountsPerRev, want.controller.sensors.encoderCountsPerRev);
-  EXPECT_EQ(c.sensors.pitchNoise, want.controller.sensors.pitchNoise);
-  EXPECT_EQ(c.sensors.rateNoise, want.controller.sensors.rateNoise);
-  EXPECT_EQ(c.sensors.pitchBias, want.controller.sensors.pitchBias);
-  EXPECT_EQ(c.sensors.seed, want.controller.sensors.seed);
+  EXPECT_EQ(c.balance.yawGain, want.controller.balance.yawGain);
+  EXPECT_EQ(c.encoderCountsPerRev, want.controller.encoderCountsPerRev);
+  EXPECT_EQ(c.balance.sensors.pitchNoise, want.controller.balance.sensors.pitchNoise);
+  EXPECT_EQ(c.balance.sensors.rateNoise, want.controller.balance.sensors.rateNoise);
+  EXPECT_EQ(c.balance.sensors.pitchBias, want.controller.balance.sensors.pitchBias);
+  EXPECT_EQ(c.balance.sensors.seed, want.controller.balance.sensors.seed);
 
   EXPECT_EQ(got.safety.enabled, want.safety.enabled);
   EXPECT_EQ(got.safety.forceRiseThreshold, want.safety.forceRiseThreshold);
@@ -283,7 +283,7 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_DOUBLE_EQ(want.safety.brakingDeceleration, 1.0);
   EXPECT_DOUBLE_EQ(want.safety.maxBrakingPitch, 20 * units::kDegree);
   EXPECT_DOUBLE_EQ(want.simulation.fallPitch, 45 * units::kDegree);
-  EXPECT_DOUBLE_EQ(want.controller.yawGain, 120.0);
+  EXPECT_DOUBLE_EQ(want.controller.balance.yawGain, 120.0);
   EXPECT_EQ(want.controller.poles.size(), 4u);
 }
 

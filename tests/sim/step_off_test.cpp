@@ -50,7 +50,7 @@ StepOffRun runShipped(const std::string& name) {
   StepOffRun r;
   r.run = test::prepareShipped(name);
   r.run->model.rig->system().addEventHandler(new CellProbe(r.run->model.rig->system(), *r.run->model.driver,
-                                                           r.run->controllerSettings.period, r.cells));
+                                                           r.run->controllerSettings.period(), r.cells));
   r.result = simulateRun(*r.run, {});
   return r;
 }
@@ -60,7 +60,7 @@ const double kFirst = 0.5, kSecond = 0.8, kWarning = 0.2, kAbsent = 0.3, kThresh
 /// What every step-off run must show; returns the summary's safety block.
 nlohmann::json checkStepOff(const StepOffRun& r) {
   EXPECT_EQ(r.result.status, RunStatus::Complete) << r.result.message;
-  const double period = r.run->controllerSettings.period;
+  const double period = r.run->controllerSettings.period();
   // Standing, each cell carries about half the rider; from its release on, nothing (no weld left): the
   // check that fails if a foot were not released, at the release's own sample (0 ms).
   double before = 0;
