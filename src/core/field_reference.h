@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -26,6 +28,15 @@ struct KeyRow {
 
 template <class S>
 void listKeys(const S& s, const std::string& prefix, std::vector<KeyRow>& rows);
+
+/// Whether a custom value lists keys of its own beneath its row: a list of sections
+/// (core/field_one_of.h) provides `listFieldKeys(const T&, prefix, rows)` beside its type.
+template <class T, class = void>
+struct ListsFieldKeys : std::false_type {};
+template <class T>
+struct ListsFieldKeys<T, std::void_t<decltype(listFieldKeys(std::declval<const T&>(), std::declval<const std::string&>(),
+                                                            std::declval<std::vector<KeyRow>&>()))>>
+    : std::true_type {};
 
 /// Appends a row per declared field (and per field of every nested section) to `rows`.
 class ReferenceLister {
@@ -72,10 +83,12 @@ class ReferenceLister {
     add(i, "section (optional)", "", given ? "given" : "none");
     listKeys(s, prefix_ + i.key + ".", rows_);
   }
-  /// A value with its own description, `fieldKind(const T*)`, found beside its type.
+  /// A value with its own description, `fieldKind(const T*)`, found beside its type, and the keys of
+  /// its items if it has any (`listFieldKeys`), under `key[].`.
   template <class T>
   void custom(const Info& i, const T& v) const {
     add(i, fieldKind(&v), "", "see meaning");
+    if constexpr (ListsFieldKeys<T>::value) listFieldKeys(v, prefix_ + i.key + "[].", rows_);
   }
 
  private:

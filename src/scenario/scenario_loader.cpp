@@ -4,13 +4,16 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include <fmt/format.h>
 
 #include "anthropometry/scaling.h"
 #include "core/yaml_vec3.h"
+#include "core/field_one_of.h"
 #include "core/field_yaml.h"
+#include "scenario/disturbance_items.h"
 #include "core/paths.h"
 #include "core/units.h"
 #include "core/utf8.h"
@@ -25,23 +28,7 @@ namespace fs = std::filesystem;
 using yaml::Node;
 using yaml::Range;
 
-/// Units of one kind of reference profile, as they appear in its keys.
-struct ProfileUnits {
-  std::string value;  ///< key suffix of a value, e.g. "m_per_s"
-  std::string rate;   ///< key suffix of a rate of change, e.g. "m_per_s2"
-  std::string table;  ///< key of a table's values, e.g. "speed_m_per_s"
-  double toSI;        ///< value unit -> SI
-  double limit;       ///< largest |value| accepted, in file units
-  double rateLimit;   ///< largest rate of change accepted, in file units (a step is the way to jump)
-};
-
-const ProfileUnits kSpeedUnits{"m_per_s", "m_per_s2", "speed_m_per_s", 1.0, 10.0, 100.0};
-const ProfileUnits kYawUnits{"deg_per_s", "deg_per_s2", "yaw_rate_deg_per_s", units::kDegree, 360.0, 10000.0};
-
-/// A segment's duration [s]: from a millisecond (the controller's period) to an hour (the longest run).
-const Range kSegmentDuration = Range::closed(1e-3, 3600);
-/// Table times [s]: within the longest run, at least a millisecond apart.
-const Range kTableTime = Range::closed(0, 3600);
+/// Table times are at least a millisecond apart [s].
 constexpr double kMinTableStep = 1e-3;
 /// Most pictures a run draws (snapshot times and every_s, times the views): each takes about a second.
 constexpr double kMaxSnapshots = 1000;
@@ -58,79 +45,64 @@ constexpr double kMaxSamples = 1e6;
 /// The longest run [s] (duration_s): what checks against a duration use when the file's is bad.
 constexpr double kLongestRun = 3600;
 
-void readProfileSegment(const Node& item, const ProfileUnits& u, ReferenceProfile& profile) {
-  const std::vector<std::string> types{"hold", "ramp", "step", "table"};
-  if (!item.isMap() || item.size() != 1) {
-    item.error("expected one segment written as a map with one key: hold, ramp, step or table");
+// ---- reference profiles (scenario/profile_segments.h) ----
+
+template <ProfileQuantity Q>
+void addSegment(const Node&, const HoldSegment<Q>& h, ReferenceProfile& profile) {
+  if (std::isfinite(h.duration)) profile.hold(h.duration);
+}
+
+template <ProfileQuantity Q>
+void addSegment(const Node& p, const RampSegment<Q>& r, ReferenceProfile& profile) {
+  if (r.rate.has_value() == r.duration.has_value()) {
+    p.error(fmt::format("give exactly one of 'rate_{}' and 'duration_s'", profileUnits(Q).rate));
     return;
   }
-  item.onlyKeys(types);
-  const std::string type = item.keys().front();
-  const Node p = item.child(type);
-  const Range values = Range::closed(-u.limit, u.limit);
-  const std::string to = "to_" + u.value, rate = "rate_" + u.rate;
-  if (type == "hold") {
-    p.onlyKeys({"duration_s"});
-    const double d = p.number("duration_s", kSegmentDuration);
-    if (std::isfinite(d)) profile.hold(d);
-  } else if (type == "ramp") {
-    p.onlyKeys({to, rate, "duration_s"});
-    const double target = p.number(to, values, u.toSI);
-    if (p.has(rate) == p.has("duration_s")) {
-      p.error(fmt::format("give exactly one of '{}' and 'duration_s'", rate));
-      return;
-    }
-    if (p.has(rate)) {
-      const double r = p.number(rate, Range::closed(1e-3, u.rateLimit), u.toSI);
-      if (std::isfinite(target + r)) profile.rampAtRate(target, r);
-    } else {
-      const double d = p.number("duration_s", kSegmentDuration);
-      if (std::isfinite(target + d)) profile.rampOver(target, d);
-    }
-  } else if (type == "step") {
-    p.onlyKeys({to});
-    const double target = p.number(to, values, u.toSI);
-    if (std::isfinite(target)) profile.step(target);
-  } else if (type == "table") {
-    p.onlyKeys({"time_s", u.table});
-    const std::vector<double> t = p.numbers("time_s", kTableTime);
-    const std::vector<double> v = p.numbers(u.table, values, u.toSI);
-    if (t.size() != v.size() || t.size() < 2) {
-      p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", u.table));
-      return;
-    }
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (!std::isfinite(t[i] + v[i])) return;  // reported
-    for (std::size_t i = 1; i < t.size(); ++i)
-      if (!(t[i] >= t[i - 1] + kMinTableStep)) {
-        p.errorAt("time_s", fmt::format("times must increase by at least {:g} s: entry {} ({:g} s) follows {:g} s",
-                                        kMinTableStep, i, t[i], t[i - 1]));
-        return;
-      }
-    if (t.front() != 0.0) {
-      p.errorAt("time_s", "must start at 0 (time from the start of the table)");
-      return;
-    }
-    profile.table(t, v);
+  if (r.rate) {
+    if (std::isfinite(r.target + *r.rate)) profile.rampAtRate(r.target, *r.rate);
+  } else if (std::isfinite(r.target + *r.duration)) {
+    profile.rampOver(r.target, *r.duration);
   }
 }
 
-ReferenceProfile readProfile(const Node& list, const ProfileUnits& u, double initial) {
-  ReferenceProfile profile(initial);
-  if (!list.isSequence()) {
-    list.error("expected a list of segments (hold, ramp, step, table)");
-    return profile;
+template <ProfileQuantity Q>
+void addSegment(const Node&, const StepSegment<Q>& s, ReferenceProfile& profile) {
+  if (std::isfinite(s.target)) profile.step(s.target);
+}
+
+/// A table's times start at 0 and increase by at least kMinTableStep, one value each.
+template <ProfileQuantity Q>
+void addSegment(const Node& p, const TableSegment<Q>& table, ReferenceProfile& profile) {
+  const std::vector<double>&t = table.times, &v = table.values;
+  if (t.size() != v.size() || t.size() < 2) {
+    p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", profileUnits(Q).table));
+    return;
   }
-  for (std::size_t i = 0; i < list.size(); ++i) readProfileSegment(list.element(i), u, profile);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (!std::isfinite(t[i] + v[i])) return;  // reported
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (!(t[i] >= t[i - 1] + kMinTableStep)) {
+      p.errorAt("time_s", fmt::format("times must increase by at least {:g} s: entry {} ({:g} s) follows {:g} s",
+                                      kMinTableStep, i, t[i], t[i - 1]));
+      return;
+    }
+  if (t.front() != 0.0) {
+    p.errorAt("time_s", "must start at 0 (time from the start of the table)");
+    return;
+  }
+  profile.table(t, v);
+}
+
+template <ProfileQuantity Q>
+ReferenceProfile readProfile(const Node& list, double initial) {
+  ReferenceProfile profile(initial);
+  fields::readOneOfList<HoldSegment<Q>, RampSegment<Q>, StepSegment<Q>, TableSegment<Q>>(
+      list, {"segment", "expected a list of segments (hold, ramp, step, table)"},
+      [&](std::size_t, const Node& section, const auto& segment) { addSegment<Q>(section, segment, profile); });
   return profile;
 }
 
 // ---- disturbances (model/disturbance_spec.h) ----
-
-/// Largest force of a push or gust [N]: a hard shove of a person is a few hundred newtons.
-const Range kDisturbanceForce = Range::closed(0.1, 1e4);
-/// A point on a segment, a payload's position [m]: within the vehicle's and a person's size.
-const Range kBodyOffset = Range::closed(-3, 3);
 
 std::string lowerCase(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -162,57 +134,27 @@ std::string segmentChoices() {
   return out;
 }
 
-/// `key` of `n` as a driver segment; only a segmented driver has segments to push.
-SegmentRef readSegment(const Node& n, const std::string& key, DriverKind model, SegmentRef fallback) {
-  if (!n.has(key)) return fallback;
+/// The segment `name` given as `key` of `n`; only a segmented driver has segments to push.
+SegmentRef segmentOf(const Node& n, const std::string& key, const std::string& name, DriverKind model,
+                     SegmentRef fallback) {
   if (model == DriverKind::Rigid) {
     n.errorAt(key, "a rigid driver is one body welded to the chassis, without segments: use driver.model: segmented");
     return fallback;
   }
-  const std::string name = n.text(key);
   const std::optional<SegmentRef> s = segmentCalled(name);
   if (!s) n.errorAt(key, fmt::format("expected a segment of the driver ({}), found '{}'", segmentChoices(), name));
   return s.value_or(fallback);
 }
 
-/// `direction`: forward/backward/left/right (horizontal, relative to the heading at the start) or a
-/// vector in Ground, normalised.
-void readDirection(const Node& n, ExternalForceSpec& f) {
-  if (!n.has("direction")) return;
-  const Node d = n.child("direction");
-  if (d.isScalar()) {
-    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
-    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
-                      "vector [x, y, z] in Ground");
-    f.direction = dir.value_or(f.direction);
-    return;
+/// What a push and a gust share, read by ForceKeys (scenario/disturbance_items.h): checked against the
+/// run's duration and the driver model, the segment found, one way of giving the point.
+void checkForce(const Node& n, ExternalForceSpec& f, const std::string& segment, DriverKind model, double duration) {
+  // The declared range of start_s is the longest run's; this run ends sooner.
+  const Range within = Range::closed(0, duration);
+  if (std::isfinite(f.pulse.start) && !within.contains(f.pulse.start)) {
+    n.child("start_s").error(fmt::format("expected {}, found {}", within.describe(), n.child("start_s").asText()));
+    f.pulse.start = std::numeric_limits<double>::quiet_NaN();  // reported: no further check of it
   }
-  const SimTK::Vec3 v = yaml::vec3(n, "direction", Range::closed(-1e3, 1e3));
-  if (!v.isFinite()) return;
-  if (v.norm() < 1e-9) {
-    d.error("expected a direction: the vector [x, y, z] has no length");
-    return;
-  }
-  const SimTK::Vec3 u = v / v.norm();
-  f.direction = ForceDirection::Ground;
-  f.groundDirection = {u[0], u[1], u[2]};
-}
-
-/// `point` (com or a landmark of the segment) or `point_m` (segment frame), not both.
-void readPoint(const Node& n, ExternalForceSpec& f) {
-  if (n.has("point") && n.has("point_m")) n.errorAt("point_m", "give one of point (com or a landmark) and point_m");
-  if (n.has("point")) f.pointName = n.text("point");
-  if (n.has("point_m")) {
-    const SimTK::Vec3 p = yaml::vec3(n, "point_m", kBodyOffset);
-    f.pointName.clear();
-    f.point = {p[0], p[1], p[2]};
-  }
-}
-
-/// What a push and a gust share: the force, its start, where it acts and how the response is judged.
-void readForceCommon(const Node& n, ExternalForceSpec& f, DriverKind model, double duration) {
-  f.pulse.magnitude = n.number("force_N", kDisturbanceForce);
-  f.pulse.start = n.number("start_s", Range::closed(0, duration));
   if (f.pulse.start >= duration)
     n.errorAt("start_s", fmt::format("the {} must begin before the run ends at duration_s = {:g} s, found {:g}",
                                      nameOf(f.kind), duration, f.pulse.start));
@@ -220,75 +162,37 @@ void readForceCommon(const Node& n, ExternalForceSpec& f, DriverKind model, doub
   if (model == DriverKind::Rigid && !n.has("segment"))
     n.error(fmt::format("a {} acts on a segment of the driver; a rigid driver has none: use driver.model: segmented",
                         nameOf(f.kind)));
-  f.segment = readSegment(n, "segment", model, f.segment);
-  readPoint(n, f);
-  readDirection(n, f);
-  f.settleSpeed = n.numberOr("settle_speed_m_per_s", f.settleSpeed, Range::closed(0.001, 1));
-  f.settlePitch = n.numberOr("settle_pitch_deg", f.settlePitch, Range::closed(0.01, 10), units::kDegree);
-  f.settleHold = n.numberOr("settle_hold_s", f.settleHold, Range::closed(0, 60));
+  if (n.has("segment")) f.segment = segmentOf(n, "segment", segment, model, f.segment);
+  if (n.has("point") && n.has("point_m")) n.errorAt("point_m", "give one of point (com or a landmark) and point_m");
+  if (n.has("point_m")) f.pointName.clear();
 }
 
-const std::vector<std::string> kForceKeys{"force_N", "start_s", "segment", "point", "point_m", "direction",
-                                          "settle_speed_m_per_s", "settle_pitch_deg", "settle_hold_s"};
-
-std::vector<std::string> withForceKeys(std::vector<std::string> own) {
-  own.insert(own.end(), kForceKeys.begin(), kForceKeys.end());
-  return own;
-}
-
-/// A push: `force_N` for `duration_s` (its width at half force) with raised-cosine edges of `edge_s`,
-/// so its impulse is force_N·duration_s (model/force_pulse.h).
-ExternalForceSpec readPush(const Node& n, const std::string& key, DriverKind model, double duration) {
-  n.onlyKeys(withForceKeys({"duration_s", "edge_s"}));
-  ExternalForceSpec f;
-  f.key = key;
-  f.kind = ExternalForceKind::Push;
-  readForceCommon(n, f, model, duration);
-  const double width = n.number("duration_s", Range::closed(0.002, 60));
-  const double edge = n.numberOr("edge_s", f.pulse.rise, Range::closed(0.001, 10));
-  if (std::isfinite(width) && edge > width)
+/// A push's edges fit in it: its hold is what the edges leave of its width.
+ExternalForceSpec pushOf(const Node& n, PushItem push, DriverKind model, double duration) {
+  ExternalForceSpec& f = push.force;
+  checkForce(n, f, push.segment, model, duration);
+  const double edge = f.pulse.rise;
+  if (std::isfinite(push.width) && edge > push.width)
     n.errorAt("edge_s", fmt::format("the edges must fit in the push: expected at most duration_s ({:g} s), found {:g}",
-                                    width, edge));
-  f.pulse.rise = f.pulse.fall = edge;
-  f.pulse.hold = std::max(0.0, width - edge);
+                                    push.width, edge));
+  f.pulse.fall = edge;
+  f.pulse.hold = std::max(0.0, push.width - edge);
   return f;
 }
 
-/// A gust: `force_N` reached over `rise_s`, held for `hold_s`, gone over `fall_s` (a wind force,
-/// ½·rho·v²·C_d·A: README, "Disturbances").
-ExternalForceSpec readGust(const Node& n, const std::string& key, DriverKind model, double duration) {
-  n.onlyKeys(withForceKeys({"rise_s", "hold_s", "fall_s"}));
-  ExternalForceSpec f;
-  f.key = key;
-  f.kind = ExternalForceKind::Gust;
-  readForceCommon(n, f, model, duration);
-  f.pulse.rise = n.number("rise_s", Range::closed(0.001, 3600));
-  f.pulse.hold = n.number("hold_s", Range::closed(0, 3600));
-  f.pulse.fall = n.number("fall_s", Range::closed(0.001, 3600));
-  return f;
-}
-
-/// A payload: `mass_kg` at `position_m` on the chassis, the handlebar (from the grips' midpoint) or a
-/// segment of the driver (a backpack: Torso).
-PayloadSpec readPayload(const Node& n, const std::string& key, DriverKind model) {
-  n.onlyKeys({"mass_kg", "attached_to", "position_m"});
-  PayloadSpec p;
-  p.key = key;
-  p.mass = n.number("mass_kg", Range::closed(0.01, 200));
-  const std::string to = n.text("attached_to");
+/// A payload's mount: chassis, handlebar or a segment of the driver.
+PayloadSpec payloadOf(const Node& n, PayloadItem item, DriverKind model) {
+  PayloadSpec& p = item.payload;
+  const std::string& to = item.attachedTo;
   if (const std::optional<PayloadMount> mount = parseName<PayloadMount>(lowerCase(to))) {
     p.mount = *mount;
   } else if (n.has("attached_to") && n.child("attached_to").isScalar()) {
     p.mount = PayloadMount::Segment;
     if (segmentCalled(to))
-      p.segment = readSegment(n, "attached_to", model, p.segment);
+      p.segment = segmentOf(n, "attached_to", to, model, p.segment);
     else
       n.errorAt("attached_to", fmt::format("expected chassis, handlebar or a segment of the driver ({}), found '{}'",
                                            segmentChoices(), to));
-  }
-  if (n.has("position_m")) {
-    const SimTK::Vec3 at = yaml::vec3(n, "position_m", kBodyOffset);
-    p.position = {at[0], at[1], at[2]};
   }
   return p;
 }
@@ -297,24 +201,28 @@ PayloadSpec readPayload(const Node& n, const std::string& key, DriverKind model)
 DisturbanceSpec readDisturbances(const Node& root, DriverKind model, double duration) {
   DisturbanceSpec d;
   if (!root.has("disturbances")) return d;
-  const Node list = root.child("disturbances");
-  if (!list.isSequence()) {
-    list.error("expected a list of disturbances, each one of push, gust or payload");
-    return d;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const Node item = list.element(i);
-    if (!item.isMap() || item.size() != 1) {
-      item.error("expected one disturbance written as a map with one key: push, gust or payload");
-      continue;
+  struct Add {
+    DisturbanceSpec& d;
+    DriverKind model;
+    double duration;
+    static std::string keyOf(std::size_t i, std::string_view kind) { return fmt::format("disturbances[{}].{}", i, kind); }
+    void operator()(std::size_t i, const Node& n, const PushItem& push) const {
+      d.forces.push_back(pushOf(n, push, model, duration));
+      d.forces.back().key = keyOf(i, PushItem::kKey);
     }
-    item.onlyKeys({"push", "gust", "payload"});
-    const std::string type = item.keys().front();
-    const std::string key = fmt::format("disturbances[{}].{}", i, type);
-    if (type == "push") d.forces.push_back(readPush(item.child(type), key, model, duration));
-    else if (type == "gust") d.forces.push_back(readGust(item.child(type), key, model, duration));
-    else if (type == "payload") d.payloads.push_back(readPayload(item.child(type), key, model));
-  }
+    void operator()(std::size_t i, const Node& n, GustItem gust) const {
+      checkForce(n, gust.force, gust.segment, model, duration);
+      d.forces.push_back(gust.force);
+      d.forces.back().key = keyOf(i, GustItem::kKey);
+    }
+    void operator()(std::size_t i, const Node& n, const PayloadItem& payload) const {
+      d.payloads.push_back(payloadOf(n, payload, model));
+      d.payloads.back().key = keyOf(i, PayloadItem::kKey);
+    }
+  };
+  fields::readOneOfList<PushItem, GustItem, PayloadItem>(
+      root.child("disturbances"), {"disturbance", "expected a list of disturbances, each one of push, gust or payload"},
+      Add{d, model, duration});
   return d;
 }
 
@@ -379,7 +287,8 @@ void readField(const Node& parent, const std::string& key, ProfileView& v) {
     v.profile = ReferenceProfile(v.initial);
     return;
   }
-  v.profile = readProfile(parent.child(key), v.quantity == ProfileQuantity::Speed ? kSpeedUnits : kYawUnits, v.initial);
+  v.profile = v.quantity == ProfileQuantity::Speed ? readProfile<ProfileQuantity::Speed>(parent.child(key), v.initial)
+                                                   : readProfile<ProfileQuantity::YawRate>(parent.child(key), v.initial);
 }
 
 void readField(const Node& parent, const std::string& key, GainsView& v) {
@@ -418,6 +327,31 @@ void readField(const Node& parent, const std::string& key, ViewListView& v) {
     if (view.isScalar()) checkView(view);
   }
   if (!views.isSequence() || v.views.empty()) views.error("expected a list of view names, e.g. [side, three-quarter]");
+}
+
+void readField(const Node& parent, const std::string& key, Vec3View& v) {
+  const SimTK::Vec3 p = yaml::vec3(parent, key, v.range);
+  v.value = {p[0], p[1], p[2]};
+}
+
+void readField(const Node& parent, const std::string& key, DirectionView& v) {
+  const Node d = parent.child(key);
+  if (d.isScalar()) {
+    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
+                      "vector [x, y, z] in Ground");
+    v.direction = dir.value_or(v.direction);
+    return;
+  }
+  const SimTK::Vec3 g = yaml::vec3(parent, key, Range::closed(-1e3, 1e3));
+  if (!g.isFinite()) return;
+  if (g.norm() < 1e-9) {
+    d.error("expected a direction: the vector [x, y, z] has no length");
+    return;
+  }
+  const SimTK::Vec3 u = g / g.norm();
+  v.direction = ForceDirection::Ground;
+  v.ground = {u[0], u[1], u[2]};
 }
 
 void readField(const Node& parent, const std::string&, DisturbancesView& v) {

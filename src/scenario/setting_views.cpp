@@ -1,7 +1,9 @@
 #include "scenario/setting_views.h"
 
 #include "anthropometry/segment.h"
+#include "core/field_one_of.h"
 #include "core/units.h"
+#include "scenario/disturbance_items.h"
 
 namespace ridersim {
 
@@ -57,11 +59,35 @@ nlohmann::json fieldJson(const StepView& v) { return v.step > 0 ? nlohmann::json
 
 nlohmann::json fieldJson(const ViewListView& v) { return v.views; }
 
+nlohmann::json fieldJson(const Vec3View& v) { return v.value; }
+
+nlohmann::json fieldJson(const DirectionView& v) {
+  return v.direction == ForceDirection::Ground ? nlohmann::json(v.ground) : nlohmann::json(std::string(nameOf(v.direction)));
+}
+
 nlohmann::json fieldJson(const DisturbancesView& v) {
   nlohmann::json out = nlohmann::json::array();
   for (const ExternalForceSpec& f : v.disturbances.forces) out.push_back(forceJson(f));
   for (const PayloadSpec& p : v.disturbances.payloads) out.push_back(payloadJson(p));
   return out;
+}
+
+namespace {
+
+template <ProfileQuantity Q>
+void listSegmentKeys(const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  fields::listOneOfKeys<HoldSegment<Q>, RampSegment<Q>, StepSegment<Q>, TableSegment<Q>>(prefix, rows);
+}
+
+}  // namespace
+
+void listFieldKeys(const ProfileView& v, const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  if (v.quantity == ProfileQuantity::Speed) listSegmentKeys<ProfileQuantity::Speed>(prefix, rows);
+  else listSegmentKeys<ProfileQuantity::YawRate>(prefix, rows);
+}
+
+void listFieldKeys(const DisturbancesView&, const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  fields::listOneOfKeys<PushItem, GustItem, PayloadItem>(prefix, rows);
 }
 
 std::string fieldKind(const FolderNameView*) { return "text: a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)"; }
@@ -70,6 +96,8 @@ std::string fieldKind(const GainsView*) { return "design, or a list of 4 gains [
 std::string fieldKind(const PolesView*) { return "text: four poles, complex ones in conjugate pairs (-5 ± 1.02i, ...)"; }
 std::string fieldKind(const StepView*) { return "auto, or " + kFixedStepRange.describe(); }
 std::string fieldKind(const ViewListView*) { return "list of camera views: side, front, three-quarter, top, follow"; }
+std::string fieldKind(const Vec3View* v) { return "list of 3 numbers [x, y, z], each " + v->range.describe(); }
+std::string fieldKind(const DirectionView*) { return "forward, backward, left, right, or a vector [x, y, z] in Ground"; }
 std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (README, \"Disturbances\")"; }
 
 }  // namespace ridersim

@@ -14,9 +14,11 @@
 
 #include "control/pole_placement.h"
 #include "control/reference_profile.h"
+#include "core/field_reference.h"
 #include "core/yaml_reader.h"
 #include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
+#include "scenario/profile_segments.h"
 
 namespace ridersim {
 
@@ -26,9 +28,6 @@ struct OutputSpec;
 struct FolderNameView {
   std::string& name;
 };
-
-/// Which reference profile a list of segments gives: its keys' units.
-enum class ProfileQuantity { Speed, YawRate };
 
 /// `setpoint.speed` or `setpoint.yaw_rate`: a list of segments (hold, ramp, step, table) from `initial`;
 /// absent: `initial` throughout.
@@ -64,6 +63,19 @@ struct ViewListView {
   std::vector<std::string>& views;
 };
 
+/// A point or a position [x, y, z] (`point_m`, `position_m` of a disturbance), each within `range`.
+struct Vec3View {
+  std::array<double, 3>& value;
+  yaml::Range range;
+};
+
+/// A force's `direction`: forward/backward/left/right (horizontal, relative to the heading at its
+/// start) or a vector in Ground, normalised (then `ground` holds it).
+struct DirectionView {
+  ForceDirection& direction;
+  std::array<double, 3>& ground;
+};
+
 /// `disturbances`: pushes, gusts and payloads; a segment needs the segmented driver and a force must
 /// begin within the run.
 struct DisturbancesView {
@@ -78,6 +90,8 @@ void readField(const yaml::Node& parent, const std::string& key, GainsView& v);
 void readField(const yaml::Node& parent, const std::string& key, PolesView& v);
 void readField(const yaml::Node& parent, const std::string& key, StepView& v);
 void readField(const yaml::Node& parent, const std::string& key, ViewListView& v);
+void readField(const yaml::Node& parent, const std::string& key, Vec3View& v);
+void readField(const yaml::Node& parent, const std::string& key, DirectionView& v);
 void readField(const yaml::Node& parent, const std::string& key, DisturbancesView& v);
 
 nlohmann::json fieldJson(const FolderNameView& v);
@@ -86,7 +100,14 @@ nlohmann::json fieldJson(const GainsView& v);
 nlohmann::json fieldJson(const PolesView& v);
 nlohmann::json fieldJson(const StepView& v);
 nlohmann::json fieldJson(const ViewListView& v);
+nlohmann::json fieldJson(const Vec3View& v);
+nlohmann::json fieldJson(const DirectionView& v);
 nlohmann::json fieldJson(const DisturbancesView& v);
+
+/// The keys of a profile's segments (scenario/profile_segments.h), for the reference.
+void listFieldKeys(const ProfileView& v, const std::string& prefix, std::vector<fields::KeyRow>& rows);
+/// The keys of a push, a gust and a payload (scenario/disturbance_items.h), for the reference.
+void listFieldKeys(const DisturbancesView& v, const std::string& prefix, std::vector<fields::KeyRow>& rows);
 
 std::string fieldKind(const FolderNameView*);
 std::string fieldKind(const ProfileView*);
@@ -94,6 +115,8 @@ std::string fieldKind(const GainsView*);
 std::string fieldKind(const PolesView*);
 std::string fieldKind(const StepView*);
 std::string fieldKind(const ViewListView*);
+std::string fieldKind(const Vec3View*);
+std::string fieldKind(const DirectionView*);
 std::string fieldKind(const DisturbancesView*);
 
 }  // namespace ridersim
