@@ -33,7 +33,7 @@
 #include "control/speed_limiter.h"
 #include "control/speed_setpoint.h"
 #include "control/torque_headroom.h"
-#include "control/vehicle_fault.h"
+#include "control/vehicle_fault_settings.h"
 #include "core/diagnostics.h"
 #include "core/fields.h"
 #include "core/units.h"

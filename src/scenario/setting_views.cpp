@@ -1,8 +1,12 @@
 #include "scenario/setting_views.h"
 
+#include <fmt/format.h>
+
 #include "anthropometry/segment.h"
+#include "core/diagnostics.h"
 #include "core/field_one_of.h"
 #include "core/units.h"
+#include "core/yaml_vec3.h"
 #include "scenario/disturbance_items.h"
 
 namespace ridersim {
@@ -31,6 +35,62 @@ nlohmann::json payloadJson(const PayloadSpec& p) {
 }
 
 }  // namespace
+
+// ---- the readers of the values that need nothing of the loader ----
+
+void readField(const yaml::Node& parent, const std::string& key, GainsView& v) {
+  const yaml::Node g = parent.child(key);
+  if (g.isScalar() && g.asText() == "design") return;  // designed at start-up
+  const std::vector<double> values = parent.numbers(key, yaml::Range::closed(-1e6, 1e6));
+  if (values.size() != 4)
+    parent.errorAt(key, fmt::format("expected 'design' or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, "
+                                    "N·m·s/rad], found {} values", values.size()));
+  else
+    v.gains = std::array<double, 4>{values[0], values[1], values[2], values[3]};
+}
+
+void readField(const yaml::Node& parent, const std::string& key, PolesView& v) {
+  const std::string where = "controller." + key;
+  try {
+    v.poles = parsePoles(parent.text(key), where);
+    validatePoles(v.poles, where);
+  } catch (const InputError& e) {
+    parent.errorAt(key, e.diagnostics().front().message);
+  }
+}
+
+void readField(const yaml::Node& parent, const std::string& key, StepView& v) {
+  const yaml::Node step = parent.child(key);
+  if (step.isScalar() && step.asText() == "auto") return;
+  v.step = parent.number(key, kFixedStepRange);
+}
+
+void readField(const yaml::Node& parent, const std::string& key, Vec3View& v) {
+  const SimTK::Vec3 p = yaml::vec3(parent, key, v.range);
+  v.value = {p[0], p[1], p[2]};
+}
+
+void readField(const yaml::Node& parent, const std::string& key, DirectionView& v) {
+  const yaml::Node d = parent.child(key);
+  if (d.isScalar()) {
+    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
+                      "vector [x, y, z] in Ground");
+    v.direction = dir.value_or(v.direction);
+    return;
+  }
+  const SimTK::Vec3 g = yaml::vec3(parent, key, yaml::Range::closed(-1e3, 1e3));
+  if (!g.isFinite()) return;
+  if (g.norm() < 1e-9) {
+    d.error("expected a direction: the vector [x, y, z] has no length");
+    return;
+  }
+  const SimTK::Vec3 u = g / g.norm();
+  v.direction = ForceDirection::Ground;
+  v.ground = {u[0], u[1], u[2]};
+}
+
+// ---- the writers ----
 
 nlohmann::json fieldJson(const FolderNameView& v) { return v.name; }
 

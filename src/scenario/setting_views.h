@@ -2,8 +2,9 @@
 // The scenario's values that are not one number, flag, name or section (core/fields.h, `custom`): each
 // is a view, built in a struct's fields() over the members it fills and the settings read before it
 // that it depends on (a speed profile starts at the initial speed), with its reader, its JSON and the
-// reference's description beside it. The readers are scenario_loader.cpp's; the writers are in
-// setting_views.cpp.
+// reference's description beside it. The readers that need the loader's checks (the folder name, a
+// profile, the camera views, the disturbances) are scenario_loader.cpp's; the rest, and every writer
+// and description, are in setting_views.cpp.
 
 #include <array>
 #include <optional>
