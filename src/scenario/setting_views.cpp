@@ -1,7 +1,13 @@
 #include "scenario/setting_views.h"
 
+#include <fmt/format.h>
+
 #include "anthropometry/segment.h"
+#include "core/diagnostics.h"
+#include "core/field_one_of.h"
 #include "core/units.h"
+#include "core/yaml_vec3.h"
+#include "scenario/disturbance_items.h"
 
 namespace ridersim {
 
@@ -30,6 +36,62 @@ nlohmann::json payloadJson(const PayloadSpec& p) {
 
 }  // namespace
 
+// ---- the readers of the values that need nothing of the loader ----
+
+void readField(const yaml::Node& parent, const std::string& key, GainsView& v) {
+  const yaml::Node g = parent.child(key);
+  if (g.isScalar() && g.asText() == "design") return;  // designed at start-up
+  const std::vector<double> values = parent.numbers(key, yaml::Range::closed(-1e6, 1e6));
+  if (values.size() != 4)
+    parent.errorAt(key, fmt::format("expected 'design' or a list of 4 gains [N·m/rad, N·m/rad, N·m·s/rad, "
+                                    "N·m·s/rad], found {} values", values.size()));
+  else
+    v.gains = std::array<double, 4>{values[0], values[1], values[2], values[3]};
+}
+
+void readField(const yaml::Node& parent, const std::string& key, PolesView& v) {
+  const std::string where = "controller." + key;
+  try {
+    v.poles = parsePoles(parent.text(key), where);
+    validatePoles(v.poles, where);
+  } catch (const InputError& e) {
+    parent.errorAt(key, e.diagnostics().front().message);
+  }
+}
+
+void readField(const yaml::Node& parent, const std::string& key, StepView& v) {
+  const yaml::Node step = parent.child(key);
+  if (step.isScalar() && step.asText() == "auto") return;
+  v.step = parent.number(key, kFixedStepRange);
+}
+
+void readField(const yaml::Node& parent, const std::string& key, Vec3View& v) {
+  const SimTK::Vec3 p = yaml::vec3(parent, key, v.range);
+  v.value = {p[0], p[1], p[2]};
+}
+
+void readField(const yaml::Node& parent, const std::string& key, DirectionView& v) {
+  const yaml::Node d = parent.child(key);
+  if (d.isScalar()) {
+    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
+                      "vector [x, y, z] in Ground");
+    v.direction = dir.value_or(v.direction);
+    return;
+  }
+  const SimTK::Vec3 g = yaml::vec3(parent, key, yaml::Range::closed(-1e3, 1e3));
+  if (!g.isFinite()) return;
+  if (g.norm() < 1e-9) {
+    d.error("expected a direction: the vector [x, y, z] has no length");
+    return;
+  }
+  const SimTK::Vec3 u = g / g.norm();
+  v.direction = ForceDirection::Ground;
+  v.ground = {u[0], u[1], u[2]};
+}
+
+// ---- the writers ----
+
 nlohmann::json fieldJson(const FolderNameView& v) { return v.name; }
 
 nlohmann::json fieldJson(const ProfileView& v) {
@@ -57,11 +119,35 @@ nlohmann::json fieldJson(const StepView& v) { return v.step > 0 ? nlohmann::json
 
 nlohmann::json fieldJson(const ViewListView& v) { return v.views; }
 
+nlohmann::json fieldJson(const Vec3View& v) { return v.value; }
+
+nlohmann::json fieldJson(const DirectionView& v) {
+  return v.direction == ForceDirection::Ground ? nlohmann::json(v.ground) : nlohmann::json(std::string(nameOf(v.direction)));
+}
+
 nlohmann::json fieldJson(const DisturbancesView& v) {
   nlohmann::json out = nlohmann::json::array();
   for (const ExternalForceSpec& f : v.disturbances.forces) out.push_back(forceJson(f));
   for (const PayloadSpec& p : v.disturbances.payloads) out.push_back(payloadJson(p));
   return out;
+}
+
+namespace {
+
+template <ProfileQuantity Q>
+void listSegmentKeys(const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  fields::listOneOfKeys<HoldSegment<Q>, RampSegment<Q>, StepSegment<Q>, TableSegment<Q>>(prefix, rows);
+}
+
+}  // namespace
+
+void listFieldKeys(const ProfileView& v, const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  if (v.quantity == ProfileQuantity::Speed) listSegmentKeys<ProfileQuantity::Speed>(prefix, rows);
+  else listSegmentKeys<ProfileQuantity::YawRate>(prefix, rows);
+}
+
+void listFieldKeys(const DisturbancesView&, const std::string& prefix, std::vector<fields::KeyRow>& rows) {
+  fields::listOneOfKeys<PushItem, GustItem, PayloadItem>(prefix, rows);
 }
 
 std::string fieldKind(const FolderNameView*) { return "text: a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)"; }
@@ -70,6 +156,8 @@ std::string fieldKind(const GainsView*) { return "design, or a list of 4 gains [
 std::string fieldKind(const PolesView*) { return "text: four poles, complex ones in conjugate pairs (-5 ± 1.02i, ...)"; }
 std::string fieldKind(const StepView*) { return "auto, or " + kFixedStepRange.describe(); }
 std::string fieldKind(const ViewListView*) { return "list of camera views: side, front, three-quarter, top, follow"; }
+std::string fieldKind(const Vec3View* v) { return "list of 3 numbers [x, y, z], each " + v->range.describe(); }
+std::string fieldKind(const DirectionView*) { return "forward, backward, left, right, or a vector [x, y, z] in Ground"; }
 std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (README, \"Disturbances\")"; }
 
 }  // namespace ridersim
