@@ -9,6 +9,7 @@
 #include "cli/print_diagnostics.h"
 #include "core/interrupt.h"
 #include "outputs/single_run.h"
+#include "pictures/film.h"
 #include "scenario/scenario_loader.h"
 
 namespace ridersim::cli {
@@ -52,7 +53,7 @@ void addRunCommand(CLI::App& app) {
       std::cerr << fmt::format("{}: {} at t = {:.3f} s; {:.2f} simulated s per wall s\n", sc.name, nameOf(r.status),
                                r.endTime, r.summary.at(speed).get<double>());
     const nlohmann::json::json_pointer film("/pictures/video");
-    if (r.summary.contains(film) && r.summary.at(film).value("status", "") != "written")
+    if (r.summary.contains(film) && r.summary.at(film).value("status", "") != nameOf(FilmStatus::Written))
       std::cerr << "warning: " << r.summary.at(film).value("reason", "") << "\n";
     if (r.status == RunStatus::IoError)
       throw IoError(r.summary.at("io_error").at("file").get<std::string>(),

@@ -8,15 +8,23 @@
 
 namespace ridersim {
 
-nlohmann::json FilmOutcome::summary(const VideoSpec& spec) const {
+FilmStatus filmStatusOf(report::VideoResult::Status status) {
   using Status = report::VideoResult::Status;
+  switch (status) {
+    case Status::Written: return FilmStatus::Written;
+    case Status::ToolMissing: return FilmStatus::Skipped;
+    case Status::Aborted: return FilmStatus::Interrupted;
+    case Status::ToolFailed: break;
+  }
+  return FilmStatus::Failed;
+}
+
+nlohmann::json FilmOutcome::summary(const VideoSpec& spec) const {
+  const std::string status(nameOf(filmStatusOf(result.status)));
   if (result.written())
-    return {{"status", "written"}, {"file", kFilmName},      {"frames", result.frames}, {"fps", fps},
+    return {{"status", status}, {"file", kFilmName},      {"frames", result.frames}, {"fps", fps},
             {"duration_s", duration}, {"view", spec.view}, {"width_px", spec.width}, {"height_px", spec.height},
             {"encode_wall_s", encodeWall}};
-  const char* status = result.status == Status::ToolMissing ? "skipped"
-                       : result.status == Status::Aborted   ? "interrupted"
-                                                            : "failed";
   return {{"status", status}, {"reason", result.message}};
 }
 

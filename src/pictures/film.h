@@ -3,12 +3,14 @@
 // renderer and encoded by ffmpeg (report/video_encoder.h). Without ffmpeg the run goes on and the
 // outcome says the film was skipped.
 
+#include <array>
 #include <atomic>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/named_enum.h"
 #include "model/rig.h"
 #include "report/video_encoder.h"
 #include "sim/run_traces.h"
@@ -18,6 +20,26 @@ namespace ridersim {
 
 /// The film's name in the run folder.
 inline constexpr const char* kFilmName = "run.mp4";
+
+/// What became of a film, as summary.json's pictures.video.status says it.
+enum class FilmStatus {
+  Written,      ///< run.mp4 is in the run folder
+  Skipped,      ///< ffmpeg could not be started: no film, the run is complete
+  Failed,       ///< ffmpeg failed; no file is left
+  Interrupted,  ///< a signal stopped the drawing; no file is left
+};
+
+template <>
+struct EnumNames<FilmStatus> {
+  static constexpr std::array<std::pair<FilmStatus, std::string_view>, 4> table{
+      {{FilmStatus::Written, "written"},
+       {FilmStatus::Skipped, "skipped"},
+       {FilmStatus::Failed, "failed"},
+       {FilmStatus::Interrupted, "interrupted"}}};
+};
+
+/// The film's status from the encoder's result.
+FilmStatus filmStatusOf(report::VideoResult::Status status);
 
 /// What became of a film.
 struct FilmOutcome {
