@@ -9,8 +9,11 @@ namespace ridersim {
 
 class ReferenceProfile {
  public:
+  /// A profile that is zero for all time until pieces are appended (not explicit, so that a settings
+  /// struct holding one can be value-initialised with `{}`).
+  ReferenceProfile() : ReferenceProfile(0.0) {}
   /// A profile that is `initial` for all time until pieces are appended.
-  explicit ReferenceProfile(double initial = 0.0);
+  explicit ReferenceProfile(double initial);
 
   /// Keep the current value for `duration` [s].
   void hold(double duration);
