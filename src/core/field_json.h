@@ -41,7 +41,7 @@ class JsonWriter {
   }
   void numbers(const Info& i, const std::vector<double>& v) const {
     nlohmann::json list = nlohmann::json::array();
-    for (double x : v) list.push_back(x / i.toSI);
+    for (double x : v) list.push_back(i.fileValue(x));
     out_[i.key] = list;
   }
   void flag(const Info& i, const bool& v) const { out_[i.key] = v; }

@@ -43,9 +43,9 @@ class ReferenceLister {
  public:
   ReferenceLister(std::string prefix, std::vector<KeyRow>& rows) : prefix_(std::move(prefix)), rows_(rows) {}
 
-  void number(const Info& i, const double& v) const { add(i, "number", i.range.describe(), format(v / i.toSI)); }
+  void number(const Info& i, const double& v) const { add(i, "number", i.range.describe(), format(i.fileValue(v))); }
   void optionalNumber(const Info& i, const std::optional<double>& v) const {
-    add(i, "number", i.range.describe(), v ? format(*v / i.toSI) : "none");
+    add(i, "number", i.range.describe(), v ? format(i.fileValue(*v)) : "none");
   }
   template <class Int>
   void integer(const Info& i, const Int& v) const { add(i, "whole number", i.range.describe(), fmt::format("{}", v)); }
@@ -55,7 +55,7 @@ class ReferenceLister {
   }
   void numbers(const Info& i, const std::vector<double>& v) const {
     std::string d;
-    for (double x : v) d += (d.empty() ? "" : ", ") + format(x / i.toSI);
+    for (double x : v) d += (d.empty() ? "" : ", ") + format(i.fileValue(x));
     add(i, "list of numbers", i.range.describe(), "[" + d + "]");
   }
   void flag(const Info& i, const bool& v) const { add(i, "true/false", "", v ? "true" : "false"); }
