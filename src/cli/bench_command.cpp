@@ -46,8 +46,8 @@ std::vector<std::string> shippedScenarios() {
 
 /// Wall time [s] to render one 1280×720 snapshot of `scenario`'s model and to write it as PNG (the
 /// fastest of a few frames, after the first one, which compiles Mesa's shaders).
-std::pair<double, double> snapshotTime(const Scenario& scenario, const std::string& folder) {
-  BuiltModel model = buildModel(scenario);
+std::pair<double, double> snapshotTime(const scenario::Scenario& scenario, const std::string& folder) {
+  sim::BuiltModel model = sim::buildModel(scenario);
   const SimTK::State state = model.rig->restingState(0);
   model.rig->system().realize(state, SimTK::Stage::Position);
   render::Renderer renderer(1280, 720);
@@ -114,18 +114,18 @@ void addBenchCommand(CLI::App& app) {
                              "scenario", "sim s", "sim/wall", "previous", "steps", "total", "dynamics", "control",
                              "record", "status");
     for (const std::string& file : files) {
-      std::vector<ScenarioOverride> overrides{{"outputs.plots", "false"}, {"outputs.snapshots.times_s", "[]"}};
-      for (const std::string& text : options->sets) overrides.push_back(parseOverride(text));
-      const Scenario sc = loadScenario(file, overrides).scenario;
+      std::vector<scenario::ScenarioOverride> overrides{{"outputs.plots", "false"}, {"outputs.snapshots.times_s", "[]"}};
+      for (const std::string& text : options->sets) overrides.push_back(scenario::parseOverride(text));
+      const scenario::Scenario sc = scenario::loadScenario(file, overrides).scenario;
       // A figure is compared only with one of the same scenario under the same overrides.
       std::string key = sc.name;
       for (const std::string& text : options->sets) key += " --set " + text;
-      RunResult best;
+      outputs::RunResult best;
       double bestSpeed = -1;
       for (int k = 0; k < options->repeat; ++k) {
-        RunOptions run;
+        outputs::RunOptions run;
         run.outputFolder = (std::filesystem::path(options->out) / sc.name).string();
-        RunResult r = runScenario(sc, run);
+        outputs::RunResult r = outputs::runScenario(sc, run);
         const double speed = r.summary["performance"]["simulated_s_per_wall_s"].get<double>();
         if (speed > bestSpeed) {
           bestSpeed = speed;
@@ -140,14 +140,14 @@ void addBenchCommand(CLI::App& app) {
                                p["wall_time_s"].get<double>(), b["dynamics_and_integration"].get<double>(),
                                b["controller_events"].get<double>(), b["recording"].get<double>(),
                                nameOf(best.status));
-      if (best.status == RunStatus::Complete) figures[key] = bestSpeed;
+      if (best.status == sim::RunStatus::Complete) figures[key] = bestSpeed;
     }
     std::filesystem::create_directories(options->out);
     report::writeFileAtomically(figuresFile, figures.dump(2) + "\n");
     std::cout << "dynamics = integration, the model's forces and the 1 kHz monitors; control = the 1 kHz\n"
                  "controller samples; record = the 200 Hz recorder; previous = the last bench into the same --out\n"
                  "folder. One core, Release build, whole process.\n";
-    const Scenario first = loadScenario(files.front()).scenario;
+    const scenario::Scenario first = scenario::loadScenario(files.front()).scenario;
     const auto [render, write] = snapshotTime(first, options->out);
     std::cout << fmt::format("snapshot 1280x720 of {}: {:.0f} ms to render, {:.0f} ms to write the PNG\n", first.name,
                              1e3 * render, 1e3 * write);

@@ -75,7 +75,7 @@ void addKeysCommand(CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
   cmd->add_flag("--markdown", *markdown, "Write the reference page (scenarios/KEYS.md) as Markdown");
   cmd->callback([markdown] {
-    const std::vector<KeyRow> rows = fields::keysOf(Scenario{});
+    const std::vector<KeyRow> rows = fields::keysOf(scenario::Scenario{});
     if (*markdown) printMarkdown(rows);
     else printTable(rows);
   });

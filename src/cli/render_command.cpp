@@ -47,18 +47,18 @@ void addRenderCommand(CLI::App& app) {
     // would mix two runs' configurations and scenario.
     std::optional<report::FolderLock> lock;
     if (std::filesystem::is_directory(options->run)) lock.emplace(options->run, "run");
-    const RecordedRun run = loadRecordedRun(options->run);
+    const pictures::RecordedRun run = pictures::loadRecordedRun(options->run);
     if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the run was loaded");
-    const SnapshotSpec& snap = run.scenario.outputs.snapshots;
+    const scenario::SnapshotSpec& snap = run.scenario.outputs.snapshots;
     const std::vector<std::string> views = options->views.empty() ? snap.views : options->views;
-    ReplayOutput output;
+    pictures::ReplayOutput output;
     output.path = options->out.empty() ? (std::filesystem::path(options->run) / "snapshots").string() : options->out;
     output.width = options->width > 0 ? options->width : snap.width;
     output.height = options->height > 0 ? options->height : snap.height;
-    const std::vector<SnapshotRequest> requests = snapshotRequests(options->times, 0, 0, views, {});
-    const std::vector<ReplayPicture> pictures = renderRecordedRun(run, requests, output, &interruptFlag());
+    const std::vector<pictures::SnapshotRequest> requests = pictures::snapshotRequests(options->times, 0, 0, views, {});
+    const std::vector<pictures::ReplayPicture> pictures = pictures::renderRecordedRun(run, requests, output, &interruptFlag());
     std::vector<std::string> inRunFolder;  // listed in the run's manifest: the next run may replace them
-    for (const ReplayPicture& p : pictures) {
+    for (const pictures::ReplayPicture& p : pictures) {
       std::cout << fmt::format("{} ({} view, recorded t = {:.3f} s)\n", p.file, p.request.view, p.recordedTime);
       const std::filesystem::path relative = std::filesystem::path(p.file).lexically_relative(options->run);
       if (!relative.empty() && *relative.begin() != "..") inRunFolder.push_back(relative.generic_string());

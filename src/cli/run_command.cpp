@@ -33,32 +33,32 @@ void addRunCommand(CLI::App& app) {
                   "Override a scenario value before validation: key=value, e.g. "
                   "safety.force_rise_threshold_N=200 (repeatable)");
   cmd->callback([options] {
-    std::vector<ScenarioOverride> overrides;
-    for (const std::string& s : options->sets) overrides.push_back(parseOverride(s));
-    const LoadedScenario loaded = loadScenario(options->scenario, overrides);
+    std::vector<scenario::ScenarioOverride> overrides;
+    for (const std::string& s : options->sets) overrides.push_back(scenario::parseOverride(s));
+    const scenario::LoadedScenario loaded = scenario::loadScenario(options->scenario, overrides);
     printWarnings(loaded.warnings);
     if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the scenario was loaded");
-    const Scenario& sc = loaded.scenario;
+    const scenario::Scenario& sc = loaded.scenario;
 
-    RunOptions run;
+    outputs::RunOptions run;
     run.outputFolder = options->out.empty() ? (std::filesystem::path("out") / sc.name).string() : options->out;
     run.interrupt = &interruptFlag();
     run.onPhase = [](const char* phase) { std::cerr << "  " << phase << "\n"; };
 
     std::cerr << fmt::format("running {} ({:g} s simulated) into {}\n", sc.name, sc.simulation.duration,
                              run.outputFolder);
-    const RunResult r = runScenario(sc, run);
+    const outputs::RunResult r = outputs::runScenario(sc, run);
     const nlohmann::json::json_pointer speed("/performance/simulated_s_per_wall_s");
     if (r.summary.contains(speed))  // not if stopped before the simulation
       std::cerr << fmt::format("{}: {} at t = {:.3f} s; {:.2f} simulated s per wall s\n", sc.name, nameOf(r.status),
                                r.endTime, r.summary.at(speed).get<double>());
     const nlohmann::json::json_pointer film("/pictures/video");
-    if (r.summary.contains(film) && r.summary.at(film).value("status", "") != nameOf(FilmStatus::Written))
+    if (r.summary.contains(film) && r.summary.at(film).value("status", "") != nameOf(pictures::FilmStatus::Written))
       std::cerr << "warning: " << r.summary.at(film).value("reason", "") << "\n";
-    if (r.status == RunStatus::IoError)
+    if (r.status == sim::RunStatus::IoError)
       throw IoError(r.summary.at("io_error").at("file").get<std::string>(),
                     r.summary.at("io_error").at("reason").get<std::string>() + " (the run's status is io_error)");
-    if (r.status != RunStatus::Complete) {
+    if (r.status != sim::RunStatus::Complete) {
       throw SimulationError(fmt::format("{} ended with status '{}' at t = {:.3f} s: {}", sc.name,
                                         nameOf(r.status), r.endTime, r.message));
     }

@@ -144,11 +144,11 @@ void printYaml(const SegmentSet& set, const OutputUnits& u) {
 
 /// The segment COM heights of the reference posture on the vehicle beside Table III's.
 void printPaperComparison(const SegmentSet& set, const ScaleOptions& o, const OutputUnits& u) {
-  const VehicleGeometry g = loadVehicleSpec(o.vehicle).spec.geometry;
+  const vehicle::VehicleGeometry g = vehicle::loadVehicleSpec(o.vehicle).spec.geometry;
   const driver::DriverPosture posture = driver::loadDriverPosture(o.posture);
   // The driver stands with its COM over the axle (bodies/vehicle.yaml's reading of Table III), the
   // stem set for this subject and posture.
-  const HandlebarSetting bar = fitHandlebar(g, set, posture);
+  const model::HandlebarSetting bar = model::fitHandlebar(g, set, posture);
   const SimTK::Transform& X_VS = bar.X_VS;
   const driver::ReferencePose& pose = bar.pose;
   const anthropometry::PaperTable paper = anthropometry::loadPaperTable(anthropometry::tableFile("paper"));

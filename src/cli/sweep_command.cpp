@@ -37,7 +37,7 @@ struct SweepOptionsCli {
 /// The plan of the study file with the command line's `--set` applied to every run.
 StudyPlan planOf(const SweepOptionsCli& o) {
   StudySpec spec = loadStudy(o.study);
-  for (const std::string& s : o.sets) spec.fixed.push_back(parseOverride(s));
+  for (const std::string& s : o.sets) spec.fixed.push_back(scenario::parseOverride(s));
   StudyPlan plan = planStudy(spec);
   checkPlan(plan);
   return plan;

@@ -8,7 +8,7 @@
 #include "control/sensor_noise.h"
 #include "core/side.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 enum NoiseChannel : std::uint64_t { kPitchNoise = 0, kPitchRateNoise = 1, kYawRateNoise = 2 };
@@ -166,4 +166,4 @@ MotorCommands BalanceLaw::sample(const SensorReadings& in, ControllerMemoryValue
   return out;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

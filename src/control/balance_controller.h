@@ -61,7 +61,7 @@
 #include "core/fields.h"
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// What the controller's sensors get wrong (all zero: ideal sensors; encoder counts are the vehicle's).
 /// What the controller's IMU gets wrong (all zero: an ideal sensor).
@@ -175,4 +175,4 @@ class BalanceLaw {
   double gearRatio_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -2,9 +2,9 @@
 
 #include <chrono>
 
-namespace ridersim {
+namespace ridersim::control {
 
-BalanceController::BalanceController(const VehicleModel& vehicle, const ControllerMemory& memory,
+BalanceController::BalanceController(const vehicle::VehicleModel& vehicle, const ControllerMemory& memory,
                                      BalanceControllerSettings settings, SpeedSetpoint setpoint,
                                      ReferenceProfile yawRate, std::shared_ptr<EventLog> log)
     : SimTK::PeriodicEventHandler(settings.period()),
@@ -14,15 +14,15 @@ BalanceController::BalanceController(const VehicleModel& vehicle, const Controll
       log_(std::move(log)) {}
 
 SensorReadings BalanceController::read(const SimTK::State& state) const {
-  const VehicleSensors& sensors = vehicle_.sensors();
-  const ImuReading imu = sensors.imu(state);
+  const vehicle::VehicleSensors& sensors = vehicle_.sensors();
+  const vehicle::ImuReading imu = sensors.imu(state);
   SensorReadings in;
   in.time = state.getTime();
   in.pitch = imu.pitch;
   in.pitchRate = imu.pitchRate;
   in.yawRate = imu.yawRate;
   for (Side side : kBothSides) {
-    const EncoderReading r = sensors.encoder(state, side);
+    const vehicle::EncoderReading r = sensors.encoder(state, side);
     in.wheelAngle[sideIndex(side)] = r.wheelAngle;
     in.wheelSpeed[sideIndex(side)] = r.wheelSpeed;
   }
@@ -43,4 +43,4 @@ void BalanceController::handleEvent(SimTK::State& state, SimTK::Real, bool&) con
   wallTime_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -12,11 +12,11 @@
 #include "core/simbody.h"
 #include "vehicle/vehicle_model.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 class BalanceController : public SimTK::PeriodicEventHandler {
  public:
-  BalanceController(const VehicleModel& vehicle, const ControllerMemory& memory,
+  BalanceController(const vehicle::VehicleModel& vehicle, const ControllerMemory& memory,
                     BalanceControllerSettings settings, SpeedSetpoint setpoint, ReferenceProfile yawRate,
                     std::shared_ptr<EventLog> log);
 
@@ -33,11 +33,11 @@ class BalanceController : public SimTK::PeriodicEventHandler {
   /// The sensors' ideal readings at the state (realized to Stage::Velocity).
   SensorReadings read(const SimTK::State& state) const;
 
-  const VehicleModel& vehicle_;
+  const vehicle::VehicleModel& vehicle_;
   ControllerMemory memory_;
   BalanceLaw law_;
   std::shared_ptr<EventLog> log_;
   mutable double wallTime_ = 0;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -7,7 +7,7 @@
 #include "core/fields.h"
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 struct BrakingSettings {
   double brakingDeceleration = 1.0;  ///< speed-reference ramp in the Braking mode [m/s²]
@@ -30,4 +30,4 @@ struct BrakingSettings {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

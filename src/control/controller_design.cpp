@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ridersim {
+namespace ridersim::control {
 
 std::vector<Pole> paperPoles() { return {{-5, 1.02}, {-5, -1.02}, {-10, 2.03}, {-10, -2.03}}; }
 
@@ -64,4 +64,4 @@ ControllerDesign designController(const PlanarParameters& parameters, const std:
   return d;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

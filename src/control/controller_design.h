@@ -8,7 +8,7 @@
 #include "control/planar_model.h"
 #include "control/pole_placement.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// One closed-loop mode of z' = (A - B G) z: an eigenvalue (or conjugate pair) and the shape of its
 /// eigenvector in physical coordinates.
@@ -58,4 +58,4 @@ std::vector<ClosedLoopMode> closedLoopModes(const Eigen::Matrix4d& closedLoopA);
 /// Empty if they are not both real oscillations (the position gains do not stiffen both coordinates).
 std::vector<StiffnessMode> stiffnessModes(const LinearPlanarModel& model, const Eigen::RowVector4d& gains);
 
-}  // namespace ridersim
+}  // namespace ridersim::control

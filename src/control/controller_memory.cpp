@@ -2,7 +2,7 @@
 
 #include <limits>
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 // Controller memory changes only in event handlers; Stage::Dynamics is the earliest stage a change
@@ -76,4 +76,4 @@ void ControllerMemory::setSampleValues(SimTK::State& s, const ControllerMemoryVa
   setTorques(s, v.totalTorque, v.differentialTorque);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

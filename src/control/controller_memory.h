@@ -7,7 +7,7 @@
 #include "control/controller_memory_values.h"
 #include "core/simbody.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 class ControllerMemory {
  public:
@@ -71,4 +71,4 @@ class ControllerMemory {
       brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

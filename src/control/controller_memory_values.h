@@ -7,21 +7,29 @@
 
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// Riding follows the set-point. The safety states: Braking ramps the speed reference to zero,
 /// Stopped holds the vehicle where it came to rest, Shutdown commands no torque (the balance ends).
 /// timeseries.csv's `mode` column is the number.
 enum class ControllerMode { Riding = 0, Braking = 1, Stopped = 2, Shutdown = 3 };
 
+}  // namespace ridersim::control
+
+namespace ridersim {
+
 template <>
-struct EnumNames<ControllerMode> {
-  static constexpr std::array<std::pair<ControllerMode, std::string_view>, 4> table{
-      {{ControllerMode::Riding, "riding"},
-       {ControllerMode::Braking, "braking"},
-       {ControllerMode::Stopped, "stopped"},
-       {ControllerMode::Shutdown, "shutdown"}}};
+struct EnumNames<control::ControllerMode> {
+  static constexpr std::array<std::pair<control::ControllerMode, std::string_view>, 4> table{
+      {{control::ControllerMode::Riding, "riding"},
+       {control::ControllerMode::Braking, "braking"},
+       {control::ControllerMode::Stopped, "stopped"},
+       {control::ControllerMode::Shutdown, "shutdown"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::control {
 
 /// The values ControllerMemory keeps (its accessors say what each means).
 struct ControllerMemoryValues {
@@ -37,4 +45,4 @@ struct ControllerMemoryValues {
   bool riderless = false;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

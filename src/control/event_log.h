@@ -7,7 +7,7 @@
 
 #include "core/run_event_kind.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 struct RunEvent {
   double time = 0;     ///< [s]
@@ -40,4 +40,4 @@ class EventLog {
   std::vector<RunEvent> events_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

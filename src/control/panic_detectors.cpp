@@ -5,7 +5,7 @@
 
 #include "control/safety_detector.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 // Samples are at multiples of the controller period, computed as count·period: a window end may sit a
@@ -64,4 +64,4 @@ std::vector<PanicDetectorKind> PanicDetectors::sample(double t, double force) {
   return fired;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

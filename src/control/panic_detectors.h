@@ -25,17 +25,25 @@
 #include "core/fields.h"
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 enum class PanicDetectorKind { Absolute = 0, Relative = 1, Rate = 2 };
 
+}  // namespace ridersim::control
+
+namespace ridersim {
+
 template <>
-struct EnumNames<PanicDetectorKind> {
-  static constexpr std::array<std::pair<PanicDetectorKind, std::string_view>, 3> table{
-      {{PanicDetectorKind::Absolute, "absolute"},
-       {PanicDetectorKind::Relative, "relative"},
-       {PanicDetectorKind::Rate, "rate"}}};
+struct EnumNames<control::PanicDetectorKind> {
+  static constexpr std::array<std::pair<control::PanicDetectorKind, std::string_view>, 3> table{
+      {{control::PanicDetectorKind::Absolute, "absolute"},
+       {control::PanicDetectorKind::Relative, "relative"},
+       {control::PanicDetectorKind::Rate, "rate"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::control {
 
 inline constexpr PanicDetectorKind kPanicDetectors[] = {PanicDetectorKind::Absolute, PanicDetectorKind::Relative,
                                                         PanicDetectorKind::Rate};
@@ -96,4 +104,4 @@ class PanicDetectors {
   std::deque<std::pair<double, double>> rates_;   // (t, dF/dt) over the debounce window
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::control {
 
-PitchLimitShutdown::PitchLimitShutdown(const ControllerMemory& memory, const VehicleSensors& sensors,
+PitchLimitShutdown::PitchLimitShutdown(const ControllerMemory& memory, const vehicle::VehicleSensors& sensors,
                                        PitchLimitSettings settings, double period, std::shared_ptr<EventLog> log)
     : SafetyMode(memory, period, std::move(log)), sensors_(sensors), settings_(settings) {}
 
@@ -26,4 +26,4 @@ void PitchLimitShutdown::handleEvent(SimTK::State& state, SimTK::Real, bool&) co
                   (pitch < 0 ? settings_.backward : settings_.forward) * deg, t));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -16,7 +16,7 @@
 #include "core/units.h"
 #include "vehicle/vehicle_sensors.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// A scenario's `safety.pitch_shutdown`.
 struct PitchLimitSettings {
@@ -37,14 +37,14 @@ struct PitchLimitSettings {
 
 class PitchLimitShutdown : public SafetyMode {
  public:
-  PitchLimitShutdown(const ControllerMemory& memory, const VehicleSensors& sensors, PitchLimitSettings settings,
+  PitchLimitShutdown(const ControllerMemory& memory, const vehicle::VehicleSensors& sensors, PitchLimitSettings settings,
                      double period, std::shared_ptr<EventLog> log);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
  private:
-  const VehicleSensors& sensors_;
+  const vehicle::VehicleSensors& sensors_;
   PitchLimitSettings settings_;
   mutable std::optional<SampledExcess> last_;  // the previous sample, for the crossing time
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -2,9 +2,9 @@
 
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
-PlanarParameters planarParametersFrom(const VehicleSpec& spec, const PlanarLumping& lumping) {
+PlanarParameters planarParametersFrom(const vehicle::VehicleSpec& spec, const PlanarLumping& lumping) {
   PlanarParameters p;
   p.bodyMass = spec.lumped.mass;
   p.bodyInertia = spec.lumped.inertia;
@@ -40,4 +40,4 @@ LinearPlanarModel linearizePlanarModel(const PlanarParameters& p) {
   return model;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

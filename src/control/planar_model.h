@@ -14,9 +14,10 @@
 
 #include <Eigen/Dense>
 
-namespace ridersim {
-
+namespace ridersim::vehicle {
 struct VehicleSpec;
+}  // namespace ridersim::vehicle
+namespace ridersim::control {
 
 /// The lumped parameters of the planar model (paper, Table IV), SI.
 struct PlanarParameters {
@@ -37,7 +38,7 @@ struct PlanarLumping {
 };
 
 /// Table IV's lumped values, optionally with the rotor inertia.
-PlanarParameters planarParametersFrom(const VehicleSpec& spec, const PlanarLumping& lumping = {});
+PlanarParameters planarParametersFrom(const vehicle::VehicleSpec& spec, const PlanarLumping& lumping = {});
 
 /// The linearized model, in physical coordinates and in state space.
 struct LinearPlanarModel {
@@ -50,4 +51,4 @@ struct LinearPlanarModel {
 
 LinearPlanarModel linearizePlanarModel(const PlanarParameters& p);
 
-}  // namespace ridersim
+}  // namespace ridersim::control

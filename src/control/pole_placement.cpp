@@ -11,7 +11,7 @@
 
 #include "core/diagnostics.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 
@@ -219,4 +219,4 @@ std::vector<Pole> parsePoles(const std::string& text, const std::string& key) {
   return poles;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-namespace ridersim {
+namespace ridersim::control {
 
 using Pole = std::complex<double>;
 
@@ -61,4 +61,4 @@ std::vector<Pole> eigenvalues(const Eigen::Matrix4d& M);
 /// Throws InputError with key `key` on a malformed entry.
 std::vector<Pole> parsePoles(const std::string& text, const std::string& key = "poles");
 
-}  // namespace ridersim
+}  // namespace ridersim::control

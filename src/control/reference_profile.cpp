@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace ridersim {
+namespace ridersim::control {
 
 ReferenceProfile::ReferenceProfile(double initial) { knots_.push_back({0.0, initial, 0.0}); }
 
@@ -67,4 +67,4 @@ double ReferenceProfile::maxAbsValue() const {
   return m;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace ridersim {
+namespace ridersim::control {
 
 class ReferenceProfile {
  public:
@@ -48,4 +48,4 @@ class ReferenceProfile {
   std::vector<Knot> knots_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

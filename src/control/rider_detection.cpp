@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::control {
 
 RiderDetection::RiderDetection(const SimTK::MultibodySystem& system, const ControllerMemory& memory,
                                FootLoadFunction feet, RiderDetectionSettings settings, double period,
@@ -42,4 +42,4 @@ void RiderDetection::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -17,7 +17,7 @@
 #include "control/safety_mode.h"
 #include "core/fields.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// Each foot's normal force on its load cell [N] (left, right), at a state realized to Acceleration.
 using FootLoadFunction = std::function<std::array<double, 2>(const SimTK::State&)>;
@@ -58,4 +58,4 @@ class RiderDetection : public SafetyMode {
   mutable std::optional<double> bothOffSince_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

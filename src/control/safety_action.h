@@ -6,7 +6,7 @@
 #include "core/named_enum.h"
 #include "core/run_event_kind.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// What a safety mode can make the vehicle do.
 enum class SafetyAction {
@@ -17,15 +17,23 @@ enum class SafetyAction {
   ControlledShutdown,  ///< be at rest within the event's value [s], hold, then command no torque (a fault)
 };
 
+}  // namespace ridersim::control
+
+namespace ridersim {
+
 template <>
-struct EnumNames<SafetyAction> {
-  static constexpr std::array<std::pair<SafetyAction, std::string_view>, 5> table{
-      {{SafetyAction::BrakeToStop, "brake_to_stop"},
-       {SafetyAction::Shutdown, "shutdown"},
-       {SafetyAction::SpeedCap, "speed_cap"},
-       {SafetyAction::TiltBack, "tilt_back"},
-       {SafetyAction::ControlledShutdown, "controlled_shutdown"}}};
+struct EnumNames<control::SafetyAction> {
+  static constexpr std::array<std::pair<control::SafetyAction, std::string_view>, 5> table{
+      {{control::SafetyAction::BrakeToStop, "brake_to_stop"},
+       {control::SafetyAction::Shutdown, "shutdown"},
+       {control::SafetyAction::SpeedCap, "speed_cap"},
+       {control::SafetyAction::TiltBack, "tilt_back"},
+       {control::SafetyAction::ControlledShutdown, "controlled_shutdown"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::control {
 
 /// The events that put the vehicle in its safety state, in the order a summary reports the first.
 inline constexpr RunEventKind kSafetyTriggers[] = {
@@ -33,4 +41,4 @@ inline constexpr RunEventKind kSafetyTriggers[] = {
     RunEventKind::SafetyTriggerPlatformForceRate, RunEventKind::SafetyTriggerPitch, RunEventKind::RiderAbsent,
     RunEventKind::PitchLimitShutdown, RunEventKind::VehicleFault};
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 const double kDegree = SimTK::Pi / 180;
@@ -25,7 +25,7 @@ RunEventKind triggerEventOf(PanicDetectorKind kind) {
 }
 
 SafetyDetector::SafetyDetector(const SimTK::MultibodySystem& system, const ControllerMemory& memory,
-                               PlatformForceFunction force, const VehicleSensors& sensors, SafetySettings settings,
+                               PlatformForceFunction force, const vehicle::VehicleSensors& sensors, SafetySettings settings,
                                double period, std::shared_ptr<EventLog> log, std::shared_ptr<PanicDetectors> record)
     : SafetyMode(memory, period, std::move(log)),
       system_(system),
@@ -79,4 +79,4 @@ void SafetyDetector::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
                     pitch / kDegree, *settings_.pitchLimit / kDegree, t));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -24,7 +24,7 @@
 #include "core/simbody.h"
 #include "vehicle/vehicle_sensors.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// The downward force [N] the driver exerts on the platform, at a state realized to Acceleration.
 using PlatformForceFunction = std::function<double(const SimTK::State&)>;
@@ -52,14 +52,14 @@ class SafetyDetector : public SafetyMode {
  public:
   /// `record` receives every detector's statistics (the summary reads it after the run).
   SafetyDetector(const SimTK::MultibodySystem& system, const ControllerMemory& memory, PlatformForceFunction force,
-                 const VehicleSensors& sensors, SafetySettings settings, double period, std::shared_ptr<EventLog> log,
+                 const vehicle::VehicleSensors& sensors, SafetySettings settings, double period, std::shared_ptr<EventLog> log,
                  std::shared_ptr<PanicDetectors> record);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
  private:
   const SimTK::MultibodySystem& system_;
   PlatformForceFunction force_;
-  const VehicleSensors& sensors_;
+  const vehicle::VehicleSensors& sensors_;
   SafetySettings settings_;
   // The detectors keep their last samples, for the crossing time and the rate. A run only moves
   // forward in time and every sample is handled once, so the handler may keep them.
@@ -67,4 +67,4 @@ class SafetyDetector : public SafetyMode {
   mutable std::optional<SampledExcess> lastPitch_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -22,7 +22,7 @@
 #include "core/named_enum.h"
 #include "core/simbody.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 class SafetyMode : public SimTK::PeriodicEventHandler {
  protected:
@@ -70,4 +70,4 @@ class SafetyMode : public SimTK::PeriodicEventHandler {
   std::shared_ptr<EventLog> log_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::control {
 
 namespace {
 
@@ -24,4 +24,4 @@ double gaussianNoise(std::uint64_t seed, std::uint64_t sample, std::uint64_t cha
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -5,9 +5,9 @@
 
 #include <cstdint>
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// A standard normal deviate from (seed, sample index, channel), by splitmix64 hashing and Box-Muller.
 double gaussianNoise(std::uint64_t seed, std::uint64_t sample, std::uint64_t channel);
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -7,7 +7,7 @@
 
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 SpeedLimiter::SpeedLimiter(const ControllerMemory& memory, SpeedLimiterSettings settings, double period,
                            std::shared_ptr<EventLog> log)
@@ -35,4 +35,4 @@ void SpeedLimiter::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
   memory().setPitchReference(state, next);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -29,7 +29,7 @@
 #include "core/fields.h"
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// A scenario's `safety.tilt_back`. Off by default; needs the driver's set-point.
 struct SpeedLimiterSettings {
@@ -75,4 +75,4 @@ class SpeedLimiter : public SafetyMode {
   mutable double integral_ = 0;  // ∫e dt [m], >= 0; samples come once, in time order
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::control {
 
 SpeedSetpoint SpeedSetpoint::external(ReferenceProfile profile) {
   SpeedSetpoint s;
@@ -41,4 +41,4 @@ SpeedReference SpeedSetpoint::next(const SpeedReference& previous, double t, dou
   return r;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -9,7 +9,7 @@
 #include "core/fields.h"
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// Parameters of the driver-assigned set-point (SI: rad, m/s, m/s²).
 struct DriverLeanSetpoint {
@@ -65,4 +65,4 @@ class SpeedSetpoint {
 /// Acceleration the driver commands with `pitch` (dead band and limit applied) [m/s²].
 double leanAcceleration(const DriverLeanSetpoint& p, double pitch);
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::control {
 
 TorqueHeadroom::TorqueHeadroom(const ControllerMemory& memory, TorqueHeadroomSettings settings, double period,
                                std::shared_ptr<EventLog> log)
@@ -36,4 +36,4 @@ void TorqueHeadroom::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

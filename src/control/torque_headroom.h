@@ -13,7 +13,7 @@
 #include "control/safety_mode.h"
 #include "core/fields.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// A scenario's `safety.torque_headroom` (all but the peak torque, which is the vehicle's). Off by
 /// default, so that the shipped scenarios ride as before.
@@ -54,4 +54,4 @@ class TorqueHeadroom : public SafetyMode {
   mutable bool warned_ = false, reduced_ = false;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

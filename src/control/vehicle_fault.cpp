@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::control {
 
 VehicleFault::VehicleFault(const ControllerMemory& memory, VehicleFaultSettings settings, double period,
                            std::shared_ptr<EventLog> log)
@@ -19,4 +19,4 @@ void VehicleFault::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
             : std::string("a vehicle fault"));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::control

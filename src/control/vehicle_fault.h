@@ -11,7 +11,7 @@
 #include "control/safety_mode.h"
 #include "control/vehicle_fault_settings.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 class VehicleFault : public SafetyMode {
  public:
@@ -24,4 +24,4 @@ class VehicleFault : public SafetyMode {
   mutable bool raised_ = false;  // samples come once, in time order
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -5,7 +5,7 @@
 #include "control/safety_action.h"
 #include "core/fields.h"
 
-namespace ridersim {
+namespace ridersim::control {
 
 /// A scenario's `safety.fault`; none unless given.
 struct VehicleFaultSettings {
@@ -37,4 +37,4 @@ struct VehicleFaultSettings {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::control

@@ -13,7 +13,7 @@
 #include "model/driver_kind.h"
 #include "core/side.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// Forces the driver exerts ON the vehicle (Stage::Acceleration).
 struct ContactForces {
@@ -102,4 +102,4 @@ class AttachedDriver {
   virtual bool footOnPlatform(const SimTK::State&, Side) const { return true; }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 /// Two event times closer than this are the same instant (Simbody hands the handler its own time back).
@@ -35,4 +35,4 @@ void DisturbanceSchedule::handleEvent(SimTK::State& state, SimTK::Real, bool&) c
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

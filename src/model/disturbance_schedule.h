@@ -8,7 +8,7 @@
 
 #include "model/external_forces.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 class DisturbanceSchedule : public SimTK::ScheduledEventHandler {
  public:
@@ -23,4 +23,4 @@ class DisturbanceSchedule : public SimTK::ScheduledEventHandler {
   std::function<void(double, int, bool)> onEvent_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -28,27 +28,43 @@
 #include "core/units.h"
 #include "model/force_pulse.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 enum class ExternalForceKind { Push, Gust };
 
+}  // namespace ridersim::model
+
+namespace ridersim {
+
 template <>
-struct EnumNames<ExternalForceKind> {
-  static constexpr std::array<std::pair<ExternalForceKind, std::string_view>, 2> table{
-      {{ExternalForceKind::Push, "push"}, {ExternalForceKind::Gust, "gust"}}};
+struct EnumNames<model::ExternalForceKind> {
+  static constexpr std::array<std::pair<model::ExternalForceKind, std::string_view>, 2> table{
+      {{model::ExternalForceKind::Push, "push"}, {model::ExternalForceKind::Gust, "gust"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::model {
 
 /// How a force's direction is given: relative to the heading at its start, or in Ground.
 enum class ForceDirection { Forward, Backward, Left, Right, Ground };
 
+}  // namespace ridersim::model
+
+namespace ridersim {
+
 template <>
-struct EnumNames<ForceDirection> {
-  static constexpr std::array<std::pair<ForceDirection, std::string_view>, 4> table{
-      {{ForceDirection::Forward, "forward"},
-       {ForceDirection::Backward, "backward"},
-       {ForceDirection::Left, "left"},
-       {ForceDirection::Right, "right"}}};
+struct EnumNames<model::ForceDirection> {
+  static constexpr std::array<std::pair<model::ForceDirection, std::string_view>, 4> table{
+      {{model::ForceDirection::Forward, "forward"},
+       {model::ForceDirection::Backward, "backward"},
+       {model::ForceDirection::Left, "left"},
+       {model::ForceDirection::Right, "right"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::model {
 
 /// A segment of the driver (Table III's 16), by kind and side (none for the midline ones).
 struct SegmentRef {
@@ -80,11 +96,19 @@ struct ExternalForceSpec {
 enum class PayloadMount { Chassis, Handlebar, Segment };
 
 /// The vehicle mounts by name (a segment is named by its segment: anthropometry::segmentName).
+}  // namespace ridersim::model
+
+namespace ridersim {
+
 template <>
-struct EnumNames<PayloadMount> {
-  static constexpr std::array<std::pair<PayloadMount, std::string_view>, 2> table{
-      {{PayloadMount::Chassis, "chassis"}, {PayloadMount::Handlebar, "handlebar"}}};
+struct EnumNames<model::PayloadMount> {
+  static constexpr std::array<std::pair<model::PayloadMount, std::string_view>, 2> table{
+      {{model::PayloadMount::Chassis, "chassis"}, {model::PayloadMount::Handlebar, "handlebar"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::model {
 
 /// A point mass rigidly attached: a bag on the handlebar, a load on the platform, a backpack.
 struct PayloadSpec {
@@ -103,4 +127,4 @@ struct DisturbanceSpec {
   bool empty() const { return forces.empty() && payloads.empty(); }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

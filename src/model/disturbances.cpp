@@ -7,7 +7,7 @@
 #include "core/diagnostics.h"
 #include "model/payload.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 
@@ -56,7 +56,7 @@ BuiltDisturbances addDisturbances(Rig& rig, const driver::DriverModel* driver,
     SimTK::Force::Custom(rig.forces(), forces);
     built.forces = forces;
   }
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   const SimTK::Vec3 grips = 0.5 * (v.gripStation(Side::Left) + v.gripStation(Side::Right));
   for (const PayloadSpec& p : spec.payloads) {
     const SimTK::Vec3 at = vec(p.position);
@@ -72,4 +72,4 @@ BuiltDisturbances addDisturbances(Rig& rig, const driver::DriverModel* driver,
   return built;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

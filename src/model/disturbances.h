@@ -11,7 +11,7 @@
 #include "model/external_forces.h"
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 struct BuiltDisturbances {
   const ExternalForces* forces = nullptr;  ///< owned by the force subsystem; null without pushes or gusts
@@ -25,4 +25,4 @@ struct BuiltDisturbances {
 BuiltDisturbances addDisturbances(Rig& rig, const driver::DriverModel* driver,
                                   const anthropometry::SegmentSet& segments, const DisturbanceSpec& spec);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -4,17 +4,22 @@
 
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 enum class DriverKind {
   Segmented,  ///< the 16 segments with their joints, hands and feet tied to the vehicle (segmented_driver.h)
   Rigid,      ///< the segments welded together onto the chassis (rigid_driver.h)
 };
 
+}  // namespace ridersim::model
+
+namespace ridersim {
+
 template <>
-struct EnumNames<DriverKind> {
-  static constexpr std::array<std::pair<DriverKind, std::string_view>, 2> table{
-      {{DriverKind::Segmented, "segmented"}, {DriverKind::Rigid, "rigid"}}};
+struct EnumNames<model::DriverKind> {
+  static constexpr std::array<std::pair<model::DriverKind, std::string_view>, 2> table{
+      {{model::DriverKind::Segmented, "segmented"}, {model::DriverKind::Rigid, "rigid"}}};
 };
 
 }  // namespace ridersim
+

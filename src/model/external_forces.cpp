@@ -2,7 +2,7 @@
 
 #include "vehicle/chassis_heading.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 ExternalForces::ExternalForces(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::GeneralForceSubsystem& forces,
                                SimTK::MobilizedBodyIndex chassis, std::vector<AppliedForce> applied)
@@ -23,7 +23,7 @@ SimTK::Vec3 directionInGround(ForceDirection direction, const SimTK::Vec3& forwa
 }
 
 void ExternalForces::resolveDirection(SimTK::State& state, int k) const {
-  const SimTK::Vec3 forward = chassisHeadingOnGround(matter_.getMobilizedBody(chassis_).getBodyRotation(state));
+  const SimTK::Vec3 forward = vehicle::chassisHeadingOnGround(matter_.getMobilizedBody(chassis_).getBodyRotation(state));
   const AppliedForce& a = applied_[k];
   std::vector<SimTK::Vec3>& d = directions_.upd(state);
   d.resize(applied_.size(), SimTK::Vec3(0));
@@ -51,4 +51,4 @@ void ExternalForces::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

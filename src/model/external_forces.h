@@ -13,7 +13,7 @@
 #include "core/simbody.h"
 #include "model/disturbance_spec.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// One force, ready to act: its pulse, where it acts, and how its direction is given.
 struct AppliedForce {
@@ -56,4 +56,4 @@ class ExternalForces : public SimTK::Force::Custom::Implementation {
 /// vector); Ground: `groundDirection`. Left is +y × forward (Ground: z is to the right).
 SimTK::Vec3 directionInGround(ForceDirection direction, const SimTK::Vec3& forward, const SimTK::Vec3& groundDirection);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -18,7 +18,7 @@
 
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 struct ForcePulse {
   double start = 0;      ///< the force begins to rise [s]
@@ -44,4 +44,4 @@ struct ForcePulse {
   static double edge(double x) { return 0.5 * (1 - std::cos(units::kPi * x)); }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

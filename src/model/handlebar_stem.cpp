@@ -10,7 +10,7 @@
 #include "core/diagnostics.h"
 #include "core/units.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 
@@ -19,7 +19,7 @@ using driver::HandlebarRule;
 /// Largest spacing of the heights probed across the stem range [m]; roots are then bisected.
 constexpr double kProbeStep = 0.005;
 
-std::optional<HandlebarSetting> trySetting(const VehicleGeometry& g, const anthropometry::SegmentSet& set,
+std::optional<HandlebarSetting> trySetting(const vehicle::VehicleGeometry& g, const anthropometry::SegmentSet& set,
                                            const driver::DriverPosture& posture, double height) {
   const std::array<SimTK::Vec3, 2> grips = gripStations(g, height);
   try {
@@ -38,7 +38,7 @@ double elbowFlexion(const HandlebarSetting& s) { return 0.5 * (s.pose.elbowFlexi
 
 class StemSearch {
  public:
-  StemSearch(const VehicleGeometry& g, const anthropometry::SegmentSet& set, const driver::DriverPosture& posture)
+  StemSearch(const vehicle::VehicleGeometry& g, const anthropometry::SegmentSet& set, const driver::DriverPosture& posture)
       : g_(g), set_(set), posture_(posture) {
     const double span = g.gripAboveAxleMax - g.gripAboveAxleMin;
     const int n = std::max(1, static_cast<int>(std::ceil(span / kProbeStep)));
@@ -102,7 +102,7 @@ class StemSearch {
     return mid ? mid : trySetting(g_, set_, posture_, 0.5 * (lo + hi));
   }
 
-  const VehicleGeometry& g_;
+  const vehicle::VehicleGeometry& g_;
   const anthropometry::SegmentSet& set_;
   const driver::DriverPosture& posture_;
   std::vector<Probe> probes_;
@@ -110,12 +110,12 @@ class StemSearch {
 
 }  // namespace
 
-std::array<SimTK::Vec3, 2> gripStations(const VehicleGeometry& g, double gripAboveAxle) {
+std::array<SimTK::Vec3, 2> gripStations(const vehicle::VehicleGeometry& g, double gripAboveAxle) {
   return {SimTK::Vec3(g.gripForward, gripAboveAxle, -g.gripHalfSpacing),
           SimTK::Vec3(g.gripForward, gripAboveAxle, g.gripHalfSpacing)};
 }
 
-HandlebarSetting fitHandlebar(const VehicleGeometry& g, const anthropometry::SegmentSet& set,
+HandlebarSetting fitHandlebar(const vehicle::VehicleGeometry& g, const anthropometry::SegmentSet& set,
                               const driver::DriverPosture& posture) {
   const HandlebarRule& rule = posture.handlebar;
   const double nominal = g.gripAboveAxle;
@@ -150,4 +150,4 @@ HandlebarSetting fitHandlebar(const VehicleGeometry& g, const anthropometry::Seg
   return *chosen;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

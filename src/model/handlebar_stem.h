@@ -16,7 +16,7 @@
 #include "driver/reference_pose.h"
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 struct HandlebarSetting {
   double gripAboveAxle = 0;        ///< [m] chosen stem setting
@@ -25,11 +25,11 @@ struct HandlebarSetting {
 };
 
 /// Grip centres (left, right) in the vehicle frame for a grip height [m].
-std::array<SimTK::Vec3, 2> gripStations(const VehicleGeometry& g, double gripAboveAxle);
+std::array<SimTK::Vec3, 2> gripStations(const vehicle::VehicleGeometry& g, double gripAboveAxle);
 
 /// The stem setting for this subject in this posture. Throws InputError (key "handlebar") if no
 /// height in the stem range lets the hands reach the grips.
-HandlebarSetting fitHandlebar(const VehicleGeometry& g, const anthropometry::SegmentSet& set,
+HandlebarSetting fitHandlebar(const vehicle::VehicleGeometry& g, const anthropometry::SegmentSet& set,
                               const driver::DriverPosture& posture);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

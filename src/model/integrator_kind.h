@@ -4,7 +4,7 @@
 
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 enum class IntegratorKind {
   RungeKutta2,        ///< SimTK::RungeKutta2Integrator (2 derivative evaluations per step)
@@ -16,14 +16,19 @@ enum class IntegratorKind {
 };
 
 /// In the order scenario errors list them: the default first.
+}  // namespace ridersim::model
+
+namespace ridersim {
+
 template <>
-struct EnumNames<IntegratorKind> {
-  static constexpr std::array<std::pair<IntegratorKind, std::string_view>, 4> table{{
-      {IntegratorKind::SemiExplicitEuler2, "se2"},
-      {IntegratorKind::RungeKutta2, "rk2"},
-      {IntegratorKind::RungeKutta3, "rk3"},
-      {IntegratorKind::RungeKuttaMerson, "rkm"},
+struct EnumNames<model::IntegratorKind> {
+  static constexpr std::array<std::pair<model::IntegratorKind, std::string_view>, 4> table{{
+      {model::IntegratorKind::SemiExplicitEuler2, "se2"},
+      {model::IntegratorKind::RungeKutta2, "rk2"},
+      {model::IntegratorKind::RungeKutta3, "rk3"},
+      {model::IntegratorKind::RungeKuttaMerson, "rkm"},
   }};
 };
 
 }  // namespace ridersim
+

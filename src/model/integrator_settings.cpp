@@ -1,6 +1,6 @@
 #include "model/integrator_settings.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
                                                   const IntegratorSettings& settings) {
@@ -21,4 +21,4 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
   return integ;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

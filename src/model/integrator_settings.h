@@ -13,7 +13,7 @@
 #include "core/simbody.h"
 #include "model/integrator_kind.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::RungeKuttaMerson;
@@ -26,4 +26,4 @@ struct IntegratorSettings {
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
                                                   const IntegratorSettings& settings);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

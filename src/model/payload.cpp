@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 /// Bulk density of a packed bag [kg/m³], only for the size it is drawn at.
@@ -21,4 +21,4 @@ SimTK::MobilizedBodyIndex attachPayload(Rig& rig, SimTK::MobilizedBody& parent, 
   return payload.getMobilizedBodyIndex();
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

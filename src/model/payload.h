@@ -9,7 +9,7 @@
 #include "core/simbody.h"
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// Welds a point mass `mass` [kg] to `parent` at `station` [m, parent frame], drawn as a small box,
 /// and returns its body. `onVehicle`: it is carried by the vehicle (chassis, handlebar), so the
@@ -17,4 +17,4 @@ namespace ridersim {
 SimTK::MobilizedBodyIndex attachPayload(Rig& rig, SimTK::MobilizedBody& parent, const SimTK::Vec3& station, double mass,
                                         bool onVehicle);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

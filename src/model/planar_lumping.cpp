@@ -1,10 +1,10 @@
 #include "model/planar_lumping.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
-PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
+control::PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
                                       bool vehicleOnly) {
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   const SimTK::SimbodyMatterSubsystem& matter = rig.matter();
   const SimTK::Vec3 axle = v.chassis().getBodyOriginLocation(state);
   const SimTK::UnitVec3 lateral(v.chassis().getBodyRotation(state).z());
@@ -33,7 +33,7 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
   const SimTK::Vec3 com = firstMoment / M;
   const SimTK::Inertia central = aboutAxle.shiftToMassCenter(com - axle, M);
 
-  PlanarParameters p;
+  control::PlanarParameters p;
   p.bodyMass = M;
   p.comHeight = ~(com - axle) * SimTK::Vec3(0, 1, 0);
   // The paper's planar model: the rotors as part of the body, the wheels' own spin inertia, and the
@@ -49,4 +49,4 @@ PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state,
   return p;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

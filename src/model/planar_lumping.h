@@ -12,13 +12,13 @@
 #include "core/simbody.h"
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// `state` realized to Stage::Position. `vehicleOnly`: the lumped body is the chassis and rotors
 /// alone (with any payload the vehicle carries), without the driver (the riderless vehicle,
 /// control/balance_controller.h). A payload welded to the chassis or the driver pitches with the
 /// chassis, so it is part of the lumped body like any other body (model/payload.h).
-PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
+control::PlanarParameters lumpPlanarParameters(const Rig& rig, const SimTK::State& state, bool includeRotorInertia,
                                       bool vehicleOnly = false);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -1,12 +1,12 @@
 #include "model/prescribed_motion.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 
 class TrajectoryMotion : public SimTK::Motion::Custom::Implementation {
  public:
-  explicit TrajectoryMotion(JointTrajectory trajectory) : trajectory_(std::move(trajectory)) {}
+  explicit TrajectoryMotion(motion::JointTrajectory trajectory) : trajectory_(std::move(trajectory)) {}
   TrajectoryMotion* clone() const override { return new TrajectoryMotion(*this); }
   SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
   void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override {
@@ -20,13 +20,13 @@ class TrajectoryMotion : public SimTK::Motion::Custom::Implementation {
   }
 
  private:
-  JointTrajectory trajectory_;
+  motion::JointTrajectory trajectory_;
 };
 
 }  // namespace
 
-SimTK::Motion::Custom prescribe(SimTK::MobilizedBody& mobilizer, const JointTrajectory& trajectory) {
+SimTK::Motion::Custom prescribe(SimTK::MobilizedBody& mobilizer, const motion::JointTrajectory& trajectory) {
   return SimTK::Motion::Custom(mobilizer, new TrajectoryMotion(trajectory));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -5,9 +5,9 @@
 #include "core/simbody.h"
 #include "motion/joint_trajectory.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// Prescribes `mobilizer`'s coordinate to follow `trajectory` (radians from the reference pose).
-SimTK::Motion::Custom prescribe(SimTK::MobilizedBody& mobilizer, const JointTrajectory& trajectory);
+SimTK::Motion::Custom prescribe(SimTK::MobilizedBody& mobilizer, const motion::JointTrajectory& trajectory);
 
-}  // namespace ridersim
+}  // namespace ridersim::model

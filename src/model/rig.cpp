@@ -1,19 +1,19 @@
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 
-SimTK::Body::Rigid driverLumpBody(const DriverLumpSpec& d) {
+SimTK::Body::Rigid driverLumpBody(const vehicle::DriverLumpSpec& d) {
   return SimTK::Body::Rigid(SimTK::MassProperties(
       d.mass, SimTK::Vec3(0), SimTK::Inertia(SimTK::Vec3(d.rollInertia, d.yawInertia, d.inertia))));
 }
 
 }  // namespace
 
-Rig::Rig(const VehicleSpec& spec, const RigOptions& options) : matter_(system_), forces_(system_) {
+Rig::Rig(const vehicle::VehicleSpec& spec, const RigOptions& options) : matter_(system_), forces_(system_) {
   SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, spec.gravity);
-  vehicle_ = std::make_unique<VehicleModel>(spec, matter_, forces_, options.vehicle);
+  vehicle_ = std::make_unique<vehicle::VehicleModel>(spec, matter_, forces_, options.vehicle);
   if (options.lumpedDriver) {
     // The driver stands over the axle: with the chassis COM on the vehicle's x = 0 too, the lumped
     // COM is over the axle when upright, where a balancing vehicle settles.
@@ -27,7 +27,7 @@ SimTK::State Rig::restingState(double forwardSpeed) {
   SimTK::State state = system_.realizeTopology();
   system_.realize(state, SimTK::Stage::Instance);
 
-  const VehicleModel& v = *vehicle_;
+  const vehicle::VehicleModel& v = *vehicle_;
   const double wheelLoad = totalMass(state) * v.spec().gravity / 2;
   const double loadedRadius = v.spec().wheel.radius - v.tireLaw().staticDeflection(wheelLoad);
   v.chassis().setQToFitTranslation(state, SimTK::Vec3(0, loadedRadius, 0));
@@ -41,4 +41,4 @@ SimTK::State Rig::restingState(double forwardSpeed) {
   return state;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -16,17 +16,17 @@
 #include "vehicle/vehicle_model.h"
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 struct RigOptions {
-  VehicleModelOptions vehicle;
+  vehicle::VehicleModelOptions vehicle;
   /// Weld the driver, as one rigid body (bodies/vehicle.yaml `driver_lumped`), to the chassis.
   bool lumpedDriver = true;
 };
 
 class Rig {
  public:
-  explicit Rig(const VehicleSpec& spec, const RigOptions& options = {});
+  explicit Rig(const vehicle::VehicleSpec& spec, const RigOptions& options = {});
   Rig(const Rig&) = delete;
   Rig& operator=(const Rig&) = delete;
 
@@ -35,8 +35,8 @@ class Rig {
   SimTK::SimbodyMatterSubsystem& matter() { return matter_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   SimTK::GeneralForceSubsystem& forces() { return forces_; }
-  const VehicleModel& vehicle() const { return *vehicle_; }
-  VehicleModel& updVehicle() { return *vehicle_; }
+  const vehicle::VehicleModel& vehicle() const { return *vehicle_; }
+  vehicle::VehicleModel& updVehicle() { return *vehicle_; }
 
   bool hasLumpedDriver() const { return driver_.isInSubsystem(); }
   /// The rigid driver lump; its frame is parallel to the chassis with the origin at its COM.
@@ -63,9 +63,9 @@ class Rig {
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
-  std::unique_ptr<VehicleModel> vehicle_;
+  std::unique_ptr<vehicle::VehicleModel> vehicle_;
   SimTK::MobilizedBody driver_;
   std::vector<SimTK::MobilizedBodyIndex> vehicleBodies_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -4,7 +4,7 @@
 #include "driver/reference_pose.h"
 #include "model/segmented_driver.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 SimTK::MobilizedBody addRigidDriver(Rig& rig, const anthropometry::SegmentSet& segments,
                                     const driver::DriverPosture& posture) {
@@ -56,4 +56,4 @@ ContactForces RigidDriver::contactForces(const SimTK::State& state) const {
   return f;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -9,7 +9,7 @@
 #include "model/attached_driver.h"
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// Welds the driver's segments, in the reference pose on this vehicle (as the segmented driver would
 /// stand), to the chassis as one body with their summed mass properties and their decorations.
@@ -33,4 +33,4 @@ class RigidDriver final : public AttachedDriver {
   SimTK::MobilizedBody body_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

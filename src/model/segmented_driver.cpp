@@ -6,15 +6,15 @@
 #include "driver/step_off.h"
 #include "model/prescribed_motion.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 namespace {
 
-driver::JointKind kindOf(ActuatedJoint joint) {
+driver::JointKind kindOf(motion::ActuatedJoint joint) {
   switch (joint) {
-    case ActuatedJoint::Elbow: return driver::JointKind::Elbow;
-    case ActuatedJoint::Hip: return driver::JointKind::Hip;
-    case ActuatedJoint::Knee: return driver::JointKind::Knee;
+    case motion::ActuatedJoint::Elbow: return driver::JointKind::Elbow;
+    case motion::ActuatedJoint::Hip: return driver::JointKind::Hip;
+    case motion::ActuatedJoint::Knee: return driver::JointKind::Knee;
   }
   return driver::JointKind::Knee;
 }
@@ -26,7 +26,7 @@ std::string sideText(std::optional<Side> side) { return side ? sideName(*side) :
 
 driver::DriverAttachment vehicleAttachment(const Rig& rig, const anthropometry::SegmentSet& segments,
                                            const driver::DriverPosture& posture) {
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   driver::DriverAttachment at;
   at.platform = v.chassis().getMobilizedBodyIndex();
   at.handlebar = at.platform;
@@ -40,14 +40,14 @@ driver::DriverAttachment vehicleAttachment(const Rig& rig, const anthropometry::
 
 driver::DriverPosture balancedPosture(const Rig& rig, const anthropometry::SegmentSet& segments,
                                       const driver::DriverPosture& posture) {
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   return driver::balanceOverFeet(segments, posture, v.platformStance(),
                                  {v.gripStation(Side::Left), v.gripStation(Side::Right)}, 0.0);
 }
 
 SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segments,
                                  const driver::DriverPosture& posture, const driver::PassiveJointParameters& passive,
-                                 const interface::DriverInterfaceSpec& interface, const MotionProfile& motion,
+                                 const interface::DriverInterfaceSpec& interface, const motion::MotionProfile& motion,
                                  const std::optional<driver::StepOffSpec>& stepOff)
     : rig_(rig), stepOff_(stepOff) {
   driver::DriverAttachment at = vehicleAttachment(rig, segments, posture);
@@ -60,13 +60,13 @@ SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segm
   const driver::DorsiflexionSchedule ankles = [synergy, motion](double t) {
     driver::DorsiflexionSample d;
     for (Side side : kBothSides) {
-      const JointSample knee = motion.trajectory(ActuatedJoint::Knee, side).sample(t);
-      const JointSample hip = motion.trajectory(ActuatedJoint::Hip, side).sample(t);
+      const motion::JointSample knee = motion.trajectory(motion::ActuatedJoint::Knee, side).sample(t);
+      const motion::JointSample hip = motion.trajectory(motion::ActuatedJoint::Hip, side).sample(t);
       d.angle += 0.5 * (synergy.perKnee * knee.angle + synergy.perHip * hip.angle);
       d.rate += 0.5 * (synergy.perKnee * knee.velocity + synergy.perHip * hip.velocity);
       d.acceleration += 0.5 * (synergy.perKnee * knee.acceleration + synergy.perHip * hip.acceleration);
     }
-    const JointSample lean = motion.ankleLean.sample(t);
+    const motion::JointSample lean = motion.ankleLean.sample(t);
     d.angle += lean.angle;
     d.rate += lean.velocity;
     d.acceleration += lean.acceleration;
@@ -74,7 +74,7 @@ SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segm
   };
   model_ = std::make_unique<driver::DriverModel>(
       driver::buildDriver(rig.matter(), rig.forces(), segments, posture, passive, interface.grip, at, ankles));
-  for (ActuatedJoint joint : kActuatedJoints)
+  for (motion::ActuatedJoint joint : motion::kActuatedJoints)
     for (Side side : kBothSides) {
       const driver::ActuatedJoint& a = model_->actuated(kindOf(joint), side);
       SimTK::MobilizedBody& mobod = rig.matter().updMobilizedBody(a.mobilizer);
@@ -150,20 +150,20 @@ std::vector<JointLoad> SegmentedDriver::jointLoads(const SimTK::State& state) co
 
 std::vector<ActuatedJointState> SegmentedDriver::actuatedJoints(const SimTK::State& state) const {
   std::vector<ActuatedJointState> out;
-  for (ActuatedJoint joint : kActuatedJoints)
+  for (motion::ActuatedJoint joint : motion::kActuatedJoints)
     for (Side side : kBothSides)
-      out.push_back({jointName(joint), sideName(side), model_->actuatedTorque(state, kindOf(joint), side)});
+      out.push_back({motion::jointName(joint), sideName(side), model_->actuatedTorque(state, kindOf(joint), side)});
   return out;
 }
 
 std::vector<JointAngle> SegmentedDriver::jointAngles(const SimTK::State& state) const {
   std::vector<JointAngle> out;
-  for (ActuatedJoint joint : kActuatedJoints)
+  for (motion::ActuatedJoint joint : motion::kActuatedJoints)
     for (Side side : kBothSides)
-      out.push_back({jointName(joint), sideName(side), "flexion", model_->flexion(state, kindOf(joint), side)});
+      out.push_back({motion::jointName(joint), sideName(side), "flexion", model_->flexion(state, kindOf(joint), side)});
   for (Side side : kBothSides)
     out.push_back({"shoulder", sideName(side), "flexion", model_->shoulderFlexion(state, side)});
   return out;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -14,7 +14,7 @@
 #include "model/rig.h"
 #include "motion/motion_profile.h"
 
-namespace ridersim {
+namespace ridersim::model {
 
 /// Where the driver's feet and hands go on this vehicle (chassis frame), with the stance placed so
 /// that the driver's reference-pose COM is over the axle.
@@ -32,7 +32,7 @@ class SegmentedDriver final : public AttachedDriver {
   /// With `stepOff` the feet are releasable and the rider leaves at its times (driver/step_off.h).
   SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segments, const driver::DriverPosture& posture,
                   const driver::PassiveJointParameters& passive, const interface::DriverInterfaceSpec& interface,
-                  const MotionProfile& motion, const std::optional<driver::StepOffSpec>& stepOff = std::nullopt);
+                  const motion::MotionProfile& motion, const std::optional<driver::StepOffSpec>& stepOff = std::nullopt);
 
   /// Preloads the grips to the set hand share and solves the postural torques, so that the start
   /// is a static equilibrium with the hands carrying what the interface spec says.
@@ -66,4 +66,4 @@ class SegmentedDriver final : public AttachedDriver {
   const driver::DismountSupport* dismount_ = nullptr;  ///< owned by the force subsystem; with stepOff_
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::model

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace ridersim {
+namespace ridersim::motion {
 
 namespace {
 
@@ -198,4 +198,4 @@ JointSample JointTrajectory::sample(double t) const {
   return segments_[k]->sample(t - startTimes_[k]);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

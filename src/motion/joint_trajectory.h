@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-namespace ridersim {
+namespace ridersim::motion {
 
 /// Angle [rad], angular velocity [rad/s] and acceleration [rad/s²] at one instant.
 struct JointSample {
@@ -65,4 +65,4 @@ class JointTrajectory {
   std::vector<double> startTimes_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

@@ -8,7 +8,7 @@
 #include "core/units.h"
 #include "core/yaml_reader.h"
 
-namespace ridersim {
+namespace ridersim::motion {
 
 namespace {
 
@@ -177,4 +177,4 @@ MotionProfile parseMotionProfile(const std::string& text, const std::string& nam
   return yaml::readText(text, name, readProfile);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

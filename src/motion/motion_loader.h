@@ -16,10 +16,10 @@
 
 #include "motion/motion_profile.h"
 
-namespace ridersim {
+namespace ridersim::motion {
 
 /// Throws InputError listing every problem of the file.
 MotionProfile loadMotionProfile(const std::string& file);
 MotionProfile parseMotionProfile(const std::string& text, const std::string& name);
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ridersim {
+namespace ridersim::motion {
 
 const char* jointName(ActuatedJoint joint) {
   switch (joint) {
@@ -27,4 +27,4 @@ double MotionProfile::endTime() const {
   return std::max(end, ankleLean.endTime());
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

@@ -12,7 +12,7 @@
 #include "core/side.h"
 #include "motion/joint_trajectory.h"
 
-namespace ridersim {
+namespace ridersim::motion {
 
 enum class ActuatedJoint { Elbow = 0, Hip = 1, Knee = 2 };
 
@@ -44,4 +44,4 @@ struct MotionProfile {
   JointTrajectory ankleLean;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::motion

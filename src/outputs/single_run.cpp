@@ -3,13 +3,13 @@
 #include "core/interrupt.h"
 #include "report/run_folder.h"
 
-namespace ridersim {
+namespace ridersim::outputs {
 
-RunResult runScenario(const Scenario& sc, const RunOptions& options) {
-  const std::unique_ptr<PreparedRun> run = prepareRun(sc);
+RunResult runScenario(const scenario::Scenario& sc, const RunOptions& options) {
+  const std::unique_ptr<sim::PreparedRun> run = sim::prepareRun(sc);
   RunResult result;
   if (interrupted(options.interrupt)) {  // stopped while loading: nothing to write, nothing touched
-    result.status = RunStatus::Interrupted;
+    result.status = sim::RunStatus::Interrupted;
     result.message = "interrupted by a signal while the model was built";
     return result;
   }
@@ -17,13 +17,13 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   // it: bad input and a failed simulation's predecessor both leave a previous run untouched until
   // there is a new one to switch in.
   report::RunFolder folder(options.outputFolder, "--out");
-  RunTraces traces;
-  SimulateOptions simulate;
+  sim::RunTraces traces;
+  sim::SimulateOptions simulate;
   simulate.interrupt = options.interrupt;
   simulate.chunk = options.chunk;
   simulate.observer = &traces;
   if (options.onPhase) options.onPhase("simulating");
-  const SimulatedRun simulated = simulateRun(*run, simulate);
+  const sim::SimulatedRun simulated = sim::simulateRun(*run, simulate);
   const WrittenRun written = writeRun(*run, simulated, traces, folder, options.interrupt, options.onPhase);
   result.status = written.status;
   result.endTime = simulated.endTime;
@@ -32,4 +32,4 @@ RunResult runScenario(const Scenario& sc, const RunOptions& options) {
   return result;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::outputs

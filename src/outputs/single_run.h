@@ -12,7 +12,7 @@
 #include "sim/run_stages.h"
 #include "scenario/scenario.h"
 
-namespace ridersim {
+namespace ridersim::outputs {
 
 struct RunOptions {
   std::string outputFolder;                       ///< created if needed; a previous run is removed
@@ -22,7 +22,7 @@ struct RunOptions {
 };
 
 struct RunResult {
-  RunStatus status = RunStatus::Complete;
+  sim::RunStatus status = sim::RunStatus::Complete;
   double endTime = 0;          ///< simulated time reached [s]
   std::string message;
   nlohmann::json summary;      ///< what summary.json holds
@@ -32,6 +32,6 @@ struct RunResult {
 /// is untouched), and so does a folder another process holds; a run that fails ends with its status,
 /// keeping the outputs up to that point. A signal (`interrupt`) stops it in any phase: while the model
 /// is built (nothing is written), simulated or drawn (status "interrupted").
-RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& options);
 
-}  // namespace ridersim
+}  // namespace ridersim::outputs

@@ -20,7 +20,7 @@
 #include "report/run_plots.h"
 #include "outputs/written_outputs.h"
 
-namespace ridersim {
+namespace ridersim::outputs {
 
 namespace {
 
@@ -30,16 +30,16 @@ std::string csvQuoted(const std::string& text) {
   return out + "\"";
 }
 
-void writeEvents(const std::string& path, const EventLog& log) {
+void writeEvents(const std::string& path, const control::EventLog& log) {
   std::ostringstream out;
   out << "time_s,event,value,detail\n";
-  for (const RunEvent& e : log.events())
+  for (const control::RunEvent& e : log.events())
     out << fmt::format("{:.6f},{},{:.6g},{}\n", e.time, nameOf(e.kind), e.value, csvQuoted(e.detail));
   report::writeFileAtomically(path, out.str());
 }
 
 /// Writes a table; an interrupted run's stays a ".part" file, which nobody mistakes for a result.
-void writeTable(const std::string& path, const Table& table, int digits, bool complete) {
+void writeTable(const std::string& path, const sim::Table& table, int digits, bool complete) {
   report::CsvWriter csv(path, table.columns, digits);
   for (const std::vector<double>& row : table.rows) csv.row(row);
   if (complete) csv.commit();
@@ -47,7 +47,7 @@ void writeTable(const std::string& path, const Table& table, int digits, bool co
 }
 
 /// The recorded tables; returns their names.
-std::vector<std::string> writeTraces(const report::RunFolder& folder, const RunTraces& traces, bool complete) {
+std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim::RunTraces& traces, bool complete) {
   std::vector<std::string> files{"timeseries.csv", "joint_angles.mot", "states.csv"};
   writeTable(folder.file("timeseries.csv"), traces.timeseries, report::kTableDigits, complete);
   if (!traces.jointLoads.columns.empty()) {
@@ -61,11 +61,11 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const RunT
 
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
 /// what the summary says of it.
-nlohmann::json addFilm(const VideoSpec& video, const Rig& rig, const RunTraces& traces, const std::string& staged,
+nlohmann::json addFilm(const scenario::VideoSpec& video, const model::Rig& rig, const sim::RunTraces& traces, const std::string& staged,
                        report::HtmlReport& page, const std::atomic<bool>* interrupt) {
-  const FilmOutcome film = writeFilm(rig, traces.configurations, video, staged, interrupt);
+  const pictures::FilmOutcome film = pictures::writeFilm(rig, traces.configurations, video, staged, interrupt);
   if (film.result.written())
-    page.film = report::ReportFilm{kFilmName,
+    page.film = report::ReportFilm{pictures::kFilmName,
                                    fmt::format("{} view, {} frames at {} fps ({:.2f} s)", video.view,
                                                film.result.frames, video.fps, film.duration),
                                    video.width, video.height};
@@ -76,24 +76,24 @@ nlohmann::json addFilm(const VideoSpec& video, const Rig& rig, const RunTraces& 
 
 /// Snapshots, plots, the film and report.html of a finished run (whose page shows `summary` with them);
 /// returns what the summary lists of them.
-PicturesResult writePictures(const Scenario& sc, const Rig& rig, const RunTraces& traces, const EventLog& log,
+PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig, const sim::RunTraces& traces, const control::EventLog& log,
                              const report::RunFolder& folder, double staticForce, nlohmann::json summary,
                              const std::atomic<bool>* interrupt) {
   std::vector<double> eventTimes;
   std::optional<double> trigger;
-  for (const RunEvent& e : log.events())
-    if (std::any_of(std::begin(kSafetyTriggers), std::end(kSafetyTriggers),
+  for (const control::RunEvent& e : log.events())
+    if (std::any_of(std::begin(control::kSafetyTriggers), std::end(control::kSafetyTriggers),
                     [&](RunEventKind k) { return e.kind == k; })) {
       eventTimes.push_back(e.time);
       if (!trigger) trigger = e.time;
     }
-  const SnapshotSpec& snap = sc.outputs.snapshots;
-  const std::vector<SnapshotRequest> requests =
-      snapshotRequests(snap.times, snap.every, traces.configurations.empty() ? 0.0 : traces.configurations.back().first, snap.views, eventTimes);
+  const scenario::SnapshotSpec& snap = sc.outputs.snapshots;
+  const std::vector<pictures::SnapshotRequest> requests =
+      pictures::snapshotRequests(snap.times, snap.every, traces.configurations.empty() ? 0.0 : traces.configurations.back().first, snap.views, eventTimes);
   report::HtmlReport page;
   page.title = "ridersim: " + sc.name;
   const std::string staged = folder.stagingPath();
-  for (const std::string& f : takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height,
+  for (const std::string& f : pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height,
                                             staged, interrupt))
     page.snapshots.push_back({f, f.substr(f.find('/') + 1)});
   if (sc.outputs.plots) {
@@ -108,9 +108,9 @@ PicturesResult writePictures(const Scenario& sc, const Rig& rig, const RunTraces
   } else {
     page.notes.push_back("plots switched off in the scenario (outputs.plots: false)");
   }
-  const FrameSpec& film = sc.outputs.frames;
+  const scenario::FrameSpec& film = sc.outputs.frames;
   const std::vector<std::string> frames =
-      takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, staged, interrupt);
+      pictures::takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, staged, interrupt);
   PicturesResult pictures;
   if (!frames.empty()) pictures.frames = FramesResult{frames.size(), FramesResult{}.files, film.every, film.view};
   if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
@@ -131,7 +131,7 @@ nlohmann::json withOutputs(nlohmann::json summary, const WrittenOutputs& outputs
 
 }  // namespace
 
-WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces, report::RunFolder& folder,
+WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result, const sim::RunTraces& traces, report::RunFolder& folder,
                     const std::atomic<bool>* interrupt, const PhaseListener& onPhase) {
   const auto phase = [&](const char* name) {
     if (onPhase) onPhase(name);
@@ -139,19 +139,19 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
   WrittenRun written{result.status, result.message, result.summary};
   nlohmann::json& summary = written.summary;
   WrittenOutputs outputs;
-  const auto endAs = [&](RunStatus status, const std::string& message) {
+  const auto endAs = [&](sim::RunStatus status, const std::string& message) {
     written.status = status;
     written.message = message;
     summary["status"] = std::string(nameOf(status));
     summary["message"] = message;
   };
   const auto failedWriting = [&](const std::string& file, const std::string& reason) {
-    endAs(RunStatus::IoError, "cannot write '" + file + "': " + reason);
+    endAs(sim::RunStatus::IoError, "cannot write '" + file + "': " + reason);
     outputs.ioError = IoErrorResult{file, reason};
     outputs.partial = true;
   };
   try {
-    const bool complete = result.status != RunStatus::Interrupted;
+    const bool complete = result.status != sim::RunStatus::Interrupted;
     phase("writing");
     std::vector<std::string> files = writeTraces(folder, traces, complete);
     writeEvents(folder.file("events.csv"), *run.log);
@@ -160,7 +160,7 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
     if (!complete) {
       outputs.partial = true;
     } else if (interrupted(interrupt)) {
-      endAs(RunStatus::Interrupted, "interrupted by a signal before the pictures were drawn");
+      endAs(sim::RunStatus::Interrupted, "interrupted by a signal before the pictures were drawn");
       outputs.partial = true;
     } else {
       phase("drawing");
@@ -170,7 +170,7 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
       outputs.performance.picturesWall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
       if (interrupted(interrupt)) {
-        endAs(RunStatus::Interrupted, "interrupted by a signal while the pictures were drawn");
+        endAs(sim::RunStatus::Interrupted, "interrupted by a signal while the pictures were drawn");
         outputs.partial = true;
       }
     }
@@ -189,4 +189,4 @@ WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const Ru
   return written;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::outputs

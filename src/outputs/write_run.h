@@ -13,7 +13,7 @@
 #include "sim/run_status.h"
 #include "sim/run_traces.h"
 
-namespace ridersim {
+namespace ridersim::outputs {
 
 /// Told the name of each phase of a run as it starts ("simulating", "writing", "drawing"), e.g. to show
 /// progress; may be empty.
@@ -23,7 +23,7 @@ using PhaseListener = std::function<void(const char* phase)>;
 /// pictures were interrupted, or whose files could not be written, ends "interrupted" or "io_error")
 /// and the summary as written.
 struct WrittenRun {
-  RunStatus status = RunStatus::Complete;
+  sim::RunStatus status = sim::RunStatus::Complete;
   std::string message;
   nlohmann::json summary;
 };
@@ -35,8 +35,8 @@ struct WrittenRun {
 /// null) is set, no further picture is drawn and the run ends "interrupted". A write that fails stops
 /// the writing; the run ends "io_error" with a summary that names the file, if the summary itself can
 /// still be written (otherwise IoError is thrown and the previous run stays as it was).
-WrittenRun writeRun(const PreparedRun& run, const SimulatedRun& result, const RunTraces& traces,
+WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result, const sim::RunTraces& traces,
                     report::RunFolder& folder, const std::atomic<bool>* interrupt = nullptr,
                     const PhaseListener& onPhase = {});
 
-}  // namespace ridersim
+}  // namespace ridersim::outputs

@@ -12,7 +12,7 @@
 
 #include "core/fields.h"
 
-namespace ridersim {
+namespace ridersim::outputs {
 
 /// The frames of a film drawn as PNG files (outputs.frames).
 struct FramesResult {
@@ -79,4 +79,4 @@ struct WrittenOutputs {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::outputs

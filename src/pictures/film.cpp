@@ -6,7 +6,7 @@
 #include "core/interrupt.h"
 #include "pictures/snapshots.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 FilmStatus filmStatusOf(report::VideoResult::Status status) {
   using Status = report::VideoResult::Status;
@@ -19,7 +19,7 @@ FilmStatus filmStatusOf(report::VideoResult::Status status) {
   return FilmStatus::Failed;
 }
 
-nlohmann::json FilmOutcome::summary(const VideoSpec& spec) const {
+nlohmann::json FilmOutcome::summary(const scenario::VideoSpec& spec) const {
   const std::string status(nameOf(filmStatusOf(result.status)));
   if (result.written())
     return {{"status", status}, {"file", kFilmName},      {"frames", result.frames}, {"fps", fps},
@@ -28,7 +28,7 @@ nlohmann::json FilmOutcome::summary(const VideoSpec& spec) const {
   return {{"status", status}, {"reason", result.message}};
 }
 
-FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, const VideoSpec& spec,
+FilmOutcome writeFilm(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, const scenario::VideoSpec& spec,
                       const std::string& folder, const std::atomic<bool>* interrupt, const std::string& ffmpeg) {
   const auto start = std::chrono::steady_clock::now();
   FilmOutcome outcome;
@@ -46,4 +46,4 @@ FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& 
   return outcome;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

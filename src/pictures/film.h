@@ -16,7 +16,7 @@
 #include "sim/run_traces.h"
 #include "scenario/scenario.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 /// The film's name in the run folder.
 inline constexpr const char* kFilmName = "run.mp4";
@@ -29,14 +29,22 @@ enum class FilmStatus {
   Interrupted,  ///< a signal stopped the drawing; no file is left
 };
 
+}  // namespace ridersim::pictures
+
+namespace ridersim {
+
 template <>
-struct EnumNames<FilmStatus> {
-  static constexpr std::array<std::pair<FilmStatus, std::string_view>, 4> table{
-      {{FilmStatus::Written, "written"},
-       {FilmStatus::Skipped, "skipped"},
-       {FilmStatus::Failed, "failed"},
-       {FilmStatus::Interrupted, "interrupted"}}};
+struct EnumNames<pictures::FilmStatus> {
+  static constexpr std::array<std::pair<pictures::FilmStatus, std::string_view>, 4> table{
+      {{pictures::FilmStatus::Written, "written"},
+       {pictures::FilmStatus::Skipped, "skipped"},
+       {pictures::FilmStatus::Failed, "failed"},
+       {pictures::FilmStatus::Interrupted, "interrupted"}}};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::pictures {
 
 /// The film's status from the encoder's result.
 FilmStatus filmStatusOf(report::VideoResult::Status status);
@@ -49,15 +57,15 @@ struct FilmOutcome {
   double encodeWall = 0;  ///< drawing and encoding [wall s]
   /// For summary.json: {"status": "written", "file", "frames", "fps", "duration_s", ...} or
   /// {"status": "skipped" | "failed" | "interrupted", "reason"}.
-  nlohmann::json summary(const VideoSpec& spec) const;
+  nlohmann::json summary(const scenario::VideoSpec& spec) const;
 };
 
 /// Draws and encodes `folder`/run.mp4: frames at t = 0, 1/fps, 2/fps, ... up to the last recorded time
 /// (pictures/snapshots.h, frameCount). `ffmpeg` is a name looked up on PATH, or a path. Stops, without a
 /// film, once `interrupt` (may be null) is set. Throws IoError only if the finished film cannot be
 /// moved into place.
-FilmOutcome writeFilm(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, const VideoSpec& spec,
+FilmOutcome writeFilm(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, const scenario::VideoSpec& spec,
                       const std::string& folder, const std::atomic<bool>* interrupt = nullptr,
                       const std::string& ffmpeg = "ffmpeg");
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

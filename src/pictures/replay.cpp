@@ -18,7 +18,7 @@
 #include "report/run_folder.h"
 #include "scenario/scenario_loader.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 namespace {
 
@@ -55,19 +55,19 @@ nlohmann::json readSummary(const std::string& folder) {
   }
 }
 
-Scenario scenarioOf(const nlohmann::json& summary, const std::string& summaryPath) {
-  std::vector<ScenarioOverride> overrides;
+scenario::Scenario scenarioOf(const nlohmann::json& summary, const std::string& summaryPath) {
+  std::vector<scenario::ScenarioOverride> overrides;
   if (summary.contains("overrides"))
     for (const nlohmann::json& o : summary["overrides"]) {
       if (!o.is_string()) fileError(summaryPath, 0, "\"overrides\" must list \"key=value\" strings");
-      overrides.push_back(parseOverride(o.get<std::string>()));
+      overrides.push_back(scenario::parseOverride(o.get<std::string>()));
     }
   const std::string file = summary["scenario_file"].get<std::string>();
   if (const std::string problem = inputFileProblem(file, kMaxYamlBytes, "a YAML file"); !problem.empty())
     fileError(summaryPath, 0,
               fmt::format("the run's scenario file '{}' cannot be read ({}): the model cannot be rebuilt", file,
                           problem));
-  return loadScenario(file, overrides).scenario;
+  return scenario::loadScenario(file, overrides).scenario;
 }
 
 /// Splits a CSV line at commas.
@@ -96,7 +96,7 @@ double cellValue(const std::string& path, int lineNumber, std::size_t column, co
 
 }  // namespace
 
-std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq) {
+std::vector<sim::RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq) {
   std::string line;
   const auto nextLine = [&](int lineNumber) {
     if (!std::getline(in, line)) return false;
@@ -112,7 +112,7 @@ std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::stri
     fileError(path, 1, fmt::format("{} coordinates recorded, but the model rebuilt from the scenario has {}: the "
                                    "scenario or the files it names changed since the run",
                                    header.size() - 1, nq));
-  std::vector<RecordedConfiguration> out;
+  std::vector<sim::RecordedConfiguration> out;
   for (int lineNumber = 2; nextLine(lineNumber); ++lineNumber) {
     std::vector<std::string> row = cells(line);
     const std::size_t count = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
@@ -134,7 +134,7 @@ std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::stri
 namespace {
 
 /// states.csv of a run folder: a regular file of at most kMaxCsvBytes, read by parseStates.
-std::vector<RecordedConfiguration> readStates(const std::string& path, int nq) {
+std::vector<sim::RecordedConfiguration> readStates(const std::string& path, int nq) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(path, ec)))
     fileError(path, 0, "missing: the run did not finish (an interrupted run leaves only states.csv.part)");
@@ -183,7 +183,7 @@ RecordedRun loadRecordedRun(const std::string& folder) {
   RecordedRun run;
   run.folder = folder;
   run.scenario = scenarioOf(summary, (fs::path(folder) / "summary.json").string());
-  run.model = buildModel(run.scenario);
+  run.model = sim::buildModel(run.scenario);
   const SimTK::State& defaults = run.model.rig->system().realizeTopology();
   run.configurations = readStates((fs::path(folder) / "states.csv").string(), defaults.getNQ());
   return run;
@@ -198,15 +198,15 @@ std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::
   render::Renderer renderer(output.width, output.height);  // refuses a bad size before anything is written
   const std::vector<std::string> files = outputFiles(output, requests);
 
-  const Rig& rig = *run.model.rig;
+  const model::Rig& rig = *run.model.rig;
   SimTK::State state = rig.system().getDefaultState();
   std::vector<ReplayPicture> pictures;
   for (std::size_t i = 0; i < requests.size() && !interrupted(interrupt); ++i) {
-    const RecordedConfiguration& c = nearestConfiguration(run.configurations, requests[i].time);
+    const sim::RecordedConfiguration& c = nearestConfiguration(run.configurations, requests[i].time);
     render::writePng(renderConfiguration(renderer, rig, c, requests[i].view, state), files[i]);
     pictures.push_back({requests[i], c.first, files[i]});
   }
   return pictures;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

@@ -14,14 +14,14 @@
 #include "sim/model_builder.h"
 #include "scenario/scenario.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 /// A finished run read back from its folder.
 struct RecordedRun {
   std::string folder;
-  Scenario scenario;   ///< as the run loaded it (file plus overrides)
-  BuiltModel model;    ///< rebuilt by buildModel(), the run's own model stage: same bodies, same q layout
-  std::vector<RecordedConfiguration> configurations;  ///< from states.csv, in time order, never empty
+  scenario::Scenario scenario;   ///< as the run loaded it (file plus overrides)
+  sim::BuiltModel model;    ///< rebuilt by buildModel(), the run's own model stage: same bodies, same q layout
+  std::vector<sim::RecordedConfiguration> configurations;  ///< from states.csv, in time order, never empty
 
   double startTime() const { return configurations.front().first; }  ///< [s]
   double endTime() const { return configurations.back().first; }     ///< [s]
@@ -35,7 +35,7 @@ RecordedRun loadRecordedRun(const std::string& folder);
 /// The configurations of a states.csv read from `in` (named `path` in messages) for a model with `nq`
 /// coordinates: the header "time_s,q0,...", then rows of finite numbers, lines ending in LF, times
 /// increasing from 0. Anything else throws InputError naming the file and the line.
-std::vector<RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq);
+std::vector<sim::RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq);
 
 /// One picture drawn from a recorded run.
 struct ReplayPicture {
@@ -60,4 +60,4 @@ struct ReplayOutput {
 std::vector<ReplayPicture> renderRecordedRun(const RecordedRun& run, const std::vector<SnapshotRequest>& requests,
                                              const ReplayOutput& output, const std::atomic<bool>* interrupt = nullptr);
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

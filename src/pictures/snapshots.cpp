@@ -10,7 +10,7 @@
 #include "core/interrupt.h"
 #include "render/png_io.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 namespace {
 
@@ -42,14 +42,14 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
   return out;
 }
 
-const RecordedConfiguration& nearestConfiguration(const std::vector<RecordedConfiguration>& configurations,
+const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::RecordedConfiguration>& configurations,
                                                   double time) {
   return *std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
     return std::abs(a.first - time) < std::abs(b.first - time);
   });
 }
 
-render::CameraSpec snapshotCamera(const Rig& rig, const SimTK::State& state, const std::string& view) {
+render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& state, const std::string& view) {
   const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
   const SimTK::Vec3 target = chassis.getBodyOriginLocation(state) + SimTK::Vec3(0, kTargetAboveAxle, 0);
   render::ViewOptions options;
@@ -58,7 +58,7 @@ render::CameraSpec snapshotCamera(const Rig& rig, const SimTK::State& state, con
   return render::cameraForView(view, target, options);
 }
 
-render::Image renderConfiguration(render::Renderer& renderer, const Rig& rig, const RecordedConfiguration& configuration,
+render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
                                   const std::string& view, SimTK::State& state) {
   const SimTK::MultibodySystem& system = rig.system();
   state.setTime(configuration.first);
@@ -71,7 +71,7 @@ std::string snapshotFileName(const SnapshotRequest& request) {
   return fmt::format("{}-t{:.2f}.png", request.view, request.time);
 }
 
-std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder, const std::atomic<bool>* interrupt) {
   std::vector<std::string> files;
@@ -95,7 +95,7 @@ int frameCount(double every, double end) {
   return every > 0 ? static_cast<int>(std::floor(end / every + 1e-9)) + 1 : 0;
 }
 
-int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, double every,
+int drawFrames(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, double every,
                const std::string& view, int width, int height,
                const std::function<bool(int, const render::Image&)>& onFrame, const std::atomic<bool>* interrupt) {
   if (configurations.empty()) return 0;
@@ -111,7 +111,7 @@ int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configu
   return k;
 }
 
-std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+std::vector<std::string> takeFrames(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations,
                                     double every, const std::string& view, int width, int height,
                                     const std::string& folder, const std::atomic<bool>* interrupt) {
   std::vector<std::string> files;
@@ -126,4 +126,4 @@ std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedCo
   return files;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

@@ -14,7 +14,7 @@
 #include "render/renderer.h"
 #include "sim/run_traces.h"
 
-namespace ridersim {
+namespace ridersim::pictures {
 
 struct SnapshotRequest {
   double time = 0;   ///< [s]; the nearest recorded configuration is drawn
@@ -29,17 +29,17 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
 
 
 /// The configuration in `configurations` (not empty) whose time is nearest to `time` [s].
-const RecordedConfiguration& nearestConfiguration(const std::vector<RecordedConfiguration>& configurations,
+const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::RecordedConfiguration>& configurations,
                                                   double time);
 
 /// The camera of a snapshot in `state` (realized to Stage::Position): view `view` aimed above the
 /// chassis origin and, for "follow", turning with the chassis' heading. Throws InputError for an
 /// unknown view.
-render::CameraSpec snapshotCamera(const Rig& rig, const SimTK::State& state, const std::string& view);
+render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& state, const std::string& view);
 
 /// The picture of `configuration` in view `view`. `state` is a state of rig's system, used as a
 /// scratch copy (its time and q are overwritten).
-render::Image renderConfiguration(render::Renderer& renderer, const Rig& rig, const RecordedConfiguration& configuration,
+render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
                                   const std::string& view, SimTK::State& state);
 
 /// The file name of a snapshot: "<view>-t<time>.png", the time [s] with two decimals.
@@ -48,7 +48,7 @@ std::string snapshotFileName(const SnapshotRequest& request);
 /// Draws the requests from `configurations` (time, q), sorted by time, into `folder`/snapshots.
 /// Returns the files written, relative to `folder`; stops before the next picture once `interrupt`
 /// (may be null) is set.
-std::vector<std::string> takeSnapshots(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
 
@@ -60,7 +60,7 @@ int frameCount(double every, double end);
 /// frameCount), each of the nearest recorded configuration in view `view`, and hands frame k (at
 /// k·every) to `onFrame`. Stops early when `onFrame` returns false or `interrupt` (may be null) is
 /// set; returns the number of frames `onFrame` accepted.
-int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations, double every,
+int drawFrames(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, double every,
                const std::string& view, int width, int height,
                const std::function<bool(int, const render::Image&)>& onFrame,
                const std::atomic<bool>* interrupt = nullptr);
@@ -70,8 +70,8 @@ int drawFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configu
 /// `folder`/frames/frame-00000.png, frame-00001.png, ... (numbered as video encoders' image-sequence
 /// readers expect). Returns the files written, relative to `folder`; stops before the next frame once
 /// `interrupt` (may be null) is set.
-std::vector<std::string> takeFrames(const Rig& rig, const std::vector<RecordedConfiguration>& configurations,
+std::vector<std::string> takeFrames(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations,
                                     double every, const std::string& view, int width, int height,
                                     const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
 
-}  // namespace ridersim
+}  // namespace ridersim::pictures

@@ -14,7 +14,7 @@
 #include "model/disturbance_spec.h"
 #include "scenario/setting_views.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 /// Largest force of a push or gust [N]: a hard shove of a person is a few hundred newtons.
 inline const yaml::Range kDisturbanceForce = yaml::Range::closed(0.1, 1e4);
@@ -25,15 +25,15 @@ inline const yaml::Range kBodyOffset = yaml::Range::closed(-3, 3);
 inline const yaml::Range kWithinLongestRun = yaml::Range::closed(0, 3600);
 
 /// A force spec of `kind`, with the spec's defaults.
-inline ExternalForceSpec forceOfKind(ExternalForceKind kind) {
-  ExternalForceSpec f;
+inline model::ExternalForceSpec forceOfKind(model::ExternalForceKind kind) {
+  model::ExternalForceSpec f;
   f.kind = kind;
   return f;
 }
 
 /// What a push and a gust share: the force, its start, where it acts and how the response is judged.
 struct ForceKeys {
-  ExternalForceSpec& force;
+  model::ExternalForceSpec& force;
   std::string& segment;  ///< Table III's name, any case; empty: the spec's (the torso)
 
   template <class V>
@@ -64,7 +64,7 @@ struct ForceKeys {
 /// so its impulse is force_N·duration_s (model/force_pulse.h).
 struct PushItem {
   static constexpr std::string_view kKey = "push";
-  ExternalForceSpec force = forceOfKind(ExternalForceKind::Push);
+  model::ExternalForceSpec force = forceOfKind(model::ExternalForceKind::Push);
   std::string segment;
   double width = 0;  ///< [s]
 
@@ -84,7 +84,7 @@ struct PushItem {
 /// ½·rho·v²·C_d·A: README, "Disturbances").
 struct GustItem {
   static constexpr std::string_view kKey = "gust";
-  ExternalForceSpec force = forceOfKind(ExternalForceKind::Gust);
+  model::ExternalForceSpec force = forceOfKind(model::ExternalForceKind::Gust);
   std::string segment;
 
   template <class V>
@@ -103,7 +103,7 @@ struct GustItem {
 /// segment of the driver (a backpack: Torso).
 struct PayloadItem {
   static constexpr std::string_view kKey = "payload";
-  PayloadSpec payload;
+  model::PayloadSpec payload;
   std::string attachedTo;  ///< chassis, handlebar or a segment's name (any case)
 
   template <class V>
@@ -118,4 +118,4 @@ struct PayloadItem {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

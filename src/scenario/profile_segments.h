@@ -14,7 +14,7 @@
 #include "core/units.h"
 #include "core/yaml_reader.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 /// Which reference profile a list of segments gives: its keys' units.
 enum class ProfileQuantity { Speed, YawRate };
@@ -109,4 +109,4 @@ struct TableSegment {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

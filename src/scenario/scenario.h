@@ -44,10 +44,10 @@
 #include "scenario/setting_views.h"
 #include "vehicle/gear_constraint.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 struct DriverSpec {
-  DriverKind model = DriverKind::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
+  model::DriverKind model = model::DriverKind::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
   std::string motionFile;          ///< prescribed elbow/hip/knee motion (segmented only)
   std::string postureFile;         ///< reference posture on the vehicle (bodies/driver-posture.yaml)
   std::string jointsFile;          ///< passive joint properties (bodies/driver-joints.yaml)
@@ -109,10 +109,10 @@ struct VehicleChoice {
 
 struct SetpointSpec {
   bool driverAssigned = false;
-  ReferenceProfile speed;          ///< [m/s], external profile
-  DriverLeanSetpoint lean;         ///< driver-assigned parameters
+  control::ReferenceProfile speed;          ///< [m/s], external profile
+  control::DriverLeanSetpoint lean;         ///< driver-assigned parameters
   double initialSpeed = 0;         ///< [m/s] speed the run starts with
-  ReferenceProfile yawRate;        ///< [rad/s], zero unless given
+  control::ReferenceProfile yawRate;        ///< [rad/s], zero unless given
 
   /// Exactly one of `speed` and `driver_lean` (checked with the speed).
   template <class V>
@@ -133,9 +133,9 @@ struct SetpointSpec {
 /// The `controller` section: the balance controller's own settings (control/balance_controller.h),
 /// which it declares, and how its gains are found.
 struct ControllerSpec {
-  BalanceControllerSettings balance;          ///< rate, yaw gain, IMU imperfections
+  control::BalanceControllerSettings balance;          ///< rate, yaw gain, IMU imperfections
   std::optional<std::array<double, 4>> gains; ///< given gains; empty = designed at start-up
-  std::vector<Pole> poles = paperPoles();     ///< design poles [1/s]: the paper's -5±1.02i, -10±2.03i
+  std::vector<control::Pole> poles = control::paperPoles();     ///< design poles [1/s]: the paper's -5±1.02i, -10±2.03i
   bool includeRotorInertia = false;           ///< design on J_r + reflected rotor inertia
   /// Motor-shaft encoder resolution, replacing the vehicle file's; 0 = ideal; empty = the file's.
   std::optional<int> encoderCountsPerRev;
@@ -144,7 +144,7 @@ struct ControllerSpec {
   /// (the controller's); all zero: ideal sensors.
   struct Sensors {
     std::optional<int>& encoderCountsPerRev;
-    SensorImperfections& imu;
+    control::SensorImperfections& imu;
     template <class V>
     void fields(V& v) {
       v.optionalInteger(fields::Info{"encoder_counts_per_rev", "motor-shaft encoder resolution, replacing the "
@@ -171,20 +171,20 @@ struct ControllerSpec {
 
 /// The `safety` section: the panic detectors' thresholds and the braking are those components' own
 /// settings (the bases); the safety modes' sections are theirs.
-struct SafetySpec : PanicDetectorSettings, BrakingSettings {
+struct SafetySpec : control::PanicDetectorSettings, control::BrakingSettings {
   bool enabled = true;  ///< false: no safety mode acts (the panic detectors still record)
   /// The panic detectors that brake (control/panic_detectors.h); any one of them trips. Every detector
   /// records its statistics whether it acts or not.
-  std::vector<PanicDetectorKind> detectors{PanicDetectorKind::Absolute};
+  std::vector<control::PanicDetectorKind> detectors{control::PanicDetectorKind::Absolute};
   double pitchLimit = 15 * units::kDegree;       ///< |pitch| that also triggers the safety state [rad]
   double holdCheckTime = 2.0;       ///< after a stop, how long the vehicle must stay put (reported) [s]
   double holdTolerance = 0.05;      ///< ... within this distance of where it stopped [m]
-  PitchLimitSettings pitchShutdown;
-  TorqueHeadroomSettings torqueHeadroom;
-  RiderDetectionSettings riderDetection;
-  SpeedLimiterSettings tiltBack;
+  control::PitchLimitSettings pitchShutdown;
+  control::TorqueHeadroomSettings torqueHeadroom;
+  control::RiderDetectionSettings riderDetection;
+  control::SpeedLimiterSettings tiltBack;
   /// Given by a `fault` section (whose time is checked against the run's duration by the loader).
-  VehicleFaultSettings fault;
+  control::VehicleFaultSettings fault;
 
   template <class V>
   void fields(V& v) {
@@ -193,10 +193,10 @@ struct SafetySpec : PanicDetectorSettings, BrakingSettings {
     v.flag(Info{"enabled", "false: no safety mode acts (the panic detectors still record)"}, enabled);
     v.choices(Info{"detectors", "the panic detectors that brake; any one of them trips"}
                   .listed("detector", "[absolute, rate]"), detectors);
-    PanicDetectorSettings::fields(v);
+    control::PanicDetectorSettings::fields(v);
     v.number(Info{"pitch_limit_deg", "|pitch| that also triggers the safety state"}.in("deg", units::kDegree)
                  .within(Range::closed(0.5, 60)), pitchLimit);
-    BrakingSettings::fields(v);
+    control::BrakingSettings::fields(v);
     v.number(Info{"hold_check_s", "after a stop, how long the vehicle must stay put (reported)"}.in("s")
                  .within(Range::closed(0.1, 60)), holdCheckTime);
     v.number(Info{"hold_tolerance_m", "... within this distance of where it stopped"}.in("m")
@@ -210,13 +210,13 @@ struct SafetySpec : PanicDetectorSettings, BrakingSettings {
 };
 
 /// Old names of the safety modes' settings, for the summary's writers (sim/run_summary.cpp).
-using TiltBackSpec = SpeedLimiterSettings;
-using VehicleFaultSpec = VehicleFaultSettings;
+using TiltBackSpec = control::SpeedLimiterSettings;
+using VehicleFaultSpec = control::VehicleFaultSettings;
 
 struct SimulationSpec {
   double duration = 0;                ///< [s], required (the file's top-level duration_s)
   /// "se2" (semi-explicit Euler, 2 half steps) | "rk2" | "rk3" | "rkm" (Runge-Kutta-Merson, adaptive)
-  IntegratorKind integrator = IntegratorKind::SemiExplicitEuler2;
+  model::IntegratorKind integrator = model::IntegratorKind::SemiExplicitEuler2;
   /// Fixed step for se2/rk2/rk3 [s]; 0 = automatic: the controller period, divided as needed to keep the
   /// stiff wheel-slip mode inside the method's stability region (see simulation.cpp).
   double step = 0;
@@ -225,7 +225,7 @@ struct SimulationSpec {
   /// Rotor-wheel coupling: "reduced" (no rotor bodies: each wheel body stands exactly for wheel and
   /// rotor, vehicle/vehicle_model.h, ReducedDrivetrain; no constraint equation), "speed" (rotor bodies
   /// and the paper's eq. 8, u_rotor = N·u_wheel) or "coordinate" (q_rotor = N·q_wheel).
-  GearConstraint gear = GearConstraint::ReducedInertia;
+  vehicle::GearConstraint gear = vehicle::GearConstraint::ReducedInertia;
 
   /// The `simulation` section (the duration is the file's top-level duration_s: Scenario::fields).
   template <class V>
@@ -356,7 +356,7 @@ struct Scenario {
   SimulationSpec simulation;
   OutputSpec outputs;
   /// Pushes, gusts and payloads (`disturbances`, model/disturbance_spec.h); empty: none.
-  DisturbanceSpec disturbances;
+  model::DisturbanceSpec disturbances;
   /// Where the keys that checks made while the model is built derive from (subject.height_m,
   /// vehicle.file, driver.posture, controller.poles) were given: the file, line and column, or the `--set`
   /// argument. Filled by the loader; empty for a Scenario built in C++.
@@ -395,4 +395,4 @@ struct Scenario {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

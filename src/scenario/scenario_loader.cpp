@@ -19,7 +19,7 @@
 #include "core/yaml_reader.h"
 #include "render/camera.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 namespace {
 
@@ -47,12 +47,12 @@ constexpr double kLongestRun = 3600;
 // ---- reference profiles (scenario/profile_segments.h) ----
 
 template <ProfileQuantity Q>
-void addSegment(const Node&, const HoldSegment<Q>& h, ReferenceProfile& profile) {
+void addSegment(const Node&, const HoldSegment<Q>& h, control::ReferenceProfile& profile) {
   if (std::isfinite(h.duration)) profile.hold(h.duration);
 }
 
 template <ProfileQuantity Q>
-void addSegment(const Node& p, const RampSegment<Q>& r, ReferenceProfile& profile) {
+void addSegment(const Node& p, const RampSegment<Q>& r, control::ReferenceProfile& profile) {
   if (r.rate.has_value() == r.duration.has_value()) {
     p.error(fmt::format("give exactly one of 'rate_{}' and 'duration_s'", profileUnits(Q).rate));
     return;
@@ -65,13 +65,13 @@ void addSegment(const Node& p, const RampSegment<Q>& r, ReferenceProfile& profil
 }
 
 template <ProfileQuantity Q>
-void addSegment(const Node&, const StepSegment<Q>& s, ReferenceProfile& profile) {
+void addSegment(const Node&, const StepSegment<Q>& s, control::ReferenceProfile& profile) {
   if (std::isfinite(s.target)) profile.step(s.target);
 }
 
 /// A table's times start at 0 and increase by at least kMinTableStep, one value each.
 template <ProfileQuantity Q>
-void addSegment(const Node& p, const TableSegment<Q>& table, ReferenceProfile& profile) {
+void addSegment(const Node& p, const TableSegment<Q>& table, control::ReferenceProfile& profile) {
   const std::vector<double>&t = table.times, &v = table.values;
   if (t.size() != v.size() || t.size() < 2) {
     p.error(fmt::format("time_s and {} need the same number (>= 2) of entries", profileUnits(Q).table));
@@ -93,8 +93,8 @@ void addSegment(const Node& p, const TableSegment<Q>& table, ReferenceProfile& p
 }
 
 template <ProfileQuantity Q>
-ReferenceProfile readProfile(const Node& list, double initial) {
-  ReferenceProfile profile(initial);
+control::ReferenceProfile readProfile(const Node& list, double initial) {
+  control::ReferenceProfile profile(initial);
   fields::readOneOfList<HoldSegment<Q>, RampSegment<Q>, StepSegment<Q>, TableSegment<Q>>(
       list, {"segment", "expected a list of segments (hold, ramp, step, table)"},
       [&](std::size_t, const Node& section, const auto& segment) { addSegment<Q>(section, segment, profile); });
@@ -109,9 +109,9 @@ std::string lowerCase(std::string s) {
 }
 
 /// The driver's 16 segments by Table III's name ("Torso", "L_Thigh", ...).
-std::vector<SegmentRef> allSegments() {
+std::vector<model::SegmentRef> allSegments() {
   using anthropometry::SegmentKind;
-  std::vector<SegmentRef> out;
+  std::vector<model::SegmentRef> out;
   for (SegmentKind k : {SegmentKind::Pelvis, SegmentKind::Torso, SegmentKind::Neck, SegmentKind::Head})
     out.push_back({k, anthropometry::kMidline});
   for (SegmentKind k : {SegmentKind::UpperArm, SegmentKind::Forearm, SegmentKind::Hand, SegmentKind::Thigh,
@@ -121,33 +121,33 @@ std::vector<SegmentRef> allSegments() {
 }
 
 /// The segment called `name` (Table III's spelling, any case), if there is one.
-std::optional<SegmentRef> segmentCalled(const std::string& name) {
-  for (const SegmentRef& s : allSegments())
+std::optional<model::SegmentRef> segmentCalled(const std::string& name) {
+  for (const model::SegmentRef& s : allSegments())
     if (lowerCase(anthropometry::segmentName(s.kind, s.side)) == lowerCase(name)) return s;
   return std::nullopt;
 }
 
 std::string segmentChoices() {
   std::string out;
-  for (const SegmentRef& s : allSegments()) out += (out.empty() ? "" : ", ") + anthropometry::segmentName(s.kind, s.side);
+  for (const model::SegmentRef& s : allSegments()) out += (out.empty() ? "" : ", ") + anthropometry::segmentName(s.kind, s.side);
   return out;
 }
 
 /// The segment `name` given as `key` of `n`; only a segmented driver has segments to push.
-SegmentRef segmentOf(const Node& n, const std::string& key, const std::string& name, DriverKind model,
-                     SegmentRef fallback) {
-  if (model == DriverKind::Rigid) {
+model::SegmentRef segmentOf(const Node& n, const std::string& key, const std::string& name, model::DriverKind model,
+                     model::SegmentRef fallback) {
+  if (model == model::DriverKind::Rigid) {
     n.errorAt(key, "a rigid driver is one body welded to the chassis, without segments: use driver.model: segmented");
     return fallback;
   }
-  const std::optional<SegmentRef> s = segmentCalled(name);
+  const std::optional<model::SegmentRef> s = segmentCalled(name);
   if (!s) n.errorAt(key, fmt::format("expected a segment of the driver ({}), found '{}'", segmentChoices(), name));
   return s.value_or(fallback);
 }
 
 /// What a push and a gust share, read by ForceKeys (scenario/disturbance_items.h): checked against the
 /// run's duration and the driver model, the segment found, one way of giving the point.
-void checkForce(const Node& n, ExternalForceSpec& f, const std::string& segment, DriverKind model, double duration) {
+void checkForce(const Node& n, model::ExternalForceSpec& f, const std::string& segment, model::DriverKind model, double duration) {
   // The declared range of start_s is the longest run's; this run ends sooner.
   const Range within = Range::closed(0, duration);
   if (std::isfinite(f.pulse.start) && !within.contains(f.pulse.start)) {
@@ -158,7 +158,7 @@ void checkForce(const Node& n, ExternalForceSpec& f, const std::string& segment,
     n.errorAt("start_s", fmt::format("the {} must begin before the run ends at duration_s = {:g} s, found {:g}",
                                      nameOf(f.kind), duration, f.pulse.start));
   // A rigid driver has no segments: the force needs the segmented one even with the default segment.
-  if (model == DriverKind::Rigid && !n.has("segment"))
+  if (model == model::DriverKind::Rigid && !n.has("segment"))
     n.error(fmt::format("a {} acts on a segment of the driver; a rigid driver has none: use driver.model: segmented",
                         nameOf(f.kind)));
   if (n.has("segment")) f.segment = segmentOf(n, "segment", segment, model, f.segment);
@@ -167,8 +167,8 @@ void checkForce(const Node& n, ExternalForceSpec& f, const std::string& segment,
 }
 
 /// A push's edges fit in it: its hold is what the edges leave of its width.
-ExternalForceSpec pushOf(const Node& n, PushItem push, DriverKind model, double duration) {
-  ExternalForceSpec& f = push.force;
+model::ExternalForceSpec pushOf(const Node& n, PushItem push, model::DriverKind model, double duration) {
+  model::ExternalForceSpec& f = push.force;
   checkForce(n, f, push.segment, model, duration);
   const double edge = f.pulse.rise;
   if (std::isfinite(push.width) && edge > push.width)
@@ -180,13 +180,13 @@ ExternalForceSpec pushOf(const Node& n, PushItem push, DriverKind model, double 
 }
 
 /// A payload's mount: chassis, handlebar or a segment of the driver.
-PayloadSpec payloadOf(const Node& n, PayloadItem item, DriverKind model) {
-  PayloadSpec& p = item.payload;
+model::PayloadSpec payloadOf(const Node& n, PayloadItem item, model::DriverKind model) {
+  model::PayloadSpec& p = item.payload;
   const std::string& to = item.attachedTo;
-  if (const std::optional<PayloadMount> mount = parseName<PayloadMount>(lowerCase(to))) {
+  if (const std::optional<model::PayloadMount> mount = parseName<model::PayloadMount>(lowerCase(to))) {
     p.mount = *mount;
   } else if (n.has("attached_to") && n.child("attached_to").isScalar()) {
-    p.mount = PayloadMount::Segment;
+    p.mount = model::PayloadMount::Segment;
     if (segmentCalled(to))
       p.segment = segmentOf(n, "attached_to", to, model, p.segment);
     else
@@ -197,12 +197,12 @@ PayloadSpec payloadOf(const Node& n, PayloadItem item, DriverKind model) {
 }
 
 /// `disturbances`: a list, each item a map with one key, push, gust or payload.
-DisturbanceSpec readDisturbances(const Node& root, DriverKind model, double duration) {
-  DisturbanceSpec d;
+model::DisturbanceSpec readDisturbances(const Node& root, model::DriverKind model, double duration) {
+  model::DisturbanceSpec d;
   if (!root.has("disturbances")) return d;
   struct Add {
-    DisturbanceSpec& d;
-    DriverKind model;
+    model::DisturbanceSpec& d;
+    model::DriverKind model;
     double duration;
     static std::string keyOf(std::size_t i, std::string_view kind) { return fmt::format("disturbances[{}].{}", i, kind); }
     void operator()(std::size_t i, const Node& n, const PushItem& push) const {
@@ -283,7 +283,7 @@ void readField(const Node& parent, const std::string& key, ProfileView& v) {
     parent.error(fmt::format("give exactly one of '{}' (an external profile) and '{}' (set by the driver)", key,
                              v.alternative));
   if (!parent.has(key)) {
-    v.profile = ReferenceProfile(v.initial);
+    v.profile = control::ReferenceProfile(v.initial);
     return;
   }
   v.profile = v.quantity == ProfileQuantity::Speed ? readProfile<ProfileQuantity::Speed>(parent.child(key), v.initial)
@@ -325,12 +325,12 @@ void checkDriver(const Node& n, DriverSpec& d, double duration) {
   for (const auto& [key, path] : {std::pair<const char*, std::string*>{"posture", &d.postureFile},
                                   {"joints", &d.jointsFile}, {"interface", &d.interfaceFile}})
     if (path->empty()) *path = dataPath(fmt::format("bodies/driver-{}.yaml", key));
-  if (d.model == DriverKind::Segmented && d.motionFile.empty())
+  if (d.model == model::DriverKind::Segmented && d.motionFile.empty())
     n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
-  if (d.model == DriverKind::Rigid && n.has("motion"))
+  if (d.model == model::DriverKind::Rigid && n.has("motion"))
     n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
   if (!d.stepOff) return;
-  if (d.model == DriverKind::Rigid) {
+  if (d.model == model::DriverKind::Rigid) {
     n.errorAt("step_off", "a rigid driver is welded to the chassis and cannot step off: use model: segmented");
     d.stepOff.reset();
     return;
@@ -344,7 +344,7 @@ void checkDriver(const Node& n, DriverSpec& d, double duration) {
 
 /// The checks of `safety` that relate its keys to one another, to the set-point or to the run's duration.
 void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoint, double duration) {
-  const SpeedLimiterSettings& b = s.tiltBack;
+  const control::SpeedLimiterSettings& b = s.tiltBack;
   if (b.onsetMargin >= b.speedLimit)
     n.section("tilt_back").errorAt("onset_below_limit_m_per_s",
                                    fmt::format("the tilt must begin above standstill: expected less than the speed "
@@ -354,7 +354,7 @@ void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoin
         "enabled", "tilt-back slows a rider through the lean set-point (setpoint.driver_lean); with an external "
                    "speed profile use the profile's own limit");
   if (!s.fault.enabled) return;
-  const VehicleFaultSettings& f = s.fault;
+  const control::VehicleFaultSettings& f = s.fault;
   const Node fault = n.child("fault");
   // The declared range of time_s is the longest run's; this run ends sooner.
   const Range within = Range::closed(0, duration);
@@ -364,7 +364,7 @@ void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoin
   if (f.restMargin >= f.stopWithin)
     fault.errorAt("rest_margin_s", fmt::format("expected less than stop_within_s ({:g} s), found {:g}", f.stopWithin,
                                                f.restMargin));
-  if (f.action == SafetyAction::TiltBack || f.action == SafetyAction::SpeedCap)
+  if (f.action == control::SafetyAction::TiltBack || f.action == control::SafetyAction::SpeedCap)
     fault.errorAt("action", fmt::format("a fault stops the vehicle: expected brake_to_stop, controlled_shutdown or "
                                         "shutdown, found '{}'", nameOf(f.action)));
 }
@@ -475,4 +475,4 @@ LoadedScenario parseScenario(const std::string& text, const std::string& name,
   return readScenario(doc, overrides);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

@@ -7,7 +7,7 @@
 #include "core/diagnostics.h"
 #include "scenario/scenario.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 struct LoadedScenario {
   Scenario scenario;
@@ -22,4 +22,4 @@ LoadedScenario loadScenario(const std::string& file, const std::vector<ScenarioO
 LoadedScenario parseScenario(const std::string& text, const std::string& name,
                              const std::vector<ScenarioOverride>& overrides = {});
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

@@ -9,27 +9,27 @@
 #include "core/yaml_vec3.h"
 #include "scenario/disturbance_items.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 namespace {
 
 /// A profile's file unit per SI unit: speeds are in m/s, yaw rates in degrees per second.
 double fileUnitOf(ProfileQuantity q) { return q == ProfileQuantity::Speed ? 1.0 : units::kDegree; }
 
-nlohmann::json segmentJson(const SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
+nlohmann::json segmentJson(const model::SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
 
-nlohmann::json forceJson(const ExternalForceSpec& f) {
+nlohmann::json forceJson(const model::ExternalForceSpec& f) {
   nlohmann::json j = {{"force_N", f.pulse.magnitude}, {"start_s", f.pulse.start}, {"rise_s", f.pulse.rise},
                       {"hold_s", f.pulse.hold},      {"fall_s", f.pulse.fall},   {"segment", segmentJson(f.segment)},
                       {"direction", std::string(nameOf(f.direction))}};
   if (f.pointName.empty()) j["point_m"] = f.point;
   else j["point"] = f.pointName;
-  if (f.direction == ForceDirection::Ground) j["direction"] = f.groundDirection;
+  if (f.direction == model::ForceDirection::Ground) j["direction"] = f.groundDirection;
   return {{std::string(nameOf(f.kind)), j}};
 }
 
-nlohmann::json payloadJson(const PayloadSpec& p) {
-  const nlohmann::json to = p.mount == PayloadMount::Segment ? segmentJson(p.segment)
+nlohmann::json payloadJson(const model::PayloadSpec& p) {
+  const nlohmann::json to = p.mount == model::PayloadMount::Segment ? segmentJson(p.segment)
                                                               : nlohmann::json(std::string(nameOf(p.mount)));
   return {{"payload", {{"mass_kg", p.mass}, {"attached_to", to}, {"position_m", p.position}}}};
 }
@@ -52,8 +52,8 @@ void readField(const yaml::Node& parent, const std::string& key, GainsView& v) {
 void readField(const yaml::Node& parent, const std::string& key, PolesView& v) {
   const std::string where = "controller." + key;
   try {
-    v.poles = parsePoles(parent.text(key), where);
-    validatePoles(v.poles, where);
+    v.poles = control::parsePoles(parent.text(key), where);
+    control::validatePoles(v.poles, where);
   } catch (const InputError& e) {
     parent.errorAt(key, e.diagnostics().front().message);
   }
@@ -73,7 +73,7 @@ void readField(const yaml::Node& parent, const std::string& key, Vec3View& v) {
 void readField(const yaml::Node& parent, const std::string& key, DirectionView& v) {
   const yaml::Node d = parent.child(key);
   if (d.isScalar()) {
-    const std::optional<ForceDirection> dir = parseName<ForceDirection>(d.asText());
+    const std::optional<model::ForceDirection> dir = parseName<model::ForceDirection>(d.asText());
     if (!dir) d.error("expected forward, backward, left, right (relative to the vehicle's heading at the start) or a "
                       "vector [x, y, z] in Ground");
     v.direction = dir.value_or(v.direction);
@@ -86,7 +86,7 @@ void readField(const yaml::Node& parent, const std::string& key, DirectionView& 
     return;
   }
   const SimTK::Vec3 u = g / g.norm();
-  v.direction = ForceDirection::Ground;
+  v.direction = model::ForceDirection::Ground;
   v.ground = {u[0], u[1], u[2]};
 }
 
@@ -111,7 +111,7 @@ nlohmann::json fieldJson(const GainsView& v) {
 
 nlohmann::json fieldJson(const PolesView& v) {
   nlohmann::json out = nlohmann::json::array();
-  for (const Pole& p : v.poles) out.push_back({p.real(), p.imag()});
+  for (const control::Pole& p : v.poles) out.push_back({p.real(), p.imag()});
   return out;
 }
 
@@ -122,13 +122,13 @@ nlohmann::json fieldJson(const ViewListView& v) { return v.views; }
 nlohmann::json fieldJson(const Vec3View& v) { return v.value; }
 
 nlohmann::json fieldJson(const DirectionView& v) {
-  return v.direction == ForceDirection::Ground ? nlohmann::json(v.ground) : nlohmann::json(std::string(nameOf(v.direction)));
+  return v.direction == model::ForceDirection::Ground ? nlohmann::json(v.ground) : nlohmann::json(std::string(nameOf(v.direction)));
 }
 
 nlohmann::json fieldJson(const DisturbancesView& v) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ExternalForceSpec& f : v.disturbances.forces) out.push_back(forceJson(f));
-  for (const PayloadSpec& p : v.disturbances.payloads) out.push_back(payloadJson(p));
+  for (const model::ExternalForceSpec& f : v.disturbances.forces) out.push_back(forceJson(f));
+  for (const model::PayloadSpec& p : v.disturbances.payloads) out.push_back(payloadJson(p));
   return out;
 }
 
@@ -160,4 +160,4 @@ std::string fieldKind(const Vec3View* v) { return "list of 3 numbers [x, y, z], 
 std::string fieldKind(const DirectionView*) { return "forward, backward, left, right, or a vector [x, y, z] in Ground"; }
 std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (README, \"Disturbances\")"; }
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

@@ -21,7 +21,7 @@
 #include "model/driver_kind.h"
 #include "scenario/profile_segments.h"
 
-namespace ridersim {
+namespace ridersim::scenario {
 
 struct OutputSpec;
 
@@ -33,7 +33,7 @@ struct FolderNameView {
 /// `setpoint.speed` or `setpoint.yaw_rate`: a list of segments (hold, ramp, step, table) from `initial`;
 /// absent: `initial` throughout.
 struct ProfileView {
-  ReferenceProfile& profile;
+  control::ReferenceProfile& profile;
   ProfileQuantity quantity;
   const double& initial;  ///< [SI] the value the profile starts from
   /// The key that sets the same reference another way (the speed: driver_lean); empty: none. A file
@@ -48,7 +48,7 @@ struct GainsView {
 
 /// `controller.poles`: "a ± bi, ..." text of four design poles.
 struct PolesView {
-  std::vector<Pole>& poles;
+  std::vector<control::Pole>& poles;
 };
 
 /// A fixed step's range [s]: at least 10 µs (the tire's stiffest mode needs no less), at most 10 ms.
@@ -73,15 +73,15 @@ struct Vec3View {
 /// A force's `direction`: forward/backward/left/right (horizontal, relative to the heading at its
 /// start) or a vector in Ground, normalised (then `ground` holds it).
 struct DirectionView {
-  ForceDirection& direction;
+  model::ForceDirection& direction;
   std::array<double, 3>& ground;
 };
 
 /// `disturbances`: pushes, gusts and payloads; a segment needs the segmented driver and a force must
 /// begin within the run.
 struct DisturbancesView {
-  DisturbanceSpec& disturbances;
-  const DriverKind& driver;
+  model::DisturbanceSpec& disturbances;
+  const model::DriverKind& driver;
   const double& duration;  ///< [s] the run's (its largest allowed value if the file's is bad)
 };
 
@@ -120,4 +120,4 @@ std::string fieldKind(const Vec3View*);
 std::string fieldKind(const DirectionView*);
 std::string fieldKind(const DisturbancesView*);
 
-}  // namespace ridersim
+}  // namespace ridersim::scenario

@@ -8,22 +8,22 @@
 #include <cmath>
 #include <limits>
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
 constexpr double kSameSample = 1e-9;
 
 SimTK::Vec3 forwardOnGround(const SimTK::MobilizedBody& chassis, const SimTK::State& s) {
-  return chassisHeadingOnGround(chassis.getBodyRotation(s));
+  return vehicle::chassisHeadingOnGround(chassis.getBodyRotation(s));
 }
 
 SimTK::Vec3 groundPoint(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
 
 }  // namespace
 
-DisturbanceMonitor::DisturbanceMonitor(const Rig& rig, const ControllerMemory& memory, const ExternalForces& forces,
-                                       std::vector<ExternalForceSpec> specs, double period)
+DisturbanceMonitor::DisturbanceMonitor(const model::Rig& rig, const control::ControllerMemory& memory, const model::ExternalForces& forces,
+                                       std::vector<model::ExternalForceSpec> specs, double period)
     : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), forces_(forces), specs_(std::move(specs)) {
   out_.assign(specs_.size(), DisturbanceResponse{});
   for (std::size_t k = 0; k < specs_.size(); ++k) {
@@ -31,7 +31,7 @@ DisturbanceMonitor::DisturbanceMonitor(const Rig& rig, const ControllerMemory& m
     r.start = specs_[k].pulse.start;
     r.end = specs_[k].pulse.end();
     r.windowEnd = std::numeric_limits<double>::infinity();
-    for (const ExternalForceSpec& other : specs_)
+    for (const model::ExternalForceSpec& other : specs_)
       if (other.pulse.start > r.start + kSameSample) r.windowEnd = std::min(r.windowEnd, other.pulse.start);
   }
 }
@@ -67,7 +67,7 @@ void DisturbanceMonitor::observeOne(const SimTK::State& s, int k) const {
     r.travel = std::abs(offset);
     r.travelTime = t;
   }
-  const ExternalForceSpec& spec = specs_[k];
+  const model::ExternalForceSpec& spec = specs_[k];
   if (t <= r.end + kSameSample || std::abs(dSpeed) >= spec.settleSpeed || std::abs(dPitch) >= spec.settlePitch)
     r.lastUnsettled = t;
   r.lastTime = t;
@@ -81,7 +81,7 @@ void DisturbanceMonitor::observe(const SimTK::State& s) const {
 
 void DisturbanceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }
 
-bool settled(const DisturbanceResponse& r, const ExternalForceSpec& spec) {
+bool settled(const DisturbanceResponse& r, const model::ExternalForceSpec& spec) {
   return r.observed && r.lastTime - r.lastUnsettled >= spec.settleHold - kSameSample;
 }
 
@@ -89,9 +89,9 @@ namespace {
 
 std::array<double, 3> arrayOf(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
-std::string segmentText(const SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
+std::string segmentText(const model::SegmentRef& s) { return anthropometry::segmentName(s.kind, s.side); }
 
-ForceResult forceResultOf(const ExternalForceSpec& f, const AppliedForce& a, const DisturbanceResponse& r,
+ForceResult forceResultOf(const model::ExternalForceSpec& f, const model::AppliedForce& a, const DisturbanceResponse& r,
                           double totalMass) {
   ForceResult out{f.key,           segmentText(f.segment), f.kind,          arrayOf(a.station),
                   arrayOf(r.direction), f.pulse.magnitude, f.pulse.start, f.pulse.rise,
@@ -114,15 +114,15 @@ void DisturbanceMonitor::writeResults(RunResults& results, const PreparedRun& ru
     results.disturbances->forces.push_back(forceResultOf(specs_[k], forces_.applied()[k], out_[k], run.totalMass));
 }
 
-DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, double payloadMass, double totalMass) {
+DisturbancesResult disturbancesResultOf(const model::DisturbanceSpec& spec, double payloadMass, double totalMass) {
   DisturbancesResult out;
-  for (const PayloadSpec& p : spec.payloads)
+  for (const model::PayloadSpec& p : spec.payloads)
     out.payloads.push_back({p.key,
-                            p.mount == PayloadMount::Segment ? segmentText(p.segment) : std::string(nameOf(p.mount)),
+                            p.mount == model::PayloadMount::Segment ? segmentText(p.segment) : std::string(nameOf(p.mount)),
                             p.mass, p.position});
   out.payloadMass = payloadMass;
   out.totalMass = totalMass;
   return out;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

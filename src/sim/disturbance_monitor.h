@@ -30,7 +30,7 @@
 #include "model/rig.h"
 #include "sim/run_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct DisturbanceResponse {
   double start = 0, end = 0;   ///< the force's pulse [s]
@@ -49,8 +49,8 @@ struct DisturbanceResponse {
 
 class DisturbanceMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  DisturbanceMonitor(const Rig& rig, const ControllerMemory& memory, const ExternalForces& forces,
-                     std::vector<ExternalForceSpec> specs, double period);
+  DisturbanceMonitor(const model::Rig& rig, const control::ControllerMemory& memory, const model::ExternalForces& forces,
+                     std::vector<model::ExternalForceSpec> specs, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Per push or gust, in the scenario's order: the vehicle's answer.
   const std::vector<DisturbanceResponse>& responses() const { return out_; }
@@ -62,15 +62,15 @@ class DisturbanceMonitor : public SimTK::PeriodicEventHandler, public RunMonitor
  private:
   void observeOne(const SimTK::State& state, int k) const;
 
-  const Rig& rig_;
-  ControllerMemory memory_;
-  const ExternalForces& forces_;
-  std::vector<ExternalForceSpec> specs_;
+  const model::Rig& rig_;
+  control::ControllerMemory memory_;
+  const model::ExternalForces& forces_;
+  std::vector<model::ExternalForceSpec> specs_;
   mutable std::vector<DisturbanceResponse> out_;
 };
 
 /// Whether the response settled within its window (see the header comment), given its force's spec.
-bool settled(const DisturbanceResponse& r, const ExternalForceSpec& spec);
+bool settled(const DisturbanceResponse& r, const model::ExternalForceSpec& spec);
 
 /// The vehicle's answer to one push or gust, as the monitor measured it.
 struct ResponseResult {
@@ -106,7 +106,7 @@ struct ResponseResult {
 /// speed change it gives the whole system (J / total mass), and the response the monitor measured.
 struct ForceResult {
   std::string key, segment;
-  ExternalForceKind kind = ExternalForceKind::Push;
+  model::ExternalForceKind kind = model::ExternalForceKind::Push;
   std::array<double, 3> point{}, direction{};
   double force = 0, start = 0, rise = 0, hold = 0, fall = 0, end = 0, impulse = 0, handEstimate = 0;
   std::optional<ResponseResult> response;  ///< empty: no sample in its window
@@ -161,6 +161,6 @@ struct DisturbancesResult {
 };
 
 /// The disturbances' result but for the forces, which their monitor adds (DisturbanceMonitor::writeResults).
-DisturbancesResult disturbancesResultOf(const DisturbanceSpec& spec, double payloadMass, double totalMass);
+DisturbancesResult disturbancesResultOf(const model::DisturbanceSpec& spec, double payloadMass, double totalMass);
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

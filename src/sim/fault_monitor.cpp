@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::sim {
 
-FaultMonitor::FaultMonitor(const Rig& rig, double period, double fallPitch, RunFault& fault)
+FaultMonitor::FaultMonitor(const model::Rig& rig, double period, double fallPitch, RunFault& fault)
     : SimTK::PeriodicEventHandler(period), rig_(rig), fallPitch_(fallPitch), fault_(fault) {}
 
 namespace {
@@ -28,14 +28,14 @@ RunFault FaultMonitor::check(const SimTK::State& s) const {
     if (!std::isfinite(u[i]))
       return fault(RunEventKind::Diverged, f.time, fmt::format("generalized speed {} is not finite", i));
 
-  const VehicleModel& v = rig_.vehicle();
+  const vehicle::VehicleModel& v = rig_.vehicle();
   const double pitch = v.sensors().imu(s).pitch;
   if (std::abs(pitch) > fallPitch_)
     return fault(RunEventKind::Fell, f.time,
                  fmt::format("chassis pitch {:.1f}° is beyond the {:.0f}° fall limit", pitch * 180 / SimTK::Pi,
                              fallPitch_ * 180 / SimTK::Pi));
   // The chassis touches the ground when the bottom of its base or the top of its handlebar does.
-  const VehicleGeometry& g = v.spec().geometry;
+  const vehicle::VehicleGeometry& g = v.spec().geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;
   for (double x : {-0.5 * g.baseLength, 0.5 * g.baseLength}) {
     const SimTK::Vec3 corner = v.chassis().findStationLocationInGround(s, SimTK::Vec3(x, baseBottom, 0));
@@ -58,4 +58,4 @@ void FaultMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool& shouldTer
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

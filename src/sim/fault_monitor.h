@@ -9,7 +9,7 @@
 #include "core/simbody.h"
 #include "model/rig.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct RunFault {
   bool happened = false;
@@ -20,15 +20,15 @@ struct RunFault {
 
 class FaultMonitor : public SimTK::PeriodicEventHandler {
  public:
-  FaultMonitor(const Rig& rig, double period, double fallPitch, RunFault& fault);
+  FaultMonitor(const model::Rig& rig, double period, double fallPitch, RunFault& fault);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// The fault at `state`, if any (realized to Stage::Velocity).
   RunFault check(const SimTK::State& state) const;
 
  private:
-  const Rig& rig_;
+  const model::Rig& rig_;
   double fallPitch_;
   RunFault& fault_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

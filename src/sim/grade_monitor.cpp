@@ -8,7 +8,7 @@
 #include "sim/run_results.h"
 #include "sim/run_stages.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 GradeClass classifyGrade(double grade) {
   if (grade > kSlopeGradeThreshold) return GradeClass::Uphill;
@@ -16,12 +16,12 @@ GradeClass classifyGrade(double grade) {
   return GradeClass::Level;
 }
 
-GradeMonitor::GradeMonitor(const Rig& rig, double period) : SimTK::PeriodicEventHandler(period), rig_(rig) {
+GradeMonitor::GradeMonitor(const model::Rig& rig, double period) : SimTK::PeriodicEventHandler(period), rig_(rig) {
   record_.period = period;
 }
 
 double GradeMonitor::travelSign(const SimTK::State& s) const {
-  const VehicleModel& v = rig_.vehicle();
+  const vehicle::VehicleModel& v = rig_.vehicle();
   const double vx = v.chassis().getBodyOriginVelocity(s)[0];
   // Below the tire's standstill speed the direction of travel is noise: take the heading instead.
   if (std::abs(vx) > v.tireLaw().spec().standstillSpeed) return vx > 0 ? 1.0 : -1.0;
@@ -29,7 +29,7 @@ double GradeMonitor::travelSign(const SimTK::State& s) const {
 }
 
 void GradeMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
-  const VehicleModel& v = rig_.vehicle();
+  const vehicle::VehicleModel& v = rig_.vehicle();
   rig_.system().realize(s, SimTK::Stage::Velocity);
   const double sign = travelSign(s);
   double xMid = 0;
@@ -42,7 +42,7 @@ void GradeMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
   bool saturated = false;
   for (Side side : kBothSides) {
     const int k = sideIndex(side);
-    const MotorOutput m = v.motors().output(s, side);
+    const vehicle::MotorOutput m = v.motors().output(s, side);
     const double wheelTorque = m.applied * v.gearRatio();
     const double power = m.applied * v.motors().shaftSpeed(s, side);
     g.peakAbsTorque[k] = std::max(g.peakAbsTorque[k], std::abs(wheelTorque));
@@ -59,7 +59,7 @@ namespace {
 
 /// The statics the grade report is read against, from the model's vehicle and the run's total mass
 /// (payloads included): r is R less the tire's static deflection under half the whole weight.
-GradeStatics gradeStaticsOf(const VehicleModel& v, double totalMass) {
+GradeStatics gradeStaticsOf(const vehicle::VehicleModel& v, double totalMass) {
   const double weight = totalMass * v.spec().gravity, R = v.spec().wheel.radius;
   return {weight, R - v.tireLaw().staticDeflection(weight / 2), R, v.tireLaw().spec().rollingResistance};
 }
@@ -92,8 +92,8 @@ GradeStretchResult stretchResultOf(const GradeStretch& g, double period, const D
 
 }  // namespace
 
-GradesResult gradesResultOf(const GradeRecord& record, const VehicleModel& v, double totalMass) {
-  const MotorSpec& motor = v.spec().motor;
+GradesResult gradesResultOf(const GradeRecord& record, const vehicle::VehicleModel& v, double totalMass) {
+  const vehicle::MotorSpec& motor = v.spec().motor;
   const GradeStatics statics = gradeStaticsOf(v, totalMass);
   GradesResult r;
   r.drive = {motor.peakTorque * v.gearRatio(), motor.ratedTorque * v.gearRatio(), motor.ratedPower};
@@ -114,4 +114,4 @@ void GradeMonitor::writeResults(RunResults& results, const PreparedRun& run, Run
   if (results.ground) results.ground->grades = gradesResultOf(record_, rig_.vehicle(), run.totalMass);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -20,7 +20,7 @@
 #include "model/rig.h"
 #include "sim/run_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// |grade| above which a sample is on a slope [-]: 0.5 %, below a road's usual drainage camber.
 inline constexpr double kSlopeGradeThreshold = 0.005;
@@ -159,12 +159,12 @@ struct GradesResult {
 };
 
 /// The grades' result of a run on `vehicle`, of `totalMass` (payloads included) [kg].
-GradesResult gradesResultOf(const GradeRecord& record, const VehicleModel& vehicle, double totalMass);
+GradesResult gradesResultOf(const GradeRecord& record, const vehicle::VehicleModel& vehicle, double totalMass);
 
 class GradeMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
   /// Samples every `period`.
-  GradeMonitor(const Rig& rig, double period);
+  GradeMonitor(const model::Rig& rig, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   const GradeRecord& record() const { return record_; }
   /// ground.grades, against the drive's limits and the run's total mass.
@@ -174,8 +174,8 @@ class GradeMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
   /// +1 travelling (or, at rest, facing) toward +x, -1 toward -x.
   double travelSign(const SimTK::State& state) const;
 
-  const Rig& rig_;
+  const model::Rig& rig_;
   mutable GradeRecord record_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

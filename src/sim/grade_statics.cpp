@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::sim {
 
 double GradeStatics::torqueOn(double grade) const {
   const double beta = std::atan(grade);
@@ -19,4 +19,4 @@ std::optional<double> GradeStatics::steepestGrade(double torque) const {
   return std::tan(std::asin(demand / rho) - std::atan2(b, a));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

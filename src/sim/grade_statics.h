@@ -9,7 +9,7 @@
 
 #include <optional>
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct GradeStatics {
   double weight = 0;             ///< W = M_total·g [N]
@@ -24,4 +24,4 @@ struct GradeStatics {
   std::optional<double> steepestGrade(double torque) const;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -6,7 +6,7 @@
 #include "sim/run_results.h"
 #include "sim/run_stages.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 // Settled: both wheels loaded, and slipping less than the tire set's static-friction slip (the end of
@@ -15,7 +15,7 @@ namespace {
 constexpr double kSettleTime = 1.0;  // [s]
 }  // namespace
 
-GroundMonitor::GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period)
+GroundMonitor::GroundMonitor(const model::Rig& rig, const ground::GroundSpec& ground, double period)
     : SimTK::PeriodicEventHandler(period), rig_(rig), period_(period) {
   for (std::size_t k = 0; k < ground.features.size(); ++k) {
     const ground::HeightFeature& f = ground.features[k];
@@ -28,7 +28,7 @@ GroundMonitor::GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, d
 }
 
 void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
-  const VehicleModel& v = rig_.vehicle();
+  const vehicle::VehicleModel& v = rig_.vehicle();
   rig_.system().realize(s, SimTK::Stage::Velocity);
   const double R = v.spec().wheel.radius;
   double front = -1e300, back = 1e300, load = 0, slip = 0;
@@ -38,7 +38,7 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
     front = std::max(front, x);
     back = std::min(back, x);
     double wheelLoad = 0;  // every contact's, as TireForce::load()
-    for (const TireContact& c : v.tire(side).contacts(s)) {
+    for (const vehicle::TireContact& c : v.tire(side).contacts(s)) {
       wheelLoad += c.normalForce;
       slip = std::max(slip, std::abs(c.slipSpeed));
     }
@@ -123,4 +123,4 @@ void GroundMonitor::writeResults(RunResults& results, const PreparedRun& run, Ru
     results.ground->features.push_back(featureResultOf(e, features[static_cast<std::size_t>(e.feature)], status));
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -22,7 +22,7 @@
 #include "sim/run_monitor.h"
 #include "sim/run_status.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// The encounter of the vehicle with one step or pothole.
 struct FeatureEncounter {
@@ -48,25 +48,38 @@ enum class ObstacleOutcome { NotReached, Passed, Stopped, Fell };
 /// Why, from what happened between reaching the feature and settling (or the end of the run).
 enum class ObstacleReason { Airborne, Traction, TorqueLimit, Pitch };
 
+}  // namespace ridersim::sim
+
+namespace ridersim {
+
 template <>
-struct EnumNames<ObstacleOutcome> {
-  static constexpr std::array<std::pair<ObstacleOutcome, std::string_view>, 4> table{{
-      {ObstacleOutcome::NotReached, "not reached"},
-      {ObstacleOutcome::Passed, "passed"},
-      {ObstacleOutcome::Stopped, "stopped"},
-      {ObstacleOutcome::Fell, "fell"},
+struct EnumNames<sim::ObstacleOutcome> {
+  static constexpr std::array<std::pair<sim::ObstacleOutcome, std::string_view>, 4> table{{
+      {sim::ObstacleOutcome::NotReached, "not reached"},
+      {sim::ObstacleOutcome::Passed, "passed"},
+      {sim::ObstacleOutcome::Stopped, "stopped"},
+      {sim::ObstacleOutcome::Fell, "fell"},
   }};
 };
 
+}  // namespace ridersim
+
+
+namespace ridersim {
+
 template <>
-struct EnumNames<ObstacleReason> {
-  static constexpr std::array<std::pair<ObstacleReason, std::string_view>, 4> table{{
-      {ObstacleReason::Airborne, "thrown off the ground"},
-      {ObstacleReason::Traction, "traction"},
-      {ObstacleReason::TorqueLimit, "torque limit"},
-      {ObstacleReason::Pitch, "pitch"},
+struct EnumNames<sim::ObstacleReason> {
+  static constexpr std::array<std::pair<sim::ObstacleReason, std::string_view>, 4> table{{
+      {sim::ObstacleReason::Airborne, "thrown off the ground"},
+      {sim::ObstacleReason::Traction, "traction"},
+      {sim::ObstacleReason::TorqueLimit, "torque limit"},
+      {sim::ObstacleReason::Pitch, "pitch"},
   }};
 };
+
+}  // namespace ridersim
+
+namespace ridersim::sim {
 
 /// What the vehicle did from reaching a feature until it settled (or the run ended).
 struct ReachedFeature {
@@ -121,14 +134,14 @@ FeatureResult featureResultOf(const FeatureEncounter& e, const ground::HeightFea
 class GroundMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
   /// One encounter per step and pothole of `ground` (all listed by the constructor).
-  GroundMonitor(const Rig& rig, const ground::GroundSpec& ground, double period);
+  GroundMonitor(const model::Rig& rig, const ground::GroundSpec& ground, double period);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   const std::vector<FeatureEncounter>& encounters() const { return encounters_; }
   /// ground.features: each encounter, judged with the run's ending.
   void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
-  const Rig& rig_;
+  const model::Rig& rig_;
   double period_;
   std::vector<double> first_, last_;  ///< each encounter's first and last edge [m]
   /// Since when both wheels have been loaded and gripping [s] (-1: not now), per encounter: the
@@ -137,4 +150,4 @@ class GroundMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
   mutable std::vector<FeatureEncounter> encounters_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

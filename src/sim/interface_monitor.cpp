@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
@@ -36,8 +36,8 @@ RunEventKind eventKind(FootContactState state) {
 
 }  // namespace
 
-InterfaceMonitor::InterfaceMonitor(const SimTK::MultibodySystem& system, const AttachedDriver& driver, double period,
-                                   std::shared_ptr<EventLog> log)
+InterfaceMonitor::InterfaceMonitor(const SimTK::MultibodySystem& system, const model::AttachedDriver& driver, double period,
+                                   std::shared_ptr<control::EventLog> log)
     : SimTK::PeriodicEventHandler(period),
       system_(system),
       driver_(driver),
@@ -46,7 +46,7 @@ InterfaceMonitor::InterfaceMonitor(const SimTK::MultibodySystem& system, const A
 
 void InterfaceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const {
   system_.realize(state, SimTK::Stage::Acceleration);
-  const ContactForces contact = driver_.contactForces(state);
+  const model::ContactForces contact = driver_.contactForces(state);
   for (Side side : kBothSides) {
     const int k = sideIndex(side);
     if (!driver_.footOnPlatform(state, side)) continue;  // stepped off: nothing to watch
@@ -59,4 +59,4 @@ void InterfaceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) cons
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

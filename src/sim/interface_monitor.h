@@ -17,22 +17,22 @@
 #include "interface/load_cells.h"
 #include "model/attached_driver.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 class InterfaceMonitor : public SimTK::PeriodicEventHandler {
  public:
-  InterfaceMonitor(const SimTK::MultibodySystem& system, const AttachedDriver& driver, double period,
-                   std::shared_ptr<EventLog> log);
+  InterfaceMonitor(const SimTK::MultibodySystem& system, const model::AttachedDriver& driver, double period,
+                   std::shared_ptr<control::EventLog> log);
 
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
  private:
   const SimTK::MultibodySystem& system_;
-  const AttachedDriver& driver_;
-  FootSupport support_;
-  std::shared_ptr<EventLog> log_;
+  const model::AttachedDriver& driver_;
+  model::FootSupport support_;
+  std::shared_ptr<control::EventLog> log_;
   mutable std::array<interface::FootContactState, 2> last_{
       {interface::FootContactState::Standing, interface::FootContactState::Standing}};
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -12,13 +12,13 @@
 #include "motion/motion_loader.h"
 #include "vehicle/vehicle_loader.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
 /// `e` with its errors that name no file located in the scenario: a subject that cannot reach the grips
 /// (in this posture, on this vehicle) at the subject's height, others at their key.
-InputError locatedInScenario(const InputError& e, const Scenario& scenario) {
+InputError locatedInScenario(const InputError& e, const scenario::Scenario& scenario) {
   std::vector<Diagnostic> located = e.diagnostics();
   for (Diagnostic& d : located)
     if (d.file.empty()) {
@@ -30,7 +30,7 @@ InputError locatedInScenario(const InputError& e, const Scenario& scenario) {
 
 /// The scenario's ground (null: flat), also copied to `spec`. A step or pothole at least as high as the
 /// wheel radius would meet the tire on its face, which the contact model does not cover.
-std::shared_ptr<const ground::GroundProfile> loadGroundFor(const Scenario& scenario, const VehicleSpec& vehicle,
+std::shared_ptr<const ground::GroundProfile> loadGroundFor(const scenario::Scenario& scenario, const vehicle::VehicleSpec& vehicle,
                                                            ground::GroundSpec& spec) {
   if (scenario.groundFile.empty()) return nullptr;
   spec = ground::loadGround(scenario.groundFile);
@@ -45,9 +45,9 @@ std::shared_ptr<const ground::GroundProfile> loadGroundFor(const Scenario& scena
 
 }  // namespace
 
-BuiltModel buildModel(const Scenario& scenario) {
+BuiltModel buildModel(const scenario::Scenario& scenario) {
   BuiltModel m;
-  LoadedVehicle loaded = loadVehicleSpec(scenario.vehicle.file);
+  vehicle::LoadedVehicle loaded = vehicle::loadVehicleSpec(scenario.vehicle.file);
   m.vehicle = loaded.spec;
   m.warnings = loaded.warnings;
   m.tireSet = scenario.vehicle.tireSet.empty() ? m.vehicle.defaultTireSet : scenario.vehicle.tireSet;
@@ -83,25 +83,25 @@ BuiltModel buildModel(const Scenario& scenario) {
   // The stem is set for this subject and posture before the vehicle is built, so the grips, the
   // handlebar drawing and the driver's hands agree.
   try {
-    m.vehicle.geometry.gripAboveAxle = fitHandlebar(m.vehicle.geometry, m.segments, postureFile).gripAboveAxle;
+    m.vehicle.geometry.gripAboveAxle = model::fitHandlebar(m.vehicle.geometry, m.segments, postureFile).gripAboveAxle;
   } catch (const InputError& e) {
     throw locatedInScenario(e, scenario);
   }
 
-  RigOptions options;
+  model::RigOptions options;
   options.vehicle.ground = loadGroundFor(scenario, m.vehicle, m.ground);
   options.vehicle.tireSet = m.tireSet;
   options.lumpedDriver = false;
   options.vehicle.gear = scenario.simulation.gear;
-  m.rig = std::make_unique<Rig>(m.vehicle, options);
+  m.rig = std::make_unique<model::Rig>(m.vehicle, options);
   try {
     // The posture's ankle solved so that the subject stands with its COM over its feet.
-    driver::DriverPosture posture = balancedPosture(*m.rig, m.segments, postureFile);
-    if (scenario.driver.model == DriverKind::Rigid) {
-      m.driver = std::make_unique<RigidDriver>(addRigidDriver(*m.rig, m.segments, posture));
+    driver::DriverPosture posture = model::balancedPosture(*m.rig, m.segments, postureFile);
+    if (scenario.driver.model == model::DriverKind::Rigid) {
+      m.driver = std::make_unique<model::RigidDriver>(model::addRigidDriver(*m.rig, m.segments, posture));
     } else {
-      const MotionProfile motion = loadMotionProfile(scenario.driver.motionFile);
-      const DriverSpec& d = scenario.driver;
+      const motion::MotionProfile motion = motion::loadMotionProfile(scenario.driver.motionFile);
+      const scenario::DriverSpec& d = scenario.driver;
       interface::DriverInterfaceSpec contact = interface::loadDriverInterface(d.interfaceFile);
       if (d.handLoadDown) contact.standingHandLoadDown = *d.handLoadDown;
       if (d.handLoadForward) contact.standingHandLoadForward = *d.handLoadForward;
@@ -115,16 +115,16 @@ BuiltModel buildModel(const Scenario& scenario) {
       const driver::PassiveJointParameters joints =
           file.forSubject(mass, height).scaled(d.stiffnessScale, d.dampingScale);
       m.jointStiffnessFactor = file.stiffnessFactorFor(mass, height) * d.stiffnessScale;
-      auto segmented = std::make_unique<SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
-      m.disturbances = addDisturbances(*m.rig, &segmented->model(), m.segments, scenario.disturbances);
+      auto segmented = std::make_unique<model::SegmentedDriver>(*m.rig, m.segments, posture, joints, contact, motion, d.stepOff);
+      m.disturbances = model::addDisturbances(*m.rig, &segmented->model(), m.segments, scenario.disturbances);
       m.driver = std::move(segmented);
     }
-    if (scenario.driver.model == DriverKind::Rigid)
-      m.disturbances = addDisturbances(*m.rig, nullptr, m.segments, scenario.disturbances);
+    if (scenario.driver.model == model::DriverKind::Rigid)
+      m.disturbances = model::addDisturbances(*m.rig, nullptr, m.segments, scenario.disturbances);
   } catch (const InputError& e) {
     throw locatedInScenario(e, scenario);
   }
   return m;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

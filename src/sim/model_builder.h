@@ -14,24 +14,24 @@
 #include "scenario/scenario.h"
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct BuiltModel {
-  VehicleSpec vehicle;               ///< as loaded, SI, the handlebar stem set for this driver
+  vehicle::VehicleSpec vehicle;               ///< as loaded, SI, the handlebar stem set for this driver
   ground::GroundSpec ground;         ///< as loaded (flat if the scenario names none)
   std::string tireSet;               ///< the tire set in use
   anthropometry::SegmentSet segments;  ///< the subject's driver
-  std::unique_ptr<Rig> rig;
-  std::unique_ptr<AttachedDriver> driver;
+  std::unique_ptr<model::Rig> rig;
+  std::unique_ptr<model::AttachedDriver> driver;
   /// What the passive joints' stiffnesses of the joints file were multiplied by for this subject's
   /// build and the scenario's `driver.stiffness_scale` (segmented driver; 1 for the rigid one).
   double jointStiffnessFactor = 1;
   std::vector<Diagnostic> warnings;  ///< from the files read on the way
-  BuiltDisturbances disturbances;    ///< the scenario's pushes, gusts and payloads in the model
+  model::BuiltDisturbances disturbances;    ///< the scenario's pushes, gusts and payloads in the model
 };
 
 /// Loads the vehicle (and the driver's files) named by the scenario and assembles the model.
 /// Throws InputError for bad files.
-BuiltModel buildModel(const Scenario& scenario);
+BuiltModel buildModel(const scenario::Scenario& scenario);
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -19,19 +19,19 @@
 #include "sim/stop_monitor.h"
 #include "sim/safety_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
 /// Rate [1/s] of the stiffest mode an explicit step must resolve: a wheel slipping on the steep
 /// start of the friction curve (slope 1.5·mu_s/v_mus at zero slip for the cubic STEP of the tire
 /// law) against its own spin inertia and the rotor's seen through the gear, at the static load.
-double wheelSlipRate(const Rig& rig, const SimTK::State& s) {
-  const VehicleModel& v = rig.vehicle();
-  const TireSpec& tire = v.tireLaw().spec();
+double wheelSlipRate(const model::Rig& rig, const SimTK::State& s) {
+  const vehicle::VehicleModel& v = rig.vehicle();
+  const vehicle::TireSpec& tire = v.tireLaw().spec();
   double rate = 0;
   for (Side side : kBothSides) {
-    const TireContact c = v.tire(side).contact(s);
+    const vehicle::TireContact c = v.tire(side).contact(s);
     const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
     const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
     const double slipDamping = 1.5 * tire.muStatic * c.normalForce * Re * Re / tire.vMuStatic;
@@ -41,10 +41,10 @@ double wheelSlipRate(const Rig& rig, const SimTK::State& s) {
 }
 
 /// h·lambda at which a fixed-step method stops damping a decaying mode lambda (negative real axis).
-double stabilityLimit(IntegratorKind kind) {
+double stabilityLimit(model::IntegratorKind kind) {
   switch (kind) {
-    case IntegratorKind::RungeKutta2: return 2.0;
-    case IntegratorKind::SemiExplicitEuler2: return 4.0;
+    case model::IntegratorKind::RungeKutta2: return 2.0;
+    case model::IntegratorKind::SemiExplicitEuler2: return 4.0;
     default: return 2.51;
   }
 }
@@ -54,11 +54,11 @@ double stabilityLimit(IntegratorKind kind) {
 /// negative real axis (RK2: 2.0, RK3: 2.51, SE2: 4.0, as its result is two semi-explicit Euler half
 /// steps, each stable to h/2·lambda = 2), leaving room for wheel-load peaks; lambda is the stiffest
 /// rate of the model (the wheels' slip or a driver joint's damping).
-IntegratorSettings integratorFor(const SimulationSpec& sim, double controllerPeriod, double stiffestRate) {
-  IntegratorSettings s;
+model::IntegratorSettings integratorFor(const scenario::SimulationSpec& sim, double controllerPeriod, double stiffestRate) {
+  model::IntegratorSettings s;
   s.kind = sim.integrator;
   s.accuracy = sim.accuracy;
-  if (s.kind == IntegratorKind::RungeKuttaMerson) {
+  if (s.kind == model::IntegratorKind::RungeKuttaMerson) {
     s.fixedStep = 0.0;
   } else if (sim.step > 0) {
     s.fixedStep = sim.step;
@@ -70,16 +70,16 @@ IntegratorSettings integratorFor(const SimulationSpec& sim, double controllerPer
   return s;
 }
 
-SpeedSetpoint speedSetpointFor(const SetpointSpec& s) {
-  return s.driverAssigned ? SpeedSetpoint::driverLean(s.lean) : SpeedSetpoint::external(s.speed);
+control::SpeedSetpoint speedSetpointFor(const scenario::SetpointSpec& s) {
+  return s.driverAssigned ? control::SpeedSetpoint::driverLean(s.lean) : control::SpeedSetpoint::external(s.speed);
 }
 
-GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar,
-                       const std::optional<PlanarParameters>& riderless) {
+GainChoice chooseGains(const scenario::Scenario& sc, const control::PlanarParameters& planar,
+                       const std::optional<control::PlanarParameters>& riderless) {
   GainChoice g;
   try {
-    g.design = designController(planar, sc.controller.poles, "controller.poles");
-    if (riderless) g.riderless = designController(*riderless, sc.controller.poles, "controller.poles");
+    g.design = control::designController(planar, sc.controller.poles, "controller.poles");
+    if (riderless) g.riderless = control::designController(*riderless, sc.controller.poles, "controller.poles");
   } catch (const InputError& e) {
     // Located where it comes from: the poles asked for, or the vehicle (and driver) whose model
     // cannot be controlled or meet the default poles.
@@ -96,7 +96,7 @@ GainChoice chooseGains(const Scenario& sc, const PlanarParameters& planar,
   return g;
 }
 
-double averageDeflection(const Rig& rig, const SimTK::State& s) {
+double averageDeflection(const model::Rig& rig, const SimTK::State& s) {
   double d = 0;
   for (Side side : kBothSides) d += 0.5 * rig.vehicle().tire(side).contact(s).deflection;
   return d;
@@ -104,14 +104,14 @@ double averageDeflection(const Rig& rig, const SimTK::State& s) {
 
 /// The controller's settings as the scenario gives them, with what the run's start fixes: the gains
 /// and the rolling radius; the braking and the hold at rest are the safety section's.
-BalanceControllerSettings controllerSettingsFor(const Scenario& sc, const GainChoice& gains, double rollingRadius) {
-  BalanceControllerSettings cs = sc.controller.balance;
+control::BalanceControllerSettings controllerSettingsFor(const scenario::Scenario& sc, const GainChoice& gains, double rollingRadius) {
+  control::BalanceControllerSettings cs = sc.controller.balance;
   cs.gains = gains.used;
   if (gains.riderless)
     cs.riderlessGains = std::array<double, 4>{gains.riderless->gains(0), gains.riderless->gains(1),
                                               gains.riderless->gains(2), gains.riderless->gains(3)};
   cs.rollingRadius = rollingRadius;
-  static_cast<BrakingSettings&>(cs) = sc.safety;
+  static_cast<control::BrakingSettings&>(cs) = sc.safety;
   cs.controlledShutdownHold = sc.safety.fault.holdAtRest;
   return cs;
 }
@@ -125,8 +125,8 @@ void addMonitor(PreparedRun& run, Monitor* monitor) {
 }
 
 /// The panic detectors' thresholds from the scenario, measured from `staticForce`.
-PanicDetectorSettings panicSettingsFor(const SafetySpec& s, double staticForce) {
-  PanicDetectorSettings p = s;
+control::PanicDetectorSettings panicSettingsFor(const scenario::SafetySpec& s, double staticForce) {
+  control::PanicDetectorSettings p = s;
   p.staticForce = staticForce;
   return p;
 }
@@ -135,43 +135,43 @@ PanicDetectorSettings panicSettingsFor(const SafetySpec& s, double staticForce) 
 /// acts from the controller's next sample. The panic detectors record in every run; with the safety
 /// disabled none of them acts.
 void addSafetyModes(PreparedRun& run) {
-  const Scenario& sc = run.scenario;
-  Rig& rig = *run.model.rig;
+  const scenario::Scenario& sc = run.scenario;
+  model::Rig& rig = *run.model.rig;
   SimTK::MultibodySystem& system = rig.system();
   const double period = run.controllerSettings.period();
-  SafetySettings ss;
+  control::SafetySettings ss;
   ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
-  ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<PanicDetectorKind>{};
+  ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<control::PanicDetectorKind>{};
   ss.pitchLimit = sc.safety.enabled ? std::optional<double>(sc.safety.pitchLimit) : std::nullopt;
-  const AttachedDriver* driver = run.model.driver.get();
+  const model::AttachedDriver* driver = run.model.driver.get();
   addMonitor(run, new SafetyMonitor(
                       system, *run.memory,
                       [driver](const SimTK::State& s) { return driver->contactForces(s).platformDown(); },
                       rig.vehicle().sensors(), ss, period, run.log));
   if (sc.safety.enabled && sc.safety.pitchShutdown.enabled)
     system.addEventHandler(
-        new PitchLimitShutdown(*run.memory, rig.vehicle().sensors(), sc.safety.pitchShutdown, period, run.log));
+        new control::PitchLimitShutdown(*run.memory, rig.vehicle().sensors(), sc.safety.pitchShutdown, period, run.log));
   // The rigid lump has no feet of its own: nothing on the load cells to watch.
   if (sc.safety.enabled && sc.safety.riderDetection.enabled && driver->footSupport().hasSoles()) {
-    system.addEventHandler(new RiderDetection(
+    system.addEventHandler(new control::RiderDetection(
         system, *run.memory,
         [driver](const SimTK::State& s) {
-          const ContactForces c = driver->contactForces(s);
+          const model::ContactForces c = driver->contactForces(s);
           return std::array<double, 2>{c.cells[0].normal, c.cells[1].normal};
         },
         sc.safety.riderDetection, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.torqueHeadroom.enabled) {
-    TorqueHeadroomSettings h = sc.safety.torqueHeadroom;
-    const VehicleModel& v = rig.vehicle();
+    control::TorqueHeadroomSettings h = sc.safety.torqueHeadroom;
+    const vehicle::VehicleModel& v = rig.vehicle();
     h.peakWheelTorque = 2 * v.gearRatio() * v.spec().motor.peakTorque;
-    system.addEventHandler(new TorqueHeadroom(*run.memory, h, period, run.log));
+    system.addEventHandler(new control::TorqueHeadroom(*run.memory, h, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.tiltBack.enabled) {
-    system.addEventHandler(new SpeedLimiter(*run.memory, sc.safety.tiltBack, period, run.log));
+    system.addEventHandler(new control::SpeedLimiter(*run.memory, sc.safety.tiltBack, period, run.log));
   }
   if (sc.safety.enabled && sc.safety.fault.enabled) {
-    system.addEventHandler(new VehicleFault(*run.memory, sc.safety.fault, period, run.log));
+    system.addEventHandler(new control::VehicleFault(*run.memory, sc.safety.fault, period, run.log));
   }
   addMonitor(run, new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime));
   if (!run.model.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.ground, period));
@@ -182,13 +182,13 @@ void addSafetyModes(PreparedRun& run) {
 /// The pushes' and gusts' starts and ends (logged), and the monitor of the vehicle's answer, a reader
 /// after the controller. Nothing without them: other runs keep their handlers.
 void addDisturbanceHandlers(PreparedRun& run) {
-  const ExternalForces* forces = run.model.disturbances.forces;
+  const model::ExternalForces* forces = run.model.disturbances.forces;
   if (!forces) return;
   SimTK::MultibodySystem& system = run.model.rig->system();
-  std::shared_ptr<EventLog> log = run.log;
-  const std::vector<ExternalForceSpec> specs = run.scenario.disturbances.forces;
-  system.addEventHandler(new DisturbanceSchedule(system, *forces, [log, specs](double t, int k, bool started) {
-    const ExternalForceSpec& f = specs[k];
+  std::shared_ptr<control::EventLog> log = run.log;
+  const std::vector<model::ExternalForceSpec> specs = run.scenario.disturbances.forces;
+  system.addEventHandler(new model::DisturbanceSchedule(system, *forces, [log, specs](double t, int k, bool started) {
+    const model::ExternalForceSpec& f = specs[k];
     const std::string kind(nameOf(f.kind));
     if (started)
       log->add(t, RunEventKind::DisturbanceStart, f.pulse.magnitude,
@@ -207,12 +207,12 @@ void addDisturbanceHandlers(PreparedRun& run) {
 /// starts its next step from: reading costs nothing. A reader placed before a writer would cost a
 /// realization per sample.
 void addHandlers(PreparedRun& run) {
-  const Scenario& sc = run.scenario;
-  Rig& rig = *run.model.rig;
+  const scenario::Scenario& sc = run.scenario;
+  model::Rig& rig = *run.model.rig;
   SimTK::MultibodySystem& system = rig.system();
-  const BalanceControllerSettings& cs = run.controllerSettings;
-  std::shared_ptr<EventLog> log = run.log;
-  run.controller = new BalanceController(rig.vehicle(), *run.memory, cs, speedSetpointFor(sc.setpoint),
+  const control::BalanceControllerSettings& cs = run.controllerSettings;
+  std::shared_ptr<control::EventLog> log = run.log;
+  run.controller = new control::BalanceController(rig.vehicle(), *run.memory, cs, speedSetpointFor(sc.setpoint),
                                          sc.setpoint.yawRate, log);
   system.addEventHandler(run.controller);
   run.model.driver->addEventHandlers(system, cs.period(), [log](double t, int side, double load) {
@@ -228,31 +228,31 @@ void addHandlers(PreparedRun& run) {
     system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period(), log));
   system.addEventHandler(new FaultMonitor(rig, cs.period(), sc.simulation.fallPitch, run.fault));
   run.recorder = new Recorder(rig, *run.model.driver, *run.memory, sc.outputs.rate, run.staticPlatformForce, nullptr);
-  if (const ExternalForces* forces = run.model.disturbances.forces)
+  if (const model::ExternalForces* forces = run.model.disturbances.forces)
     run.recorder->recordDisturbanceForce([forces](const SimTK::State& s) { return forces->total(s); });
   system.addEventHandler(run.recorder);  // last: see recorder.h
 }
 
 }  // namespace
 
-std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
+std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   const auto start = std::chrono::steady_clock::now();
   render::validateViews(sc.outputs.snapshots.views, "outputs.snapshots.views");
   if (sc.outputs.frames.every > 0) render::validateViews({sc.outputs.frames.view}, "outputs.frames.view");
   auto run = std::make_unique<PreparedRun>();
   run->scenario = sc;
   run->model = buildModel(sc);
-  Rig& rig = *run->model.rig;
-  AttachedDriver& driver = *run->model.driver;
+  model::Rig& rig = *run->model.rig;
+  model::AttachedDriver& driver = *run->model.driver;
   run->memory.emplace(rig.forces(), sc.setpoint.initialSpeed);
 
   // Design on the linearized model of this driver on this vehicle, in the starting posture.
   SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
   driver.prepareInitialState(designState);
-  run->planar = lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
+  run->planar = model::lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
   // A rider who steps off leaves the vehicle alone: its own gains, for after rider_absent.
-  const std::optional<PlanarParameters> riderless =
-      sc.driver.stepOff ? std::optional<PlanarParameters>(lumpPlanarParameters(rig, designState,
+  const std::optional<control::PlanarParameters> riderless =
+      sc.driver.stepOff ? std::optional<control::PlanarParameters>(model::lumpPlanarParameters(rig, designState,
                                                                                sc.controller.includeRotorInertia, true))
                         : std::nullopt;
   run->gains = chooseGains(sc, run->planar, riderless);
@@ -272,4 +272,4 @@ std::unique_ptr<PreparedRun> prepareRun(const Scenario& sc) {
   return run;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -6,7 +6,7 @@
 #include "core/units.h"
 #include "vehicle/chassis_heading.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
@@ -23,7 +23,7 @@ std::string jointKey(const std::string& joint, const std::string& side) {
 }
 
 /// "knee_left_flexion": the column stem of a joint angle.
-std::string angleKey(const JointAngle& j) { return jointKey(j.joint, j.side) + "_" + j.motion; }
+std::string angleKey(const model::JointAngle& j) { return jointKey(j.joint, j.side) + "_" + j.motion; }
 
 }  // namespace
 
@@ -58,7 +58,7 @@ std::vector<std::string> timeseriesColumns(bool disturbanceForce) {
   return c;
 }
 
-Recorder::Recorder(const Rig& rig, const AttachedDriver& driver, const ControllerMemory& memory, double rate,
+Recorder::Recorder(const model::Rig& rig, const model::AttachedDriver& driver, const control::ControllerMemory& memory, double rate,
                    double staticPlatformForce, RecordingObserver* observer)
     : SimTK::PeriodicEventHandler(1.0 / rate),
       rig_(rig),
@@ -68,22 +68,22 @@ Recorder::Recorder(const Rig& rig, const AttachedDriver& driver, const Controlle
       observer_(observer) {}
 
 
-std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const ContactForces& contact) const {
-  const VehicleModel& v = rig_.vehicle();
-  const ImuReading imu = v.sensors().imu(s);
+std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const model::ContactForces& contact) const {
+  const vehicle::VehicleModel& v = rig_.vehicle();
+  const vehicle::ImuReading imu = v.sensors().imu(s);
   const SimTK::Vec3 p = v.chassis().getBodyOriginLocation(s);
   const SimTK::Vec3 vel = v.chassis().getBodyOriginVelocity(s);
-  const double speed = ~vel * chassisHeadingOnGround(v.chassis().getBodyRotation(s));
+  const double speed = ~vel * vehicle::chassisHeadingOnGround(v.chassis().getBodyRotation(s));
 
   std::vector<double> row{s.getTime(), p[0], p[2], imu.yaw * units::kDegreesPerRadian, imu.pitch * units::kDegreesPerRadian, imu.roll * units::kDegreesPerRadian, speed,
                           memory_.speedReference(s), imu.yawRate * units::kDegreesPerRadian, memory_.yawRateReference(s) * units::kDegreesPerRadian,
                           static_cast<double>(static_cast<int>(memory_.mode(s))), memory_.pitchReference(s) * units::kDegreesPerRadian};
   bool saturated = false;
   for (Side side : kBothSides) {
-    const MotorOutput m = v.motors().output(s, side);
-    const std::vector<TireContact> contacts = v.tire(side).contacts(s);
-    const TireContact t = largestContact(contacts);
-    const double load = totalLoad(contacts);
+    const vehicle::MotorOutput m = v.motors().output(s, side);
+    const std::vector<vehicle::TireContact> contacts = v.tire(side).contacts(s);
+    const vehicle::TireContact t = vehicle::largestContact(contacts);
+    const double load = vehicle::totalLoad(contacts);
     row.push_back(m.applied * v.gearRatio());
     row.push_back(m.applied);
     row.push_back(m.saturated() ? 1.0 : 0.0);
@@ -135,36 +135,36 @@ std::vector<double> Recorder::timeseriesRow(const SimTK::State& s, const Contact
 RecordedColumns Recorder::columns(const SimTK::State& s) const {
   RecordedColumns c;
   c.timeseries = timeseriesColumns(static_cast<bool>(disturbanceForce_));
-  const std::vector<JointLoad> loads = driver_.jointLoads(s);
-  const std::vector<ActuatedJointState> actuated = driver_.actuatedJoints(s);
-  const std::vector<JointAngle> jointAngles = driver_.jointAngles(s);
+  const std::vector<model::JointLoad> loads = driver_.jointLoads(s);
+  const std::vector<model::ActuatedJointState> actuated = driver_.actuatedJoints(s);
+  const std::vector<model::JointAngle> jointAngles = driver_.jointAngles(s);
   if (!loads.empty() || !actuated.empty() || !jointAngles.empty()) {
     c.jointLoads = {"time_s"};
-    for (const JointLoad& l : loads) {
+    for (const model::JointLoad& l : loads) {
       const std::string key = jointKey(l.joint, l.side);
       for (const char* a : {"x", "y", "z"}) c.jointLoads.push_back(key + "_F" + a + "_N");
       for (const char* a : {"x", "y", "z"}) c.jointLoads.push_back(key + "_M" + a + "_Nm");
       for (const char* a : {"x", "y", "z"}) c.jointLoads.push_back(key + "_ground_F" + a + "_N");
       for (const char* a : {"x", "y", "z"}) c.jointLoads.push_back(key + "_ground_M" + a + "_Nm");
     }
-    for (const ActuatedJointState& j : actuated) c.jointLoads.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
-    for (const JointAngle& j : jointAngles) c.jointLoads.push_back(angleKey(j) + "_deg");
+    for (const model::ActuatedJointState& j : actuated) c.jointLoads.push_back(jointKey(j.joint, j.side) + "_torque_Nm");
+    for (const model::JointAngle& j : jointAngles) c.jointLoads.push_back(angleKey(j) + "_deg");
   }
   // Joint angles (OpenSim .mot, degrees): the chassis attitude and the driver's recorded joints.
   c.angles = {"time", "chassis_pitch", "chassis_roll", "chassis_yaw"};
-  for (const JointAngle& j : jointAngles) c.angles.push_back(angleKey(j));
+  for (const model::JointAngle& j : jointAngles) c.angles.push_back(angleKey(j));
   c.states = {"time_s"};
   for (int i = 0; i < s.getNQ(); ++i) c.states.push_back("q" + std::to_string(i));
   return c;
 }
 
 std::vector<double> Recorder::jointLoadRow(const SimTK::State& s) const {
-  const std::vector<JointLoad> loads = driver_.jointLoads(s);
-  const std::vector<ActuatedJointState> actuated = driver_.actuatedJoints(s);
-  const std::vector<JointAngle> jointAngles = driver_.jointAngles(s);
+  const std::vector<model::JointLoad> loads = driver_.jointLoads(s);
+  const std::vector<model::ActuatedJointState> actuated = driver_.actuatedJoints(s);
+  const std::vector<model::JointAngle> jointAngles = driver_.jointAngles(s);
   if (loads.empty() && actuated.empty() && jointAngles.empty()) return {};
   std::vector<double> row{s.getTime()};
-  for (const JointLoad& l : loads) {
+  for (const model::JointLoad& l : loads) {
     appendValues(row, l.forceInChild);
     appendValues(row, l.momentInChild);
     appendValues(row, l.forceInGround);
@@ -173,19 +173,19 @@ std::vector<double> Recorder::jointLoadRow(const SimTK::State& s) const {
     peaks_.maxJointForce[key] = std::max(peaks_.maxJointForce[key], l.forceInChild.norm());
     peaks_.maxJointMoment[key] = std::max(peaks_.maxJointMoment[key], l.momentInChild.norm());
   }
-  for (const ActuatedJointState& j : actuated) {
+  for (const model::ActuatedJointState& j : actuated) {
     row.push_back(j.torque);
     const std::string key = jointKey(j.joint, j.side);
     peaks_.maxActuatorTorque[key] = std::max(peaks_.maxActuatorTorque[key], std::abs(j.torque));
   }
-  for (const JointAngle& j : jointAngles) row.push_back(j.angle * units::kDegreesPerRadian);
+  for (const model::JointAngle& j : jointAngles) row.push_back(j.angle * units::kDegreesPerRadian);
   return row;
 }
 
 std::vector<double> Recorder::angleRow(const SimTK::State& s) const {
-  const ImuReading imu = rig_.vehicle().sensors().imu(s);
+  const vehicle::ImuReading imu = rig_.vehicle().sensors().imu(s);
   std::vector<double> angles{s.getTime(), imu.pitch * units::kDegreesPerRadian, imu.roll * units::kDegreesPerRadian, imu.yaw * units::kDegreesPerRadian};
-  for (const JointAngle& j : driver_.jointAngles(s)) angles.push_back(j.angle * units::kDegreesPerRadian);
+  for (const model::JointAngle& j : driver_.jointAngles(s)) angles.push_back(j.angle * units::kDegreesPerRadian);
   return angles;
 }
 
@@ -194,7 +194,7 @@ void Recorder::record(const SimTK::State& s) const {
   lastRecordedTime_ = s.getTime();
   const auto start = std::chrono::steady_clock::now();
   rig_.system().realize(s, SimTK::Stage::Acceleration);
-  const ContactForces contact = driver_.contactForces(s);
+  const model::ContactForces contact = driver_.contactForces(s);
   const std::vector<double> timeseries = timeseriesRow(s, contact);
   const std::vector<double> jointLoads = jointLoadRow(s);  // also the joints' peaks
   if (observer_) {
@@ -226,4 +226,4 @@ void RunTraces::sample(const RecordedSample& sample) {
   configurations.emplace_back(sample.time, sample.q);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

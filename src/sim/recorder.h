@@ -24,7 +24,7 @@
 #include "model/rig.h"
 #include "sim/run_traces.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// Extremes over the recorded samples.
 struct RunPeaks {
@@ -62,7 +62,7 @@ class Recorder : public SimTK::PeriodicEventHandler {
  public:
   /// `staticPlatformForce` is the standing value the rise is measured from. `observer` (may be null:
   /// peaks only) receives every sample; it must outlive the recorder.
-  Recorder(const Rig& rig, const AttachedDriver& driver, const ControllerMemory& memory, double rate,
+  Recorder(const model::Rig& rig, const model::AttachedDriver& driver, const control::ControllerMemory& memory, double rate,
            double staticPlatformForce, RecordingObserver* observer);
 
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
@@ -80,14 +80,14 @@ class Recorder : public SimTK::PeriodicEventHandler {
   double wallTime() const { return wallTime_; }
 
  private:
-  std::vector<double> timeseriesRow(const SimTK::State& state, const ContactForces& contact) const;
+  std::vector<double> timeseriesRow(const SimTK::State& state, const model::ContactForces& contact) const;
   std::vector<double> jointLoadRow(const SimTK::State& state) const;
   std::vector<double> angleRow(const SimTK::State& state) const;
   RecordedColumns columns(const SimTK::State& state) const;
 
-  const Rig& rig_;
-  const AttachedDriver& driver_;
-  ControllerMemory memory_;
+  const model::Rig& rig_;
+  const model::AttachedDriver& driver_;
+  control::ControllerMemory memory_;
   double staticPlatformForce_;
   RecordingObserver* observer_;
   std::function<SimTK::Vec3(const SimTK::State&)> disturbanceForce_;
@@ -103,4 +103,4 @@ class Recorder : public SimTK::PeriodicEventHandler {
 /// (its magnitude and components in Ground) last.
 std::vector<std::string> timeseriesColumns(bool disturbanceForce = false);
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -4,7 +4,7 @@
 // they were registered with Simbody); composing the results asks each to fill its section. A new
 // monitor is its header, its source and the one line in sim/prepare_run.cpp that adds it.
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct PreparedRun;
 struct RunResults;
@@ -18,4 +18,4 @@ class RunMonitor {
   virtual void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const = 0;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -24,7 +24,7 @@
 #include "sim/run_status.h"
 #include "sim/safety_results.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct SubjectResult {
   double height = 0, mass = 0;
@@ -247,7 +247,7 @@ struct WallBreakdown {
 
 struct PerformanceResult {
   double wallTime = 0, speed = 0, step = 0, stiffestRate = 0;
-  IntegratorKind integrator = IntegratorKind::SemiExplicitEuler2;
+  model::IntegratorKind integrator = model::IntegratorKind::SemiExplicitEuler2;
   int steps = 0, attempted = 0, realizations = 0, projections = 0, errorTestFailures = 0;
   WallBreakdown breakdown;
   template <class V>
@@ -312,4 +312,4 @@ struct RunResults {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

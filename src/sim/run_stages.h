@@ -35,33 +35,33 @@
 #include "sim/run_traces.h"
 #include "scenario/scenario.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// The gains a run uses and where they come from.
 struct GainChoice {
   std::array<double, 4> used{};
   std::array<double, 4> designed{};
   GainSource source = GainSource::Design;
-  ControllerDesign design;
+  control::ControllerDesign design;
   /// A rider who steps off: the design on the vehicle alone, same poles (control/balance_controller.h,
   /// the riderless mode); empty otherwise.
-  std::optional<ControllerDesign> riderless;
+  std::optional<control::ControllerDesign> riderless;
 };
 
 /// A scenario turned into its model, with the controller designed on it and every event handler in
 /// place, ready to be simulated once. Not copyable: the handlers hold references into it.
 struct PreparedRun {
-  Scenario scenario;
+  scenario::Scenario scenario;
   BuiltModel model;
-  std::optional<ControllerMemory> memory;  ///< the controller's state variables, in the model's forces
-  PlanarParameters planar;                 ///< the linearized model the gains are designed on
+  std::optional<control::ControllerMemory> memory;  ///< the controller's state variables, in the model's forces
+  control::PlanarParameters planar;                 ///< the linearized model the gains are designed on
   GainChoice gains;
   double staticPlatformForce = 0;          ///< standing, before any motor torque [N]
   double stiffestRate = 0;                 ///< [1/s], for the automatic step
-  BalanceControllerSettings controllerSettings;
-  IntegratorSettings integration;
-  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
-  BalanceController* controller = nullptr; ///< owned by the system
+  control::BalanceControllerSettings controllerSettings;
+  model::IntegratorSettings integration;
+  std::shared_ptr<control::EventLog> log = std::make_shared<control::EventLog>();
+  control::BalanceController* controller = nullptr; ///< owned by the system
   Recorder* recorder = nullptr;            ///< owned by the system
   RunFault fault;                          ///< written by the fault monitor: how the run ends
   /// The monitors, in registration order, owned by the system; each writes its section of the results.
@@ -77,7 +77,7 @@ struct PreparedRun {
 
 /// Builds the scenario's model, designs its controller and adds the handlers. Throws InputError for
 /// bad input; writes nothing.
-std::unique_ptr<PreparedRun> prepareRun(const Scenario& scenario);
+std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& scenario);
 
 struct SimulateOptions {
   const std::atomic<bool>* interrupt = nullptr;  ///< set (by a signal handler) to stop the run early
@@ -99,4 +99,4 @@ struct SimulatedRun {
 /// simulation itself.
 SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options);
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -3,7 +3,7 @@
 
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 enum class RunStatus {
   Complete,
@@ -14,16 +14,21 @@ enum class RunStatus {
   IoError,      ///< an output could not be written (the summary names the file)
 };
 
+}  // namespace ridersim::sim
+
+namespace ridersim {
+
 template <>
-struct EnumNames<RunStatus> {
-  static constexpr std::array<std::pair<RunStatus, std::string_view>, 6> table{{
-      {RunStatus::Complete, "complete"},
-      {RunStatus::Fell, "fell"},
-      {RunStatus::Diverged, "diverged"},
-      {RunStatus::IntegratorFailed, "integrator_failed"},
-      {RunStatus::Interrupted, "interrupted"},
-      {RunStatus::IoError, "io_error"},
+struct EnumNames<sim::RunStatus> {
+  static constexpr std::array<std::pair<sim::RunStatus, std::string_view>, 6> table{{
+      {sim::RunStatus::Complete, "complete"},
+      {sim::RunStatus::Fell, "fell"},
+      {sim::RunStatus::Diverged, "diverged"},
+      {sim::RunStatus::IntegratorFailed, "integrator_failed"},
+      {sim::RunStatus::Interrupted, "interrupted"},
+      {sim::RunStatus::IoError, "io_error"},
   }};
 };
 
 }  // namespace ridersim
+

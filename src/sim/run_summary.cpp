@@ -6,13 +6,13 @@
 #include "core/field_json.h"
 #include "control/safety_action.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
-ComplexList complexList(const std::vector<Pole>& poles) {
+ComplexList complexList(const std::vector<control::Pole>& poles) {
   ComplexList out;
-  for (const Pole& p : poles) out.push_back({p.real(), p.imag()});
+  for (const control::Pole& p : poles) out.push_back({p.real(), p.imag()});
   return out;
 }
 
@@ -24,10 +24,10 @@ std::string scenarioFileForSummary(const std::string& file) {
   return std::filesystem::absolute(file, ec).lexically_normal().string();
 }
 
-GainsResult gainsOf(const GainChoice& g, const std::vector<Pole>& poles) {
+GainsResult gainsOf(const GainChoice& g, const std::vector<control::Pole>& poles) {
   GainsResult r{g.used, g.designed, g.source, complexList(poles), complexList(g.design.closedLoopEigenvalues), {}};
   if (g.riderless) {
-    const PlanarParameters& alone = g.riderless->parameters;
+    const control::PlanarParameters& alone = g.riderless->parameters;
     Row4 row;
     for (int i = 0; i < 4; ++i) row[i] = g.riderless->gains(i);
     r.riderless = RiderlessResult{row, {alone.bodyMass, alone.bodyInertia, alone.comHeight}};
@@ -35,7 +35,7 @@ GainsResult gainsOf(const GainChoice& g, const std::vector<Pole>& poles) {
   return r;
 }
 
-TiltBackResult tiltBackOf(const TiltBackSpec& spec, const RunPeaks& p) {
+TiltBackResult tiltBackOf(const scenario::TiltBackSpec& spec, const RunPeaks& p) {
   TiltBackResult r{spec.speedLimit, p.maxTilt, p.firstTiltTime.has_value(), {}};
   if (p.firstTiltTime)
     r.figures = TiltedFigures{*p.firstTiltTime, p.maxSpeedSinceTilt, p.maxSpeedSinceTilt / spec.speedLimit - 1};
@@ -43,19 +43,19 @@ TiltBackResult tiltBackOf(const TiltBackSpec& spec, const RunPeaks& p) {
 }
 
 /// The scripted fault; its time to rest is the stop monitor's (StopMonitor::writeResults).
-FaultResult faultOf(const VehicleFaultSpec& spec, const EventLog& log) {
+FaultResult faultOf(const scenario::VehicleFaultSpec& spec, const control::EventLog& log) {
   FaultResult r{spec.time, spec.action, {}};
-  if (spec.action != SafetyAction::ControlledShutdown) return r;
+  if (spec.action != control::SafetyAction::ControlledShutdown) return r;
   ShutdownResult s{spec.stopWithin, spec.holdAtRest, spec.restMargin, {}, {}};
-  if (const RunEvent* e = log.first(RunEventKind::PoweredOff)) s.poweredOff = e->time;
+  if (const control::RunEvent* e = log.first(RunEventKind::PoweredOff)) s.poweredOff = e->time;
   r.shutdown = s;
   return r;
 }
 
 SafetyResult safetyOf(const PreparedRun& run) {
-  const SafetySpec& spec = run.scenario.safety;
+  const scenario::SafetySpec& spec = run.scenario.safety;
   const RunPeaks& p = run.recorder->peaks();
-  const EventLog& log = *run.log;
+  const control::EventLog& log = *run.log;
   SafetyResult s;
   s.enabled = spec.enabled;
   s.detectors = spec.detectors;
@@ -63,10 +63,10 @@ SafetyResult safetyOf(const PreparedRun& run) {
   s.pitchLimit = spec.pitchLimit;
   s.staticPlatformForce = run.staticPlatformForce;
   s.peakPlatformForceRise = p.maxPlatformForceRise;
-  for (RunEventKind kind : kSafetyTriggers)
-    if (const RunEvent* e = log.first(kind); e && !s.trigger) s.trigger = SafetyTrigger{kind, e->time, e->value};
+  for (RunEventKind kind : control::kSafetyTriggers)
+    if (const control::RunEvent* e = log.first(kind); e && !s.trigger) s.trigger = SafetyTrigger{kind, e->time, e->value};
   s.triggered = s.trigger.has_value();
-  if (const RunEvent* e = log.first(RunEventKind::PitchLimitShutdown))
+  if (const control::RunEvent* e = log.first(RunEventKind::PitchLimitShutdown))
     s.shutdown = PitchShutdown{true, e->time, e->value};
   if (p.braking)
     s.braking =
@@ -80,14 +80,14 @@ SafetyResult safetyOf(const PreparedRun& run) {
 /// have always used this rounded value).
 constexpr double kBodyWeightGravity = 9.81;
 
-DriverInterfaceResult driverInterfaceOf(const RunPeaks& p, const EventLog& log, double driverMass) {
+DriverInterfaceResult driverInterfaceOf(const RunPeaks& p, const control::EventLog& log, double driverMass) {
   DriverInterfaceResult r;
   r.minFootNormal = {p.minFootNormal[0], p.minFootNormal[1]};
   r.maxHandLoad = p.maxHandLoad;
   if (driverMass > 0) r.maxHandLoadShare = p.maxHandLoad / (driverMass * kBodyWeightGravity);
   for (InterfaceEvents& e : r.events) {
     e.count = log.count(e.kind);
-    if (const RunEvent* first = log.first(e.kind)) e.first = first->time;
+    if (const control::RunEvent* first = log.first(e.kind)) e.first = first->time;
   }
   r.feetStoodThroughout = !log.first(RunEventKind::FootLiftOff) && !log.first(RunEventKind::FootSlip);
   return r;
@@ -125,15 +125,15 @@ PerformanceResult performanceOf(const PreparedRun& run, double simulated, double
 }  // namespace
 
 RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double wall, const SimTK::Integrator& integ) {
-  const Scenario& sc = run.scenario;
+  const scenario::Scenario& sc = run.scenario;
   const BuiltModel& m = run.model;
-  const PlanarParameters& planar = run.planar;
+  const control::PlanarParameters& planar = run.planar;
   const RecordedMotion& last = run.recorder->last();
   RunResults r;
   r.scenario = sc.name;
   r.description = sc.description;
   r.scenarioFile = scenarioFileForSummary(sc.sourceFile);
-  for (const ScenarioOverride& o : sc.overrides) r.overrides.push_back(o.key + "=" + o.value);
+  for (const scenario::ScenarioOverride& o : sc.overrides) r.overrides.push_back(o.key + "=" + o.value);
   r.status = result.status;
   r.message = result.message;
   r.endTime = result.endTime;
@@ -166,4 +166,4 @@ nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, dou
   return summary;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

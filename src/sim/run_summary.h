@@ -8,7 +8,7 @@
 #include "sim/run_results.h"
 #include "sim/run_stages.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// The results of a simulated run, from its monitors and subsystems. `wall` is the whole run's wall
 /// time so far [s].
@@ -18,4 +18,4 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
 nlohmann::json summaryOf(const PreparedRun& run, const SimulatedRun& result, double wall,
                          const SimTK::Integrator& integ);
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -13,7 +13,7 @@
 #include "core/simbody.h"
 #include "report/mot_writer.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// One table of numbers with named columns (units in the names).
 struct Table {
@@ -60,4 +60,4 @@ class RunTraces : public RecordingObserver {
   std::vector<RecordedConfiguration> configurations;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

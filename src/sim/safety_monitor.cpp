@@ -4,26 +4,26 @@
 
 #include "sim/run_results.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
-SafetyMonitor::SafetyMonitor(const SimTK::MultibodySystem& system, const ControllerMemory& memory,
-                             PlatformForceFunction force, const VehicleSensors& sensors,
-                             const SafetySettings& settings, double period, std::shared_ptr<EventLog> log)
+SafetyMonitor::SafetyMonitor(const SimTK::MultibodySystem& system, const control::ControllerMemory& memory,
+                             control::PlatformForceFunction force, const vehicle::VehicleSensors& sensors,
+                             const control::SafetySettings& settings, double period, std::shared_ptr<control::EventLog> log)
     : SafetyMonitor(system, memory, std::move(force), sensors, settings, period, std::move(log),
-                    std::make_shared<PanicDetectors>(settings.panic)) {}
+                    std::make_shared<control::PanicDetectors>(settings.panic)) {}
 
-SafetyMonitor::SafetyMonitor(const SimTK::MultibodySystem& system, const ControllerMemory& memory,
-                             PlatformForceFunction force, const VehicleSensors& sensors,
-                             const SafetySettings& settings, double period, std::shared_ptr<EventLog> log,
-                             std::shared_ptr<PanicDetectors> record)
-    : SafetyDetector(system, memory, std::move(force), sensors, settings, period, std::move(log), record),
+SafetyMonitor::SafetyMonitor(const SimTK::MultibodySystem& system, const control::ControllerMemory& memory,
+                             control::PlatformForceFunction force, const vehicle::VehicleSensors& sensors,
+                             const control::SafetySettings& settings, double period, std::shared_ptr<control::EventLog> log,
+                             std::shared_ptr<control::PanicDetectors> record)
+    : control::SafetyDetector(system, memory, std::move(force), sensors, settings, period, std::move(log), record),
       record_(std::move(record)) {}
 
 void SafetyMonitor::writeResults(RunResults& results, const PreparedRun&, RunStatus) const {
   PanicDetectorResults& out = results.safety.panicDetectors;
   out = panicDetectorSlots();
-  for (PanicDetectorKind k : kPanicDetectors) {
-    const PanicDetectorRecord& r = record_->record(k);
+  for (control::PanicDetectorKind k : control::kPanicDetectors) {
+    const control::PanicDetectorRecord& r = record_->record(k);
     PanicDetectorResult& slot = out[static_cast<std::size_t>(k)].second;
     slot.threshold = record_->threshold(k);
     if (r.peak > -1e299) slot.peak = r.peak;  // no sample: no peak
@@ -32,4 +32,4 @@ void SafetyMonitor::writeResults(RunResults& results, const PreparedRun&, RunSta
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

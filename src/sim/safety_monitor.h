@@ -8,22 +8,22 @@
 #include "control/safety_detector.h"
 #include "sim/run_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
-class SafetyMonitor : public SafetyDetector, public RunMonitor {
+class SafetyMonitor : public control::SafetyDetector, public RunMonitor {
  public:
-  SafetyMonitor(const SimTK::MultibodySystem& system, const ControllerMemory& memory, PlatformForceFunction force,
-                const VehicleSensors& sensors, const SafetySettings& settings, double period,
-                std::shared_ptr<EventLog> log);
+  SafetyMonitor(const SimTK::MultibodySystem& system, const control::ControllerMemory& memory, control::PlatformForceFunction force,
+                const vehicle::VehicleSensors& sensors, const control::SafetySettings& settings, double period,
+                std::shared_ptr<control::EventLog> log);
   /// safety.panic_detectors: every detector's threshold, peak and would-be firing time.
   void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
-  SafetyMonitor(const SimTK::MultibodySystem& system, const ControllerMemory& memory, PlatformForceFunction force,
-                const VehicleSensors& sensors, const SafetySettings& settings, double period,
-                std::shared_ptr<EventLog> log, std::shared_ptr<PanicDetectors> record);
+  SafetyMonitor(const SimTK::MultibodySystem& system, const control::ControllerMemory& memory, control::PlatformForceFunction force,
+                const vehicle::VehicleSensors& sensors, const control::SafetySettings& settings, double period,
+                std::shared_ptr<control::EventLog> log, std::shared_ptr<control::PanicDetectors> record);
 
-  std::shared_ptr<const PanicDetectors> record_;  ///< the detector's own, shared with it
+  std::shared_ptr<const control::PanicDetectors> record_;  ///< the detector's own, shared with it
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

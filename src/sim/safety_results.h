@@ -15,7 +15,7 @@
 #include "core/units.h"
 #include "sim/stop_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 /// One panic detector's threshold, peak statistic and the time it would have fired (empty: never),
 /// whether it acted or not (control/panic_detectors.h): the trade-off over thresholds without rerunning.
@@ -43,7 +43,7 @@ using PanicDetectorResults = std::vector<std::pair<std::string, PanicDetectorRes
 /// One empty result per panic detector, by name, in kPanicDetectors order.
 inline PanicDetectorResults panicDetectorSlots() {
   PanicDetectorResults out;
-  for (PanicDetectorKind k : kPanicDetectors)
+  for (control::PanicDetectorKind k : control::kPanicDetectors)
     out.push_back(
         {std::string(nameOf(k)), PanicDetectorResult{kPanicDetectorUnits[static_cast<int>(k)], 0, {}, false, {}}});
   return out;
@@ -139,7 +139,7 @@ struct ShutdownResult {
 /// A scripted vehicle fault: when, and what the vehicle did.
 struct FaultResult {
   double time = 0;
-  SafetyAction action = SafetyAction::ControlledShutdown;
+  control::SafetyAction action = control::SafetyAction::ControlledShutdown;
   std::optional<ShutdownResult> shutdown;  ///< a controlled shutdown's figures
   template <class V>
   void fields(V& v) {
@@ -151,7 +151,7 @@ struct FaultResult {
 
 struct SafetyResult {
   bool enabled = true;
-  std::vector<PanicDetectorKind> detectors;
+  std::vector<control::PanicDetectorKind> detectors;
   double forceRiseThreshold = 0, pitchLimit = 0, staticPlatformForce = 0, peakPlatformForceRise = 0;
   PanicDetectorResults panicDetectors = panicDetectorSlots();
   bool triggered = false;
@@ -182,4 +182,4 @@ struct SafetyResult {
   }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

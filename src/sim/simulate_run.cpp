@@ -6,7 +6,7 @@
 
 #include "sim/run_summary.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 
@@ -24,15 +24,15 @@ SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options) {
   if (run.simulated) throw std::logic_error("simulateRun: a prepared run is simulated once");
   run.simulated = true;
   const auto start = std::chrono::steady_clock::now();
-  const Scenario& sc = run.scenario;
-  Rig& rig = *run.model.rig;
+  const scenario::Scenario& sc = run.scenario;
+  model::Rig& rig = *run.model.rig;
   run.recorder->observe(options.observer);
   SimTK::State state = rig.restingState(sc.setpoint.initialSpeed);
   run.model.driver->prepareInitialState(state);
   run.controller->sample(state);  // the first command, at t = 0
   run.recorder->record(state);
 
-  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(rig.system(), run.integration);
+  const std::unique_ptr<SimTK::Integrator> integ = model::makeIntegrator(rig.system(), run.integration);
   SimTK::TimeStepper stepper(rig.system(), *integ);
   stepper.initialize(state);
   SimulatedRun result;
@@ -71,4 +71,4 @@ SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options) {
   return result;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -5,17 +5,17 @@
 #include "sim/run_results.h"
 #include "sim/run_stages.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 namespace {
 SimTK::Vec3 onGround(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
 }  // namespace
 
-StopMonitor::StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow)
+StopMonitor::StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow)
     : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow) {}
 
 void StopMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus) const {
-  const SafetySpec& spec = run.scenario.safety;
+  const scenario::SafetySpec& spec = run.scenario.safety;
   if (record_.braking)
     results.safety.stop = stopResultOf(record_, spec.brakingDeceleration, spec.holdCheckTime, spec.holdTolerance);
   // A scripted controlled shutdown is judged by when the vehicle came to rest after the fault.
@@ -27,8 +27,8 @@ void StopMonitor::writeResults(RunResults& results, const PreparedRun& run, RunS
 
 void StopMonitor::observe(const SimTK::State& s) const {
   rig_.system().realize(s, SimTK::Stage::Position);
-  const ControllerMode mode = memory_.mode(s);
-  if (mode != ControllerMode::Braking && mode != ControllerMode::Stopped) return;
+  const control::ControllerMode mode = memory_.mode(s);
+  if (mode != control::ControllerMode::Braking && mode != control::ControllerMode::Stopped) return;
   const SimTK::MobilizedBody& chassis = rig_.vehicle().chassis();
   const SimTK::Vec3 p = onGround(chassis.getBodyOriginLocation(s));
   StopRecord& r = record_;
@@ -42,7 +42,7 @@ void StopMonitor::observe(const SimTK::State& s) const {
   const double progress = ~(p - r.brakingStart) * r.brakingHeading;
   r.furthest = std::max(r.furthest, progress);
   r.rollBack = r.furthest - progress;
-  if (mode == ControllerMode::Stopped && !r.stopped) {
+  if (mode == control::ControllerMode::Stopped && !r.stopped) {
     r.stopped = true;
     r.stopTime = s.getTime();
     r.stopPoint = p;
@@ -70,4 +70,4 @@ StopResult stopResultOf(const StopRecord& r, double deceleration, double holdChe
   return out;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

@@ -18,7 +18,7 @@
 #include "model/rig.h"
 #include "sim/run_monitor.h"
 
-namespace ridersim {
+namespace ridersim::sim {
 
 struct StopRecord {
   bool braking = false;
@@ -91,7 +91,7 @@ StopResult stopResultOf(const StopRecord& r, double deceleration, double holdChe
 
 class StopMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  StopMonitor(const Rig& rig, const ControllerMemory& memory, double period, double holdWindow);
+  StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Takes the sample `state` (realized to Position at least).
   void observe(const SimTK::State& state) const;
@@ -100,10 +100,10 @@ class StopMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
   void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
-  const Rig& rig_;
-  ControllerMemory memory_;
+  const model::Rig& rig_;
+  control::ControllerMemory memory_;
   double holdWindow_;
   mutable StopRecord record_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::sim

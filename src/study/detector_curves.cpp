@@ -26,8 +26,8 @@ int columnStartingWith(const std::vector<std::string>& header, const std::string
 /// A run that was simulated to its end or to a fall (not one that failed or was interrupted).
 bool counted(const std::vector<std::string>& row, int status) {
   if (status < 0) return true;
-  const std::optional<RunStatus> s = parseName<RunStatus>(row[status]);
-  return s == RunStatus::Complete || s == RunStatus::Fell;
+  const std::optional<sim::RunStatus> s = parseName<sim::RunStatus>(row[status]);
+  return s == sim::RunStatus::Complete || s == sim::RunStatus::Fell;
 }
 
 FireRateCurve curveOf(std::string group, std::vector<double> peaks, std::size_t runs) {
@@ -60,7 +60,7 @@ std::vector<DetectorCurves> detectorCurves(const std::vector<std::vector<std::st
   if (table.empty()) return out;
   const std::vector<std::string>& header = table.front();
   const int status = columnOf(header, "status"), group = columnOf(header, groupColumn);
-  for (PanicDetectorKind kind : kPanicDetectors) {
+  for (control::PanicDetectorKind kind : control::kPanicDetectors) {
     DetectorCurves d;
     d.detector = std::string(nameOf(kind));
     const int peak = columnStartingWith(header, d.detector + "_peak_");

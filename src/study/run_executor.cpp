@@ -71,19 +71,19 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
   r.id = run.id;
   r.fingerprint = runFingerprint(plan, run);
   try {
-    const LoadedScenario loaded = loadScenario(plan.spec.scenarioFile, run.overrides);
-    const std::unique_ptr<PreparedRun> prepared = prepareRun(loaded.scenario);
-    RunTraces traces;
-    SimulateOptions simulate;
+    const scenario::LoadedScenario loaded = scenario::loadScenario(plan.spec.scenarioFile, run.overrides);
+    const std::unique_ptr<sim::PreparedRun> prepared = sim::prepareRun(loaded.scenario);
+    sim::RunTraces traces;
+    sim::SimulateOptions simulate;
     simulate.interrupt = options.interrupt;
     if (!options.runsFolder.empty()) simulate.observer = &traces;
-    const SimulatedRun simulated = simulateRun(*prepared, simulate);
+    const sim::SimulatedRun simulated = sim::simulateRun(*prepared, simulate);
     r.status = simulated.status;
     r.message = simulated.message;
     r.summary = simulated.summary;
-    if (!options.runsFolder.empty() && simulated.status != RunStatus::Interrupted) {
+    if (!options.runsFolder.empty() && simulated.status != sim::RunStatus::Interrupted) {
       report::RunFolder folder(options.runsFolder + "/" + run.id, "--keep-runs");
-      const WrittenRun written = writeRun(*prepared, simulated, traces, folder, options.interrupt);
+      const outputs::WrittenRun written = outputs::writeRun(*prepared, simulated, traces, folder, options.interrupt);
       r.status = written.status;
       r.message = written.message;
       r.summary = written.summary;
@@ -92,7 +92,7 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
     r.failure = RunFailure::BadInput;
     r.message = e.what();
   } catch (const IoError& e) {
-    r.status = RunStatus::IoError;
+    r.status = sim::RunStatus::IoError;
     r.message = e.what();
   } catch (const std::exception& e) {
     r.failure = RunFailure::Error;

@@ -23,7 +23,7 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j) {
     r.fingerprint = j.at("fingerprint").get<std::string>();
     const std::string status = j.at("status").get<std::string>();
     if (const std::optional<RunFailure> failure = parseName<RunFailure>(status)) r.failure = *failure;
-    else if (const std::optional<RunStatus> s = parseName<RunStatus>(status)) r.status = *s;
+    else if (const std::optional<sim::RunStatus> s = parseName<sim::RunStatus>(status)) r.status = *s;
     else throw std::runtime_error("not a run record: unknown status '" + status + "'");
     r.message = j.at("message").get<std::string>();
     r.summary = j.at("summary");

@@ -37,20 +37,20 @@ struct RunRecord {
   int index = 0;
   std::string id;
   std::string fingerprint;  ///< study/study_plan.h runFingerprint(): what the run computed
-  RunStatus status = RunStatus::Complete;  ///< the simulation's, if it ran (no failure)
+  sim::RunStatus status = sim::RunStatus::Complete;  ///< the simulation's, if it ran (no failure)
   RunFailure failure = RunFailure::None;
   /// The simulation's status, or the failure's name: sweep.csv's and the record file's "status".
   std::string statusName() const {
     return std::string(failure == RunFailure::None ? nameOf(status) : nameOf(failure));
   }
   /// The run was simulated and ended with `s`.
-  bool ended(RunStatus s) const { return failure == RunFailure::None && status == s; }
+  bool ended(sim::RunStatus s) const { return failure == RunFailure::None && status == s; }
   std::string message;
   nlohmann::json summary;   ///< the run's summary.json; null if it did not start
   double wallTime = 0;      ///< [s] in the worker, from loading the scenario to the summary
 
   /// Stopped by a signal: not a result (the run is done again on resume).
-  bool interrupted() const { return ended(RunStatus::Interrupted); }
+  bool interrupted() const { return ended(sim::RunStatus::Interrupted); }
 
   nlohmann::json toJson() const;
   /// Throws std::runtime_error for a record that is not one (a damaged file).

@@ -9,7 +9,7 @@ namespace {
 
 /// The columns of a run's results, from their declarations.
 const std::vector<fields::Column>& resultColumns() {
-  static const std::vector<fields::Column> columns = fields::columnsOf(RunResults{});
+  static const std::vector<fields::Column> columns = fields::columnsOf(sim::RunResults{});
   return columns;
 }
 

@@ -19,7 +19,7 @@ namespace {
 /// One set of values of the varied columns (and the overrides they stand for).
 struct Variant {
   std::vector<VariedValue> varied;
-  std::vector<ScenarioOverride> overrides;
+  std::vector<scenario::ScenarioOverride> overrides;
 };
 
 /// Every combination (factorial) or the i-th values together (zip) of the grid's axes.
@@ -138,10 +138,10 @@ StudyPlan planStudy(const StudySpec& spec) {
 void checkPlan(const StudyPlan& plan) {
   for (const PlannedRun& run : plan.runs) {
     try {
-      loadScenario(plan.spec.scenarioFile, run.overrides);
+      scenario::loadScenario(plan.spec.scenarioFile, run.overrides);
     } catch (const InputError& e) {
       std::string overrides;
-      for (const ScenarioOverride& o : run.overrides) overrides += fmt::format(" {}={}", o.key, o.value);
+      for (const scenario::ScenarioOverride& o : run.overrides) overrides += fmt::format(" {}={}", o.key, o.value);
       throw InputError(plan.spec.sourceFile,
                        fmt::format("{} (overrides:{}) is not a valid scenario:\n{}", run.id, overrides, e.what()));
     }
@@ -150,7 +150,7 @@ void checkPlan(const StudyPlan& plan) {
 
 std::string runFingerprint(const StudyPlan& plan, const PlannedRun& run) {
   std::string text = plan.scenarioFingerprint;
-  for (const ScenarioOverride& o : run.overrides) text += "\n" + o.key + "=" + o.value;
+  for (const scenario::ScenarioOverride& o : run.overrides) text += "\n" + o.key + "=" + o.value;
   return fingerprintOf(text);
 }
 

@@ -18,7 +18,7 @@ struct VariedValue {
 struct PlannedRun {
   int index = 0;                              ///< 0-based, the row of sweep.csv
   std::string id;                             ///< "run-00042": its result file and its folder
-  std::vector<ScenarioOverride> overrides;    ///< the study's fixed ones, then the varied ones
+  std::vector<scenario::ScenarioOverride> overrides;    ///< the study's fixed ones, then the varied ones
   std::vector<VariedValue> varied;            ///< one per varied column, in column order
 };
 

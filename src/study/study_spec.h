@@ -45,7 +45,7 @@ struct StudySpec {
   std::string description;
   std::string sourceFile;
   std::string scenarioFile;                      ///< the base scenario, resolved against the study file
-  std::vector<ScenarioOverride> fixed;           ///< `set:` applied to every run, before what varies
+  std::vector<scenario::ScenarioOverride> fixed;           ///< `set:` applied to every run, before what varies
   std::vector<GridAxis> grid;
   Combine combine = Combine::Factorial;
   std::optional<PopulationSpec> population;

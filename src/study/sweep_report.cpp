@@ -261,9 +261,9 @@ nlohmann::json totals(const StudyPlan& plan, const std::vector<RunRecord>& recor
 }  // namespace
 
 RunOutcome outcomeOf(const RunRecord& r) {
-  if (r.ended(RunStatus::Fell)) return RunOutcome::Fell;
-  if (!r.ended(RunStatus::Complete) || !r.summary.is_object()) return RunOutcome::Failed;
-  static const RunResults declared;
+  if (r.ended(sim::RunStatus::Fell)) return RunOutcome::Fell;
+  if (!r.ended(sim::RunStatus::Complete) || !r.summary.is_object()) return RunOutcome::Failed;
+  static const sim::RunResults declared;
   static const nlohmann::json::json_pointer triggered = fields::pointerTo(declared, declared.safety.triggered);
   return r.summary.contains(triggered) && r.summary.at(triggered).get<bool>() ? RunOutcome::Triggered
                                                                                : RunOutcome::NotTriggered;

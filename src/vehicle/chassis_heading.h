@@ -5,7 +5,7 @@
 
 #include "core/simbody.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// The unit horizontal part of R_GC's x axis [Ground]; Ground's x if it has none (chassis on its nose).
 inline SimTK::Vec3 chassisHeadingOnGround(const SimTK::Rotation& R_GC) {
@@ -14,4 +14,4 @@ inline SimTK::Vec3 chassisHeadingOnGround(const SimTK::Rotation& R_GC) {
   return h.norm() > 0 ? h / h.norm() : SimTK::Vec3(1, 0, 0);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

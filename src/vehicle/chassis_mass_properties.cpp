@@ -2,7 +2,7 @@
 
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 ChassisMassProperties deriveChassisMassProperties(const VehicleSpec& spec) {
   const double M = spec.lumped.mass, J = spec.lumped.inertia, l = spec.lumped.comAboveAxle;
@@ -23,4 +23,4 @@ ChassisMassProperties deriveChassisMassProperties(const VehicleSpec& spec) {
   return c;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

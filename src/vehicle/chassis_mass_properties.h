@@ -17,7 +17,7 @@
 //
 // Frame: the vehicle frame (origin on the axle midway between the wheels, x forward, y up, z right).
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 struct VehicleSpec;
 
@@ -32,4 +32,4 @@ struct ChassisMassProperties {
 /// The derivation above, without validation (the pitch inertia may come out <= 0 for bad data).
 ChassisMassProperties deriveChassisMassProperties(const VehicleSpec& spec);
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -4,7 +4,7 @@
 
 #include "core/named_enum.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// The Simbody constraint that couples rotor and wheel.
 enum class GearConstraint {
@@ -19,13 +19,18 @@ enum class GearConstraint {
 
 /// The choices a scenario offers, the default first. SpeedCoupler (Simbody's own coupler, the same
 /// equation as Nonholonomic at a higher cost) is for the benchmarks only and has no name.
+}  // namespace ridersim::vehicle
+
+namespace ridersim {
+
 template <>
-struct EnumNames<GearConstraint> {
-  static constexpr std::array<std::pair<GearConstraint, std::string_view>, 3> table{{
-      {GearConstraint::ReducedInertia, "reduced"},
-      {GearConstraint::Nonholonomic, "speed"},
-      {GearConstraint::CoordinateCoupler, "coordinate"},
+struct EnumNames<vehicle::GearConstraint> {
+  static constexpr std::array<std::pair<vehicle::GearConstraint, std::string_view>, 3> table{{
+      {vehicle::GearConstraint::ReducedInertia, "reduced"},
+      {vehicle::GearConstraint::Nonholonomic, "speed"},
+      {vehicle::GearConstraint::CoordinateCoupler, "coordinate"},
   }};
 };
 
 }  // namespace ridersim
+

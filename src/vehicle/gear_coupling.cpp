@@ -1,6 +1,6 @@
 #include "vehicle/gear_coupling.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 namespace {
 
@@ -49,4 +49,4 @@ GearCoupling::GearCoupling(SimTK::SimbodyMatterSubsystem& matter, const SimTK::M
                            const SimTK::MobilizedBody& wheel, double ratio)
     : SimTK::Constraint::Custom(new GearImplementation(matter, rotor, wheel, ratio)) {}
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -10,7 +10,7 @@
 
 #include "core/simbody.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 class GearCoupling : public SimTK::Constraint::Custom {
  public:
@@ -20,4 +20,4 @@ class GearCoupling : public SimTK::Constraint::Custom {
                const SimTK::MobilizedBody& wheel, double ratio);
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 MotorOutput limitMotorTorque(const MotorSpec& motor, double commanded, double shaftSpeed) {
   MotorOutput out;
@@ -22,4 +22,4 @@ MotorOutput limitMotorTorque(const MotorSpec& motor, double commanded, double sh
   return out;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -10,7 +10,7 @@
 
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 struct MotorOutput {
   double commanded = 0;        ///< [N·m] at the motor shaft
@@ -23,4 +23,4 @@ struct MotorOutput {
 /// The limits above for a commanded torque [N·m] at a shaft speed [rad/s] (rotor relative to stator).
 MotorOutput limitMotorTorque(const MotorSpec& motor, double commanded, double shaftSpeed);
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -1,6 +1,6 @@
 #include "vehicle/motor_torques.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 class MotorTorques::Implementation : public SimTK::Force::Custom::Implementation {
  public:
@@ -63,4 +63,4 @@ double MotorTorques::shaftSpeed(const SimTK::State& state, Side side) const {
   return impl().shaftSpeed(state, side);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -16,7 +16,7 @@
 #include "vehicle/motor_limits.h"
 #include "core/side.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// Where a motor's torque enters the multibody model.
 struct MotorShaft {
@@ -44,4 +44,4 @@ class MotorTorques : public SimTK::Force::Custom {
   const Implementation& impl() const;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 namespace {
 
@@ -133,4 +133,4 @@ EquivalentDeflection equivalentDeflection(double radius, double area) {
   return {2 * radius * half * half, 2 * radius * std::sin(theta)};
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -30,7 +30,7 @@
 
 #include "core/simbody.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// One straight piece of the ground's section: w(s) = height + slope·s for begin <= s <= end [m].
 struct SectionPiece {
@@ -87,4 +87,4 @@ struct EquivalentDeflection {
 };
 EquivalentDeflection equivalentDeflection(double radius, double area);
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -6,7 +6,7 @@
 
 #include "vehicle/tire_envelope.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 SimTK::Vec3 TireContact::force() const {
   return normalForce * normal + longitudinalForce * heading + lateralForce * lateral;
@@ -301,4 +301,4 @@ double TireForce::load(const SimTK::State& state) const { return totalLoad(conta
 
 const TireLaw& TireForce::law() const { return impl().law(); }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -36,7 +36,7 @@
 #include "ground/ground_profile.h"
 #include "vehicle/tire_law.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// A share of a contact's normal force acting at its own point (enveloping an edge, tire_envelope.h).
 struct NormalLoadShare {
@@ -112,4 +112,4 @@ class TireForce : public SimTK::Force::Custom {
   const Implementation& impl() const;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

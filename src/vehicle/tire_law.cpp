@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 double cubicStep(double x, double x0, double h0, double x1, double h1) {
   if (x <= x0) return h0;
@@ -70,4 +70,4 @@ double TireLaw::slipDamping(double force) const {
   return 1.5 * spec_.muStatic * force / spec_.vMuStatic;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

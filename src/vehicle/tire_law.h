@@ -24,7 +24,7 @@
 
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// Adams' STEP: h0 for x <= x0, h1 for x >= x1, and the cubic h0 + (h1 - h0)·s²(3 - 2s),
 /// s = (x - x0)/(x1 - x0), in between.
@@ -76,4 +76,4 @@ class TireLaw {
   TireSwitches switches_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

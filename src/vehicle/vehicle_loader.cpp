@@ -10,7 +10,7 @@
 #include "core/yaml_reader.h"
 #include "vehicle/chassis_mass_properties.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 namespace {
 
@@ -285,4 +285,4 @@ LoadedVehicle parseVehicleSpec(const std::string& text, const std::string& name)
   return yaml::readText(text, name, readVehicle);
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

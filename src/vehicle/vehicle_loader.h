@@ -7,7 +7,7 @@
 #include "core/diagnostics.h"
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 struct LoadedVehicle {
   VehicleSpec spec;
@@ -21,4 +21,4 @@ LoadedVehicle loadVehicleSpec(const std::string& file);
 /// The same, from YAML text that stands for the file `name` (tests, fuzzing).
 LoadedVehicle parseVehicleSpec(const std::string& text, const std::string& name);
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

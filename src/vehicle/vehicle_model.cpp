@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 namespace {
 
@@ -228,4 +228,4 @@ void VehicleModel::addDecorations() {
   }
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -36,7 +36,7 @@
 #include "vehicle/vehicle_sensors.h"
 #include "vehicle/vehicle_spec.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// The rotor folded exactly into its wheel. With the wheel spinning at q' and its rotor at N·q'
 /// relative to the chassis (spin inertias J_w, J_r about parallel axes fixed in the chassis), their
@@ -129,4 +129,4 @@ class VehicleModel {
   std::optional<VehicleSensors> sensors_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

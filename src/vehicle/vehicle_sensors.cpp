@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 VehicleSensors::VehicleSensors(const SimTK::MobilizedBody& chassis, const SimTK::MobilizedBody shafts[2],
                                const double shaftRatios[2], double gearRatio, int countsPerRev)
@@ -43,4 +43,4 @@ ImuReading VehicleSensors::imu(const SimTK::State& s) const {
   return r;
 }
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -18,7 +18,7 @@
 #include "core/simbody.h"
 #include "core/side.h"
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 struct EncoderReading {
   long long counts = 0;   ///< whole counts (0 for an ideal encoder)
@@ -51,4 +51,4 @@ class VehicleSensors {
   int countsPerRev_;
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace ridersim {
+namespace ridersim::vehicle {
 
 /// One DC motor (paper, Table I), seen as an ideal torque generator between rotor and chassis.
 struct MotorSpec {
@@ -117,4 +117,4 @@ struct VehicleSpec {
   const TireSpec& defaultTire() const { return tireSet(defaultTireSet); }
 };
 
-}  // namespace ridersim
+}  // namespace ridersim::vehicle

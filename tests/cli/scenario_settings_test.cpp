@@ -16,7 +16,7 @@ namespace {
 const std::string kScenarioD = "scenarios/D-panic-crouch-safety.yaml";
 
 TEST(ScenarioSettings, ASettingGivenBySetIsWrittenInItsFileUnit) {
-  const Scenario sc = loadScenario(dataPath(kScenarioD), {{"safety.tilt_back.max_tilt_deg", "6"},
+  const scenario::Scenario sc = scenario::loadScenario(dataPath(kScenarioD), {{"safety.tilt_back.max_tilt_deg", "6"},
                                                           {"safety.force_rise_threshold_N", "200"}})
                           .scenario;
   EXPECT_NEAR(sc.safety.tiltBack.maxTilt, 6 * units::kDegree, 1e-15);
@@ -30,11 +30,11 @@ TEST(ScenarioSettings, ASettingGivenBySetIsWrittenInItsFileUnit) {
 }
 
 TEST(ScenarioSettings, AWrittenSectionLoadsBackAsTheSameSettings) {
-  const Scenario first = loadScenario(dataPath(kScenarioD), {{"safety.tilt_back.rate_deg_per_s", "7"},
+  const scenario::Scenario first = scenario::loadScenario(dataPath(kScenarioD), {{"safety.tilt_back.rate_deg_per_s", "7"},
                                                              {"safety.rider_detection.absent_time_s", "0.4"}})
                              .scenario;
   const nlohmann::json j = fields::toJson(first);
-  const Scenario again = loadScenario(dataPath(kScenarioD), {{"safety.tilt_back", j.at("safety").at("tilt_back").dump()},
+  const scenario::Scenario again = scenario::loadScenario(dataPath(kScenarioD), {{"safety.tilt_back", j.at("safety").at("tilt_back").dump()},
                                                              {"safety.rider_detection",
                                                               j.at("safety").at("rider_detection").dump()}})
                              .scenario;

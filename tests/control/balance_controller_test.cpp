@@ -39,33 +39,33 @@ constexpr double kRampRate = 1.0;  // [m/s²]
 /// the system: the tests call its samples). Settings: the paper's gains, a yaw gain, the loaded
 /// rolling radius of the vehicle standing, the rest default (`adjust` may change them).
 struct ControlledVehicle {
-  std::unique_ptr<Rig> rig;
-  std::optional<ControllerMemory> memory;
-  BalanceControllerSettings controllerSettings;
-  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
-  std::unique_ptr<BalanceController> controller;
+  std::unique_ptr<model::Rig> rig;
+  std::optional<control::ControllerMemory> memory;
+  control::BalanceControllerSettings controllerSettings;
+  std::shared_ptr<control::EventLog> log = std::make_shared<control::EventLog>();
+  std::unique_ptr<control::BalanceController> controller;
 };
 
 std::unique_ptr<ControlledVehicle> controlledVehicle(
-    const std::function<void(BalanceControllerSettings&)>& adjust = {}) {
+    const std::function<void(control::BalanceControllerSettings&)>& adjust = {}) {
   auto v = std::make_unique<ControlledVehicle>();
-  RigOptions options;
+  model::RigOptions options;
   options.lumpedDriver = false;
-  v->rig = std::make_unique<Rig>(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
+  v->rig = std::make_unique<model::Rig>(vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
   v->memory.emplace(v->rig->forces());
   const SimTK::State resting = v->rig->restingState(0);
-  const VehicleModel& vehicle = v->rig->vehicle();
-  BalanceControllerSettings& cs = v->controllerSettings;
+  const vehicle::VehicleModel& vehicle = v->rig->vehicle();
+  control::BalanceControllerSettings& cs = v->controllerSettings;
   cs.gains = {-6423, -709, -2215, -409};
   cs.yawGain = 20;
   const double wheelLoad = v->rig->totalMass(resting) * vehicle.spec().gravity / 2;
   cs.rollingRadius = vehicle.spec().wheel.radius - vehicle.tireLaw().staticDeflection(wheelLoad);
   if (adjust) adjust(cs);
-  ReferenceProfile setpoint(0);
+  control::ReferenceProfile setpoint(0);
   setpoint.hold(kHoldEnd);
   setpoint.rampAtRate(1.8, kRampRate);
-  v->controller = std::make_unique<BalanceController>(vehicle, *v->memory, cs, SpeedSetpoint::external(setpoint),
-                                                      ReferenceProfile(0), v->log);
+  v->controller = std::make_unique<control::BalanceController>(vehicle, *v->memory, cs, control::SpeedSetpoint::external(setpoint),
+                                                      control::ReferenceProfile(0), v->log);
   return v;
 }
 
@@ -79,7 +79,7 @@ struct MotorPair {
 /// z_ref = [0, x_ref/R_e, 0, v_ref/R_e], C = -G·(z - z_ref) the total wheel torque,
 /// dC = K_yaw·(r_ref - r), and each motor's shaft gets half of C -/+ dC (left -, right +: turning
 /// left needs the right wheel to push harder) through the gear ratio N.
-MotorPair expectedCommands(const BalanceControllerSettings& cs, double gearRatio, const VehiclePose& p,
+MotorPair expectedCommands(const control::BalanceControllerSettings& cs, double gearRatio, const VehiclePose& p,
                            double xRef, double vRef, double yawRateRef) {
   const std::array<double, 4> z{p.pitch, p.wheelAngle + p.pitch, p.pitchRate, p.wheelRate + p.pitchRate};
   const std::array<double, 4> zRef{0, xRef / cs.rollingRadius, 0, vRef / cs.rollingRadius};
@@ -93,17 +93,17 @@ TEST(BalanceController, TheSensorsReadThePoseTheTestsSet) {
   // The helper every test below relies on: if it set the wrong coordinates, each hand calculation
   // would be checked against a state other than the one it assumes.
   const auto run = controlledVehicle();
-  const Rig& rig = *run->rig;
+  const model::Rig& rig = *run->rig;
   SimTK::State s = run->rig->restingState(0);
   const VehiclePose pose{0.07, -0.3, 0.9, 2.5, 0.4};
   setPose(rig, s, pose);
-  const ImuReading imu = rig.vehicle().sensors().imu(s);
+  const vehicle::ImuReading imu = rig.vehicle().sensors().imu(s);
   EXPECT_NEAR(imu.pitch, pose.pitch, 1e-12);
   EXPECT_NEAR(imu.pitchRate, pose.pitchRate, 1e-12);
   EXPECT_NEAR(imu.yawRate, pose.yawRate, 1e-12);
   EXPECT_NEAR(imu.roll, 0, 1e-12);
   for (Side side : kBothSides) {
-    const EncoderReading e = rig.vehicle().sensors().encoder(s, side);
+    const vehicle::EncoderReading e = rig.vehicle().sensors().encoder(s, side);
     EXPECT_NEAR(e.wheelAngle, pose.wheelAngle, 1e-12);
     EXPECT_NEAR(e.wheelSpeed, pose.wheelRate, 1e-12);
   }
@@ -112,8 +112,8 @@ TEST(BalanceController, TheSensorsReadThePoseTheTestsSet) {
 TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) {
   // Guards the adapter's wiring: each sensor into the law, each command onto its own motor.
   const auto run = controlledVehicle();
-  const Rig& rig = *run->rig;
-  const BalanceControllerSettings& cs = run->controllerSettings;
+  const model::Rig& rig = *run->rig;
+  const control::BalanceControllerSettings& cs = run->controllerSettings;
   const double N = rig.vehicle().gearRatio();
   // Every term of the law is exercised: each gain, a nonzero reference (x_ref, v_ref through R_e) and
   // the yaw term (no yaw rate is commanded, so dC = -K_yaw·r).
@@ -134,7 +134,7 @@ TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) 
   EXPECT_NEAR(run->memory->positionReference(s), xRef, 1e-12);
 
   const MotorPair expected = expectedCommands(cs, N, pose, xRef, vRef, 0.0);
-  const MotorTorques& motors = rig.vehicle().motors();
+  const vehicle::MotorTorques& motors = rig.vehicle().motors();
   EXPECT_NEAR(motors.command(s, Side::Left), expected.left, 1e-9 * std::abs(expected.left));
   EXPECT_NEAR(motors.command(s, Side::Right), expected.right, 1e-9 * std::abs(expected.right));
   // Turning left (r > 0) with no yaw command: the differential torque turns it back right, so the
@@ -144,7 +144,7 @@ TEST(BalanceController, RidingSampleCommandsTheStateFeedbackSplitOverTheMotors) 
   const double peak = run->rig->vehicle().spec().motor.peakTorque;
   ASSERT_LT(std::max(std::abs(expected.left), std::abs(expected.right)), peak);
   for (Side side : kBothSides) {
-    const MotorOutput out = motors.output(s, side);
+    const vehicle::MotorOutput out = motors.output(s, side);
     EXPECT_FALSE(out.saturated());
     EXPECT_DOUBLE_EQ(out.applied, out.commanded);
   }
@@ -158,8 +158,8 @@ class SaturatingLean : public ::testing::TestWithParam<double> {};
 TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
   // Guards that the law's full command reaches the drive, which limits it.
   const auto run = controlledVehicle();
-  const Rig& rig = *run->rig;
-  const BalanceControllerSettings& cs = run->controllerSettings;
+  const model::Rig& rig = *run->rig;
+  const control::BalanceControllerSettings& cs = run->controllerSettings;
   const double N = rig.vehicle().gearRatio(), peak = run->rig->vehicle().spec().motor.peakTorque;
   const double pitch = GetParam();
 
@@ -175,7 +175,7 @@ TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
   ASSERT_GT(std::abs(expected), peak);
   ASSERT_GT(expected * pitch, 0);
   for (Side side : kBothSides) {
-    const MotorOutput out = rig.vehicle().motors().output(s, side);
+    const vehicle::MotorOutput out = rig.vehicle().motors().output(s, side);
     EXPECT_NEAR(out.commanded, expected, 1e-9 * std::abs(expected));
     EXPECT_DOUBLE_EQ(out.applied, std::copysign(peak, pitch));
     EXPECT_TRUE(out.torqueLimited);
@@ -190,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(BalanceController, SaturatingLean, ::testing::Values(0.
 // quarter of that over N.
 TEST(BalanceController, BothEncodersEnterTheWheelAngle) {
   const auto run = controlledVehicle();
-  const VehicleModel& v = run->rig->vehicle();
+  const vehicle::VehicleModel& v = run->rig->vehicle();
   const double N = v.gearRatio(), delta = 0.2;  // [rad]
   SimTK::State s = run->rig->restingState(0);
   s.setTime(0.5);  // holding still: x_ref = v_ref = 0
@@ -217,20 +217,20 @@ class BrakingFrom : public ::testing::TestWithParam<double> {};
 TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndStops) {
   // Guards the memory's round trip through the State between samples (references, mode, the stop).
   const double a = 2.5, T = 0.2;  // [m/s²], [s]
-  const auto run = controlledVehicle([&](BalanceControllerSettings& cs) {
+  const auto run = controlledVehicle([&](control::BalanceControllerSettings& cs) {
     cs.brakingDeceleration = a;
     cs.brakingRelease = T;
   });
   ASSERT_DOUBLE_EQ(run->controllerSettings.brakingDeceleration, a);
   ASSERT_DOUBLE_EQ(run->controllerSettings.brakingRelease, T);
-  const ControllerMemory& memory = *run->memory;
+  const control::ControllerMemory& memory = *run->memory;
 
   const double v0 = GetParam(), sign = v0 > 0 ? 1.0 : -1.0, x0 = 3.0, t0 = 2.0;
   SimTK::State s = run->rig->restingState(0);
   s.setTime(t0);
   memory.setReference(s, v0, x0, 0);
   memory.startBraking(s);
-  ASSERT_EQ(memory.mode(s), ControllerMode::Braking);
+  ASSERT_EQ(memory.mode(s), control::ControllerMode::Braking);
 
   const double t1 = (std::abs(v0) - a * T / 2) / a, stopAfter = t1 + T;
   const auto expectedSpeed = [&](double tau) {
@@ -250,7 +250,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
     EXPECT_NEAR(v, sign * expectedSpeed(tau), 1e-9) << "t = " << t;
     EXPECT_GE(v * sign, -1e-12) << "the reference reversed at t = " << t;
     const bool past = j >= stopSample;
-    EXPECT_EQ(memory.mode(s), past ? ControllerMode::Stopped : ControllerMode::Braking) << "t = " << t;
+    EXPECT_EQ(memory.mode(s), past ? control::ControllerMode::Stopped : control::ControllerMode::Braking) << "t = " << t;
     x += sign * 0.5 * (expectedSpeed(tau - h) + expectedSpeed(tau)) * h;
     if (j == stopSample - 1) {  // the whole profile, to the trapezoids' error
       const double covered = std::abs(v0) * t1 - a * t1 * t1 / 2 + a * T * T / 6;
@@ -264,7 +264,7 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
 
   // The stop is logged once, at the first sample at or past the profile's end, with the speed braked from.
   int stops = 0;
-  for (const RunEvent& e : run->log->events()) {
+  for (const control::RunEvent& e : run->log->events()) {
     if (e.kind != RunEventKind::Stopped) continue;
     ++stops;
     EXPECT_NEAR(e.time, t0 + stopSample * h, 1e-9);
@@ -278,8 +278,8 @@ TEST_P(BrakingFrom, SpeedReferenceComesDownToZeroAtTheDecelerationEasesOffAndSto
 // the stop speed, and only then does the controller log the stop and hold.
 TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) {
   // Guards the measured speed the adapter hands the law (the encoders' wheel speed).
-  const auto run = controlledVehicle([](BalanceControllerSettings& cs) { cs.stopSpeed = 0.05; });
-  const ControllerMemory& memory = *run->memory;
+  const auto run = controlledVehicle([](control::BalanceControllerSettings& cs) { cs.stopSpeed = 0.05; });
+  const control::ControllerMemory& memory = *run->memory;
   const double Re = run->controllerSettings.rollingRadius, h = run->controllerSettings.period();
   SimTK::State s = run->rig->restingState(0);
   s.setTime(1.0);
@@ -292,11 +292,11 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
   };
   int j = 1;
   for (; j * h <= 0.5; ++j) sampleAt(1.0 + j * h, 0.06);  // past the profile's end, still at 0.06 m/s
-  EXPECT_EQ(memory.mode(s), ControllerMode::Braking);
+  EXPECT_EQ(memory.mode(s), control::ControllerMode::Braking);
   EXPECT_NEAR(memory.speedReference(s), 0, 1e-12);
   EXPECT_EQ(run->log->first(RunEventKind::Stopped), nullptr);
   sampleAt(1.0 + j * h, 0.04);
-  EXPECT_EQ(memory.mode(s), ControllerMode::Stopped);
+  EXPECT_EQ(memory.mode(s), control::ControllerMode::Stopped);
   ASSERT_NE(run->log->first(RunEventKind::Stopped), nullptr);
   EXPECT_NEAR(run->log->first(RunEventKind::Stopped)->time, 1.0 + j * h, 1e-12);
 }
@@ -308,7 +308,7 @@ TEST(BalanceController, BrakingEndsOnlyWhenTheMeasuredSpeedIsBelowTheStopSpeed) 
 TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDeceleration) {
   // Guards the speed cap, which the adapter reads from the State's memory.
   const auto run = controlledVehicle();
-  const ControllerMemory& memory = *run->memory;
+  const control::ControllerMemory& memory = *run->memory;
   const double h = run->controllerSettings.period(), cap = 0.5, t0 = 2.0, x0 = 0.5;
   SimTK::State s = run->rig->restingState(0);
   s.setTime(t0);
@@ -323,7 +323,7 @@ TEST(BalanceController, ASpeedCapBringsTheReferenceDownToItAtTheSafetyDecelerati
     const double expectedX = tau <= 0.5 ? x0 + tau - 0.5 * tau * tau : x0 + 0.375 + cap * (tau - 0.5);
     EXPECT_NEAR(memory.positionReference(s), expectedX, 1e-9) << "t = " << t;
   }
-  EXPECT_EQ(memory.mode(s), ControllerMode::Riding);
+  EXPECT_EQ(memory.mode(s), control::ControllerMode::Riding);
 }
 
 // Shutdown: no torque at all, whatever the state (the pitch limit has ended the balance).
@@ -333,7 +333,7 @@ TEST(BalanceController, ShutdownCommandsNoTorque) {
   SimTK::State s = run->rig->restingState(0);
   s.setTime(0.5);
   setPose(*run->rig, s, VehiclePose{-0.3, -1.0, 0.2, 3.0, 0.1});
-  run->memory->setMode(s, ControllerMode::Shutdown);
+  run->memory->setMode(s, control::ControllerMode::Shutdown);
   run->controller->sample(s);
   for (Side side : kBothSides) EXPECT_EQ(run->rig->vehicle().motors().output(s, side).commanded, 0.0);
   EXPECT_EQ(run->memory->totalTorque(s), 0.0);

@@ -18,8 +18,8 @@ namespace {
 
 constexpr double kSamplePeriod = 1e-3;  // [s]
 
-PanicDetectorSettings settings(double staticForce) {
-  PanicDetectorSettings s;
+control::PanicDetectorSettings settings(double staticForce) {
+  control::PanicDetectorSettings s;
   s.forceRiseThreshold = 150;
   s.relativeRiseThreshold = 0.20;
   s.forceRateThreshold = 1500;
@@ -30,8 +30,8 @@ PanicDetectorSettings settings(double staticForce) {
 }
 
 /// Feeds F(t) = staticForce + rise(t) at the samples j·kSamplePeriod, j = 0..last.
-PanicDetectors feed(const PanicDetectorSettings& s, const std::function<double(double)>& rise, int last) {
-  PanicDetectors d(s);
+control::PanicDetectors feed(const control::PanicDetectorSettings& s, const std::function<double(double)>& rise, int last) {
+  control::PanicDetectors d(s);
   for (int j = 0; j <= last; ++j) d.sample(j * kSamplePeriod, s.staticForce + rise(j * kSamplePeriod));
   return d;
 }
@@ -41,10 +41,10 @@ TEST(PanicDetectors, AbsoluteAndRelativeFireAtTheirInterpolatedCrossings) {
   // A ramp of 2000 N/s from 0.1003 s on a 700 N rider: the rise reaches 150 N at 0.1753 s and 20 % of
   // 700 N = 140 N at 0.1703 s, each between two samples on the ramp (linear: interpolated exactly).
   const double t0 = 0.1003, slope = 2000;
-  const PanicDetectors d =
+  const control::PanicDetectors d =
       feed(settings(700), [=](double t) { return t < t0 ? 0.0 : slope * (t - t0); }, 300);
-  const PanicDetectorRecord& a = d.record(PanicDetectorKind::Absolute);
-  const PanicDetectorRecord& r = d.record(PanicDetectorKind::Relative);
+  const control::PanicDetectorRecord& a = d.record(control::PanicDetectorKind::Absolute);
+  const control::PanicDetectorRecord& r = d.record(control::PanicDetectorKind::Relative);
   ASSERT_TRUE(a.fireTime && r.fireTime);
   EXPECT_NEAR(*a.fireTime, t0 + 150 / slope, 1e-12);
   EXPECT_NEAR(*r.fireTime, t0 + 140 / slope, 1e-12);
@@ -57,14 +57,14 @@ TEST(PanicDetectors, TheRelativeThresholdScalesWithTheRider) {
   // The same 120 N rise (below the absolute 150 N) is 30 % of a 400 N rider's standing force and 12 %
   // of a 1000 N rider's: the relative detector (20 %) fires for the light rider only.
   const auto rise = [](double t) { return t < 0.05 ? 0.0 : std::min(120.0, 4000 * (t - 0.05)); };
-  const PanicDetectors light = feed(settings(400), rise, 200), heavy = feed(settings(1000), rise, 200);
-  EXPECT_FALSE(light.record(PanicDetectorKind::Absolute).fireTime);
-  EXPECT_FALSE(heavy.record(PanicDetectorKind::Absolute).fireTime);
-  ASSERT_TRUE(light.record(PanicDetectorKind::Relative).fireTime);
-  EXPECT_NEAR(*light.record(PanicDetectorKind::Relative).fireTime, 0.05 + 80 / 4000.0, 1e-12);  // 0.2·400 N
-  EXPECT_FALSE(heavy.record(PanicDetectorKind::Relative).fireTime);
-  EXPECT_NEAR(light.record(PanicDetectorKind::Relative).peak, 0.30, 1e-12);
-  EXPECT_NEAR(heavy.record(PanicDetectorKind::Relative).peak, 0.12, 1e-12);
+  const control::PanicDetectors light = feed(settings(400), rise, 200), heavy = feed(settings(1000), rise, 200);
+  EXPECT_FALSE(light.record(control::PanicDetectorKind::Absolute).fireTime);
+  EXPECT_FALSE(heavy.record(control::PanicDetectorKind::Absolute).fireTime);
+  ASSERT_TRUE(light.record(control::PanicDetectorKind::Relative).fireTime);
+  EXPECT_NEAR(*light.record(control::PanicDetectorKind::Relative).fireTime, 0.05 + 80 / 4000.0, 1e-12);  // 0.2·400 N
+  EXPECT_FALSE(heavy.record(control::PanicDetectorKind::Relative).fireTime);
+  EXPECT_NEAR(light.record(control::PanicDetectorKind::Relative).peak, 0.30, 1e-12);
+  EXPECT_NEAR(heavy.record(control::PanicDetectorKind::Relative).peak, 0.12, 1e-12);
 }
 
 TEST(PanicDetectors, RateFiresAfterTheDebounceOnASustainedRise) {
@@ -74,8 +74,8 @@ TEST(PanicDetectors, RateFiresAfterTheDebounceOnASustainedRise) {
   // debounce at t0 + 40 ms. The held statistic (the window's minimum) is the estimate 30 ms earlier,
   // linear there: the crossing is interpolated exactly.
   const double t0 = 0.100;
-  const PanicDetectors d = feed(settings(700), [=](double t) { return t < t0 ? 0.0 : 3000 * (t - t0); }, 250);
-  const PanicDetectorRecord& r = d.record(PanicDetectorKind::Rate);
+  const control::PanicDetectors d = feed(settings(700), [=](double t) { return t < t0 ? 0.0 : 3000 * (t - t0); }, 250);
+  const control::PanicDetectorRecord& r = d.record(control::PanicDetectorKind::Rate);
   ASSERT_TRUE(r.fireTime);
   EXPECT_NEAR(*r.fireTime, t0 + 0.040, 1e-9);
   EXPECT_NEAR(r.peak, 3000, 1e-6);
@@ -88,9 +88,9 @@ TEST(PanicDetectors, TheDebounceRejectsAShortSpike) {
   // 30 ms window is at the triangle's flanks 15 ms either side of the top: 3000·5/20 = 750 N/s, half
   // the threshold: no trip.
   const double t0 = 0.100;
-  const PanicDetectors d =
+  const control::PanicDetectors d =
       feed(settings(700), [=](double t) { return std::clamp(3000 * (t - t0), 0.0, 60.0); }, 250);
-  const PanicDetectorRecord& r = d.record(PanicDetectorKind::Rate);
+  const control::PanicDetectorRecord& r = d.record(control::PanicDetectorKind::Rate);
   EXPECT_FALSE(r.fireTime);
   EXPECT_NEAR(r.peak, 750, 1e-6);
 }
@@ -103,14 +103,14 @@ TEST(PanicDetectors, FiresWithAThresholdExactlyWhenTheThresholdIsAtMostThePeak) 
     const double crouch = t < 0.2 ? 0.0 : 180 * (1 - std::exp(-(t - 0.2) / 0.08)) * std::sin(std::min(t - 0.2, 0.3) * 6);
     return crouch + 3 * std::sin(t * 7919);
   };
-  const PanicDetectorSettings base = settings(650);
-  const PanicDetectors measured = feed(base, rise, 800);
-  for (PanicDetectorKind k : kPanicDetectors) {
+  const control::PanicDetectorSettings base = settings(650);
+  const control::PanicDetectors measured = feed(base, rise, 800);
+  for (control::PanicDetectorKind k : control::kPanicDetectors) {
     const double peak = measured.record(k).peak;
     for (double factor : {1 - 1e-9, 1 + 1e-9}) {
-      PanicDetectorSettings s = base;
-      (k == PanicDetectorKind::Absolute   ? s.forceRiseThreshold
-       : k == PanicDetectorKind::Relative ? s.relativeRiseThreshold
+      control::PanicDetectorSettings s = base;
+      (k == control::PanicDetectorKind::Absolute   ? s.forceRiseThreshold
+       : k == control::PanicDetectorKind::Relative ? s.relativeRiseThreshold
                                           : s.forceRateThreshold) =
           peak * factor;
       EXPECT_EQ(feed(s, rise, 800).record(k).fireTime.has_value(), factor < 1) << nameOf(k) << " x" << factor;

@@ -32,19 +32,19 @@ struct SensedChassis {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  ControllerMemory memory{forces};
+  control::ControllerMemory memory{forces};
   SimTK::MobilizedBody::Free chassis{matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(20, SimTK::Vec3(0), SimTK::Inertia(1)))};
   SimTK::MobilizedBody wheels[2] = {wheel(-0.25), wheel(0.25)};
-  VehicleSensors sensors = makeSensors();
+  vehicle::VehicleSensors sensors = makeSensors();
 
   SimTK::MobilizedBody wheel(double z) {
     return SimTK::MobilizedBody::Pin(chassis, SimTK::Transform(SimTK::Vec3(0, 0, z)),
                                      SimTK::Body::Rigid(SimTK::MassProperties(2, SimTK::Vec3(0), SimTK::Inertia(0.05))),
                                      SimTK::Transform());
   }
-  VehicleSensors makeSensors() const {
+  vehicle::VehicleSensors makeSensors() const {
     const double ratios[2] = {1, 1};
-    return VehicleSensors(chassis, wheels, ratios, 1, 0);
+    return vehicle::VehicleSensors(chassis, wheels, ratios, 1, 0);
   }
   /// Pitches the chassis (about -z, vehicle_sensors.h).
   void setPitch(SimTK::State& s, double pitch) const {
@@ -55,27 +55,27 @@ struct SensedChassis {
 /// A detector on a SensedChassis whose platform force is `rise(t)` above kStaticForce.
 struct DetectorBench {
   std::unique_ptr<SensedChassis> rig = std::make_unique<SensedChassis>();
-  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
+  std::shared_ptr<control::EventLog> log = std::make_shared<control::EventLog>();
   SimTK::State state = rig->system.realizeTopology();
 
   // Held by pointer: Simbody's event handlers own a private implementation and are not copyable.
-  std::shared_ptr<PanicDetectors> record;
-  std::unique_ptr<SafetyDetector> detector(std::function<double(double)> rise,
-                                           std::vector<PanicDetectorKind> acting = {PanicDetectorKind::Absolute},
+  std::shared_ptr<control::PanicDetectors> record;
+  std::unique_ptr<control::SafetyDetector> detector(std::function<double(double)> rise,
+                                           std::vector<control::PanicDetectorKind> acting = {control::PanicDetectorKind::Absolute},
                                            std::optional<double> pitchLimit = kPitchLimit) {
-    SafetySettings ss;
+    control::SafetySettings ss;
     ss.panic.forceRiseThreshold = kThreshold;
     ss.panic.staticForce = kStaticForce;
     ss.acting = std::move(acting);
     ss.pitchLimit = pitchLimit;
-    record = std::make_shared<PanicDetectors>(ss.panic);
-    return std::make_unique<SafetyDetector>(
+    record = std::make_shared<control::PanicDetectors>(ss.panic);
+    return std::make_unique<control::SafetyDetector>(
         rig->system, rig->memory, [rise](const SimTK::State& s) { return kStaticForce + rise(s.getTime()); },
         rig->sensors, ss, kPeriod, log, record);
   }
 
   /// Calls `d` at the samples t_j = j·kPeriod, j = 0..last, after `pitch(t)` (if given) set the chassis.
-  void step(const SafetyDetector& d, int last, const std::function<double(double)>& pitch = {}) {
+  void step(const control::SafetyDetector& d, int last, const std::function<double(double)>& pitch = {}) {
     for (int j = 0; j <= last; ++j) {
       const double t = j * kPeriod;
       state.setTime(t);
@@ -86,7 +86,7 @@ struct DetectorBench {
     }
   }
 
-  ControllerMode mode() const { return rig->memory.mode(state); }
+  control::ControllerMode mode() const { return rig->memory.mode(state); }
 };
 
 TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
@@ -103,12 +103,12 @@ TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
 
   const double tStar = t0 + (kThreshold - 100) / slope, tSample = 0.037;
   ASSERT_EQ(b.log->events().size(), 1u);
-  const RunEvent& e = b.log->events().front();
+  const control::RunEvent& e = b.log->events().front();
   EXPECT_EQ(e.kind, RunEventKind::SafetyTriggerPlatformForce);
   EXPECT_NEAR(e.time, tStar, 1e-12);
   EXPECT_NEAR(e.value, rise(tSample), 1e-9);  // the rise seen at the sample that tripped
   // Braking starts at that sample, from the reference then (standing still: 0 m/s).
-  EXPECT_EQ(b.mode(), ControllerMode::Braking);
+  EXPECT_EQ(b.mode(), control::ControllerMode::Braking);
   EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), tSample, 1e-12);
   EXPECT_DOUBLE_EQ(b.rig->memory.brakingStartSpeed(b.state), 0);
 }
@@ -129,7 +129,7 @@ TEST(SafetyDetector, CurvedRiseIsLoggedWithinTheInterpolationError) {
   ASSERT_EQ(b.log->events().size(), 1u);
   EXPECT_EQ(b.log->events().front().kind, RunEventKind::SafetyTriggerPlatformForce);
   EXPECT_NEAR(b.log->events().front().time, tStar - delta, 1e-12);
-  EXPECT_EQ(b.mode(), ControllerMode::Braking);
+  EXPECT_EQ(b.mode(), control::ControllerMode::Braking);
 }
 
 TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
@@ -139,7 +139,7 @@ TEST(SafetyDetector, StaysQuietJustBelowTheThreshold) {
   const auto d = b.detector([](double t) { return (kThreshold - 0.01) * (1 - std::exp(-t / 0.02)); });
   b.step(*d, 200);
   EXPECT_TRUE(b.log->events().empty());
-  EXPECT_EQ(b.mode(), ControllerMode::Riding);
+  EXPECT_EQ(b.mode(), control::ControllerMode::Riding);
 }
 
 // The pitch detector: |pitch| = 0.2 rad + 1.3 rad/s·t passes 0.25 rad at t* = 0.05/1.3 s = 38.46 ms
@@ -156,11 +156,11 @@ TEST_P(PitchBeyondTheLimit, TripsAtTheInterpolatedCrossing) {
   b.step(*d, 60, pitch);
 
   ASSERT_EQ(b.log->events().size(), 1u);
-  const RunEvent& e = b.log->events().front();
+  const control::RunEvent& e = b.log->events().front();
   EXPECT_EQ(e.kind, RunEventKind::SafetyTriggerPitch);
   EXPECT_NEAR(e.time, (kPitchLimit - 0.2) / rate, 1e-12);
   EXPECT_NEAR(e.value, pitch(0.039) / kDegree, 1e-9);  // the pitch [deg] at the sample that tripped
-  EXPECT_EQ(b.mode(), ControllerMode::Braking);
+  EXPECT_EQ(b.mode(), control::ControllerMode::Braking);
 }
 
 INSTANTIATE_TEST_SUITE_P(SafetyDetector, PitchBeyondTheLimit, ::testing::Values(1.0, -1.0));
@@ -181,27 +181,27 @@ TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
   const auto rise = [](double t) { return 4000 * std::max(0.0, t - 0.0003); };  // 120 N at 30.3 ms, 150 N at 37.8 ms
   {
     DetectorBench b;
-    const auto d = b.detector(rise, {PanicDetectorKind::Relative});
+    const auto d = b.detector(rise, {control::PanicDetectorKind::Relative});
     b.step(*d, 100);
     ASSERT_EQ(b.log->events().size(), 1u);
     EXPECT_EQ(b.log->events().front().kind, RunEventKind::SafetyTriggerPlatformForceRelative);
     EXPECT_NEAR(b.log->events().front().time, 0.0003 + 120 / 4000.0, 1e-12);
-    EXPECT_EQ(b.mode(), ControllerMode::Braking);
+    EXPECT_EQ(b.mode(), control::ControllerMode::Braking);
     EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), 0.031, 1e-12);
     // The record stops at the action: the absolute detector's crossing (37.8 ms) came after it.
-    EXPECT_FALSE(b.record->record(PanicDetectorKind::Absolute).fireTime);
-    EXPECT_NEAR(b.record->record(PanicDetectorKind::Relative).peak, rise(0.031) / kStaticForce, 1e-12);
+    EXPECT_FALSE(b.record->record(control::PanicDetectorKind::Absolute).fireTime);
+    EXPECT_NEAR(b.record->record(control::PanicDetectorKind::Relative).peak, rise(0.031) / kStaticForce, 1e-12);
   }
   {
     DetectorBench b;
     const auto d = b.detector(rise, {}, std::nullopt);
     b.step(*d, 100);
     EXPECT_TRUE(b.log->events().empty());
-    EXPECT_EQ(b.mode(), ControllerMode::Riding);
-    EXPECT_NEAR(*b.record->record(PanicDetectorKind::Absolute).fireTime, 0.0003 + 150 / 4000.0, 1e-12);
-    EXPECT_NEAR(*b.record->record(PanicDetectorKind::Relative).fireTime, 0.0003 + 120 / 4000.0, 1e-12);
-    EXPECT_NEAR(b.record->record(PanicDetectorKind::Absolute).peak, rise(0.1), 1e-9);
-    ASSERT_TRUE(b.record->record(PanicDetectorKind::Rate).fireTime);  // 4000 N/s held from 20.3 + 30 ms
+    EXPECT_EQ(b.mode(), control::ControllerMode::Riding);
+    EXPECT_NEAR(*b.record->record(control::PanicDetectorKind::Absolute).fireTime, 0.0003 + 150 / 4000.0, 1e-12);
+    EXPECT_NEAR(*b.record->record(control::PanicDetectorKind::Relative).fireTime, 0.0003 + 120 / 4000.0, 1e-12);
+    EXPECT_NEAR(b.record->record(control::PanicDetectorKind::Absolute).peak, rise(0.1), 1e-9);
+    ASSERT_TRUE(b.record->record(control::PanicDetectorKind::Rate).fireTime);  // 4000 N/s held from 20.3 + 30 ms
   }
 }
 

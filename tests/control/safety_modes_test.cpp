@@ -28,8 +28,8 @@ using units::kDegree;
 constexpr double kControlPeriod = 1e-3;  // [s]
 
 struct ModeBench {
-  std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
-  std::shared_ptr<EventLog> log = std::make_shared<EventLog>();
+  std::unique_ptr<sim::PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  std::shared_ptr<control::EventLog> log = std::make_shared<control::EventLog>();
   SimTK::State state = run->model.rig->restingState(0);
 
   /// Calls `h` at the samples j·kControlPeriod, j = 0..last, with the chassis at pitch(t).
@@ -53,15 +53,15 @@ TEST_P(PitchLimit, ShutsDownAtTheLimitBackwardsAndForwards) {
   const double limit = sign < 0 ? 20 * kDegree : 30 * kDegree;
   const double start = limit - 5 * kDegree, rate = 100 * kDegree;  // [rad], [rad/s]
   ModeBench b;
-  const PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
-                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
+  const control::PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
+                             control::PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 49, [&](double t) { return sign * (start + rate * t); });  // to 49 ms: 4.9° past start
-  EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Riding);
+  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
   b.step(h, 120, [&](double t) { return sign * (start + rate * t); });
-  EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Shutdown);
+  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Shutdown);
   ASSERT_EQ(b.log->events().size(), 1u);  // once
-  const RunEvent& e = b.log->events().front();
+  const control::RunEvent& e = b.log->events().front();
   EXPECT_EQ(e.kind, RunEventKind::PitchLimitShutdown);
   EXPECT_NEAR(e.time, 0.050, 1e-9);
   EXPECT_NEAR(e.value, sign * limit / kDegree, 0.11);  // the pitch at the sample that saw it
@@ -72,10 +72,10 @@ INSTANTIATE_TEST_SUITE_P(SafetyModes, PitchLimit, ::testing::Values(-1.0, 1.0));
 TEST(SafetyModes, PitchInsideTheLimitsNeverShutsDown) {
   // Back to 19.9° and forward to 29.9°, slowly: no shutdown.
   ModeBench b;
-  const PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
-                             PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
+  const control::PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
+                             control::PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 400, [](double t) { return t < 0.2 ? -19.9 * kDegree : 29.9 * kDegree; });
-  EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Riding);
+  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
 }
 
@@ -91,12 +91,12 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
     const bool leftOff = (ms >= 100 && ms < 400) || ms >= 500, rightOff = ms >= 600;
     return std::array<double, 2>{leftOff ? 20.0 : 380.0, rightOff ? 10.0 : 360.0};
   };
-  const RiderDetection h(b.run->model.rig->system(), *b.run->memory, feet, RiderDetectionSettings{50, 0.2, 0.3},
+  const control::RiderDetection h(b.run->model.rig->system(), *b.run->memory, feet, control::RiderDetectionSettings{50, 0.2, 0.3},
                          kControlPeriod, b.log);
   b.run->memory->setReference(b.state, 1.0, 0, 0);
   b.step(h, 1000, [](double) { return 0.0; });
   std::vector<std::pair<std::string, double>> seen;
-  for (const RunEvent& e : b.log->events()) seen.emplace_back(std::string(nameOf(e.kind)), e.time);
+  for (const control::RunEvent& e : b.log->events()) seen.emplace_back(std::string(nameOf(e.kind)), e.time);
   const std::vector<std::pair<std::string, double>> expected{
       {"rider_foot_off", 0.300}, {"rider_foot_off", 0.700}, {"rider_foot_off", 0.800}, {"rider_absent", 0.900}};
   ASSERT_EQ(seen.size(), expected.size());
@@ -104,7 +104,7 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
     EXPECT_EQ(seen[i].first, expected[i].first) << i;
     EXPECT_NEAR(seen[i].second, expected[i].second, 1e-9) << i;
   }
-  EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Braking);
+  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Braking);
   EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.900, 1e-9);
   EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 1.0);
 }
@@ -115,8 +115,8 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
 // 0.5 m/s below the reference then (2 m/s): 1.5 m/s. A dip below a share restarts its clock.
 TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
   ModeBench b;
-  const ControllerMemory& memory = *b.run->memory;
-  const TorqueHeadroom h(memory, TorqueHeadroomSettings{100, 0.8, 0.9, 0.1, 0.5}, kControlPeriod, b.log);
+  const control::ControllerMemory& memory = *b.run->memory;
+  const control::TorqueHeadroom h(memory, control::TorqueHeadroomSettings{100, 0.8, 0.9, 0.1, 0.5}, kControlPeriod, b.log);
   memory.setReference(b.state, 2.0, 0, 0);
   const auto command = [](int ms) {
     if (ms < 10) return 50.0;
@@ -137,26 +137,26 @@ TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
   EXPECT_NEAR(b.log->events()[1].time, 0.352, 1e-12);
   EXPECT_DOUBLE_EQ(b.log->events()[1].value, 1.5);
   EXPECT_DOUBLE_EQ(memory.speedCap(b.state), 1.5);
-  EXPECT_EQ(memory.mode(b.state), ControllerMode::Riding);  // a cap, not a stop
+  EXPECT_EQ(memory.mode(b.state), control::ControllerMode::Riding);  // a cap, not a stop
 }
 
 /// A mode that exists only in this test: brake to a stop when the chassis pitches forward past a
 /// limit, logged as a vehicle fault (events are a closed set: control/run_event_kind.h). Nothing else
 /// in the code knows about the mode.
-class ForwardPitchBrake : public SafetyMode {
+class ForwardPitchBrake : public control::SafetyMode {
  public:
-  ForwardPitchBrake(const ControllerMemory& memory, const VehicleSensors& sensors, double limit,
-                    std::shared_ptr<EventLog> log)
-      : SafetyMode(memory, kControlPeriod, std::move(log)), sensors_(sensors), limit_(limit) {}
+  ForwardPitchBrake(const control::ControllerMemory& memory, const vehicle::VehicleSensors& sensors, double limit,
+                    std::shared_ptr<control::EventLog> log)
+      : control::SafetyMode(memory, kControlPeriod, std::move(log)), sensors_(sensors), limit_(limit) {}
   void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
     if (memory().safetyActive(state)) return;
     const double pitch = sensors_.imu(state).pitch;
     if (pitch > limit_)
-      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), RunEventKind::VehicleFault, pitch, "leaning forward"});
+      act(state, control::SafetyAction::BrakeToStop, control::RunEvent{state.getTime(), RunEventKind::VehicleFault, pitch, "leaning forward"});
   }
 
  private:
-  const VehicleSensors& sensors_;
+  const vehicle::VehicleSensors& sensors_;
   double limit_;
 };
 
@@ -167,7 +167,7 @@ TEST(SafetyModes, AModeDefinedOutsideTheLibraryBrakesThroughTheSameAction) {
   b.run->memory->setReference(b.state, 1.2, 0.4, 0);  // riding at 1.2 m/s
   b.step(h, 30, [](double t) { return (4 + 100 * t) * kDegree; });  // passes 5° between 10 and 11 ms
   EXPECT_TRUE(b.run->memory->safetyActive(b.state));
-  EXPECT_EQ(b.run->memory->mode(b.state), ControllerMode::Braking);
+  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Braking);
   EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.011, 1e-12);
   EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 1.2);
   ASSERT_EQ(b.log->events().size(), 1u);

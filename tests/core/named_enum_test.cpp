@@ -32,26 +32,26 @@ void expectConsistentTable() {
 
 TEST(NamedEnum, EveryTableReadsBackItsNames) {
   expectConsistentTable<Side>();
-  expectConsistentTable<IntegratorKind>();
-  expectConsistentTable<GearConstraint>();
-  expectConsistentTable<DriverKind>();
-  expectConsistentTable<ControllerMode>();
-  expectConsistentTable<RunStatus>();
+  expectConsistentTable<model::IntegratorKind>();
+  expectConsistentTable<vehicle::GearConstraint>();
+  expectConsistentTable<model::DriverKind>();
+  expectConsistentTable<control::ControllerMode>();
+  expectConsistentTable<sim::RunStatus>();
   expectConsistentTable<RunEventKind>();
   expectConsistentTable<anthropometry::Sex>();
 }
 
 TEST(NamedEnum, TheSpellingsOfFilesAndOutputsStay) {
-  EXPECT_EQ(namesOf<IntegratorKind>(), (std::vector<std::string>{"se2", "rk2", "rk3", "rkm"}));
-  EXPECT_EQ(namesOf<GearConstraint>(), (std::vector<std::string>{"reduced", "speed", "coordinate"}));
-  EXPECT_EQ(namesOf<DriverKind>(), (std::vector<std::string>{"segmented", "rigid"}));
-  EXPECT_EQ(namesOf<RunStatus>(),
+  EXPECT_EQ(namesOf<model::IntegratorKind>(), (std::vector<std::string>{"se2", "rk2", "rk3", "rkm"}));
+  EXPECT_EQ(namesOf<vehicle::GearConstraint>(), (std::vector<std::string>{"reduced", "speed", "coordinate"}));
+  EXPECT_EQ(namesOf<model::DriverKind>(), (std::vector<std::string>{"segmented", "rigid"}));
+  EXPECT_EQ(namesOf<sim::RunStatus>(),
             (std::vector<std::string>{"complete", "fell", "diverged", "integrator_failed", "interrupted", "io_error"}));
   EXPECT_EQ(namesOf<anthropometry::Sex>(), (std::vector<std::string>{"male", "female"}));
   EXPECT_EQ(nameOf(Side::Left), "left");
   EXPECT_EQ(nameOf(RunEventKind::SafetyTriggerPlatformForce), "safety_trigger_platform_force");
   // A value only code uses has no name.
-  EXPECT_EQ(nameOf(GearConstraint::SpeedCoupler), "?");
+  EXPECT_EQ(nameOf(vehicle::GearConstraint::SpeedCoupler), "?");
 }
 
 TEST(NamedEnum, MessagesListNamesQuotedWithTheLastTwoJoinedAsAsked) {
@@ -66,9 +66,9 @@ TEST(NamedEnum, MessagesListNamesQuotedWithTheLastTwoJoinedAsAsked) {
 TEST(NamedEnum, ALoaderReadsAnEnumByItsNamesAndListsThemWhenWrong) {
   yaml::Document doc = yaml::Document::parse("a: rk3\nb: euler\n", "test.yaml");
   const yaml::Node root = doc.root();
-  EXPECT_EQ(root.choiceOr("a", IntegratorKind::SemiExplicitEuler2), IntegratorKind::RungeKutta3);
-  EXPECT_EQ(root.choiceOr("missing", IntegratorKind::RungeKutta2), IntegratorKind::RungeKutta2);
-  EXPECT_EQ(root.choiceOr("b", IntegratorKind::RungeKutta2), IntegratorKind::RungeKutta2);
+  EXPECT_EQ(root.choiceOr("a", model::IntegratorKind::SemiExplicitEuler2), model::IntegratorKind::RungeKutta3);
+  EXPECT_EQ(root.choiceOr("missing", model::IntegratorKind::RungeKutta2), model::IntegratorKind::RungeKutta2);
+  EXPECT_EQ(root.choiceOr("b", model::IntegratorKind::RungeKutta2), model::IntegratorKind::RungeKutta2);
   try {
     doc.finish();
     FAIL() << "expected an error for 'euler'";

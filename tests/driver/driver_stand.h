@@ -33,7 +33,7 @@ struct Stand {
   /// grip height and pitched by 10° so that X_PH is not trivial.
   explicit Stand(const anthropometry::SegmentSet& set, bool groundSupports = false) {
     SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
-    const VehicleGeometry g = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
+    const vehicle::VehicleGeometry g = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
     DriverAttachment at;
     const SimTK::Transform X_GP(SimTK::Vec3(0, groundSupports ? 0 : 0.3, 0));
     const SimTK::Transform X_GH(SimTK::Rotation(groundSupports ? 0 : 10 * SimTK::Pi / 180, SimTK::ZAxis),

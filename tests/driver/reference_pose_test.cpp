@@ -32,7 +32,7 @@ struct OnVehicle {
 };
 
 OnVehicle standOnVehicle(const SegmentSet& set) {
-  const VehicleGeometry g = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
+  const vehicle::VehicleGeometry g = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
   const DriverPosture posture = loadDriverPosture(dataPath("bodies/driver-posture.yaml"));
   OnVehicle v;
   v.grips = {SimTK::Vec3(g.gripForward, g.gripAboveAxle, -g.gripHalfSpacing),

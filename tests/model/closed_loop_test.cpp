@@ -79,23 +79,23 @@ double peak(const std::vector<double>& x) {
 }
 
 TEST(ClosedLoop, ReducedModelFollowsTheIndependentPlanarIntegration) {
-  const VehicleSpec spec = testing::shippedVehicle();
+  const vehicle::VehicleSpec spec = testing::shippedVehicle();
   // Stiff, slip-free tires: Table II's springs 100 times stiffer (deflection 0.03 mm, so the rolling
   // radius is R), damped, no rolling resistance (the planar model has none); no rotor inertia.
   // "Slip-free" is approached with a friction coefficient of 5 (slip speed ∝ v_mus/mu): the largest
   // difference to the planar traces falls as 1/mu (measured 5.5 %, 2.8 %, 1.9 %, 1.2 % of the pitch peak
   // for mu = 0.95, 2, 3, 5), i.e. it is the tire's slip, not a modelling difference. A smaller v_mus
   // does the same but makes the slip law stiffer still (time constant J_wheel/b_slip ∝ v_mus/mu).
-  TireSpec tire = spec.defaultTire();
+  vehicle::TireSpec tire = spec.defaultTire();
   tire.verticalStiffness *= 100;
   tire.verticalDamping *= 10;
   tire.muStatic = tire.muDynamic = 5;
-  RigOptions options;
+  model::RigOptions options;
   options.vehicle.tireOverride = tire;
   options.vehicle.tireSwitches.rollingResistance = false;
   options.vehicle.rotorBodies = false;
-  Rig rig(spec, options);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(spec, options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   const SpeedRamp setpoint = testing::rampSetpoint(1.0, 1.0, 1.8);
   const double duration = 5.0, sample = 0.01;
   auto* feedback = new PaperFeedback(v, setpoint, 1e-3);
@@ -135,11 +135,11 @@ struct BalanceRun {
 };
 
 BalanceRun balanceFromLean(const std::string& tireSet, double duration,
-                           const IntegratorSettings& integrator = accurate(1e-5)) {
-  RigOptions options;
+                           const model::IntegratorSettings& integrator = accurate(1e-5)) {
+  model::RigOptions options;
   options.vehicle.tireSet = tireSet;
-  Rig rig(testing::shippedVehicle(), options);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(testing::shippedVehicle(), options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   auto* feedback = new PaperFeedback(v, SpeedRamp{}, 1e-3);
   rig.system().addEventHandler(feedback);
   SimTK::State s = rig.restingState();
@@ -178,11 +178,11 @@ TEST(ClosedLoop, DefaultTireSetBalancesUnderThePapersGains) {
 TEST(ClosedLoop, DefaultIntegratorHandlesTheStiffSlipModeWhereRK2At1msCannot) {
   // The wheel-spin mode decays at b_slip/J_wheels ≈ 643/0.279 ≈ 2300 1/s: h·lambda = 2.3 at 1 ms is
   // outside RK2's stability interval (2) and inside the adaptive RKM's error control.
-  const BalanceRun byDefault = balanceFromLean("rubber-adams", 1.0, IntegratorSettings{});
+  const BalanceRun byDefault = balanceFromLean("rubber-adams", 1.0, model::IntegratorSettings{});
   EXPECT_LT(byDefault.largestSlip, 0.05);
   EXPECT_LT(std::abs(byDefault.finalPitch), 0.5 * SimTK::Pi / 180);
-  IntegratorSettings rk2;
-  rk2.kind = IntegratorKind::RungeKutta2;
+  model::IntegratorSettings rk2;
+  rk2.kind = model::IntegratorKind::RungeKutta2;
   rk2.fixedStep = 1e-3;
   const BalanceRun unstable = balanceFromLean("rubber-adams", 1.0, rk2);
   EXPECT_GT(unstable.largestSlip, 1.0);

@@ -23,11 +23,11 @@ struct Accelerations {
 
 /// Puts the rig in one moving state (the same for either drivetrain) with the motors commanded, and
 /// reads what the dynamics give.
-Accelerations accelerationsOf(GearConstraint gear) {
-  RigOptions options;
+Accelerations accelerationsOf(vehicle::GearConstraint gear) {
+  model::RigOptions options;
   options.vehicle.gear = gear;
-  Rig rig(shippedVehicle(), options);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(shippedVehicle(), options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(1.5);
   v.chassis().setUToFitAngularVelocity(s, SimTK::Vec3(0.3, 0.8, -1.2));  // roll, yaw and pitch rates
   const double s_w = v.wheelSpinScale(), n = v.gearRatio();
@@ -53,8 +53,8 @@ Accelerations accelerationsOf(GearConstraint gear) {
 }
 
 TEST(Drivetrain, ReducedInertiaGivesTheEquationsOfMotionOfRotorBodiesOnAGearConstraint) {
-  const Accelerations exact = accelerationsOf(GearConstraint::SpeedCoupler);
-  const Accelerations reduced = accelerationsOf(GearConstraint::ReducedInertia);
+  const Accelerations exact = accelerationsOf(vehicle::GearConstraint::SpeedCoupler);
+  const Accelerations reduced = accelerationsOf(vehicle::GearConstraint::ReducedInertia);
   EXPECT_LT((reduced.chassisAngular - exact.chassisAngular).norm(), 1e-9 * exact.chassisAngular.norm());
   EXPECT_LT((reduced.chassisLinear - exact.chassisLinear).norm(), 1e-9 * exact.chassisLinear.norm());
   EXPECT_GT(exact.chassisAngular.norm(), 0.1);  // a state that moves
@@ -69,21 +69,21 @@ TEST(Drivetrain, ReducedInertiaGivesTheEquationsOfMotionOfRotorBodiesOnAGearCons
 // The naive folding (rotor inertia N²·J_r on the wheel, rotors massless) is measurably different in
 // the same state: the test above would catch a reduced drivetrain that only folded the rotor in.
 TEST(Drivetrain, FoldingTheRotorIntoTheWheelIsNotTheSame) {
-  VehicleSpec folded = shippedVehicle();
+  vehicle::VehicleSpec folded = shippedVehicle();
   const double n = folded.transmission.totalRatio();
   folded.wheel.spinInertia += n * n * folded.motor.rotorInertia;
   folded.wheel.diameterInertia += n * n * folded.motor.rotorInertia / 2;  // still a rigid body
-  RigOptions options;
+  model::RigOptions options;
   options.vehicle.rotorBodies = false;
-  Rig rig(folded, options);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(folded, options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(1.5);
   v.chassis().setUToFitAngularVelocity(s, SimTK::Vec3(0.3, 0.8, -1.2));
   for (Side side : kBothSides) v.wheel(side).setOneU(s, SimTK::MobilizerUIndex(0), side == Side::Left ? 5.0 : 8.0);
   v.motors().setCommand(s, Side::Left, 2.0);
   v.motors().setCommand(s, Side::Right, -1.0);
   rig.system().realize(s, SimTK::Stage::Acceleration);
-  const Accelerations exact = accelerationsOf(GearConstraint::SpeedCoupler);
+  const Accelerations exact = accelerationsOf(vehicle::GearConstraint::SpeedCoupler);
   EXPECT_GT((v.chassis().getBodyAngularAcceleration(s) - exact.chassisAngular).norm(),
             1e-3 * exact.chassisAngular.norm());
 }

@@ -18,11 +18,11 @@ using testing::accurate;
 using testing::advance;
 using testing::shippedVehicle;
 
-RigOptions vehicleAloneOn(const ground::GroundSpec& spec, bool dissipation) {
-  RigOptions o;
+model::RigOptions vehicleAloneOn(const ground::GroundSpec& spec, bool dissipation) {
+  model::RigOptions o;
   o.lumpedDriver = false;
   o.vehicle.ground = std::make_shared<const ground::GroundProfile>(spec);
-  if (!dissipation) o.vehicle.tireSwitches = TireSwitches{false, false, false};
+  if (!dissipation) o.vehicle.tireSwitches = vehicle::TireSwitches{false, false, false};
   return o;
 }
 
@@ -34,8 +34,8 @@ TEST(GroundContact, EnergyIsConservedOverGradesABumpAKerbAndAPotholeWithoutDissi
   spec.features.push_back({ground::HeightFeature::Shape::Step, 6.5, 0.025});
   // Shorter than the wheel's diameter: a wheel in it has both rims in its section at once.
   spec.features.push_back({ground::HeightFeature::Shape::Pothole, 7.5, -0.03, 0.3});
-  Rig rig(shippedVehicle(), vehicleAloneOn(spec, false));
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(shippedVehicle(), vehicleAloneOn(spec, false));
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(2.5);
   const double e0 = rig.system().calcEnergy(s);
   double drift = 0, climbed = 0, edge = 0;
@@ -43,7 +43,7 @@ TEST(GroundContact, EnergyIsConservedOverGradesABumpAKerbAndAPotholeWithoutDissi
     drift = std::max(drift, std::abs(rig.system().calcEnergy(x) - e0) / std::abs(e0));
     climbed = std::max(climbed, v.chassis().getBodyOriginLocation(x)[1]);
     for (Side side : kBothSides)
-      for (const TireContact& c : v.tire(side).contacts(x)) edge = std::max(edge, c.edge ? c.normalForce : 0.0);
+      for (const vehicle::TireContact& c : v.tire(side).contacts(x)) edge = std::max(edge, c.edge ? c.normalForce : 0.0);
   });
   rig.system().realize(s, SimTK::Stage::Position);
   // It went over all of it (sliding on frictionless tires, slowed by the climb: 2.5 m/s is enough).
@@ -62,8 +62,8 @@ TEST(GroundContact, EnergyIsConservedOverGradesABumpAKerbAndAPotholeWithoutDissi
 TEST(GroundContact, OnAFrictionlessGradeTheMomentumAlongTheSlopeGrowsAtMgSinBeta) {
   ground::GroundSpec spec;
   spec.grade = {{2, 0}, {4, -0.12}};  // a 12 % downhill from 4 m
-  Rig rig(shippedVehicle(), vehicleAloneOn(spec, false));
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(shippedVehicle(), vehicleAloneOn(spec, false));
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(0);
   // Put the vehicle on the grade at x = 8 m, its wheels at the same distance from the surface as on
   // the level (the perpendicular distance r is the vertical one times cos(beta)).

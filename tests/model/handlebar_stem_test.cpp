@@ -27,7 +27,7 @@ using anthropometry::Sex;
 using anthropometry::test::makeSubject;
 
 
-VehicleGeometry shippedGeometry() { return loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry; }
+vehicle::VehicleGeometry shippedGeometry() { return vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry; }
 
 driver::DriverPosture posture(const std::string& file) { return driver::loadDriverPosture(dataPath(file)); }
 
@@ -38,8 +38,8 @@ double lean(const driver::ReferencePose& pose, const SegmentSet& set, SegmentKin
 }
 
 /// Largest distance of a hand centre from its grip [m], in the vehicle frame.
-double gripMiss(const HandlebarSetting& s, const VehicleGeometry& g, const SegmentSet& set) {
-  const std::array<SimTK::Vec3, 2> grips = gripStations(g, s.gripAboveAxle);
+double gripMiss(const model::HandlebarSetting& s, const vehicle::VehicleGeometry& g, const SegmentSet& set) {
+  const std::array<SimTK::Vec3, 2> grips = model::gripStations(g, s.gripAboveAxle);
   double miss = 0;
   for (Side side : {Side::Left, Side::Right}) {
     const int hand = set.indexOf(SegmentKind::Hand, side);
@@ -50,7 +50,7 @@ double gripMiss(const HandlebarSetting& s, const VehicleGeometry& g, const Segme
 }
 
 TEST(HandlebarStem, EverySubjectReachesTheGripsInBothPostures) {
-  const VehicleGeometry g = shippedGeometry();
+  const vehicle::VehicleGeometry g = shippedGeometry();
   int built = 0;
   for (const std::string file : {"bodies/driver-posture.yaml", "bodies/driver-posture-upright.yaml"}) {
     const driver::DriverPosture p = posture(file);
@@ -66,8 +66,8 @@ TEST(HandlebarStem, EverySubjectReachesTheGripsInBothPostures) {
             }
             const std::string what = file + " " + table + " " + anthropometry::sexName(sex) + " " +
                                      std::to_string(height) + " m " + std::to_string(mass) + " kg";
-            HandlebarSetting s;
-            ASSERT_NO_THROW(s = fitHandlebar(g, set, p)) << what;
+            model::HandlebarSetting s;
+            ASSERT_NO_THROW(s = model::fitHandlebar(g, set, p)) << what;
             EXPECT_LT(gripMiss(s, g, set), 1e-3) << what;
             EXPECT_GE(s.gripAboveAxle, g.gripAboveAxleMin) << what;
             EXPECT_LE(s.gripAboveAxle, g.gripAboveAxleMax) << what;
@@ -83,9 +83,9 @@ TEST(HandlebarStem, EverySubjectReachesTheGripsInBothPostures) {
 }
 
 TEST(HandlebarStem, UprightStemGivesTheTargetElbowFlexionInsideTheRange) {
-  const VehicleGeometry g = shippedGeometry();
+  const vehicle::VehicleGeometry g = shippedGeometry();
   const driver::DriverPosture p = posture("bodies/driver-posture-upright.yaml");
-  const HandlebarSetting s = fitHandlebar(g, anthropometry::scale(makeSubject(1.75, 70, "winter")), p);
+  const model::HandlebarSetting s = model::fitHandlebar(g, anthropometry::scale(makeSubject(1.75, 70, "winter")), p);
   EXPECT_GT(s.gripAboveAxle, g.gripAboveAxleMin);
   EXPECT_LT(s.gripAboveAxle, g.gripAboveAxleMax);
   EXPECT_NEAR(s.pose.elbowFlexion[0], p.handlebar.elbowFlexion, 1e-6);
@@ -93,11 +93,11 @@ TEST(HandlebarStem, UprightStemGivesTheTargetElbowFlexionInsideTheRange) {
 }
 
 TEST(HandlebarStem, PaperPostureKeepsThePapersGripsAndPoseFor175m) {
-  const VehicleGeometry g = shippedGeometry();
+  const vehicle::VehicleGeometry g = shippedGeometry();
   ASSERT_DOUBLE_EQ(g.gripAboveAxle, 1.144);
   const driver::DriverPosture p = posture("bodies/driver-posture.yaml");
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
-  const HandlebarSetting s = fitHandlebar(g, set, p);
+  const model::HandlebarSetting s = model::fitHandlebar(g, set, p);
   EXPECT_EQ(s.gripAboveAxle, 1.144);
   // The pose the model was built with before the stem existed: stance and arms for the fixed grips.
   const std::array<SimTK::Vec3, 2> grips = {SimTK::Vec3(g.gripForward, 1.144, -g.gripHalfSpacing),
@@ -116,10 +116,10 @@ TEST(HandlebarStem, PaperPostureKeepsThePapersGripsAndPoseFor175m) {
 TEST(HandlebarStem, PaperScenariosBuildWithThePapersGrips) {
   for (const char* name : {"A-setpoint-still-driver", "B-setpoint-moving-driver", "C-driver-setpoint",
                            "D-panic-crouch-safety", "E-turn"}) {
-    const BuiltModel m = buildModel(loadScenario(dataPath(std::string("scenarios/") + name + ".yaml")).scenario);
+    const sim::BuiltModel m = sim::buildModel(scenario::loadScenario(dataPath(std::string("scenarios/") + name + ".yaml")).scenario);
     EXPECT_EQ(m.rig->vehicle().gripStation(ridersim::Side::Left)[1], 1.144) << name;
   }
-  const BuiltModel up = buildModel(loadScenario(dataPath("scenarios/B-upright-moving-driver.yaml")).scenario);
+  const sim::BuiltModel up = sim::buildModel(scenario::loadScenario(dataPath("scenarios/B-upright-moving-driver.yaml")).scenario);
   EXPECT_NE(up.rig->vehicle().gripStation(ridersim::Side::Left)[1], 1.144);
 }
 
@@ -128,7 +128,7 @@ TEST(HandlebarStem, UprightPostureIsUpright) {
   EXPECT_GE(p.kneeFlexion, 10 * units::kDegree);
   EXPECT_LE(p.kneeFlexion, 20 * units::kDegree);
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
-  const HandlebarSetting s = fitHandlebar(shippedGeometry(), set, p);
+  const model::HandlebarSetting s = model::fitHandlebar(shippedGeometry(), set, p);
   EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Torso)), 10 * units::kDegree);
   EXPECT_LT(std::abs(lean(s.pose, set, SegmentKind::Head)), 10 * units::kDegree);
   // Balanced over the feet: the whole-body COM between heel and toe, ahead of the ankles.
@@ -139,14 +139,14 @@ TEST(HandlebarStem, UprightPostureIsUpright) {
 }
 
 TEST(HandlebarStem, AFixedColumnKeepsTheNominalGripOrSaysItIsOutOfReach) {
-  VehicleGeometry g = shippedGeometry();
+  vehicle::VehicleGeometry g = shippedGeometry();
   g.gripAboveAxleMin = g.gripAboveAxleMax = g.gripAboveAxle;
   const driver::DriverPosture p = posture("bodies/driver-posture.yaml");
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
-  EXPECT_EQ(fitHandlebar(g, set, p).gripAboveAxle, 1.144);
+  EXPECT_EQ(model::fitHandlebar(g, set, p).gripAboveAxle, 1.144);
   g.gripForward = 1.5;  // a handlebar nobody reaches
   try {
-    fitHandlebar(g, set, p);
+    model::fitHandlebar(g, set, p);
     FAIL() << "reached a grip 1.5 m ahead of the axle";
   } catch (const InputError& e) {
     EXPECT_EQ(e.diagnostics().front().key, "handlebar");
@@ -155,17 +155,17 @@ TEST(HandlebarStem, AFixedColumnKeepsTheNominalGripOrSaysItIsOutOfReach) {
 }
 
 TEST(HandlebarStem, AnUncomfortableFixedGripMovesTheStemTheLeast) {
-  const VehicleGeometry g = shippedGeometry();
+  const vehicle::VehicleGeometry g = shippedGeometry();
   driver::DriverPosture p = posture("bodies/driver-posture.yaml");
   const SegmentSet set = anthropometry::scale(makeSubject(1.75, 70, "winter"));
   // The 1.75 m subject's elbows flex about 97 deg at the paper's grips.
   p.handlebar.minElbowFlexion = 100 * units::kDegree;
-  const HandlebarSetting higher = fitHandlebar(g, set, p);
+  const model::HandlebarSetting higher = model::fitHandlebar(g, set, p);
   EXPECT_GT(higher.gripAboveAxle, 1.144);
   EXPECT_NEAR(higher.pose.elbowFlexion[0], 100 * units::kDegree, 1e-6);
   p.handlebar.minElbowFlexion = 0;
   p.handlebar.maxElbowFlexion = 90 * units::kDegree;
-  const HandlebarSetting lower = fitHandlebar(g, set, p);
+  const model::HandlebarSetting lower = model::fitHandlebar(g, set, p);
   EXPECT_LT(lower.gripAboveAxle, 1.144);
   EXPECT_NEAR(lower.pose.elbowFlexion[0], 90 * units::kDegree, 1e-6);
 }

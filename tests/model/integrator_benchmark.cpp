@@ -23,19 +23,19 @@ struct Run {
   int steps = 0, realizations = 0;
 };
 
-Run simulateOnce(const IntegratorSettings& settings, GearConstraint gear, bool driver, double duration) {
-  RigOptions options;
+Run simulateOnce(const model::IntegratorSettings& settings, vehicle::GearConstraint gear, bool driver, double duration) {
+  model::RigOptions options;
   options.vehicle.gear = gear;
   options.lumpedDriver = driver;
-  Rig rig(testing::shippedVehicle(), options);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(testing::shippedVehicle(), options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   if (driver) {
     auto* feedback = new testing::PaperFeedback(v, testing::rampSetpoint(1.0, 1.0, 1.8), 1e-3);
     rig.system().addEventHandler(feedback);
   }
   SimTK::State s = rig.restingState(driver ? 0.0 : 2.0);
   Run run;
-  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(rig.system(), settings);
+  const std::unique_ptr<SimTK::Integrator> integ = model::makeIntegrator(rig.system(), settings);
   SimTK::TimeStepper stepper(rig.system(), *integ);
   const std::clock_t start = std::clock();
   stepper.initialize(s);
@@ -50,7 +50,7 @@ Run simulateOnce(const IntegratorSettings& settings, GearConstraint gear, bool d
   return run;
 }
 
-Run simulate(const IntegratorSettings& settings, GearConstraint gear, bool driver, double duration) {
+Run simulate(const model::IntegratorSettings& settings, vehicle::GearConstraint gear, bool driver, double duration) {
   Run best = simulateOnce(settings, gear, driver, duration);
   for (int k = 0; k < 2; ++k) {
     const Run r = simulateOnce(settings, gear, driver, duration);
@@ -65,8 +65,8 @@ double largestDifference(const std::vector<double>& a, const std::vector<double>
   return d;
 }
 
-IntegratorSettings settings(IntegratorKind kind, double fixedStep, double accuracy) {
-  IntegratorSettings s;
+model::IntegratorSettings settings(model::IntegratorKind kind, double fixedStep, double accuracy) {
+  model::IntegratorSettings s;
   s.kind = kind;
   s.fixedStep = fixedStep;
   s.accuracy = accuracy;
@@ -77,11 +77,11 @@ IntegratorSettings settings(IntegratorKind kind, double fixedStep, double accura
 
 /// The two gear constraints alone, interleaved (`model_benchmark gear`): best of 5 each.
 void compareGears(double duration) {
-  const IntegratorSettings rk3 = settings(IntegratorKind::RungeKutta3, 1e-3, 1e-4);
+  const model::IntegratorSettings rk3 = settings(model::IntegratorKind::RungeKutta3, 1e-3, 1e-4);
   double best[2] = {0, 0};
   for (int k = 0; k < 5; ++k) {
-    best[0] = std::max(best[0], simulateOnce(rk3, GearConstraint::CoordinateCoupler, true, duration).speed);
-    best[1] = std::max(best[1], simulateOnce(rk3, GearConstraint::SpeedCoupler, true, duration).speed);
+    best[0] = std::max(best[0], simulateOnce(rk3, vehicle::GearConstraint::CoordinateCoupler, true, duration).speed);
+    best[1] = std::max(best[1], simulateOnce(rk3, vehicle::GearConstraint::SpeedCoupler, true, duration).speed);
   }
   std::printf("RK3 fixed 1 ms, sim-s/cpu-s, best of 5 interleaved: CoordinateCoupler %.2f, SpeedCoupler %.2f\n",
               best[0], best[1]);
@@ -94,23 +94,23 @@ int main(int argc, char** argv) {
     return 0;
   }
   const Run reference =
-      simulate(settings(IntegratorKind::RungeKuttaMerson, 0, 1e-8), GearConstraint::CoordinateCoupler, true, duration);
+      simulate(settings(model::IntegratorKind::RungeKuttaMerson, 0, 1e-8), vehicle::GearConstraint::CoordinateCoupler, true, duration);
   struct Case {
     const char* name;
-    IntegratorSettings settings;
-    GearConstraint gear;
+    model::IntegratorSettings settings;
+    vehicle::GearConstraint gear;
   };
   const Case cases[] = {
-      {"RK2 fixed 1 ms", settings(IntegratorKind::RungeKutta2, 1e-3, 1e-4), GearConstraint::CoordinateCoupler},
-      {"RK3 fixed 1 ms", settings(IntegratorKind::RungeKutta3, 1e-3, 1e-4), GearConstraint::CoordinateCoupler},
-      {"RKM fixed 1 ms", settings(IntegratorKind::RungeKuttaMerson, 1e-3, 1e-4), GearConstraint::CoordinateCoupler},
-      {"RK2 fixed 0.5 ms", settings(IntegratorKind::RungeKutta2, 5e-4, 1e-4), GearConstraint::CoordinateCoupler},
-      {"RK3 adaptive 1e-3", settings(IntegratorKind::RungeKutta3, 0, 1e-3), GearConstraint::CoordinateCoupler},
-      {"RKM adaptive 1e-3", settings(IntegratorKind::RungeKuttaMerson, 0, 1e-3), GearConstraint::CoordinateCoupler},
-      {"RKM adaptive 1e-5", settings(IntegratorKind::RungeKuttaMerson, 0, 1e-5), GearConstraint::CoordinateCoupler},
-      {"RK3 fixed 1 ms, SpeedCoupler", settings(IntegratorKind::RungeKutta3, 1e-3, 1e-4), GearConstraint::SpeedCoupler},
-      {"RKM adaptive 1e-5, SpeedCoupler", settings(IntegratorKind::RungeKuttaMerson, 0, 1e-5),
-       GearConstraint::SpeedCoupler},
+      {"RK2 fixed 1 ms", settings(model::IntegratorKind::RungeKutta2, 1e-3, 1e-4), vehicle::GearConstraint::CoordinateCoupler},
+      {"RK3 fixed 1 ms", settings(model::IntegratorKind::RungeKutta3, 1e-3, 1e-4), vehicle::GearConstraint::CoordinateCoupler},
+      {"RKM fixed 1 ms", settings(model::IntegratorKind::RungeKuttaMerson, 1e-3, 1e-4), vehicle::GearConstraint::CoordinateCoupler},
+      {"RK2 fixed 0.5 ms", settings(model::IntegratorKind::RungeKutta2, 5e-4, 1e-4), vehicle::GearConstraint::CoordinateCoupler},
+      {"RK3 adaptive 1e-3", settings(model::IntegratorKind::RungeKutta3, 0, 1e-3), vehicle::GearConstraint::CoordinateCoupler},
+      {"RKM adaptive 1e-3", settings(model::IntegratorKind::RungeKuttaMerson, 0, 1e-3), vehicle::GearConstraint::CoordinateCoupler},
+      {"RKM adaptive 1e-5", settings(model::IntegratorKind::RungeKuttaMerson, 0, 1e-5), vehicle::GearConstraint::CoordinateCoupler},
+      {"RK3 fixed 1 ms, SpeedCoupler", settings(model::IntegratorKind::RungeKutta3, 1e-3, 1e-4), vehicle::GearConstraint::SpeedCoupler},
+      {"RKM adaptive 1e-5, SpeedCoupler", settings(model::IntegratorKind::RungeKuttaMerson, 0, 1e-5),
+       vehicle::GearConstraint::SpeedCoupler},
   };
   std::printf("vehicle + rigid driver, paper feedback at 1 kHz, ramp to 1.8 m/s, %g s\n", duration);
   std::printf("%-34s %11s %7s %7s %12s %13s\n", "case", "sim-s/cpu-s", "steps", "realiz.", "dpitch [deg]",

@@ -51,15 +51,15 @@ inline std::array<double, 4> referenceState(const SpeedRamp& setpoint, double ra
 
 class PaperFeedback : public SimTK::PeriodicEventHandler {
  public:
-  PaperFeedback(const VehicleModel& vehicle, SpeedRamp setpoint, double period)
+  PaperFeedback(const vehicle::VehicleModel& vehicle, SpeedRamp setpoint, double period)
       : SimTK::PeriodicEventHandler(period), vehicle_(vehicle), setpoint_(std::move(setpoint)) {}
 
   /// Samples the sensors and sets both motor commands (also usable for the first sample at t = 0).
   void apply(SimTK::State& s) const {
     vehicle_.chassis().getMatterSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
-    const VehicleSensors& sensors = vehicle_.sensors();
-    const ImuReading imu = sensors.imu(s);
-    const EncoderReading left = sensors.encoder(s, Side::Left), right = sensors.encoder(s, Side::Right);
+    const vehicle::VehicleSensors& sensors = vehicle_.sensors();
+    const vehicle::ImuReading imu = sensors.imu(s);
+    const vehicle::EncoderReading left = sensors.encoder(s, Side::Left), right = sensors.encoder(s, Side::Right);
     const std::array<double, 4> z = {imu.pitch, (left.wheelAngle + right.wheelAngle) / 2 + imu.pitch,
                                      imu.pitchRate, (left.wheelSpeed + right.wheelSpeed) / 2 + imu.pitchRate};
     const double c = paperTorque(z, referenceState(setpoint_, vehicle_.spec().wheel.radius, s.getTime()));
@@ -69,7 +69,7 @@ class PaperFeedback : public SimTK::PeriodicEventHandler {
   void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { apply(s); }
 
  private:
-  const VehicleModel& vehicle_;
+  const vehicle::VehicleModel& vehicle_;
   SpeedRamp setpoint_;
 };
 

@@ -40,10 +40,10 @@ Lumped lump(const SimTK::State& s, const std::vector<SimTK::MobilizedBody>& bodi
 }
 
 TEST(Rig, ChassisAndRigidDriverGiveTableIVsLumpedBody) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec);
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec);
   const SimTK::State s = rig.restingState();
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   const double axle = v.chassis().getBodyOriginLocation(s)[1];
   // The base of Table IV: chassis body and the two rotors carved out of it, and the driver.
   const Lumped body = lump(s, {v.chassis(), v.rotor(Side::Left), v.rotor(Side::Right), rig.lumpedDriver()}, axle);
@@ -61,13 +61,13 @@ TEST(Rig, ChassisAndRigidDriverGiveTableIVsLumpedBody) {
 }
 
 TEST(Rig, RestingStateStandsOnTheTiresAndRollsWithoutSlip) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec);
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec);
   const SimTK::State s = rig.restingState(1.5);
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   double load = 0;
   for (Side side : kBothSides) {
-    const TireContact c = v.tire(side).contact(s);
+    const vehicle::TireContact c = v.tire(side).contact(s);
     ASSERT_TRUE(c.touching);
     load += c.normalForce;
     EXPECT_NEAR(c.slipSpeed, 0, 1e-12);
@@ -79,9 +79,9 @@ TEST(Rig, RestingStateStandsOnTheTiresAndRollsWithoutSlip) {
 }
 
 TEST(Rig, DriverAttachmentPointsAreWhereTheSpecPutsThem) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, RigOptions{{}, false});
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, model::RigOptions{{}, false});
+  const vehicle::VehicleModel& v = rig.vehicle();
   EXPECT_FALSE(rig.hasLumpedDriver());
   EXPECT_DOUBLE_EQ(v.platformStance().p()[1], spec.geometry.platformTopAboveAxle);
   EXPECT_DOUBLE_EQ(v.gripStation(Side::Left)[2], -spec.geometry.gripHalfSpacing);
@@ -95,18 +95,18 @@ TEST(Rig, DriverAttachmentPointsAreWhereTheSpecPutsThem) {
 }
 
 TEST(Rig, StaticLoadSettlesOnTheTires) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec);
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec);
   SimTK::State s = rig.restingState();
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleModel& v = rig.vehicle();
   // Dropped from 2 mm above its resting height, it bounces and settles.
   v.chassis().setQToFitTranslation(s, v.chassis().getBodyOriginLocation(s) + SimTK::Vec3(0, 2e-3, 0));
   advance(rig.system(), s, 0.6, accurate(), 0.6);
   rig.system().realize(s, SimTK::Stage::Velocity);
-  const TireSpec& tire = spec.defaultTire();
+  const vehicle::TireSpec& tire = spec.defaultTire();
   double load = 0;
   for (Side side : kBothSides) {
-    const TireContact c = v.tire(side).contact(s);
+    const vehicle::TireContact c = v.tire(side).contact(s);
     load += c.normalForce;
     const double expected = std::pow(c.normalForce / tire.verticalStiffness, 1 / tire.verticalExponent);
     EXPECT_NEAR(c.deflection, expected, 1e-4 * expected);
@@ -118,9 +118,9 @@ TEST(Rig, StaticLoadSettlesOnTheTires) {
 }
 
 TEST(Rig, RotorTurnsNTimesTheWheelAtAllTimes) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, RigOptions{{}, false});
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, model::RigOptions{{}, false});
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(0.5);
   v.motors().setCommand(s, Side::Left, 3);
   v.motors().setCommand(s, Side::Right, -1);
@@ -140,9 +140,9 @@ TEST(Rig, RotorTurnsNTimesTheWheelAtAllTimes) {
 TEST(Rig, WheelTorqueIsNTimesTheMotorTorque) {
   // Chassis held in place over the ground, wheels driven against their tires (a treadmill): in the
   // steady state the torque the gear delivers to the wheel balances the tire's moment about the axle.
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, RigOptions{{}, false});
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, model::RigOptions{{}, false});
+  const vehicle::VehicleModel& v = rig.vehicle();
   const double wheelLoad = 28 * spec.gravity / 2;
   const double height = spec.wheel.radius - v.tireLaw().staticDeflection(wheelLoad);
   SimTK::Constraint::Weld(rig.matter().Ground(), SimTK::Transform(SimTK::Vec3(0, height, 0)),
@@ -154,7 +154,7 @@ TEST(Rig, WheelTorqueIsNTimesTheMotorTorque) {
   rig.system().realize(s, SimTK::Stage::Acceleration);
   const double n = v.gearRatio();
   for (Side side : kBothSides) {
-    const TireContact c = v.tire(side).contact(s);
+    const vehicle::TireContact c = v.tire(side).contact(s);
     const double leverArm = spec.wheel.radius - c.deflection;
     EXPECT_NEAR(c.longitudinalForce * leverArm + c.rollingMoment, n * tau, 1e-6 * n * tau);
     // The gear's own reactions: mobility forces on (rotor, wheel), constraint sign.

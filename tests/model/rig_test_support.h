@@ -10,12 +10,12 @@
 
 namespace ridersim::testing {
 
-inline VehicleSpec shippedVehicle() { return loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec; }
+inline vehicle::VehicleSpec shippedVehicle() { return vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec; }
 
 /// Adaptive Runge-Kutta-Merson at `accuracy`: the reference integrator of the physics tests.
-inline IntegratorSettings accurate(double accuracy = 1e-6) {
-  IntegratorSettings s;
-  s.kind = IntegratorKind::RungeKuttaMerson;
+inline model::IntegratorSettings accurate(double accuracy = 1e-6) {
+  model::IntegratorSettings s;
+  s.kind = model::IntegratorKind::RungeKuttaMerson;
   s.fixedStep = 0;
   s.accuracy = accuracy;
   s.constraintTolerance = 1e-10;
@@ -25,9 +25,9 @@ inline IntegratorSettings accurate(double accuracy = 1e-6) {
 /// Advances `state` by `duration` [s], calling `observe` (state realized to Acceleration) at the start
 /// and every `sample` seconds. Returns the number of integrator steps taken.
 inline int advance(SimTK::MultibodySystem& system, SimTK::State& state, double duration,
-                   const IntegratorSettings& settings, double sample,
+                   const model::IntegratorSettings& settings, double sample,
                    const std::function<void(const SimTK::State&)>& observe = {}) {
-  const std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(system, settings);
+  const std::unique_ptr<SimTK::Integrator> integ = model::makeIntegrator(system, settings);
   SimTK::TimeStepper stepper(system, *integ);
   stepper.initialize(state);
   const double start = state.getTime();

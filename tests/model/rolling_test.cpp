@@ -14,17 +14,17 @@ using testing::accurate;
 using testing::advance;
 using testing::shippedVehicle;
 
-RigOptions vehicleAlone() {
-  RigOptions o;
+model::RigOptions vehicleAlone() {
+  model::RigOptions o;
   o.lumpedDriver = false;
   return o;
 }
 
 TEST(Rolling, FreeMotionConservesEnergyWithoutDissipation) {
-  RigOptions options = vehicleAlone();
-  options.vehicle.tireSwitches = TireSwitches{false, false, false};
-  Rig rig(shippedVehicle(), options);
-  const VehicleModel& v = rig.vehicle();
+  model::RigOptions options = vehicleAlone();
+  options.vehicle.tireSwitches = vehicle::TireSwitches{false, false, false};
+  model::Rig rig(shippedVehicle(), options);
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(1.0);
   // Dropped 3 mm, pitching, rolling and yawing: the chassis swings under the axle, bounces and rocks on
   // the tire springs while the wheels slide freely on the frictionless ground. (Measured drift:
@@ -43,9 +43,9 @@ TEST(Rolling, FreeMotionConservesEnergyWithoutDissipation) {
 }
 
 TEST(Rolling, CoastingSlowsAtTheRateRollingResistancePredicts) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, vehicleAlone());
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, vehicleAlone());
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState(2.0);
   // Least-squares slope of the forward speed over [0.5, 3] s (the chassis, hanging under the axle,
   // swings a little as the deceleration sets in; the fit averages the swing out).
@@ -70,9 +70,9 @@ TEST(Rolling, CoastingSlowsAtTheRateRollingResistancePredicts) {
 }
 
 TEST(Rolling, OppositeMotorTorquesTurnTheVehicleInPlace) {
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, vehicleAlone());
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, vehicleAlone());
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState();
   const double tau = 0.2;
   v.motors().setCommand(s, Side::Left, tau);   // left wheel forward, right wheel back: turns right

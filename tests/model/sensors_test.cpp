@@ -15,8 +15,8 @@ using testing::advance;
 using testing::shippedVehicle;
 
 TEST(Sensors, PitchAndWheelAnglesArePositiveForwardAsInThePlanarModel) {
-  Rig rig(shippedVehicle());
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(shippedVehicle());
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState();
   // Pitch forward by 0.1 rad (about -z): the handlebar moves forward.
   v.chassis().setQToFitRotation(s, SimTK::Rotation(-0.1, SimTK::ZAxis));
@@ -27,13 +27,13 @@ TEST(Sensors, PitchAndWheelAnglesArePositiveForwardAsInThePlanarModel) {
     v.rotor(side).setOneQ(s, SimTK::MobilizerQIndex(0), n * 0.2);
   }
   rig.system().realize(s, SimTK::Stage::Velocity);
-  const ImuReading imu = v.sensors().imu(s);
+  const vehicle::ImuReading imu = v.sensors().imu(s);
   EXPECT_NEAR(imu.pitch, 0.1, 1e-12);
   EXPECT_NEAR(imu.pitchRate, 0.5, 1e-12);
   EXPECT_NEAR(imu.roll, 0, 1e-12);
   EXPECT_GT(v.chassis().findStationLocationInGround(s, v.gripStation(Side::Left))[0],
             shippedVehicle().geometry.gripForward);
-  const EncoderReading enc = v.sensors().encoder(s, Side::Right);
+  const vehicle::EncoderReading enc = v.sensors().encoder(s, Side::Right);
   EXPECT_NEAR(enc.rotorAngle, n * 0.2, 1e-12);
   EXPECT_NEAR(enc.wheelAngle, 0.2, 1e-12);
   // A forward-rolling wheel turns forward relative to the chassis (resting state at 1 m/s).
@@ -42,14 +42,14 @@ TEST(Sensors, PitchAndWheelAnglesArePositiveForwardAsInThePlanarModel) {
 }
 
 TEST(Sensors, ImuReadsRollAndYawRate) {
-  Rig rig(shippedVehicle());
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(shippedVehicle());
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState();
   v.chassis().setQToFitRotation(s, SimTK::Rotation(SimTK::BodyRotationSequence, 0.3, SimTK::YAxis, 0,
                                                    SimTK::ZAxis, 0.05, SimTK::XAxis));
   v.chassis().setUToFitAngularVelocity(s, SimTK::Vec3(0, 0.7, 0));
   rig.system().realize(s, SimTK::Stage::Velocity);
-  const ImuReading imu = v.sensors().imu(s);
+  const vehicle::ImuReading imu = v.sensors().imu(s);
   EXPECT_NEAR(imu.yaw, 0.3, 1e-12);
   EXPECT_NEAR(imu.roll, 0.05, 1e-12);
   EXPECT_NEAR(imu.pitch, 0, 1e-12);
@@ -59,15 +59,15 @@ TEST(Sensors, ImuReadsRollAndYawRate) {
 }
 
 TEST(Sensors, EncoderQuantisesToItsCounts) {
-  VehicleSpec spec = shippedVehicle();
+  vehicle::VehicleSpec spec = shippedVehicle();
   spec.sensors.encoderCountsPerRev = 4096;
-  Rig rig(spec);
-  const VehicleModel& v = rig.vehicle();
+  model::Rig rig(spec);
+  const vehicle::VehicleModel& v = rig.vehicle();
   SimTK::State s = rig.restingState();
   const double angle = 1.2345;
   v.rotor(Side::Left).setOneQ(s, SimTK::MobilizerQIndex(0), angle);
   rig.system().realize(s, SimTK::Stage::Velocity);
-  const EncoderReading enc = v.sensors().encoder(s, Side::Left);
+  const vehicle::EncoderReading enc = v.sensors().encoder(s, Side::Left);
   EXPECT_EQ(enc.counts, static_cast<long long>(std::floor(angle / (2 * M_PI) * 4096)));
   EXPECT_LE(angle - enc.rotorAngle, 2 * M_PI / 4096);
   EXPECT_GE(angle - enc.rotorAngle, 0);
@@ -76,16 +76,16 @@ TEST(Sensors, EncoderQuantisesToItsCounts) {
 TEST(Motors, SaturationInsideTheModelIsReported) {
   // Chassis held over the ground and a command beyond the peak torque: the wheels spin up against
   // their tires until the drive's speed limit holds the rotors just below the rated speed.
-  const VehicleSpec spec = shippedVehicle();
-  Rig rig(spec, RigOptions{{}, false});
-  const VehicleModel& v = rig.vehicle();
+  const vehicle::VehicleSpec spec = shippedVehicle();
+  model::Rig rig(spec, model::RigOptions{{}, false});
+  const vehicle::VehicleModel& v = rig.vehicle();
   const double height = spec.wheel.radius - v.tireLaw().staticDeflection(28 * spec.gravity / 2);
   SimTK::Constraint::Weld(rig.matter().Ground(), SimTK::Transform(SimTK::Vec3(0, height, 0)),
                           rig.updVehicle().updChassis(), SimTK::Transform());
   SimTK::State s = rig.restingState();
   for (Side side : kBothSides) v.motors().setCommand(s, side, 30);
   rig.system().realize(s, SimTK::Stage::Velocity);
-  MotorOutput out = v.motors().output(s, Side::Left);
+  vehicle::MotorOutput out = v.motors().output(s, Side::Left);
   EXPECT_TRUE(out.torqueLimited);
   EXPECT_DOUBLE_EQ(out.applied, spec.motor.peakTorque);
   advance(rig.system(), s, 0.3, accurate(1e-6), 0.3);

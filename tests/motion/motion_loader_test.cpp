@@ -17,7 +17,7 @@ namespace {
 std::vector<std::string> errorKeys(const std::string& text) {
   std::vector<std::string> keys;
   try {
-    parseMotionProfile(text, "m.yaml");
+    motion::parseMotionProfile(text, "m.yaml");
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics()) keys.push_back(d.key);
   }
@@ -28,23 +28,23 @@ TEST(MotionLoader, EveryShippedMotionLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dataPath("motions"))) {
     if (entry.path().extension() != ".yaml") continue;
-    EXPECT_NO_THROW(loadMotionProfile(entry.path().string())) << entry.path();
+    EXPECT_NO_THROW(motion::loadMotionProfile(entry.path().string())) << entry.path();
     ++count;
   }
   EXPECT_GE(count, 6);
 }
 
 TEST(MotionLoader, StillHoldsTheReferencePosture) {
-  const MotionProfile still = loadMotionProfile(dataPath("motions/still.yaml"));
+  const motion::MotionProfile still = motion::loadMotionProfile(dataPath("motions/still.yaml"));
   EXPECT_TRUE(still.isStill());
   EXPECT_EQ(still.name, "still");
-  EXPECT_FALSE(loadMotionProfile(dataPath("motions/knee-bend.yaml")).isStill());
+  EXPECT_FALSE(motion::loadMotionProfile(dataPath("motions/knee-bend.yaml")).isStill());
 }
 
 TEST(MotionLoader, PanicCrouchStartsAtTwelveSecondsOnBothSides) {
-  const MotionProfile p = loadMotionProfile(dataPath("motions/panic-crouch.yaml"));
+  const motion::MotionProfile p = motion::loadMotionProfile(dataPath("motions/panic-crouch.yaml"));
   for (Side s : kBothSides) {
-    const JointTrajectory& knee = p.trajectory(ActuatedJoint::Knee, s);
+    const motion::JointTrajectory& knee = p.trajectory(motion::ActuatedJoint::Knee, s);
     EXPECT_EQ(knee.sample(11.99).angle, 0.0);
     EXPECT_GT(knee.sample(12.1).velocity, 0.0);
     EXPECT_NEAR(knee.sample(13).angle, 25 * units::kDegree, 1e-12);
@@ -54,11 +54,11 @@ TEST(MotionLoader, PanicCrouchStartsAtTwelveSecondsOnBothSides) {
 // Scenario D's motion: a forward lean, back in the reference posture well before t = 12 s, then
 // exactly panic-crouch.yaml's crouch.
 TEST(MotionLoader, LeanCruisePanicCrouchEndsInThePanicCrouchFromTheReferencePosture) {
-  const MotionProfile d = loadMotionProfile(dataPath("motions/lean-cruise-panic-crouch.yaml"));
-  const MotionProfile crouch = loadMotionProfile(dataPath("motions/panic-crouch.yaml"));
+  const motion::MotionProfile d = motion::loadMotionProfile(dataPath("motions/lean-cruise-panic-crouch.yaml"));
+  const motion::MotionProfile crouch = motion::loadMotionProfile(dataPath("motions/panic-crouch.yaml"));
   for (Side s : kBothSides) {
-    EXPECT_GT(d.trajectory(ActuatedJoint::Hip, s).sample(5).angle, 5 * units::kDegree);  // leaning forward
-    for (ActuatedJoint j : kActuatedJoints)
+    EXPECT_GT(d.trajectory(motion::ActuatedJoint::Hip, s).sample(5).angle, 5 * units::kDegree);  // leaning forward
+    for (motion::ActuatedJoint j : motion::kActuatedJoints)
       for (double t = 10.0; t <= 13.0; t += 0.01) {
         EXPECT_NEAR(d.trajectory(j, s).sample(t).angle, crouch.trajectory(j, s).sample(t).angle, 1e-12) << t;
         EXPECT_NEAR(d.trajectory(j, s).sample(t).velocity, crouch.trajectory(j, s).sample(t).velocity, 1e-12) << t;
@@ -67,10 +67,10 @@ TEST(MotionLoader, LeanCruisePanicCrouchEndsInThePanicCrouchFromTheReferencePost
 }
 
 TEST(MotionLoader, PerSideTrajectoriesAreKeptApart) {
-  const MotionProfile p = parseMotionProfile(
+  const motion::MotionProfile p = motion::parseMotionProfile(
       "joints:\n  knee_left:\n    - smooth_step: {duration_s: 1, to_deg: 10}\n", "m.yaml");
-  EXPECT_NEAR(p.trajectory(ActuatedJoint::Knee, Side::Left).endAngle(), 10 * units::kDegree, 1e-12);
-  EXPECT_EQ(p.trajectory(ActuatedJoint::Knee, Side::Right).endAngle(), 0.0);
+  EXPECT_NEAR(p.trajectory(motion::ActuatedJoint::Knee, Side::Left).endAngle(), 10 * units::kDegree, 1e-12);
+  EXPECT_EQ(p.trajectory(motion::ActuatedJoint::Knee, Side::Right).endAngle(), 0.0);
 }
 
 TEST(MotionLoader, BrokenFilesNameTheKey) {
@@ -99,7 +99,7 @@ TEST(MotionLoader, BrokenFilesNameTheKey) {
 
 TEST(MotionLoader, UnknownJointSuggestsTheClosest) {
   try {
-    parseMotionProfile("joints:\n  elbw: []\n", "m.yaml");
+    motion::parseMotionProfile("joints:\n  elbw: []\n", "m.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'elbow'"), std::string::npos) << e.what();
@@ -107,7 +107,7 @@ TEST(MotionLoader, UnknownJointSuggestsTheClosest) {
 }
 
 TEST(MotionLoader, MissingFileIsAnInputError) {
-  EXPECT_THROW(loadMotionProfile("no/such/motion.yaml"), InputError);
+  EXPECT_THROW(motion::loadMotionProfile("no/such/motion.yaml"), InputError);
 }
 
 }  // namespace

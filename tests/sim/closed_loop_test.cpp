@@ -22,18 +22,18 @@ namespace {
 using test::CsvTable;
 
 struct ScenarioRun {
-  RunResult result;
+  outputs::RunResult result;
   std::string folder;
 };
 
 /// Runs a shipped scenario without pictures (they are tested elsewhere).
-ScenarioRun runShipped(const std::string& name, std::vector<ScenarioOverride> overrides = {}) {
+ScenarioRun runShipped(const std::string& name, std::vector<scenario::ScenarioOverride> overrides = {}) {
   overrides.push_back({"outputs.plots", "false"});
   overrides.push_back({"outputs.snapshots.times_s", "[]"});
-  const Scenario sc = loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
-  RunOptions options;
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
+  outputs::RunOptions options;
   options.outputFolder = test::freshFolder(name);
-  return {runScenario(sc, options), options.outputFolder};
+  return {outputs::runScenario(sc, options), options.outputFolder};
 }
 
 /// Value of column `y` at the sample nearest to time `t`.
@@ -85,7 +85,7 @@ TEST(ClosedLoop, ScenarioBMovingDriverChangesPlatformForceAndWheelTorque) {
   if (test::kSanitized) GTEST_SKIP() << "closed-loop numerics: D's test runs the whole pipeline under the sanitizers";
   const ScenarioRun b = runShipped("B-setpoint-moving-driver");
   expectFeetNeverPull(b.folder);
-  ASSERT_EQ(b.result.status, RunStatus::Complete) << b.result.message;
+  ASSERT_EQ(b.result.status, sim::RunStatus::Complete) << b.result.message;
   EXPECT_FALSE(b.result.summary["safety"]["triggered"].get<bool>());
   const CsvTable t(b.folder + "/timeseries.csv");
   const double forceMoving = peakToPeak(t, "platform_force_down_N", 3, 9);
@@ -125,7 +125,7 @@ TEST(ClosedLoop, ScenarioBMovingDriverChangesPlatformForceAndWheelTorque) {
 // the head joint carries the head, the neck joint head + neck.
 TEST(ClosedLoop, JointLoadsAtRestCarryTheSegmentsAbove) {
   const ScenarioRun b = runShipped("B-setpoint-moving-driver", {{"duration_s", "0.4"}});
-  ASSERT_EQ(b.result.status, RunStatus::Complete);
+  ASSERT_EQ(b.result.status, sim::RunStatus::Complete);
   const CsvTable t(b.folder + "/timeseries.csv"), loads(b.folder + "/joint_loads.csv");
   const double g = 9.81, mass = 70;
   const double head = 0.081 * 0.7 * mass, neck = 0.081 * 0.3 * mass;  // Winter head + neck, 70/30 split
@@ -169,7 +169,7 @@ TEST(ClosedLoop, ScenarioCLeaningForwardAcceleratesAndLeaningBackSlows) {
   if (test::kSanitized) GTEST_SKIP() << "closed-loop numerics: D's test runs the whole pipeline under the sanitizers";
   const ScenarioRun c = runShipped("C-driver-setpoint");
   expectFeetNeverPull(c.folder);
-  ASSERT_EQ(c.result.status, RunStatus::Complete) << c.result.message;
+  ASSERT_EQ(c.result.status, sim::RunStatus::Complete) << c.result.message;
   EXPECT_FALSE(c.result.summary["safety"]["triggered"].get<bool>());
   const CsvTable t(c.folder + "/timeseries.csv");
   EXPECT_NEAR(at(t, "speed_m_s", 1.0), 0.0, 0.01);
@@ -238,7 +238,7 @@ double expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(const ScenarioRun& d)
 // then the panic crouch trips the detector as above.
 TEST(ClosedLoop, ScenarioDDriverSetpointCruiseThenPanicCrouchTripsTheDetectorWhichBrakesToAStop) {
   const ScenarioRun d = runShipped("D-panic-crouch-safety");
-  ASSERT_EQ(d.result.status, RunStatus::Complete) << d.result.message;
+  ASSERT_EQ(d.result.status, sim::RunStatus::Complete) << d.result.message;
   const CsvTable t(d.folder + "/timeseries.csv");
   EXPECT_NEAR(at(t, "speed_m_s", 1.0), 0.0, 0.01);
   const double cruise = at(t, "speed_m_s", 11.9);
@@ -252,7 +252,7 @@ TEST(ClosedLoop, ScenarioDDriverSetpointCruiseThenPanicCrouchTripsTheDetectorWhi
 TEST(ClosedLoop, ScenarioDExternalSetpointPanicCrouchTripsTheDetectorWhichBrakesToAStop) {
   if (test::kSanitized) GTEST_SKIP() << "a variant of D's closed-loop test, which runs under the sanitizers";
   const ScenarioRun d = runShipped("D-external-setpoint-panic-crouch");
-  ASSERT_EQ(d.result.status, RunStatus::Complete) << d.result.message;
+  ASSERT_EQ(d.result.status, sim::RunStatus::Complete) << d.result.message;
   EXPECT_NEAR(expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(d), 1.8, 1e-9);
 }
 
@@ -261,7 +261,7 @@ TEST(ClosedLoop, ScenarioETurnsAtTheCommandedYawRate) {
   if (test::kSanitized) GTEST_SKIP() << "closed-loop numerics: D's test runs the whole pipeline under the sanitizers";
   const ScenarioRun e = runShipped("E-turn");
   expectFeetNeverPull(e.folder);
-  ASSERT_EQ(e.result.status, RunStatus::Complete) << e.result.message;
+  ASSERT_EQ(e.result.status, sim::RunStatus::Complete) << e.result.message;
   EXPECT_FALSE(e.result.summary["safety"]["triggered"].get<bool>());
   const CsvTable t(e.folder + "/timeseries.csv");
   for (double time = 6.0; time <= 8.5; time += 0.5) {

@@ -16,8 +16,8 @@ namespace {
 
 using test::sampleAt;
 
-ExternalForceSpec push(double start) {
-  ExternalForceSpec f;
+model::ExternalForceSpec push(double start) {
+  model::ExternalForceSpec f;
   f.pulse.start = start;
   f.pulse.hold = 0.1;
   f.pulse.magnitude = 100;
@@ -26,22 +26,22 @@ ExternalForceSpec push(double start) {
 
 /// The rig, the memory and the force element, allocated before the topology is realized.
 struct PushedVehicle {
-  std::unique_ptr<Rig> rig = test::vehicleAlone();
-  ControllerMemory memory{rig->forces()};
-  const ExternalForces* forces = nullptr;  // owned by the force subsystem
-  std::vector<ExternalForceSpec> specs{push(1.0), push(3.0)};
+  std::unique_ptr<model::Rig> rig = test::vehicleAlone();
+  control::ControllerMemory memory{rig->forces()};
+  const model::ExternalForces* forces = nullptr;  // owned by the force subsystem
+  std::vector<model::ExternalForceSpec> specs{push(1.0), push(3.0)};
   SimTK::State state;
   SimTK::Vec3 restOrigin;  // the chassis origin standing where the run starts [m, Ground]
 
   PushedVehicle() {
-    std::vector<AppliedForce> applied;
-    for (const ExternalForceSpec& f : specs) {
-      AppliedForce a;
+    std::vector<model::AppliedForce> applied;
+    for (const model::ExternalForceSpec& f : specs) {
+      model::AppliedForce a;
       a.pulse = f.pulse;
       a.body = rig->vehicle().chassis().getMobilizedBodyIndex();
       applied.push_back(a);
     }
-    auto* impl = new ExternalForces(rig->matter(), rig->forces(), rig->vehicle().chassis().getMobilizedBodyIndex(),
+    auto* impl = new model::ExternalForces(rig->matter(), rig->forces(), rig->vehicle().chassis().getMobilizedBodyIndex(),
                                     applied);
     forces = impl;
     SimTK::Force::Custom(rig->forces(), impl);
@@ -64,8 +64,8 @@ struct PushedVehicle {
 // the settling time counted from the last sample outside the band.
 TEST(DisturbanceMonitor, MeasuresEachPushFromItsStartUntilTheNext) {
   PushedVehicle v;
-  const DisturbanceMonitor monitor(*v.rig, v.memory, *v.forces, v.specs, 1e-3);
-  const std::vector<DisturbanceResponse>& out = monitor.responses();
+  const sim::DisturbanceMonitor monitor(*v.rig, v.memory, *v.forces, v.specs, 1e-3);
+  const std::vector<sim::DisturbanceResponse>& out = monitor.responses();
   ASSERT_EQ(out.size(), 2u);
   EXPECT_DOUBLE_EQ(out[0].windowEnd, 3.0);
   EXPECT_DOUBLE_EQ(out[0].end, 1.14);
@@ -89,7 +89,7 @@ TEST(DisturbanceMonitor, MeasuresEachPushFromItsStartUntilTheNext) {
   EXPECT_DOUBLE_EQ(out[0].travelTime, 1.5);
   EXPECT_NEAR(out[0].finalOffset, -0.05, 1e-12);
   EXPECT_DOUBLE_EQ(out[0].lastUnsettled, 1.5);
-  EXPECT_TRUE(settled(out[0], v.specs[0]));  // 0.5 s in the band: the hold
+  EXPECT_TRUE(sim::settled(out[0], v.specs[0]));  // 0.5 s in the band: the hold
 
   v.pose(0.6, 0.1, 0.1);
   sampleAt(monitor, v.state, 3.5);  // the first window has closed: only the second push sees this
@@ -97,7 +97,7 @@ TEST(DisturbanceMonitor, MeasuresEachPushFromItsStartUntilTheNext) {
   EXPECT_DOUBLE_EQ(out[0].lastTime, 2.0);
   EXPECT_TRUE(out[1].observed);
   EXPECT_NEAR(out[1].pitch0, 0.1, 1e-12);
-  EXPECT_FALSE(settled(out[1], v.specs[1]));
+  EXPECT_FALSE(sim::settled(out[1], v.specs[1]));
 }
 
 }  // namespace

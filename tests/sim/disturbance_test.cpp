@@ -23,25 +23,25 @@ namespace {
 constexpr const char* kStandstill = "I-push-standstill";
 
 struct PushRun {
-  std::unique_ptr<PreparedRun> run;
-  SimulatedRun result;
-  RunTraces traces;
+  std::unique_ptr<sim::PreparedRun> run;
+  sim::SimulatedRun result;
+  sim::RunTraces traces;
 };
 
 /// The standstill push scenario with `overrides`, simulated with every table kept.
-std::unique_ptr<PushRun> simulatePush(const std::vector<ScenarioOverride>& overrides) {
+std::unique_ptr<PushRun> simulatePush(const std::vector<scenario::ScenarioOverride>& overrides) {
   auto r = std::make_unique<PushRun>();
   r->run = test::prepareShipped(kStandstill, overrides);
-  SimulateOptions options;
+  sim::SimulateOptions options;
   options.observer = &r->traces;
-  r->result = simulateRun(*r->run, options);
-  EXPECT_EQ(r->result.status, RunStatus::Complete) << r->result.message;
+  r->result = sim::simulateRun(*r->run, options);
+  EXPECT_EQ(r->result.status, sim::RunStatus::Complete) << r->result.message;
   return r;
 }
 
 const nlohmann::json& firstForce(const PushRun& r) { return r.result.summary.at("disturbances").at("forces").at(0); }
 
-std::vector<double> column(const Table& t, const std::string& name) {
+std::vector<double> column(const sim::Table& t, const std::string& name) {
   std::size_t k = 0;
   while (k < t.columns.size() && t.columns[k] != name) ++k;
   EXPECT_LT(k, t.columns.size()) << "no column " << name;
@@ -92,7 +92,7 @@ TEST(Disturbance, APushAtStandstillIsRejectedAndTheVehicleComesBackToRest) {
   const std::vector<double> fx = column(r->traces.timeseries, "disturbance_force_x_N");
   EXPECT_NEAR(integral(t, fx), 20.0, 0.02);  // forward, horizontal: all of it along x
   std::vector<double> starts, ends;
-  for (const RunEvent& e : r->run->log->events()) {
+  for (const control::RunEvent& e : r->run->log->events()) {
     if (e.kind == RunEventKind::DisturbanceStart) starts.push_back(e.time);
     if (e.kind == RunEventKind::DisturbanceEnd) ends.push_back(e.time);
   }
@@ -119,7 +119,7 @@ TEST(Disturbance, PeakPitchAndTravelGrowWithThePush) {
 }
 
 /// A prepared run (no simulation) of the standstill push scenario with its disturbances replaced.
-std::unique_ptr<PreparedRun> prepareWith(const std::string& disturbances) {
+std::unique_ptr<sim::PreparedRun> prepareWith(const std::string& disturbances) {
   return test::prepareShipped(kStandstill, {{"disturbances", disturbances}});
 }
 
@@ -129,8 +129,8 @@ TEST(Disturbance, APayloadChangesTheMassAndThePlanarModelAsTheHandCalculationSay
   const auto loaded = prepareWith(
       "[{payload: {mass_kg: 5, attached_to: chassis, position_m: [0, 0.9, 0]}}]");
   EXPECT_NEAR(loaded->totalMass - base->totalMass, m, 1e-9);
-  const PlanarParameters& p = base->planar;
-  const PlanarParameters& q = loaded->planar;
+  const control::PlanarParameters& p = base->planar;
+  const control::PlanarParameters& q = loaded->planar;
   // The payload pitches with the chassis: it is part of the lumped body (M, l, J), not of the wheels.
   EXPECT_NEAR(q.bodyMass, p.bodyMass + m, 1e-9);
   const double l = (p.bodyMass * p.comHeight + m * y) / (p.bodyMass + m);
@@ -152,9 +152,9 @@ TEST(Disturbance, APayloadChangesTheMassAndThePlanarModelAsTheHandCalculationSay
 }
 
 /// The error diagnostics of the standstill scenario with `overrides`.
-std::vector<Diagnostic> errorsWith(const std::vector<ScenarioOverride>& overrides) {
+std::vector<Diagnostic> errorsWith(const std::vector<scenario::ScenarioOverride>& overrides) {
   try {
-    loadScenario(dataPath(std::string("scenarios/") + kStandstill + ".yaml"), overrides);
+    scenario::loadScenario(dataPath(std::string("scenarios/") + kStandstill + ".yaml"), overrides);
   } catch (const InputError& e) {
     return e.diagnostics();
   }

@@ -25,20 +25,20 @@ namespace {
 using test::CsvTable;
 constexpr double kG = 9.81;
 
-Scenario shipped(const std::string& name, std::vector<ScenarioOverride> overrides = {}) {
+scenario::Scenario shipped(const std::string& name, std::vector<scenario::ScenarioOverride> overrides = {}) {
   overrides.push_back({"outputs.plots", "false"});
   overrides.push_back({"outputs.snapshots.times_s", "[]"});
-  return loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
+  return scenario::loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
 }
 
 /// The loads on the vehicle standing still at the start of a run (the state the run starts from).
 struct Standing {
   double weight = 0;
-  ContactForces contact;
+  model::ContactForces contact;
 };
 
-Standing standingStart(const Scenario& sc) {
-  BuiltModel m = buildModel(sc);
+Standing standingStart(const scenario::Scenario& sc) {
+  sim::BuiltModel m = sim::buildModel(sc);
   SimTK::State s = m.rig->restingState(0);
   m.driver->prepareInitialState(s);
   m.rig->system().realize(s, SimTK::Stage::Acceleration);
@@ -55,7 +55,7 @@ TEST(DriverInterface, EverySubjectStandsOnItsFeetWithALightGrip) {
       for (double mass : {45.0, 70.0, 120.0})
         for (const char* sex : {"male", "female"}) {
           const std::string who = fmt::format("{} {} m {} kg {}", scenario, height, mass, sex);
-          Scenario sc;
+          scenario::Scenario sc;
           try {
             sc = shipped(scenario, {{"subject.height_m", fmt::format("{}", height)},
                                     {"subject.mass_kg", fmt::format("{}", mass)},
@@ -65,7 +65,7 @@ TEST(DriverInterface, EverySubjectStandsOnItsFeetWithALightGrip) {
           }
           const Standing st = standingStart(sc);
           ++built;
-          const ContactForces& c = st.contact;
+          const model::ContactForces& c = st.contact;
           const double feet = c.platformDown();
           const SimTK::Vec3 hands = c.hands[0] + c.hands[1];
           EXPECT_GE(feet, 0.95 * st.weight) << who;
@@ -105,12 +105,12 @@ TEST(DriverInterface, TheKneeMomentGrowsWithFlexionInASlowCrouch) {
                               fmt::format("hip_flexion_deg: {}", 30 + 0.5 * (knee - 60)));
     const std::string file = folder + fmt::format("/posture-{}.yaml", knee);
     std::ofstream(file) << text;
-    BuiltModel m = buildModel(shipped("B-setpoint-moving-driver", {{"driver.posture", file}}));
+    sim::BuiltModel m = sim::buildModel(shipped("B-setpoint-moving-driver", {{"driver.posture", file}}));
     SimTK::State s = m.rig->restingState(0);
     m.driver->prepareInitialState(s);
     m.rig->system().realize(s, SimTK::Stage::Acceleration);
     double moment = 0;
-    for (const ActuatedJointState& j : m.driver->actuatedJoints(s))
+    for (const model::ActuatedJointState& j : m.driver->actuatedJoints(s))
       if (j.joint == "knee") moment += 0.5 * j.torque;
     // The extensors hold the knee against flexion: the flexing torque is negative, its size grows.
     EXPECT_GT(-moment, previous + 5.0) << knee;
@@ -119,14 +119,14 @@ TEST(DriverInterface, TheKneeMomentGrowsWithFlexionInASlowCrouch) {
 }
 
 struct FinishedRun {
-  RunResult result;
+  outputs::RunResult result;
   std::string folder;
 };
 
-FinishedRun run(const Scenario& sc, const std::string& name) {
-  RunOptions options;
+FinishedRun run(const scenario::Scenario& sc, const std::string& name) {
+  outputs::RunOptions options;
   options.outputFolder = test::freshFolder(name);
-  return {runScenario(sc, options), options.outputFolder};
+  return {outputs::runScenario(sc, options), options.outputFolder};
 }
 
 double minColumn(const CsvTable& t, const std::string& name) {
@@ -169,7 +169,7 @@ TEST(DriverInterface, AHopIsReportedAsAFootLiftingOffWhenTheWeldStartsToPull) {
 // central differences.
 TEST(DriverInterface, InScenarioBThePlatformForceFollowsTheBodysInertialLoad) {
   const FinishedRun r = run(shipped("B-setpoint-moving-driver"), "b-phase");
-  ASSERT_EQ(r.result.status, RunStatus::Complete) << r.result.message;
+  ASSERT_EQ(r.result.status, sim::RunStatus::Complete) << r.result.message;
   const CsvTable t(r.folder + "/timeseries.csv");
   const auto time = t.column("time_s"), comY = t.column("driver_com_y_m"), platform = t.column("platform_force_down_N");
   const auto handL = t.column("hand_force_left_y_N"), handR = t.column("hand_force_right_y_N");
@@ -215,7 +215,7 @@ TEST(DriverInterface, ScenarioDTriggerIsRobustToHalvingOrDoublingThePosturalPara
     const std::string f = fmt::format("{}", scale);
     const FinishedRun r = run(shipped("D-panic-crouch-safety", {{"driver.stiffness_scale", f}, {"driver.damping_scale", f}}),
                       "d-scale-" + f);
-    ASSERT_EQ(r.result.status, RunStatus::Complete) << scale << ": " << r.result.message;
+    ASSERT_EQ(r.result.status, sim::RunStatus::Complete) << scale << ": " << r.result.message;
     const nlohmann::json& s = r.result.summary["safety"];
     ASSERT_TRUE(s["triggered"].get<bool>()) << scale;
     const double trigger = s["trigger_time_s"].get<double>();

@@ -19,9 +19,9 @@ using test::VehiclePose;
 constexpr double kFallPitch = 0.3;  // [rad] this test's limit (the scenarios' default is 45°)
 
 struct FaultBench {
-  std::unique_ptr<Rig> rig = test::vehicleAlone();
-  RunFault fault;
-  FaultMonitor monitor{*rig, 1e-3, kFallPitch, fault};
+  std::unique_ptr<model::Rig> rig = test::vehicleAlone();
+  sim::RunFault fault;
+  sim::FaultMonitor monitor{*rig, 1e-3, kFallPitch, fault};
 
   /// The standing vehicle at time `t`, pitched by `pitch`.
   SimTK::State standing(double t, double pitch = 0) const {
@@ -48,7 +48,7 @@ TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
   SimTK::State s = b.standing(2.5);
   const int lastQ = s.getNQ() - 1;
   s.updQ()[lastQ] = std::numeric_limits<double>::quiet_NaN();
-  RunFault f = b.monitor.check(s);  // reads q and u before anything that needs a realized state
+  sim::RunFault f = b.monitor.check(s);  // reads q and u before anything that needs a realized state
   EXPECT_TRUE(f.happened);
   EXPECT_EQ(f.kind, RunEventKind::Diverged);
   EXPECT_DOUBLE_EQ(f.time, 2.5);
@@ -66,7 +66,7 @@ TEST(FaultMonitor, NonFiniteCoordinateOrSpeedIsDiverged) {
 TEST(FaultMonitor, PitchBeyondTheFallLimitHasFallen) {
   FaultBench b;
   for (double pitch : {kFallPitch + 0.01, -(kFallPitch + 0.01)}) {
-    const RunFault f = b.monitor.check(b.standing(3.0, pitch));
+    const sim::RunFault f = b.monitor.check(b.standing(3.0, pitch));
     EXPECT_TRUE(f.happened) << pitch;
     EXPECT_EQ(f.kind, RunEventKind::Fell);
     EXPECT_DOUBLE_EQ(f.time, 3.0);
@@ -79,14 +79,14 @@ TEST(FaultMonitor, BaseBelowTheGroundHasFallen) {
   // (platform top above the axle - platform thickness - base height) (vehicle/vehicle_spec.h): put
   // the axle 1 cm too low for that, then 1 cm clear of it.
   FaultBench b;
-  const VehicleGeometry& g = b.rig->vehicle().spec().geometry;
+  const vehicle::VehicleGeometry& g = b.rig->vehicle().spec().geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;  // [m] from the axle
-  const VehicleModel& v = b.rig->vehicle();
+  const vehicle::VehicleModel& v = b.rig->vehicle();
   for (double clearance : {-0.01, 0.01}) {
     SimTK::State s = b.standing(4.0);
     v.chassis().setQToFitTranslation(s, SimTK::Vec3(0, -baseBottom + clearance, 0));
     b.rig->system().realize(s, SimTK::Stage::Velocity);
-    const RunFault f = b.monitor.check(s);
+    const sim::RunFault f = b.monitor.check(s);
     EXPECT_EQ(f.happened, clearance < 0) << clearance;
     if (clearance < 0) {
       EXPECT_EQ(f.kind, RunEventKind::Fell);

@@ -22,13 +22,13 @@ namespace fs = std::filesystem;
 using test::readAll;
 
 /// A 0.4 s run of scenario A (no plots: they are not what is tested) with a 25 fps film.
-RunResult runFilmed(const std::string& folder, const std::string& video) {
-  const Scenario sc = loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"),
+outputs::RunResult runFilmed(const std::string& folder, const std::string& video) {
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"),
                                    {{"duration_s", "0.4"}, {"outputs.plots", "false"}, {"outputs.video", video}})
                           .scenario;
-  RunOptions options;
+  outputs::RunOptions options;
   options.outputFolder = folder;
-  return runScenario(sc, options);
+  return outputs::runScenario(sc, options);
 }
 
 /// Sets PATH for the life of the object.
@@ -51,8 +51,8 @@ nlohmann::json summaryOf(const std::string& folder) { return nlohmann::json::par
 // shown 1/25 s, so the film lasts 11/25 = 0.44 s.
 TEST(Film, HasOneFramePerPeriodFromStartToEndAndIsShownInTheReport) {
   const std::string folder = test::freshFolder("film");
-  const RunResult r = runFilmed(folder, "{fps: 25, view: follow, width_px: 160, height_px: 90}");
-  ASSERT_EQ(r.status, RunStatus::Complete) << r.message;
+  const outputs::RunResult r = runFilmed(folder, "{fps: 25, view: follow, width_px: 160, height_px: 90}");
+  ASSERT_EQ(r.status, sim::RunStatus::Complete) << r.message;
   ASSERT_TRUE(fs::exists(folder + "/run.mp4"));
   const test::FilmProbe probe = test::probeFilm(folder + "/run.mp4");
   test::expectFilm(probe, 11, 160, 90, 25);
@@ -76,12 +76,12 @@ TEST(Film, WithoutFfmpegTheRunCompletesAndSaysTheFilmWasSkipped) {
   const std::string folder = test::freshFolder("film_skipped");
   const std::string emptyBin = test::freshFolder("film_empty_bin");
   fs::create_directories(emptyBin);
-  RunResult r;
+  outputs::RunResult r;
   {
     const PathSetting noFfmpeg(emptyBin);
     r = runFilmed(folder, "{fps: 25}");
   }
-  ASSERT_EQ(r.status, RunStatus::Complete) << r.message;
+  ASSERT_EQ(r.status, sim::RunStatus::Complete) << r.message;
   EXPECT_FALSE(fs::exists(folder + "/run.mp4"));
   const nlohmann::json video = summaryOf(folder)["pictures"]["video"];
   EXPECT_EQ(video["status"], "skipped") << video;
@@ -97,12 +97,12 @@ TEST(Film, AFailingFfmpegLeavesNoFilmAndTheSummarySaysWhy) {
   fs::create_directories(bin);
   std::ofstream(bin + "/ffmpeg") << "#!/bin/sh\necho 'Conversion failed!' >&2\nexit 1\n";
   fs::permissions(bin + "/ffmpeg", fs::perms::owner_all);
-  RunResult r;
+  outputs::RunResult r;
   {
     const PathSetting failing(bin + ":/bin:/usr/bin");
     r = runFilmed(folder, "{fps: 25}");
   }
-  ASSERT_EQ(r.status, RunStatus::Complete) << r.message;
+  ASSERT_EQ(r.status, sim::RunStatus::Complete) << r.message;
   EXPECT_FALSE(fs::exists(folder + "/run.mp4"));
   EXPECT_FALSE(fs::exists(folder + "/run.mp4.part"));
   const nlohmann::json video = summaryOf(folder)["pictures"]["video"];

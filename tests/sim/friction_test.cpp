@@ -45,16 +45,16 @@ struct Ride {
 Ride rideOnFriction(double mu, bool rightWheelOnly, const std::string& speed, double duration, const std::string& tag) {
   Ride r;
   r.folder = test::freshFolder("friction_" + tag);
-  const Scenario sc = loadScenario(dataPath("scenarios/H-wet-patch.yaml"),
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/H-wet-patch.yaml"),
                                    {{"ground", frictionGround(r.folder, mu, rightWheelOnly)},
                                     {"safety.enabled", "false"},
                                     {"setpoint.speed", speed},
                                     {"duration_s", std::to_string(duration)},
                                     {"outputs.plots", "false"}})
                           .scenario;
-  RunOptions options;
+  outputs::RunOptions options;
   options.outputFolder = r.folder;
-  r.summary = runScenario(sc, options).summary;
+  r.summary = outputs::runScenario(sc, options).summary;
   return r;
 }
 

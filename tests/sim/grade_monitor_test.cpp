@@ -25,8 +25,8 @@ std::shared_ptr<const ground::GroundProfile> upThenDown() {
 // downhill for a vehicle rolling backwards, and a grade below 0.5 % is level.
 TEST(GradeMonitor, ClassesEachSampleByTheGradeInTheDirectionOfTravel) {
   const auto rig = test::vehicleAlone(upThenDown());
-  const GradeMonitor monitor(*rig, 0.01);
-  const GradeRecord& record = monitor.record();
+  const sim::GradeMonitor monitor(*rig, 0.01);
+  const sim::GradeRecord& record = monitor.record();
 
   SimTK::State forward = rig->restingState(1.0);
   moveTo(*rig, forward, 1.0);  // +6 %, rolling forward: uphill
@@ -41,10 +41,10 @@ TEST(GradeMonitor, ClassesEachSampleByTheGradeInTheDirectionOfTravel) {
   moveTo(*rig, backward, 1.0);  // +6 % under a vehicle rolling back: downhill for it
   sampleAt(monitor, backward, 0.05);
 
-  const GradeStretch& up = record.of(GradeClass::Uphill);
-  const GradeStretch& down = record.of(GradeClass::Downhill);
+  const sim::GradeStretch& up = record.of(sim::GradeClass::Uphill);
+  const sim::GradeStretch& down = record.of(sim::GradeClass::Downhill);
   EXPECT_EQ(up.samples, 2);
-  EXPECT_EQ(record.of(GradeClass::Level).samples, 1);
+  EXPECT_EQ(record.of(sim::GradeClass::Level).samples, 1);
   EXPECT_EQ(down.samples, 2);
   EXPECT_NEAR(up.steepestGrade, 0.06, 1e-12);
   EXPECT_NEAR(up.gradeSum, 0.06 + 0.008, 1e-12);
@@ -58,9 +58,9 @@ TEST(GradeMonitor, ClassesEachSampleByTheGradeInTheDirectionOfTravel) {
 // torque is N times the shaft torque, and a torque above the peak counts a saturated sample.
 TEST(GradeMonitor, KeepsTheWheelTorquesAndTheMotorsPowerOfItsClass) {
   const auto rig = test::vehicleAlone(upThenDown());
-  const VehicleModel& v = rig->vehicle();
-  const GradeMonitor monitor(*rig, 0.01);
-  const GradeRecord& record = monitor.record();
+  const vehicle::VehicleModel& v = rig->vehicle();
+  const sim::GradeMonitor monitor(*rig, 0.01);
+  const sim::GradeRecord& record = monitor.record();
   SimTK::State s = rig->restingState(1.0);
   moveTo(*rig, s, 1.0);
   v.motors().setCommand(s, Side::Left, 2.0);
@@ -69,7 +69,7 @@ TEST(GradeMonitor, KeepsTheWheelTorquesAndTheMotorsPowerOfItsClass) {
   const double N = v.gearRatio();
   const double shaftLeft = v.motors().shaftSpeed(s, Side::Left), shaftRight = v.motors().shaftSpeed(s, Side::Right);
   ASSERT_GT(shaftLeft, 0);  // rolling forward: the rotors turn forward relative to the chassis
-  const GradeStretch& up = record.of(GradeClass::Uphill);
+  const sim::GradeStretch& up = record.of(sim::GradeClass::Uphill);
   EXPECT_NEAR(up.peakAbsTorque[sideIndex(Side::Left)], 2.0 * N, 1e-12);
   EXPECT_NEAR(up.torqueSum[sideIndex(Side::Right)], -1.0 * N, 1e-12);
   EXPECT_NEAR(up.powerSum, 2.0 * shaftLeft - 1.0 * shaftRight, 1e-9);

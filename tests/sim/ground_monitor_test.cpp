@@ -30,8 +30,8 @@ TEST(GroundMonitor, AFeatureIsReachedAWheelRadiusBeforeItAndPassedARadiusAfter) 
   const auto rig = test::vehicleAlone();
   SimTK::State s = rig->restingState(0);
   const double R = rig->vehicle().spec().wheel.radius, period = 0.01;
-  const GroundMonitor monitor(*rig, stepPotholeAndBump(), period);
-  const std::vector<FeatureEncounter>& encounters = monitor.encounters();
+  const sim::GroundMonitor monitor(*rig, stepPotholeAndBump(), period);
+  const std::vector<sim::FeatureEncounter>& encounters = monitor.encounters();
   ASSERT_EQ(encounters.size(), 2u);
   EXPECT_EQ(encounters[0].feature, 0);
   EXPECT_EQ(encounters[1].feature, 2);
@@ -74,8 +74,8 @@ TEST(GroundMonitor, SettlesAfterASecondOnTheGroundCountedFromTheLastSampleInTheA
   const auto rig = test::vehicleAlone();
   SimTK::State s = rig->restingState(0);
   const double R = rig->vehicle().spec().wheel.radius;
-  const GroundMonitor monitor(*rig, stepPotholeAndBump(), 0.01);
-  const FeatureEncounter& step = monitor.encounters()[0];
+  const sim::GroundMonitor monitor(*rig, stepPotholeAndBump(), 0.01);
+  const sim::FeatureEncounter& step = monitor.encounters()[0];
 
   moveTo(*rig, s, 2.0 + R + 0.01);  // reached and passed at once
   rig->vehicle().motors().setCommand(s, Side::Left, 1e4);  // far above the peak torque

@@ -60,16 +60,16 @@ double meanSlopeGrade(const std::string& ground, const std::vector<double>& x, d
 /// Scenario F's rider and set-point on `ground`, averaged over x in [6, 8] m (steady on the grade).
 Steady ride(const std::string& ground, const std::string& tag) {
   const std::string folder = test::freshFolder("grade_" + tag);
-  const Scenario sc = loadScenario(dataPath("scenarios/F-slope-up-down.yaml"),
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/F-slope-up-down.yaml"),
                                    {{"ground", groundPath(ground)},
                                     {"duration_s", "7"},
                                     {"outputs.snapshots.times_s", "[]"},
                                     {"outputs.plots", "false"}})
                           .scenario;
-  RunOptions options;
+  outputs::RunOptions options;
   options.outputFolder = folder;
-  const RunResult r = runScenario(sc, options);
-  EXPECT_EQ(r.status, RunStatus::Complete) << r.message;
+  const outputs::RunResult r = outputs::runScenario(sc, options);
+  EXPECT_EQ(r.status, sim::RunStatus::Complete) << r.message;
   const CsvTable t(folder + "/timeseries.csv");
   const std::vector<double> x = t.column("x_m"), pitch = t.column("pitch_deg"),
                             left = t.column("wheel_torque_left_Nm"), right = t.column("wheel_torque_right_Nm");
@@ -84,7 +84,7 @@ Steady ride(const std::string& ground, const std::string& tag) {
   EXPECT_GT(n, 50);
   s.pitch /= n;
   s.torque /= n;
-  s.meanSlopeGrade = meanSlopeGrade(ground, x, kSlopeGradeThreshold);
+  s.meanSlopeGrade = meanSlopeGrade(ground, x, sim::kSlopeGradeThreshold);
   s.summary = r.summary;
   return s;
 }
@@ -98,7 +98,7 @@ const Steady& rideOn(const std::string& ground, const std::string& tag) {
 }
 
 TEST(GroundScenarios, OnATenPercentGradeUpAndDownPitchAndTorqueMatchThePlanarStatics) {
-  const VehicleSpec v = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const vehicle::VehicleSpec v = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
   for (const auto& [file, grade] : {std::pair<const char*, double>{"grade-up-10pct.yaml", 0.10},
                                     {"grade-down-10pct.yaml", -0.10}}) {
     SCOPED_TRACE(file);
@@ -107,7 +107,7 @@ TEST(GroundScenarios, OnATenPercentGradeUpAndDownPitchAndTorqueMatchThePlanarSta
     const double M = p["M_kg"], m = p["m_kg"], l = p["l_m"], R = p["R_m"], g = v.gravity;
     const double beta = std::atan(grade), fv = v.defaultTire().rollingResistance;
     // The loaded radius: less the static deflection under half the whole weight.
-    const double r = R - TireLaw(v.defaultTire(), R).staticDeflection((M + 2 * m) * g / 2);
+    const double r = R - vehicle::TireLaw(v.defaultTire(), R).staticDeflection((M + 2 * m) * g / 2);
     const double tau = (M + 2 * m) * g * (r * std::sin(beta) + fv * R * std::cos(beta));
     const double theta = std::asin(tau / (M * g * l));
     EXPECT_NEAR(s.torque, tau, 0.03 * std::abs(tau)) << "expected " << tau;
@@ -119,13 +119,13 @@ TEST(GroundScenarios, OnATenPercentGradeUpAndDownPitchAndTorqueMatchThePlanarSta
 
 /// Scenario G's 3 cm kerb at 1.5 m/s with a given integrator step [s] (0: the scenario's).
 nlohmann::json kerbRun(double step, const std::string& tag) {
-  RunOptions options;
+  outputs::RunOptions options;
   options.outputFolder = test::freshFolder("kerb_" + tag);
-  std::vector<ScenarioOverride> overrides = {
+  std::vector<scenario::ScenarioOverride> overrides = {
       {"duration_s", "5.5"}, {"outputs.snapshots.times_s", "[]"}, {"outputs.plots", "false"}};
   if (step > 0) overrides.push_back({"simulation.step_s", std::to_string(step)});
-  const Scenario sc = loadScenario(dataPath("scenarios/G-kerb-3cm.yaml"), overrides).scenario;
-  return runScenario(sc, options).summary;
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/G-kerb-3cm.yaml"), overrides).scenario;
+  return outputs::runScenario(sc, options).summary;
 }
 
 TEST(GroundScenarios, AKerbAtSpeedThrowsTheVehicleAndTheOutcomeConvergesAsTheStepIsHalved) {
@@ -161,17 +161,17 @@ struct HandStatics {
   }
 };
 
-HandStatics handStatics(const VehicleSpec& v, const nlohmann::json& summary) {
+HandStatics handStatics(const vehicle::VehicleSpec& v, const nlohmann::json& summary) {
   const nlohmann::json& p = summary["planar_model"];
   const double M = p["M_kg"], m = p["m_kg"], R = p["R_m"];
   const double weight = (M + 2 * m) * v.gravity;
-  return {weight, R - TireLaw(v.defaultTire(), R).staticDeflection(weight / 2), R, v.defaultTire().rollingResistance};
+  return {weight, R - vehicle::TireLaw(v.defaultTire(), R).staticDeflection(weight / 2), R, v.defaultTire().rollingResistance};
 }
 
 /// The steepest grades the summary reports, against the statics: the rated torque's grade needs exactly
 /// the rated torque, and the peak torque holds a steeper one, or any grade once it exceeds the most a
 /// slope can demand (W·hypot(r, f_v·R), on a vertical wall).
-void expectSteepestGrades(const nlohmann::json& statics, const HandStatics& h, const VehicleSpec& v) {
+void expectSteepestGrades(const nlohmann::json& statics, const HandStatics& h, const vehicle::VehicleSpec& v) {
   const double N = v.transmission.totalRatio();
   const double rated = 2 * v.motor.ratedTorque * N, peak = 2 * v.motor.peakTorque * N;
   ASSERT_TRUE(statics["steepest_grade_at_rated_torque_percent"].is_number());
@@ -190,7 +190,7 @@ void expectSteepestGrades(const nlohmann::json& statics, const HandStatics& h, c
 }
 
 /// One wheel's peak against the drive's limits: the shares are of the spec's torques through the gear.
-void expectShares(const nlohmann::json& wheel, const VehicleSpec& v) {
+void expectShares(const nlohmann::json& wheel, const vehicle::VehicleSpec& v) {
   const double N = v.transmission.totalRatio(), peak = wheel["peak_abs_torque_Nm"];
   EXPECT_NEAR(wheel["share_of_peak_torque"].get<double>(), peak / (v.motor.peakTorque * N), 1e-9);
   EXPECT_NEAR(wheel["share_of_rated_torque"].get<double>(), peak / (v.motor.ratedTorque * N), 1e-9);
@@ -198,7 +198,7 @@ void expectShares(const nlohmann::json& wheel, const VehicleSpec& v) {
 
 TEST(GroundScenarios, TheGradeReportMatchesThePlanarStaticsUpAndDownATenPercentGrade) {
   if (test::kSanitized) GTEST_SKIP() << "two 7 s closed-loop runs: the Release stage runs it";
-  const VehicleSpec v = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const vehicle::VehicleSpec v = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
   for (const auto& [file, grade] : {std::pair<const char*, double>{"grade-up-10pct.yaml", 0.10},
                                     {"grade-down-10pct.yaml", -0.10}}) {
     SCOPED_TRACE(file);

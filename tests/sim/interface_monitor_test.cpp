@@ -16,24 +16,24 @@ namespace {
 constexpr double kFriction = 0.8;
 
 /// A driver made of two soles whose load cells read `cells(t, side)`; the left foot steps off at `offAt`.
-class ScriptedFeet : public AttachedDriver {
+class ScriptedFeet : public model::AttachedDriver {
  public:
   std::function<interface::LoadCellReading(double, Side)> cells;
   double offAt = 1e9;
 
-  DriverKind kind() const override { return DriverKind::Segmented; }
+  model::DriverKind kind() const override { return model::DriverKind::Segmented; }
   double mass() const override { return 70; }
   SimTK::Vec3 centerOfMass(const SimTK::State&) const override { return SimTK::Vec3(0); }
-  ContactForces contactForces(const SimTK::State& s) const override {
-    ContactForces c;
+  model::ContactForces contactForces(const SimTK::State& s) const override {
+    model::ContactForces c;
     for (Side side : kBothSides) c.cells[sideIndex(side)] = cells(s.getTime(), side);
     return c;
   }
-  std::vector<JointLoad> jointLoads(const SimTK::State&) const override { return {}; }
-  std::vector<ActuatedJointState> actuatedJoints(const SimTK::State&) const override { return {}; }
-  std::vector<JointAngle> jointAngles(const SimTK::State&) const override { return {}; }
-  FootSupport footSupport() const override {
-    FootSupport f;
+  std::vector<model::JointLoad> jointLoads(const SimTK::State&) const override { return {}; }
+  std::vector<model::ActuatedJointState> actuatedJoints(const SimTK::State&) const override { return {}; }
+  std::vector<model::JointAngle> jointAngles(const SimTK::State&) const override { return {}; }
+  model::FootSupport footSupport() const override {
+    model::FootSupport f;
     for (interface::SoleOutline& sole : f.soles) sole = {-0.05, 0.2, 0, 0.05};
     f.frictionCoefficient = kFriction;
     return f;
@@ -66,8 +66,8 @@ TEST(InterfaceMonitor, LogsEachFootsChangesOfStateOnce) {
     if (side == Side::Left && t > 0.595) r.normal = -50;                   // would pull: but it is off
     return r;
   };
-  auto log = std::make_shared<EventLog>();
-  const InterfaceMonitor monitor(system, feet, 0.01, log);
+  auto log = std::make_shared<control::EventLog>();
+  const sim::InterfaceMonitor monitor(system, feet, 0.01, log);
   for (int j = 0; j <= 70; ++j) {
     s.setTime(j * 0.01);
     bool terminate = false;

@@ -27,29 +27,29 @@ using units::kDegree;  // rad per degree
 /// One hand-made sample: the chassis' pitch, axle midpoint on the ground, forward speed, mode.
 struct Sample {
   double time, pitch, x, z, speed;
-  ControllerMode mode;
+  control::ControllerMode mode;
 };
 
 // Riding, then braking from the sample at 10 ms at x = 2 m; the controller's Stopped mode from 20 ms at
 // (2.5, 0.2): stopping distance |(0.5, 0, 0.2)| m; then 0.1 m further forward (x = 2.6) by 25 ms. The largest |pitch| is
 // 0.06 rad while riding, 0.045 rad while braking.
 const std::vector<Sample> kSamples{
-    {0.000, 0.010, 0.000, 0.0, 1.00, ControllerMode::Riding},
-    {0.005, -0.060, 0.005, 0.0, 1.00, ControllerMode::Riding},
-    {0.010, 0.030, 2.000, 0.0, 1.00, ControllerMode::Braking},
-    {0.015, -0.045, 2.300, 0.1, 0.50, ControllerMode::Braking},
-    {0.020, 0.020, 2.500, 0.2, 0.04, ControllerMode::Stopped},
-    {0.025, 0.010, 2.600, 0.2, 0.00, ControllerMode::Stopped},
+    {0.000, 0.010, 0.000, 0.0, 1.00, control::ControllerMode::Riding},
+    {0.005, -0.060, 0.005, 0.0, 1.00, control::ControllerMode::Riding},
+    {0.010, 0.030, 2.000, 0.0, 1.00, control::ControllerMode::Braking},
+    {0.015, -0.045, 2.300, 0.1, 0.50, control::ControllerMode::Braking},
+    {0.020, 0.020, 2.500, 0.2, 0.04, control::ControllerMode::Stopped},
+    {0.025, 0.010, 2.600, 0.2, 0.00, control::ControllerMode::Stopped},
 };
 
 struct RecorderBench {
-  std::unique_ptr<PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  std::unique_ptr<sim::PreparedRun> run = prepareShipped("A-setpoint-still-driver");
   std::vector<SimTK::State> states = makeStates();
 
   /// A new recorder (held by pointer: Simbody's event handlers own a private implementation and are
   /// not copyable) that has recorded `states` in order, handing them to `observer` (may be null).
-  std::unique_ptr<Recorder> recordAll(RecordingObserver* observer) const {
-    auto recorder = std::make_unique<Recorder>(*run->model.rig, *run->model.driver, *run->memory, 200,
+  std::unique_ptr<sim::Recorder> recordAll(sim::RecordingObserver* observer) const {
+    auto recorder = std::make_unique<sim::Recorder>(*run->model.rig, *run->model.driver, *run->memory, 200,
                                                run->staticPlatformForce, observer);
     for (const SimTK::State& s : states) recorder->record(s);
     return recorder;
@@ -57,7 +57,7 @@ struct RecorderBench {
 
   /// The states of kSamples: the resting vehicle moved, pitched and set moving as each sample says.
   std::vector<SimTK::State> makeStates() const {
-    const Rig& rig = *run->model.rig;
+    const model::Rig& rig = *run->model.rig;
     const SimTK::MobilizedBody::Free& chassis = rig.vehicle().chassis();
     std::vector<SimTK::State> out;
     for (const Sample& p : kSamples) {
@@ -78,7 +78,7 @@ struct RecorderBench {
   /// acceleration of the lump's centre of mass; the lump pushes on the platform with the opposite,
   /// half on each cell, and a cell weighs the component along the platform's normal (chassis y).
   double cellNormal(const SimTK::State& s) const {
-    const Rig& rig = *run->model.rig;
+    const model::Rig& rig = *run->model.rig;
     rig.system().realize(s, SimTK::Stage::Acceleration);
     const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
     const SimTK::Vec3 com = chassis.findStationAtGroundPoint(s, run->model.driver->centerOfMass(s));
@@ -92,7 +92,7 @@ struct RecorderBench {
 TEST(Recorder, PeaksAreTheExtremesOfTheRecordedSamples) {
   RecorderBench b;
   const auto recorder = b.recordAll(nullptr);
-  const RunPeaks& p = recorder->peaks();
+  const sim::RunPeaks& p = recorder->peaks();
 
   EXPECT_NEAR(p.maxAbsPitch, 0.060, 1e-12);
   EXPECT_NEAR(p.maxAbsPitchWhileBraking, 0.045, 1e-12);
@@ -111,12 +111,12 @@ TEST(Recorder, PeaksAreTheExtremesOfTheRecordedSamples) {
 
 TEST(Recorder, ObserverGetsOneFullRowPerSample) {
   RecorderBench b;
-  RunTraces traces;
+  sim::RunTraces traces;
   const auto recorder = b.recordAll(&traces);
   recorder->record(b.states.back());  // the end of a run on a sample's time: not recorded twice
 
   const std::size_t n = kSamples.size();
-  EXPECT_EQ(traces.timeseries.columns, timeseriesColumns());
+  EXPECT_EQ(traces.timeseries.columns, sim::timeseriesColumns());
   ASSERT_EQ(traces.timeseries.rows.size(), n);
   ASSERT_EQ(traces.angles.rows.size(), n);
   ASSERT_EQ(traces.states.rows.size(), n);
@@ -148,9 +148,9 @@ TEST(Recorder, ObserverGetsOneFullRowPerSample) {
 TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
   // A study records no rows; what it keeps must not depend on whether anyone listened.
   RecorderBench b;
-  RunTraces traces;
+  sim::RunTraces traces;
   const auto observed = b.recordAll(&traces), alone = b.recordAll(nullptr);
-  const RunPeaks &p = observed->peaks(), &q = alone->peaks();
+  const sim::RunPeaks &p = observed->peaks(), &q = alone->peaks();
   EXPECT_EQ(p.maxAbsPitch, q.maxAbsPitch);
   EXPECT_EQ(p.maxAbsPitchWhileBraking, q.maxAbsPitchWhileBraking);
   EXPECT_EQ(p.maxPlatformForceRise, q.maxPlatformForceRise);
@@ -170,8 +170,8 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
 // distance from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
 TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   RecorderBench b;
-  const StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0);
-  const StopRecord& r = monitor.record();
+  const sim::StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0);
+  const sim::StopRecord& r = monitor.record();
   for (const SimTK::State& s : b.states) monitor.observe(s);
   EXPECT_TRUE(r.braking);
   EXPECT_DOUBLE_EQ(r.brakingStartTime, 0.010);

@@ -20,14 +20,14 @@ namespace ridersim {
 namespace {
 
 /// What kind of monitor each entry of the run's list is.
-std::vector<std::string> kindsOf(const PreparedRun& run) {
+std::vector<std::string> kindsOf(const sim::PreparedRun& run) {
   std::vector<std::string> kinds;
-  for (const RunMonitor* m : run.monitors) {
-    if (dynamic_cast<const SafetyMonitor*>(m)) kinds.push_back("safety");
-    else if (dynamic_cast<const StopMonitor*>(m)) kinds.push_back("stop");
-    else if (dynamic_cast<const GroundMonitor*>(m)) kinds.push_back("ground");
-    else if (dynamic_cast<const GradeMonitor*>(m)) kinds.push_back("grade");
-    else if (dynamic_cast<const DisturbanceMonitor*>(m)) kinds.push_back("disturbance");
+  for (const sim::RunMonitor* m : run.monitors) {
+    if (dynamic_cast<const sim::SafetyMonitor*>(m)) kinds.push_back("safety");
+    else if (dynamic_cast<const sim::StopMonitor*>(m)) kinds.push_back("stop");
+    else if (dynamic_cast<const sim::GroundMonitor*>(m)) kinds.push_back("ground");
+    else if (dynamic_cast<const sim::GradeMonitor*>(m)) kinds.push_back("grade");
+    else if (dynamic_cast<const sim::DisturbanceMonitor*>(m)) kinds.push_back("disturbance");
     else kinds.push_back("other");
   }
   return kinds;
@@ -44,9 +44,9 @@ TEST(RunMonitors, AreListedInTheOrderTheyWereRegistered) {
 }
 
 /// A monitor that watched nothing and writes a warning: what any monitor's section goes through.
-class NoteMonitor : public RunMonitor {
+class NoteMonitor : public sim::RunMonitor {
  public:
-  void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override {
+  void writeResults(sim::RunResults& results, const sim::PreparedRun& run, sim::RunStatus status) const override {
     results.warnings.push_back(run.scenario.name + " ended " + std::string(nameOf(status)));
   }
 };
@@ -55,7 +55,7 @@ TEST(RunMonitors, AMonitorInTheListWritesItsSectionIntoTheSummary) {
   auto run = test::prepareShipped("A-setpoint-still-driver", {{"duration_s", "0.05"}});
   const NoteMonitor note;
   run->monitors.push_back(&note);
-  const nlohmann::json summary = simulateRun(*run, {}).summary;
+  const nlohmann::json summary = sim::simulateRun(*run, {}).summary;
   ASSERT_FALSE(summary["warnings"].empty());
   EXPECT_EQ(summary["warnings"].back(), run->scenario.name + " ended complete");
 }

@@ -46,7 +46,7 @@ std::set<std::string> addedKeys() {
 
 nlohmann::json summaryOfShortRun(const std::string& scenario, const std::string& duration) {
   auto run = test::prepareShipped(scenario, {{"duration_s", duration}});
-  return simulateRun(*run, {}).summary;
+  return sim::simulateRun(*run, {}).summary;
 }
 
 struct ShortRun {

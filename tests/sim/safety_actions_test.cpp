@@ -19,7 +19,7 @@ namespace ridersim {
 namespace {
 
 /// A column of a recorded table.
-std::vector<double> columnOf(const Table& t, const std::string& name) {
+std::vector<double> columnOf(const sim::Table& t, const std::string& name) {
   const auto it = std::find(t.columns.begin(), t.columns.end(), name);
   EXPECT_NE(it, t.columns.end()) << name;
   std::vector<double> out;
@@ -30,15 +30,15 @@ std::vector<double> columnOf(const Table& t, const std::string& name) {
 }
 
 struct Traced {
-  SimulatedRun result;
-  RunTraces traces;
+  sim::SimulatedRun result;
+  sim::RunTraces traces;
 };
 
-std::unique_ptr<Traced> simulateTraced(PreparedRun& run) {
+std::unique_ptr<Traced> simulateTraced(sim::PreparedRun& run) {
   auto out = std::make_unique<Traced>();
-  SimulateOptions options;
+  sim::SimulateOptions options;
   options.observer = &out->traces;
-  out->result = simulateRun(run, options);
+  out->result = sim::simulateRun(run, options);
   return out;
 }
 
@@ -49,13 +49,13 @@ TEST(TiltBack, HoldsARiderWhoKeepsLeaningWithinTenPercentOfTheLimit) {
   const double limit = 1.5;
   auto limited = test::prepareShipped("tilt-back-speed-limit");
   auto run = simulateTraced(*limited);
-  ASSERT_EQ(run->result.status, RunStatus::Complete) << run->result.message;
+  ASSERT_EQ(run->result.status, sim::RunStatus::Complete) << run->result.message;
   const auto time = columnOf(run->traces.timeseries, "time_s");
   const auto speed = columnOf(run->traces.timeseries, "speed_m_s");
   const auto tilt = columnOf(run->traces.timeseries, "pitch_reference_deg");
   const auto mode = columnOf(run->traces.timeseries, "mode");
 
-  const RunEvent* tilted = limited->log->first(RunEventKind::SpeedLimitTiltBack);
+  const control::RunEvent* tilted = limited->log->first(RunEventKind::SpeedLimitTiltBack);
   ASSERT_NE(tilted, nullptr);
   // The speed from the first tilt on, and over the last 4 s, while the rider still leans.
   double highest = 0, lowestLate = 1e9, highestLate = 0;
@@ -80,8 +80,8 @@ TEST(TiltBack, HoldsARiderWhoKeepsLeaningWithinTenPercentOfTheLimit) {
 
   // Without the limiter the same lean goes well past it (the comparison that shows the limiter acts).
   auto free = test::prepareShipped("tilt-back-speed-limit", {{"safety.tilt_back.enabled", "false"}});
-  const SimulatedRun unlimited = simulateRun(*free, {});
-  ASSERT_EQ(unlimited.status, RunStatus::Complete) << unlimited.message;
+  const sim::SimulatedRun unlimited = sim::simulateRun(*free, {});
+  ASSERT_EQ(unlimited.status, sim::RunStatus::Complete) << unlimited.message;
   EXPECT_GT(unlimited.summary["final"]["speed_m_s"].get<double>(), 1.5 * limit);
   EXPECT_EQ(free->log->first(RunEventKind::SpeedLimitTiltBack), nullptr);
 }
@@ -92,17 +92,17 @@ TEST(ControlledShutdown, TheDecelerationBringsTheProfileToRestExactlyAtTheDeadli
   const double release = 3, amax = 1;
   for (const double v0 : {0.5, 1.8, -1.2}) {
     for (const double deadline : {2.0, 4.0, 8.0}) {
-      const double a = decelerationToStopWithin(v0, deadline, release, amax);
-      const BrakingProfile p = brakingProfile(v0, a, release, 1e9);
+      const double a = control::decelerationToStopWithin(v0, deadline, release, amax);
+      const control::BrakingProfile p = control::brakingProfile(v0, a, release, 1e9);
       if (a < amax) EXPECT_NEAR(p.duration, deadline, 1e-12) << v0 << " m/s within " << deadline << " s";
       else EXPECT_GE(p.duration, deadline - 1e-12);  // capped: as fast as allowed, later than asked
       EXPECT_NEAR(p.lost, std::abs(v0), 1e-12);
     }
   }
   // Too short a time: never harder than the safety deceleration (and later than asked).
-  EXPECT_DOUBLE_EQ(decelerationToStopWithin(3.0, 1.0, release, amax), amax);
+  EXPECT_DOUBLE_EQ(control::decelerationToStopWithin(3.0, 1.0, release, amax), amax);
   // No deadline: the safety deceleration.
-  EXPECT_DOUBLE_EQ(decelerationToStopWithin(1.0, std::numeric_limits<double>::infinity(), release, amax), amax);
+  EXPECT_DOUBLE_EQ(control::decelerationToStopWithin(1.0, std::numeric_limits<double>::infinity(), release, amax), amax);
 }
 
 TEST(ControlledShutdown, AFaultBringsTheVehicleToRestWithinItsTimeThenSwitchesTheMotorsOff) {
@@ -117,19 +117,19 @@ TEST(ControlledShutdown, AFaultBringsTheVehicleToRestWithinItsTimeThenSwitchesTh
                                   {{"duration_s", "8.8"},
                                    {"safety.fault", "{time_s: 3.5, action: controlled_shutdown, stop_within_s: 4, "
                                                     "hold_at_rest_s: 1, rest_margin_s: 0.5}"}});
-  const SimulatedRun result = simulateRun(*run, {});
-  ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
-  const RunEvent* raised = run->log->first(RunEventKind::VehicleFault);
+  const sim::SimulatedRun result = sim::simulateRun(*run, {});
+  ASSERT_EQ(result.status, sim::RunStatus::Complete) << result.message;
+  const control::RunEvent* raised = run->log->first(RunEventKind::VehicleFault);
   ASSERT_NE(raised, nullptr);
   EXPECT_NEAR(raised->time, fault, 1e-9);
-  const RunEvent* stopped = run->log->first(RunEventKind::Stopped);
+  const control::RunEvent* stopped = run->log->first(RunEventKind::Stopped);
   ASSERT_NE(stopped, nullptr);
   // At rest after the planned profile (which starts one sample after the fault) and within the time,
   // not before the profile: the deceleration was chosen for the time, not the safety maximum (which
   // would be at rest 1.8 + 1.5 = 3.3 s after the fault).
   EXPECT_GE(stopped->time, fault + within - margin);
   EXPECT_LE(stopped->time, fault + within);
-  const RunEvent* off = run->log->first(RunEventKind::PoweredOff);
+  const control::RunEvent* off = run->log->first(RunEventKind::PoweredOff);
   ASSERT_NE(off, nullptr);
   EXPECT_NEAR(off->time - stopped->time, hold, 1.5e-3);
   const nlohmann::json& s = result.summary["safety"];

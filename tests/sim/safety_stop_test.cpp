@@ -18,14 +18,14 @@ namespace ridersim {
 namespace {
 
 /// A stop button pressed at a time: a safety mode defined only here.
-class StopButton : public SafetyMode {
+class StopButton : public control::SafetyMode {
  public:
-  StopButton(const ControllerMemory& memory, double period, double at, std::shared_ptr<EventLog> log)
-      : SafetyMode(memory, period, std::move(log)), at_(at) {}
+  StopButton(const control::ControllerMemory& memory, double period, double at, std::shared_ptr<control::EventLog> log)
+      : control::SafetyMode(memory, period, std::move(log)), at_(at) {}
   void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
     if (!memory().safetyActive(state) && state.getTime() >= at_ - 1e-9)
       // Events are a closed set (control/run_event_kind.h): the button is a vehicle fault that brakes.
-      act(state, SafetyAction::BrakeToStop, RunEvent{state.getTime(), RunEventKind::VehicleFault, 0, "stop button pressed"});
+      act(state, control::SafetyAction::BrakeToStop, control::RunEvent{state.getTime(), RunEventKind::VehicleFault, 0, "stop button pressed"});
   }
 
  private:
@@ -44,10 +44,10 @@ TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   auto run = test::prepareShipped("A-setpoint-still-driver", {{"duration_s", "8.5"}});
   run->model.rig->system().addEventHandler(
       new StopButton(*run->memory, run->controllerSettings.period(), press, run->log));
-  const SimulatedRun result = simulateRun(*run, {});
-  ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
+  const sim::SimulatedRun result = sim::simulateRun(*run, {});
+  ASSERT_EQ(result.status, sim::RunStatus::Complete) << result.message;
 
-  const RunEvent* pressed = run->log->first(RunEventKind::VehicleFault);
+  const control::RunEvent* pressed = run->log->first(RunEventKind::VehicleFault);
   ASSERT_NE(pressed, nullptr);
   EXPECT_NEAR(pressed->time, press, 1e-9);
   const nlohmann::json& s = result.summary["safety"];
@@ -55,7 +55,7 @@ TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   // The braking starts at the controller sample after the press (the mode acts from the next one).
   EXPECT_NEAR(s["braking_start_time_s"].get<double>(), press + 1e-3, 1.5e-3);
   // One source for the stop: the event's time is the summary's.
-  const RunEvent* stopped = run->log->first(RunEventKind::Stopped);
+  const control::RunEvent* stopped = run->log->first(RunEventKind::Stopped);
   ASSERT_NE(stopped, nullptr);
   EXPECT_DOUBLE_EQ(s["stop_time_s"].get<double>(), stopped->time);
   EXPECT_GE(stopped->time, press + profile);  // not before the reference has stopped
@@ -81,8 +81,8 @@ TEST(SafetyStop, ThePanicCrouchStopHoldsWithoutRollingBack) {
   // stops the vehicle in about 3.4 s with the 3 s release. Before the release it reached rest after 1.75 m
   // and rolled back 0.25 m at up to 0.5 m/s.
   auto run = test::prepareShipped("D-panic-crouch-safety", {{"duration_s", "18"}});
-  const SimulatedRun result = simulateRun(*run, {});
-  ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
+  const sim::SimulatedRun result = sim::simulateRun(*run, {});
+  ASSERT_EQ(result.status, sim::RunStatus::Complete) << result.message;
   const nlohmann::json& s = result.summary["safety"];
   ASSERT_TRUE(s["triggered"].get<bool>());
   ASSERT_TRUE(s["stopped"].get<bool>()) << s.dump(1);

@@ -48,20 +48,20 @@ int topmostSkinRow(const render::Image& image) {
 
 /// Picture row [px from the top] of the driver's recorded whole-body COM at time t, seen by the side
 /// camera of the snapshot at t (which follows the chassis).
-double comRowInSideSnapshot(const RecordedRun& run, const CsvTable& series, double t) {
+double comRowInSideSnapshot(const pictures::RecordedRun& run, const CsvTable& series, double t) {
   const auto time = series.column("time_s");
   std::size_t k = 0;
   for (std::size_t i = 0; i < time.size(); ++i)
     if (std::abs(time[i] - t) < std::abs(time[k] - t)) k = i;
   const SimTK::Vec3 com(series.column("driver_com_x_m")[k], series.column("driver_com_y_m")[k],
                         series.column("driver_com_z_m")[k]);
-  const Rig& rig = *run.model.rig;
+  const model::Rig& rig = *run.model.rig;
   SimTK::State state = rig.system().getDefaultState();
-  const RecordedConfiguration& c = nearestConfiguration(run.configurations, t);
+  const sim::RecordedConfiguration& c = pictures::nearestConfiguration(run.configurations, t);
   state.setTime(c.first);
   state.updQ() = c.second;
   rig.system().realize(state, SimTK::Stage::Position);
-  const auto pixel = render::projectToPixel(snapshotCamera(rig, state, "side"), kWidth, kHeight, com);
+  const auto pixel = render::projectToPixel(pictures::snapshotCamera(rig, state, "side"), kWidth, kHeight, com);
   EXPECT_TRUE(pixel.has_value());
   return pixel ? pixel->y : 0.0;
 }
@@ -69,16 +69,16 @@ double comRowInSideSnapshot(const RecordedRun& run, const CsvTable& series, doub
 /// Scenario D (external set-point) up to just after the crouch (12.7 s instead of 18 s: the braking is tested elsewhere),
 /// with small side-view snapshots. One test, one run (ctest runs each test in its own process).
 TEST(ScenarioDPictures, DriverStandsBeforeTheCrouchIsCrouchedAfterAndEachSafetyEventHasASnapshot) {
-  const std::vector<ScenarioOverride> overrides{
+  const std::vector<scenario::ScenarioOverride> overrides{
       {"duration_s", "12.7"},
       {"outputs.plots", "false"},
       {"outputs.snapshots", "{times_s: [11.5, 12.6], views: [side], width_px: 480, height_px: 360}"}};
-  const Scenario sc = loadScenario(dataPath("scenarios/D-external-setpoint-panic-crouch.yaml"), overrides).scenario;
-  RunOptions options;
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/D-external-setpoint-panic-crouch.yaml"), overrides).scenario;
+  outputs::RunOptions options;
   options.outputFolder = test::freshFolder("scenario_d_pictures");
   const std::string folder = options.outputFolder;
-  const RunResult result = runScenario(sc, options);
-  ASSERT_EQ(result.status, RunStatus::Complete) << result.message;
+  const outputs::RunResult result = outputs::runScenario(sc, options);
+  ASSERT_EQ(result.status, sim::RunStatus::Complete) << result.message;
   ASSERT_TRUE(result.summary["safety"]["triggered"].get<bool>());
 
   // A snapshot at each safety event (events.csv: time_s,event,value,detail), listed in the summary.
@@ -92,7 +92,7 @@ TEST(ScenarioDPictures, DriverStandsBeforeTheCrouchIsCrouchedAfterAndEachSafetyE
     const std::string name = line.substr(comma + 1, line.find(',', comma + 1) - comma - 1);
     if (name.rfind("safety_trigger", 0) != 0) continue;
     ++safetyEvents;
-    const std::string file = "snapshots/" + snapshotFileName({std::stod(line.substr(0, comma)), "side"});
+    const std::string file = "snapshots/" + pictures::snapshotFileName({std::stod(line.substr(0, comma)), "side"});
     EXPECT_TRUE(fs::exists(fs::path(folder) / file)) << file;
     EXPECT_NE(std::find(listed.begin(), listed.end(), file), listed.end()) << file << " not in the summary";
   }
@@ -100,7 +100,7 @@ TEST(ScenarioDPictures, DriverStandsBeforeTheCrouchIsCrouchedAfterAndEachSafetyE
 
   // Standing, then crouched: the top of the driver (the head) moves down in the side view.
   const auto picture = [&](double t) {
-    return render::readPng((fs::path(folder) / "snapshots" / snapshotFileName({t, "side"})).string());
+    return render::readPng((fs::path(folder) / "snapshots" / pictures::snapshotFileName({t, "side"})).string());
   };
   const render::Image standing = picture(kStanding), crouched = picture(kCrouched);
   ASSERT_EQ(standing.width(), kWidth);
@@ -115,7 +115,7 @@ TEST(ScenarioDPictures, DriverStandsBeforeTheCrouchIsCrouchedAfterAndEachSafetyE
   // which drops more than the COM because the feet stay on the platform and the shanks barely move:
   // about Δc / (0.68 + 0.10 for the thighs' half drop) = 1.3 Δc, and more if the hip flexion tips the
   // trunk forward. So at least Δc (less a pixel of rounding at each end), and less than 1.8 Δc.
-  const RecordedRun run = loadRecordedRun(folder);
+  const pictures::RecordedRun run = pictures::loadRecordedRun(folder);
   const CsvTable series(folder + "/timeseries.csv");
   const double expectedDrop =
       comRowInSideSnapshot(run, series, kCrouched) - comRowInSideSnapshot(run, series, kStanding);

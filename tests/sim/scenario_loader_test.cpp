@@ -25,10 +25,10 @@ using test::readAll;
 constexpr const char* kExternalD = "D-external-setpoint-panic-crouch";
 
 /// Error keys of that scenario with `overrides` applied.
-std::vector<std::string> errorKeysWith(const std::vector<ScenarioOverride>& overrides) {
+std::vector<std::string> errorKeysWith(const std::vector<scenario::ScenarioOverride>& overrides) {
   std::vector<std::string> keys;
   try {
-    loadScenario(scenarioPath(kExternalD), overrides);
+    scenario::loadScenario(scenarioPath(kExternalD), overrides);
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics())
       if (d.severity == Diagnostic::Severity::Error) keys.push_back(d.key);
@@ -40,7 +40,7 @@ TEST(ScenarioLoader, EveryShippedScenarioLoadsWithoutWarnings) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dataPath("scenarios"))) {
     if (entry.path().extension() != ".yaml") continue;
-    const LoadedScenario s = loadScenario(entry.path().string());
+    const scenario::LoadedScenario s = scenario::loadScenario(entry.path().string());
     EXPECT_TRUE(s.warnings.empty()) << entry.path();
     EXPECT_EQ(s.scenario.name, entry.path().stem().string());
     ++count;
@@ -49,26 +49,26 @@ TEST(ScenarioLoader, EveryShippedScenarioLoadsWithoutWarnings) {
 }
 
 TEST(ScenarioLoader, ScenarioAHoldsThePapersRampAndPoles) {
-  const Scenario a = loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
-  EXPECT_EQ(a.driver.model, DriverKind::Rigid);
+  const scenario::Scenario a = scenario::loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
+  EXPECT_EQ(a.driver.model, model::DriverKind::Rigid);
   EXPECT_DOUBLE_EQ(a.setpoint.speed.value(0.9), 0.0);
   EXPECT_DOUBLE_EQ(a.setpoint.speed.value(1.9), 0.9);
   EXPECT_DOUBLE_EQ(a.setpoint.speed.value(5.0), 1.8);
   EXPECT_FALSE(a.controller.gains.has_value());
   ASSERT_EQ(a.controller.poles.size(), 4u);
-  EXPECT_EQ(a.controller.poles[0], Pole(-5, 1.02));
+  EXPECT_EQ(a.controller.poles[0], control::Pole(-5, 1.02));
   EXPECT_DOUBLE_EQ(a.controller.balance.rate, 1000);
   EXPECT_TRUE(std::filesystem::exists(a.vehicle.file));
 }
 
 TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
-  const Scenario d = loadScenario(scenarioPath("D-panic-crouch-safety")).scenario;
+  const scenario::Scenario d = scenario::loadScenario(scenarioPath("D-panic-crouch-safety")).scenario;
   EXPECT_TRUE(d.safety.enabled);
   EXPECT_DOUBLE_EQ(d.safety.forceRiseThreshold, 150);
   EXPECT_NEAR(d.safety.maxBrakingPitch, 20 * units::kDegree, 1e-12);
   EXPECT_NEAR(d.safety.pitchLimit, 15 * units::kDegree, 1e-12);
   // The safety modes' keys, in SI (percentages as shares, degrees as radians).
-  EXPECT_EQ(d.safety.detectors, std::vector<PanicDetectorKind>{PanicDetectorKind::Absolute});
+  EXPECT_EQ(d.safety.detectors, std::vector<control::PanicDetectorKind>{control::PanicDetectorKind::Absolute});
   EXPECT_DOUBLE_EQ(d.safety.relativeRiseThreshold, 0.20);
   EXPECT_DOUBLE_EQ(d.safety.forceRateThreshold, 1500);
   EXPECT_DOUBLE_EQ(d.safety.forceRateWindow, 0.02);
@@ -78,17 +78,17 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
   EXPECT_NEAR(d.safety.pitchShutdown.forward, 30 * units::kDegree, 1e-12);
   EXPECT_FALSE(d.safety.torqueHeadroom.enabled);
   EXPECT_DOUBLE_EQ(d.safety.torqueHeadroom.reductionShare, 0.9);
-  const Scenario both = loadScenario(scenarioPath("D-panic-crouch-safety"), {{"safety.detectors", "[rate, relative]"}}).scenario;
-  EXPECT_EQ(both.safety.detectors, (std::vector<PanicDetectorKind>{PanicDetectorKind::Rate, PanicDetectorKind::Relative}));
+  const scenario::Scenario both = scenario::loadScenario(scenarioPath("D-panic-crouch-safety"), {{"safety.detectors", "[rate, relative]"}}).scenario;
+  EXPECT_EQ(both.safety.detectors, (std::vector<control::PanicDetectorKind>{control::PanicDetectorKind::Rate, control::PanicDetectorKind::Relative}));
   EXPECT_DOUBLE_EQ(d.simulation.duration, 18);
   EXPECT_NE(d.driver.motionFile.find("lean-cruise-panic-crouch.yaml"), std::string::npos);
   // Paper Table V: category D's set-point is assigned by the driver, with C's lean law.
-  const Scenario c = loadScenario(scenarioPath("C-driver-setpoint")).scenario;
+  const scenario::Scenario c = scenario::loadScenario(scenarioPath("C-driver-setpoint")).scenario;
   EXPECT_TRUE(d.setpoint.driverAssigned);
   EXPECT_DOUBLE_EQ(d.setpoint.lean.gain, c.setpoint.lean.gain);
   EXPECT_DOUBLE_EQ(d.setpoint.lean.deadBand, c.setpoint.lean.deadBand);
   // Its external-set-point version: the same safety settings and crouch, on a 1.8 m/s ramp.
-  const Scenario e = loadScenario(scenarioPath(kExternalD)).scenario;
+  const scenario::Scenario e = scenario::loadScenario(scenarioPath(kExternalD)).scenario;
   EXPECT_FALSE(e.setpoint.driverAssigned);
   EXPECT_DOUBLE_EQ(e.setpoint.speed.endValue(), 1.8);
   EXPECT_DOUBLE_EQ(e.safety.forceRiseThreshold, d.safety.forceRiseThreshold);
@@ -98,7 +98,7 @@ TEST(ScenarioLoader, ScenarioDHasTheSafetySettingsInSI) {
 
 // Defaults of optional keys with units are SI too (a missing pitch limit once came out as 15 rad).
 TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
-  const Scenario a = loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
+  const scenario::Scenario a = scenario::loadScenario(scenarioPath("A-setpoint-still-driver")).scenario;
   EXPECT_NEAR(a.safety.pitchLimit, 15 * units::kDegree, 1e-12);
   EXPECT_NEAR(a.safety.maxBrakingPitch, 20 * units::kDegree, 1e-12);
   EXPECT_NEAR(a.simulation.fallPitch, 45 * units::kDegree, 1e-12);
@@ -107,7 +107,7 @@ TEST(ScenarioLoader, DefaultsOfOptionalKeysAreInSI) {
 }
 
 TEST(ScenarioLoader, OverridesReplaceValuesBeforeValidation) {
-  const Scenario d = loadScenario(scenarioPath(kExternalD),
+  const scenario::Scenario d = scenario::loadScenario(scenarioPath(kExternalD),
                                   {{"safety.force_rise_threshold_N", "200"},
                                    {"setpoint.speed[1].ramp.to_m_per_s", "1.2"},
                                    {"controller.gains", "[-6423, -709, -2215, -409]"}})
@@ -131,7 +131,7 @@ TEST(ScenarioLoader, BadOverridesAndValuesNameTheirKeys) {
   EXPECT_EQ(errorKeysWith({{"simulation.integrator", "euler"}}),
             std::vector<std::string>{"simulation.integrator"});
   EXPECT_EQ(errorKeysWith({{"setpoint.driver_lean", "{gain_m_per_s2_per_deg: 1}"}}).front(), "setpoint");
-  EXPECT_THROW(loadScenario(scenarioPath(kExternalD), {{"duration_s.x", "1"}}), InputError);
+  EXPECT_THROW(scenario::loadScenario(scenarioPath(kExternalD), {{"duration_s.x", "1"}}), InputError);
 }
 
 // Checked with the file (line and all), not later when the model is built or the snapshots drawn.
@@ -141,7 +141,7 @@ TEST(ScenarioLoader, AnImpossibleBodyMassIndexAndAnUnknownViewAreErrorsOfTheFile
   EXPECT_EQ(errorKeysWith({{"outputs.snapshots", "{times_s: [1], views: [side, birdseye]}"}}),
             std::vector<std::string>{"outputs.snapshots.views[1]"});
   try {
-    loadScenario(scenarioPath(kExternalD), {{"subject.height_m", "1.6"}, {"subject.mass_kg", "230"}});
+    scenario::loadScenario(scenarioPath(kExternalD), {{"subject.height_m", "1.6"}, {"subject.mass_kg", "230"}});
     FAIL();
   } catch (const InputError& e) {
     // The value came from an override: located at the argument, not at a line of the file.
@@ -152,18 +152,18 @@ TEST(ScenarioLoader, AnImpossibleBodyMassIndexAndAnUnknownViewAreErrorsOfTheFile
 }
 
 TEST(ScenarioLoader, AFilmTakesItsFrameRateViewAndEvenSize) {
-  const VideoSpec v = loadScenario(scenarioPath(kExternalD),
+  const scenario::VideoSpec v = scenario::loadScenario(scenarioPath(kExternalD),
                                    {{"outputs.video", "{fps: 30, view: side, width_px: 320, height_px: 180}"}})
                           .scenario.outputs.video;
   EXPECT_EQ(v.fps, 30);
   EXPECT_EQ(v.view, "side");
   EXPECT_EQ(v.width, 320);
   EXPECT_EQ(v.height, 180);
-  const VideoSpec byDefault = loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25}"}}).scenario.outputs.video;
+  const scenario::VideoSpec byDefault = scenario::loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25}"}}).scenario.outputs.video;
   EXPECT_EQ(byDefault.view, "follow");
   EXPECT_EQ(byDefault.width, 640);
   EXPECT_EQ(byDefault.height, 360);
-  EXPECT_EQ(loadScenario(scenarioPath(kExternalD)).scenario.outputs.video.fps, 0);  // no film unless asked
+  EXPECT_EQ(scenario::loadScenario(scenarioPath(kExternalD)).scenario.outputs.video.fps, 0);  // no film unless asked
 }
 
 TEST(ScenarioLoader, BadFilmSettingsNameTheirKeys) {
@@ -184,7 +184,7 @@ TEST(ScenarioLoader, BadFilmSettingsNameTheirKeys) {
   EXPECT_EQ(errorKeysWith({{"outputs.video", "{fps: 25, every_ms: 40}"}}), Keys{"outputs.video.every_ms"});
   EXPECT_EQ(errorKeysWith({{"outputs.video", "true"}}).size(), 1u);
   try {
-    loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25, width_px: 641}"}});
+    scenario::loadScenario(scenarioPath(kExternalD), {{"outputs.video", "{fps: 25, width_px: 641}"}});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(e.diagnostics().front().message.find("even"), std::string::npos) << e.diagnostics().front().message;
@@ -202,7 +202,7 @@ TEST(ScenarioLoader, SpeedProfileSegmentsAreChecked) {
   text.replace(text.find("    - ramp: {to_m_per_s: 1.8, rate_m_per_s2: 1.0}"),
                std::string("    - ramp: {to_m_per_s: 1.8, rate_m_per_s2: 1.0}").size(), bad);
   try {
-    parseScenario(text, dataPath("scenarios/x.yaml"));
+    scenario::parseScenario(text, dataPath("scenarios/x.yaml"));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.diagnostics().front().key, "setpoint.speed[1].ramp");
@@ -220,8 +220,8 @@ driver: {motion: ../motions/still.yaml}
 vehicle: {file: ../bodies/vehicle.yaml}
 setpoint: {speed: [{hold: {duration_s: 1}}]}
 )";
-  const Scenario got = parseScenario(minimal, scenarioPath("minimal")).scenario;
-  const Scenario want;
+  const scenario::Scenario got = scenario::parseScenario(minimal, scenarioPath("minimal")).scenario;
+  const scenario::Scenario want;
 
   EXPECT_EQ(got.subject.sex, want.subject.sex);
   EXPECT_EQ(got.subject.table, want.subject.table);
@@ -237,7 +237,7 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_EQ(got.setpoint.initialSpeed, want.setpoint.initialSpeed);
   EXPECT_EQ(got.setpoint.yawRate.value(0.5), want.setpoint.yawRate.value(0.5));
 
-  const ControllerSpec& c = got.controller;
+  const scenario::ControllerSpec& c = got.controller;
   EXPECT_EQ(c.balance.rate, want.controller.balance.rate);
   EXPECT_EQ(c.gains, want.controller.gains);
   EXPECT_EQ(c.poles, want.controller.poles);
@@ -261,7 +261,7 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
   EXPECT_EQ(got.simulation.fallPitch, want.simulation.fallPitch);
   EXPECT_EQ(got.simulation.gear, want.simulation.gear);
 
-  const OutputSpec& o = got.outputs;
+  const scenario::OutputSpec& o = got.outputs;
   EXPECT_EQ(o.rate, want.outputs.rate);
   EXPECT_EQ(o.plots, want.outputs.plots);
   EXPECT_EQ(o.snapshots.times, want.outputs.snapshots.times);
@@ -288,9 +288,9 @@ setpoint: {speed: [{hold: {duration_s: 1}}]}
 }
 
 TEST(ScenarioLoader, OverrideSyntaxIsChecked) {
-  EXPECT_THROW(parseOverride("no-equals"), InputError);
-  EXPECT_THROW(parseOverride("=3"), InputError);
-  const ScenarioOverride o = parseOverride("a.b=c=d");
+  EXPECT_THROW(scenario::parseOverride("no-equals"), InputError);
+  EXPECT_THROW(scenario::parseOverride("=3"), InputError);
+  const scenario::ScenarioOverride o = scenario::parseOverride("a.b=c=d");
   EXPECT_EQ(o.key, "a.b");
   EXPECT_EQ(o.value, "c=d");
 }

@@ -23,28 +23,28 @@ namespace fs = std::filesystem;
 using test::CsvTable;
 using test::readAll;
 
-RunResult runA(const std::string& folder, const std::vector<ScenarioOverride>& overrides = {}) {
-  const Scenario sc = loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), overrides).scenario;
-  RunOptions options;
+outputs::RunResult runA(const std::string& folder, const std::vector<scenario::ScenarioOverride>& overrides = {}) {
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), overrides).scenario;
+  outputs::RunOptions options;
   options.outputFolder = folder;
-  return runScenario(sc, options);
+  return outputs::runScenario(sc, options);
 }
 
 class ScenarioA : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = test::freshFolder("scenario_A");
-    result_ = new RunResult(runA(folder_));
+    result_ = new outputs::RunResult(runA(folder_));
   }
   static void TearDownTestSuite() { delete result_; }
   static std::string folder_;
-  static RunResult* result_;
+  static outputs::RunResult* result_;
 };
 std::string ScenarioA::folder_;
-RunResult* ScenarioA::result_ = nullptr;
+outputs::RunResult* ScenarioA::result_ = nullptr;
 
 TEST_F(ScenarioA, CompletesAndWritesEveryOutputWithSummaryLast) {
-  EXPECT_EQ(result_->status, RunStatus::Complete) << result_->message;
+  EXPECT_EQ(result_->status, sim::RunStatus::Complete) << result_->message;
   EXPECT_NEAR(result_->endTime, 10.0, 1e-9);
   for (const char* f : {"timeseries.csv", "events.csv", "joint_angles.mot", "summary.json"})
     EXPECT_TRUE(fs::exists(folder_ + "/" + f)) << f;
@@ -62,7 +62,7 @@ TEST_F(ScenarioA, DesignsGainsForThisSubjectOnThisVehicle) {
   EXPECT_NEAR(planar["M_kg"].get<double>(), 22.0 + 70.0, 1e-9);
   EXPECT_NEAR(planar["m_kg"].get<double>(), 3.0, 1e-12);
   EXPECT_NEAR(planar["l_m"].get<double>(), 0.71, 0.03);  // a 70 kg driver stands like Table IV's
-  PlanarParameters p;
+  control::PlanarParameters p;
   p.bodyMass = planar["M_kg"];
   p.bodyInertia = planar["J_kgm2"];
   p.comHeight = planar["l_m"];
@@ -70,7 +70,7 @@ TEST_F(ScenarioA, DesignsGainsForThisSubjectOnThisVehicle) {
   p.wheelInertia = planar["J_r_kgm2"];
   p.wheelRadius = planar["R_m"];
   p.gravity = 9.81;
-  const ControllerDesign d = designController(p, paperPoles());
+  const control::ControllerDesign d = control::designController(p, control::paperPoles());
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(result_->summary["gains"]["used"][i].get<double>(), d.gains(i), 1e-6 * std::abs(d.gains(i)));
   // A slightly heavier driver than the paper's needs slightly different gains of the same signs.
@@ -135,19 +135,19 @@ TEST_F(ScenarioA, SameScenarioGivesByteIdenticalOutputs) {
 // Imperfect sensors (encoder quantisation, IMU noise and bias from a seed): the vehicle still rides,
 // a run is reproducible with its seed, and another seed gives another run.
 TEST(ScenarioRun, NoisySensorsAreReproducibleFromTheirSeed) {
-  const std::vector<ScenarioOverride> noisy{{"duration_s", "4"},
+  const std::vector<scenario::ScenarioOverride> noisy{{"duration_s", "4"},
                                             {"controller.sensors.encoder_counts_per_rev", "4096"},
                                             {"controller.sensors.imu_pitch_noise_deg", "0.05"},
                                             {"controller.sensors.imu_rate_noise_deg_per_s", "0.3"},
                                             {"controller.sensors.imu_pitch_bias_deg", "0.1"},
                                             {"controller.sensors.seed", "7"}};
-  std::vector<ScenarioOverride> otherSeed = noisy;
+  std::vector<scenario::ScenarioOverride> otherSeed = noisy;
   otherSeed.back().value = "8";
   const std::string a = test::freshFolder("noise_a"), b = test::freshFolder("noise_b"),
                     c = test::freshFolder("noise_c");
-  ASSERT_EQ(runA(a, noisy).status, RunStatus::Complete);
-  ASSERT_EQ(runA(b, noisy).status, RunStatus::Complete);
-  ASSERT_EQ(runA(c, otherSeed).status, RunStatus::Complete);
+  ASSERT_EQ(runA(a, noisy).status, sim::RunStatus::Complete);
+  ASSERT_EQ(runA(b, noisy).status, sim::RunStatus::Complete);
+  ASSERT_EQ(runA(c, otherSeed).status, sim::RunStatus::Complete);
   EXPECT_EQ(readAll(a + "/timeseries.csv"), readAll(b + "/timeseries.csv"));
   EXPECT_NE(readAll(a + "/timeseries.csv"), readAll(c + "/timeseries.csv"));
   const CsvTable t(a + "/timeseries.csv");
@@ -159,15 +159,15 @@ TEST(ScenarioRun, NoisySensorsAreReproducibleFromTheirSeed) {
 // whole number of samples gives the same run, step for step; one shorter than half a sample, which
 // rounds to no sample at all, still advances to the end.
 TEST(ScenarioRun, ChunksEndOnControllerSamples) {
-  const Scenario sc =
-      loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), {{"duration_s", "0.3"}}).scenario;
+  const scenario::Scenario sc =
+      scenario::loadScenario(dataPath("scenarios/A-setpoint-still-driver.yaml"), {{"duration_s", "0.3"}}).scenario;
   std::string tables[2];
   for (int k = 0; k < 3; ++k) {
-    RunOptions options;
+    outputs::RunOptions options;
     options.outputFolder = test::freshFolder("chunk_" + std::to_string(k));
     options.chunk = k == 0 ? 0.05 : k == 1 ? 0.0123 : 0.0002;
-    const RunResult r = runScenario(sc, options);
-    ASSERT_EQ(r.status, RunStatus::Complete) << options.chunk;
+    const outputs::RunResult r = outputs::runScenario(sc, options);
+    ASSERT_EQ(r.status, sim::RunStatus::Complete) << options.chunk;
     EXPECT_NEAR(r.endTime, 0.3, 1e-12);
     if (k == 2) continue;
     EXPECT_EQ(r.summary["performance"]["steps"].get<long long>(), 300) << options.chunk;  // 1 ms, none tiny
@@ -180,8 +180,8 @@ TEST(ScenarioRun, ChunksEndOnControllerSamples) {
 // outputs up to that point are kept.
 TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
   const std::string folder = test::freshFolder("scenario_fell");
-  const RunResult r = runA(folder, {{"controller.gains", "[-300, -20, -60, -20]"}});
-  EXPECT_EQ(r.status, RunStatus::Fell);
+  const outputs::RunResult r = runA(folder, {{"controller.gains", "[-300, -20, -60, -20]"}});
+  EXPECT_EQ(r.status, sim::RunStatus::Fell);
   EXPECT_LT(r.endTime, 10.0);
   EXPECT_GT(r.endTime, 1.0);  // it stands until the ramp starts
   const nlohmann::json s = nlohmann::json::parse(readAll(folder + "/summary.json"));
@@ -196,11 +196,11 @@ TEST(ScenarioRun, WeakGainsEndWithStatusFellKeepingTheOutputs) {
 // outputs.frames: a numbered frame sequence for a film, drawn like the snapshots.
 TEST(ScenarioRun, FramesEveryIntervalNumberedFromZeroDrawnLikeTheSnapshots) {
   const std::string folder = test::freshFolder("scenario_frames");
-  const RunResult r = runA(folder, {{"duration_s", "0.3"},
+  const outputs::RunResult r = runA(folder, {{"duration_s", "0.3"},
                                     {"outputs.plots", "false"},
                                     {"outputs.snapshots", "{times_s: [0.2], views: [follow], width_px: 64, height_px: 48}"},
                                     {"outputs.frames", "{every_ms: 100, view: follow, width_px: 64, height_px: 48}"}});
-  ASSERT_EQ(r.status, RunStatus::Complete) << r.message;
+  ASSERT_EQ(r.status, sim::RunStatus::Complete) << r.message;
   // 0, 0.1, 0.2 and 0.3 s.
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(fs::exists(folder + "/frames/frame-0000" + std::to_string(k) + ".png")) << k;
   EXPECT_FALSE(fs::exists(folder + "/frames/frame-00004.png"));

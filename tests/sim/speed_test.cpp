@@ -27,14 +27,14 @@ struct SummarizedRun {
   std::string folder;
 };
 
-SummarizedRun runD(const std::string& tag, std::vector<ScenarioOverride> overrides) {
+SummarizedRun runD(const std::string& tag, std::vector<scenario::ScenarioOverride> overrides) {
   overrides.push_back({"outputs.plots", "false"});
   overrides.push_back({"outputs.snapshots.times_s", "[]"});
-  const Scenario sc = loadScenario(dataPath("scenarios/D-panic-crouch-safety.yaml"), overrides).scenario;
-  RunOptions options;
+  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/D-panic-crouch-safety.yaml"), overrides).scenario;
+  outputs::RunOptions options;
   options.outputFolder = test::freshFolder("speed_" + tag);
-  const RunResult r = runScenario(sc, options);
-  EXPECT_EQ(r.status, RunStatus::Complete) << tag << ": " << r.message;
+  const outputs::RunResult r = outputs::runScenario(sc, options);
+  EXPECT_EQ(r.status, sim::RunStatus::Complete) << tag << ": " << r.message;
   return {r.summary, options.outputFolder};
 }
 

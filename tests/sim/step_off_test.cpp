@@ -25,24 +25,24 @@ class CellProbe : public SimTK::PeriodicEventHandler {
     double time;
     double left, right;
   };
-  CellProbe(const SimTK::MultibodySystem& system, const AttachedDriver& driver, double period,
+  CellProbe(const SimTK::MultibodySystem& system, const model::AttachedDriver& driver, double period,
             std::vector<Sample>& out)
       : SimTK::PeriodicEventHandler(period), system_(system), driver_(driver), out_(out) {}
   void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
     system_.realize(state, SimTK::Stage::Acceleration);
-    const ContactForces c = driver_.contactForces(state);
+    const model::ContactForces c = driver_.contactForces(state);
     out_.push_back({state.getTime(), c.cells[0].normal, c.cells[1].normal});
   }
 
  private:
   const SimTK::MultibodySystem& system_;
-  const AttachedDriver& driver_;
+  const model::AttachedDriver& driver_;
   std::vector<Sample>& out_;
 };
 
 struct StepOffRun {
-  std::unique_ptr<PreparedRun> run;
-  SimulatedRun result;
+  std::unique_ptr<sim::PreparedRun> run;
+  sim::SimulatedRun result;
   std::vector<CellProbe::Sample> cells;
 };
 
@@ -51,7 +51,7 @@ StepOffRun runShipped(const std::string& name) {
   r.run = test::prepareShipped(name);
   r.run->model.rig->system().addEventHandler(new CellProbe(r.run->model.rig->system(), *r.run->model.driver,
                                                            r.run->controllerSettings.period(), r.cells));
-  r.result = simulateRun(*r.run, {});
+  r.result = sim::simulateRun(*r.run, {});
   return r;
 }
 
@@ -59,7 +59,7 @@ const double kFirst = 0.5, kSecond = 0.8, kWarning = 0.2, kAbsent = 0.3, kThresh
 
 /// What every step-off run must show; returns the summary's safety block.
 nlohmann::json checkStepOff(const StepOffRun& r) {
-  EXPECT_EQ(r.result.status, RunStatus::Complete) << r.result.message;
+  EXPECT_EQ(r.result.status, sim::RunStatus::Complete) << r.result.message;
   const double period = r.run->controllerSettings.period();
   // Standing, each cell carries about half the rider; from its release on, nothing (no weld left): the
   // check that fails if a foot were not released, at the release's own sample (0 ms).
@@ -74,14 +74,14 @@ nlohmann::json checkStepOff(const StepOffRun& r) {
   EXPECT_GT(before, 600.0);  // a 70 kg rider standing (some of the weight on the hands)
   // The detection: a warning per foot 0.2 s after it left, rider_absent 0.3 s after the second foot.
   std::vector<double> warnings;
-  for (const RunEvent& e : r.run->log->events())
+  for (const control::RunEvent& e : r.run->log->events())
     if (e.kind == RunEventKind::RiderFootOff) warnings.push_back(e.time);
   EXPECT_EQ(warnings.size(), 2u);
   if (warnings.size() == 2) {
     EXPECT_NEAR(warnings[0], kFirst + kWarning, period + 1e-9);
     EXPECT_NEAR(warnings[1], kSecond + kWarning, period + 1e-9);
   }
-  const RunEvent* absent = r.run->log->first(RunEventKind::RiderAbsent);
+  const control::RunEvent* absent = r.run->log->first(RunEventKind::RiderAbsent);
   EXPECT_NE(absent, nullptr);
   if (absent) {
     EXPECT_NEAR(absent->time, kSecond + kAbsent, period + 1e-9);

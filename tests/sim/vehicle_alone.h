@@ -14,16 +14,16 @@
 namespace ridersim::test {
 
 /// The shipped vehicle on `ground` (null: flat), riderless.
-inline std::unique_ptr<Rig> vehicleAlone(std::shared_ptr<const ground::GroundProfile> ground = nullptr) {
-  RigOptions options;
+inline std::unique_ptr<model::Rig> vehicleAlone(std::shared_ptr<const ground::GroundProfile> ground = nullptr) {
+  model::RigOptions options;
   options.lumpedDriver = false;
   options.vehicle.ground = std::move(ground);
-  return std::make_unique<Rig>(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
+  return std::make_unique<model::Rig>(vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
 }
 
 /// Moves the chassis (and so the wheels) to `x` along the ground, `lift` above where `state` had it
 /// [m]; realizes `state` to Stage::Velocity.
-inline void moveTo(const Rig& rig, SimTK::State& state, double x, double lift = 0) {
+inline void moveTo(const model::Rig& rig, SimTK::State& state, double x, double lift = 0) {
   const SimTK::MobilizedBody::Free& chassis = rig.vehicle().chassis();
   const SimTK::Vec3 p = chassis.getBodyOriginLocation(state);
   chassis.setQToFitTranslation(state, SimTK::Vec3(x, p[1] + lift, p[2]));

@@ -92,7 +92,7 @@ sexes:
     mass: {median_kg: 85, log_sd: 0.2}
     height_log_mass_correlation: 0.5
     published:
-      tables: Table 1
+      tables: sim::Table 1
       height: {mean_cm: 175, p5_cm: 163.5, p95_cm: 186.5}
       mass: {mean_kg: 86.7}
   female:
@@ -100,7 +100,7 @@ sexes:
     mass: {median_kg: 70, log_sd: 0.25}
     height_log_mass_correlation: 0.4
     published:
-      tables: Table 2
+      tables: sim::Table 2
       height: {}
       mass: {}
 truncation:

@@ -29,11 +29,11 @@ struct PothHopResult {
 
 /// The run's results with the test's monitor composed in, ranked between the driver's mass (50) and
 /// the hands' share of body weight (60).
-struct ResultsWithHops : RunResults {
+struct ResultsWithHops : sim::RunResults {
   PothHopResult hops;
   template <class V>
   void fields(V& v) {
-    RunResults::fields(v);
+    sim::RunResults::fields(v);
     v.section(fields::Info{"hop_monitor", "the test's monitor"}.columns(55, "hop_"), hops);
   }
 };
@@ -67,7 +67,7 @@ TEST(ResultColumns, ANewDeclaredResultIsInTheSummaryAndAColumnOfTheStudysRow) {
 
 TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAndWallTime) {
   std::vector<std::string> expected{"status", "message"};
-  for (const std::string& name : namesOf(fields::columnsOf(RunResults{}))) expected.push_back(name);
+  for (const std::string& name : namesOf(fields::columnsOf(sim::RunResults{}))) expected.push_back(name);
   expected.push_back("wall_time_s");
   EXPECT_EQ(metricColumns(), expected);
   // The columns sweep.csv has always had, in their order (the shipped studies' tables are unchanged).

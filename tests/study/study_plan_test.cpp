@@ -22,7 +22,7 @@ StudyPlan planOf(const std::string& body) {
 
 std::string overridesOf(const PlannedRun& run) {
   std::string text;
-  for (const ScenarioOverride& o : run.overrides) text += o.key + "=" + o.value + " ";
+  for (const scenario::ScenarioOverride& o : run.overrides) text += o.key + "=" + o.value + " ";
   return text;
 }
 

@@ -22,9 +22,9 @@
 namespace ridersim::test {
 
 /// The shipped scenario `scenarios/<name>.yaml`, with `overrides` (as `--set`), prepared for one run.
-inline std::unique_ptr<PreparedRun> prepareShipped(const std::string& name,
-                                                   const std::vector<ScenarioOverride>& overrides = {}) {
-  return prepareRun(loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario);
+inline std::unique_ptr<sim::PreparedRun> prepareShipped(const std::string& name,
+                                                   const std::vector<scenario::ScenarioOverride>& overrides = {}) {
+  return sim::prepareRun(scenario::loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario);
 }
 
 }  // namespace ridersim::test

@@ -27,8 +27,8 @@ struct VehiclePose {
 /// chassis frame (pitch rate -w_z, yaw rate w_y), so the angular velocity is given in the chassis
 /// frame and rotated to Ground. With the default reduced drivetrain a wheel body's coordinate is
 /// s = wheelSpinScale() times the wheel's angle (vehicle/vehicle_model.h, ReducedDrivetrain).
-inline void setPose(const Rig& rig, SimTK::State& state, const VehiclePose& pose) {
-  const VehicleModel& v = rig.vehicle();
+inline void setPose(const model::Rig& rig, SimTK::State& state, const VehiclePose& pose) {
+  const vehicle::VehicleModel& v = rig.vehicle();
   const SimTK::Rotation R_GC(-pose.pitch, SimTK::ZAxis);
   v.chassis().setQToFitRotation(state, R_GC);
   v.chassis().setUToFitAngularVelocity(state, R_GC * SimTK::Vec3(0, pose.yawRate, -pose.pitchRate));

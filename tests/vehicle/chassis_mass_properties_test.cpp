@@ -10,8 +10,8 @@ namespace ridersim {
 namespace {
 
 TEST(ChassisMassProperties, FollowFromTableIVAndTheDriverByHand) {
-  const VehicleSpec spec = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
-  const ChassisMassProperties c = deriveChassisMassProperties(spec);
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const vehicle::ChassisMassProperties c = vehicle::deriveChassisMassProperties(spec);
   // 89 - 67 = 22 kg; (89·0.71 - 67·0.971)/22 = -0.084864 m;
   // 30.19 - 11.70 - 67·0.261² - 22·(0.71 + 0.084864)² = 0.026113 kg·m².
   EXPECT_NEAR(c.mass, 22, 1e-12);

@@ -31,7 +31,7 @@ struct KerbScene {
   SimTK::Vec3 up() const { return SimTK::cross(axis, heading()); }
 
   /// The section as the tire builds it: each level's plane cut by the wheel plane.
-  void section(std::vector<SectionPiece>& pieces, std::vector<SectionBreak>& breaks) const {
+  void section(std::vector<vehicle::SectionPiece>& pieces, std::vector<vehicle::SectionBreak>& breaks) const {
     const SimTK::Vec3 h = heading(), u = up();
     SimTK::Vec3 n(0, 1, -crossSlope);
     n /= n.norm();
@@ -41,7 +41,7 @@ struct KerbScene {
     for (int level = 0; level < 2; ++level) {
       const SimTK::Vec3 p(0, level * rise, 0);  // a point of the level's plane
       const double nu = SimTK::dot(u, n);
-      SectionPiece piece;
+      vehicle::SectionPiece piece;
       piece.begin = level == 0 ? -kRadius : sigma;
       piece.end = level == 0 ? sigma : kRadius;
       piece.height = -SimTK::dot(C - p, n) / nu;
@@ -50,11 +50,11 @@ struct KerbScene {
       pieces.push_back(piece);
     }
   }
-  DiskOverlap overlap() const {
-    std::vector<SectionPiece> pieces;
-    std::vector<SectionBreak> breaks;
+  vehicle::DiskOverlap overlap() const {
+    std::vector<vehicle::SectionPiece> pieces;
+    std::vector<vehicle::SectionBreak> breaks;
     section(pieces, breaks);
-    return overlapOfDisk(kRadius, pieces, breaks);
+    return vehicle::overlapOfDisk(kRadius, pieces, breaks);
   }
   /// The same area by columns across the disk, in the wheel plane, with the true ground: in each
   /// column the ground's boundary is found by bisection from the rim up (a midpoint rule in s).
@@ -84,21 +84,21 @@ struct PotholeScene {
   double groundHeight(const SimTK::Vec3& X) const {
     return (X[0] >= x0 && X[0] <= x1 ? -depth : 0.0) + crossSlope * X[2];
   }
-  DiskOverlap overlap() const {
+  vehicle::DiskOverlap overlap() const {
     SimTK::Vec3 h = SimTK::cross(SimTK::Vec3(0, 1, 0), axis);
     h /= h.norm();
     const SimTK::Vec3 u = SimTK::cross(axis, h);
     SimTK::Vec3 n(0, 1, -crossSlope);
     n /= n.norm();
     const double s0 = (x0 - C[0]) / h[0], s1 = (x1 - C[0]) / h[0];
-    std::vector<SectionBreak> breaks{{s0, SimTK::Vec3(-1 / h[0], 0, 0), u[0] / h[0]},
+    std::vector<vehicle::SectionBreak> breaks{{s0, SimTK::Vec3(-1 / h[0], 0, 0), u[0] / h[0]},
                                      {s1, SimTK::Vec3(-1 / h[0], 0, 0), u[0] / h[0]}};
-    std::vector<SectionPiece> pieces;
+    std::vector<vehicle::SectionPiece> pieces;
     const double ends[4] = {-kRadius, s0, s1, kRadius}, levels[3] = {0, -depth, 0};
     for (int k = 0; k < 3; ++k) {
       const SimTK::Vec3 p(0, levels[k], 0);
       const double nu = SimTK::dot(u, n);
-      SectionPiece piece;
+      vehicle::SectionPiece piece;
       piece.begin = ends[k];
       piece.end = ends[k + 1];
       piece.height = -SimTK::dot(C - p, n) / nu;
@@ -106,7 +106,7 @@ struct PotholeScene {
       piece.heightGradient = -n / nu;
       pieces.push_back(piece);
     }
-    return overlapOfDisk(kRadius, pieces, breaks);
+    return vehicle::overlapOfDisk(kRadius, pieces, breaks);
   }
 };
 
@@ -127,7 +127,7 @@ TEST(TireEnvelope, AWheelInAPotholeShorterThanItMeetsBothRimsAndTheBottomAsOneCo
   PotholeScene scene;
   scene.axis = SimTK::Vec3(0.38, 0.02, 1);  // yawed 21° and rolled, as the energy test's wheel in its pothole
   scene.axis /= scene.axis.norm();
-  const DiskOverlap o = scene.overlap();
+  const vehicle::DiskOverlap o = scene.overlap();
   ASSERT_TRUE(o.acrossBreak);  // the far rim's corner inside the disk
   ASSERT_GE(o.stretches.size(), 3u);  // the bottom's chord, the far rim's face and the road beyond it
   const SimTK::Vec3 differences = areaGradientByDifferences(scene);
@@ -136,29 +136,29 @@ TEST(TireEnvelope, AWheelInAPotholeShorterThanItMeetsBothRimsAndTheBottomAsOneCo
 
 TEST(TireEnvelope, OnFlatGroundTheOverlapIsTheCircularSegmentAndItsDeflectionComesBack) {
   for (double d : {1e-6, 2e-3, 0.02, 0.1}) {
-    SectionPiece flat;
+    vehicle::SectionPiece flat;
     flat.begin = -kRadius;
     flat.end = kRadius;
     flat.height = -(kRadius - d);
-    const DiskOverlap o = overlapOfDisk(kRadius, {flat}, {});
+    const vehicle::DiskOverlap o = vehicle::overlapOfDisk(kRadius, {flat}, {});
     const double chord = 2 * std::sqrt(2 * kRadius * d - d * d);
-    EXPECT_NEAR(o.area, flatOverlapArea(kRadius, d), 1e-12 * kRadius * kRadius) << d;
+    EXPECT_NEAR(o.area, vehicle::flatOverlapArea(kRadius, d), 1e-12 * kRadius * kRadius) << d;
     EXPECT_NEAR(-o.gradient[1], chord, 1e-12) << d;  // the area grows with the chord as the disk sinks
-    const EquivalentDeflection eq = equivalentDeflection(kRadius, o.area);
+    const vehicle::EquivalentDeflection eq = vehicle::equivalentDeflection(kRadius, o.area);
     EXPECT_NEAR(eq.deflection, d, 1e-9 * d + 1e-15) << d;
     EXPECT_NEAR(eq.chord, chord, 1e-9) << d;
   }
   // Small deflections: the segment's area is (4/3)·sqrt(2R)·d^1.5 to leading order.
   const double d = 1e-4;
   const double leading = 4.0 / 3 * std::sqrt(2 * kRadius) * std::pow(d, 1.5);
-  EXPECT_NEAR(flatOverlapArea(kRadius, d), leading, d / kRadius * leading);
+  EXPECT_NEAR(vehicle::flatOverlapArea(kRadius, d), leading, d / kRadius * leading);
 }
 
 TEST(TireEnvelope, TheOverlapOfAKerbsCornerMatchesAQuadratureOfTheDisk) {
   KerbScene scene;
   for (double faceX : {0.16, 0.12, 0.08, 0.03, -0.02}) {
     scene.faceX = faceX;
-    const DiskOverlap o = scene.overlap();
+    const vehicle::DiskOverlap o = scene.overlap();
     const double quadrature = scene.quadratureArea(20000);
     // The midpoint rule is off by up to a column's width times the face's height where the face is.
     EXPECT_NEAR(o.area, quadrature, 2 * kRadius / 20000 * scene.rise + 1e-6 * quadrature) << faceX;
@@ -171,7 +171,7 @@ TEST(TireEnvelope, TheStretchesCarryTheAreasGradientAndItsMomentsUnderRotation) 
   scene.faceX = 0.09;
   scene.axis = SimTK::Vec3(0.05, 0.02, 1);  // yawed and rolled a little
   scene.axis /= scene.axis.norm();
-  const DiskOverlap o = scene.overlap();
+  const vehicle::DiskOverlap o = scene.overlap();
   ASSERT_TRUE(o.acrossBreak);
   const double eps = 1e-7, scale = o.gradient.norm();
   // Translations: exact (the face's lean in the rolled and yawed wheel plane is in the gradient).
@@ -182,7 +182,7 @@ TEST(TireEnvelope, TheStretchesCarryTheAreasGradientAndItsMomentsUnderRotation) 
   // Rotations of the disk about its centre: dA/dtheta = sum over stretches of ((X - C) x share)·e.
   const SimTK::Vec3 h = scene.heading(), u = scene.up();
   SimTK::Vec3 moment(0);
-  for (const OverlapStretch& s : o.stretches) moment += SimTK::cross(s.s * h + s.w * u, s.gradient);
+  for (const vehicle::OverlapStretch& s : o.stretches) moment += SimTK::cross(s.s * h + s.w * u, s.gradient);
   for (int k = 0; k < 3; ++k) {
     SimTK::Vec3 e(0);
     e[k] = 1;

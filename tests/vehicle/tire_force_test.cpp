@@ -16,8 +16,8 @@ namespace {
 constexpr double kWheelMass = 10, kWheelRadius = 0.2, kSpinInertia = 0.2, kG = 9.81;  // [kg, m, kg·m², m/s²]
 constexpr double kTireStiffness = 1e5;  // k_z with theta = 1 (a linear spring: d = F_z/k_z) [N/m]
 
-TireSpec testTireSpec() {
-  TireSpec t;
+vehicle::TireSpec testTireSpec() {
+  vehicle::TireSpec t;
   t.verticalStiffness = kTireStiffness;
   t.verticalExponent = 1;
   t.verticalDamping = 100;
@@ -37,7 +37,7 @@ struct WheelOnGround {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::MobilizedBody::Free wheel;
-  TireForce tire;
+  vehicle::TireForce tire;
   SimTK::State state;
 
   WheelOnGround() {
@@ -45,7 +45,7 @@ struct WheelOnGround {
     const SimTK::Body::Rigid body(
         SimTK::MassProperties(kWheelMass, SimTK::Vec3(0), SimTK::Inertia(0.1, 0.1, kSpinInertia)));
     wheel = SimTK::MobilizedBody::Free(matter.Ground(), body);
-    tire = TireForce(forces, wheel, TireLaw(testTireSpec(), kWheelRadius));
+    tire = vehicle::TireForce(forces, wheel, vehicle::TireLaw(testTireSpec(), kWheelRadius));
     system.realizeTopology();
     state = system.getDefaultState();
   }
@@ -68,7 +68,7 @@ TEST(TireForce, CarriesTheWeightAtItsStaticDeflection) {
   WheelOnGround w;
   const double weight = kWheelMass * kG, d = weight / kTireStiffness;  // 0.981 mm
   w.set(d, 0, 0);
-  const TireContact c = w.tire.contact(w.state);
+  const vehicle::TireContact c = w.tire.contact(w.state);
   ASSERT_TRUE(c.touching);
   EXPECT_NEAR(c.deflection, d, 1e-12);
   EXPECT_NEAR(c.normalForce, weight, 1e-9);
@@ -89,7 +89,7 @@ TEST(TireForce, FrictionOpposesTheSlipAtMuDynamicTimesTheLoad) {
   WheelOnGround w;
   const double weight = kWheelMass * kG, d = weight / kTireStiffness;
   w.set(d, 1.0, 0);
-  TireContact c = w.tire.contact(w.state);
+  vehicle::TireContact c = w.tire.contact(w.state);
   EXPECT_NEAR(c.slipSpeed, 1.0, 1e-12);
   EXPECT_NEAR(c.longitudinalForce, -0.7 * weight, 1e-9);
   EXPECT_NEAR(w.acceleration()[0], -0.7 * kG, 1e-9);
@@ -108,7 +108,7 @@ TEST(TireForce, RollingWithoutSlipFeelsOnlyTheRollingResistanceMoment) {
   const double weight = kWheelMass * kG, d = weight / kTireStiffness, v = 2.0;
   const double omega = v / (kWheelRadius - d);
   w.set(d, v, -omega);
-  const TireContact c = w.tire.contact(w.state);
+  const vehicle::TireContact c = w.tire.contact(w.state);
   EXPECT_NEAR(c.slipSpeed, 0, 1e-12);
   EXPECT_NEAR(c.longitudinalForce, 0, 1e-9);
   const double rolling = omega * kWheelRadius;

@@ -11,13 +11,13 @@
 namespace ridersim {
 namespace {
 
-TireLaw paperTire() {
-  const VehicleSpec spec = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
-  return TireLaw(spec.tireSet("paper-table-II"), spec.wheel.radius);
+vehicle::TireLaw paperTire() {
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  return vehicle::TireLaw(spec.tireSet("paper-table-II"), spec.wheel.radius);
 }
 
 TEST(TireLaw, FrictionCurvePassesTableIIsPointsAndIsOdd) {
-  const TireLaw t = paperTire();
+  const vehicle::TireLaw t = paperTire();
   EXPECT_DOUBLE_EQ(t.frictionCoefficient(0), 0);
   EXPECT_DOUBLE_EQ(t.frictionCoefficient(3.0), 0.95);
   EXPECT_DOUBLE_EQ(t.frictionCoefficient(6.0), 0.75);
@@ -28,7 +28,7 @@ TEST(TireLaw, FrictionCurvePassesTableIIsPointsAndIsOdd) {
 }
 
 TEST(TireLaw, FrictionCurveIsSmoothWithTheSlipDampingAtZero) {
-  const TireLaw t = paperTire();
+  const vehicle::TireLaw t = paperTire();
   const double h = 1e-6;
   const auto slope = [&](double v) { return (t.frictionCoefficient(v + h) - t.frictionCoefficient(v - h)) / (2 * h); };
   // 1.5·mu_s/v_mus at zero slip (the cubic step from -mu_s to +mu_s over ±v_mus).
@@ -40,7 +40,7 @@ TEST(TireLaw, FrictionCurveIsSmoothWithTheSlipDampingAtZero) {
 }
 
 TEST(TireLaw, LateralForceHasTheCorneringStiffnessAndSaturates) {
-  const TireLaw t = paperTire();
+  const vehicle::TireLaw t = paperTire();
   const double fz = 500, a = 1e-7;
   // Initial slope k_alpha = 50 N/deg, opposing the slip angle.
   EXPECT_NEAR(t.lateralForce(a, fz) / a, -50 * 180 / M_PI, 1e-3);
@@ -52,7 +52,7 @@ TEST(TireLaw, LateralForceHasTheCorneringStiffnessAndSaturates) {
 }
 
 TEST(TireLaw, VerticalForceNeverPullsAndInvertsToTheStaticDeflection) {
-  const TireLaw t = paperTire();
+  const vehicle::TireLaw t = paperTire();
   EXPECT_EQ(t.normalForce(-1e-3, 0), 0);
   EXPECT_EQ(t.normalForce(1e-4, -10.0), 0);  // fast rebound: the damper does not pull
   // 206 N/mm^1.1: 206 N at 1 mm, 206·2^1.1 at 2 mm, plus 2.06 N·s/mm damping.
@@ -65,15 +65,15 @@ TEST(TireLaw, VerticalForceNeverPullsAndInvertsToTheStaticDeflection) {
 }
 
 TEST(TireLaw, RollingResistanceOpposesRollingAndFadesAtRest) {
-  const TireLaw t = paperTire();
+  const vehicle::TireLaw t = paperTire();
   EXPECT_NEAR(t.rollingMoment(500, 5.0), 0.01 * 500 * 0.22 * 5 / std::sqrt(25 + 0.01), 1e-12);
   EXPECT_DOUBLE_EQ(t.rollingMoment(500, -5.0), -t.rollingMoment(500, 5.0));
   EXPECT_DOUBLE_EQ(t.rollingMoment(500, 0.0), 0);
 }
 
 TEST(TireLaw, SwitchesTurnTheDissipativePartsOff) {
-  const VehicleSpec spec = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
-  const TireLaw t(spec.defaultTire(), spec.wheel.radius, TireSwitches{false, false, false});
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const vehicle::TireLaw t(spec.defaultTire(), spec.wheel.radius, vehicle::TireSwitches{false, false, false});
   EXPECT_NEAR(t.normalForce(1e-3, 5.0), 206, 1e-9);
   EXPECT_EQ(t.longitudinalForce(0.5, 500), 0);
   EXPECT_EQ(t.lateralForce(0.5, 500), 0);

@@ -33,7 +33,7 @@ std::string edited(const std::string& pattern, const std::string& replacement) {
 std::vector<std::string> errorKeys(const std::string& text) {
   std::vector<std::string> keys;
   try {
-    parseVehicleSpec(text, "vehicle.yaml");
+    vehicle::parseVehicleSpec(text, "vehicle.yaml");
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics())
       if (d.severity == Diagnostic::Severity::Error) keys.push_back(d.key);
@@ -42,8 +42,8 @@ std::vector<std::string> errorKeys(const std::string& text) {
 }
 
 TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
-  const LoadedVehicle v = loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
-  const VehicleSpec& s = v.spec;
+  const vehicle::LoadedVehicle v = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
+  const vehicle::VehicleSpec& s = v.spec;
   EXPECT_TRUE(v.warnings.empty());
   // Table I
   EXPECT_DOUBLE_EQ(s.motor.ratedPower, 780);
@@ -62,7 +62,7 @@ TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
   EXPECT_DOUBLE_EQ(s.driverLump.mass, 67);
   EXPECT_DOUBLE_EQ(s.driverLump.inertia, 11.70);
   // Table II, converted: 206 N/mm^1.1 at 1 mm gives 206 N.
-  const TireSpec& paper = s.tireSet("paper-table-II");
+  const vehicle::TireSpec& paper = s.tireSet("paper-table-II");
   EXPECT_NEAR(paper.verticalStiffness * std::pow(1e-3, paper.verticalExponent), 206, 1e-9);
   EXPECT_DOUBLE_EQ(paper.verticalExponent, 1.1);
   EXPECT_NEAR(paper.verticalDamping, 2060, 1e-9);
@@ -95,7 +95,7 @@ TEST(VehicleLoader, MissingKeyIsNamed) {
 
 TEST(VehicleLoader, MisspelledKeyIsNamedWithASuggestion) {
   try {
-    parseVehicleSpec(edited("rated_torque_Nm:", "rated_torqe_Nm:"), "vehicle.yaml");
+    vehicle::parseVehicleSpec(edited("rated_torque_Nm:", "rated_torqe_Nm:"), "vehicle.yaml");
     FAIL();
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -147,13 +147,13 @@ TEST(VehicleLoader, AllErrorsOfAFileAreReportedTogether) {
 }
 
 TEST(VehicleLoader, DynamicAboveStaticFrictionIsOnlyAWarning) {
-  const LoadedVehicle v = parseVehicleSpec(edited("mu_dynamic: 0.75", "mu_dynamic: 1.2"), "v.yaml");
+  const vehicle::LoadedVehicle v = vehicle::parseVehicleSpec(edited("mu_dynamic: 0.75", "mu_dynamic: 1.2"), "v.yaml");
   ASSERT_EQ(v.warnings.size(), 1u);
   EXPECT_EQ(v.warnings[0].key, "tires.sets.paper-table-II.mu_dynamic");
 }
 
 TEST(VehicleLoader, UnknownTireSetThrowsNamingKnownOnes) {
-  const LoadedVehicle v = loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
+  const vehicle::LoadedVehicle v = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
   try {
     v.spec.tireSet("slick");
     FAIL();
@@ -173,10 +173,10 @@ TEST(VehicleLoader, HandlebarStemRangeIsCheckedNamingTheKey) {
             std::vector<std::string>{k + "max_grip_above_axle_m"});
   EXPECT_EQ(errorKeys(edited(stem, "stem: {min_grip_above_axle_m: 1.2, max_grip_above_axle_m: 1.3}")),
             std::vector<std::string>{"geometry.handlebar.grip_above_axle_m"});
-  const VehicleSpec fixedColumn = parseVehicleSpec(edited(" *" + stem + ".*\n", ""), "vehicle.yaml").spec;
+  const vehicle::VehicleSpec fixedColumn = vehicle::parseVehicleSpec(edited(" *" + stem + ".*\n", ""), "vehicle.yaml").spec;
   EXPECT_EQ(fixedColumn.geometry.gripAboveAxleMin, fixedColumn.geometry.gripAboveAxle);
   EXPECT_EQ(fixedColumn.geometry.gripAboveAxleMax, fixedColumn.geometry.gripAboveAxle);
-  const VehicleSpec shipped = loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const vehicle::VehicleSpec shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
   EXPECT_DOUBLE_EQ(shipped.geometry.gripAboveAxleMin, 0.85);
   EXPECT_DOUBLE_EQ(shipped.geometry.gripAboveAxleMax, 1.30);
 }

@@ -28,14 +28,14 @@ struct Marking {
 
 // With rotor bodies on a gear constraint, and with the reduced drivetrain, whose wheel body turns
 // s times as far as the wheel (its spoke is drawn at the true angle).
-class WheelDecoration : public ::testing::TestWithParam<GearConstraint> {
+class WheelDecoration : public ::testing::TestWithParam<vehicle::GearConstraint> {
  protected:
-  WheelDecoration() : rig_(loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, vehicleOnly(GetParam())) {
+  WheelDecoration() : rig_(vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, vehicleOnly(GetParam())) {
     state_ = rig_.restingState();
   }
 
-  static RigOptions vehicleOnly(GearConstraint gear) {
-    RigOptions o;
+  static model::RigOptions vehicleOnly(vehicle::GearConstraint gear) {
+    model::RigOptions o;
     o.lumpedDriver = false;
     o.vehicle.gear = gear;
     return o;
@@ -79,7 +79,7 @@ class WheelDecoration : public ::testing::TestWithParam<GearConstraint> {
     return m;
   }
 
-  Rig rig_;
+  model::Rig rig_;
   SimTK::State state_;
   render::Renderer renderer_{kSize, kSize};
 };
@@ -107,7 +107,7 @@ TEST_P(WheelDecoration, SpokeTurnsAQuarterTurnWithTheWheel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Drivetrains, WheelDecoration,
-                         ::testing::Values(GearConstraint::CoordinateCoupler, GearConstraint::ReducedInertia));
+                         ::testing::Values(vehicle::GearConstraint::CoordinateCoupler, vehicle::GearConstraint::ReducedInertia));
 
 }  // namespace
 }  // namespace ridersim
