@@ -118,7 +118,7 @@ FeatureResult featureResultOf(const FeatureEncounter& e, const ground::HeightFea
 
 void GroundMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const {
   if (!results.ground) return;  // a scenario without a ground file has no section to fill
-  const std::vector<ground::HeightFeature>& features = run.model.ground.features;
+  const std::vector<ground::HeightFeature>& features = run.model.inputs.ground.features;
   for (const FeatureEncounter& e : encounters_)
     results.ground->features.push_back(featureResultOf(e, features[static_cast<std::size_t>(e.feature)], status));
 }

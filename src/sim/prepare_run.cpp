@@ -174,9 +174,9 @@ void addSafetyModes(PreparedRun& run) {
     system.addEventHandler(new control::VehicleFault(*run.memory, sc.safety.fault, period, run.log));
   }
   addMonitor(run, new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime));
-  if (!run.model.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.ground, period));
+  if (!run.model.inputs.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.inputs.ground, period));
   // Flat ground has no grade to report, and its runs keep exactly the handlers they had.
-  if (!run.model.ground.flat()) addMonitor(run, new GradeMonitor(rig, period));
+  if (!run.model.inputs.ground.flat()) addMonitor(run, new GradeMonitor(rig, period));
 }
 
 /// The pushes' and gusts' starts and ends (logged), and the monitor of the vehicle's answer, a reader
@@ -260,7 +260,7 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   rig.system().realize(designState, SimTK::Stage::Acceleration);
   run->staticPlatformForce = driver.contactForces(designState).platformDown();
   run->totalMass = rig.totalMass(designState);
-  const double rollingRadius = run->model.vehicle.wheel.radius - averageDeflection(rig, designState);
+  const double rollingRadius = run->model.inputs.vehicle.wheel.radius - averageDeflection(rig, designState);
   // The stiffest rate an explicit step must resolve: the tires' slip or a damper of the driver on
   // its lightest segment (a small subject's hand spinning on its wrist).
   run->stiffestRate = std::max(wheelSlipRate(rig, designState), driver.fastestDampingRate());

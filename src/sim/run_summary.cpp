@@ -139,9 +139,9 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.endTime = result.endTime;
   r.duration = sc.simulation.duration;
   r.subject = {sc.subject.height, sc.subject.mass, std::string(nameOf(sc.subject.sex)), sc.subject.table};
-  r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.jointStiffnessFactor};
-  r.vehicle = {sc.vehicle.file, m.tireSet};
-  if (!sc.groundFile.empty()) r.ground = GroundResult{sc.groundFile, m.ground.name, {}, {}};
+  r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.inputs.jointStiffnessFactor()};
+  r.vehicle = {sc.vehicle.file, m.inputs.tireSet};
+  if (!sc.groundFile.empty()) r.ground = GroundResult{sc.groundFile, m.inputs.ground.name, {}, {}};
   r.planar = {{planar.bodyMass, planar.bodyInertia, planar.comHeight},
               planar.wheelMass,
               planar.wheelInertia,
@@ -154,7 +154,7 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
     r.disturbances = disturbancesResultOf(sc.disturbances, m.disturbances.payloadMass, run.totalMass);
   r.final = {last.time, last.x, last.z, last.speed, last.yawRate};
   r.performance = performanceOf(run, result.endTime, wall, integ);
-  for (const Diagnostic& d : m.warnings) r.warnings.push_back(d.format());
+  for (const Diagnostic& d : m.inputs.warnings) r.warnings.push_back(d.format());
   for (const RunMonitor* monitor : run.monitors) monitor->writeResults(r, run, result.status);
   return r;
 }
