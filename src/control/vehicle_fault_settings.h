@@ -17,16 +17,18 @@ struct VehicleFaultSettings {
   /// little after its speed reference (0.12 s in scenario A from 1.8 m/s) [s].
   double restMargin = 0.5;
   bool enabled = false;    ///< whether the run raises a fault at all (a file's `fault` section: yes)
+  /// The latest `time_s`: the run's duration, which the scenario sets before its fields are read (the
+  /// longest run when the scenario's duration is not known) [s].
+  double latestTime = 3600;
 
   /// The braking profile planned to end this long after the fault [s].
   double brakingTime() const { return stopWithin - restMargin; }
 
-  /// `time_s` is checked against the run's duration by the scenario loader, which knows it.
   template <class V>
   void fields(V& v) {
     using fields::Info;
     using yaml::Range;
-    v.number(Info{"time_s", "when the fault is raised"}.in("s").within(Range::closed(0, 3600)).mustGive(), time);
+    v.number(Info{"time_s", "when the fault is raised, within the run"}.in("s").within(Range::closed(0, latestTime)).mustGive(), time);
     v.choice(Info{"action", "what the vehicle does (brake_to_stop, controlled_shutdown or shutdown)"}, action);
     v.number(Info{"stop_within_s", "controlled shutdown: at rest within"}.in("s").within(Range::closed(0.1, 600)),
              stopWithin);

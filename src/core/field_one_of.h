@@ -12,6 +12,8 @@
 
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -42,25 +44,29 @@ inline std::string alternatives(const std::vector<std::string>& keys) {
   return out;
 }
 
-/// Reads `section` as the kind named `key` (one of Kinds, checked by the caller) and hands it on.
-template <class Kind, class... Rest, class OnItem>
-void readKind(const std::string& key, std::size_t index, const yaml::Node& section, OnItem& onItem) {
+/// Reads `section` as the kind named `key` (one of Kinds, checked by the caller), starting from that
+/// kind's prototype, and hands it on.
+template <class Kind, class... Rest, class OnItem, class Prototypes>
+void readKind(const std::string& key, std::size_t index, const yaml::Node& section, OnItem& onItem,
+              const Prototypes& prototypes) {
   if (key == Kind::kKey) {
-    Kind value;
+    Kind value = std::get<Kind>(prototypes);
     read(section, value);
     onItem(index, section, value);
   } else if constexpr (sizeof...(Rest) > 0) {
-    readKind<Rest...>(key, index, section, onItem);
+    readKind<Rest...>(key, index, section, onItem, prototypes);
   }
 }
 
 }  // namespace detail
 
-/// Reads every item of `list`, each a map with one key among Kinds' keys, into that kind (its keys,
-/// ranges and units checked by its fields), then calls `onItem(index, itemSection, kind)` for the
+/// Reads every item of `list`, each a map with one key among Kinds' keys, into a copy of that kind's
+/// prototype (its keys, ranges and units checked by its fields; a prototype carries what a range
+/// depends on, such as the run's duration), then calls `onItem(index, itemSection, kind)` for the
 /// checks and uses that only the holder knows. Items that are not such a map are reported and skipped.
 template <class... Kinds, class OnItem>
-void readOneOfList(const yaml::Node& list, const OneOfText& text, OnItem&& onItem) {
+void readOneOfList(const yaml::Node& list, const OneOfText& text, OnItem&& onItem,
+                   const std::tuple<Kinds...>& prototypes) {
   const std::vector<std::string> keys = detail::kindKeys<Kinds...>();
   if (!list.isSequence()) {
     list.error(text.notAList);
@@ -74,8 +80,14 @@ void readOneOfList(const yaml::Node& list, const OneOfText& text, OnItem&& onIte
     }
     item.onlyKeys(keys);
     const std::string key = item.keys().front();
-    detail::readKind<Kinds...>(key, i, item.child(key), onItem);
+    detail::readKind<Kinds...>(key, i, item.child(key), onItem, prototypes);
   }
+}
+
+/// readOneOfList() with default-constructed prototypes.
+template <class... Kinds, class OnItem>
+void readOneOfList(const yaml::Node& list, const OneOfText& text, OnItem&& onItem) {
+  readOneOfList(list, text, std::forward<OnItem>(onItem), std::tuple<Kinds...>{});
 }
 
 /// The reference rows of every kind's keys, under `prefix` (e.g. "setpoint.speed[].") and the kind's key.

@@ -20,9 +20,6 @@ namespace ridersim::scenario {
 inline const yaml::Range kDisturbanceForce = yaml::Range::closed(0.1, 1e4);
 /// A point on a segment, a payload's position [m]: within the vehicle's and a person's size.
 inline const yaml::Range kBodyOffset = yaml::Range::closed(-3, 3);
-/// The longest run [s] (duration_s): a force's start lies within it (and within the run's own duration,
-/// the loader's check).
-inline const yaml::Range kWithinLongestRun = yaml::Range::closed(0, 3600);
 
 /// A force spec of `kind`, with the spec's defaults.
 inline model::ExternalForceSpec forceOfKind(model::ExternalForceKind kind) {
@@ -35,13 +32,14 @@ inline model::ExternalForceSpec forceOfKind(model::ExternalForceKind kind) {
 struct ForceKeys {
   model::ExternalForceSpec& force;
   std::string& segment;  ///< Table III's name, any case; empty: the spec's (the torso)
+  double latestStart;    ///< [s] the run's duration
 
   template <class V>
   void fields(V& v) {
     using fields::Info;
     using yaml::Range;
     v.number(Info{"force_N", "the force"}.in("N").within(kDisturbanceForce).mustGive(), force.pulse.magnitude);
-    v.number(Info{"start_s", "when it begins, before the run ends"}.in("s").within(kWithinLongestRun).mustGive(),
+    v.number(Info{"start_s", "when it begins, before the run ends"}.in("s").within(Range::closed(0, latestStart)).mustGive(),
              force.pulse.start);
     v.text(Info{"segment", "the driver's segment it acts on (Table III's name, e.g. Torso, L_Thigh); none: Torso"},
            segment);
@@ -66,7 +64,8 @@ struct PushItem {
   static constexpr std::string_view kKey = "push";
   model::ExternalForceSpec force = forceOfKind(model::ExternalForceKind::Push);
   std::string segment;
-  double width = 0;  ///< [s]
+  double width = 0;          ///< [s]
+  double latestStart = 3600; ///< [s] the run's duration (the reader's prototype sets it; the longest run's)
 
   template <class V>
   void fields(V& v) {
@@ -75,7 +74,7 @@ struct PushItem {
              width);
     v.number(Info{"edge_s", "raised-cosine edges, at most duration_s"}.in("s").within(yaml::Range::closed(0.001, 10)),
              force.pulse.rise);
-    ForceKeys common{force, segment};
+    ForceKeys common{force, segment, latestStart};
     common.fields(v);
   }
 };
@@ -86,6 +85,7 @@ struct GustItem {
   static constexpr std::string_view kKey = "gust";
   model::ExternalForceSpec force = forceOfKind(model::ExternalForceKind::Gust);
   std::string segment;
+  double latestStart = 3600; ///< [s] the run's duration (the reader's prototype sets it; the longest run's)
 
   template <class V>
   void fields(V& v) {
@@ -94,7 +94,7 @@ struct GustItem {
     v.number(Info{"rise_s", "reaches force_N over ..."}.in("s").within(edge).mustGive(), force.pulse.rise);
     v.number(Info{"hold_s", "holds it ..."}.in("s").within(yaml::Range::closed(0, 3600)).mustGive(), force.pulse.hold);
     v.number(Info{"fall_s", "and is gone over ..."}.in("s").within(edge).mustGive(), force.pulse.fall);
-    ForceKeys common{force, segment};
+    ForceKeys common{force, segment, latestStart};
     common.fields(v);
   }
 };

@@ -15,6 +15,7 @@
 // meaningful default and stay zero or empty.
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -339,6 +340,9 @@ struct ScenarioOverride {
   std::string value;
 };
 
+/// The longest run a scenario may ask for [s] (duration_s).
+inline constexpr double kLongestRun = 3600;
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -369,8 +373,10 @@ struct Scenario {
     FolderNameView folder{name};
     v.custom(Info{"name", "names the default output folder out/<name>; none: the file's name"}, folder);
     v.text(Info{"description", "what the scenario shows"}, description);
-    v.number(Info{"duration_s", "simulated time"}.in("s").within(yaml::Range::closed(0.001, 3600)).mustGive(),
+    v.number(Info{"duration_s", "simulated time"}.in("s").within(yaml::Range::closed(0.001, kLongestRun)).mustGive(),
              simulation.duration);
+    // What happens at a time happens within the run (a bad duration is reported once: the longest run then).
+    safety.fault.latestTime = runEnd();
     v.section(Info{"subject", "the person on the vehicle"}.mustGive(), subject);
     v.section(Info{"driver", "the driver model and its files"}.mustGive(), driver);
     v.section(Info{"vehicle", "the vehicle file"}.mustGive(), vehicle);
@@ -380,9 +386,12 @@ struct Scenario {
     v.section(Info{"safety", "the safety modes"}, safety);
     v.section(Info{"simulation", "the integrator"}, simulation);
     v.section(Info{"outputs", "what a run writes besides its tables"}, outputs);
-    DisturbancesView extra{disturbances, driver.model, simulation.duration};
+    DisturbancesView extra{disturbances, driver.model, runEnd()};
     v.custom(Info{"disturbances", "pushes, gusts and payloads; none unless given"}, extra);
   }
+
+  /// The run's duration, or the longest run's while it is not known (not read yet, or bad) [s].
+  double runEnd() const { return std::isfinite(simulation.duration) ? simulation.duration : kLongestRun; }
 
   /// An error at the place of `key` (the scenario file, without a line, if the loader did not record it).
   Diagnostic placeOf(const std::string& key, const std::string& message) const {

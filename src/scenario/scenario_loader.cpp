@@ -41,9 +41,6 @@ constexpr double kMaxVideoFrames = 90000;
 /// `ridersim render` reads back (core/input_file.h): an hour at the default 200 Hz is 720 000.
 constexpr double kMaxSamples = 1e6;
 
-/// The longest run [s] (duration_s): what checks against a duration use when the file's is bad.
-constexpr double kLongestRun = 3600;
-
 // ---- reference profiles (scenario/profile_segments.h) ----
 
 template <ProfileQuantity Q>
@@ -148,12 +145,6 @@ model::SegmentRef segmentOf(const Node& n, const std::string& key, const std::st
 /// What a push and a gust share, read by ForceKeys (scenario/disturbance_items.h): checked against the
 /// run's duration and the driver model, the segment found, one way of giving the point.
 void checkForce(const Node& n, model::ExternalForceSpec& f, const std::string& segment, model::DriverKind model, double duration) {
-  // The declared range of start_s is the longest run's; this run ends sooner.
-  const Range within = Range::closed(0, duration);
-  if (std::isfinite(f.pulse.start) && !within.contains(f.pulse.start)) {
-    n.child("start_s").error(fmt::format("expected {}, found {}", within.describe(), n.child("start_s").asText()));
-    f.pulse.start = std::numeric_limits<double>::quiet_NaN();  // reported: no further check of it
-  }
   if (f.pulse.start >= duration)
     n.errorAt("start_s", fmt::format("the {} must begin before the run ends at duration_s = {:g} s, found {:g}",
                                      nameOf(f.kind), duration, f.pulse.start));
@@ -219,9 +210,13 @@ model::DisturbanceSpec readDisturbances(const Node& root, model::DriverKind mode
       d.payloads.back().key = keyOf(i, PayloadItem::kKey);
     }
   };
-  fields::readOneOfList<PushItem, GustItem, PayloadItem>(
-      root.child("disturbances"), {"disturbance", "expected a list of disturbances, each one of push, gust or payload"},
-      Add{d, model, duration});
+  // A push or gust starts within the run: its items are read with that range.
+  PushItem push;
+  GustItem gust;
+  push.latestStart = gust.latestStart = duration;
+  fields::readOneOfList(root.child("disturbances"),
+                        {"disturbance", "expected a list of disturbances, each one of push, gust or payload"},
+                        Add{d, model, duration}, std::tuple{push, gust, PayloadItem{}});
   return d;
 }
 
@@ -302,8 +297,7 @@ void readField(const Node& parent, const std::string& key, ViewListView& v) {
 }
 
 void readField(const Node& parent, const std::string&, DisturbancesView& v) {
-  // A bad duration is reported once; checks against it use the largest allowed one.
-  v.disturbances = readDisturbances(parent, v.driver, std::isfinite(v.duration) ? v.duration : kLongestRun);
+  v.disturbances = readDisturbances(parent, v.driver, v.duration);
 }
 
 namespace {
@@ -356,11 +350,6 @@ void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoin
   if (!s.fault.enabled) return;
   const control::VehicleFaultSettings& f = s.fault;
   const Node fault = n.child("fault");
-  // The declared range of time_s is the longest run's; this run ends sooner.
-  const Range within = Range::closed(0, duration);
-  if (std::isfinite(f.time) && !within.contains(f.time))
-    fault.child("time_s").error(
-        fmt::format("expected {}, found {}", within.describe(), fault.child("time_s").asText()));
   if (f.restMargin >= f.stopWithin)
     fault.errorAt("rest_margin_s", fmt::format("expected less than stop_within_s ({:g} s), found {:g}", f.stopWithin,
                                                f.restMargin));
@@ -440,7 +429,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   fields::read(root, s);
   if (!root.has("name")) checkFolderName(root, "name", s.name);
   // A bad duration is reported once; later checks against it use the largest allowed one.
-  const double duration = std::isfinite(s.simulation.duration) ? s.simulation.duration : kLongestRun;
+  const double duration = s.runEnd();
   checkSubject(root.child("subject"), s.subject);
   checkDriver(root.child("driver"), s.driver, duration);
   checkSafety(root.section("safety"), s.safety, s.setpoint, duration);

@@ -82,7 +82,7 @@ struct DirectionView {
 struct DisturbancesView {
   model::DisturbanceSpec& disturbances;
   const model::DriverKind& driver;
-  const double& duration;  ///< [s] the run's (its largest allowed value if the file's is bad)
+  double duration;  ///< [s] the run's (the longest run's if the file's is bad)
 };
 
 void readField(const yaml::Node& parent, const std::string& key, FolderNameView& v);

@@ -173,7 +173,8 @@ void addSafetyModes(PreparedRun& run) {
   if (sc.safety.enabled && sc.safety.fault.enabled) {
     system.addEventHandler(new control::VehicleFault(*run.memory, sc.safety.fault, period, run.log));
   }
-  addMonitor(run, new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime));
+  addMonitor(run, new StopMonitor(rig, *run.memory, period, sc.safety.holdCheckTime,
+                                  run.controllerSettings.stopSpeed));
   if (!run.model.inputs.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.inputs.ground, period));
   // Flat ground has no grade to report, and its runs keep exactly the handlers they had.
   if (!run.model.inputs.ground.flat()) addMonitor(run, new GradeMonitor(rig, period));

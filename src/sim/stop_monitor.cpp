@@ -11,8 +11,9 @@ namespace {
 SimTK::Vec3 onGround(const SimTK::Vec3& p) { return {p[0], 0, p[2]}; }
 }  // namespace
 
-StopMonitor::StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow)
-    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow) {}
+StopMonitor::StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow,
+                         double stopSpeed)
+    : SimTK::PeriodicEventHandler(period), rig_(rig), memory_(memory), holdWindow_(holdWindow), stopSpeed_(stopSpeed) {}
 
 void StopMonitor::writeResults(RunResults& results, const PreparedRun& run, RunStatus) const {
   const scenario::SafetySpec& spec = run.scenario.safety;
@@ -50,6 +51,7 @@ void StopMonitor::observe(const SimTK::State& s) const {
     const SimTK::Vec3 x = onGround(chassis.getBodyRotation(s).x());
     if (x.norm() > 0) r.heading = x / x.norm();
   }
+  observeRest(s, p);
   r.last = p;
   r.restDistance = (p - r.brakingStart).norm();
   if (!r.stopped) return;
@@ -57,6 +59,19 @@ void StopMonitor::observe(const SimTK::State& s) const {
   r.maxExcursion = std::max(r.maxExcursion, away);
   if (s.getTime() - r.stopTime <= holdWindow_ + 1e-9) r.maxExcursionInWindow = std::max(r.maxExcursionInWindow, away);
   r.observedAfterStop = s.getTime() - r.stopTime;
+}
+
+void StopMonitor::observeRest(const SimTK::State& s, const SimTK::Vec3& p) const {
+  StopRecord& r = record_;
+  if (!r.rested) {
+    rig_.system().realize(s, SimTK::Stage::Velocity);
+    if (onGround(rig_.vehicle().chassis().getBodyOriginVelocity(s)).norm() >= stopSpeed_) return;
+    r.rested = true;
+    r.firstRestTime = s.getTime();
+    r.firstRestPoint = p;
+  }
+  r.maxFromFirstRest = std::max(r.maxFromFirstRest, (p - r.firstRestPoint).norm());
+  r.maxBehindFirstRest = std::max(r.maxBehindFirstRest, -(~(p - r.firstRestPoint) * r.brakingHeading));
 }
 
 void StopMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) const { observe(state); }
@@ -67,6 +82,7 @@ StopResult stopResultOf(const StopRecord& r, double deceleration, double holdChe
     out.hold = StopHold{r.stopTime, r.stoppingDistance, r.maxExcursion, holdCheck, holdTolerance, r.observedAfterStop,
                         r.maxExcursionInWindow,
                         r.observedAfterStop >= holdCheck - 1e-9 && r.maxExcursionInWindow <= holdTolerance};
+  if (r.rested) out.firstRest = FirstRest{r.firstRestTime, r.maxFromFirstRest, r.maxBehindFirstRest};
   return out;
 }
 

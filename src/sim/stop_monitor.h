@@ -9,6 +9,10 @@
 // and over the rest of the run) and the last position. From the braking start it keeps the furthest
 // progress along the heading then: the roll-back is how far the last position is behind it (a braked
 // vehicle that leans back must move its wheels back under itself to stand up: README "A real stop").
+// The first rest is earlier than the stop when the controller waits for its braking profile to end:
+// the first sample after the braking start where the ground-truth speed is below the stop speed.
+// From there the monitor keeps how far the vehicle moved on (either way) and how far it rolled back
+// behind that point along the braking heading: a stop is a stop when both stay small.
 
 #include <optional>
 
@@ -39,6 +43,27 @@ struct StopRecord {
   /// How far back from its furthest point the vehicle is at the last sample, along brakingHeading
   /// (>= 0): the roll-back while the vehicle stands up again at the end of braking and after [m].
   double rollBack = 0;
+  bool rested = false;              ///< the speed fell below the stop speed after the braking start
+  double firstRestTime = 0;         ///< [s]
+  SimTK::Vec3 firstRestPoint{0};    ///< [m]
+  double maxFromFirstRest = 0;      ///< the largest distance from the first rest point since [m]
+  double maxBehindFirstRest = 0;    ///< the furthest behind it along brakingHeading since (>= 0) [m]
+};
+
+/// Where the braked vehicle's speed first fell below the stop speed, and how still it stayed.
+struct FirstRest {
+  double time = 0, maxDistance = 0, rollBack = 0;
+
+  template <class V>
+  void fields(V& v) {
+    v.number(fields::Info{"time_s", "when the braked vehicle's speed first fell below the stop speed"}.column(32,
+                                                                                                  "first_rest_time_s"),
+             time);
+    v.number({"max_distance_m", "the largest distance from that point afterwards"}, maxDistance);
+    v.number(fields::Info{"roll_back_m", "the furthest behind it along the braking heading afterwards"}.column(
+                 32, "roll_back_from_first_rest_m"),
+             rollBack);
+  }
 };
 
 /// What summary.json's safety section says of the stop, once the vehicle came to rest.
@@ -70,6 +95,7 @@ struct StopResult {
   bool stopped = false;
   double restDistance = 0, furthest = 0, rollBack = 0;
   std::optional<StopHold> hold;  ///< empty: never came to rest
+  std::optional<FirstRest> firstRest;  ///< empty: its speed never fell below the stop speed
 
   template <class V>
   void fields(V& v) {
@@ -82,6 +108,8 @@ struct StopResult {
     v.number(fields::Info{"roll_back_m", "how far the last position is behind the furthest progress"}.column(32),
              rollBack);
     v.optionalGroup({"hold", "the stop and the check that the vehicle stayed there"}, hold);
+    v.optionalSection(fields::Info{"first_rest", "where its speed first fell below the stop speed"}.orAbsent(),
+                      firstRest);
   }
 };
 
@@ -91,7 +119,9 @@ StopResult stopResultOf(const StopRecord& r, double deceleration, double holdChe
 
 class StopMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  public:
-  StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow);
+  /// `stopSpeed` [m/s]: the controller's (control/braking_settings.h), below which a vehicle is at rest.
+  StopMonitor(const model::Rig& rig, const control::ControllerMemory& memory, double period, double holdWindow,
+              double stopSpeed);
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
   /// Takes the sample `state` (realized to Position at least).
   void observe(const SimTK::State& state) const;
@@ -100,9 +130,13 @@ class StopMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
   void writeResults(RunResults& results, const PreparedRun& run, RunStatus status) const override;
 
  private:
+  /// The first rest and the motion since, at the sample `s` with the axle midpoint at `p` on the ground.
+  void observeRest(const SimTK::State& s, const SimTK::Vec3& p) const;
+
   const model::Rig& rig_;
   control::ControllerMemory memory_;
   double holdWindow_;
+  double stopSpeed_;
   mutable StopRecord record_;
 };
 

@@ -1,5 +1,6 @@
 #include "study/study_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -86,7 +87,9 @@ PopulationSpec readPopulation(const Node& n, const std::string& file) {
   p.modelFile = resolveBeside(file, n.text("model"));
   if (n.has("model")) n.checkFileAt("model", p.modelFile);
   const Node sexes = n.child("sexes");
-  const std::vector<std::string> sexNames = namesOf<anthropometry::Sex>();
+  // Listed alphabetically in the study's messages (the scenario's lists them in the table's order).
+  std::vector<std::string> sexNames = namesOf<anthropometry::Sex>();
+  std::sort(sexNames.begin(), sexNames.end());
   if (sexes.valid() && (!sexes.isSequence() || sexes.size() == 0))
     sexes.error(fmt::format("expected a list: [{}]", joinNames(sexNames, ", ", "")));
   else

@@ -1,5 +1,5 @@
 // The safety modes other than the panic detectors, stepped over controller samples by hand on the
-// model of shipped scenario A with a scripted chassis pitch (tests/support/prepared_run.h): the pitch
+// vehicle alone (tests/support/vehicle_alone.h: no driver, no scenario) with a scripted chassis pitch: the pitch
 // limit shuts the motors down at the interpolated crossing, backwards at 20° and forwards at 30°, and
 // not inside them; and a mode defined only here, on the SafetyMode base, brakes the vehicle through
 // the same action as the built-in ones (the extension point, README "Adding a safety mode").
@@ -10,7 +10,9 @@
 #include <cmath>
 #include <memory>
 
-#include "../support/prepared_run.h"
+#include "../support/vehicle_alone.h"
+#include "../support/vehicle_pose.h"
+#include "control/controller_memory.h"
 #include "control/pitch_limit_shutdown.h"
 #include "control/rider_detection.h"
 #include "control/safety_mode.h"
@@ -20,24 +22,25 @@
 namespace ridersim {
 namespace {
 
-using test::prepareShipped;
 using test::setPose;
 using test::VehiclePose;
 using units::kDegree;
 
 constexpr double kControlPeriod = 1e-3;  // [s]
 
+/// The vehicle and the controller's memory (allocated in its forces before the topology is realized).
 struct ModeBench {
-  std::unique_ptr<sim::PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  std::unique_ptr<model::Rig> rig = test::vehicleAlone();
+  control::ControllerMemory memory{rig->forces()};
   std::shared_ptr<control::EventLog> log = std::make_shared<control::EventLog>();
-  SimTK::State state = run->model.rig->restingState(0);
+  SimTK::State state = rig->restingState(0);
 
   /// Calls `h` at the samples j·kControlPeriod, j = 0..last, with the chassis at pitch(t).
   void step(const SimTK::PeriodicEventHandler& h, int last, const std::function<double(double)>& pitch) {
     for (int j = 0; j <= last; ++j) {
       const double t = j * kControlPeriod;
       state.setTime(t);
-      setPose(*run->model.rig, state, VehiclePose{pitch(t), 0, 0, 0, 0});
+      setPose(*rig, state, VehiclePose{pitch(t), 0, 0, 0, 0});
       bool terminate = false;
       h.handleEvent(state, 1e-3, terminate);
     }
@@ -53,13 +56,13 @@ TEST_P(PitchLimit, ShutsDownAtTheLimitBackwardsAndForwards) {
   const double limit = sign < 0 ? 20 * kDegree : 30 * kDegree;
   const double start = limit - 5 * kDegree, rate = 100 * kDegree;  // [rad], [rad/s]
   ModeBench b;
-  const control::PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
+  const control::PitchLimitShutdown h(b.memory, b.rig->vehicle().sensors(),
                              control::PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 49, [&](double t) { return sign * (start + rate * t); });  // to 49 ms: 4.9° past start
-  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Riding);
+  EXPECT_EQ(b.memory.mode(b.state), control::ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
   b.step(h, 120, [&](double t) { return sign * (start + rate * t); });
-  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Shutdown);
+  EXPECT_EQ(b.memory.mode(b.state), control::ControllerMode::Shutdown);
   ASSERT_EQ(b.log->events().size(), 1u);  // once
   const control::RunEvent& e = b.log->events().front();
   EXPECT_EQ(e.kind, RunEventKind::PitchLimitShutdown);
@@ -72,10 +75,10 @@ INSTANTIATE_TEST_SUITE_P(SafetyModes, PitchLimit, ::testing::Values(-1.0, 1.0));
 TEST(SafetyModes, PitchInsideTheLimitsNeverShutsDown) {
   // Back to 19.9° and forward to 29.9°, slowly: no shutdown.
   ModeBench b;
-  const control::PitchLimitShutdown h(*b.run->memory, b.run->model.rig->vehicle().sensors(),
+  const control::PitchLimitShutdown h(b.memory, b.rig->vehicle().sensors(),
                              control::PitchLimitSettings{20 * kDegree, 30 * kDegree}, kControlPeriod, b.log);
   b.step(h, 400, [](double t) { return t < 0.2 ? -19.9 * kDegree : 29.9 * kDegree; });
-  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Riding);
+  EXPECT_EQ(b.memory.mode(b.state), control::ControllerMode::Riding);
   EXPECT_TRUE(b.log->events().empty());
 }
 
@@ -91,9 +94,9 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
     const bool leftOff = (ms >= 100 && ms < 400) || ms >= 500, rightOff = ms >= 600;
     return std::array<double, 2>{leftOff ? 20.0 : 380.0, rightOff ? 10.0 : 360.0};
   };
-  const control::RiderDetection h(b.run->model.rig->system(), *b.run->memory, feet, control::RiderDetectionSettings{50, 0.2, 0.3},
+  const control::RiderDetection h(b.rig->system(), b.memory, feet, control::RiderDetectionSettings{50, 0.2, 0.3},
                          kControlPeriod, b.log);
-  b.run->memory->setReference(b.state, 1.0, 0, 0);
+  b.memory.setReference(b.state, 1.0, 0, 0);
   b.step(h, 1000, [](double) { return 0.0; });
   std::vector<std::pair<std::string, double>> seen;
   for (const control::RunEvent& e : b.log->events()) seen.emplace_back(std::string(nameOf(e.kind)), e.time);
@@ -104,9 +107,9 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
     EXPECT_EQ(seen[i].first, expected[i].first) << i;
     EXPECT_NEAR(seen[i].second, expected[i].second, 1e-9) << i;
   }
-  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Braking);
-  EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.900, 1e-9);
-  EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 1.0);
+  EXPECT_EQ(b.memory.mode(b.state), control::ControllerMode::Braking);
+  EXPECT_NEAR(b.memory.brakingStartTime(b.state), 0.900, 1e-9);
+  EXPECT_DOUBLE_EQ(b.memory.brakingStartSpeed(b.state), 1.0);
 }
 
 // Torque headroom: both motors give 100 N·m at the wheels (a round number for the test). The command
@@ -115,7 +118,7 @@ TEST(SafetyModes, RiderDetectionWarnsForOneFootAndStopsWhenBothAreOff) {
 // 0.5 m/s below the reference then (2 m/s): 1.5 m/s. A dip below a share restarts its clock.
 TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
   ModeBench b;
-  const control::ControllerMemory& memory = *b.run->memory;
+  const control::ControllerMemory& memory = b.memory;
   const control::TorqueHeadroom h(memory, control::TorqueHeadroomSettings{100, 0.8, 0.9, 0.1, 0.5}, kControlPeriod, b.log);
   memory.setReference(b.state, 2.0, 0, 0);
   const auto command = [](int ms) {
@@ -141,7 +144,7 @@ TEST(SafetyModes, TorqueHeadroomWarnsThenCapsTheSpeed) {
 }
 
 /// A mode that exists only in this test: brake to a stop when the chassis pitches forward past a
-/// limit, logged as a vehicle fault (events are a closed set: control/run_event_kind.h). Nothing else
+/// limit, logged as a vehicle fault (events are a closed set: core/run_event_kind.h). Nothing else
 /// in the code knows about the mode.
 class ForwardPitchBrake : public control::SafetyMode {
  public:
@@ -162,14 +165,14 @@ class ForwardPitchBrake : public control::SafetyMode {
 
 TEST(SafetyModes, AModeDefinedOutsideTheLibraryBrakesThroughTheSameAction) {
   ModeBench b;
-  const ForwardPitchBrake h(*b.run->memory, b.run->model.rig->vehicle().sensors(), 5 * kDegree, b.log);
+  const ForwardPitchBrake h(b.memory, b.rig->vehicle().sensors(), 5 * kDegree, b.log);
   b.state.setTime(0);
-  b.run->memory->setReference(b.state, 1.2, 0.4, 0);  // riding at 1.2 m/s
+  b.memory.setReference(b.state, 1.2, 0.4, 0);  // riding at 1.2 m/s
   b.step(h, 30, [](double t) { return (4 + 100 * t) * kDegree; });  // passes 5° between 10 and 11 ms
-  EXPECT_TRUE(b.run->memory->safetyActive(b.state));
-  EXPECT_EQ(b.run->memory->mode(b.state), control::ControllerMode::Braking);
-  EXPECT_NEAR(b.run->memory->brakingStartTime(b.state), 0.011, 1e-12);
-  EXPECT_DOUBLE_EQ(b.run->memory->brakingStartSpeed(b.state), 1.2);
+  EXPECT_TRUE(b.memory.safetyActive(b.state));
+  EXPECT_EQ(b.memory.mode(b.state), control::ControllerMode::Braking);
+  EXPECT_NEAR(b.memory.brakingStartTime(b.state), 0.011, 1e-12);
+  EXPECT_DOUBLE_EQ(b.memory.brakingStartSpeed(b.state), 1.2);
   ASSERT_EQ(b.log->events().size(), 1u);
   EXPECT_EQ(b.log->events().front().kind, RunEventKind::VehicleFault);
   EXPECT_NE(b.log->events().front().detail.find("action: brake_to_stop"), std::string::npos);

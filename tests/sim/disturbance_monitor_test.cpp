@@ -9,7 +9,7 @@
 #include "control/controller_memory.h"
 #include "model/external_forces.h"
 #include "sim/disturbance_monitor.h"
-#include "vehicle_alone.h"
+#include "../support/vehicle_alone.h"
 
 namespace ridersim {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "../support/vehicle_pose.h"
 #include "sim/fault_monitor.h"
-#include "vehicle_alone.h"
+#include "../support/vehicle_alone.h"
 
 namespace ridersim {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "ground/ground_profile.h"
 #include "sim/grade_monitor.h"
-#include "vehicle_alone.h"
+#include "../support/vehicle_alone.h"
 
 namespace ridersim {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/ground_monitor.h"
-#include "vehicle_alone.h"
+#include "../support/vehicle_alone.h"
 
 namespace ridersim {
 namespace {

@@ -1,4 +1,5 @@
-// Recorder on hand-made states of shipped scenario A's model (vehicle + rigid driver): the peaks it
+// Recorder on hand-made states of the vehicle with a rigid driver (tests/support/rigid_rider.h, no
+// scenario): the peaks it
 // keeps (RunPeaks) are the extremes of what the test set (pitch, braking start, stop, stopping
 // distance), the foot loads are Newton's for the welded driver, an observer (RunTraces) receives one
 // row per recorded sample with every column, and without an observer the peaks are the same.
@@ -11,18 +12,20 @@
 #include <string>
 #include <vector>
 
-#include "../support/prepared_run.h"
+#include "../support/rigid_rider.h"
+#include "../support/vehicle_pose.h"
 #include "core/units.h"
 #include "sim/stop_monitor.h"
 
 namespace ridersim {
 namespace {
 
-using test::prepareShipped;
 using test::setPose;
 using test::VehiclePose;
 
 using units::kDegree;  // rad per degree
+
+constexpr double kStopSpeed = 0.05;  // [m/s] the controller's default (control/braking_settings.h)
 
 /// One hand-made sample: the chassis' pitch, axle midpoint on the ground, forward speed, mode.
 struct Sample {
@@ -43,30 +46,38 @@ const std::vector<Sample> kSamples{
 };
 
 struct RecorderBench {
-  std::unique_ptr<sim::PreparedRun> run = prepareShipped("A-setpoint-still-driver");
+  test::RigidRider rider;
+  /// The standing load on the platform, from the rider at rest (what prepareRun() measures).
+  double staticPlatformForce = standingPlatformForce();
   std::vector<SimTK::State> states = makeStates();
 
   /// A new recorder (held by pointer: Simbody's event handlers own a private implementation and are
   /// not copyable) that has recorded `states` in order, handing them to `observer` (may be null).
   std::unique_ptr<sim::Recorder> recordAll(sim::RecordingObserver* observer) const {
-    auto recorder = std::make_unique<sim::Recorder>(*run->model.rig, *run->model.driver, *run->memory, 200,
-                                               run->staticPlatformForce, observer);
+    auto recorder = std::make_unique<sim::Recorder>(*rider.rig, *rider.driver, *rider.memory, 200,
+                                                    staticPlatformForce, observer);
     for (const SimTK::State& s : states) recorder->record(s);
     return recorder;
   }
 
+  double standingPlatformForce() const {
+    const SimTK::State s = rider.rig->restingState(0);
+    rider.rig->system().realize(s, SimTK::Stage::Acceleration);
+    return rider.driver->contactForces(s).platformDown();
+  }
+
   /// The states of kSamples: the resting vehicle moved, pitched and set moving as each sample says.
   std::vector<SimTK::State> makeStates() const {
-    const model::Rig& rig = *run->model.rig;
+    const model::Rig& rig = *rider.rig;
     const SimTK::MobilizedBody::Free& chassis = rig.vehicle().chassis();
     std::vector<SimTK::State> out;
     for (const Sample& p : kSamples) {
-      SimTK::State s = run->model.rig->restingState(0);
+      SimTK::State s = rider.rig->restingState(0);
       const double axleHeight = chassis.getBodyOriginLocation(s)[1];
       s.setTime(p.time);
       chassis.setQToFitTranslation(s, SimTK::Vec3(p.x, axleHeight, p.z));
       chassis.setUToFitLinearVelocity(s, SimTK::Vec3(p.speed, 0, 0));
-      run->memory->setMode(s, p.mode);
+      rider.memory->setMode(s, p.mode);
       setPose(rig, s, VehiclePose{p.pitch, 0, 0, 0, 0});
       out.push_back(s);
     }
@@ -78,13 +89,13 @@ struct RecorderBench {
   /// acceleration of the lump's centre of mass; the lump pushes on the platform with the opposite,
   /// half on each cell, and a cell weighs the component along the platform's normal (chassis y).
   double cellNormal(const SimTK::State& s) const {
-    const model::Rig& rig = *run->model.rig;
+    const model::Rig& rig = *rider.rig;
     rig.system().realize(s, SimTK::Stage::Acceleration);
     const SimTK::MobilizedBody& chassis = rig.vehicle().chassis();
-    const SimTK::Vec3 com = chassis.findStationAtGroundPoint(s, run->model.driver->centerOfMass(s));
+    const SimTK::Vec3 com = chassis.findStationAtGroundPoint(s, rider.driver->centerOfMass(s));
     const SimTK::Vec3 a = chassis.findStationAccelerationInGround(s, com);
     const SimTK::Vec3 g(0, -rig.vehicle().spec().gravity, 0);
-    const SimTK::Vec3 onLump = run->model.driver->mass() * (a - g);
+    const SimTK::Vec3 onLump = rider.driver->mass() * (a - g);
     return 0.5 * (~chassis.getBodyRotation(s) * onLump)[1];
   }
 };
@@ -170,7 +181,7 @@ TEST(Recorder, WithoutObserverThePeaksAreTheSame) {
 // distance from the stop |(0.1, 0, 0)|, the distance to the final rest |(0.6, 0, 0.2)|.
 TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   RecorderBench b;
-  const sim::StopMonitor monitor(*b.run->model.rig, *b.run->memory, 1e-3, 2.0);
+  const sim::StopMonitor monitor(*b.rider.rig, *b.rider.memory, 1e-3, 2.0, kStopSpeed);
   const sim::StopRecord& r = monitor.record();
   for (const SimTK::State& s : b.states) monitor.observe(s);
   EXPECT_TRUE(r.braking);
@@ -186,6 +197,36 @@ TEST(StopMonitor, BrakingStartStopPointAndRollBackFromTheSamples) {
   // Progress along the heading at the braking start (+x): 0.5 at the stop, 0.6 at the end: no roll-back.
   EXPECT_NEAR(r.furthest, 0.6, 1e-12);
   EXPECT_NEAR(r.rollBack, 0.0, 1e-12);
+  // The first rest: the first sample below 5 cm/s (0.04 m/s at 20 ms), then 0.1 m further on, none back.
+  ASSERT_TRUE(r.rested);
+  EXPECT_DOUBLE_EQ(r.firstRestTime, 0.020);
+  EXPECT_NEAR((r.firstRestPoint - SimTK::Vec3(2.5, 0, 0.2)).norm(), 0, 1e-12);
+  EXPECT_NEAR(r.maxFromFirstRest, 0.1, 1e-12);
+  EXPECT_NEAR(r.maxBehindFirstRest, 0.0, 1e-12);
+}
+
+// A vehicle that rolls back after its first rest: two more samples, 8 cm behind the first rest point
+// (x = 2.42) and back at 2.47. The roll-back from the first rest is the furthest behind, 0.08 m; the
+// largest distance from it 0.1 m (the sample at 2.6 ahead of it).
+TEST(StopMonitor, RollBackFromTheFirstRestIsTheFurthestBehindIt) {
+  RecorderBench b;
+  const sim::StopMonitor monitor(*b.rider.rig, *b.rider.memory, 1e-3, 2.0, kStopSpeed);
+  for (const SimTK::State& s : b.states) monitor.observe(s);
+  const SimTK::MobilizedBody::Free& chassis = b.rider.rig->vehicle().chassis();
+  for (const double x : {2.42, 2.47}) {
+    SimTK::State s = b.states.back();
+    b.rider.rig->system().realize(s, SimTK::Stage::Position);  // a copy's cache is not trusted until realized
+    const SimTK::Vec3 at = chassis.getBodyOriginLocation(s);
+    s.setTime(s.getTime() + 0.005);
+    chassis.setQToFitTranslation(s, SimTK::Vec3(x, at[1], at[2]));
+    b.rider.rig->system().realize(s, SimTK::Stage::Acceleration);
+    monitor.observe(s);
+  }
+  const sim::StopResult result = sim::stopResultOf(monitor.record(), 1.0, 2.0, 0.05);
+  ASSERT_TRUE(result.firstRest.has_value());
+  EXPECT_DOUBLE_EQ(result.firstRest->time, 0.020);
+  EXPECT_NEAR(result.firstRest->rollBack, 0.08, 1e-12);
+  EXPECT_NEAR(result.firstRest->maxDistance, 0.1, 1e-12);
 }
 
 }  // namespace
