@@ -13,5 +13,6 @@ void addScaleCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addKeysCommand(CLI::App& app);
+void addDetectorsCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   ridersim::cli::addBenchCommand(app);
   ridersim::cli::addSweepCommand(app);
   ridersim::cli::addKeysCommand(app);
+  ridersim::cli::addDetectorsCommand(app);
 
   try {
     app.parse(argc, argv);

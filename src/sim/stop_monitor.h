@@ -56,12 +56,10 @@ struct FirstRest {
 
   template <class V>
   void fields(V& v) {
-    v.number(fields::Info{"time_s", "when the braked vehicle's speed first fell below the stop speed"}.column(32,
-                                                                                                  "first_rest_time_s"),
+    v.number(fields::Info{"time_s", "when the braked vehicle's speed first fell below the stop speed"}.column(120, "first_rest_time_s"),
              time);
     v.number({"max_distance_m", "the largest distance from that point afterwards"}, maxDistance);
-    v.number(fields::Info{"roll_back_m", "the furthest behind it along the braking heading afterwards"}.column(
-                 32, "roll_back_from_first_rest_m"),
+    v.number(fields::Info{"roll_back_m", "the furthest behind it along the braking heading afterwards"}.column(120, "roll_back_from_first_rest_m"),
              rollBack);
   }
 };

@@ -6,29 +6,11 @@
 #include <optional>
 
 #include "control/panic_detectors.h"
-#include "sim/run_status.h"
+#include "study/sweep_table.h"
 
 namespace ridersim::study {
 
 namespace {
-
-int columnOf(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-}
-
-/// The first column named `prefix` + a unit (the sweep's `<detector>_peak_<unit>`), or -1.
-int columnStartingWith(const std::vector<std::string>& header, const std::string& prefix) {
-  const auto it = std::find_if(header.begin(), header.end(), [&](const std::string& h) { return h.rfind(prefix, 0) == 0; });
-  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-}
-
-/// A run that was simulated to its end or to a fall (not one that failed or was interrupted).
-bool counted(const std::vector<std::string>& row, int status) {
-  if (status < 0) return true;
-  const std::optional<sim::RunStatus> s = parseName<sim::RunStatus>(row[status]);
-  return s == sim::RunStatus::Complete || s == sim::RunStatus::Fell;
-}
 
 FireRateCurve curveOf(std::string group, std::vector<double> peaks, std::size_t runs) {
   FireRateCurve c;
@@ -70,7 +52,7 @@ std::vector<DetectorCurves> detectorCurves(const std::vector<std::vector<std::st
     std::map<std::string, std::pair<std::vector<double>, std::size_t>> groups;  // peaks, runs
     for (std::size_t r = 1; r < table.size(); ++r) {
       const std::vector<std::string>& row = table[r];
-      if (!counted(row, status)) continue;
+      if (!simulated(row, status)) continue;
       auto& [peaks, runs] = groups[group >= 0 ? row[group] : "all runs"];
       ++runs;
       if (!row[peak].empty()) peaks.push_back(std::strtod(row[peak].c_str(), nullptr));

@@ -70,7 +70,8 @@ TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAnd
   for (const std::string& name : namesOf(fields::columnsOf(sim::RunResults{}))) expected.push_back(name);
   expected.push_back("wall_time_s");
   EXPECT_EQ(metricColumns(), expected);
-  // The columns sweep.csv has always had, in their order (the shipped studies' tables are unchanged).
+  // The columns sweep.csv has always had, in their order (the shipped studies' tables are unchanged),
+  // then those added later (rank 120 and above: the first rest), then the wall time.
   const std::vector<std::string> before{"status",
                                         "message",
                                         "trigger_event",
@@ -117,6 +118,8 @@ TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAnd
                                         "max_elbow_moment_Nm",
                                         "max_neck_force_N",
                                         "max_neck_moment_Nm",
+                                        "first_rest_time_s",
+                                        "roll_back_from_first_rest_m",
                                         "wall_time_s"};
   EXPECT_EQ(metricColumns(), before);
 }

@@ -146,7 +146,7 @@ TEST(StudyLoader, ErrorsNameTheFileAndTheKey) {
             std::string::npos);
   EXPECT_NE(errorOf(fmt::format("population: {{model: {}, sexes: [other], count_per_sex: 2}}\n",
                                 dataPath("bodies/population/us-adults-nhanes.yaml")))
-                .find("expected male or female, found 'other'"),
+                .find("expected female or male, found 'other'"),
             std::string::npos);
   EXPECT_NE(errorOf("grid:\n  keys:\n    a: {from: 0, to: 1, step: 1e-9}\n").find("at most"), std::string::npos);
 }
