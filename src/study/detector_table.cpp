@@ -92,9 +92,12 @@ void countLight(DetectorRow& row, const std::vector<DetectorReading>& runs, cons
 
 std::string countText(const Count& c) { return fmt::format("{}/{}", c.n, c.of); }
 
-std::string valueText(const std::optional<double>& v, const std::string& unit) {
+/// A statistic with its unit as a reader writes it ("N_per_s" -> "N/s"; a share of standing: bare).
+std::string valueText(const std::optional<double>& v, std::string unit) {
   if (!v) return "-";
-  return unit.find("share") != std::string::npos ? fmt::format("{:.3f}", *v) : fmt::format("{:.4g} {}", *v, unit);
+  if (unit.find("share") != std::string::npos) return fmt::format("{:.3f}", *v);
+  if (const std::size_t at = unit.find("_per_"); at != std::string::npos) unit.replace(at, 5, "/");
+  return fmt::format("{:.4g} {}", *v, unit);
 }
 
 }  // namespace
