@@ -11,6 +11,6 @@ grade:
 # Other keys a ground file may have (all optional):
 #   cross_slope: {x_m: [...], percent: [...]}   # height gain to the right [% of the distance in z]
 #   friction_zones: [{name: ..., x_m: [from, to], z_m: [from, to], mu_static: ..., mu_dynamic: ...}]
-#   features: [{shape: step, x_m: ..., height_m: ..., z_m: [from, to]},
-#              {shape: pothole, x_m: ..., length_m: ..., depth_m: ...},
+#   features: [{shape: step, x_m: ..., height_m: ..., z_m: [from, to], angle_deg: ..., ramp_deg: ...},
+#              {shape: pothole, x_m: ..., length_m: ..., depth_m: ..., entry_ramp_deg: ..., exit_ramp_deg: ...},
 #              {shape: bump, x_m: ..., length_m: ..., height_m: ...}]

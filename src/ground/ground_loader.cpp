@@ -1,10 +1,12 @@
 #include "ground/ground_loader.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "core/named_enum.h"
+#include "core/units.h"
 #include "core/yaml_reader.h"
 #include "ground/ground_profile.h"
 
@@ -21,6 +23,11 @@ const Range kGradePercent = Range::closed(-50, 50);    // steeper is a wall, not
 const Range kMu = Range::closed(0.01, 2);
 const Range kFeatureHeight = Range::closed(-0.15, 0.15);  // [m] kerbs and steps a wheel can meet
 const Range kFeatureLength = Range::closed(0.01, 100);    // [m]
+// Beyond 75° an edge runs nearly along the path: the wheels would meet it over metres, far apart.
+const Range kEdgeAngleDeg = Range::closed(-75, 75);
+// A ramp steeper than 60° is a sharp edge to a wheel of the tire's size (leave the key out for one);
+// the section's pieces also need the ground well inclined to the wheel plane.
+const Range kRampDeg = Range::greaterThan(0).atMost(60);
 
 /// `{x_m: [...], percent: [...]}`: x strictly increasing, one value per x.
 std::vector<ProfilePoint> readProfile(const Node& n) {
@@ -80,9 +87,10 @@ HeightFeature readFeature(const Node& n) {
   f.shape = n.choiceOr("shape", Shape::Step);
   if (!n.has("shape")) n.errorAt("shape", "expected the feature's shape: step, pothole or bump");
   const bool pothole = f.shape == Shape::Pothole;
-  n.onlyKeys(f.shape == Shape::Step ? std::vector<std::string>{"shape", "x_m", "height_m", "z_m"}
-             : pothole              ? std::vector<std::string>{"shape", "x_m", "length_m", "depth_m", "z_m"}
-                                    : std::vector<std::string>{"shape", "x_m", "length_m", "height_m", "z_m"});
+  n.onlyKeys(f.shape == Shape::Step ? std::vector<std::string>{"shape", "x_m", "height_m", "z_m", "angle_deg", "ramp_deg"}
+             : pothole ? std::vector<std::string>{"shape", "x_m", "length_m", "depth_m", "z_m", "angle_deg",
+                                                  "entry_ramp_deg", "exit_ramp_deg"}
+                       : std::vector<std::string>{"shape", "x_m", "length_m", "height_m", "z_m", "angle_deg"});
   f.x = n.number("x_m", kPosition);
   if (pothole) {
     f.height = -n.number("depth_m", Range::closed(0.001, 0.15));
@@ -92,7 +100,35 @@ HeightFeature readFeature(const Node& n) {
   }
   if (f.shape != Shape::Step) f.length = n.number("length_m", kFeatureLength);
   if (n.has("z_m")) readInterval(n, "z_m", f.z0, f.z1);
+  f.angle = n.numberOr("angle_deg", 0, kEdgeAngleDeg, units::kDegree);
+  // A ramp's run along d from its angle: the height over tan(angle).
+  auto run = [&](const char* key) {
+    return n.has(key) ? std::abs(f.height) / std::tan(n.number(key, kRampDeg, units::kDegree)) : 0.0;
+  };
+  f.entryRun = run(f.shape == Shape::Step ? "ramp_deg" : "entry_ramp_deg");
+  if (pothole) {
+    f.exitRun = run("exit_ramp_deg");
+    if (n.valid() && f.entryRun + f.exitRun > f.length)
+      n.errorAt("exit_ramp_deg", fmt::format("the ramps' runs ({:.3g} m in, {:.3g} m out) exceed the pothole's "
+                                             "length {} m: expected them to fit in it", f.entryRun, f.exitRun,
+                                             f.length));
+  }
   return f;
+}
+
+/// Whether the feature reaches into the start's square, |x| and |z| up to kStartStretch: its d from 0
+/// to its end (for ever for a step) against d's range over the square's corners within z0..z1.
+bool coversStart(const HeightFeature& f) {
+  const double z0 = std::max(f.z0, -kStartStretch), z1 = std::min(f.z1, kStartStretch);
+  if (z0 > z1) return false;
+  double lo = 1e300, hi = -1e300;
+  for (double x : {-kStartStretch, kStartStretch})
+    for (double z : {z0, z1}) {
+      lo = std::min(lo, f.distance(x, z));
+      hi = std::max(hi, f.distance(x, z));
+    }
+  const double end = f.shape == HeightFeature::Shape::Step ? 1e300 : f.end();
+  return hi >= 0 && lo <= end;
 }
 
 /// The vehicle is placed at rest at x = 0 on level ground: no grade, cross slope or feature there.
@@ -112,13 +148,11 @@ void checkStart(const Node& root, const GroundSpec& g) {
                                       "x = {} m to {} m", -kStartStretch, kStartStretch);
   if (!levelOver(g.grade, &GroundProfile::grade)) root.errorAt("grade", why);
   if (!levelOver(g.crossSlope, &GroundProfile::crossSlope)) root.errorAt("cross_slope", why);
-  for (std::size_t i = 0; i < g.features.size(); ++i) {
-    const HeightFeature& f = g.features[i];
-    const double end = f.shape == HeightFeature::Shape::Step ? 1e300 : f.x + f.length;
-    if (f.x <= kStartStretch && end >= -kStartStretch)
+  for (std::size_t i = 0; i < g.features.size(); ++i)
+    if (coversStart(g.features[i]))
       root.child("features").element(i).errorAt(
-          "x_m", fmt::format("the vehicle starts at x = 0: a feature must lie beyond {} m of it", kStartStretch));
-  }
+          "x_m", fmt::format("the vehicle starts at x = 0: a feature must lie beyond {} m of it (along and across "
+                             "the path)", kStartStretch));
 }
 
 GroundSpec readGround(yaml::Document& doc) {

@@ -48,10 +48,15 @@ GroundProfile::GroundProfile(GroundSpec spec) : spec_(std::move(spec)), flat_(sp
   // H(0) = 0: the vehicle starts at the height of Ground's origin.
   heightAtOrigin_ = integralAt(g, gradeHeights_, 0.0);
   for (const HeightFeature& f : spec_.features) {
-    if (f.shape == HeightFeature::Shape::Step) edges_.push_back({f.x, f.z0, f.z1});
+    if (f.shape == HeightFeature::Shape::Bump) continue;  // smooth
+    const double c = std::cos(f.angle), sn = std::sin(f.angle);
+    // The line d = at: x·cos - z·sin = x0·cos + at.
+    auto add = [&](double at, bool sharp) { edges_.push_back({c, sn, f.x * c + at, f.z0, f.z1, sharp}); };
+    add(0, f.entryRun == 0);
+    if (f.entryRun > 0) add(f.entryRun, false);
     if (f.shape == HeightFeature::Shape::Pothole) {
-      edges_.push_back({f.x, f.z0, f.z1});
-      edges_.push_back({f.x + f.length, f.z0, f.z1});
+      if (f.exitRun > 0) add(f.length - f.exitRun, false);
+      add(f.length, f.exitRun == 0);
     }
   }
 }
@@ -61,33 +66,39 @@ double GroundProfile::smoothHeight(double x, double z) const {
   return H + valueAt(spec_.crossSlope, x) * z;
 }
 
-double GroundProfile::featureHeight(int k, double x, double z, double sideOf) const {
+GroundProfile::FeatureLevel GroundProfile::featureLevel(int k, double x, double z, GroundPoint sideOf) const {
   const HeightFeature& f = spec_.features[static_cast<std::size_t>(k)];
-  if (!within(z, f.z0, f.z1)) return 0;
+  if (!within(z, f.z0, f.z1)) return {};
+  const double d = f.distance(x, z), ref = f.distance(sideOf.x, sideOf.z);
+  // A ramp from 0 at d = from to `height` at d = to (or back), continued as its plane.
+  auto ramp = [&](double from, double to) {
+    const double slope = f.height / (to - from);
+    return FeatureLevel{slope * (d - from), slope};
+  };
   switch (f.shape) {
     case HeightFeature::Shape::Step:
-      return sideOf >= f.x ? f.height : 0.0;
+      if (ref < 0) return {};
+      if (f.entryRun > 0 && ref <= f.entryRun) return ramp(0, f.entryRun);
+      return {f.height, 0};
     case HeightFeature::Shape::Pothole:
-      return within(sideOf, f.x, f.x + f.length) ? f.height : 0.0;
+      if (!within(ref, 0, f.length)) return {};
+      if (f.entryRun > 0 && ref <= f.entryRun) return ramp(0, f.entryRun);
+      if (f.exitRun > 0 && ref >= f.length - f.exitRun) return ramp(f.length, f.length - f.exitRun);
+      return {f.height, 0};
     case HeightFeature::Shape::Bump: {
-      if (!within(x, f.x, f.x + f.length)) return 0;
-      return 0.5 * f.height * (1 - std::cos(2 * SimTK::Pi * (x - f.x) / f.length));
+      if (!within(d, 0, f.length)) return {};
+      const double phase = 2 * SimTK::Pi * d / f.length;
+      return {0.5 * f.height * (1 - std::cos(phase)), f.height * SimTK::Pi / f.length * std::sin(phase)};
     }
   }
-  return 0;
+  return {};
 }
 
-double GroundProfile::featureSlope(int k, double x, double z) const {
-  const HeightFeature& f = spec_.features[static_cast<std::size_t>(k)];
-  if (f.shape != HeightFeature::Shape::Bump || !within(z, f.z0, f.z1) || !within(x, f.x, f.x + f.length)) return 0;
-  return f.height * SimTK::Pi / f.length * std::sin(2 * SimTK::Pi * (x - f.x) / f.length);
-}
-
-double GroundProfile::height(double x, double z, std::optional<double> sideOf) const {
+double GroundProfile::height(double x, double z, std::optional<GroundPoint> sideOf) const {
   if (flat_) return 0;
   double h = smoothHeight(x, z);
   for (std::size_t k = 0; k < spec_.features.size(); ++k)
-    h += featureHeight(static_cast<int>(k), x, z, sideOf.value_or(x));
+    h += featureLevel(static_cast<int>(k), x, z, sideOf.value_or(GroundPoint{x, z})).height;
   return h;
 }
 
@@ -95,14 +106,19 @@ double GroundProfile::grade(double x) const { return valueAt(spec_.grade, x); }
 
 double GroundProfile::crossSlope(double x) const { return valueAt(spec_.crossSlope, x); }
 
-SurfacePlane GroundProfile::plane(double x, double z, std::optional<double> sideOf) const {
+SurfacePlane GroundProfile::plane(double x, double z, std::optional<GroundPoint> sideOf) const {
   SurfacePlane p;
   p.point = SimTK::Vec3(x, height(x, z, sideOf), z);
   if (flat_) return p;
-  // h = H(x) + c(x)·z + features: dh/dx = g(x) + c'(x)·z + bumps', dh/dz = c(x).
+  // h = H(x) + c(x)·z + features(d): dh/dx = g(x) + c'(x)·z + features'·cos, dh/dz = c(x) - features'·sin.
   double dhdx = valueAt(spec_.grade, x) + slopeAt(spec_.crossSlope, x) * z;
-  for (std::size_t k = 0; k < spec_.features.size(); ++k) dhdx += featureSlope(static_cast<int>(k), x, z);
-  const double dhdz = valueAt(spec_.crossSlope, x);
+  double dhdz = valueAt(spec_.crossSlope, x);
+  for (std::size_t k = 0; k < spec_.features.size(); ++k) {
+    const double slope = featureLevel(static_cast<int>(k), x, z, sideOf.value_or(GroundPoint{x, z})).slope;
+    const double angle = spec_.features[k].angle;
+    dhdx += slope * std::cos(angle);
+    dhdz -= slope * std::sin(angle);
+  }
   const SimTK::Vec3 n(-dhdx, 1, -dhdz);
   p.normal = n / n.norm();
   return p;
@@ -116,10 +132,10 @@ int GroundProfile::zoneAt(double x, double z) const {
   return -1;
 }
 
-std::vector<Edge> GroundProfile::edgesBetween(double x0, double x1) const {
+std::vector<Edge> GroundProfile::edgesNear(double x, double z, double radius) const {
   std::vector<Edge> out;
   for (const Edge& e : edges_)
-    if (within(e.x, x0, x1)) out.push_back(e);
+    if (std::abs(e.distance(x, z)) <= radius) out.push_back(e);
   return out;
 }
 

@@ -7,8 +7,9 @@
 //   of the wheel disk with the ground's section by the wheel plane, cut into the levels on either side
 //   of each edge (vehicle/tire_envelope.h): a wheel rolling into a kerb is pushed up and back by the
 //   corner before its lowest point reaches the top.
-// Heights of the sharp features are taken on the side of a reference x (the wheel centre's), so that
-// the tangent plane under a wheel that has not crossed an edge is the level it stands on.
+// Heights of the sharp features and ramps are taken on the side of a reference point (the wheel
+// centre's) of each of their edges: the level or ramp that holds there, continued as its plane, so
+// that the tangent plane under a wheel that has not crossed an edge is the level it stands on.
 
 #include <optional>
 #include <vector>
@@ -18,10 +19,23 @@
 
 namespace ridersim::ground {
 
-/// A sharp edge across the path, where the height steps: the vertical face x = const between z0 and z1.
+/// A point of the ground plane (x along the path, z across it) [m].
+struct GroundPoint {
+  double x = 0, z = 0;
+};
+
+/// A line in the ground plane where a feature's height steps (a sharp edge: a vertical face between
+/// the levels on either side) or only its slope changes (a ramp's foot or top), between z0 and z1.
+/// The line is d(x, z) = x·cos(angle) - z·sin(angle) - offset = 0, d increasing across it.
 struct Edge {
-  double x = 0;               ///< [m]
-  double z0 = 0, z1 = 0;      ///< [m] its extent across the path
+  double cosine = 1, sine = 0;  ///< of the feature's angle from the across-path direction
+  double offset = 0;            ///< [m]
+  double z0 = 0, z1 = 0;        ///< [m] its extent across the path
+  bool sharp = true;            ///< the height steps here (false: a ramp's kink)
+  /// d at (x, z) [m]; the edge lies at 0.
+  double distance(double x, double z) const { return x * cosine - z * sine - offset; }
+  /// Where it crosses z = 0 [m].
+  double x() const { return offset / cosine; }
 };
 
 /// The tangent plane of the smooth surface at a point: its point and upward unit normal.
@@ -38,24 +52,27 @@ class GroundProfile {
   const GroundSpec& spec() const { return spec_; }
   bool flat() const { return flat_; }
 
-  /// h(x, z) [m]; sharp features on the side of `sideOf` (x itself if not given).
-  double height(double x, double z, std::optional<double> sideOf = std::nullopt) const;
-  /// The tangent plane of the smooth surface at (x, z); sharp features as in height().
-  SurfacePlane plane(double x, double z, std::optional<double> sideOf = std::nullopt) const;
+  /// h(x, z) [m]; sharp features and ramps as on the side of `sideOf` ((x, z) itself if not given).
+  double height(double x, double z, std::optional<GroundPoint> sideOf = std::nullopt) const;
+  /// The tangent plane of the surface at (x, z); sharp features and ramps as in height().
+  SurfacePlane plane(double x, double z, std::optional<GroundPoint> sideOf = std::nullopt) const;
   /// Longitudinal grade dH/dx at x (without features) [-].
   double grade(double x) const;
   /// Cross slope dh/dz at x [-].
   double crossSlope(double x) const;
   /// The friction zone holding (x, z), or -1: the tire set's own friction there.
   int zoneAt(double x, double z) const;
-  /// The sharp edges with x0 <= edge x <= x1.
-  std::vector<Edge> edgesBetween(double x0, double x1) const;
+  /// The edges (sharp ones and ramps' kinks) whose line passes within `radius` of (x, z).
+  std::vector<Edge> edgesNear(double x, double z, double radius) const;
 
  private:
   /// The smooth part: H(x) + c(x)·z, and its slopes d/dx, d/dz.
   double smoothHeight(double x, double z) const;
-  double featureHeight(int k, double x, double z, double sideOf) const;
-  double featureSlope(int k, double x, double z) const;  ///< d/dx of the smooth features (bumps)
+  /// The feature's height at (x, z) and its slope along d, as seen from `sideOf`.
+  struct FeatureLevel {
+    double height = 0, slope = 0;
+  };
+  FeatureLevel featureLevel(int k, double x, double z, GroundPoint sideOf) const;
 
   GroundSpec spec_;
   bool flat_ = true;

@@ -9,6 +9,7 @@
 // (C¹) wherever no feature is: a grade change is a vertical curve, as roads are built. Features add
 // steps (kerbs), potholes and bumps; friction zones change mu where they lie.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -31,17 +32,35 @@ struct FrictionZone {
   double muDynamic = 0;   ///< replaces mu_d
 };
 
-/// A change of height across the path, between z0 and z1:
-/// - Step: the surface is `height` higher (lower if negative) for x >= x, a sharp edge (a kerb);
-/// - Pothole: `height` (negative) deep for x <= x' <= x + length, sharp edges on both sides;
-/// - Bump: a raised cosine of `height` and base `length` starting at x (a speed bump), smooth.
+/// A change of height across the path, between z0 and z1. Its edges are lines in the ground plane at
+/// `angle` from the across-path direction z, so that the feature is a function of the distance
+///     d(x, z) = (x - x0)·cos(angle) - z·sin(angle)
+/// from its first edge (the line through (x0, 0)), measured across the edges; a positive angle puts the
+/// edge farther ahead on the right (z > 0): the left wheel meets it first, the right one
+/// track·tan(angle) later. Lengths and ramp runs are along d.
+/// - Step: the surface is `height` higher (lower if negative) for d >= 0 (a kerb, a step down); with
+///   an entry run the height changes linearly over 0 <= d <= entryRun (a ramp), else sharply;
+/// - Pothole: `height` (negative) deep for 0 <= d <= length, its first rim falling over entryRun and
+///   its second rising over exitRun (0: sharp rims);
+/// - Bump: a raised cosine of `height` and base `length` starting at d = 0 (a speed bump), smooth.
 struct HeightFeature {
   enum class Shape { Step, Pothole, Bump };
   Shape shape = Shape::Step;
-  double x = 0;       ///< [m] where it starts
+  double x = 0;       ///< [m] x0: where its first edge crosses the path's centre line z = 0
   double height = 0;  ///< [m], up positive
-  double length = 0;  ///< [m] (pothole, bump)
+  double length = 0;  ///< [m] (pothole, bump), along d
   double z0 = -1e9, z1 = 1e9;  ///< [m] its extent across the path (default: all of it)
+  double angle = 0;     ///< [rad] of the edges from the across-path direction, in (-pi/2, pi/2)
+  double entryRun = 0;  ///< [m] the first edge's ramp along d (step, pothole); 0: a sharp edge
+  double exitRun = 0;   ///< [m] the pothole's second edge's ramp; 0: a sharp edge
+
+  /// d(x, z) [m]: the distance across the edges from the first one.
+  double distance(double x, double z) const { return (x - this->x) * std::cos(angle) - z * std::sin(angle); }
+  /// Where the feature ends along d: the top of a step's ramp (its edge if sharp), a pothole's or a
+  /// bump's far side [m].
+  double end() const { return shape == Shape::Step ? entryRun : length; }
+  /// The x at which the line d = const crosses the line z = const [m].
+  double xAt(double d, double z) const { return x + (d + z * std::sin(angle)) / std::cos(angle); }
 };
 
 struct GroundSpec {

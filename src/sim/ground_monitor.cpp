@@ -1,6 +1,7 @@
 #include "sim/ground_monitor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sim/run_results.h"
@@ -21,8 +22,7 @@ GroundMonitor::GroundMonitor(const model::Rig& rig, const ground::GroundSpec& gr
     const ground::HeightFeature& f = ground.features[k];
     if (f.shape == ground::HeightFeature::Shape::Bump) continue;  // smooth: no edge to meet
     encounters_.push_back({static_cast<int>(k)});
-    first_.push_back(f.x);
-    last_.push_back(f.shape == ground::HeightFeature::Shape::Pothole ? f.x + f.length : f.x);
+    features_.push_back(f);
   }
   grippingSince_.assign(encounters_.size(), -1);
 }
@@ -31,12 +31,11 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
   const vehicle::VehicleModel& v = rig_.vehicle();
   rig_.system().realize(s, SimTK::Stage::Velocity);
   const double R = v.spec().wheel.radius;
-  double front = -1e300, back = 1e300, load = 0, slip = 0;
+  double load = 0, slip = 0;
   bool saturated = false, bothLoaded = true;
+  std::array<SimTK::Vec3, 2> centres;  // the wheels' centres
   for (Side side : kBothSides) {
-    const double x = v.wheel(side).getBodyOriginLocation(s)[0];
-    front = std::max(front, x);
-    back = std::min(back, x);
+    centres[static_cast<std::size_t>(side)] = v.wheel(side).getBodyOriginLocation(s);
     double wheelLoad = 0;  // every contact's, as TireForce::load()
     for (const vehicle::TireContact& c : v.tire(side).contacts(s)) {
       wheelLoad += c.normalForce;
@@ -51,7 +50,11 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
   for (std::size_t k = 0; k < encounters_.size(); ++k) {
     FeatureEncounter& e = encounters_[k];
     if (e.settled) continue;
-    if (!e.reached && front >= first_[k] - R) {
+    // An edge at an angle crosses each wheel's path at its own x.
+    const ground::HeightFeature& f = features_[k];
+    const auto beyond = [&](const SimTK::Vec3& c, double d, double margin) { return c[0] >= f.xAt(d, c[2]) + margin; };
+    const bool anyReached = beyond(centres[0], 0, -R) || beyond(centres[1], 0, -R);
+    if (!e.reached && anyReached) {
       e.reached = true;
       e.reachTime = s.getTime();
       e.loadBefore = load;
@@ -62,7 +65,7 @@ void GroundMonitor::handleEvent(SimTK::State& s, SimTK::Real, bool&) const {
     e.maxSlipSpeed = std::max(e.maxSlipSpeed, slip);
     e.maxAbsPitch = std::max(e.maxAbsPitch, pitch);
     if (load == 0) e.airborneTime += period_;
-    if (!e.passed && back >= last_[k] + R) {
+    if (!e.passed && beyond(centres[0], f.end(), R) && beyond(centres[1], f.end(), R)) {
       e.passed = true;
       e.passTime = s.getTime();
     }

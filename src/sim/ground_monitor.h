@@ -143,7 +143,8 @@ class GroundMonitor : public SimTK::PeriodicEventHandler, public RunMonitor {
  private:
   const model::Rig& rig_;
   double period_;
-  std::vector<double> first_, last_;  ///< each encounter's first and last edge [m]
+  /// Each encounter's feature: its first and last edge cross each wheel's path at their xAt().
+  std::vector<ground::HeightFeature> features_;
   /// Since when both wheels have been loaded and gripping [s] (-1: not now), per encounter: the
   /// handler's own bookkeeping between samples.
   mutable std::vector<double> grippingSince_;

@@ -103,8 +103,8 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     if (ground_->flat()) {
       t = onSurface(X_GW);
     } else {
-      const double R = law_.wheelRadius(), cx = X_GW.p()[0];
-      t = enveloped(X_GW, ground_->edgesBetween(cx - R, cx + R));
+      const SimTK::Vec3& C = X_GW.p();
+      t = enveloped(X_GW, ground_->edgesNear(C[0], C[2], law_.wheelRadius()));
     }
     if (t) out.push_back(*t);
     return out;
@@ -114,11 +114,12 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     const SimTK::Vec3 C = X_GW.p();
     // The sharp features as on the wheel centre's side: a wheel that has not crossed an edge stands on
     // the level before it (the edge itself is enveloped()'s).
-    ground::SurfacePlane plane = ground_->plane(C[0], C[2], C[0]);
+    const ground::GroundPoint side{C[0], C[2]};
+    ground::SurfacePlane plane = ground_->plane(C[0], C[2], side);
     SimTK::Vec3 P;
     for (int pass = 0; pass < (ground_->flat() ? 1 : 2); ++pass) {
       if (!lowestRimPoint(X_GW, law_.wheelRadius(), plane.normal, P)) return std::nullopt;
-      if (!ground_->flat()) plane = ground_->plane(P[0], P[2], C[0]);
+      if (!ground_->flat()) plane = ground_->plane(P[0], P[2], side);
     }
     if (!ground_->flat() && !lowestRimPoint(X_GW, law_.wheelRadius(), plane.normal, P)) return std::nullopt;
     const double deflection = SimTK::dot(plane.point - P, plane.normal);
@@ -126,28 +127,33 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     return Touch{P + deflection * plane.normal, plane.normal, deflection, false};
   }
 
-  /// The wheel with sharp edges within a radius of its centre: the ground's section by the wheel plane
-  /// as straight pieces between the edges, and one contact from the disk's overlap with it
-  /// (tire_envelope.h). Without an edge cutting the section it is the smooth surface's contact: on a
-  /// level before a kerb both give the same force.
+  /// The wheel with edges within a radius of its centre: the ground's section by the wheel plane as
+  /// straight pieces between the edges (sharp ones, and a ramp's foot and top, where only the slope
+  /// changes), and one contact from the disk's overlap with it (tire_envelope.h). Without an edge
+  /// cutting the section it is the smooth surface's contact: on a level before a kerb both give the
+  /// same force.
   std::optional<Touch> enveloped(const SimTK::Transform& X_GW, const std::vector<ground::Edge>& edges) const {
     const double R = law_.wheelRadius();
     const SimTK::Vec3 C = X_GW.p(), axis = X_GW.R().z();
     SimTK::Vec3 heading = SimTK::cross(SimTK::Vec3(0, 1, 0), axis);
     if (heading.norm() < 1e-9) return std::nullopt;  // lying on its side
     heading /= heading.norm();
-    // Rolling exactly along the edges, the wheel plane never crosses their faces: the smooth surface's
-    // contact, on the centre's side. Nearly along them a face crosses the section only next to the
-    // wheel's centre, and the section below handles it (a threshold here would switch the force).
-    if (edges.empty() || std::abs(heading[0]) < 1e-9) return onSurface(X_GW);
+    if (edges.empty()) return onSurface(X_GW);
     const SimTK::Vec3 up = SimTK::cross(axis, heading);
     std::vector<SectionBreak> breaks;
     for (const ground::Edge& e : edges) {
-      const double s = (e.x - C[0]) / heading[0];
+      // The edge's face is the vertical plane m·X = offset, m = (cos, 0, -sin) across it. Rolling
+      // exactly along it, the wheel plane never crosses it: the smooth surface's contact, on the
+      // centre's side. Nearly along it the face crosses the section only next to the wheel's centre,
+      // and the section below handles it (a threshold here would switch the force).
+      const double across = e.cosine * heading[0] - e.sine * heading[2];  // m·heading
+      if (std::abs(across) < 1e-9) continue;
+      const double s = -e.distance(C[0], C[2]) / across;
       const double z = C[2] + s * heading[2];
-      // The face x = e.x meets the wheel plane where s·heading_x + w·up_x = e.x - C_x.
+      // It meets the wheel plane where s·(m·heading) + w·(m·up) = offset - m·C.
       if (std::abs(s) < R && z >= e.z0 && z <= e.z1)
-        breaks.push_back({s, SimTK::Vec3(-1 / heading[0], 0, 0), up[0] / heading[0]});
+        breaks.push_back({s, SimTK::Vec3(-e.cosine / across, 0, e.sine / across),
+                          (e.cosine * up[0] - e.sine * up[2]) / across});
     }
     if (breaks.empty()) return onSurface(X_GW);
     std::sort(breaks.begin(), breaks.end(), [](const SectionBreak& a, const SectionBreak& b) { return a.s < b.s; });
@@ -181,7 +187,8 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
   std::optional<SectionPiece> sectionPiece(const SimTK::Transform& X_GW, const SimTK::Vec3& heading,
                                            const SimTK::Vec3& up, double begin, double end) const {
     const SimTK::Vec3 C = X_GW.p();
-    const double sideOf = C[0] + 0.5 * (begin + end) * heading[0];
+    const double middle = 0.5 * (begin + end);
+    const ground::GroundPoint sideOf{C[0] + middle * heading[0], C[2] + middle * heading[2]};
     double s = std::clamp(0.0, begin, end);
     ground::SurfacePlane plane;
     for (int pass = 0; pass < 2; ++pass) {

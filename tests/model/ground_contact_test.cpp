@@ -1,14 +1,17 @@
 // The tires on uneven ground (vehicle/tire_force.h with ground/ground_profile.h), against mechanics
 // that hold exactly: without dissipation the energy is conserved over grades, a bump and a kerb
 // (the contact forces derive from the springs' potential); on a frictionless grade the system's
-// momentum along the slope grows at exactly M·g·sin(beta) (only normal forces act besides gravity).
+// momentum along the slope grows at exactly M·g·sin(beta) (only normal forces act besides gravity);
+// under the paper's feedback each wheel meets a kerb at 45° where the edge crosses its own plane.
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 
 #include "ground/ground_profile.h"
+#include "paper_feedback.h"
 #include "rig_test_support.h"
 
 namespace ridersim {
@@ -81,6 +84,69 @@ TEST(GroundContact, OnAFrictionlessGradeTheMomentumAlongTheSlopeGrowsAtMgSinBeta
   // The normal forces are perpendicular to the slope, so they do not change this momentum.
   EXPECT_NEAR(SimTK::dot(p, down), M * g * std::sin(beta) * t, 1e-4 * M * g * std::sin(beta) * t);
   EXPECT_GT(v.chassis().getBodyOriginLocation(s)[0], 8.4);  // slid downhill, on the grade
+}
+
+TEST(GroundContact, UnderThePapersFeedbackEachWheelMeetsA45DegreeKerbWhereItsLineCrossesItsPlane) {
+  // 3 cm, its edge x = 1.2 m + z·tan(45°). A wheel meets the corner when the edge's crossing of its
+  // plane comes within the reach of its rim at 3 cm, sqrt(R² - (y_C - 3 cm)²) of its centre. Rolling
+  // straight at 0.3 m/s from x = 0 the left wheel (z = -W/2) does so at (1.2 - W/2·tan 45° - reach)/v;
+  // the right one would follow W·tan(45°)/v = 1.73 s later, but the left wheel's corner slows the
+  // vehicle and yaws it (the paper's law is planar: nothing holds the heading), and its jump onto
+  // the kerb throws it (issue 25): the right wheel meets the edge where its own plane, yawed, crosses
+  // it, at the same reach.
+  const double angle = SimTK::Pi / 4, speed = 0.3;
+  ground::GroundSpec spec;
+  ground::HeightFeature kerb{ground::HeightFeature::Shape::Step, 1.2, 0.03};
+  kerb.angle = angle;
+  spec.features.push_back(kerb);
+  const ground::GroundProfile profile(spec);
+  const ground::Edge edge = profile.edgesNear(1.2, 0, 0.01).at(0);
+  model::RigOptions options;
+  options.vehicle.ground = std::make_shared<const ground::GroundProfile>(spec);
+  model::Rig rig(shippedVehicle(), options);
+  const vehicle::VehicleModel& v = rig.vehicle();
+  testing::SpeedRamp setpoint;
+  setpoint.speed = [=](double) { return speed; };
+  setpoint.distance = [=](double t) { return speed * t; };
+  auto* feedback = new testing::PaperFeedback(v, setpoint, 1e-3);
+  rig.system().addEventHandler(feedback);
+  SimTK::State s = rig.restingState(speed);
+  feedback->apply(s);
+  const double R = v.spec().wheel.radius, track = v.spec().geometry.trackWidth;
+  const double startLeft = v.wheel(Side::Left).getBodyOriginLocation(s)[0];
+  struct Meeting {
+    double time = -1, yaw = 0;
+    double corner = 0, reach = 0;  ///< the edge's crossing of the wheel plane, the rim's reach at 3 cm [m]
+  };
+  std::array<Meeting, 2> met;
+  advance(rig.system(), s, 4.0, accurate(1e-5), 0.002, [&](const SimTK::State& x) {
+    for (Side side : kBothSides) {
+      Meeting& m = met[static_cast<std::size_t>(side)];
+      if (m.time >= 0) continue;
+      for (const vehicle::TireContact& c : v.tire(side).contacts(x)) {
+        if (!c.edge) continue;
+        const SimTK::Transform& X = v.wheel(side).getBodyTransform(x);
+        SimTK::Vec3 heading = SimTK::cross(SimTK::Vec3(0, 1, 0), X.R().z());
+        heading /= heading.norm();
+        const double across = edge.cosine * heading[0] - edge.sine * heading[2];
+        m = {x.getTime(), v.sensors().imu(x).yaw, -edge.distance(X.p()[0], X.p()[2]) / across,
+             std::sqrt(R * R - std::pow(X.p()[1] - 0.03, 2))};
+      }
+    }
+  });
+  const Meeting &left = met[0], &right = met[1];
+  ASSERT_GE(left.time, 0);
+  ASSERT_GE(right.time, 0) << "the right wheel never met the kerb";
+  RecordProperty("left_meets_s", std::to_string(left.time));
+  RecordProperty("right_meets_s", std::to_string(right.time));
+  RecordProperty("yaw_at_right_deg", std::to_string(right.yaw * 180 / SimTK::Pi));
+  // Within a sample's travel (2 ms at 0.3 m/s; the right wheel arrives at up to 2 m/s).
+  EXPECT_NEAR(left.corner, left.reach, 0.002);
+  EXPECT_NEAR(right.corner, right.reach, 0.006);
+  const double leftPredicted = (kerb.xAt(0, -track / 2) - left.reach - startLeft) / speed;
+  // The paper's feedback trails its distance reference by about 14 mm at 0.3 m/s (0.047 s).
+  EXPECT_NEAR(left.time, leftPredicted, 0.06);
+  EXPECT_GT(right.time - left.time, 0.5);  // a track width later in some form: not at once
 }
 
 }  // namespace

@@ -1,0 +1,139 @@
+// TireForce on the ground features of a type-approval track (ground/ground_spec.h): one wheel body at
+// rest, upright, its spin axis the body's z (heading +x), on a kerb whose edge is at an angle to the
+// path and on a ramp, against what the geometry says by hand:
+// - the wheel plane z = z_c cuts a kerb at angle a where its line crosses z_c, at x0 + z_c·tan(a): the
+//   section is the perpendicular kerb's through that point, so the overlap, the deflection and the
+//   force's vertical and along-path parts are that kerb's; only the corner's push turns, to be
+//   perpendicular to the edge (F_z = -tan(a)·F_x: the corner, seen from the disk, is that line);
+// - on a ramp the contact is the ramp plane's: its normal leans by the ramp's angle, across the
+//   edges, and the load is the flat-ground law at the distance from the plane.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "core/paths.h"
+#include "core/simbody.h"
+#include "ground/ground_loader.h"
+#include "vehicle/tire_force.h"
+#include "vehicle/vehicle_loader.h"
+
+namespace ridersim {
+namespace {
+
+/// The shipped vehicle's wheel and default tire set.
+const vehicle::VehicleSpec& shippedWheels() {
+  static const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  return spec;
+}
+
+const double kFeatureWheelRadius = shippedWheels().wheel.radius;  // [m]
+
+vehicle::TireLaw featureTireLaw() { return vehicle::TireLaw(shippedWheels().defaultTire(), kFeatureWheelRadius); }
+
+/// One free wheel on a ground file's text, upright and at rest wherever it is put.
+struct WheelOnFeature {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Free wheel;
+  vehicle::TireForce tire;
+  SimTK::State state;
+
+  explicit WheelOnFeature(const std::string& groundText) {
+    const SimTK::Body::Rigid body(SimTK::MassProperties(10, SimTK::Vec3(0), SimTK::Inertia(0.1, 0.1, 0.2)));
+    wheel = SimTK::MobilizedBody::Free(matter.Ground(), body);
+    tire = vehicle::TireForce(forces, wheel, featureTireLaw(), 1,
+                              std::make_shared<const ground::GroundProfile>(ground::parseGround(groundText, "g.yaml")));
+    system.realizeTopology();
+    state = system.getDefaultState();
+  }
+
+  /// The single contact with the wheel's centre at C.
+  vehicle::TireContact contactAt(const SimTK::Vec3& C) {
+    wheel.setQToFitTranslation(state, C);
+    system.realize(state, SimTK::Stage::Velocity);
+    const std::vector<vehicle::TireContact> contacts = tire.contacts(state);
+    EXPECT_EQ(contacts.size(), 1u);
+    return contacts.empty() ? vehicle::TireContact{} : contacts.front();
+  }
+};
+
+std::string kerbText(double x0, double angleDeg) {
+  // fmt's shortest form reads back as the same double: the two kerbs' corners coincide exactly.
+  return fmt::format("features: [{{shape: step, x_m: {}, height_m: 0.03, angle_deg: {}}}]", x0, angleDeg);
+}
+
+TEST(TireOnGroundFeatures, AnAngledKerbsCornerIsWhereItsLineCrossesTheWheelPlaneAndPushesAcrossTheEdge) {
+  // The centre 1 mm below a radius, the corner 0.1 m ahead in its plane: on the road and on the corner.
+  for (double angleDeg : {45.0, -30.0}) {
+    const double tanA = std::tan(angleDeg * SimTK::Pi / 180);
+    WheelOnFeature angled(kerbText(3, angleDeg));
+    for (double z : {-0.26, 0.0, 0.26}) {
+      SCOPED_TRACE(::testing::Message() << angleDeg << "° at z " << z);
+      const double corner = 3 + z * tanA;  // where the edge crosses this wheel's plane
+      const SimTK::Vec3 C(corner - 0.1, kFeatureWheelRadius - 0.001, z);
+      const vehicle::TireContact a = angled.contactAt(C);
+      WheelOnFeature across(kerbText(corner, 0));
+      const vehicle::TireContact p = across.contactAt(C);
+      ASSERT_TRUE(a.touching && a.edge);
+      // The same section: the same overlap and deflection, the corner's share at the crossing.
+      EXPECT_NEAR(a.deflection, p.deflection, 1e-12);
+      bool cornerShare = false;
+      for (const vehicle::NormalLoadShare& load : a.normalLoads)
+        cornerShare = cornerShare || (std::abs(load.point[0] - corner) < 1e-12 && load.share[0] < 0);
+      EXPECT_TRUE(cornerShare) << "no share of the load at the corner x = " << corner;
+      // The same vertical and along-path push; sideways, the corner's push turned perpendicular to
+      // the edge, whose direction in the ground plane is (sin a, cos a).
+      const SimTK::Vec3 fa = a.normalForce * a.normal, fp = p.normalForce * p.normal;
+      EXPECT_GT(fp[1], 0);
+      EXPECT_LT(fp[0], -1);  // the corner pushes the wheel back
+      EXPECT_NEAR(fa[0], fp[0], 1e-9 * fp.norm());
+      EXPECT_NEAR(fa[1], fp[1], 1e-9 * fp.norm());
+      EXPECT_NEAR(fp[2], 0, 1e-12);
+      EXPECT_NEAR(fa[2], -tanA * fa[0], 1e-9 * fp.norm());
+    }
+  }
+}
+
+TEST(TireOnGroundFeatures, OnARampTheNormalLeansByTheRampAngleAndTheLoadIsTheFlatLaws) {
+  // A 15 cm step with a 30° ramp (run 0.26 m): a wheel touching it half-way up has the ramp's foot
+  // inside its reach (the section has a kink there), its top beyond.
+  const double ramp = 30 * SimTK::Pi / 180, deflection = 5e-4;
+  const vehicle::TireLaw law = featureTireLaw();
+  {
+    WheelOnFeature w("features: [{shape: step, x_m: 3, height_m: 0.15, ramp_deg: 30}]");
+    const SimTK::Vec3 n(-std::sin(ramp), std::cos(ramp), 0);
+    const SimTK::Vec3 touch(3 + 0.13, 0.13 * std::tan(ramp), 0.26);  // half-way up
+    const vehicle::TireContact c = w.contactAt(touch + (kFeatureWheelRadius - deflection) * n);
+    ASSERT_TRUE(c.touching);
+    EXPECT_FALSE(c.edge);  // a ramp's foot is no sharp edge
+    EXPECT_NEAR(std::acos(SimTK::dot(c.normal, SimTK::Vec3(0, 1, 0))), ramp, 1e-12);
+    EXPECT_NEAR((c.normal - n).norm(), 0, 1e-12);
+    EXPECT_NEAR(c.deflection, deflection, 1e-12);
+    EXPECT_NEAR(c.normalForce, law.normalForce(deflection, 0), 1e-8 * c.normalForce);
+  }
+  {
+    // The same ramp with its edges at 40° to the across-path direction: the normal leans 30°, back
+    // across the edges, (-cos 40°, ·, sin 40°)·sin 30°. The wheel plane z = 0.26 cuts the ramp plane in
+    // a line of slope tan(30°)·cos(40°); the centre is put R - d from it in that plane.
+    const double angle = 40 * SimTK::Pi / 180, z = 0.26;
+    WheelOnFeature w("features: [{shape: step, x_m: 3, height_m: 0.15, angle_deg: 40, ramp_deg: 30}]");
+    const SimTK::Vec3 n(-std::cos(angle) * std::sin(ramp), std::cos(ramp), std::sin(angle) * std::sin(ramp));
+    const double slope = std::tan(ramp) * std::cos(angle), foot = 3 + z * std::tan(angle);
+    const double along = 0.13 / std::cos(angle);  // half-way up, along x
+    const SimTK::Vec3 touch(foot + along, slope * along, z);
+    const SimTK::Vec3 inPlane = SimTK::Vec3(-slope, 1, 0) / std::sqrt(1 + slope * slope);
+    const vehicle::TireContact c = w.contactAt(touch + (kFeatureWheelRadius - deflection) * inPlane);
+    ASSERT_TRUE(c.touching);
+    EXPECT_NEAR(std::acos(c.normal[1]), ramp, 1e-12);
+    EXPECT_NEAR((c.normal - n).norm(), 0, 1e-12);
+    EXPECT_NEAR(c.deflection, deflection, 1e-12);  // in the wheel plane, as it was put
+  }
+}
+
+}  // namespace
+}  // namespace ridersim
