@@ -7,6 +7,8 @@
 //   perpendicular to the edge (F_z = -tan(a)·F_x: the corner, seen from the disk, is that line);
 // - on a ramp the contact is the ramp plane's: its normal leans by the ramp's angle, across the
 //   edges, and the load is the flat-ground law at the distance from the plane.
+// - on the one-sided drop the right wheel stands on the dip's bottom and the left on the road, each
+//   with the flat law, and the right meets the far rim's face.
 
 #include <gtest/gtest.h>
 
@@ -43,11 +45,12 @@ struct WheelOnFeature {
   vehicle::TireForce tire;
   SimTK::State state;
 
-  explicit WheelOnFeature(const std::string& groundText) {
+  explicit WheelOnFeature(const std::string& groundText) : WheelOnFeature(ground::parseGround(groundText, "g.yaml")) {}
+  explicit WheelOnFeature(const ground::GroundSpec& spec) {
     const SimTK::Body::Rigid body(SimTK::MassProperties(10, SimTK::Vec3(0), SimTK::Inertia(0.1, 0.1, 0.2)));
     wheel = SimTK::MobilizedBody::Free(matter.Ground(), body);
     tire = vehicle::TireForce(forces, wheel, featureTireLaw(), 1,
-                              std::make_shared<const ground::GroundProfile>(ground::parseGround(groundText, "g.yaml")));
+                              std::make_shared<const ground::GroundProfile>(spec));
     system.realizeTopology();
     state = system.getDefaultState();
   }
@@ -133,6 +136,27 @@ TEST(TireOnGroundFeatures, OnARampTheNormalLeansByTheRampAngleAndTheLoadIsTheFla
     EXPECT_NEAR((c.normal - n).norm(), 0, 1e-12);
     EXPECT_NEAR(c.deflection, deflection, 1e-12);  // in the wheel plane, as it was put
   }
+}
+
+TEST(TireOnGroundFeatures, OnTheOneSidedDropTheRightWheelStandsOnItsBottomAndTheLeftOnTheRoad) {
+  // bodies/grounds/homologation-one-side-drop-10cm.yaml: 10 cm deep under z >= 0 from x = 4 m to 5 m.
+  WheelOnFeature w(ground::loadGround(dataPath("bodies/grounds/homologation-one-side-drop-10cm.yaml")));
+  const vehicle::TireLaw law = featureTireLaw();
+  const double deflection = 0.004;
+  // The right wheel in the middle of the dip, 4 mm into its bottom: the flat law there, nothing of the
+  // rims 0.5 m away.
+  const vehicle::TireContact right = w.contactAt(SimTK::Vec3(4.5, -0.10 + kFeatureWheelRadius - deflection, 0.26));
+  EXPECT_FALSE(right.edge);
+  EXPECT_NEAR(right.deflection, deflection, 1e-12);
+  EXPECT_NEAR(right.normalForce, law.normalForce(deflection, 0), 1e-9 * right.normalForce);
+  // The left wheel beside it stands on the road.
+  const vehicle::TireContact left = w.contactAt(SimTK::Vec3(4.5, kFeatureWheelRadius - deflection, -0.26));
+  EXPECT_NEAR(left.deflection, deflection, 1e-12);
+  // The right wheel at the dip's far rim: it meets the 10 cm face, pushed back and up.
+  const vehicle::TireContact rim = w.contactAt(SimTK::Vec3(4.9, -0.10 + kFeatureWheelRadius - deflection, 0.26));
+  EXPECT_TRUE(rim.edge);
+  EXPECT_LT(rim.normal[0], 0);
+  EXPECT_GT(rim.normalForce, right.normalForce);
 }
 
 }  // namespace
