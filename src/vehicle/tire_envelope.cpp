@@ -66,6 +66,17 @@ DiskOverlap overlapOfDisk(double radius, const std::vector<SectionPiece>& pieces
   std::vector<SectionBreak> breaks = breaksIn;
   for (std::size_t k = 0; k < breaks.size() && k + 1 < pieces.size(); ++k) {
     SectionBreak& b = breaks[k];
+    if (b.kink) {
+      // s = (h_later - h_earlier)/(b_earlier - b_later): exact, so the section is continuous there and
+      // the break adds nothing to the area's gradient (the pieces' stretches carry all of it).
+      const SectionPiece &earlier = pieces[k], &later = pieces[k + 1];
+      const double bend = earlier.slope - later.slope;
+      if (std::abs(bend) < 1e-9) continue;  // no kink in this plane: the break stays where it was cut
+      b.s = std::clamp((later.height - earlier.height) / bend, earlier.begin, later.end);
+      b.gradient = (later.heightGradient - earlier.heightGradient) / bend;
+      pieces[k].end = pieces[k + 1].begin = b.s;
+      continue;
+    }
     if (b.lean == 0 || std::abs(b.s) >= radius) continue;
     // s = s0 - lean·middle(s0, C): its gradient keeps the middle's dependence on the centre (through
     // the pieces' heights) and on s0 (the rim's and the lines' slopes there), so that the area's
@@ -97,7 +108,7 @@ DiskOverlap overlapOfDisk(double radius, const std::vector<SectionPiece>& pieces
   }
   for (std::size_t k = 0; k < breaks.size() && k + 1 < pieces.size(); ++k) {
     const double s = breaks[k].s;
-    if (std::abs(s) >= radius) continue;
+    if (breaks[k].kink || std::abs(s) >= radius) continue;
     // A break moving by ds hands the earlier piece's column at s, the face inside the disk, over to
     // the later piece.
     const FaceInDisk face = faceAt(radius, pieces[k], pieces[k + 1], s);

@@ -50,6 +50,9 @@ struct SectionBreak {
   /// that line crosses the middle of the face's part inside the disk, so that the area turns with the
   /// wheel as the face's push says (its moment about the centre).
   double lean = 0;
+  /// The pieces meet here (a ramp's foot or top, where only the slope changes): the break is where
+  /// their lines cross, which is where the ground's kink pierces the wheel plane, whatever its lean.
+  bool kink = false;
 };
 
 /// One straight stretch of the overlap's boundary with the ground (a piece's or a break's) and its

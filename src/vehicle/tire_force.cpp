@@ -153,7 +153,7 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
       // It meets the wheel plane where s·(m·heading) + w·(m·up) = offset - m·C.
       if (std::abs(s) < R && z >= e.z0 && z <= e.z1)
         breaks.push_back({s, SimTK::Vec3(-e.cosine / across, 0, e.sine / across),
-                          (e.cosine * up[0] - e.sine * up[2]) / across});
+                          (e.cosine * up[0] - e.sine * up[2]) / across, !e.sharp});
     }
     if (breaks.empty()) return onSurface(X_GW);
     std::sort(breaks.begin(), breaks.end(), [](const SectionBreak& a, const SectionBreak& b) { return a.s < b.s; });

@@ -62,6 +62,51 @@ TEST(GroundContact, EnergyIsConservedOverGradesABumpAKerbAndAPotholeWithoutDissi
   EXPECT_LT(drift, 3e-4) << drift;
 }
 
+/// The largest relative energy error of the vehicle alone, frictionless and undamped, sliding at
+/// 2.5 m/s for `duration` over `spec`, and the wheels' smallest x at the end.
+struct EnergyRun {
+  double drift = 0, reached = 0;
+};
+EnergyRun slideOver(const ground::GroundSpec& spec, double duration) {
+  model::Rig rig(shippedVehicle(), vehicleAloneOn(spec, false));
+  const vehicle::VehicleModel& v = rig.vehicle();
+  SimTK::State s = rig.restingState(2.5);
+  const double e0 = rig.system().calcEnergy(s);
+  EnergyRun run;
+  advance(rig.system(), s, duration, accurate(1e-8), 0.005, [&](const SimTK::State& x) {
+    run.drift = std::max(run.drift, std::abs(rig.system().calcEnergy(x) - e0) / std::abs(e0));
+  });
+  rig.system().realize(s, SimTK::Stage::Position);
+  run.reached = std::min(v.wheel(Side::Left).getBodyOriginLocation(s)[0], v.wheel(Side::Right).getBodyOriginLocation(s)[0]);
+  return run;
+}
+
+TEST(GroundContact, EnergyIsConservedOverRampsAndAnAngledKerbWithoutDissipation) {
+  // A pothole with a 45° entry and a 30° exit, and a 3 cm step with a 30° ramp at -20° to the path:
+  // the section's kinks (tire_envelope.h) keep the force the gradient of the springs' energy.
+  ground::GroundSpec ramps;
+  ground::HeightFeature hole{ground::HeightFeature::Shape::Pothole, 3.0, -0.03, 0.6};
+  hole.entryRun = 0.03 / std::tan(SimTK::Pi / 4);
+  hole.exitRun = 0.03 / std::tan(SimTK::Pi / 6);
+  ground::HeightFeature ramp{ground::HeightFeature::Shape::Step, 5.0, 0.03};
+  ramp.angle = -SimTK::Pi / 9;
+  ramp.entryRun = 0.03 / std::tan(SimTK::Pi / 6);
+  ramps.features = {hole, ramp};
+  const EnergyRun overRamps = slideOver(ramps, 2.6);
+  EXPECT_GT(overRamps.reached, 5.6);
+  // Measured 2.5e-6 (1.8e-8 for the pothole alone, 7.6e-8 for the step alone).
+  EXPECT_LT(overRamps.drift, 1e-5) << overRamps.drift;
+  // A 2.5 cm kerb at 45°: one wheel at a time, so the vehicle yaws and rolls over it.
+  ground::GroundSpec angled;
+  ground::HeightFeature kerb{ground::HeightFeature::Shape::Step, 3.0, 0.025};
+  kerb.angle = SimTK::Pi / 4;
+  angled.features = {kerb};
+  const EnergyRun overKerb = slideOver(angled, 2.0);
+  EXPECT_GT(overKerb.reached, 3.6);
+  // Measured 4.8e-5: the wheel tilted against the surface at the corner (tire_force.h).
+  EXPECT_LT(overKerb.drift, 1e-4) << overKerb.drift;
+}
+
 TEST(GroundContact, OnAFrictionlessGradeTheMomentumAlongTheSlopeGrowsAtMgSinBeta) {
   ground::GroundSpec spec;
   spec.grade = {{2, 0}, {4, -0.12}};  // a 12 % downhill from 4 m

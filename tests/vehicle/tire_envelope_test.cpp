@@ -7,12 +7,33 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "vehicle/tire_envelope.h"
 
 namespace ridersim {
 namespace {
 
 constexpr double kRadius = 0.22;  // [m] the shipped wheel's
+
+/// The area of a scene's disk (radius kRadius, centre scene.C, in the plane of scene.heading() and
+/// scene.up()) below its true ground scene.groundHeight(), by columns across the disk: in each column
+/// the ground's boundary is found by bisection from the rim up (a midpoint rule in s).
+template <class Scene>
+double diskAreaBelowGround(const Scene& scene, int columns) {
+  const SimTK::Vec3 h = scene.heading(), u = scene.up();
+  const double width = 2 * kRadius / columns;
+  double area = 0;
+  for (int i = 0; i < columns; ++i) {
+    const double s = -kRadius + (i + 0.5) * width, half = std::sqrt(kRadius * kRadius - s * s);
+    auto below = [&](double w) { const SimTK::Vec3 X = scene.C + s * h + w * u; return X[1] < scene.groundHeight(X); };
+    if (!below(-half)) continue;
+    double lo = -half, hi = 0;  // the ground stays below the centre
+    for (int k = 0; k < 60; ++k) (below(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    area += width * (lo + half);
+  }
+  return area;
+}
 
 /// A ground made of two planes meeting at a vertical face x = faceX (a kerb of `rise` with a cross
 /// slope), and a disk of kRadius at centre C with spin axis a.
@@ -56,21 +77,9 @@ struct KerbScene {
     section(pieces, breaks);
     return vehicle::overlapOfDisk(kRadius, pieces, breaks);
   }
-  /// The same area by columns across the disk, in the wheel plane, with the true ground: in each
-  /// column the ground's boundary is found by bisection from the rim up (a midpoint rule in s).
+  /// The same area by columns across the disk, with the true ground.
   double quadratureArea(int columns) const {
-    const SimTK::Vec3 h = heading(), u = up();
-    const double width = 2 * kRadius / columns;
-    double area = 0;
-    for (int i = 0; i < columns; ++i) {
-      const double s = -kRadius + (i + 0.5) * width, half = std::sqrt(kRadius * kRadius - s * s);
-      auto below = [&](double w) { const SimTK::Vec3 X = C + s * h + w * u; return X[1] < groundHeight(X); };
-      if (!below(-half)) continue;
-      double lo = -half, hi = 0;  // the ground stays below the centre
-      for (int k = 0; k < 60; ++k) (below(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
-      area += width * (lo + half);
-    }
-    return area;
+    return diskAreaBelowGround(*this, columns);
   }
 };
 
@@ -110,6 +119,42 @@ struct PotholeScene {
   }
 };
 
+/// A ramp rising at `grade` to its top at x = topX, level beyond: a convex kink where only the slope
+/// changes (a pothole's exit ramp, a step's ramp), and a disk rolled and yawed a lot near it.
+struct RampTopScene {
+  double topX = 0.05, grade = 0.6;
+  bool kink = true;  ///< the break as a kink (false: placed along its lean like a face)
+  SimTK::Vec3 axis = SimTK::Vec3(0.3, 0.3, 1) / std::sqrt(1.18);  // yawed 17° and rolled 16°
+  SimTK::Vec3 C{0, kRadius * std::sqrt(1 - axis[1] * axis[1]) - 0.004, 0.26};  // 4 mm into the top
+
+  double groundHeight(const SimTK::Vec3& X) const { return X[0] < topX ? grade * (X[0] - topX) : 0.0; }
+  SimTK::Vec3 heading() const {
+    const SimTK::Vec3 h = SimTK::cross(SimTK::Vec3(0, 1, 0), axis);
+    return h / h.norm();
+  }
+  SimTK::Vec3 up() const { return SimTK::cross(axis, heading()); }
+  vehicle::DiskOverlap overlap() const {
+    const SimTK::Vec3 h = heading(), u = up();
+    const double sigma = (topX - C[0]) / h[0];
+    const std::vector<vehicle::SectionBreak> breaks{{sigma, SimTK::Vec3(-1 / h[0], 0, 0), u[0] / h[0], kink}};
+    std::vector<vehicle::SectionPiece> pieces;
+    const SimTK::Vec3 normals[2] = {SimTK::Vec3(-grade, 1, 0) / std::sqrt(1 + grade * grade), SimTK::Vec3(0, 1, 0)};
+    for (int k = 0; k < 2; ++k) {
+      const SimTK::Vec3& n = normals[k];
+      const double nu = SimTK::dot(u, n);
+      vehicle::SectionPiece piece;
+      piece.begin = k == 0 ? -kRadius : sigma;
+      piece.end = k == 0 ? sigma : kRadius;
+      piece.height = -SimTK::dot(C - SimTK::Vec3(topX, 0, 0), n) / nu;
+      piece.slope = -SimTK::dot(h, n) / nu;
+      piece.heightGradient = -n / nu;
+      pieces.push_back(piece);
+    }
+    return vehicle::overlapOfDisk(kRadius, pieces, breaks);
+  }
+  double quadratureArea(int columns) const { return diskAreaBelowGround(*this, columns); }
+};
+
 /// dA/dC of a scene by central differences of its area in the centre's position.
 template <class Scene>
 SimTK::Vec3 areaGradientByDifferences(const Scene& scene, double eps = 1e-7) {
@@ -132,6 +177,26 @@ TEST(TireEnvelope, AWheelInAPotholeShorterThanItMeetsBothRimsAndTheBottomAsOneCo
   ASSERT_GE(o.stretches.size(), 3u);  // the bottom's chord, the far rim's face and the road beyond it
   const SimTK::Vec3 differences = areaGradientByDifferences(scene);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(o.gradient[k], differences[k], 1e-6 * o.gradient.norm()) << k;
+}
+
+TEST(TireEnvelope, ARampsKinkInARolledAndYawedWheelIsWhereItPiercesTheWheelPlane) {
+  // The kink's vertical plane leans in this wheel plane: the two pieces' lines cross where the kink
+  // pierces it, not where that plane crosses the centre's height; the kink outside the overlap, at its
+  // edge and inside it.
+  for (double topX : {0.05, 0.04, 0.03, 0.0, -0.03, -0.06, -0.1}) {
+    RampTopScene scene;
+    scene.topX = topX;
+    const vehicle::DiskOverlap o = scene.overlap();
+    const double quadrature = scene.quadratureArea(20000);
+    EXPECT_NEAR(o.area, quadrature, 1e-5 * quadrature + 1e-9) << topX;
+    EXPECT_FALSE(o.acrossBreak) << topX;  // no face: only the slope changes
+    const SimTK::Vec3 differences = areaGradientByDifferences(scene);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(o.gradient[k], differences[k], 1e-6 * o.gradient.norm()) << topX << " " << k;
+    RampTopScene asFace = scene;
+    asFace.kink = false;
+    RecordProperty("area_as_face_" + std::to_string(topX),
+                   fmt::format("{:.4e} {:.4e} against {:.4e}", asFace.overlap().area, o.area, quadrature));
+  }
 }
 
 TEST(TireEnvelope, OnFlatGroundTheOverlapIsTheCircularSegmentAndItsDeflectionComesBack) {
