@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/ground_monitor.h"
 #include "vehicle_alone.h"
 
@@ -93,6 +95,35 @@ TEST(GroundMonitor, SettlesAfterASecondOnTheGroundCountedFromTheLastSampleInTheA
   sampleAt(monitor, s, 3.0);
   EXPECT_TRUE(step.settled);
   EXPECT_DOUBLE_EQ(step.settleTime, 3.0);
+}
+
+// Guards the reach and pass distances of an edge at an angle and of a ramp: the 45° kerb's edge
+// crosses the left wheel's path (z = -W/2) W/2 before x0 and the right one's W/2 after it, and a
+// ramped step is passed a radius beyond its top.
+TEST(GroundMonitor, AnAngledRampedStepIsReachedAtTheFirstWheelsCrossingAndPassedBeyondItsTopAtTheLast) {
+  const auto rig = test::vehicleAlone();
+  SimTK::State s = rig->restingState(0);
+  const double R = rig->vehicle().spec().wheel.radius, half = rig->vehicle().spec().geometry.trackWidth / 2;
+  ground::GroundSpec g;
+  ground::HeightFeature step{ground::HeightFeature::Shape::Step, 2.0, 0.03};
+  step.angle = SimTK::Pi / 4;
+  step.entryRun = 0.03 * std::sqrt(2.0);  // its top 3·sqrt(2) cm across the edges, 6 cm further along x
+  g.features.push_back(step);
+  const sim::GroundMonitor monitor(*rig, g, 0.01);
+  const sim::FeatureEncounter& e = monitor.encounters().at(0);
+  moveTo(*rig, s, 2.0 - half - R - 0.001);
+  sampleAt(monitor, s, 0.1);
+  EXPECT_FALSE(e.reached);
+  moveTo(*rig, s, 2.0 - half - R + 0.001);
+  sampleAt(monitor, s, 0.2);
+  EXPECT_TRUE(e.reached);
+  const double top = 2.0 + half + 0.06;  // where the ramp's top crosses the right wheel's path
+  moveTo(*rig, s, top + R - 0.001);
+  sampleAt(monitor, s, 0.3);
+  EXPECT_FALSE(e.passed);
+  moveTo(*rig, s, top + R + 0.001);
+  sampleAt(monitor, s, 0.4);
+  EXPECT_TRUE(e.passed);
 }
 
 }  // namespace
