@@ -181,3 +181,47 @@ tires:
       v_mu_dynamic_mm_per_s: 1000
       rolling_resistance: 0.01
       standstill_speed_mm_per_s: 100
+    # A brush tire with a contact-deflection state (model: brush; src/vehicle/tire_brush.h): the
+    # paper's vertical spring and rolling resistance, F_x and F_y from the brush curve of the patch's
+    # deflection (Pacejka, Tire and Vehicle Dynamics, 3rd ed., sections 3.2 and 7.1-7.2). At
+    # standstill it is a spring (C/sigma), so a parked vehicle does not creep. Select it per
+    # scenario with `vehicle: {tire_set: brush}`. The loads below are the static ones of scenario A
+    # (70 kg rider): F_z ≈ 480 N per wheel.
+    brush:
+      model: brush
+      vertical_stiffness_N_per_mm: 206      # Table II, as above
+      vertical_exponent: 1.1
+      vertical_damping_Ns_per_mm: 2.06
+      mu_static: 0.95                       # Table II's mu_s; the brush slides at the same mu
+      rolling_resistance: 0.01              # Table II
+      standstill_speed_mm_per_s: 100        # as above (rolling resistance's direction only)
+      # C_alpha/F_z. Measured on bicycle tires (the nearest published tires of this size and
+      # load): 0.3 /deg normalised cornering stiffness on asphalt (VTI Rapport 952, Swedish National
+      # Road and Transport Research Institute, 2017), which that report finds about 50 % above the
+      # earlier bicycle-tire measurements (≈ 0.2 /deg, Dressel & Rahman, Vehicle System Dynamics
+      # 50, 2012). 0.25 /deg = 14.3 /rad, between them.
+      cornering_stiffness_per_load_per_rad: 14.3
+      # C_kappa/F_z. No measurement of a small-wheel tire's longitudinal slip stiffness was found.
+      # In the brush model both stiffnesses come from the same tread elements over the same contact
+      # (C_kappa = 2·c_px·a², C_alpha = 2·c_py·a², Pacejka section 3.2.2), so the tread alone gives
+      # C_kappa ≈ C_alpha; measured road tires have C_kappa at or above C_alpha, because the carcass'
+      # lateral compliance lowers C_alpha. Taken as 15 (≈ C_alpha/F_z); halved or doubled it moves
+      # scenario A's peak wheel torque by less than 10 % (tests/sim/brush_tire_test.cpp).
+      slip_stiffness_per_load: 15
+      # sigma_alpha = C_alpha / C_Fy (Pacejka section 7.2: the cornering stiffness over the tire's
+      # lateral stiffness) with Table II's k_y = 50 N/mm: 14.3 · 480 N / 50 N/mm = 137 mm, inside
+      # the 100-300 mm measured on bicycle tires (VTI Rapport 952: 200-300 mm; it cites one earlier
+      # study at a factor 2-3 less).
+      lateral_relaxation_length_mm: 140
+      # sigma_kappa: between the tread's alone, the contact half-length a = sqrt(2·R·d) = 31 mm at
+      # this load (R = 0.22 m, Table II's spring deflected 2.2 mm; Pacejka section 7.1: a rigid
+      # carcass relaxes over about a), and sigma_alpha (the longitudinal carcass is the stiffer,
+      # so sigma_kappa < sigma_alpha). 70 mm; halved (35 mm ≈ a) or doubled (140 mm ≈ sigma_alpha)
+      # it moves scenario A's peak wheel torque by less than 10 % (tested).
+      longitudinal_relaxation_length_mm: 70
+      # c/F_z: the patch's damping in parallel with its spring, the only damping a standing wheel
+      # has against spinning on it. Not measured: set equal to the default set's slip damping at
+      # zero slip, 1.5·mu_s/v_mus = 1.5 · 0.95 / 0.13 m/s = 11.0 s/m per newton of load, so that
+      # the spin mode keeps the same margin over the controller's positive wheel-speed feedback
+      # (README, "Tire slip and the paper's gains": 2·c·R² ≈ 520 > 409 N·m·s/rad).
+      contact_damping_per_load_s_per_m: 11

@@ -1,5 +1,6 @@
 #include "sim/run_stages.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -25,17 +26,19 @@ namespace {
 
 /// Rate [1/s] of the stiffest mode an explicit step must resolve: a wheel slipping on the steep
 /// start of the friction curve (slope 1.5·mu_s/v_mus at zero slip for the cubic STEP of the tire
-/// law) against its own spin inertia and the rotor's seen through the gear, at the static load.
+/// law; a brush tire's contact damping) against its own spin inertia and the rotor's seen through the
+/// gear, at the static load; for a brush tire also the frequency of the wheel's spin on its spring.
 double wheelSlipRate(const model::Rig& rig, const SimTK::State& s) {
   const vehicle::VehicleModel& v = rig.vehicle();
-  const vehicle::TireSpec& tire = v.tireLaw().spec();
+  const vehicle::TireLaw& law = v.tireLaw();
   double rate = 0;
   for (Side side : kBothSides) {
     const vehicle::TireContact c = v.tire(side).contact(s);
     const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
     const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
-    const double slipDamping = 1.5 * tire.muStatic * c.normalForce * Re * Re / tire.vMuStatic;
-    rate = std::max(rate, slipDamping / spinInertia);
+    const double slipDamping = law.slipDamping(c.normalForce) * Re * Re;
+    const double spinFrequency = std::sqrt(law.standstillStiffness(c.normalForce) * Re * Re / spinInertia);
+    rate = std::max({rate, slipDamping / spinInertia, spinFrequency});
   }
   return rate;
 }

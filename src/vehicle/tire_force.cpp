@@ -65,13 +65,22 @@ struct Touch {
 
 }  // namespace
 
+/// A lifted wheel's patch deflection decays with this time constant [s]: quickly against the
+/// vehicle's motions, slowly against a 1 ms step.
+constexpr double kLiftedRelaxationTime = 0.01;
+
 class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
  public:
-  Implementation(const SimTK::MobilizedBody& wheel, const TireLaw& law, double spinScale,
-                 std::shared_ptr<const ground::GroundProfile> ground)
-      : wheel_(wheel), law_(law), spinScale_(spinScale),
+  Implementation(SimTK::SubsystemIndex forces, const SimTK::MobilizedBody& wheel, const TireLaw& law,
+                 double spinScale, std::shared_ptr<const ground::GroundProfile> ground)
+      : forces_(forces), wheel_(wheel), law_(law), spinScale_(spinScale),
         ground_(ground ? std::move(ground) : std::make_shared<const ground::GroundProfile>()) {
     for (const ground::FrictionZone& zone : ground_->spec().frictionZones) zoneLaws_.push_back(withFriction(law_, zone));
+    if (law_.spec().model == TireModel::Brush) brush_.emplace(law_.spec());
+  }
+
+  void realizeTopology(SimTK::State& s) const override {
+    if (brush_) patchState_ = s.allocateZ(forces_, SimTK::Vector(2, 0.0));
   }
 
   const TireLaw& law() const { return law_; }
@@ -84,7 +93,9 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
-    for (const TireContact& c : contacts(s)) apply(s, c, bodyForces, mobilityForces);
+    const std::vector<TireContact> all = contacts(s);
+    for (const TireContact& c : all) apply(s, c, bodyForces, mobilityForces);
+    if (brush_) setPatchDeflectionRate(s, all);
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
@@ -203,6 +214,36 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     return piece;
   }
 
+  TirePair patchDeflection(const SimTK::State& s) const {
+    const SimTK::Vector& z = s.getZ(forces_);
+    return {z[patchState_], z[SimTK::ZIndex(patchState_ + 1)]};
+  }
+
+  /// dz/dt of the brush's patch deflection: the touching contact's (there is at most one), or a decay.
+  void setPatchDeflectionRate(const SimTK::State& s, const std::vector<TireContact>& all) const {
+    TirePair rate;
+    if (all.empty()) {
+      const TirePair z = patchDeflection(s);
+      rate = {-z[0] / kLiftedRelaxationTime, -z[1] / kLiftedRelaxationTime};
+    } else {
+      rate = largestContact(all).patchDeflectionRate;
+    }
+    SimTK::Vector& zdot = s.updZDot(forces_);
+    zdot[patchState_] = rate[0];
+    zdot[SimTK::ZIndex(patchState_ + 1)] = rate[1];
+  }
+
+  /// F_x, F_y of the brush tire from the patch deflection; sets the contact's deflection and its rate.
+  void brushForces(const SimTK::State& s, TireContact& c) const {
+    c.patchDeflection = patchDeflection(s);
+    c.patchDeflectionRate =
+        brush_->deflectionRate(c.patchDeflection, {c.slipSpeed, c.lateralSlipSpeed}, c.forwardSpeed, c.muStatic);
+    if (!law_.switches().friction) return;
+    const TirePair f = brush_->force(c.patchDeflection, c.patchDeflectionRate, c.normalForce, c.muStatic);
+    c.longitudinalForce = f[0];
+    c.lateralForce = f[1];
+  }
+
   TireContact contactAt(const SimTK::State& s, const Touch& t) const {
     TireContact c;
     c.touching = true;
@@ -236,8 +277,12 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     c.rollingSpeed = -SimTK::dot(omega, axis) * law.wheelRadius();
 
     c.normalForce = t.loadScale * law.normalForce(c.deflection, c.deflectionRate);
-    c.longitudinalForce = law.longitudinalForce(c.slipSpeed, c.normalForce);
-    c.lateralForce = law.lateralForce(c.slipAngle, c.normalForce);
+    if (brush_) {
+      brushForces(s, c);
+    } else {
+      c.longitudinalForce = law.longitudinalForce(c.slipSpeed, c.normalForce);
+      c.lateralForce = law.lateralForce(c.slipAngle, c.normalForce);
+    }
     c.rollingMoment = law.rollingMoment(c.normalForce, c.rollingSpeed);
     return c;
   }
@@ -265,8 +310,11 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     wheel_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), (1 - spinScale_) * aboutAxle, mobilityForces);
   }
 
+  SimTK::SubsystemIndex forces_;  ///< the force subsystem, which holds the brush's patch deflection
   SimTK::MobilizedBody wheel_;
   TireLaw law_;
+  std::optional<BrushTire> brush_;  ///< set for a brush tire set
+  mutable SimTK::ZIndex patchState_;  ///< the first of its two z (allocated at realizeTopology)
   double spinScale_ = 1;
   std::shared_ptr<const ground::GroundProfile> ground_;
   std::vector<TireLaw> zoneLaws_;  ///< law_ with each friction zone's mu, indexed like the zones
@@ -274,7 +322,8 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
 
 TireForce::TireForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& wheel,
                      const TireLaw& law, double spinScale, std::shared_ptr<const ground::GroundProfile> ground)
-    : SimTK::Force::Custom(forces, new Implementation(wheel, law, spinScale, std::move(ground))) {}
+    : SimTK::Force::Custom(forces, new Implementation(forces.getMySubsystemIndex(), wheel, law, spinScale,
+                                                      std::move(ground))) {}
 
 const TireForce::Implementation& TireForce::impl() const {
   return static_cast<const Implementation&>(getImplementation());

@@ -28,12 +28,18 @@
 // a wheel tilted 6° (tests/model/ground_contact_test.cpp keeps its frictionless vehicle off a step it
 // would reach sliding sideways and tilted).
 // The contact's friction uses the friction zone's mu at Q.
+// A brush tire set (TireModel::Brush, tire_brush.h) makes F_x and F_y from the contact patch's
+// deflection (z_x, z_y), two auxiliary continuous states of this element (Simbody z), whose rates it
+// sets from the slip velocity and the wheel centre's forward speed whenever it computes its force; the
+// vertical spring and the rolling resistance stay the paper's. A wheel off the ground lets its
+// deflection relax within 10 ms.
 
 #include <memory>
 #include <vector>
 
 #include "core/simbody.h"
 #include "ground/ground_profile.h"
+#include "vehicle/tire_brush.h"
 #include "vehicle/tire_law.h"
 
 namespace ridersim::vehicle {
@@ -66,6 +72,8 @@ struct TireContact {
   double longitudinalForce = 0;    ///< F_x [N], along e_x
   double lateralForce = 0;         ///< F_y [N], along e_y
   double rollingMoment = 0;        ///< M_y [N·m], signed like the rolling (applied opposite)
+  TirePair patchDeflection{};      ///< brush tire: the contact patch's deflection (z_x, z_y) [m]
+  TirePair patchDeflectionRate{};  ///< brush tire: its rate [m/s]
 
   /// |F_x| / (mu_s·F_z): how much of the grip the longitudinal force uses (0 when not touching).
   double frictionUse() const;

@@ -67,7 +67,13 @@ double TireLaw::rollingMoment(double force, double rollingSpeed) const {
 }
 
 double TireLaw::slipDamping(double force) const {
+  if (spec_.model == TireModel::Brush) return spec_.contactDampingPerLoad * force;
   return 1.5 * spec_.muStatic * force / spec_.vMuStatic;
+}
+
+double TireLaw::standstillStiffness(double force) const {
+  if (spec_.model == TireModel::Brush) return spec_.slipStiffnessPerLoad * force / spec_.longitudinalRelaxation;
+  return 0;
 }
 
 }  // namespace ridersim::vehicle

@@ -21,6 +21,8 @@
 // - Rolling resistance (eq. 7): M_y = f_v·F_z·R, opposing the rolling; its direction fades in over
 //   the standstill speed, M_y·w/sqrt(w² + v0²) with w = Omega·R, so it does not chatter at rest.
 // Table II's lateral stiffness k_y enters none of the paper's equations and is not used.
+// A brush tire set (TireModel::Brush) keeps the vertical spring and the rolling resistance here and
+// takes F_x, F_y from tire_brush.h; longitudinalForce() and lateralForce() are the paper's law only.
 
 #include "vehicle/vehicle_spec.h"
 
@@ -67,8 +69,12 @@ class TireLaw {
   /// w = Omega·R [m/s] (the wheel receives it with the opposite sign).
   double rollingMoment(double normalForce, double rollingSpeed) const;
 
-  /// The slip damping dF_x/dv_sx [N·s/m] at zero slip for a load F_z: 1.5·mu_s·F_z/v_mus.
+  /// The slip damping dF_x/dv_sx [N·s/m] at zero slip for a load F_z: 1.5·mu_s·F_z/v_mus; for a brush
+  /// tire set (tire_brush.h) its contact damping c.
   double slipDamping(double normalForce) const;
+  /// The longitudinal spring [N/m] a standing tire has for a load F_z: none for the paper's law (it
+  /// creeps), C_kappa/sigma_kappa for a brush tire set.
+  double standstillStiffness(double normalForce) const;
 
  private:
   TireSpec spec_;

@@ -162,19 +162,60 @@ VehicleGeometry readGeometry(const Node& n) {
   return g;
 }
 
-TireSpec readTire(const Node& n, const std::string& name) {
-  n.onlyKeys({"vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
-              "lateral_stiffness_N_per_mm", "cornering_coefficient_N_per_deg", "mu_static",
-              "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance",
-              "standstill_speed_mm_per_s"});
-  TireSpec t;
-  t.name = name;
+/// The paper's vertical spring (eqs. 3-5), the same in every tire set.
+void readVerticalSpring(const Node& n, TireSpec& t) {
   t.verticalExponent = n.number("vertical_exponent", Range::closed(0.5, 3));
   // F = k·d^theta with k per mm^theta becomes k·1000^theta per m^theta.
   const double kPerMm = n.number("vertical_stiffness_N_per_mm", Range::closed(1, 1e5));
   t.verticalStiffness = kPerMm * std::pow(1.0 / units::kMillimetre, t.verticalExponent);
   t.verticalDamping =
       n.number("vertical_damping_Ns_per_mm", Range::closed(0, 1000), units::kNewtonSecondPerMm);
+}
+
+/// The paper's rolling resistance (eq. 7) and the speed its direction fades in over.
+void readRollingResistance(const Node& n, TireSpec& t) {
+  t.rollingResistance = n.number("rolling_resistance", Range::closed(0, 0.5));
+  t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::closed(0.1, 1e4), units::kMillimetre);
+}
+
+void warnOfRollingResistance(const Node& n, const TireSpec& t) {
+  if (t.rollingResistance > 0.1)
+    n.warningAt("rolling_resistance",
+                fmt::format("{:g} is far above a road tire's 0.005-0.03", t.rollingResistance));
+}
+
+/// A brush tire (tire_brush.h): slip and cornering stiffness per load, relaxation lengths, damping.
+TireSpec readBrushTire(const Node& n, const std::string& name) {
+  n.onlyKeys({"model", "vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
+              "mu_static", "rolling_resistance", "standstill_speed_mm_per_s", "slip_stiffness_per_load",
+              "cornering_stiffness_per_load_per_rad", "longitudinal_relaxation_length_mm",
+              "lateral_relaxation_length_mm", "contact_damping_per_load_s_per_m"});
+  TireSpec t;
+  t.name = name;
+  t.model = TireModel::Brush;
+  readVerticalSpring(n, t);
+  t.muStatic = n.number("mu_static", Range::closed(0.01, 3));
+  t.muDynamic = t.muStatic;  // the brush slides at the friction it adheres with (Pacejka, section 3.2)
+  t.slipStiffnessPerLoad = n.number("slip_stiffness_per_load", Range::closed(0.5, 1000));
+  t.corneringStiffnessPerLoad = n.number("cornering_stiffness_per_load_per_rad", Range::closed(0.5, 1000));
+  t.longitudinalRelaxation =
+      n.number("longitudinal_relaxation_length_mm", Range::closed(1, 2000), units::kMillimetre);
+  t.lateralRelaxation = n.number("lateral_relaxation_length_mm", Range::closed(1, 2000), units::kMillimetre);
+  t.contactDampingPerLoad = n.number("contact_damping_per_load_s_per_m", Range::closed(0, 1000));
+  readRollingResistance(n, t);
+  warnOfRollingResistance(n, t);
+  return t;
+}
+
+TireSpec readTire(const Node& n, const std::string& name) {
+  if (n.choiceOr<TireModel>("model", TireModel::PaperFriction) == TireModel::Brush) return readBrushTire(n, name);
+  n.onlyKeys({"model", "vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
+              "lateral_stiffness_N_per_mm", "cornering_coefficient_N_per_deg", "mu_static",
+              "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance",
+              "standstill_speed_mm_per_s"});
+  TireSpec t;
+  t.name = name;
+  readVerticalSpring(n, t);
   t.lateralStiffness =
       n.number("lateral_stiffness_N_per_mm", Range::closed(0.1, 1e5), units::kNewtonPerMm);
   t.corneringCoefficient =
@@ -183,8 +224,7 @@ TireSpec readTire(const Node& n, const std::string& name) {
   t.muDynamic = n.number("mu_dynamic", Range::closed(0.01, 3));
   t.vMuStatic = n.number("v_mu_static_mm_per_s", Range::closed(0.1, 1e5), units::kMillimetre);
   t.vMuDynamic = n.number("v_mu_dynamic_mm_per_s", Range::closed(0.1, 1e5), units::kMillimetre);
-  t.rollingResistance = n.number("rolling_resistance", Range::closed(0, 0.5));
-  t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::closed(0.1, 1e4), units::kMillimetre);
+  readRollingResistance(n, t);
 
   if (t.vMuDynamic <= t.vMuStatic)
     n.errorAt("v_mu_dynamic_mm_per_s",
@@ -194,9 +234,7 @@ TireSpec readTire(const Node& n, const std::string& name) {
     n.warningAt("mu_dynamic", fmt::format("dynamic friction {:g} exceeds static friction {:g}: "
                                           "unusual, but the model accepts it",
                                           t.muDynamic, t.muStatic));
-  if (t.rollingResistance > 0.1)
-    n.warningAt("rolling_resistance",
-                fmt::format("{:g} is far above a road tire's 0.005-0.03", t.rollingResistance));
+  warnOfRollingResistance(n, t);
   return t;
 }
 

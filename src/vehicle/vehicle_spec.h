@@ -5,8 +5,13 @@
 // the controller design and the multibody model. Frames: x forward, y up, z to the driver's right;
 // "vehicle frame" = origin on the wheel axle midway between the wheels, chassis upright.
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include "core/named_enum.h"
 
 namespace ridersim::vehicle {
 
@@ -79,9 +84,17 @@ struct VehicleGeometry {
   double imuAboveAxle = 0;          ///< IMU height on the handlebar column
 };
 
-/// The tire model of the paper (eqs. 1-7, Table II).
+/// How a tire set makes its longitudinal and lateral forces (the vertical spring and the rolling
+/// resistance are the paper's in both).
+enum class TireModel {
+  PaperFriction,  ///< the paper's velocity-regularised friction law (eqs. 1-2, Fig. 4): tire_law.h
+  Brush,          ///< a brush tire with a contact-deflection state (relaxation length): tire_brush.h
+};
+
+/// One tire set: the paper's model (eqs. 1-7, Table II), or a brush tire on the paper's vertical spring.
 struct TireSpec {
   std::string name;
+  TireModel model = TireModel::PaperFriction;
   /// k_z in F_stiff = k_z·d^theta with d in metres [N/m^theta]. Table II gives it for d in mm; the
   /// loader converts with k_SI = k_mm·1000^theta.
   double verticalStiffness = 0;
@@ -96,6 +109,13 @@ struct TireSpec {
   double rollingResistance = 0;     ///< f_v
   /// [m/s] below this speed the slip angle and the rolling-resistance direction fade out smoothly.
   double standstillSpeed = 0;
+
+  // Brush tire (model Brush); the paper's friction keys above but mu_static are unused by it.
+  double slipStiffnessPerLoad = 0;       ///< C_kappa / F_z: longitudinal slip stiffness per load [-]
+  double corneringStiffnessPerLoad = 0;  ///< C_alpha / F_z: cornering stiffness per load [1/rad]
+  double longitudinalRelaxation = 0;     ///< sigma_kappa [m]
+  double lateralRelaxation = 0;          ///< sigma_alpha [m]
+  double contactDampingPerLoad = 0;      ///< c / F_z: the contact's damping per newton of load [s/m]
 };
 
 struct VehicleSpec {
@@ -118,3 +138,11 @@ struct VehicleSpec {
 };
 
 }  // namespace ridersim::vehicle
+
+namespace ridersim {
+template <>
+struct EnumNames<vehicle::TireModel> {
+  static constexpr std::array<std::pair<vehicle::TireModel, std::string_view>, 2> table{
+      {{vehicle::TireModel::PaperFriction, "paper"}, {vehicle::TireModel::Brush, "brush"}}};
+};
+}  // namespace ridersim

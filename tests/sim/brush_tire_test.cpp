@@ -1,0 +1,229 @@
+// The brush tire (vehicle/tire_brush.h, tire set `brush`) in whole runs, against what a tire with a
+// spring must do:
+// - Scenario A's peak wheel torque tends to that of a rigid tire (an independent integration of the
+//   planar vehicle: lumped chassis and rigid driver, wheels rolling without slip, the rotors through
+//   the gear, under the same sampled state feedback, gains and set-point as the run) as the slip
+//   stiffness grows, and a stiff brush's peak hardly moves when its slip stiffness or longitudinal
+//   relaxation length is halved or doubled. The cited tire is not stiff enough for that (see the test).
+// - Parked on a 10 % grade with the controller holding position, the vehicle does not creep: the
+//   brush's deflection is a spring at standstill. The paper's velocity-regularised law creeps.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/paths.h"
+#include "outputs/single_run.h"
+#include "scenario/scenario_loader.h"
+#include "sim_test_support.h"
+#include "vehicle/vehicle_loader.h"
+
+namespace ridersim {
+namespace {
+
+using test::CsvTable;
+
+/// The shipped vehicle file with more brush sets: the shipped `brush` set with its slip stiffness per
+/// load and longitudinal relaxation length replaced, one set per (name, C_kappa/F_z, sigma_kappa [m]).
+struct BrushVariant {
+  std::string name;
+  double slipStiffness, relaxation;
+};
+
+std::string vehicleWithBrushVariants(const std::string& folder, const std::vector<BrushVariant>& variants) {
+  const std::string file = folder + ".vehicle.yaml";
+  std::ofstream out(file);
+  out << test::readAll(dataPath("bodies/vehicle.yaml"));
+  const vehicle::TireSpec& b = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  for (const BrushVariant& v : variants)
+    out << "    " << v.name << ":\n      model: brush\n      vertical_stiffness_N_per_mm: 206\n"
+        << "      vertical_exponent: 1.1\n      vertical_damping_Ns_per_mm: 2.06\n"
+        << "      mu_static: " << b.muStatic << "\n      rolling_resistance: " << b.rollingResistance
+        << "\n      standstill_speed_mm_per_s: " << b.standstillSpeed * 1000
+        << "\n      cornering_stiffness_per_load_per_rad: " << b.corneringStiffnessPerLoad
+        << "\n      slip_stiffness_per_load: " << v.slipStiffness
+        << "\n      lateral_relaxation_length_mm: " << b.lateralRelaxation * 1000
+        << "\n      longitudinal_relaxation_length_mm: " << v.relaxation * 1000
+        << "\n      contact_damping_per_load_s_per_m: " << b.contactDampingPerLoad << "\n";
+  return file;
+}
+
+struct Ride {
+  nlohmann::json summary;
+  std::string folder;
+};
+
+Ride runScenario(const std::string& file, std::vector<scenario::ScenarioOverride> sets, const std::string& tag) {
+  Ride r;
+  r.folder = test::freshFolder("brush_" + tag);
+  sets.push_back({"outputs.plots", "false"});
+  sets.push_back({"outputs.snapshots.times_s", "[]"});
+  const scenario::Scenario sc = scenario::loadScenario(dataPath(file), sets).scenario;
+  outputs::RunOptions options;
+  options.outputFolder = r.folder;
+  const outputs::RunResult result = outputs::runScenario(sc, options);
+  EXPECT_EQ(result.status, sim::RunStatus::Complete) << result.message;
+  r.summary = result.summary;
+  return r;
+}
+
+/// The largest |total wheel torque| of a run [N·m].
+double peakWheelTorque(const Ride& r) {
+  const CsvTable t(r.folder + "/timeseries.csv");
+  const std::vector<double> left = t.column("wheel_torque_left_Nm"), right = t.column("wheel_torque_right_Nm");
+  double peak = 0;
+  for (std::size_t i = 0; i < left.size(); ++i) peak = std::max(peak, std::abs(left[i] + right[i]));
+  return peak;
+}
+
+/// Scenario A with `tireSet` (of `vehicleFile`, the shipped one if empty).
+Ride scenarioA(const std::string& tireSet, const std::string& vehicleFile = "") {
+  std::vector<scenario::ScenarioOverride> sets{{"vehicle.tire_set", tireSet}};
+  if (!vehicleFile.empty()) sets.push_back({"vehicle.file", vehicleFile});
+  return runScenario("scenarios/A-setpoint-still-driver.yaml", sets, "A_" + tireSet);
+}
+
+// The rigid-tire answer. The planar vehicle of the run's design (summary.json `planar_model`: body M, J,
+// l above the axle; wheels m, J_r, R) with the rotors' spin (J_rotor each, turning N·(phi - theta)
+// relative to the chassis), wheels rolling without slip. Lagrange, coordinates theta (pitch) and phi
+// (absolute wheel angle), psi = (1 - N)·theta' + N·phi' the rotor's absolute rate:
+//   T = ½(2m + M)R²phi'² + J_r·phi'² + M·R·l·cos(theta)·phi'·theta' + ½(M·l² + J)·theta'² + J_rotor·psi²
+//   U = M·g·l·cos(theta);  the motor torque C (at the wheels) does work C·(dphi - dtheta):
+//   a11·theta'' + a12·phi'' - M·g·l·sin(theta) = -C,  a12·theta'' + a22·phi'' - M·R·l·sin(theta)·theta'² = C
+// with a11 = M·l² + J + 2J_rotor(1 - N)², a12 = M·R·l·cos(theta) + 2J_rotor·N(1 - N),
+// a22 = (2m + M)R² + 2J_r + 2J_rotor·N². Under C = -G·(z - z_ref), z = [theta, phi, theta', phi'],
+// z_ref = [0, x_ref/R, 0, v_ref/R], sampled at 1 kHz and held, integrated by RK4 at 0.1 ms.
+struct Planar {
+  double M, J, l, m, Jr, R, g, Jrotor, N;
+  std::array<double, 4> G;
+};
+
+std::array<double, 4> planarRate(const Planar& p, const std::array<double, 4>& z, double C) {
+  const double th = z[0], thd = z[2];
+  const double a11 = p.M * p.l * p.l + p.J + 2 * p.Jrotor * (1 - p.N) * (1 - p.N);
+  const double a12 = p.M * p.R * p.l * std::cos(th) + 2 * p.Jrotor * p.N * (1 - p.N);
+  const double a22 = (2 * p.m + p.M) * p.R * p.R + 2 * p.Jr + 2 * p.Jrotor * p.N * p.N;
+  const double b1 = -C + p.M * p.g * p.l * std::sin(th), b2 = C + p.M * p.R * p.l * std::sin(th) * thd * thd;
+  const double det = a11 * a22 - a12 * a12;
+  return {z[2], z[3], (a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det};
+}
+
+/// Scenario A's set-point: 1 s at rest, then 1 m/s² up to 1.8 m/s. Speed and position at t.
+std::array<double, 2> setpointA(double t) {
+  const double t0 = 1, a = 1, v1 = 1.8, t1 = t0 + v1 / a;
+  if (t <= t0) return {0, 0};
+  if (t <= t1) return {a * (t - t0), 0.5 * a * (t - t0) * (t - t0)};
+  return {v1, 0.5 * a * (t1 - t0) * (t1 - t0) + v1 * (t - t1)};
+}
+
+double rigidPeakTorque(const Planar& p, double duration) {
+  std::array<double, 4> z{};
+  const int substeps = 10;
+  const double h = 1e-3 / substeps;
+  double peak = 0;
+  for (int k = 0; k * 1e-3 < duration; ++k) {
+    const auto [v, x] = setpointA(k * 1e-3);
+    const std::array<double, 4> ref = {0, x / p.R, 0, v / p.R};
+    double C = 0;
+    for (int j = 0; j < 4; ++j) C -= p.G[j] * (z[j] - ref[j]);
+    peak = std::max(peak, std::abs(C));
+    for (int i = 0; i < substeps; ++i) {
+      const auto add = [](std::array<double, 4> a, const std::array<double, 4>& d, double f) {
+        for (int j = 0; j < 4; ++j) a[j] += f * d[j];
+        return a;
+      };
+      const auto k1 = planarRate(p, z, C), k2 = planarRate(p, add(z, k1, h / 2), C);
+      const auto k3 = planarRate(p, add(z, k2, h / 2), C), k4 = planarRate(p, add(z, k3, h), C);
+      for (int j = 0; j < 4; ++j) z[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    }
+  }
+  return peak;
+}
+
+Planar planarOf(const nlohmann::json& summary) {
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const nlohmann::json& p = summary["planar_model"];
+  Planar out{p["M_kg"], p["J_kgm2"], p["l_m"], p["m_kg"], p["J_r_kgm2"], p["R_m"], spec.gravity,
+             spec.motor.rotorInertia, spec.transmission.totalRatio(), {}};
+  for (int j = 0; j < 4; ++j) out.G[static_cast<std::size_t>(j)] = summary["gains"]["used"][j];
+  return out;
+}
+
+// Under the paper's gains the wheel-speed term (+375 N·m·s/rad here) turns the tire's slip velocity
+// into torque: a brush tire rolling at V slips at kappa·V = F_x·V/C_kappa, so its rolling slip damping is
+// C_kappa/V, and the peak torque's excess over the rigid tire's falls as C_kappa grows (measured: +45 %
+// at the cited C_kappa/F_z = 15, +22 % at 30, +172 % at 7.5; README "Brush tire"). So the rigid answer is
+// the limit of a stiff brush, which this test checks, and the cited tire is ordered between.
+TEST(BrushTire, ScenarioAPeakWheelTorqueTendsToTheRigidTiresAsTheSlipStiffnessGrows) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const vehicle::TireSpec& shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  const double c = shipped.slipStiffnessPerLoad, sigma = shipped.longitudinalRelaxation;
+  const std::string file = vehicleWithBrushVariants(
+      test::freshFolder("brush_variants"),
+      {{"slip-half", c / 2, sigma}, {"slip-double", c * 2, sigma}, {"stiff", 10 * c, sigma},
+       {"stiff-slip-half", 5 * c, sigma}, {"stiff-slip-double", 20 * c, sigma},
+       {"stiff-relaxation-half", 10 * c, sigma / 2}, {"stiff-relaxation-double", 10 * c, sigma * 2}});
+  const Ride brush = scenarioA("brush");
+  const double rigid = rigidPeakTorque(planarOf(brush.summary), 10.0);
+  const auto peakOf = [&](const std::string& set) {
+    const double peak = set == "brush" ? peakWheelTorque(brush) : peakWheelTorque(scenarioA(set, file));
+    RecordProperty(set + "_peak_Nm", std::to_string(peak));
+    std::printf("scenario A peak wheel torque, %s: %.2f N·m (%+.1f %% of the rigid tire's %.2f N·m)\n", set.c_str(),
+                peak, 100 * (peak / rigid - 1), rigid);
+    return peak;
+  };
+  // A stiff brush (10 × the cited slip stiffness) is the rigid tire within 10 %, and so it stays when
+  // its slip stiffness or its relaxation length is halved or doubled.
+  const double stiff = peakOf("stiff");
+  EXPECT_NEAR(stiff, rigid, 0.10 * rigid);
+  for (const char* set : {"stiff-slip-half", "stiff-slip-double", "stiff-relaxation-half", "stiff-relaxation-double"})
+    EXPECT_NEAR(peakOf(set), stiff, 0.10 * stiff) << set;
+  // The cited tire and its halved and doubled slip stiffness: the softer in slip, the larger the peak.
+  const double half = peakOf("slip-half"), nominal = peakOf("brush"), twice = peakOf("slip-double");
+  EXPECT_GT(half, nominal);
+  EXPECT_GT(nominal, twice);
+  EXPECT_GT(twice, stiff);
+}
+
+/// Scenario A's vehicle (rigid driver) driven 5 m up a 10 % grade and stopped there; the controller
+/// then holds its position reference. Returns how far the vehicle moves from 15 s to 25 s [m].
+double creepOnTheGrade(const std::string& tireSet) {
+  const Ride r = runScenario("scenarios/A-setpoint-still-driver.yaml",
+                            {{"vehicle.tire_set", tireSet},
+                             {"ground", std::string(RIDERSIM_TEST_DATA) + "/grounds/grade-up-10pct.yaml"},
+                             {"safety.enabled", "false"},
+                             {"duration_s", "25"},
+                             {"setpoint.speed",
+                              "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 0.8, rate_m_per_s2: 0.5}},"
+                              " {hold: {duration_s: 6}}, {ramp: {to_m_per_s: 0, rate_m_per_s2: 0.5}}]"}},
+                            "grade_" + tireSet);
+  const CsvTable t(r.folder + "/timeseries.csv");
+  const std::vector<double> time = t.column("time_s"), x = t.column("x_m");
+  double x15 = 0, x25 = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] <= 15.0) x15 = x[i];
+    x25 = x[i];
+  }
+  EXPECT_GT(x15, 4.5);  // parked on the grade, past its vertical curve (3.5 m)
+  return x25 - x15;
+}
+
+TEST(BrushTire, ParkedOnATenPercentGradeTheVehicleDoesNotCreepButOnThePapersLawItDoes) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const double brush = creepOnTheGrade("brush"), paper = creepOnTheGrade("rubber");
+  RecordProperty("brush_creep_mm", std::to_string(1000 * brush));
+  RecordProperty("paper_law_creep_mm", std::to_string(1000 * paper));
+  std::printf("creep on a 10 %% grade in 10 s: brush %.3g mm, paper's law (rubber) %.2f mm\n", 1000 * brush,
+              1000 * paper);
+  EXPECT_LT(std::abs(brush), 1e-3);
+  EXPECT_GT(std::abs(paper), 10e-3);  // the velocity-regularised law slips under the grade's pull
+}
+
+}  // namespace
+}  // namespace ridersim
