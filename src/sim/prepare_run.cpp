@@ -36,7 +36,7 @@ double wheelSlipRate(const model::Rig& rig, const SimTK::State& s) {
     const vehicle::TireContact c = v.tire(side).contact(s);
     const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
     const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
-    const double slipDamping = law.slipDamping(c.normalForce) * Re * Re;
+    const double slipDamping = law.spinDamping(c.normalForce, Re);
     const double spinFrequency = std::sqrt(law.standstillStiffness(c.normalForce) * Re * Re / spinInertia);
     rate = std::max({rate, slipDamping / spinInertia, spinFrequency});
   }

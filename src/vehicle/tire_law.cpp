@@ -71,6 +71,12 @@ double TireLaw::slipDamping(double force) const {
   return 1.5 * spec_.muStatic * force / spec_.vMuStatic;
 }
 
+double TireLaw::spinDamping(double force, double Re) const {
+  if (spec_.model == TireModel::Brush) return spec_.contactDampingPerLoad * force * Re * Re;
+  // In the order the automatic step has always computed it: summary.json reports it to the last digit.
+  return 1.5 * spec_.muStatic * force * Re * Re / spec_.vMuStatic;
+}
+
 double TireLaw::standstillStiffness(double force) const {
   if (spec_.model == TireModel::Brush) return spec_.slipStiffnessPerLoad * force / spec_.longitudinalRelaxation;
   return 0;

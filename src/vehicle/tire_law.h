@@ -72,6 +72,8 @@ class TireLaw {
   /// The slip damping dF_x/dv_sx [N·s/m] at zero slip for a load F_z: 1.5·mu_s·F_z/v_mus; for a brush
   /// tire set (tire_brush.h) its contact damping c.
   double slipDamping(double normalForce) const;
+  /// The same about the axle [N·m·s/rad] for a rolling radius R_e [m]: slipDamping·R_e².
+  double spinDamping(double normalForce, double rollingRadius) const;
   /// The longitudinal spring [N/m] a standing tire has for a load F_z: none for the paper's law (it
   /// creeps), C_kappa/sigma_kappa for a brush tire set.
   double standstillStiffness(double normalForce) const;

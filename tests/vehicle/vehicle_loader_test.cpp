@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -179,6 +180,31 @@ TEST(VehicleLoader, HandlebarStemRangeIsCheckedNamingTheKey) {
   const vehicle::VehicleSpec shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
   EXPECT_DOUBLE_EQ(shipped.geometry.gripAboveAxleMin, 0.85);
   EXPECT_DOUBLE_EQ(shipped.geometry.gripAboveAxleMax, 1.30);
+}
+
+}  // namespace
+}  // namespace ridersim
+
+namespace ridersim {
+namespace {
+
+TEST(VehicleLoader, BrushTireSetReadsInSIAndRefusesThePapersFrictionKeys) {
+  const vehicle::TireSpec& b = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  EXPECT_EQ(b.model, vehicle::TireModel::Brush);
+  EXPECT_DOUBLE_EQ(b.longitudinalRelaxation, 0.070);
+  EXPECT_DOUBLE_EQ(b.lateralRelaxation, 0.140);
+  EXPECT_DOUBLE_EQ(b.muDynamic, b.muStatic);
+  // The default set is the paper's law.
+  EXPECT_EQ(vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.defaultTire().model,
+            vehicle::TireModel::PaperFriction);
+  // A transition speed has no meaning for a brush tire: named as an unknown key of that set.
+  const std::vector<std::string> keys =
+      errorKeys(edited("      model: brush\n", "      model: brush\n      v_mu_static_mm_per_s: 130\n"));
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0], "tires.sets.brush.v_mu_static_mm_per_s");
+  // A model that does not exist is named.
+  const std::vector<std::string> unknown = errorKeys(edited("      model: brush\n", "      model: brushed\n"));
+  EXPECT_NE(std::find(unknown.begin(), unknown.end(), "tires.sets.brush.model"), unknown.end());
 }
 
 }  // namespace
