@@ -196,17 +196,19 @@ tires:
       rolling_resistance: 0.01              # Table II
       standstill_speed_mm_per_s: 100        # as above (rolling resistance's direction only)
       # C_alpha/F_z. Measured on bicycle tires (the nearest published tires of this size and
-      # load): 0.3 /deg normalised cornering stiffness on asphalt (VTI Rapport 952, Swedish National
-      # Road and Transport Research Institute, 2017), which that report finds about 50 % above the
-      # earlier bicycle-tire measurements (≈ 0.2 /deg, Dressel & Rahman, Vehicle System Dynamics
-      # 50, 2012). 0.25 /deg = 14.3 /rad, between them.
+      # load): 0.3 /deg normalised cornering stiffness on asphalt (VTI Rapport 952, "Measurements
+      # of bicycle tyres friction characteristics as basis for simulation studies", Swedish National
+      # Road and Transport Research Institute), which that report finds about 50 % above the
+      # earlier published bicycle-tire measurements (so ≈ 0.2 /deg; e.g. Dressel & Rahman, Vehicle
+      # System Dynamics 50, 2012). 0.25 /deg = 14.3 /rad, between them.
       cornering_stiffness_per_load_per_rad: 14.3
       # C_kappa/F_z. No measurement of a small-wheel tire's longitudinal slip stiffness was found.
       # In the brush model both stiffnesses come from the same tread elements over the same contact
       # (C_kappa = 2·c_px·a², C_alpha = 2·c_py·a², Pacejka section 3.2.2), so the tread alone gives
       # C_kappa ≈ C_alpha; measured road tires have C_kappa at or above C_alpha, because the carcass'
-      # lateral compliance lowers C_alpha. Taken as 15 (≈ C_alpha/F_z); halved or doubled it moves
-      # scenario A's peak wheel torque by less than 10 % (tests/sim/brush_tire_test.cpp).
+      # lateral compliance lowers C_alpha. Taken as 15 (≈ C_alpha/F_z). Scenario A's peak wheel
+      # torque depends on it under the paper's gains: 99.7 N·m, 186.6 halved, 83.8 doubled, against
+      # 68.6 N·m for a rigid tire (tests/sim/brush_tire_test.cpp; README, "Brush tire").
       slip_stiffness_per_load: 15
       # sigma_alpha = C_alpha / C_Fy (Pacejka section 7.2: the cornering stiffness over the tire's
       # lateral stiffness) with Table II's k_y = 50 N/mm: 14.3 · 480 N / 50 N/mm = 137 mm, inside
@@ -217,7 +219,7 @@ tires:
       # this load (R = 0.22 m, Table II's spring deflected 2.2 mm; Pacejka section 7.1: a rigid
       # carcass relaxes over about a), and sigma_alpha (the longitudinal carcass is the stiffer,
       # so sigma_kappa < sigma_alpha). 70 mm; halved (35 mm ≈ a) or doubled (140 mm ≈ sigma_alpha)
-      # it moves scenario A's peak wheel torque by less than 10 % (tested).
+      # scenario A's peak wheel torque moves by +11.5 % / -6.7 % (tests/sim/brush_tire_test.cpp).
       longitudinal_relaxation_length_mm: 70
       # c/F_z: the patch's damping in parallel with its spring, the only damping a standing wheel
       # has against spinning on it. Not measured: set equal to the default set's slip damping at
