@@ -2,6 +2,8 @@
 // How a scene looks: colours, ground, lighting, shadows. Everything here is a presentation choice with
 // a default that reads well in print; none of it changes what is simulated.
 
+#include <vector>
+
 #include "core/simbody.h"
 
 namespace ridersim::render {
@@ -22,6 +24,10 @@ struct RenderStyle {
   int majorGridEvery = 2;        ///< every n-th grid line is drawn darker (1 m with the defaults)
   SimTK::Vec3 gridColor{0.74, 0.75, 0.73};
   SimTK::Vec3 majorGridColor{0.62, 0.63, 0.61};
+  /// Regions of a drawn ground surface in their own colour (friction zones), by zone index, cycled.
+  std::vector<SimTK::Vec3> zoneColors{{0.58, 0.70, 0.86}, {0.86, 0.74, 0.56}, {0.66, 0.82, 0.62}};
+  /// Outlines of a drawn ground surface's sharp edges (kerbs, pothole rims).
+  SimTK::Vec3 edgeColor{0.36, 0.37, 0.35};
 
   /// Direction toward the (directional) key light, in Ground; the fill light comes from the mirror
   /// image in x and z.

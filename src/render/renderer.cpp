@@ -9,6 +9,7 @@
 
 #include "core/diagnostics.h"
 #include "render/gl_matrix.h"
+#include "render/lights.h"
 #include "render/offscreen_context.h"
 #include "render/scene_drawer.h"
 
@@ -16,12 +17,6 @@ namespace ridersim::render {
 
 namespace {
 
-// Light intensities (fractions of full white) chosen so that a default-grey body facing the key light
-// reads light grey and its unlit side still shows its colour.
-constexpr GLfloat kAmbient = 0.30f;
-constexpr GLfloat kKeyDiffuse = 0.70f;
-constexpr GLfloat kKeySpecular = 0.25f;
-constexpr GLfloat kFillDiffuse = 0.28f;
 constexpr GLfloat kShininess = 24.0f;
 // Grid lines are drawn this much wider than a hairline, in output pixels (major lines a bit more).
 constexpr double kMinorGridWidth = 1.0;
@@ -38,7 +33,8 @@ void checkColor(const SimTK::Vec3& c, const std::string& name) {
 void setUpLights(const RenderStyle& style) {
   const SimTK::Vec3 key = style.lightDirection.normalize();
   const GLfloat keyPosition[4] = {GLfloat(key[0]), GLfloat(key[1]), GLfloat(key[2]), 0};
-  const GLfloat fillPosition[4] = {GLfloat(-key[0]), GLfloat(0.5 * key[1]), GLfloat(-key[2]), 0};
+  const SimTK::Vec3 fill = fillDirection(key);
+  const GLfloat fillPosition[4] = {GLfloat(fill[0]), GLfloat(fill[1]), GLfloat(fill[2]), 0};
   const GLfloat keyDiffuse[4] = {kKeyDiffuse, kKeyDiffuse, kKeyDiffuse, 1};
   const GLfloat keySpecular[4] = {kKeySpecular, kKeySpecular, kKeySpecular, 1};
   const GLfloat fillDiffuse[4] = {kFillDiffuse, kFillDiffuse, kFillDiffuse, 1};
@@ -84,15 +80,14 @@ struct GroundTiling {
   int tiles = 1;          // tiles on each side of the centre
 };
 
-// The ground reaches at least groundHalfSize from the target, and past the end of the depth cue, so
-// that it fades into the background instead of ending at a visible edge.
-GroundTiling groundTiling(const RenderStyle& style, const SimTK::Vec3& target, double targetDistance) {
-  const double reach = style.depthCue ? std::max(style.groundHalfSize, (style.depthCueEnd + 1) * targetDistance)
-                                      : style.groundHalfSize;
+// The ground reaches past the end of the depth cue (groundReach), so that it fades into the background
+// instead of ending at a visible edge.
+GroundTiling groundTiling(const RenderStyle& style, const CameraSpec& camera) {
+  const double reach = groundReach(style, camera);
   GroundTiling t;
   t.tile = style.gridSpacing * std::max(style.majorGridEvery, 1);
-  t.cx = std::round(target[0] / t.tile) * t.tile;
-  t.cz = std::round(target[2] / t.tile) * t.tile;
+  t.cx = std::round(camera.target[0] / t.tile) * t.tile;
+  t.cz = std::round(camera.target[2] / t.tile) * t.tile;
   t.tiles = std::max(1, static_cast<int>(std::ceil(reach / t.tile)));
   return t;
 }
@@ -151,7 +146,7 @@ void drawGridLines(const RenderStyle& style, const GroundTiling& t, const Camera
 // The ground square around the target, marked 1 in the stencil buffer so that shadows fall only on it.
 void drawGround(const RenderStyle& style, const CameraSpec& camera, double lineScale) {
   glDisable(GL_LIGHTING);
-  const GroundTiling t = groundTiling(style, camera.target, (camera.target - camera.eye).norm());
+  const GroundTiling t = groundTiling(style, camera);
   const double y = style.groundHeight;
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 1, 0xff);
@@ -176,26 +171,85 @@ void drawGround(const RenderStyle& style, const CameraSpec& camera, double lineS
   drawGridLines(style, t, camera, lineScale);
 }
 
-// Projects Ground points along the light direction L onto the plane y = h:
-// p' = p - L (p_y - h) / L_y.
-Matrix4 planarShadowMatrix(const SimTK::Vec3& L, double h) {
+// Segments of `lines` (endpoints in pairs) nearer than `visibleRange` to the eye, as GL_LINES.
+void drawSegments(const std::vector<SimTK::Vec3>& lines, const SimTK::Vec3& eye, double visibleRange) {
+  glBegin(GL_LINES);
+  for (std::size_t k = 0; k + 1 < lines.size(); k += 2) {
+    if (std::min((lines[k] - eye).norm(), (lines[k + 1] - eye).norm()) > visibleRange) continue;
+    glVertex3dv(&lines[k][0]);
+    glVertex3dv(&lines[k + 1][0]);
+  }
+  glEnd();
+}
+
+// A ground surface (ground_surface.h), marked 1 in the stencil buffer like the flat ground, its grid
+// lines faded as the flat ground's, and its sharp edges outlined.
+void drawSurface(const GroundSurface& surface, const RenderStyle& style, const CameraSpec& camera, double lineScale) {
+  glDisable(GL_LIGHTING);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(1, 1);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, surface.positions.data());
+  glColorPointer(3, GL_FLOAT, 0, surface.colors.data());
+  const GLsizei vertices = static_cast<GLsizei>(surface.positions.size() / 3);
+  // Where a refined cell meets a coarse one, the rasteriser can leave single-pixel cracks along the
+  // T-junctions; the triangles' outlines, in their own colours, drawn first, fill them.
+  glDisable(GL_LINE_SMOOTH);
+  glLineWidth(1);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glDrawArrays(GL_TRIANGLES, 0, vertices);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glEnable(GL_LINE_SMOOTH);
+  glDrawArrays(GL_TRIANGLES, 0, vertices);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_STENCIL_TEST);
+
+  const double targetDistance = (camera.target - camera.eye).norm();
+  double visibleRange = std::numeric_limits<double>::infinity();
+  if (style.depthCue) {
+    setFog(style.groundColor, style.gridFadeStart * targetDistance, style.gridFadeEnd * targetDistance);
+    visibleRange = style.gridFadeEnd * targetDistance;
+  }
+  for (bool major : {false, true}) {
+    const SimTK::Vec3& c = major ? style.majorGridColor : style.gridColor;
+    glColor3d(c[0], c[1], c[2]);
+    glLineWidth(GLfloat((major ? kMajorGridWidth : kMinorGridWidth) * lineScale));
+    drawSegments(major ? surface.majorLines : surface.minorLines, camera.eye, visibleRange);
+  }
+  if (style.depthCue) setFog(style.background, style.depthCueStart * targetDistance, style.depthCueEnd * targetDistance);
+  glColor3d(style.edgeColor[0], style.edgeColor[1], style.edgeColor[2]);
+  glLineWidth(GLfloat(kMajorGridWidth * lineScale));
+  drawSegments(surface.edgeLines, camera.eye, std::numeric_limits<double>::infinity());
+}
+
+// Projects Ground points along the light direction L onto the plane through p0 with normal n:
+// p' = p - L (n·p - n·p0) / (n·L). For the level plane y = h: p' = p - L (p_y - h) / L_y.
+Matrix4 planarShadowMatrix(const SimTK::Vec3& L, const SimTK::Vec3& p0, const SimTK::Vec3& n) {
+  const double nL = SimTK::dot(n, L), d = SimTK::dot(n, p0);
   Matrix4 m;
-  m(0, 0) = 1;
-  m(0, 1) = -L[0] / L[1];
-  m(0, 3) = h * L[0] / L[1];
-  m(1, 3) = h;
-  m(2, 1) = -L[2] / L[1];
-  m(2, 2) = 1;
-  m(2, 3) = h * L[2] / L[1];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m(r, c) = (r == c ? 1.0 : 0.0) - L[r] * n[c] / nL;
+    m(r, 3) = L[r] * d / nL;
+  }
   m(3, 3) = 1;
   return m;
 }
 
 // Darkens the ground under every geometry, once per pixel however many shadows overlap (the stencil
 // goes from 1, ground, to 2 at the first shadow fragment).
-void drawShadows(const std::vector<PlacedGeometry>& items, const RenderStyle& style, SceneDrawer& drawer) {
+void drawShadows(const std::vector<PlacedGeometry>& items, const RenderStyle& style, const SimTK::Vec3& planePoint,
+                 const SimTK::Vec3& planeNormal, SceneDrawer& drawer) {
   const SimTK::Vec3 light = style.lightDirection.normalize();
-  if (light[1] < 0.05) return;  // light at or below the horizon: shadows would run to infinity
+  // Light at or below the horizon of the plane: shadows would run to infinity.
+  if (SimTK::dot(light, planeNormal) < 0.05) return;
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);  // on the ground plane by construction; later geometry covers them
   glEnable(GL_BLEND);
@@ -205,7 +259,7 @@ void drawShadows(const std::vector<PlacedGeometry>& items, const RenderStyle& st
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   glColor4d(0, 0, 0, style.shadowOpacity);
   glPushMatrix();
-  glMultMatrix(planarShadowMatrix(light, style.groundHeight));
+  glMultMatrix(planarShadowMatrix(light, planePoint, planeNormal));
   for (const PlacedGeometry& item : items) drawer.draw(item, SceneDrawer::Mode::Shadow);
   glPopMatrix();
   glDisable(GL_STENCIL_TEST);
@@ -263,6 +317,8 @@ void validateStyle(const RenderStyle& style) {
   checkColor(style.groundColor, "ground colour");
   checkColor(style.gridColor, "grid colour");
   checkColor(style.majorGridColor, "major grid colour");
+  for (const SimTK::Vec3& c : style.zoneColors) checkColor(c, "zone colour");
+  checkColor(style.edgeColor, "edge colour");
   if (!(style.gridSpacing > 0)) throw InputError("style", "the grid spacing must be > 0 m");
   if (!(style.groundHalfSize > 0)) throw InputError("style", "the ground size must be > 0 m");
   if (!(style.shadowOpacity >= 0 && style.shadowOpacity <= 1))
@@ -293,7 +349,7 @@ Renderer::Renderer(int width, int height, int supersampling)
 Renderer::~Renderer() = default;
 
 Image Renderer::render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
-                       const RenderStyle& style) {
+                       const RenderStyle& style, const SurfaceField* ground) {
   validateCamera(camera);
   validateStyle(style);
   if (state.getSystemStage() < SimTK::Stage::Position) system.realize(state, SimTK::Stage::Position);
@@ -318,9 +374,15 @@ Image Renderer::render(const SimTK::MultibodySystem& system, const SimTK::State&
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_LINE_SMOOTH);
 
-  if (style.drawGround) {
+  if (style.drawGround && ground) {
+    const GroundSurface surface = buildGroundSurface(*ground, camera, style);
+    drawSurface(surface, style, camera, supersampling_);
+    if (style.shadows && SimTK::dot(camera.eye - surface.shadowPoint, surface.shadowNormal) > 0)
+      drawShadows(items, style, surface.shadowPoint, surface.shadowNormal, *drawer_);
+  } else if (style.drawGround) {
     drawGround(style, camera, supersampling_);
-    if (style.shadows && camera.eye[1] > style.groundHeight) drawShadows(items, style, *drawer_);
+    if (style.shadows && camera.eye[1] > style.groundHeight)
+      drawShadows(items, style, SimTK::Vec3(0, style.groundHeight, 0), SimTK::Vec3(0, 1, 0), *drawer_);
   }
   drawGeometry(items, camera, *drawer_);
   glFinish();

@@ -14,6 +14,7 @@
 
 #include "core/simbody.h"
 #include "render/camera.h"
+#include "render/ground_surface.h"
 #include "render/image.h"
 #include "render/render_style.h"
 
@@ -44,9 +45,10 @@ class Renderer {
   int supersampling() const { return supersampling_; }
 
   /// The picture of `system` in `state` (realized here to Stage::Position if it is not yet) seen by
-  /// `camera`. Throws InputError for an unusable camera (see validateCamera) or style.
+  /// `camera`, on the ground `ground` (render/ground_surface.h; null: the plane y = groundHeight).
+  /// Throws InputError for an unusable camera (see validateCamera) or style.
   Image render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
-               const RenderStyle& style = {});
+               const RenderStyle& style = {}, const SurfaceField* ground = nullptr);
 
  private:
   int width_, height_, supersampling_;

@@ -1,4 +1,4 @@
-ridersim_add_test(render_test camera_test.cpp png_io_test.cpp render_test.cpp)
+ridersim_add_test(render_test camera_test.cpp ground_surface_test.cpp png_io_test.cpp render_test.cpp)
 
 # Speed of a 1280x720 snapshot; run by hand, not by ctest.
 add_executable(render_bench EXCLUDE_FROM_ALL render_bench.cpp)

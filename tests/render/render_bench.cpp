@@ -1,8 +1,10 @@
 // Renderer speed: milliseconds per 1280x720 frame (render, PNG write) for every named view of the
-// rider test scene. A benchmark, not a test: it is built with the tests but not registered with ctest.
+// rider test scene, and with a drawn ground surface (a 10 % grade with a 3 cm kerb across it at 45°
+// and a friction zone): the surface's build, its size and the frame. A benchmark, not a test: it is built with the tests but not registered with ctest.
 //
 //   render_bench [frames per view, default 10] [output folder for the last frame of each view]
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -64,5 +66,23 @@ int main(int argc, char** argv) {
   const int count = frames * static_cast<int>(render::knownViewNames().size());
   std::cout << fmt::format("mean: render {:.1f} ms + PNG {:.1f} ms = {:.1f} ms per 1280x720 snapshot\n",
                            totalRender / count, totalPng / count, (totalRender + totalPng) / count);
+
+  render::SurfaceField ground;
+  ground.height = [](double x, double z) { return 0.1 * std::max(0.0, x - 1) + (x + z >= 1.5 ? 0.03 : 0.0); };
+  ground.zone = [](double x, double z) { return x > -1 && x < 0.5 && z > 0 ? 0 : -1; };
+  for (const std::string& view : {std::string("side"), std::string("three-quarter")}) {
+    const render::CameraSpec camera = render::cameraForView(view, target);
+    start = Clock::now();
+    render::GroundSurface surface;
+    for (int k = 0; k < frames; ++k) surface = render::buildGroundSurface(ground, camera, render::RenderStyle{});
+    const double buildMs = millisecondsSince(start) / frames;
+    start = Clock::now();
+    for (int k = 0; k < frames; ++k) renderer.render(scene.system, scene.state, camera, render::RenderStyle{}, &ground);
+    const double frameMs = millisecondsSince(start) / frames;
+    const std::string path = (folder / ("render-bench-ground-" + view + ".png")).string();
+    render::writePng(renderer.render(scene.system, scene.state, camera, render::RenderStyle{}, &ground), path);
+    std::cout << fmt::format("  ground {:<7} surface {} triangles, {} edge cells, built in {:.1f} ms; frame {:.1f} ms "
+                             "with it  ({})\n", view, surface.triangleCount(), surface.edgeCells, buildMs, frameMs, path);
+  }
   return 0;
 }
