@@ -32,4 +32,6 @@ safety:
 
 outputs:
   rate_Hz: 500
-  snapshots: {times_s: [3.4, 3.7], views: [side]}
+  # Also at the events that end a run at the kerb (the safety triggers' own snapshots are taken anyway):
+  # the first recorded sample at or after each (README, "Pictures, plots and the run report").
+  snapshots: {times_s: [3.4, 3.7], views: [side], at_events: [foot_lift_off, pitch_limit_shutdown, fell]}

@@ -96,6 +96,17 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
   for (const std::string& f : pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height,
                                             staged, interrupt))
     page.snapshots.push_back({f, f.substr(f.find('/') + 1)});
+  std::vector<std::pair<double, RunEventKind>> events;
+  for (const control::RunEvent& e : log.events()) events.emplace_back(e.time, e.kind);
+  const std::vector<pictures::SnapshotRequest> atEvents = pictures::eventSnapshotRequests(events, snap.atEvents, snap.views);
+  const std::vector<std::string> eventFiles =
+      pictures::takeSnapshots(rig, traces.configurations, atEvents, snap.width, snap.height, staged, interrupt);
+  for (std::size_t k = 0; k < eventFiles.size(); ++k) {
+    const pictures::SnapshotRequest& r = atEvents[k];
+    const double drawn = pictures::configurationFor(traces.configurations, r).first;
+    page.eventSnapshots.push_back(
+        {eventFiles[k], fmt::format("{}: {} at {:.3f} s (the sample at {:.3f} s)", r.view, r.event, r.time, drawn)});
+  }
   if (sc.outputs.plots) {
     report::RunPlotMarks marks;
     marks.staticPlatformForce = staticForce;
@@ -116,6 +127,10 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
   if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
   for (const auto& p : page.plots) pictures.plots.push_back(p.path);
   for (const auto& p : page.snapshots) pictures.snapshots.push_back(p.path);
+  if (!snap.atEvents.empty()) {
+    pictures.eventSnapshots.emplace();
+    for (const auto& p : page.eventSnapshots) pictures.eventSnapshots->push_back(p.path);
+  }
   pictures.notes = page.notes;
   summary["pictures"] = fields::toJson(pictures);
   page.summary = summary;

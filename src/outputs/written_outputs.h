@@ -32,12 +32,15 @@ struct FramesResult {
 /// The pictures of a finished run, as report.html shows them.
 struct PicturesResult {
   std::vector<std::string> plots, snapshots, notes;
+  /// outputs.snapshots.at_events; empty (left out of summary.json) when none was asked for
+  std::optional<std::vector<std::string>> eventSnapshots;
   std::optional<FramesResult> frames;       ///< empty: no frames asked for
   std::optional<nlohmann::json> video;      ///< pictures/film.h's summary of run.mp4; empty: none asked for
   template <class V>
   void fields(V& v) {
     v.value({"plots", "the plots drawn"}, plots);
     v.value({"snapshots", "the snapshots taken"}, snapshots);
+    v.value(fields::Info{"event_snapshots", "the snapshots taken at events"}.orAbsent(), eventSnapshots);
     v.optionalSection(fields::Info{"frames", "the film's frames as pictures"}.orAbsent(), frames);
     v.value(fields::Info{"video", "the film, or why there is none"}.orAbsent(), video);
     v.value({"notes", "what was not drawn, and why"}, notes);

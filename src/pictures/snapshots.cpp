@@ -8,6 +8,7 @@
 
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
+#include "pictures/ground_field.h"
 #include "render/png_io.h"
 
 namespace ridersim::pictures {
@@ -42,6 +43,33 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
   return out;
 }
 
+std::vector<SnapshotRequest> eventSnapshotRequests(const std::vector<std::pair<double, RunEventKind>>& events,
+                                                   const std::vector<RunEventKind>& kinds,
+                                                   const std::vector<std::string>& views) {
+  std::vector<SnapshotRequest> out;
+  for (const auto& [time, kind] : events) {
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) continue;
+    for (const std::string& view : views) {
+      SnapshotRequest r{time, view, std::string(nameOf(kind))};
+      const bool taken = std::any_of(out.begin(), out.end(), [&](const SnapshotRequest& o) {
+        return snapshotFileName(o) == snapshotFileName(r);
+      });
+      if (!taken) out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+const sim::RecordedConfiguration& configurationFor(const std::vector<sim::RecordedConfiguration>& configurations,
+                                                   const SnapshotRequest& request) {
+  if (request.event.empty()) return nearestConfiguration(configurations, request.time);
+  // Recorded samples are in time order; an event is logged at a controller sample, which need not be
+  // a recorded one: the first sample at or after it shows what the event did, never what led to it.
+  const auto after = std::lower_bound(configurations.begin(), configurations.end(), request.time - 1e-9,
+                                      [](const sim::RecordedConfiguration& c, double t) { return c.first < t; });
+  return after == configurations.end() ? configurations.back() : *after;
+}
+
 const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::RecordedConfiguration>& configurations,
                                                   double time) {
   return *std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
@@ -64,10 +92,15 @@ render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& 
   state.setTime(configuration.first);
   state.updQ() = configuration.second;
   system.realize(state, SimTK::Stage::Position);
-  return renderer.render(system, state, snapshotCamera(rig, state, view));
+  // Flat ground is drawn as the plane it is; any other as the surface the tires meet.
+  const ground::GroundProfile& ground = rig.vehicle().ground();
+  if (ground.flat()) return renderer.render(system, state, snapshotCamera(rig, state, view));
+  const render::SurfaceField field = surfaceFieldOf(ground);
+  return renderer.render(system, state, snapshotCamera(rig, state, view), render::RenderStyle{}, &field);
 }
 
 std::string snapshotFileName(const SnapshotRequest& request) {
+  if (!request.event.empty()) return fmt::format("{}-{}-t{:.2f}.png", request.view, request.event, request.time);
   return fmt::format("{}-t{:.2f}.png", request.view, request.time);
 }
 
@@ -82,7 +115,7 @@ std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<
   for (const SnapshotRequest& r : requests) {
     if (interrupted(interrupt)) break;
     const render::Image image =
-        renderConfiguration(renderer, rig, nearestConfiguration(configurations, r.time), r.view, state);
+        renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state);
     const std::string name = "snapshots/" + snapshotFileName(r);
     render::writePng(image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);

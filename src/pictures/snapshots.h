@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/run_event_kind.h"
 #include "core/simbody.h"
 #include "model/rig.h"
 #include "render/camera.h"
@@ -17,8 +18,15 @@
 namespace ridersim::pictures {
 
 struct SnapshotRequest {
-  double time = 0;   ///< [s]; the nearest recorded configuration is drawn
+  SnapshotRequest() = default;
+  SnapshotRequest(double time_, std::string view_, std::string event_ = {})
+      : time(time_), view(std::move(view_)), event(std::move(event_)) {}
+
+  double time = 0;   ///< [s]; the nearest recorded configuration is drawn (at an event: see below)
   std::string view;  ///< a render/camera.h view name
+  /// The event's name (events.csv's) for a snapshot at an event, drawn from the first recorded
+  /// configuration at or after `time`; empty for a snapshot at a time.
+  std::string event;
 };
 
 /// The requests of a scenario: each listed time and every `every` seconds, in every view, plus one
@@ -27,6 +35,17 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
                                               const std::vector<std::string>& views,
                                               const std::vector<double>& extraTimes);
 
+
+/// The requests at events: one per logged event (time, kind) whose kind is in `kinds`, in every view,
+/// in log order; events that give the same file name (same kind within 0.01 s) give one picture.
+std::vector<SnapshotRequest> eventSnapshotRequests(const std::vector<std::pair<double, RunEventKind>>& events,
+                                                   const std::vector<RunEventKind>& kinds,
+                                                   const std::vector<std::string>& views);
+
+/// The configuration a request draws: the nearest to its time, or for an event the first at or after
+/// it (the last if the run ended before).
+const sim::RecordedConfiguration& configurationFor(const std::vector<sim::RecordedConfiguration>& configurations,
+                                                   const SnapshotRequest& request);
 
 /// The configuration in `configurations` (not empty) whose time is nearest to `time` [s].
 const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::RecordedConfiguration>& configurations,
@@ -42,7 +61,8 @@ render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& sta
 render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
                                   const std::string& view, SimTK::State& state);
 
-/// The file name of a snapshot: "<view>-t<time>.png", the time [s] with two decimals.
+/// The file name of a snapshot: "<view>-t<time>.png", or "<view>-<event>-t<time>.png" at an event, the
+/// time [s] (the event's) with two decimals.
 std::string snapshotFileName(const SnapshotRequest& request);
 
 /// Draws the requests from `configurations` (time, q), sorted by time, into `folder`/snapshots.

@@ -148,6 +148,7 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
   }
   writeGallery(html, "Plots", report.plots, runFolder);
   writeGallery(html, "Snapshots", report.snapshots, runFolder);
+  writeGallery(html, "Snapshots at events", report.eventSnapshots, runFolder);
   if (report.film) writeFilmSection(html, *report.film, runFolder);
   if (!report.notes.empty()) {
     html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";

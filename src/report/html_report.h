@@ -33,6 +33,7 @@ struct HtmlReport {
   nlohmann::json summary = nlohmann::json::object();
   std::vector<ReportImage> plots;
   std::vector<ReportImage> snapshots;
+  std::vector<ReportImage> eventSnapshots;  ///< snapshots at events, shown after those at times
   /// The run's film; none when it was not written (the notes say why).
   std::optional<ReportFilm> film;
   /// Remarks for the reader, e.g. why plots are missing ("gnuplot not found").

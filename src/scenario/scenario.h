@@ -36,6 +36,7 @@
 #include "control/vehicle_fault_settings.h"
 #include "core/diagnostics.h"
 #include "core/fields.h"
+#include "core/run_event_kind.h"
 #include "core/units.h"
 #include "driver/step_off_spec.h"
 #include "model/disturbance_spec.h"
@@ -248,6 +249,8 @@ struct SnapshotSpec {
   double every = 0;                  ///< also one every `every` seconds; 0 = none
   std::vector<std::string> views{"three-quarter"};  ///< camera views, at least one
   int width = 1280, height = 720;    ///< [px]
+  /// Also one at each event of these kinds: the first recorded sample at or after it.
+  std::vector<RunEventKind> atEvents;
 
   /// Times after the run, too many pictures and names alike are the loader's checks.
   template <class V>
@@ -260,6 +263,8 @@ struct SnapshotSpec {
     v.custom(Info{"views", "camera views, at least one"}, list);
     v.integer(Info{"width_px", "picture width"}.in("px").within(yaml::Range::closed(16, 7680)), width);
     v.integer(Info{"height_px", "picture height"}.in("px").within(yaml::Range::closed(16, 4320)), height);
+    v.choices(Info{"at_events", "also one at each event of these kinds (events.csv's names), at the first sample at or after it"}
+                  .listed("event kind", "[pitch_limit_shutdown, fell]"), atEvents);
   }
 };
 
