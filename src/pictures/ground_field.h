@@ -8,7 +8,8 @@
 
 namespace ridersim::pictures {
 
-/// h(x, z) and the friction zone of `ground`, which must outlive the field.
+/// h(x, z) and the friction zones of `ground` (which must outlive the field), zones of the same
+/// friction coefficients given one index, so one colour.
 render::SurfaceField surfaceFieldOf(const ground::GroundProfile& ground);
 
 }  // namespace ridersim::pictures
