@@ -26,7 +26,9 @@ work="${3:-$(mktemp -d)}"
 mkdir -p "$work"
 work="$(realpath "$work")"
 export RIDERSIM_DATA_DIR="$PWD"
-no_pictures=(--set outputs.plots=false --set 'outputs.snapshots.times_s=[]' --set outputs.snapshots.every_s=0)
+# The snapshot section is replaced whole, so that a picture setting the old build does not know (e.g.
+# outputs.snapshots.at_events) does not stop it.
+no_pictures=(--set outputs.plots=false --set 'outputs.snapshots={times_s: [], every_s: 0}')
 status=0
 
 # ---- shipped scenarios
