@@ -24,4 +24,17 @@ render::SurfaceField surfaceFieldOf(const ground::GroundProfile& ground) {
   return field;
 }
 
+const render::GroundSurface& GroundSurfaceCache::surfaceFor(const render::CameraSpec& camera,
+                                                           const render::RenderStyle& style) {
+  const render::SurfaceSquare square = render::surfaceSquare(camera, style);
+  if (!square_ || !(*square_ == square)) {
+    surface_ = render::buildGroundSurface(field_, camera, style);
+    square_ = square;
+    ++builds_;
+  } else {
+    render::setShadowPlane(field_, camera.target[0], camera.target[2], surface_);
+  }
+  return surface_;
+}
+
 }  // namespace ridersim::pictures

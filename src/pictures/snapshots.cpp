@@ -8,7 +8,6 @@
 
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
-#include "pictures/ground_field.h"
 #include "render/png_io.h"
 
 namespace ridersim::pictures {
@@ -87,16 +86,18 @@ render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& sta
 }
 
 render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
-                                  const std::string& view, SimTK::State& state) {
+                                  const std::string& view, SimTK::State& state, GroundSurfaceCache* ground) {
   const SimTK::MultibodySystem& system = rig.system();
   state.setTime(configuration.first);
   state.updQ() = configuration.second;
   system.realize(state, SimTK::Stage::Position);
   // Flat ground is drawn as the plane it is; any other as the surface the tires meet.
-  const ground::GroundProfile& ground = rig.vehicle().ground();
-  if (ground.flat()) return renderer.render(system, state, snapshotCamera(rig, state, view));
-  const render::SurfaceField field = surfaceFieldOf(ground);
-  return renderer.render(system, state, snapshotCamera(rig, state, view), render::RenderStyle{}, &field);
+  const render::CameraSpec camera = snapshotCamera(rig, state, view);
+  if (rig.vehicle().ground().flat()) return renderer.render(system, state, camera);
+  std::optional<GroundSurfaceCache> own;
+  if (!ground) ground = &own.emplace(rig.vehicle().ground());
+  const render::RenderStyle style;
+  return renderer.render(system, state, camera, style, ground->surfaceFor(camera, style));
 }
 
 std::string snapshotFileName(const SnapshotRequest& request) {
@@ -112,10 +113,11 @@ std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<
   std::filesystem::create_directories(std::filesystem::path(folder) / "snapshots");
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
+  GroundSurfaceCache ground(rig.vehicle().ground());
   for (const SnapshotRequest& r : requests) {
     if (interrupted(interrupt)) break;
     const render::Image image =
-        renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state);
+        renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state, &ground);
     const std::string name = "snapshots/" + snapshotFileName(r);
     render::writePng(image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);
@@ -135,10 +137,11 @@ int drawFrames(const model::Rig& rig, const std::vector<sim::RecordedConfigurati
   const int count = frameCount(every, configurations.back().first);
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
+  GroundSurfaceCache ground(rig.vehicle().ground());
   int k = 0;
   for (; k < count && !interrupted(interrupt); ++k) {
     const render::Image image =
-        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
+        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state, &ground);
     if (!onFrame(k, image)) break;
   }
   return k;

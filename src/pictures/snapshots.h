@@ -10,6 +10,7 @@
 #include "core/run_event_kind.h"
 #include "core/simbody.h"
 #include "model/rig.h"
+#include "pictures/ground_field.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/renderer.h"
@@ -56,10 +57,11 @@ const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::Re
 /// unknown view.
 render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& state, const std::string& view);
 
-/// The picture of `configuration` in view `view`. `state` is a state of rig's system, used as a
-/// scratch copy (its time and q are overwritten).
+/// The picture of `configuration` in view `view`, on the rig's ground (drawn from `ground`, a cache of
+/// that ground's surface; a fresh one if null). `state` is a state of rig's system, used as a scratch
+/// copy (its time and q are overwritten).
 render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
-                                  const std::string& view, SimTK::State& state);
+                                  const std::string& view, SimTK::State& state, GroundSurfaceCache* ground = nullptr);
 
 /// The file name of a snapshot: "<view>-t<time>.png", or "<view>-<event>-t<time>.png" at an event, the
 /// time [s] (the event's) with two decimals.

@@ -226,8 +226,8 @@ class SurfaceBuilder {
   double flatLight_ = 1;
 };
 
-/// The tangent plane of the field below (x, z), from central differences over a few centimetres; where
-/// those straddle a sharp edge (a slope beyond 1), the level plane through the point.
+}  // namespace
+
 void setShadowPlane(const SurfaceField& field, double x, double z, GroundSurface& out) {
   constexpr double kStep = 0.02;  // [m]
   const double h = field.height(x, z);
@@ -238,7 +238,11 @@ void setShadowPlane(const SurfaceField& field, double x, double z, GroundSurface
   out.shadowNormal = SimTK::Vec3(-hx, 1, -hz).normalize();
 }
 
-}  // namespace
+SurfaceSquare surfaceSquare(const CameraSpec& camera, const RenderStyle& style) {
+  const double cell = style.gridSpacing;
+  return {std::round(camera.target[0] / cell) * cell, std::round(camera.target[2] / cell) * cell,
+          std::max(1, static_cast<int>(std::ceil(groundReach(style, camera) / cell)))};
+}
 
 double groundReach(const RenderStyle& style, const CameraSpec& camera) {
   const double targetDistance = (camera.target - camera.eye).norm();
@@ -250,8 +254,9 @@ GroundSurface buildGroundSurface(const SurfaceField& field, const CameraSpec& ca
                                  const SurfaceSampling& sampling) {
   GroundSurface out;
   const double cell = style.gridSpacing;
-  const int cells = std::max(1, static_cast<int>(std::ceil(groundReach(style, camera) / cell)));
-  const double cx = std::round(camera.target[0] / cell) * cell, cz = std::round(camera.target[2] / cell) * cell;
+  const SurfaceSquare square = surfaceSquare(camera, style);
+  const int cells = square.cells;
+  const double cx = square.cx, cz = square.cz;
   SurfaceBuilder builder(field, style, sampling, out);
   for (int i = -cells; i < cells; ++i)
     for (int j = -cells; j < cells; ++j) builder.cell(cx + i * cell, cz + j * cell, cell, 0);

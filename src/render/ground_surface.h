@@ -61,10 +61,24 @@ struct GroundSurface {
   int triangleCount() const { return static_cast<int>(positions.size() / 9); }
 };
 
-/// The surface of `field` over the square the flat ground would cover for `camera` (the ground reach
-/// of `style`, centred on the target), sampled as described above.
+/// The square of ground drawn for a camera: centred on the grid cell nearest its target, `cells`
+/// grid spacings on each side (the ground reach of the style).
+struct SurfaceSquare {
+  double cx = 0, cz = 0;  ///< [m]
+  int cells = 0;
+  bool operator==(const SurfaceSquare& o) const { return cx == o.cx && cz == o.cz && cells == o.cells; }
+};
+SurfaceSquare surfaceSquare(const CameraSpec& camera, const RenderStyle& style);
+
+/// The surface of `field` over surfaceSquare(camera, style), sampled as described above, its shadow
+/// plane below the camera's target. Pictures whose cameras have the same square have the same mesh
+/// (only the shadow plane differs: setShadowPlane).
 GroundSurface buildGroundSurface(const SurfaceField& field, const CameraSpec& camera, const RenderStyle& style,
                                  const SurfaceSampling& sampling = {});
+
+/// Sets `surface`'s shadow plane to the tangent plane of `field` below (x, z), from central differences
+/// over a few centimetres; where those straddle a sharp edge (a slope beyond 1), the level plane there.
+void setShadowPlane(const SurfaceField& field, double x, double z, GroundSurface& surface);
 
 /// The height of the drawn surface at (x, z): the highest of its non-vertical triangles there, or
 /// nothing outside the mesh.

@@ -350,6 +350,20 @@ Renderer::~Renderer() = default;
 
 Image Renderer::render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
                        const RenderStyle& style, const SurfaceField* ground) {
+  if (!ground) return draw(system, state, camera, style, nullptr);
+  validateCamera(camera);  // before sampling: a grid spacing of 0 would never end
+  validateStyle(style);
+  const GroundSurface surface = buildGroundSurface(*ground, camera, style);
+  return draw(system, state, camera, style, &surface);
+}
+
+Image Renderer::render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+                       const RenderStyle& style, const GroundSurface& ground) {
+  return draw(system, state, camera, style, &ground);
+}
+
+Image Renderer::draw(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+                     const RenderStyle& style, const GroundSurface* ground) {
   validateCamera(camera);
   validateStyle(style);
   if (state.getSystemStage() < SimTK::Stage::Position) system.realize(state, SimTK::Stage::Position);
@@ -375,7 +389,7 @@ Image Renderer::render(const SimTK::MultibodySystem& system, const SimTK::State&
   glEnable(GL_LINE_SMOOTH);
 
   if (style.drawGround && ground) {
-    const GroundSurface surface = buildGroundSurface(*ground, camera, style);
+    const GroundSurface& surface = *ground;
     drawSurface(surface, style, camera, supersampling_);
     if (style.shadows && SimTK::dot(camera.eye - surface.shadowPoint, surface.shadowNormal) > 0)
       drawShadows(items, style, surface.shadowPoint, surface.shadowNormal, *drawer_);

@@ -49,8 +49,15 @@ class Renderer {
   /// Throws InputError for an unusable camera (see validateCamera) or style.
   Image render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
                const RenderStyle& style = {}, const SurfaceField* ground = nullptr);
+  /// The same on a surface already built (buildGroundSurface for this camera's square and style), so
+  /// that a sequence of pictures can share one.
+  Image render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+               const RenderStyle& style, const GroundSurface& ground);
 
  private:
+  Image draw(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+             const RenderStyle& style, const GroundSurface* ground);
+
   int width_, height_, supersampling_;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<SceneDrawer> drawer_;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.h"
+#include "ground/ground_profile.h"
 #include "outputs/single_run.h"
 #include "pictures/ground_field.h"
 #include "pictures/replay.h"
@@ -170,6 +171,24 @@ TEST(EventSnapshots, FirstSampleAtOrAfterTheEventAndOnePicturePerName) {
   EXPECT_EQ(pictures::configurationFor(recorded, requests[0]).first, 1.0);  // on a sample: that one
   EXPECT_EQ(pictures::configurationFor(recorded, {2.4, "side"}).first, 2.0);  // a time: the nearest
   EXPECT_EQ(pictures::configurationFor(recorded, {3.5, "side", "fell"}).first, 3.0);  // after the end: the last
+}
+
+TEST(GroundSurfaceCache, BuildsAgainOnlyWhenTheCameraMovesToAnotherSquare) {
+  ground::GroundSpec spec;
+  ground::HeightFeature kerb;
+  kerb.x = 4.0;
+  kerb.height = 0.03;  // a step across the whole path
+  spec.features.push_back(kerb);
+  const ground::GroundProfile profile(spec);
+  pictures::GroundSurfaceCache cache(profile);
+  const render::RenderStyle style;
+  const auto at = [](double x) { return render::cameraForView("side", SimTK::Vec3(x, 0.6, 0), {3.6}); };
+  cache.surfaceFor(at(3.80), style);
+  const double shadowX = cache.surfaceFor(at(3.95), style).shadowPoint[0];  // same square: kept, its shadow plane moved
+  EXPECT_EQ(cache.builds(), 1);
+  EXPECT_EQ(shadowX, 3.95);
+  EXPECT_GT(cache.surfaceFor(at(4.40), style).edgeCells, 0);  // the next square: built again, the kerb in it
+  EXPECT_EQ(cache.builds(), 2);
 }
 
 }  // namespace

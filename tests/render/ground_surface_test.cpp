@@ -134,5 +134,20 @@ TEST(GroundSurface, KerbShowsInThePictureAsItsOutlineAcrossThePath) {
   EXPECT_GE(darker, points - 1);
 }
 
+TEST(GroundSurface, SurfaceSharedWithinASquareDrawsTheSameBytesAsOneBuiltForTheCamera) {
+  test::TestScene scene;
+  Renderer renderer(320, 180, 1);
+  const SurfaceField kerb = fieldOf([](double x, double z) { return 0.05 * x + (x - 0.3 * z >= 1 ? 0.03 : 0.0); });
+  const RenderStyle style;
+  const CameraSpec first = sideCamera(0.9), second = sideCamera(1.1);  // both nearest the grid line x = 1
+  ASSERT_TRUE(surfaceSquare(first, style) == surfaceSquare(second, style));
+  GroundSurface shared = buildGroundSurface(kerb, first, style);
+  setShadowPlane(kerb, second.target[0], second.target[2], shared);
+  const Image fromShared = renderer.render(scene.system, scene.state, second, style, shared);
+  const Image fresh = renderer.render(scene.system, scene.state, second, style, &kerb);
+  EXPECT_TRUE(fromShared.bytes() == fresh.bytes());
+  EXPECT_FALSE(surfaceSquare(first, style) == surfaceSquare(sideCamera(1.3), style));
+}
+
 }  // namespace
 }  // namespace ridersim::render
