@@ -88,24 +88,27 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
       if (!trigger) trigger = e.time;
     }
   const scenario::SnapshotSpec& snap = sc.outputs.snapshots;
-  const std::vector<pictures::SnapshotRequest> requests =
+  std::vector<pictures::SnapshotRequest> requests =
       pictures::snapshotRequests(snap.times, snap.every, traces.configurations.empty() ? 0.0 : traces.configurations.back().first, snap.views, eventTimes);
+  std::vector<std::pair<double, RunEventKind>> events;
+  for (const control::RunEvent& e : log.events()) events.emplace_back(e.time, e.kind);
+  for (pictures::SnapshotRequest& r : pictures::eventSnapshotRequests(events, snap.atEvents, snap.views))
+    requests.push_back(std::move(r));
   report::HtmlReport page;
   page.title = "ridersim: " + sc.name;
   const std::string staged = folder.stagingPath();
-  for (const std::string& f : pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height,
-                                            staged, interrupt))
-    page.snapshots.push_back({f, f.substr(f.find('/') + 1)});
-  std::vector<std::pair<double, RunEventKind>> events;
-  for (const control::RunEvent& e : log.events()) events.emplace_back(e.time, e.kind);
-  const std::vector<pictures::SnapshotRequest> atEvents = pictures::eventSnapshotRequests(events, snap.atEvents, snap.views);
-  const std::vector<std::string> eventFiles =
-      pictures::takeSnapshots(rig, traces.configurations, atEvents, snap.width, snap.height, staged, interrupt);
-  for (std::size_t k = 0; k < eventFiles.size(); ++k) {
-    const pictures::SnapshotRequest& r = atEvents[k];
+  // One renderer for both kinds; the files come in the requests' order (fewer if interrupted).
+  const std::vector<std::string> files =
+      pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height, staged, interrupt);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const pictures::SnapshotRequest& r = requests[k];
+    if (r.event.empty()) {
+      page.snapshots.push_back({files[k], files[k].substr(files[k].find('/') + 1)});
+      continue;
+    }
     const double drawn = pictures::configurationFor(traces.configurations, r).first;
     page.eventSnapshots.push_back(
-        {eventFiles[k], fmt::format("{}: {} at {:.3f} s (the sample at {:.3f} s)", r.view, r.event, r.time, drawn)});
+        {files[k], fmt::format("{}: {} at {:.3f} s (the sample at {:.3f} s)", r.view, r.event, r.time, drawn)});
   }
   if (sc.outputs.plots) {
     report::RunPlotMarks marks;
