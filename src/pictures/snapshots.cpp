@@ -42,6 +42,33 @@ std::vector<SnapshotRequest> snapshotRequests(const std::vector<double>& times, 
   return out;
 }
 
+std::vector<SnapshotRequest> eventSnapshotRequests(const std::vector<std::pair<double, RunEventKind>>& events,
+                                                   const std::vector<RunEventKind>& kinds,
+                                                   const std::vector<std::string>& views) {
+  std::vector<SnapshotRequest> out;
+  for (const auto& [time, kind] : events) {
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) continue;
+    for (const std::string& view : views) {
+      SnapshotRequest r{time, view, std::string(nameOf(kind))};
+      const bool taken = std::any_of(out.begin(), out.end(), [&](const SnapshotRequest& o) {
+        return snapshotFileName(o) == snapshotFileName(r);
+      });
+      if (!taken) out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+const sim::RecordedConfiguration& configurationFor(const std::vector<sim::RecordedConfiguration>& configurations,
+                                                   const SnapshotRequest& request) {
+  if (request.event.empty()) return nearestConfiguration(configurations, request.time);
+  // Recorded samples are in time order; an event is logged at a controller sample, which need not be
+  // a recorded one: the first sample at or after it shows what the event did, never what led to it.
+  const auto after = std::lower_bound(configurations.begin(), configurations.end(), request.time - 1e-9,
+                                      [](const sim::RecordedConfiguration& c, double t) { return c.first < t; });
+  return after == configurations.end() ? configurations.back() : *after;
+}
+
 const sim::RecordedConfiguration& nearestConfiguration(const std::vector<sim::RecordedConfiguration>& configurations,
                                                   double time) {
   return *std::min_element(configurations.begin(), configurations.end(), [&](const auto& a, const auto& b) {
@@ -59,15 +86,22 @@ render::CameraSpec snapshotCamera(const model::Rig& rig, const SimTK::State& sta
 }
 
 render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& rig, const sim::RecordedConfiguration& configuration,
-                                  const std::string& view, SimTK::State& state) {
+                                  const std::string& view, SimTK::State& state, GroundSurfaceCache* ground) {
   const SimTK::MultibodySystem& system = rig.system();
   state.setTime(configuration.first);
   state.updQ() = configuration.second;
   system.realize(state, SimTK::Stage::Position);
-  return renderer.render(system, state, snapshotCamera(rig, state, view));
+  // Flat ground is drawn as the plane it is; any other as the surface the tires meet.
+  const render::CameraSpec camera = snapshotCamera(rig, state, view);
+  if (rig.vehicle().ground().flat()) return renderer.render(system, state, camera);
+  std::optional<GroundSurfaceCache> own;
+  if (!ground) ground = &own.emplace(rig.vehicle().ground());
+  const render::RenderStyle style;
+  return renderer.render(system, state, camera, style, ground->surfaceFor(camera, style));
 }
 
 std::string snapshotFileName(const SnapshotRequest& request) {
+  if (!request.event.empty()) return fmt::format("{}-{}-t{:.2f}.png", request.view, request.event, request.time);
   return fmt::format("{}-t{:.2f}.png", request.view, request.time);
 }
 
@@ -79,10 +113,11 @@ std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<
   std::filesystem::create_directories(std::filesystem::path(folder) / "snapshots");
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
+  GroundSurfaceCache ground(rig.vehicle().ground());
   for (const SnapshotRequest& r : requests) {
     if (interrupted(interrupt)) break;
     const render::Image image =
-        renderConfiguration(renderer, rig, nearestConfiguration(configurations, r.time), r.view, state);
+        renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state, &ground);
     const std::string name = "snapshots/" + snapshotFileName(r);
     render::writePng(image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);
@@ -102,10 +137,11 @@ int drawFrames(const model::Rig& rig, const std::vector<sim::RecordedConfigurati
   const int count = frameCount(every, configurations.back().first);
   render::Renderer renderer(width, height);
   SimTK::State state = rig.system().getDefaultState();
+  GroundSurfaceCache ground(rig.vehicle().ground());
   int k = 0;
   for (; k < count && !interrupted(interrupt); ++k) {
     const render::Image image =
-        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state);
+        renderConfiguration(renderer, rig, nearestConfiguration(configurations, k * every), view, state, &ground);
     if (!onFrame(k, image)) break;
   }
   return k;

@@ -14,6 +14,7 @@
 
 #include "core/simbody.h"
 #include "render/camera.h"
+#include "render/ground_surface.h"
 #include "render/image.h"
 #include "render/render_style.h"
 
@@ -44,11 +45,19 @@ class Renderer {
   int supersampling() const { return supersampling_; }
 
   /// The picture of `system` in `state` (realized here to Stage::Position if it is not yet) seen by
-  /// `camera`. Throws InputError for an unusable camera (see validateCamera) or style.
+  /// `camera`, on the ground `ground` (render/ground_surface.h; null: the plane y = groundHeight).
+  /// Throws InputError for an unusable camera (see validateCamera) or style.
   Image render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
-               const RenderStyle& style = {});
+               const RenderStyle& style = {}, const SurfaceField* ground = nullptr);
+  /// The same on a surface already built (buildGroundSurface for this camera's square and style), so
+  /// that a sequence of pictures can share one.
+  Image render(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+               const RenderStyle& style, const GroundSurface& ground);
 
  private:
+  Image draw(const SimTK::MultibodySystem& system, const SimTK::State& state, const CameraSpec& camera,
+             const RenderStyle& style, const GroundSurface* ground);
+
   int width_, height_, supersampling_;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<SceneDrawer> drawer_;
