@@ -8,6 +8,11 @@
 #   - everything a broken input prints (its diagnostics), and its exit status.
 #
 #   tests/compare_outputs.sh OLD_RIDERSIM NEW_RIDERSIM [WORK_FOLDER]
+#   OLD_DATA_DIR=<checkout of the old commit> tests/compare_outputs.sh ...
+#
+# OLD_DATA_DIR: the old binary reads its own checkout's scenarios, bodies and broken inputs (a data file
+# the new build extended, say a tire set of a new kind, would be refused by the old loader); scenarios
+# and cases only the new checkout has are listed, not compared. Unset: both read this checkout.
 #
 # For a refactoring that must not change any answer: build the old commit, keep its binary, build the
 # new one, run this. Exit 0 when everything matches, 1 with a list of differences otherwise.
@@ -26,6 +31,7 @@ work="${3:-$(mktemp -d)}"
 mkdir -p "$work"
 work="$(realpath "$work")"
 export RIDERSIM_DATA_DIR="$PWD"
+old_data="$(realpath "${OLD_DATA_DIR:-$PWD}")"
 # The snapshot section is replaced whole, so that a picture setting the old build does not know (e.g.
 # outputs.snapshots.at_events) does not stop it.
 no_pictures=(--set outputs.plots=false --set 'outputs.snapshots={times_s: [], every_s: 0}')
@@ -34,12 +40,15 @@ status=0
 # ---- shipped scenarios
 for scenario in scenarios/*.yaml; do
   name="$(basename "$scenario" .yaml)"
-  for side in old new; do
-    bin="$old"; [ "$side" = new ] && bin="$new"
-    rm -rf "$work/$side/$name"
-    # A fall is a valid answer (exit 1): compare it like any other.
-    "$bin" run "$scenario" --out "$work/$side/$name" "${no_pictures[@]}" >"$work/$side-$name.log" 2>&1 || true
-  done
+  if [ ! -f "$old_data/$scenario" ]; then
+    echo "new scenario, not compared: $name"
+    continue
+  fi
+  rm -rf "$work/old/$name" "$work/new/$name"
+  # A fall is a valid answer (exit 1): compare it like any other.
+  RIDERSIM_DATA_DIR="$old_data" "$old" run "$old_data/$scenario" --out "$work/old/$name" "${no_pictures[@]}" \
+    >"$work/old-$name.log" 2>&1 || true
+  "$new" run "$scenario" --out "$work/new/$name" "${no_pictures[@]}" >"$work/new-$name.log" 2>&1 || true
   for table in timeseries.csv joint_loads.csv events.csv; do
     if [ -f "$work/old/$name/$table" ] || [ -f "$work/new/$name/$table" ]; then
       if ! cmp -s "$work/old/$name/$table" "$work/new/$name/$table"; then
@@ -85,23 +94,30 @@ done
 
 # ---- broken inputs: the same diagnostics and exit status
 corpus_differs=0
+corpus_new=0
 while IFS= read -r -d '' case_file; do
+  if [ ! -f "$old_data/$case_file" ]; then
+    corpus_new=$((corpus_new + 1))
+    continue
+  fi
   command="$(sed -n '2s/^# command: //p' "$case_file")"
   [ -n "$command" ] || command='run {file} --out {out}'
   outputs=()
   for side in old new; do
-    bin="$old"; [ "$side" = new ] && bin="$new"
+    bin="$old"; root="$old_data"
+    [ "$side" = new ] && bin="$new" && root="$PWD"
     out="$work/broken-out"
     cwd="$work/broken-cwd"
     rm -rf "$out" "$cwd"
     mkdir -p "$cwd"
-    line="${command//\{file\}/\'$PWD/$case_file\'}"
-    line="${line//\{data\}/\'$PWD\'}"
+    line="${command//\{file\}/\'$root/$case_file\'}"
+    line="${line//\{data\}/\'$root\'}"
     line="${line//\{out\}/\'$out\'}"
     set +e
-    text="$(cd "$cwd" && eval "'$bin' $line" 2>&1)"
+    text="$(cd "$cwd" && eval "RIDERSIM_DATA_DIR='$root' '$bin' $line" 2>&1)"
     code=$?
     set -e
+    text="${text//$root/<data>}"  # the two checkouts' paths in messages
     outputs+=("$code: $text")
   done
   if [ "${outputs[0]}" != "${outputs[1]}" ]; then
@@ -113,6 +129,6 @@ while IFS= read -r -d '' case_file; do
 done < <(find tests/data/broken -type f -print0 | sort -z)
 
 cases=$(find tests/data/broken -type f | wc -l)
-echo "scenarios compared: $(ls scenarios/*.yaml | wc -l); broken inputs compared: $cases, differing: $corpus_differs"
+echo "scenarios: $(ls scenarios/*.yaml | wc -l); broken inputs: $cases ($corpus_new only in the new checkout), differing: $corpus_differs"
 [ $status -eq 0 ] && echo "outputs unchanged" || echo "outputs DIFFER"
 exit $status
