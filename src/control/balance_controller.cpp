@@ -129,7 +129,17 @@ void BalanceLaw::powerOffAfterControlledStop(ControllerMemoryValues& m, double t
           fmt::format("controlled shutdown: the motors are switched off after {:.2f} s at rest", atRest));
 }
 
+double BalanceLaw::differentialTorque(const SensorReadings& in, ControllerMemoryValues& m, std::uint64_t k) const {
+  const bool riding = m.mode == ControllerMode::Riding;
+  const double yawRateRef = riding ? yawRate_.value(in.time) : 0.0;
+  const SensorImperfections& e = settings_.sensors;
+  const double yawRate = in.yawRate + e.rateNoise * gaussianNoise(e.seed, k, kYawRateNoise);
+  m.yawRateReference = yawRateRef;
+  return settings_.yawGain * (yawRateRef - yawRate);
+}
+
 MotorCommands BalanceLaw::sample(const SensorReadings& in, ControllerMemoryValues& m, EventLog& log) const {
+  if (settings_.kind == ControllerKind::Product) return sampleProduct(in, m, log);
   const double t = in.time;
   const auto k = static_cast<std::uint64_t>(std::llround(t / settings_.period()));
   const std::array<double, 4> z = measure(in, k);
@@ -150,12 +160,7 @@ MotorCommands BalanceLaw::sample(const SensorReadings& in, ControllerMemoryValue
   double C = 0;
   for (int i = 0; i < 4; ++i) C -= G[i] * (z[i] - zRef[i]);
 
-  const bool riding = m.mode == ControllerMode::Riding;
-  const double yawRateRef = riding ? yawRate_.value(t) : 0.0;
-  const SensorImperfections& e = settings_.sensors;
-  const double yawRate = in.yawRate + e.rateNoise * gaussianNoise(e.seed, k, kYawRateNoise);
-  const double dC = settings_.yawGain * (yawRateRef - yawRate);
-  m.yawRateReference = yawRateRef;
+  const double dC = differentialTorque(in, m, k);
   m.totalTorque = C;
   m.differentialTorque = dC;
 

@@ -55,6 +55,7 @@
 #include "control/braking_settings.h"
 #include "control/controller_memory_values.h"
 #include "control/event_log.h"
+#include "control/product_settings.h"
 #include "control/reference_profile.h"
 #include "control/speed_setpoint.h"
 #include "control/vehicle_fault_settings.h"
@@ -105,6 +106,8 @@ double decelerationToStopWithin(double v0, double deadline, double release, doub
 /// `controller.sensors` section. The braking (the base) is the scenario's safety section's; the gains,
 /// the rolling radius and the hold are fixed at the run's start (sim/prepare_run.cpp).
 struct BalanceControllerSettings : BrakingSettings {
+  ControllerKind kind = ControllerKind::Paper;  ///< the paper's law, or the product controller
+  ProductControllerSettings product;           ///< the product controller's (product_law.h)
   double rate = 1000;              ///< sampling rate [Hz]
   double yawGain = 120;            ///< K_yaw: differential torque per yaw-rate error [N·m·s/rad]
   SensorImperfections sensors;
@@ -126,6 +129,9 @@ struct BalanceControllerSettings : BrakingSettings {
     v.number(Info{"rate_Hz", "sampling rate"}.in("Hz").within(yaml::Range::closed(50, 20000)), rate);
     v.number(Info{"yaw_gain_Nm_per_rad_per_s", "differential torque per yaw-rate error"}.in("N·m·s/rad")
                  .within(yaml::Range::closed(0, 1e4)), yawGain);
+    v.choice(Info{"mode", "paper: the paper's pole-placement law; product: the product controller (speed estimate, "
+                  "traction control, flight, smoothed set-points, drive cut)"}, kind);
+    v.section(Info{"product", "the product controller's settings (with mode: product)"}, product);
   }
 };
 
@@ -138,6 +144,7 @@ struct SensorReadings {
   double yawRate = 0;                ///< IMU [rad/s]
   std::array<double, 2> wheelAngle{};  ///< encoders: each wheel relative to the chassis [rad]
   std::array<double, 2> wheelSpeed{};  ///< encoders [rad/s]
+  double accelerometerVelocity = 0;    ///< the longitudinal accelerometer's integral (vehicle_sensors.h) [m/s]
 };
 
 /// The law's output to the motors: each one's commanded shaft torque [N·m], by sideIndex() (the
@@ -154,6 +161,8 @@ class BalanceLaw {
   /// One sample at `in.time`: advances `memory` (mode, references, torques), appends what happened to
   /// `log`, and returns the motors' commands (zero once shut down).
   MotorCommands sample(const SensorReadings& in, ControllerMemoryValues& memory, EventLog& log) const;
+  /// The product controller's sample (control/product_law.h; mode: product).
+  MotorCommands sampleProduct(const SensorReadings& in, ControllerMemoryValues& memory, EventLog& log) const;
 
   const BalanceControllerSettings& settings() const { return settings_; }
 
@@ -166,6 +175,8 @@ class BalanceLaw {
   SpeedReference capped(SpeedReference r, const SpeedReference& previous, double cap) const;
   SpeedReference brakingReference(ControllerMemoryValues& m, double t, const std::array<double, 4>& z,
                                   EventLog& log) const;
+  /// The yaw command's differential torque dC at sample k (records the yaw reference in `m`).
+  double differentialTorque(const SensorReadings& in, ControllerMemoryValues& m, std::uint64_t k) const;
   /// A controlled shutdown's end: the motors off once the vehicle has held at rest for the hold time.
   void powerOffAfterControlledStop(ControllerMemoryValues& m, double t, EventLog& log) const;
 

@@ -21,6 +21,7 @@ SensorReadings BalanceController::read(const SimTK::State& state) const {
   in.pitch = imu.pitch;
   in.pitchRate = imu.pitchRate;
   in.yawRate = imu.yawRate;
+  in.accelerometerVelocity = sensors.accelerometer(state).velocity;
   for (Side side : kBothSides) {
     const vehicle::EncoderReading r = sensors.encoder(state, side);
     in.wheelAngle[sideIndex(side)] = r.wheelAngle;

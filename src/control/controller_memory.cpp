@@ -19,7 +19,14 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
       brakeDeadline_(variable(forces, std::numeric_limits<double>::infinity())), stopTime_(variable(forces, 0)),
       torque_(variable(forces, 0)), diffTorque_(variable(forces, 0)),
       speedCap_(variable(forces, std::numeric_limits<double>::infinity())), pitchRef_(variable(forces, 0)),
-      riderless_(variable(forces, 0)) {}
+      riderless_(variable(forces, 0)) {
+  productStarted_ = variable(forces, 0);
+  speedEstimate_ = variable(forces, 0);
+  positionEstimate_ = variable(forces, 0);
+  accelerometerVelocity_ = variable(forces, 0);
+  for (auto& w : wheelSpeed_) w = variable(forces, 0);
+  riderlessSince_ = variable(forces, -1);
+}
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
   return static_cast<ControllerMode>(static_cast<int>(mode_.getValue(s)));
@@ -65,6 +72,13 @@ ControllerMemoryValues ControllerMemory::values(const SimTK::State& s) const {
   v.speedCap = speedCap(s);
   v.pitchReference = pitchReference(s);
   v.riderless = riderless(s);
+  ProductMemoryValues& p = v.product;
+  p.started = productStarted_.getValue(s) != 0;
+  p.speedEstimate = speedEstimate_.getValue(s);
+  p.positionEstimate = positionEstimate_.getValue(s);
+  p.accelerometerVelocity = accelerometerVelocity_.getValue(s);
+  for (int i = 0; i < 2; ++i) p.wheelSpeed[i] = wheelSpeed_[i].getValue(s);
+  p.riderlessSince = riderlessSince_.getValue(s);
   return v;
 }
 
@@ -74,6 +88,14 @@ void ControllerMemory::setSampleValues(SimTK::State& s, const ControllerMemoryVa
   setYawRateReference(s, v.yawRateReference);
   setStopTime(s, v.stopTime);
   setTorques(s, v.totalTorque, v.differentialTorque);
+  const ProductMemoryValues& p = v.product;
+  if (!p.started) return;  // the paper's law: its variables stay as they were allocated
+  productStarted_.setValue(s, 1);
+  speedEstimate_.setValue(s, p.speedEstimate);
+  positionEstimate_.setValue(s, p.positionEstimate);
+  accelerometerVelocity_.setValue(s, p.accelerometerVelocity);
+  for (int i = 0; i < 2; ++i) wheelSpeed_[i].setValue(s, p.wheelSpeed[i]);
+  riderlessSince_.setValue(s, p.riderlessSince);
 }
 
 }  // namespace ridersim::control

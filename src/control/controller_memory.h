@@ -67,6 +67,9 @@ class ControllerMemory {
   void setSampleValues(SimTK::State& s, const ControllerMemoryValues& v) const;
 
  private:
+  // The product controller's (ProductMemoryValues, in its order).
+  SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
+      wheelSpeed_[2], riderlessSince_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
       brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_;
 };

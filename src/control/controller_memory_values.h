@@ -3,6 +3,7 @@
 // each sample (control/balance_controller.h). A run keeps them in the Simbody State
 // (control/controller_memory.h); a test of the law keeps them in a local variable.
 
+#include <array>
 #include <limits>
 
 #include "core/named_enum.h"
@@ -31,6 +32,16 @@ struct EnumNames<control::ControllerMode> {
 
 namespace ridersim::control {
 
+/// What only the product controller keeps between samples (control/product_law.h).
+struct ProductMemoryValues {
+  bool started = false;                 ///< the first sample has set the values below
+  double speedEstimate = 0;             ///< v_hat [m/s]
+  double positionEstimate = 0;          ///< x_hat [m]
+  double accelerometerVelocity = 0;     ///< the accelerometer's integral at the last sample [m/s]
+  std::array<double, 2> wheelSpeed{};   ///< absolute wheel speeds at the last sample, by sideIndex() [rad/s]
+  double riderlessSince = -1;           ///< when the law first saw the memory riderless [s]; < 0: not yet
+};
+
 /// The values ControllerMemory keeps (its accessors say what each means).
 struct ControllerMemoryValues {
   ControllerMode mode = ControllerMode::Riding;
@@ -43,6 +54,7 @@ struct ControllerMemoryValues {
   double speedCap = std::numeric_limits<double>::infinity();                    ///< [m/s]
   double pitchReference = 0;                                                    ///< [rad]
   bool riderless = false;
+  ProductMemoryValues product;
 };
 
 }  // namespace ridersim::control

@@ -43,4 +43,14 @@ ImuReading VehicleSensors::imu(const SimTK::State& s) const {
   return r;
 }
 
+AccelerometerReading VehicleSensors::accelerometer(const SimTK::State& s) const {
+  // The heading: the chassis' forward axis (x) in the ground's horizontal plane (ground y is up).
+  SimTK::Vec3 forward = chassis_.getBodyRotation(s).x().asVec3();
+  forward[1] = 0;
+  const double n = forward.norm();
+  AccelerometerReading r;
+  if (n > 0) r.velocity = dot(chassis_.getBodyOriginVelocity(s), forward) / n;
+  return r;
+}
+
 }  // namespace ridersim::vehicle

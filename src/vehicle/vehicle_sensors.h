@@ -33,6 +33,14 @@ struct ImuReading {
   double pitchRate = 0, rollRate = 0, yawRate = 0;   ///< [rad/s], chassis frame
 };
 
+/// The longitudinal accelerometer in the base, at the axle midpoint, attitude-compensated (as an IMU's
+/// fusion gives the acceleration along the heading in the ground's horizontal plane), read as its
+/// integral: the axle's horizontal speed along the heading [m/s]. Only its increments between samples
+/// are an accelerometer's information (a delta-velocity output); the product controller uses nothing else.
+struct AccelerometerReading {
+  double velocity = 0;  ///< [m/s]
+};
+
 class VehicleSensors {
  public:
   /// `shafts[side]`: the rotor's pin (ratio 1) or, without rotor bodies, the wheel's (ratio N).
@@ -41,6 +49,7 @@ class VehicleSensors {
 
   EncoderReading encoder(const SimTK::State& state, Side side) const;
   ImuReading imu(const SimTK::State& state) const;
+  AccelerometerReading accelerometer(const SimTK::State& state) const;
   int countsPerRev() const { return countsPerRev_; }
 
  private:

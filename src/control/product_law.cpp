@@ -1,0 +1,102 @@
+#include "control/product_law.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "control/ground_speed_estimator.h"
+#include "control/jerk_limited_reference.h"
+#include "control/sensor_noise.h"
+#include "control/traction_control.h"
+#include "core/side.h"
+
+namespace ridersim::control {
+
+namespace {
+constexpr std::uint64_t kAccelerometerNoiseChannel = 3;  // after the IMU's three (balance_controller.cpp)
+
+/// The wheel torques of the drive cut: each wheel braked toward rest by the slip servo.
+MotorCommands brakeWheels(const std::array<double, 2>& omega, double slipGain, double gearRatio) {
+  MotorCommands out;
+  for (int i = 0; i < 2; ++i) out.shaftTorque[i] = -0.5 * slipGain * omega[i] / gearRatio;
+  return out;
+}
+}  // namespace
+
+MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemoryValues& m, EventLog& log) const {
+  const double t = in.time, dt = settings_.period(), R = settings_.rollingRadius;
+  const ProductControllerSettings& ps = settings_.product;
+  const auto k = static_cast<std::uint64_t>(std::llround(t / dt));
+  const std::array<double, 4> z = measure(in, k);
+  ProductMemoryValues& p = m.product;
+  std::array<double, 2> omega{};  // absolute wheel speeds
+  for (int i = 0; i < 2; ++i) omega[i] = in.wheelSpeed[i] + z[2];
+  if (!p.started) {
+    p.started = true;
+    p.speedEstimate = 0.5 * R * (omega[0] + omega[1]);
+    p.positionEstimate = R * z[1];
+    p.accelerometerVelocity = in.accelerometerVelocity;
+    p.wheelSpeed = omega;
+  }
+  const double dv = in.accelerometerVelocity - p.accelerometerVelocity +
+                    ps.accelerometerNoise * dt * gaussianNoise(settings_.sensors.seed, k, kAccelerometerNoiseChannel);
+  std::array<WheelMotion, 2> wheels;
+  for (int i = 0; i < 2; ++i) wheels[i] = {R * omega[i], (R * (omega[i] - p.wheelSpeed[i]) - dv) / dt};
+  const GroundSpeedEstimate estimate = nextGroundSpeed({p.speedEstimate, p.positionEstimate}, dv, wheels,
+                                                       ps.crossover, ps.trustAcceleration, dt);
+  p.speedEstimate = estimate.speed;
+  p.positionEstimate = estimate.position;
+  p.accelerometerVelocity = in.accelerometerVelocity;
+  p.wheelSpeed = omega;
+
+  powerOffAfterControlledStop(m, t, log);
+  if (m.mode != ControllerMode::Shutdown && m.riderless) {
+    if (p.riderlessSince < 0) p.riderlessSince = t;
+    if (t - p.riderlessSince >= ps.driveCutDelay - 1e-9) {
+      m.mode = ControllerMode::Shutdown;
+      log.add(t, RunEventKind::PoweredOff, t - p.riderlessSince,
+              fmt::format("drive cut: the motors are switched off {:.2f} s after the rider left", t - p.riderlessSince));
+    } else {
+      m.totalTorque = -ps.slipGain * 0.5 * (omega[0] + omega[1]);
+      m.differentialTorque = 0;
+      return brakeWheels(omega, ps.slipGain, gearRatio_);
+    }
+  }
+  if (m.mode == ControllerMode::Shutdown) {
+    m.totalTorque = 0;
+    m.differentialTorque = 0;
+    return {};
+  }
+
+  const std::array<double, 4> zHat{z[0], p.positionEstimate / R, z[2], p.speedEstimate / R};
+  const SpeedReference previous{m.speedReference, m.positionReference, m.accelerationReference};
+  const SpeedReference target = nextReference(m, t, zHat, log);
+  const SpeedReference ref = jerkLimited(previous, target, {ps.maxAcceleration, ps.jerkLimit}, dt);
+  m.speedReference = ref.speed;
+  m.positionReference = ref.position;
+  m.accelerationReference = ref.acceleration;
+
+  const std::array<double, 4> zRef{m.pitchReference, ref.position / R, 0.0, ref.speed / R};
+  const std::array<double, 4>& G = settings_.gains;
+  double C = 0;
+  for (int i = 0; i < 4; ++i) C -= G[i] * (zHat[i] - zRef[i]);
+  const double dC = differentialTorque(in, m, k);
+
+  const TractionLimits limits{ps.slipOnset, ps.slipLimit, ps.spinAcceleration};
+  std::array<double, 2> drive{};
+  drive[sideIndex(Side::Left)] = 0.5 * (C - dC);
+  drive[sideIndex(Side::Right)] = 0.5 * (C + dC);
+  MotorCommands out;
+  std::array<double, 2> wheelTorque{};
+  for (int i = 0; i < 2; ++i) {
+    const double slip = R * omega[i] - p.speedEstimate;
+    const double share = tractionShare(limits, slip, wheels[i].relativeAcceleration, drive[i] < 0 ? -1.0 : 1.0);
+    wheelTorque[i] = share * drive[i] - 0.5 * ps.slipGain * slip / R;
+    out.shaftTorque[i] = wheelTorque[i] / gearRatio_;
+  }
+  m.totalTorque = wheelTorque[0] + wheelTorque[1];
+  m.differentialTorque = wheelTorque[sideIndex(Side::Right)] - wheelTorque[sideIndex(Side::Left)];
+  return out;
+}
+
+}  // namespace ridersim::control

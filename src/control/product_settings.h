@@ -1,0 +1,71 @@
+#pragma once
+// The controller's kind, and the settings of the product controller (control/product_law.h).
+// `controller.mode: paper` (the default) is the paper's pole-placement law exactly as it was;
+// `product` is the controller a vehicle maker would ship on the same gains: speed feedback on a
+// ground-speed estimate, slip damping, traction control, flight handling, jerk-limited set-points and
+// a drive cut after the rider leaves. Defaults: README, "The product controller".
+
+#include <array>
+#include <string_view>
+#include <utility>
+
+#include "core/fields.h"
+#include "core/named_enum.h"
+
+namespace ridersim::control {
+
+enum class ControllerKind { Paper, Product };
+
+}  // namespace ridersim::control
+
+namespace ridersim {
+template <>
+struct EnumNames<control::ControllerKind> {
+  static constexpr std::array<std::pair<control::ControllerKind, std::string_view>, 2> table{
+      {{control::ControllerKind::Paper, "paper"}, {control::ControllerKind::Product, "product"}}};
+};
+}  // namespace ridersim
+
+namespace ridersim::control {
+
+/// A scenario's `controller.product` (used with `controller.mode: product`).
+struct ProductControllerSettings {
+  double slipGain = 20;            ///< k_s: wheel torque per wheel-speed error from the estimate, both wheels [N·m·s/rad]
+  double crossover = 3;            ///< w_c: how fast the estimate follows a trusted wheel speed [1/s]
+  double trustAcceleration = 3;    ///< a wheel accelerating this much faster than the vehicle is not trusted [m/s²]
+  double slipOnset = 0.15;         ///< slip (against the estimate) where traction control starts [m/s]
+  double slipLimit = 0.35;         ///< slip where a wheel's drive share is gone [m/s]
+  double spinAcceleration = 6;     ///< relative wheel acceleration where a wheel's drive share is gone [m/s²]
+  double maxAcceleration = 3;      ///< the reference's acceleration limit [m/s²]
+  double jerkLimit = 6;            ///< the reference's jerk limit [m/s³]
+  double driveCutDelay = 0.5;      ///< after rider_absent, brake the wheels this long, then motors off [s]
+  double accelerometerNoise = 0;   ///< longitudinal accelerometer noise, standard deviation per sample [m/s²]
+
+  template <class V>
+  void fields(V& v) {
+    using fields::Info;
+    using yaml::Range;
+    v.number(Info{"slip_gain_Nm_s_per_rad", "wheel torque per wheel-speed error from the ground-speed estimate"}
+                 .in("N·m·s/rad").within(Range::closed(0, 1000)), slipGain);
+    v.number(Info{"estimator_crossover_per_s", "how fast the ground-speed estimate follows a trusted wheel speed"}
+                 .in("1/s").within(Range::closed(0.01, 100)), crossover);
+    v.number(Info{"trust_acceleration_m_per_s2", "a wheel accelerating this much faster than the vehicle is not "
+                  "trusted"}.in("m/s²").within(Range::closed(0.1, 100)), trustAcceleration);
+    v.number(Info{"slip_onset_m_per_s", "slip against the estimate where traction control starts"}.in("m/s")
+                 .within(Range::closed(0.01, 5)), slipOnset);
+    v.number(Info{"slip_limit_m_per_s", "slip where a wheel's drive share is gone"}.in("m/s")
+                 .within(Range::closed(0.02, 5)), slipLimit);
+    v.number(Info{"spin_acceleration_m_per_s2", "relative wheel acceleration where a wheel's drive share is gone"}
+                 .in("m/s²").within(Range::closed(0.1, 100)), spinAcceleration);
+    v.number(Info{"max_acceleration_m_per_s2", "the speed reference's acceleration limit"}.in("m/s²")
+                 .within(Range::closed(0.1, 20)), maxAcceleration);
+    v.number(Info{"jerk_limit_m_per_s3", "the speed reference's jerk limit"}.in("m/s³")
+                 .within(Range::closed(0.1, 1000)), jerkLimit);
+    v.number(Info{"drive_cut_delay_s", "after rider_absent, brake the wheels this long, then switch the motors "
+                  "off"}.in("s").within(Range::closed(0, 5)), driveCutDelay);
+    v.number(Info{"accelerometer_noise_m_per_s2", "longitudinal accelerometer noise, standard deviation"}
+                 .in("m/s²").within(Range::closed(0, 10)), accelerometerNoise);
+  }
+};
+
+}  // namespace ridersim::control

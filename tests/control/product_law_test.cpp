@@ -1,0 +1,199 @@
+// The product controller (control/product_law.h) and its parts, on fixed readings and on the loaded
+// planar model (control/loaded_planar_model.h), against hand calculations.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "control/balance_controller.h"
+#include "control/controller_design.h"
+#include "control/ground_speed_estimator.h"
+#include "control/jerk_limited_reference.h"
+#include "control/loaded_planar_model.h"
+#include "control/traction_control.h"
+#include "core/side.h"
+
+namespace ridersim {
+namespace {
+
+// Table IV (the paper's lumped vehicle and driver); the plant's wheel adds the rotor seen through the
+// 11.8 gear (5e-4·11.8² = 0.0696 kg·m²), as the simulated vehicle has it.
+control::PlanarParameters tableIV() { return {89, 30.19, 0.71, 3, 0.07, 0.22, 9.81}; }
+control::PlanarParameters plantIV() {
+  control::PlanarParameters p = tableIV();
+  p.wheelInertia += 5e-4 * 11.8 * 11.8;
+  return p;
+}
+// Both tyres' slip damping at the static load: 1.5·mu_s/v_mus·F_z (vehicle/tire_law.h) for the
+// shipped rubber tyre (mu_s 0.95, v_mus 0.13 m/s) under (89 + 6) kg.
+const double kSlipDamping = 1.5 * 0.95 / 0.13 * (89 + 6) * 9.81;
+
+Eigen::RowVector4d paperGains() { return control::designController(tableIV(), control::paperPoles()).gains; }
+
+// Rolling without slip (c0 -> infinity) at full load, the product law on an ideal estimate is the
+// paper's law: its loop has the paper's design poles (plus the fast slip modes).
+TEST(LoadedPlanarModel, ProductLawOnRigidRollingHasThePapersPoles) {
+  const control::ProductLinearLaw law{paperGains(), 20, 0};
+  const Eigen::MatrixXd A = control::productLoopOnLoad(tableIV(), {1.0, 1e9}, law);
+  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  for (const control::Pole& pole : control::paperPoles()) {
+    double nearest = 1e9;
+    for (int k = 0; k < eig.size(); ++k) nearest = std::min(nearest, std::abs(eig(k) - pole));
+    EXPECT_LT(nearest, 0.05) << pole;
+  }
+}
+
+// The finding: the paper's loop is stable on a loaded wheel only. On the shipped tyre it loses
+// stability between 70 % and 60 % of the static load; the product law stays stable down to 5 %, and in
+// free flight (no load) has no growing mode.
+TEST(LoadedPlanarModel, PaperLoopTurnsUnstableWhenUnloadedProductLoopDoesNot) {
+  const Eigen::RowVector4d G = paperGains();
+  EXPECT_LT(control::largestRealPart(control::paperLoopOnLoad(plantIV(), {0.7, kSlipDamping}, G)), 0);
+  EXPECT_GT(control::largestRealPart(control::paperLoopOnLoad(plantIV(), {0.6, kSlipDamping}, G)), 50);
+  EXPECT_GT(control::largestRealPart(control::paperLoopOnLoad(plantIV(), {0.0, kSlipDamping}, G)), 1000);
+  const control::ProductLinearLaw law{G, 20, 0};
+  for (double load : {1.0, 0.8, 0.6, 0.4, 0.2, 0.1, 0.05})
+    EXPECT_LT(control::largestRealPart(control::productLoopOnLoad(plantIV(), {load, kSlipDamping}, law)), -0.05)
+        << load;
+  EXPECT_LT(control::largestRealPart(control::productLoopOnLoad(plantIV(), {0.0, kSlipDamping}, law)), 1e-6);
+}
+
+// The README's table: the largest real part of the closed loop's eigenvalues [1/s] and its least
+// damping ratio against the wheel load, for the paper's law, the product law on an ideal estimate, and
+// on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate). Asserts that
+// the product law's margin is never worse than the paper's.
+TEST(LoadedPlanarModel, MarginAgainstWheelLoadTable) {
+  const Eigen::RowVector4d G = paperGains();
+  const control::ProductLinearLaw ideal{G, 20, 0}, filtered{G, 20, 3};
+  std::printf("| load | paper max Re [1/s] | paper zeta | product max Re | product zeta | product, filter w_c=3/s max Re |\n");
+  for (double load : {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.0}) {
+    const control::WheelLoad w{load, kSlipDamping};
+    const Eigen::MatrixXd paper = control::paperLoopOnLoad(plantIV(), w, G);
+    const Eigen::MatrixXd product = control::productLoopOnLoad(plantIV(), w, ideal);
+    const Eigen::MatrixXd filter = control::productLoopOnLoad(plantIV(), w, filtered);
+    std::printf("| %.2f | %.2f | %.3f | %.2f | %.3f | %.2f |\n", load, control::largestRealPart(paper),
+                control::leastDampingRatio(paper), control::largestRealPart(product),
+                control::leastDampingRatio(product), control::largestRealPart(filter));
+    EXPECT_LE(control::largestRealPart(product), control::largestRealPart(paper) + 1e-9) << load;
+  }
+}
+
+// With a trusted wheel speed the estimate converges on it at the crossover rate: after 1 s at
+// w_c = 3/s an initial error keeps exp(-3) of itself (sampled at 1 ms: within 0.2 %).
+TEST(GroundSpeedEstimator, ConvergesOnATrustedWheelAtTheCrossoverRate) {
+  control::GroundSpeedEstimate e{1.0, 0};
+  const std::array<control::WheelMotion, 2> wheels{{{2.0, 0}, {2.0, 0}}};
+  for (int k = 0; k < 1000; ++k) e = control::nextGroundSpeed(e, 0, wheels, 3, 3, 1e-3);
+  EXPECT_NEAR(2.0 - e.speed, std::exp(-3.0), 0.002 * std::exp(-3.0));
+}
+
+// A wheel spinning up (relative acceleration beyond the trust limit) does not pull the estimate: it
+// follows the accelerometer alone.
+TEST(GroundSpeedEstimator, ASpinningWheelDoesNotReadAsVehicleSpeed) {
+  control::GroundSpeedEstimate e{1.5, 0};
+  for (int k = 0; k < 100; ++k) {
+    const double wheel = 1.5 + 0.05 * k;  // 50 m/s² faster than the vehicle
+    const std::array<control::WheelMotion, 2> wheels{{{wheel, 50}, {wheel, 50}}};
+    e = control::nextGroundSpeed(e, -0.5e-3, wheels, 3, 3, 1e-3);  // the vehicle slows at 0.5 m/s²
+  }
+  EXPECT_NEAR(e.speed, 1.5 - 0.05, 1e-12);
+  EXPECT_NEAR(control::wheelTrust(1.5, 3), 0.5, 1e-12);
+}
+
+// The share: full below the onset, linear to zero at the limit, only for slip the torque drives.
+TEST(TractionControl, ShareFallsFromOnsetToLimitInTheDrivenDirectionOnly) {
+  const control::TractionLimits l{0.15, 0.35, 6};
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.1, 0, 1), 1.0);
+  EXPECT_NEAR(control::tractionShare(l, 0.25, 0, 1), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.5, 0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, 1), 1.0);   // braked against its slip
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, -1), 0.0);  // driven backward into it
+  EXPECT_NEAR(control::tractionShare(l, 0, 4.5, 1), 0.5, 1e-12);  // spin-up: half between 3 and 6 m/s²
+}
+
+// A braking step from 2 m/s: the reference's jerk never exceeds the limit, its deceleration never
+// the maximum, and it comes to the target without overshoot.
+TEST(JerkLimitedReference, BrakingStepReachesTheTargetSmoothly) {
+  const control::JerkLimits l{1.5, 6};
+  control::SpeedReference r{2.0, 0, 0};
+  const control::SpeedReference target{0, 0, 0};
+  double lowest = 2.0;
+  for (int k = 0; k < 4000; ++k) {
+    const control::SpeedReference next = control::jerkLimited(r, target, l, 1e-3);
+    EXPECT_LE(std::abs(next.acceleration - r.acceleration), 6e-3 + 1e-12);
+    EXPECT_LE(std::abs(next.acceleration), 1.5 + 1e-12);
+    r = next;
+    lowest = std::min(lowest, r.speed);
+  }
+  EXPECT_NEAR(r.speed, 0, 1e-3);
+  EXPECT_GT(lowest, -0.01);
+  // Time to stop: 2/1.5 + 1.5/6 = 1.58 s of the 4 s; the distance ≈ v²/2a + v·a/(2j) = 1.33 + 0.25.
+  EXPECT_NEAR(r.position, 2.0 * 2.0 / 3.0 + 2.0 * 1.5 / 12.0, 0.05);
+}
+
+control::BalanceControllerSettings productSettings() {
+  control::BalanceControllerSettings s;
+  s.kind = control::ControllerKind::Product;
+  s.gains = {-6423, -709, -2215, -409};
+  s.rollingRadius = 0.2;
+  s.yawGain = 0;
+  return s;
+}
+
+control::BalanceLaw productLaw() {
+  return control::BalanceLaw(productSettings(), control::SpeedSetpoint::external(control::ReferenceProfile(0)),
+                             control::ReferenceProfile(0), 10);
+}
+
+// A wheel that spins up in the air: the paper's law pushes it harder the faster it spins (its wheel
+// speed gain is positive feedback); the product law takes the drive away and brakes it toward the
+// estimated ground speed.
+TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
+  const control::BalanceLaw law = productLaw();
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  law.sample(in, m, log);  // at rest: the estimate starts at 0
+  in.time = 1e-3;
+  in.wheelSpeed = {5.0, 0.0};  // the left wheel: 1 m/s at the ground in 1 ms, the vehicle still
+  const control::MotorCommands c = law.sample(in, m, log);
+  // The left wheel is not trusted (1000 m/s² relative), the right one reads 0: the estimate stays 0
+  // and so does the balance torque C. Left: share 0 (1 m/s slip), slip damping -20/2·(1 m/s / 0.2 m)
+  // = -50 N·m at the wheel, -5 N·m at the shaft. Right: nothing.
+  EXPECT_NEAR(m.product.speedEstimate, 0.0, 1e-12);
+  EXPECT_NEAR(c.shaftTorque[sideIndex(Side::Left)], -5.0, 1e-9);
+  EXPECT_NEAR(c.shaftTorque[sideIndex(Side::Right)], 0.0, 1e-9);
+  // The paper's law on the same readings: +409·(2.5 rad/s mean)/2/10 = +51.1 N·m on each shaft.
+  control::BalanceControllerSettings paper = productSettings();
+  paper.kind = control::ControllerKind::Paper;
+  control::ControllerMemoryValues mp;
+  const control::MotorCommands cp =
+      control::BalanceLaw(paper, control::SpeedSetpoint::external(control::ReferenceProfile(0)),
+                          control::ReferenceProfile(0), 10).sample(in, mp, log);
+  EXPECT_NEAR(cp.shaftTorque[sideIndex(Side::Left)], 409 * 2.5 / 2 / 10, 1e-9);
+}
+
+// After rider_absent the wheels are braked, then the motors are off within the drive-cut delay.
+TEST(ProductLaw, DriveIsCutAfterTheRiderLeaves) {
+  const control::BalanceLaw law = productLaw();
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  in.wheelSpeed = {4.0, 4.0};
+  law.sample(in, m, log);
+  m.riderless = true;
+  in.time = 0.1;
+  const control::MotorCommands braking = law.sample(in, m, log);
+  EXPECT_LT(braking.shaftTorque[0], 0);
+  EXPECT_EQ(m.mode, control::ControllerMode::Riding);
+  in.time = 0.1 + control::ProductControllerSettings{}.driveCutDelay;
+  const control::MotorCommands off = law.sample(in, m, log);
+  EXPECT_EQ(m.mode, control::ControllerMode::Shutdown);
+  EXPECT_EQ(off.shaftTorque[0], 0);
+  EXPECT_EQ(off.shaftTorque[1], 0);
+}
+
+}  // namespace
+}  // namespace ridersim
