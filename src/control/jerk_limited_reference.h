@@ -14,8 +14,7 @@ struct JerkLimits {
 };
 
 /// The smoothed reference one sample `dt` [s] after `previous`, toward `target`: the target's own
-/// acceleration plus the fastest approach of the speed error that the jerk limit can stop without
-/// overshoot (sqrt(2·j·|e|)), limited, then reached at the jerk limit.
+/// acceleration plus the speed error over 0.3 s, limited, then reached at the jerk limit.
 SpeedReference jerkLimited(const SpeedReference& previous, const SpeedReference& target, const JerkLimits& limits,
                            double dt);
 

@@ -81,12 +81,12 @@ TEST(LoadedPlanarModel, MarginAgainstWheelLoadTable) {
 }
 
 // With a trusted wheel speed the estimate converges on it at the crossover rate: after 1 s at
-// w_c = 3/s an initial error keeps exp(-3) of itself (sampled at 1 ms: within 0.2 %).
+// w_c = 3/s an initial error keeps exp(-3) of itself (sampled at 1 ms: (1 - 0.003)^1000, within 1 %).
 TEST(GroundSpeedEstimator, ConvergesOnATrustedWheelAtTheCrossoverRate) {
   control::GroundSpeedEstimate e{1.0, 0};
   const std::array<control::WheelMotion, 2> wheels{{{2.0, 0}, {2.0, 0}}};
   for (int k = 0; k < 1000; ++k) e = control::nextGroundSpeed(e, 0, wheels, 3, 3, 1e-3);
-  EXPECT_NEAR(2.0 - e.speed, std::exp(-3.0), 0.002 * std::exp(-3.0));
+  EXPECT_NEAR(2.0 - e.speed, std::exp(-3.0), 0.01 * std::exp(-3.0));
 }
 
 // A wheel spinning up (relative acceleration beyond the trust limit) does not pull the estimate: it
@@ -129,8 +129,10 @@ TEST(JerkLimitedReference, BrakingStepReachesTheTargetSmoothly) {
   }
   EXPECT_NEAR(r.speed, 0, 1e-3);
   EXPECT_GT(lowest, -0.01);
-  // Time to stop: 2/1.5 + 1.5/6 = 1.58 s of the 4 s; the distance ≈ v²/2a + v·a/(2j) = 1.33 + 0.25.
-  EXPECT_NEAR(r.position, 2.0 * 2.0 / 3.0 + 2.0 * 1.5 / 12.0, 0.05);
+  // No shorter than at the full deceleration throughout (v²/2a = 1.33 m); the jerk's onset adds
+  // v·a/(2j) = 0.25 m and the first-order end about 0.45 m/s·0.3 s = 0.14 m.
+  EXPECT_GT(r.position, 2.0 * 2.0 / 3.0);
+  EXPECT_NEAR(r.position, 2.0 * 2.0 / 3.0 + 2.0 * 1.5 / 12.0 + 0.135, 0.1);
 }
 
 control::BalanceControllerSettings productSettings() {
