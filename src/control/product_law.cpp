@@ -15,12 +15,6 @@ namespace ridersim::control {
 namespace {
 constexpr std::uint64_t kAccelerometerNoiseChannel = 3;  // after the IMU's three (balance_controller.cpp)
 
-/// The wheel torques of the drive cut: each wheel braked toward rest by the slip servo.
-MotorCommands brakeWheels(const std::array<double, 2>& omega, double slipGain, double gearRatio) {
-  MotorCommands out;
-  for (int i = 0; i < 2; ++i) out.shaftTorque[i] = -0.5 * slipGain * omega[i] / gearRatio;
-  return out;
-}
 }  // namespace
 
 MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemoryValues& m, EventLog& log) const {
@@ -56,10 +50,6 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
       m.mode = ControllerMode::Shutdown;
       log.add(t, RunEventKind::PoweredOff, t - p.riderlessSince,
               fmt::format("drive cut: the motors are switched off {:.2f} s after the rider left", t - p.riderlessSince));
-    } else {
-      m.totalTorque = -ps.slipGain * 0.5 * (omega[0] + omega[1]);
-      m.differentialTorque = 0;
-      return brakeWheels(omega, ps.slipGain, gearRatio_);
     }
   }
   if (m.mode == ControllerMode::Shutdown) {
@@ -71,13 +61,17 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   const std::array<double, 4> zHat{z[0], p.positionEstimate / R, z[2], p.speedEstimate / R};
   const SpeedReference previous{m.speedReference, m.positionReference, m.accelerationReference};
   const SpeedReference target = nextReference(m, t, zHat, log);
-  const SpeedReference ref = jerkLimited(previous, target, {ps.maxAcceleration, ps.jerkLimit}, dt);
+  // A safety mode's braking or speed cap reaches the wheels jerk-limited; the rider's own set-point (a
+  // lean's acceleration, continuous; an external profile) passes as the paper's law takes it.
+  const bool ridersOwn = m.mode == ControllerMode::Riding && !std::isfinite(m.speedCap);
+  const SpeedReference ref = ridersOwn ? target : jerkLimited(previous, target, {ps.maxAcceleration, ps.jerkLimit}, dt);
   m.speedReference = ref.speed;
   m.positionReference = ref.position;
   m.accelerationReference = ref.acceleration;
 
   const std::array<double, 4> zRef{m.pitchReference, ref.position / R, 0.0, ref.speed / R};
-  const std::array<double, 4>& G = settings_.gains;
+  // The vehicle alone (after rider_absent, braking until the drive cut): its own gains, if designed.
+  const std::array<double, 4>& G = settings_.riderlessGains && m.riderless ? *settings_.riderlessGains : settings_.gains;
   double C = 0;
   for (int i = 0; i < 4; ++i) C -= G[i] * (zHat[i] - zRef[i]);
   const double dC = differentialTorque(in, m, k);

@@ -4,7 +4,7 @@
 // 1. the ground-speed estimate v_hat, x_hat (control/ground_speed_estimator.h) from the accelerometer's
 //    increment and the trusted wheel speeds;
 // 2. the set-point as the paper's law forms it (rider's lean or profile, safety braking, speed cap),
-//    then jerk-limited (control/jerk_limited_reference.h);
+//    jerk-limited (control/jerk_limited_reference.h) while a safety mode brakes or caps the speed;
 // 3. the balance torque C = -G·([theta, x_hat/R, theta', v_hat/R] - z_ref): the paper's law with the
 //    speed and position feedback on the estimate instead of the wheels. The paper's wheel-speed gain
 //    G_4 < 0 feeds the wheels' own spin back positively: on an unloaded wheel it spins the wheel up
@@ -13,8 +13,8 @@
 // 4. per wheel: the share of (C ± dC)/2 its traction allows (control/traction_control.h) plus the slip
 //    damping -k_s/2·(omega - v_hat/R), the only feedback of a wheel's own spin, and negative: a wheel
 //    that has lost its drive share (slipping, spinning up, in the air) is held at the ground speed;
-// 5. after the rider detection's rider_absent: the balance ends, the wheels are braked to rest by the
-//    same servo for `drive_cut_delay_s`, then the motors are switched off (powered_off).
+// 5. after the rider detection's rider_absent: the vehicle alone balances on its riderless gains while
+//    its brake-to-stop runs, for `drive_cut_delay_s`, then the motors are switched off (powered_off).
 // On a gripping wheel the slip term vanishes (R·omega = v_hat) and C is the paper's law: the same
 // poles at full load.
 

@@ -31,7 +31,7 @@ namespace ridersim::control {
 /// A scenario's `controller.product` (used with `controller.mode: product`).
 struct ProductControllerSettings {
   double slipGain = 20;            ///< k_s: wheel torque per wheel-speed error from the estimate, both wheels [N·m·s/rad]
-  double crossover = 3;            ///< w_c: how fast the estimate follows a trusted wheel speed [1/s]
+  double crossover = 30;           ///< w_c: how fast the estimate follows a trusted wheel speed [1/s]
   double trustAcceleration = 3;    ///< a wheel accelerating this much faster than the vehicle is not trusted [m/s²]
   double slipOnset = 0.15;         ///< slip (against the estimate) where traction control starts [m/s]
   double slipLimit = 0.35;         ///< slip where a wheel's drive share is gone [m/s]

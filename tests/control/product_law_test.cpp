@@ -177,7 +177,7 @@ TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
   EXPECT_NEAR(cp.shaftTorque[sideIndex(Side::Left)], 409 * 2.5 / 2 / 10, 1e-9);
 }
 
-// After rider_absent the wheels are braked, then the motors are off within the drive-cut delay.
+// After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay.
 TEST(ProductLaw, DriveIsCutAfterTheRiderLeaves) {
   const control::BalanceLaw law = productLaw();
   control::ControllerMemoryValues m;
@@ -187,8 +187,8 @@ TEST(ProductLaw, DriveIsCutAfterTheRiderLeaves) {
   law.sample(in, m, log);
   m.riderless = true;
   in.time = 0.1;
-  const control::MotorCommands braking = law.sample(in, m, log);
-  EXPECT_LT(braking.shaftTorque[0], 0);
+  const control::MotorCommands balancing = law.sample(in, m, log);
+  EXPECT_NE(balancing.shaftTorque[0], 0);  // still balancing the vehicle alone
   EXPECT_EQ(m.mode, control::ControllerMode::Riding);
   in.time = 0.1 + control::ProductControllerSettings{}.driveCutDelay;
   const control::MotorCommands off = law.sample(in, m, log);
