@@ -46,8 +46,8 @@ for scenario in scenarios/*.yaml; do
   fi
   rm -rf "$work/old/$name" "$work/new/$name"
   # A fall is a valid answer (exit 1): compare it like any other.
-  RIDERSIM_DATA_DIR="$old_data" "$old" run "$old_data/$scenario" --out "$work/old/$name" "${no_pictures[@]}" \
-    >"$work/old-$name.log" 2>&1 || true
+  (cd "$old_data" && RIDERSIM_DATA_DIR="$old_data" "$old" run "$scenario" --out "$work/old/$name" \
+    "${no_pictures[@]}" >"$work/old-$name.log" 2>&1) || true
   "$new" run "$scenario" --out "$work/new/$name" "${no_pictures[@]}" >"$work/new-$name.log" 2>&1 || true
   for table in timeseries.csv joint_loads.csv events.csv; do
     if [ -f "$work/old/$name/$table" ] || [ -f "$work/new/$name/$table" ]; then
@@ -57,9 +57,9 @@ for scenario in scenarios/*.yaml; do
       fi
     fi
   done
-  if ! python3 - "$work/old/$name/summary.json" "$work/new/$name/summary.json" "$name" <<'EOF'
+  if ! python3 - "$work/old/$name/summary.json" "$work/new/$name/summary.json" "$name" "$old_data" "$PWD" <<'EOF'
 import json, sys
-old_file, new_file, name = sys.argv[1:4]
+old_file, new_file, name, old_root, new_root = sys.argv[1:6]
 try:
     old = json.load(open(old_file))
     new = json.load(open(new_file))
@@ -78,6 +78,8 @@ def walk(a, b, path):
             else:
                 walk(a[k], b[k], f"{path}{k}.")
         added.extend(f"{path}{k}" for k in b if k not in a and not any(w in k for w in ignored))
+    elif isinstance(a, str) and isinstance(b, str) and a.replace(old_root, "<data>") == b.replace(new_root, "<data>"):
+        pass  # the same file in each checkout
     elif a != b:
         diffs.append(f"{path[:-1]}: {json.dumps(a)[:80]} -> {json.dumps(b)[:80]}")
 walk(old, new, "")
