@@ -41,14 +41,14 @@ const ridersim::anthropometry::Skeleton& shippedSkeleton() {
   return skeleton;
 }
 
-void vehicle(const std::string& text) { ridersim::parseVehicleSpec(text, "fuzz-vehicle.yaml"); }
+void vehicle(const std::string& text) { ridersim::vehicle::parseVehicleSpec(text, "fuzz-vehicle.yaml"); }
 
-void motion(const std::string& text) { ridersim::parseMotionProfile(text, "fuzz-motion.yaml"); }
+void motion(const std::string& text) { ridersim::motion::parseMotionProfile(text, "fuzz-motion.yaml"); }
 
 void scenario(const std::string& text) {
   // Named as if it sat in scenarios/, so that its relative paths resolve to the shipped files.
   static const std::string name = ridersim::dataPath("scenarios/fuzz-scenario.yaml");
-  ridersim::parseScenario(text, name);
+  ridersim::scenario::parseScenario(text, name);
 }
 
 void segmentTable(const std::string& text) {
@@ -89,17 +89,17 @@ void overrides(const std::string& text) {
   // scenario A (Document::set, then the whole validation).
   static const std::string file = ridersim::dataPath("scenarios/A-setpoint-still-driver.yaml");
   static const std::string scenario = ridersim::readInputFile(file, ridersim::kMaxYamlBytes, "a YAML file");
-  std::vector<ridersim::ScenarioOverride> list;
+  std::vector<ridersim::scenario::ScenarioOverride> list;
   std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) list.push_back(ridersim::parseOverride(line));
-  ridersim::parseScenario(scenario, file, list);
+  for (std::string line; std::getline(lines, line);) list.push_back(ridersim::scenario::parseOverride(line));
+  ridersim::scenario::parseScenario(scenario, file, list);
 }
 
 void states(const std::string& text) {
   // states.csv as `ridersim render` reads it back, for a model of 3 coordinates (the header says how
   // many were recorded; a mismatch is one more rejection path).
   std::istringstream in(text);
-  ridersim::parseStates(in, "fuzz-states.csv", 3);
+  ridersim::pictures::parseStates(in, "fuzz-states.csv", 3);
 }
 
 using Loader = void (*)(const std::string&);
