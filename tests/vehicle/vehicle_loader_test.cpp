@@ -189,7 +189,8 @@ namespace ridersim {
 namespace {
 
 TEST(VehicleLoader, BrushTireSetReadsInSIAndRefusesThePapersFrictionKeys) {
-  const vehicle::TireSpec& b = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  const vehicle::LoadedVehicle loaded = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml"));
+  const vehicle::TireSpec& b = loaded.spec.tireSet("brush");  // a reference into `loaded`, kept alive
   EXPECT_EQ(b.model, vehicle::TireModel::Brush);
   EXPECT_DOUBLE_EQ(b.longitudinalRelaxation, 0.070);
   EXPECT_DOUBLE_EQ(b.lateralRelaxation, 0.140);
