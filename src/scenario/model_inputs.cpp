@@ -66,8 +66,7 @@ void scaleSubject(const Scenario& scenario, ModelInputs& in) {
 /// The scenario's ground. A step or pothole at least as high as the wheel radius would meet the tire on
 /// its face, which the contact model does not cover.
 void loadGroundFile(const Scenario& scenario, ModelInputs& in) {
-  in.flatGround = scenario.groundFile.empty();
-  if (in.flatGround) return;
+  if (scenario.groundFile.empty()) return;
   in.ground = ground::loadGround(scenario.groundFile);
   const double limit = 0.5 * in.vehicle.wheel.radius;
   for (const ground::HeightFeature& f : in.ground.features)

@@ -29,12 +29,14 @@ struct SegmentedDriverInputs {
 struct ModelInputs {
   vehicle::VehicleSpec vehicle;       ///< as loaded, SI, the handlebar stem set for this driver
   std::string tireSet;                ///< the tire set in use
-  ground::GroundSpec ground;          ///< as loaded (flat if the scenario names none)
-  bool flatGround = true;             ///< the scenario names no ground file
+  ground::GroundSpec ground;          ///< as loaded (the flat default, without a file, if the scenario names none)
   anthropometry::SegmentSet segments; ///< the subject's driver
   driver::DriverPosture posture;      ///< the posture file's reference posture (its ankle not yet balanced)
   std::optional<SegmentedDriverInputs> segmented;  ///< set for a segmented driver
   std::vector<Diagnostic> warnings;   ///< from the files read on the way
+
+  /// The scenario names no ground file: the plane y = 0.
+  bool flatGround() const { return ground.sourceFile.empty(); }
 
   /// What the joints file's stiffnesses were multiplied by (1 for a rigid driver).
   double jointStiffnessFactor() const { return segmented ? segmented->jointStiffnessFactor : 1; }

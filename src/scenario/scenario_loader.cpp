@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -336,8 +335,9 @@ void checkDriver(const Node& n, DriverSpec& d, double duration) {
                                                       "= {:g} s", s.time + s.secondFootDelay, duration));
 }
 
-/// The checks of `safety` that relate its keys to one another, to the set-point or to the run's duration.
-void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoint, double duration) {
+/// The checks of `safety` that relate its keys to one another or to the set-point (a fault's time is declared
+/// within the run: control/vehicle_fault_settings.h).
+void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoint) {
   const control::SpeedLimiterSettings& b = s.tiltBack;
   if (b.onsetMargin >= b.speedLimit)
     n.section("tilt_back").errorAt("onset_below_limit_m_per_s",
@@ -432,7 +432,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   const double duration = s.runEnd();
   checkSubject(root.child("subject"), s.subject);
   checkDriver(root.child("driver"), s.driver, duration);
-  checkSafety(root.section("safety"), s.safety, s.setpoint, duration);
+  checkSafety(root.section("safety"), s.safety, s.setpoint);
   checkOutputs(root.section("outputs"), s.outputs, duration);
 
   for (const auto& [section, key] : {std::pair<const char*, const char*>{"subject", "height_m"},

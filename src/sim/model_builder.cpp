@@ -11,7 +11,7 @@ BuiltModel buildModel(const scenario::Scenario& scenario, scenario::ModelInputs 
   m.inputs = std::move(inputs);
   const scenario::ModelInputs& in = m.inputs;
   model::RigOptions options;
-  if (!in.flatGround) options.vehicle.ground = std::make_shared<const ground::GroundProfile>(in.ground);
+  if (!in.flatGround()) options.vehicle.ground = std::make_shared<const ground::GroundProfile>(in.ground);
   options.vehicle.tireSet = in.tireSet;
   options.lumpedDriver = false;
   options.vehicle.gear = scenario.simulation.gear;

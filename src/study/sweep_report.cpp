@@ -17,6 +17,7 @@
 #include "sim/run_results.h"
 #include "study/detector_curves.h"
 #include "study/run_row.h"
+#include "study/sweep_table.h"
 
 namespace ridersim::study {
 
@@ -44,13 +45,6 @@ std::string csvLine(const std::vector<std::string>& cells) {
   return line + "\n";
 }
 
-bool isNumber(const std::string& text) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  std::strtod(text.c_str(), &end);
-  return end && *end == '\0';
-}
-
 /// The table as text cells, header first.
 std::vector<std::vector<std::string>> sweepTable(const StudyPlan& plan, const std::vector<RunRecord>& records) {
   std::vector<std::vector<std::string>> table{sweepColumns(plan)};
@@ -64,8 +58,8 @@ std::vector<int> numericColumns(const std::vector<std::vector<std::string>>& tab
   for (std::size_t c = 0; c < table.front().size(); ++c) {
     bool any = false, all = true;
     for (std::size_t r = 1; r < table.size(); ++r) {
-      any = any || isNumber(table[r][c]);
-      all = all && (table[r][c].empty() || isNumber(table[r][c]));
+      any = any || isNumeric(table[r][c]);
+      all = all && (table[r][c].empty() || isNumeric(table[r][c]));
     }
     if (any && all && table.front()[c] != "wall_time_s") columns.push_back(static_cast<int>(c));
   }
@@ -171,7 +165,7 @@ std::string curveGroupColumn(const StudyPlan& plan, const std::vector<std::vecto
     if (it == header.end()) continue;
     const int c = static_cast<int>(it - header.begin());
     const std::set<std::string> values = distinctValues(table, c);
-    const bool text = std::none_of(values.begin(), values.end(), isNumber);
+    const bool text = std::none_of(values.begin(), values.end(), isNumeric);
     if (text && values.size() >= 2 && values.size() <= 8) return name;
   }
   return {};

@@ -22,4 +22,10 @@ bool simulated(const std::vector<std::string>& row, int statusColumn);
 /// The cell as a number; empty or not a number: false.
 bool numberIn(const std::string& cell, double& value);
 
+/// The cell is a number (numberIn()).
+inline bool isNumeric(const std::string& cell) {
+  double value = 0;
+  return numberIn(cell, value);
+}
+
 }  // namespace ridersim::study
