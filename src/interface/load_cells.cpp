@@ -24,13 +24,14 @@ LoadCellReading readLoadCell(const SimTK::Vec3& point, const SimTK::Vec3& moment
   return r;
 }
 
-FootContactState classifyFoot(const LoadCellReading& reading, const SoleOutline& sole, double mu) {
-  if (!reading.loaded()) return FootContactState::Lifting;
+FootContact classifyFoot(const LoadCellReading& reading, const SoleOutline& sole, double mu) {
+  FootContact f;
+  f.lifting = !reading.loaded();
+  if (f.lifting) return f;  // a pulled foot has no COP nor friction limit to compare with
   const SimTK::Vec3& c = reading.cop;
-  if (c[0] < sole.heelX || c[0] > sole.toeX || std::abs(c[2] - sole.centreZ) > sole.halfWidth)
-    return FootContactState::Tipping;
-  if (reading.shear.norm() > mu * reading.normal) return FootContactState::Sliding;
-  return FootContactState::Standing;
+  f.tipping = c[0] < sole.heelX || c[0] > sole.toeX || std::abs(c[2] - sole.centreZ) > sole.halfWidth;
+  f.sliding = reading.shear.norm() > mu * reading.normal;
+  return f;
 }
 
 }  // namespace ridersim::interface

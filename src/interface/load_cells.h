@@ -34,14 +34,22 @@ struct SoleOutline {
   double halfWidth = 0;
 };
 
-/// How a foot's reading compares with what a standing foot can do.
-enum class FootContactState {
-  Standing,  ///< pushing, COP on the sole, shear within friction
-  Lifting,   ///< would pull on the platform (normal <= 0)
-  Tipping,   ///< COP beyond the heel, toe or sides: the foot would roll onto an edge
-  Sliding    ///< |shear| beyond static friction: the foot would slide
+/// How a foot's reading compares with what a standing foot can do. The three conditions are
+/// independent: a foot rolled onto its toe can slide as well (the inner foot in scenario E's turn),
+/// so each is reported on its own instead of the first one found hiding the others.
+struct FootContact {
+  bool lifting = false;  ///< would pull on the platform (normal <= 0)
+  bool tipping = false;  ///< pressing, but the COP is beyond the heel, toe or sides: it would roll onto an edge
+  bool sliding = false;  ///< pressing, and |shear| is beyond static friction: it would slide
+
+  bool standing() const { return !lifting && !tipping && !sliding; }
+  /// Lifting or tipping: the foot no longer stands flat on its sole.
+  bool offSole() const { return lifting || tipping; }
+  bool operator==(const FootContact& o) const {
+    return lifting == o.lifting && tipping == o.tipping && sliding == o.sliding;
+  }
 };
 
-FootContactState classifyFoot(const LoadCellReading& reading, const SoleOutline& sole, double frictionCoefficient);
+FootContact classifyFoot(const LoadCellReading& reading, const SoleOutline& sole, double frictionCoefficient);
 
 }  // namespace ridersim::interface

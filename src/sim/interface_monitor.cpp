@@ -6,32 +6,13 @@ namespace ridersim::sim {
 
 namespace {
 
-using interface::FootContactState;
+using interface::FootContact;
 
-std::string describe(FootContactState state, const interface::LoadCellReading& r, const interface::SoleOutline& sole) {
-  switch (state) {
-    case FootContactState::Lifting:
-      return fmt::format("the weld pulls the foot down with {:.1f} N", -r.normal);
-    case FootContactState::Tipping:
-      return fmt::format("centre of pressure at x = {:.3f} m, z = {:.3f} m, outside the sole "
-                         "(heel {:.3f}, toe {:.3f}, half width {:.3f} m)",
-                         r.cop[0], r.cop[2], sole.heelX, sole.toeX, sole.halfWidth);
-    case FootContactState::Sliding:
-      return fmt::format("shear {:.1f} N on a normal force of {:.1f} N", r.shear.norm(), r.normal);
-    case FootContactState::Standing:
-      return fmt::format("normal force {:.1f} N", r.normal);
-  }
-  return "";
-}
-
-RunEventKind eventKind(FootContactState state) {
-  switch (state) {
-    case FootContactState::Lifting:
-    case FootContactState::Tipping: return RunEventKind::FootLiftOff;
-    case FootContactState::Sliding: return RunEventKind::FootSlip;
-    case FootContactState::Standing: return RunEventKind::FootContactRestored;
-  }
-  return RunEventKind::FootContactRestored;
+std::string describeOffSole(const FootContact& f, const interface::LoadCellReading& r, const interface::SoleOutline& sole) {
+  if (f.lifting) return fmt::format("the weld pulls the foot down with {:.1f} N", -r.normal);
+  return fmt::format("centre of pressure at x = {:.3f} m, z = {:.3f} m, outside the sole "
+                     "(heel {:.3f}, toe {:.3f}, half width {:.3f} m)",
+                     r.cop[0], r.cop[2], sole.heelX, sole.toeX, sole.halfWidth);
 }
 
 }  // namespace
@@ -51,10 +32,20 @@ void InterfaceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) cons
     const int k = sideIndex(side);
     if (!driver_.footOnPlatform(state, side)) continue;  // stepped off: nothing to watch
     const interface::SoleOutline& sole = support_.soles[k];
-    const FootContactState now = interface::classifyFoot(contact.cells[k], sole, support_.frictionCoefficient);
-    if (now == last_[k]) continue;
-    log_->add(state.getTime(), eventKind(now), contact.cells[k].normal,
-              fmt::format("{} foot: {}", sideName(side), describe(now, contact.cells[k], sole)));
+    const FootContact now = interface::classifyFoot(contact.cells[k], sole, support_.frictionCoefficient);
+    const FootContact before = last_[k];
+    if (now == before) continue;
+    const interface::LoadCellReading& r = contact.cells[k];
+    const std::string foot = fmt::format("{} foot: ", sideName(side));
+    // Each condition's onset is its own event, so a foot that tips and then slides logs both.
+    if (now.offSole() && !before.offSole())
+      log_->add(state.getTime(), RunEventKind::FootLiftOff, r.normal, foot + describeOffSole(now, r, sole));
+    if (now.sliding && !before.sliding)
+      log_->add(state.getTime(), RunEventKind::FootSlip, r.normal,
+                foot + fmt::format("shear {:.1f} N on a normal force of {:.1f} N", r.shear.norm(), r.normal));
+    if (now.standing())
+      log_->add(state.getTime(), RunEventKind::FootContactRestored, r.normal,
+                foot + fmt::format("normal force {:.1f} N", r.normal));
     last_[k] = now;
   }
 }

@@ -1,11 +1,11 @@
 #pragma once
 // InterfaceMonitor: a Simbody PeriodicEventHandler that watches the driver's feet on the platform's
 // load cells. The feet are welds (driver/driver_model.h), which can pull and hold any shear; a real
-// shoe cannot. At every sample it classifies each foot (interface/load_cells.h) and logs the moment a
-// foot stops standing:
+// shoe cannot. At every sample it classifies each foot (interface/load_cells.h) and logs the onset
+// of each condition on its own (a foot on its toe that then slides logs both):
 //   foot_lift_off  the foot would pull on the platform, or its COP leaves the sole (heel or toe up);
-//   foot_slip      its shear exceeds static friction times its normal force;
-//   foot_contact_restored  it stands again.
+//   foot_slip      it presses, and its shear exceeds static friction times its normal force;
+//   foot_contact_restored  it stands again (on its sole, within friction).
 // From the first such event on, the run's loads at that foot are those of a foot held down, which
 // the summary says. It changes nothing in the simulation.
 
@@ -31,8 +31,7 @@ class InterfaceMonitor : public SimTK::PeriodicEventHandler {
   const model::AttachedDriver& driver_;
   model::FootSupport support_;
   std::shared_ptr<control::EventLog> log_;
-  mutable std::array<interface::FootContactState, 2> last_{
-      {interface::FootContactState::Standing, interface::FootContactState::Standing}};
+  mutable std::array<interface::FootContact, 2> last_{};  ///< per foot; both standing at the start
 };
 
 }  // namespace ridersim::sim

@@ -45,18 +45,19 @@ TEST(LoadCells, ShearAboveTheSurfaceShiftsTheCopAndTheFreeMomentIsAboutTheNormal
 TEST(LoadCells, FeetAreClassifiedAsAForcePlateWouldSeeThem) {
   const SoleOutline sole{-0.13, 0.13, 0.08, 0.05};
   const double mu = 0.8;
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0, 0, 0.08), Vec3(0), Vec3(0, -300, 0)), sole, mu),
-            FootContactState::Standing);
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0, 0, 0.08), Vec3(0), Vec3(0, 20, 0)), sole, mu),
-            FootContactState::Lifting);  // the weld pulls the foot down
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0.2, 0, 0.08), Vec3(0), Vec3(0, -300, 0)), sole, mu),
-            FootContactState::Tipping);  // beyond the toe
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0, 0, 0.2), Vec3(0), Vec3(0, -300, 0)), sole, mu),
-            FootContactState::Tipping);  // beyond the side
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0, 0, 0.08), Vec3(0), Vec3(250, -300, 0)), sole, mu),
-            FootContactState::Sliding);  // 250 > 0.8 * 300
-  EXPECT_EQ(classifyFoot(readLoadCell(Vec3(0, 0, 0.08), Vec3(0), Vec3(230, -300, 0)), sole, mu),
-            FootContactState::Standing);
+  const auto classify = [&](Vec3 cop, Vec3 force) { return classifyFoot(readLoadCell(cop, Vec3(0), force), sole, mu); };
+  EXPECT_TRUE(classify(Vec3(0, 0, 0.08), Vec3(0, -300, 0)).standing());
+  const FootContact pulled = classify(Vec3(0, 0, 0.08), Vec3(0, 20, 0));  // the weld pulls the foot down
+  EXPECT_TRUE(pulled.lifting && !pulled.tipping && !pulled.sliding);
+  const FootContact onToe = classify(Vec3(0.2, 0, 0.08), Vec3(0, -300, 0));  // beyond the toe
+  EXPECT_TRUE(onToe.tipping && !onToe.lifting && !onToe.sliding);
+  EXPECT_TRUE(classify(Vec3(0, 0, 0.2), Vec3(0, -300, 0)).tipping);  // beyond the side
+  const FootContact slides = classify(Vec3(0, 0, 0.08), Vec3(250, -300, 0));  // 250 > 0.8 * 300
+  EXPECT_TRUE(slides.sliding && !slides.tipping && !slides.lifting);
+  EXPECT_TRUE(classify(Vec3(0, 0, 0.08), Vec3(230, -300, 0)).standing());
+  // On its toe and sliding at once (E's inner foot): both conditions, neither hiding the other.
+  const FootContact both = classify(Vec3(0.2, 0, 0.08), Vec3(250, -300, 0));
+  EXPECT_TRUE(both.tipping && both.sliding);
 }
 
 }  // namespace
