@@ -45,7 +45,7 @@ for scenario in scenarios/*.yaml; do
     continue
   fi
   rm -rf "$work/old/$name" "$work/new/$name"
-  # A fall is a valid answer (exit 1): compare it like any other.
+  # A fall is a valid answer (exit 3): compare it like any other.
   (cd "$old_data" && RIDERSIM_DATA_DIR="$old_data" "$old" run "$scenario" --out "$work/old/$name" \
     "${no_pictures[@]}" >"$work/old-$name.log" 2>&1) || true
   "$new" run "$scenario" --out "$work/new/$name" "${no_pictures[@]}" >"$work/new-$name.log" 2>&1 || true

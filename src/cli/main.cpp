@@ -1,7 +1,8 @@
 // ridersim: a human driver on a two-wheeled self-balancing vehicle, simulated with Simbody.
 //
-// Exit status: 0 success, 1 a simulation that failed (diverged, fell), was interrupted or could not
-// write its outputs, 2 bad input (options or files), 130 a second Ctrl-C (core/interrupt.h).
+// Exit status: 0 success, 1 a simulation that failed (diverged, integrator failure), was interrupted
+// or could not write its outputs, 2 bad input (options or files), 3 a run whose vehicle fell (its
+// outputs are complete: a finding, not an error), 130 a second Ctrl-C (core/interrupt.h).
 
 #include <exception>
 #include <iostream>
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   } catch (const ridersim::InputError& e) {
     std::cerr << e.what() << '\n';
     return 2;
+  } catch (const ridersim::cli::VehicleFell& e) {
+    std::cerr << e.what() << '\n';
+    return ridersim::cli::kExitFell;
   } catch (const ridersim::SimulationError& e) {
     std::cerr << "simulation failed: " << e.what() << '\n';
     return 1;

@@ -1,5 +1,7 @@
 // ridersim run: simulate a scenario and write its outputs into one folder.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -7,9 +9,11 @@
 
 #include "cli/commands.h"
 #include "cli/print_diagnostics.h"
+#include "cli/progress_printer.h"
 #include "core/interrupt.h"
 #include "outputs/single_run.h"
 #include "pictures/film.h"
+#include "report/run_verdict.h"
 #include "scenario/scenario_loader.h"
 
 namespace ridersim::cli {
@@ -21,6 +25,14 @@ struct RunOptionsCli {
   std::string out;
   std::vector<std::string> sets;
 };
+
+/// The run's verdict on stdout (the rest of the command's lines go to stderr), and where its report is.
+void printVerdict(const nlohmann::json& summary, const std::filesystem::path& folder) {
+  std::cout << report::formatVerdict(report::verdictOf(summary));
+  if (std::filesystem::exists(folder / "report.html"))
+    std::cout << fmt::format("  {:<8} {}\n", "report:", (folder / "report.html").string());
+  std::cout << std::flush;
+}
 
 }  // namespace
 
@@ -43,7 +55,9 @@ void addRunCommand(CLI::App& app) {
     outputs::RunOptions run;
     run.outputFolder = options->out.empty() ? (std::filesystem::path("out") / sc.name).string() : options->out;
     run.interrupt = &interruptFlag();
-    run.onPhase = [](const char* phase) { std::cerr << "  " << phase << "\n"; };
+    ProgressPrinter printer(std::cerr, isatty(STDERR_FILENO) == 1);
+    run.onPhase = [&printer](const char* phase) { printer.phase(phase); };
+    run.onProgress = [&printer](const char* task, double done, double total) { printer.progress(task, done, total); };
 
     std::cerr << fmt::format("running {} ({:g} s simulated) into {}\n", sc.name, sc.simulation.duration,
                              run.outputFolder);
@@ -58,6 +72,10 @@ void addRunCommand(CLI::App& app) {
     if (r.status == sim::RunStatus::IoError)
       throw IoError(r.summary.at("io_error").at("file").get<std::string>(),
                     r.summary.at("io_error").at("reason").get<std::string>() + " (the run's status is io_error)");
+    printVerdict(r.summary, run.outputFolder);
+    if (r.status == sim::RunStatus::Fell)
+      throw VehicleFell(fmt::format("{}: the vehicle fell at t = {:.3f} s (exit status {}: the outputs are complete)",
+                                    sc.name, r.endTime, kExitFell));
     if (r.status != sim::RunStatus::Complete) {
       throw SimulationError(fmt::format("{} ended with status '{}' at t = {:.3f} s: {}", sc.name,
                                         nameOf(r.status), r.endTime, r.message));

@@ -22,9 +22,10 @@ RunResult runScenario(const scenario::Scenario& sc, const RunOptions& options) {
   simulate.interrupt = options.interrupt;
   simulate.chunk = options.chunk;
   simulate.observer = &traces;
+  simulate.onProgress = options.onProgress;
   if (options.onPhase) options.onPhase("simulating");
   const sim::SimulatedRun simulated = sim::simulateRun(*run, simulate);
-  const WrittenRun written = writeRun(*run, simulated, traces, folder, options.interrupt, options.onPhase);
+  const WrittenRun written = writeRun(*run, simulated, traces, folder, options.interrupt, options.onPhase, options.onProgress);
   result.status = written.status;
   result.endTime = simulated.endTime;
   result.message = written.message;

@@ -19,6 +19,7 @@ struct RunOptions {
   const std::atomic<bool>* interrupt = nullptr;   ///< set (by a signal handler) to stop the run early
   double chunk = 0.05;                            ///< [s] simulated between checks of `interrupt`
   PhaseListener onPhase;                          ///< told "simulating", "writing", "drawing" as each starts
+  ProgressListener onProgress;                    ///< told how far the simulation and the film have come
 };
 
 struct RunResult {

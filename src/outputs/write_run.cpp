@@ -62,8 +62,8 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim:
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
 /// what the summary says of it.
 nlohmann::json addFilm(const scenario::VideoSpec& video, const model::Rig& rig, const sim::RunTraces& traces, const std::string& staged,
-                       report::HtmlReport& page, const std::atomic<bool>* interrupt) {
-  const pictures::FilmOutcome film = pictures::writeFilm(rig, traces.configurations, video, staged, interrupt);
+                       report::HtmlReport& page, const std::atomic<bool>* interrupt, const ProgressListener& onProgress) {
+  const pictures::FilmOutcome film = pictures::writeFilm(rig, traces.configurations, video, staged, interrupt, "ffmpeg", onProgress);
   if (film.result.written())
     page.film = report::ReportFilm{pictures::kFilmName,
                                    fmt::format("{} view, {} frames at {} fps ({:.2f} s)", video.view,
@@ -78,7 +78,7 @@ nlohmann::json addFilm(const scenario::VideoSpec& video, const model::Rig& rig, 
 /// returns what the summary lists of them.
 PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig, const sim::RunTraces& traces, const control::EventLog& log,
                              const report::RunFolder& folder, double staticForce, nlohmann::json summary,
-                             const std::atomic<bool>* interrupt) {
+                             const std::atomic<bool>* interrupt, const ProgressListener& onProgress) {
   std::vector<double> eventTimes;
   std::optional<double> trigger;
   for (const control::RunEvent& e : log.events())
@@ -127,7 +127,7 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
       pictures::takeFrames(rig, traces.configurations, film.every, film.view, film.width, film.height, staged, interrupt);
   PicturesResult pictures;
   if (!frames.empty()) pictures.frames = FramesResult{frames.size(), FramesResult{}.files, film.every, film.view};
-  if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt);
+  if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt, onProgress);
   for (const auto& p : page.plots) pictures.plots.push_back(p.path);
   for (const auto& p : page.snapshots) pictures.snapshots.push_back(p.path);
   if (!snap.atEvents.empty()) {
@@ -150,7 +150,7 @@ nlohmann::json withOutputs(nlohmann::json summary, const WrittenOutputs& outputs
 }  // namespace
 
 WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result, const sim::RunTraces& traces, report::RunFolder& folder,
-                    const std::atomic<bool>* interrupt, const PhaseListener& onPhase) {
+                    const std::atomic<bool>* interrupt, const PhaseListener& onPhase, const ProgressListener& onProgress) {
   const auto phase = [&](const char* name) {
     if (onPhase) onPhase(name);
   };
@@ -184,7 +184,7 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
       phase("drawing");
       const auto picturesStart = std::chrono::steady_clock::now();
       outputs.pictures = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
-                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt);
+                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt, onProgress);
       outputs.performance.picturesWall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
       if (interrupted(interrupt)) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/progress.h"
 #include "report/run_folder.h"
 #include "sim/run_stages.h"
 #include "sim/run_status.h"
@@ -31,12 +32,12 @@ struct WrittenRun {
 /// Writes the run into `folder` (held and locked by the caller): timeseries.csv, joint_loads.csv,
 /// states.csv, joint_angles.mot, events.csv, then (unless interrupted) snapshots, plots, the film and
 /// report.html, and summary.json last; then switches them in (report/run_folder.h), replacing the
-/// previous run. `traces` are the run's (simulated with them as the observer). Once `interrupt` (may be
+/// previous run. `onProgress` is told how far the film's frames have come. `traces` are the run's (simulated with them as the observer). Once `interrupt` (may be
 /// null) is set, no further picture is drawn and the run ends "interrupted". A write that fails stops
 /// the writing; the run ends "io_error" with a summary that names the file, if the summary itself can
 /// still be written (otherwise IoError is thrown and the previous run stays as it was).
 WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result, const sim::RunTraces& traces,
                     report::RunFolder& folder, const std::atomic<bool>* interrupt = nullptr,
-                    const PhaseListener& onPhase = {});
+                    const PhaseListener& onPhase = {}, const ProgressListener& onProgress = {});
 
 }  // namespace ridersim::outputs

@@ -29,16 +29,22 @@ nlohmann::json FilmOutcome::summary(const scenario::VideoSpec& spec) const {
 }
 
 FilmOutcome writeFilm(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, const scenario::VideoSpec& spec,
-                      const std::string& folder, const std::atomic<bool>* interrupt, const std::string& ffmpeg) {
+                      const std::string& folder, const std::atomic<bool>* interrupt, const std::string& ffmpeg,
+                      const ProgressListener& onProgress) {
   const auto start = std::chrono::steady_clock::now();
   FilmOutcome outcome;
   outcome.fps = spec.fps;
   report::VideoEncoder encoder((std::filesystem::path(folder) / kFilmName).string(), spec.width, spec.height,
                                spec.fps, ffmpeg);
   // Without ffmpeg nothing is drawn: the frames would have nowhere to go.
+  const int frames = configurations.empty() ? 0 : frameCount(1.0 / spec.fps, configurations.back().first);
   if (encoder.running())
     drawFrames(rig, configurations, 1.0 / spec.fps, spec.view, spec.width, spec.height,
-               [&](int, const render::Image& frame) { return encoder.addFrame(frame); }, interrupt);
+               [&](int k, const render::Image& frame) {
+                 if (onProgress) onProgress("film", k + 1, frames);
+                 return encoder.addFrame(frame);
+               },
+               interrupt);
   outcome.result =
       encoder.running() && interrupted(interrupt) ? encoder.abort("interrupted by a signal") : encoder.finish();
   outcome.duration = static_cast<double>(outcome.result.frames) / spec.fps;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/progress.h"
 #include "core/named_enum.h"
 #include "model/rig.h"
 #include "report/video_encoder.h"
@@ -63,9 +64,9 @@ struct FilmOutcome {
 /// Draws and encodes `folder`/run.mp4: frames at t = 0, 1/fps, 2/fps, ... up to the last recorded time
 /// (pictures/snapshots.h, frameCount). `ffmpeg` is a name looked up on PATH, or a path. Stops, without a
 /// film, once `interrupt` (may be null) is set. Throws IoError only if the finished film cannot be
-/// moved into place.
+/// moved into place. `onProgress` is told ("film", frames drawn, frames) after each frame.
 FilmOutcome writeFilm(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, const scenario::VideoSpec& spec,
                       const std::string& folder, const std::atomic<bool>* interrupt = nullptr,
-                      const std::string& ffmpeg = "ffmpeg");
+                      const std::string& ffmpeg = "ffmpeg", const ProgressListener& onProgress = {});
 
 }  // namespace ridersim::pictures

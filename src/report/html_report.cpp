@@ -1,5 +1,7 @@
 #include "report/html_report.h"
 
+#include "report/run_verdict.h"
+
 #include "report/output_file.h"
 
 #include <unistd.h>
@@ -38,6 +40,11 @@ figure img { width: 100%; height: auto; display: block; }
 .film video { max-width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.88rem; color: #555; margin-top: 0.4rem; }
 .notes li { color: #8a4b00; }
+.verdict { background: #fff; border: 1px solid #ccc; border-left: 6px solid #2a7d2a; border-radius: 4px;
+           padding: 0.6rem 1rem; margin-top: 1rem; }
+.verdict.alert { border-left-color: #b3261e; }
+.verdict h2 { border: none; margin: 0.2rem 0 0.5rem; }
+details > summary { cursor: pointer; font-size: 1.2rem; margin-top: 2rem; }
 )";
 
 // Nested objects become dotted keys; scalars and arrays become one table row each.
@@ -110,6 +117,16 @@ void writeFilmSection(std::ostringstream& html, const ReportFilm& film, const st
        << "</figcaption></figure>\n</section>\n";
 }
 
+// The run's verdict (report/run_verdict.h), first on the page: the same lines the terminal shows.
+void writeVerdictCard(std::ostringstream& html, const RunVerdict& verdict) {
+  const bool alert = verdict.fell || (verdict.safetyOn && !verdict.triggered);
+  html << "<section class=\"verdict" << (alert ? " alert" : "") << "\" id=\"verdict\">\n<h2>"
+       << htmlEscape(verdict.headline) << "</h2>\n<table>\n";
+  for (const auto& [label, finding] : verdict.findings)
+    html << "<tr><th>" << htmlEscape(label) << "</th><td>" << htmlEscape(finding) << "</td></tr>\n";
+  html << "</table>\n</section>\n";
+}
+
 }  // namespace
 
 std::string htmlEscape(const std::string& text) {
@@ -138,22 +155,23 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        << "<title>" << title << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
        << "<h1>" << title << "</h1>\n";
-  std::vector<std::pair<std::string, std::string>> rows;
-  flatten(report.summary, "", rows);
-  if (!report.summary.empty()) {
-    html << "<section>\n<h2>Summary</h2>\n<table>\n";
-    for (const auto& [key, value] : rows)
-      html << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value) << "</td></tr>\n";
-    html << "</table>\n</section>\n";
+  if (report.summary.contains("status")) writeVerdictCard(html, verdictOf(report.summary));
+  if (!report.notes.empty()) {
+    html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";
+    for (const std::string& note : report.notes) html << "<li>" << htmlEscape(note) << "</li>\n";
+    html << "</ul>\n</section>\n";
   }
   writeGallery(html, "Plots", report.plots, runFolder);
   writeGallery(html, "Snapshots", report.snapshots, runFolder);
   writeGallery(html, "Snapshots at events", report.eventSnapshots, runFolder);
   if (report.film) writeFilmSection(html, *report.film, runFolder);
-  if (!report.notes.empty()) {
-    html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";
-    for (const std::string& note : report.notes) html << "<li>" << htmlEscape(note) << "</li>\n";
-    html << "</ul>\n</section>\n";
+  std::vector<std::pair<std::string, std::string>> rows;
+  flatten(report.summary, "", rows);
+  if (!report.summary.empty()) {  // every value, folded away below what a reader looks at first
+    html << "<details class=\"summary\">\n<summary>Summary (summary.json, every value)</summary>\n<table>\n";
+    for (const auto& [key, value] : rows)
+      html << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value) << "</td></tr>\n";
+    html << "</table>\n</details>\n";
   }
   html << "</body>\n</html>\n";
   return html.str();

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/progress.h"
 #include "control/balance_controller_handler.h"
 #include "control/controller_design.h"
 #include "control/controller_memory.h"
@@ -83,6 +84,7 @@ struct SimulateOptions {
   const std::atomic<bool>* interrupt = nullptr;  ///< set (by a signal handler) to stop the run early
   double chunk = 0.05;                           ///< [s] simulated between checks of `interrupt`
   RecordingObserver* observer = nullptr;         ///< receives every recorded sample; null: peaks only
+  ProgressListener onProgress;                   ///< told ("simulating", t, duration) after each chunk
 };
 
 /// What a simulation gives back, in memory.

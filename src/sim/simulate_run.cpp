@@ -50,6 +50,7 @@ SimulatedRun simulateRun(PreparedRun& run, const SimulateOptions& options) {
       result.message = std::string("the integrator failed: ") + e.what();
       break;
     }
+    if (options.onProgress) options.onProgress("simulating", integ->getTime(), duration);
     if (run.fault.happened) {
       result.status = run.fault.kind == RunEventKind::Fell ? RunStatus::Fell : RunStatus::Diverged;
       result.message = run.fault.message;

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/background_cli.h"
@@ -75,18 +76,66 @@ TEST(RunCommand, ARunIntoAFolderOfAKilledRunReplacesItWhole) {
   EXPECT_DOUBLE_EQ(s["duration_s"].get<double>(), 1.5);
 }
 
-TEST(RunCommand, ExitStatusIs1ForAFallAnd2ForBadInput) {
+// Exit statuses: 3 for a run whose vehicle fell (its outputs are complete: a finding), 2 for bad input.
+TEST(RunCommand, ExitStatusIs3ForAFallAnd2ForBadInput) {
   const std::string scenario = dataPath("scenarios/A-setpoint-still-driver.yaml");
-  const auto fell = runCli("run " + scenario + " --out " + freshFolder("fell") +
-                           " --set 'controller.gains=[-300, -20, -60, -20]'");
-  EXPECT_EQ(fell.status, 1) << fell.out;
-  EXPECT_NE(fell.out.find("fell"), std::string::npos);
+  const std::string fellFolder = freshFolder("fell");
+  const auto fell = runCli("run " + scenario + " --out " + fellFolder + " --set 'controller.gains=[-300, -20, -60, -20]'");
+  EXPECT_EQ(fell.status, 3) << fell.out;
+  EXPECT_NE(fell.out.find("fell:    YES at"), std::string::npos) << fell.out;
+  EXPECT_TRUE(fs::exists(fellFolder + "/summary.json"));
   const auto bad = runCli("run " + scenario + " --out " + freshFolder("bad") + " --set subject.mass_kg=-70");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("subject.mass_kg"), std::string::npos) << bad.out;
   EXPECT_EQ(runCli("run /nonexistent/scenario.yaml").status, 2);
   EXPECT_EQ(runCli("run " + scenario + " --set nonsense").status, 2);
   EXPECT_EQ(runCli("run " + scenario + " --out /proc/ridersim-cannot-write-here").status, 2);
+}
+
+/// stdout alone (the verdict), with the exit status.
+test::CliResult runCliStdout(const std::string& arguments) {
+  return test::runCommand(std::string("{ '") + RIDERSIM_CLI + "' " + arguments + " 2>/dev/null; }");
+}
+
+// The verdict on stdout says what happened: D's crouch TRIGGERED the 150 N detector (when, by how
+// much, the braking pitch within its limit, the stop), and the same crouch of a 45 kg rider did NOT
+// (its peak rise under the threshold); both exit 0 and name their report.
+TEST(RunCommand, TheVerdictSaysWhetherTheDetectorCaughtTheCrouch) {
+  const std::string scenario = dataPath("scenarios/D-panic-crouch-safety.yaml");
+  const std::string quiet = " --set outputs.plots=false --set 'outputs.snapshots={times_s: [], every_s: 0}'";
+  const std::string caughtFolder = freshFolder("verdict_caught");
+  const auto caught = runCliStdout("run " + scenario + " --out " + caughtFolder + quiet);
+  ASSERT_EQ(caught.status, 0) << caught.out;
+  EXPECT_EQ(caught.out.rfind("D-panic-crouch-safety: complete, 18.000 s simulated\n", 0), 0u) << caught.out;
+  EXPECT_NE(caught.out.find("safety:  TRIGGERED at 12.2"), std::string::npos) << caught.out;
+  EXPECT_NE(caught.out.find("against the 20° limit: within it"), std::string::npos) << caught.out;
+  EXPECT_NE(caught.out.find("stop:    at 15."), std::string::npos) << caught.out;
+  EXPECT_NE(caught.out.find("fell:    no"), std::string::npos) << caught.out;
+  EXPECT_NE(caught.out.find("report:  " + caughtFolder + "/report.html"), std::string::npos) << caught.out;
+
+  const auto missed = runCliStdout("run " + scenario + " --out " + freshFolder("verdict_missed") + quiet +
+                                   " --set subject.mass_kg=45");
+  ASSERT_EQ(missed.status, 0) << missed.out;
+  EXPECT_NE(missed.out.find("safety:  NOT triggered (absolute: peak rise 1"), std::string::npos) << missed.out;
+  EXPECT_NE(missed.out.find("against 150 N)"), std::string::npos) << missed.out;
+  EXPECT_EQ(missed.out.find("stop:"), std::string::npos) << missed.out;
+}
+
+// Progress into a log (stderr not a terminal): one line every 10 % of the simulated time, in order,
+// ending at 100 %, and the verdict block on stdout after it.
+TEST(RunCommand, ProgressGoesToALogEveryTenPerCent) {
+  const auto r = runCli("run " + dataPath("scenarios/A-setpoint-still-driver.yaml") + " --out " + freshFolder("progress") +
+                        " --set duration_s=1 --set outputs.plots=false --set 'outputs.snapshots={times_s: [], every_s: 0}'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::size_t at = 0;
+  for (int percent = 0; percent <= 100; percent += 10) {
+    const std::string line = fmt::format("    simulating {:3d} %\n", percent);
+    const std::size_t next = r.out.find(line, at);
+    ASSERT_NE(next, std::string::npos) << line << r.out;
+    at = next + line.size();
+  }
+  EXPECT_EQ(r.out.find("simulating   5 %"), std::string::npos) << r.out;  // not every per cent
+  EXPECT_NE(r.out.find("fell:    no", at), std::string::npos) << r.out;
 }
 
 // Without ffmpeg on PATH a run with a film still completes (exit status 0) and says it skipped the film.

@@ -69,6 +69,25 @@ TEST(HtmlReport, SummaryTableFlattensObjectsAndListsArrays) {
   EXPECT_TRUE(contains(html, "<tr><th>duration_s</th><td>15</td></tr>"));
 }
 
+// The run's verdict is the first thing on the page, before the plots; the full summary comes last,
+// folded away; a fall marks the card as an alert.
+TEST(HtmlReport, TheVerdictComesFirstAndTheFullSummaryIsFoldedAwayLast) {
+  HtmlReport report = sampleReport();
+  report.summary["status"] = "fell";
+  report.summary["end_time_s"] = 4.658;
+  report.summary["message"] = "chassis pitch 45.2° is beyond the 45° fall limit";
+  report.plots = {{"plots/pitch.png", "pitch"}};
+  const std::string html = renderHtml(report, ".");
+  const std::size_t card = html.find("<section class=\"verdict alert\" id=\"verdict\">");
+  ASSERT_NE(card, std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><th>fell</th><td>YES at 4.658 s: chassis pitch 45.2° is beyond the 45° fall limit</td></tr>", card),
+            std::string::npos);
+  const std::size_t plots = html.find("<h2>Plots</h2>"), details = html.find("<details class=\"summary\">");
+  EXPECT_LT(card, plots);
+  EXPECT_LT(plots, details);
+  EXPECT_EQ(html.find("<h2>Summary</h2>"), std::string::npos);
+}
+
 TEST(HtmlReport, IsSelfContained) {
   const std::string html = renderHtml(sampleReport(), ".");
   EXPECT_TRUE(contains(html, "<style>"));

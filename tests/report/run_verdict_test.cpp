@@ -1,0 +1,93 @@
+// The run's verdict from hand-written summaries: each outcome reads as it should, only the acting
+// detectors explain a miss, and a summary without the keys of a stage the run did not reach (a
+// fall before any stop, no safety section) gives no invented finding.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "report/run_verdict.h"
+
+namespace ridersim::report {
+namespace {
+
+using nlohmann::json;
+
+json detectors(double absolutePeak, double relativePeak, bool relativeWouldFire) {
+  return {{"absolute", {{"peak_N", absolutePeak}, {"threshold_N", 150.0}, {"would_fire", absolutePeak >= 150}}},
+          {"relative",
+           {{"peak_share_of_standing", relativePeak}, {"threshold_share_of_standing", 0.2},
+            {"would_fire", relativeWouldFire}, {"would_fire_time_s", 12.271}}},
+          {"rate", {{"peak_N_per_s", 900.0}, {"threshold_N_per_s", 1500.0}, {"would_fire", false}}}};
+}
+
+json caughtSummary() {
+  return {{"scenario", "D"}, {"status", "complete"}, {"end_time_s", 18.0}, {"message", ""},
+          {"safety",
+           {{"enabled", true}, {"triggered", true}, {"trigger_time_s", 12.2704}, {"trigger_event", "safety_trigger_platform_force"},
+            {"trigger_value", 151.91}, {"peak_platform_force_rise_N", 248.68}, {"detectors", {"absolute"}},
+            {"panic_detectors", detectors(151.91, 0.228, true)}, {"braking_start_time_s", 12.271},
+            {"braking_deceleration_m_per_s2", 1.0}, {"max_abs_pitch_while_braking_deg", 12.096},
+            {"max_braking_pitch_deg", 20.0}, {"braking_pitch_within_limit", true}, {"stopped", true},
+            {"stop_time_s", 15.717}, {"stopping_distance_m", 1.8429}, {"held", true},
+            {"first_rest", {{"time_s", 14.536}, {"roll_back_m", 0.054}}}}},
+          {"peaks", {{"max_abs_pitch_deg", 12.096}, {"max_abs_motor_torque_Nm", 2.666}}}};
+}
+
+std::string finding(const RunVerdict& v, const std::string& label) {
+  for (const auto& [l, text] : v.findings)
+    if (l == label) return text;
+  return "<none>";
+}
+
+TEST(RunVerdict, ACaughtCrouchSaysWhenByWhichDetectorAndByHowMuch) {
+  const RunVerdict v = verdictOf(caughtSummary());
+  EXPECT_EQ(v.headline, "D: complete, 18.000 s simulated");
+  EXPECT_TRUE(v.triggered);
+  EXPECT_FALSE(v.fell);
+  EXPECT_EQ(finding(v, "safety"),
+            "TRIGGERED at 12.270 s by the platform-force rise (151.9 N over the 150 N threshold); peak rise 248.7 N");
+  EXPECT_EQ(finding(v, "braking"), "from 12.271 s at 1 m/s²; pitch up to 12.1° against the 20° limit: within it");
+  EXPECT_EQ(finding(v, "stop"), "at 15.717 s, 1.84 m after the trigger; first at rest at 14.536 s, rolled back 5.4 cm from there; held");
+  EXPECT_EQ(finding(v, "fell"), "no");
+  EXPECT_EQ(finding(v, "peaks"), "pitch 12.1°, motor torque 2.67 N·m");
+}
+
+TEST(RunVerdict, AMissIsExplainedByTheActingDetectorsAloneAndTheWatchedOnesAreListedApart) {
+  json s = caughtSummary();
+  s["safety"]["triggered"] = false;
+  s["safety"]["panic_detectors"] = detectors(125.7, 0.31, true);
+  const RunVerdict v = verdictOf(s);
+  EXPECT_FALSE(v.triggered);
+  EXPECT_EQ(finding(v, "safety"), "NOT triggered (absolute: peak rise 125.7 N against 150 N)");
+  EXPECT_EQ(finding(v, "watched"), "relative would have fired at 12.271 s (not acting detectors)");
+  EXPECT_EQ(finding(v, "braking"), "<none>");
+  EXPECT_EQ(finding(v, "stop"), "<none>");
+}
+
+TEST(RunVerdict, AFallSaysWhenAndWhyAndABrakingBeyondItsLimitSaysSo) {
+  json s = caughtSummary();
+  s["status"] = "fell";
+  s["end_time_s"] = 4.658;
+  s["message"] = "chassis pitch 45.2° is beyond the 45° fall limit";
+  s["safety"]["braking_pitch_within_limit"] = false;
+  s["safety"]["stopped"] = false;
+  const RunVerdict v = verdictOf(s);
+  EXPECT_TRUE(v.fell);
+  EXPECT_EQ(finding(v, "fell"), "YES at 4.658 s: chassis pitch 45.2° is beyond the 45° fall limit");
+  EXPECT_NE(finding(v, "braking").find("BEYOND it"), std::string::npos);
+  EXPECT_EQ(finding(v, "stop"), "the vehicle did NOT come to rest");
+}
+
+TEST(RunVerdict, ADetectorThatIsOffAndASummaryWithoutSectionsGiveNoInventedFindings) {
+  json s = caughtSummary();
+  s["safety"] = {{"enabled", false}};
+  EXPECT_EQ(finding(verdictOf(s), "safety"), "detector off");
+  const RunVerdict bare = verdictOf(json{{"scenario", "X"}, {"status", "diverged"}, {"message", "the state is not finite"}});
+  ASSERT_EQ(bare.findings.size(), 1u);
+  EXPECT_EQ(finding(bare, "ended"), "the state is not finite");
+  EXPECT_EQ(formatVerdict(bare), "X: diverged\n  ended:   the state is not finite\n");
+}
+
+}  // namespace
+}  // namespace ridersim::report
