@@ -26,5 +26,6 @@ void addBenchCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addKeysCommand(CLI::App& app);
 void addDetectorsCommand(CLI::App& app);
+void addScenariosCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -6,6 +6,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "cli/commands.h"
 #include "core/diagnostics.h"
@@ -16,6 +17,10 @@ int main(int argc, char** argv) {
   CLI::App app{"ridersim: a human driver on a two-wheeled self-balancing vehicle (Simbody)",
                "ridersim"};
   app.require_subcommand(1);
+  app.set_version_flag("--version,-V", std::string("ridersim ") + RIDERSIM_VERSION);
+  app.footer("Start with: ridersim scenarios; ridersim run scenarios/D-panic-crouch-safety.yaml\n"
+             "Your own subject: ridersim run SCENARIO --set subject.height_m=1.82 --set subject.mass_kg=85\n"
+             "Every command takes --help; every scenario key: ridersim keys");
   ridersim::cli::addDesignCommand(app);
   ridersim::cli::addScaleCommand(app);
   ridersim::cli::addRunCommand(app);
@@ -24,12 +29,24 @@ int main(int argc, char** argv) {
   ridersim::cli::addSweepCommand(app);
   ridersim::cli::addKeysCommand(app);
   ridersim::cli::addDetectorsCommand(app);
+  ridersim::cli::addScenariosCommand(app);
 
+  // `ridersim help` and `ridersim version`, as the words a new user tries first.
+  if (argc == 2 && std::string_view(argv[1]) == "help") {
+    std::cout << app.help();
+    return 0;
+  }
+  if (argc == 2 && std::string_view(argv[1]) == "version") {
+    std::cout << "ridersim " << RIDERSIM_VERSION << '\n';
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

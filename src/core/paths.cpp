@@ -1,7 +1,10 @@
 #include "core/paths.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+#include <optional>
 
 namespace ridersim {
 
@@ -13,10 +16,35 @@ std::string dataDirectory() {
 
 std::string dataPath(const std::string& relative) { return dataDirectory() + "/" + relative; }
 
+namespace {
+
+/// `path` without its leading ".." and "." steps, if what is left starts with a shipped data folder.
+std::optional<std::filesystem::path> shippedPart(const std::filesystem::path& path) {
+  auto it = path.begin();
+  while (it != path.end() && (*it == ".." || *it == ".")) ++it;
+  if (it == path.end()) return std::nullopt;
+  const std::string first = it->string();
+  if (std::find(std::begin(kShippedDataFolders), std::end(kShippedDataFolders), first) == std::end(kShippedDataFolders))
+    return std::nullopt;
+  std::filesystem::path rest;
+  for (; it != path.end(); ++it) rest /= *it;
+  return rest;
+}
+
+}  // namespace
+
 std::string resolveBeside(const std::string& file, const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(file).parent_path() / path).lexically_normal().string();
+  const fs::path beside = (fs::path(file).parent_path() / path).lexically_normal();
+  std::error_code error;
+  // Any entry beside the file wins, a dangling link or a loop of links too: its error names it there.
+  if (fs::exists(fs::symlink_status(beside, error))) return beside.string();
+  if (const auto shipped = shippedPart(fs::path(path))) {
+    const fs::path inData = (fs::path(dataDirectory()) / *shipped).lexically_normal();
+    if (fs::exists(inData, error)) return inData.string();
+  }
+  return beside.string();
 }
 
 std::string folderNameProblem(const std::string& name) {

@@ -11,9 +11,15 @@ std::string dataDirectory();
 /// `relative` inside the data folder, e.g. dataPath("bodies/vehicle.yaml").
 std::string dataPath(const std::string& relative);
 
-/// `path` as named inside `file`: relative paths are relative to the folder of `file`; an empty or
-/// absolute path is returned as it is.
+/// `path` as named inside `file`: a relative path is relative to the folder of `file`. When nothing is
+/// there and the path, less its leading "../" and "./" steps, names a shipped data folder (bodies/,
+/// motions/, scenarios/), it is taken from the data folder instead (dataDirectory()): a shipped
+/// scenario copied anywhere keeps finding `../bodies/vehicle.yaml`. An empty or absolute path is
+/// returned as it is; a path found in neither place is returned beside `file`, where its error names it.
 std::string resolveBeside(const std::string& file, const std::string& path);
+
+/// The shipped data folders that resolveBeside() falls back to.
+inline constexpr const char* kShippedDataFolders[] = {"bodies", "motions", "scenarios"};
 
 /// Why `name` cannot be the name of a folder inside out/ (the default output folder of a run or a study
 /// is out/<name>), or empty if it can: a name is one path component, never a path. Refused: empty,
