@@ -97,6 +97,7 @@ std::string previousText(const std::map<std::string, double>& figures, const std
 void addBenchCommand(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Print simulated seconds per wall second of each scenario");
+  cmd->footer("Example: ridersim bench scenarios/D-panic-crouch-safety.yaml --repeat 3");
   cmd->add_option("scenarios", options->scenarios, "Scenario files (default: every shipped scenario)");
   cmd->add_option("--repeat", options->repeat, "Runs per scenario; the fastest is reported")
       ->check(CLI::Range(1, 20))

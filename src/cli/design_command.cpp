@@ -103,6 +103,7 @@ void addDesignCommand(CLI::App& app) {
   auto options = std::make_shared<DesignOptions>();
   CLI::App* cmd = app.add_subcommand(
       "design", "Design the balance controller by pole placement on the paper's planar model");
+  cmd->footer("Example: ridersim design --poles \"-6±1.5i,-12±2i\" --json");
   cmd->add_option("--vehicle", options->vehicle, "Vehicle file (YAML)")->capture_default_str();
   cmd->add_option("--poles", options->poles,
                   "Closed-loop poles [1/s]: comma-separated, \"a\", \"a+bi\" or \"a±bi\"")

@@ -46,6 +46,7 @@ std::size_t runsIn(const std::vector<study::SweepTable>& tables) {
 void addDetectorsCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "detectors", "Judge the panic detectors over studies that recorded them: false alarms, misses, delays");
+  cmd->footer("Example: ridersim detectors --normal out/detector-false-alarms-b --panic out/detector-detection\n(after ridersim sweep of scenarios/studies/detector-false-alarms-b.yaml and detector-detection.yaml)");
   auto o = std::make_shared<DetectorsOptions>();
   cmd->add_option("--normal", o->normal, "Study folders (or sweep.csv files) of normal riding")->required();
   cmd->add_option("--panic", o->panic, "Study folders (or sweep.csv files) with a panic")->required();

@@ -72,6 +72,7 @@ void printMarkdown(const std::vector<KeyRow>& rows) {
 
 void addKeysCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("keys", "List every scenario key: kind, unit, range, default and meaning");
+  cmd->footer("Example: ridersim keys | grep safety.");
   auto markdown = std::make_shared<bool>(false);
   cmd->add_flag("--markdown", *markdown, "Write the reference page (scenarios/KEYS.md) as Markdown");
   cmd->callback([markdown] {

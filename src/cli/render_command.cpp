@@ -30,6 +30,7 @@ struct RenderOptionsCli {
 void addRenderCommand(CLI::App& app) {
   auto options = std::make_shared<RenderOptionsCli>();
   CLI::App* cmd = app.add_subcommand("render", "Draw pictures of a finished run at chosen times and views");
+  cmd->footer("Example: ridersim render out/D-panic-crouch-safety --time 12.3 --view side");
   cmd->add_option("run", options->run, "Output folder of a finished `ridersim run`")->required();
   cmd->add_option("--time", options->times, "Time [s] to draw (repeatable); the nearest recorded configuration")
       ->required();

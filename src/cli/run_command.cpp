@@ -39,6 +39,7 @@ void printVerdict(const nlohmann::json& summary, const std::filesystem::path& fo
 void addRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptionsCli>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario and write its outputs");
+  cmd->footer("Examples:\n  ridersim run scenarios/D-panic-crouch-safety.yaml\n  ridersim run scenarios/D-panic-crouch-safety.yaml --set subject.height_m=1.62 --set subject.mass_kg=55 --set subject.sex=female\nExit status: 0 complete, 3 the vehicle fell (outputs complete), 2 bad input, 1 failed");
   cmd->add_option("scenario", options->scenario, "Scenario file (scenarios/*.yaml)")->required();
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>)");
   cmd->add_option("--set", options->sets,

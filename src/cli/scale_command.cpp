@@ -197,6 +197,7 @@ void addScaleCommand(CLI::App& app) {
   auto o = std::make_shared<ScaleOptions>();
   CLI::App* cmd = app.add_subcommand(
       "scale", "Scale the 16-segment driver to a subject and print its segments");
+  cmd->footer("Example: ridersim scale --height 1.82 --mass 85 --sex male --table deleva");
   cmd->add_option("--height", o->height, "Stature [m] (not needed for --table paper)");
   cmd->add_option("--mass", o->mass, "Body mass [kg] (not needed for --table paper)");
   cmd->add_option("--sex", o->sex, joinNames(namesOf<anthropometry::Sex>(), " or ", ""))->capture_default_str();

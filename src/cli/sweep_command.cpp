@@ -119,6 +119,7 @@ void addSweepCommand(CLI::App& app) {
   auto options = std::make_shared<SweepOptionsCli>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a study (grid, population, repetitions) on every core, or on every rank under mpirun/srun");
+  cmd->footer("Example: ridersim sweep scenarios/studies/detector-population.yaml --jobs 2");
   cmd->add_option("study", options->study, "Study file (scenarios/studies/*.yaml)")->required();
   cmd->add_option("--out", options->out, "Output folder (default: out/<study name>)");
   cmd->add_option("--jobs", options->jobs, "Runs at a time on this machine (default: every core)")
