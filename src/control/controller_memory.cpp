@@ -26,6 +26,7 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
   accelerometerVelocity_ = variable(forces, 0);
   for (auto& w : wheelSpeed_) w = variable(forces, 0);
   riderlessSince_ = variable(forces, -1);
+  obstacleGateUntil_ = variable(forces, -std::numeric_limits<double>::infinity());
 }
 
 ControllerMode ControllerMemory::mode(const SimTK::State& s) const {
@@ -79,6 +80,7 @@ ControllerMemoryValues ControllerMemory::values(const SimTK::State& s) const {
   p.accelerometerVelocity = accelerometerVelocity_.getValue(s);
   for (int i = 0; i < 2; ++i) p.wheelSpeed[i] = wheelSpeed_[i].getValue(s);
   p.riderlessSince = riderlessSince_.getValue(s);
+  p.obstacleGateUntil = obstacleGateUntil_.getValue(s);
   return v;
 }
 
@@ -96,6 +98,7 @@ void ControllerMemory::setSampleValues(SimTK::State& s, const ControllerMemoryVa
   accelerometerVelocity_.setValue(s, p.accelerometerVelocity);
   for (int i = 0; i < 2; ++i) wheelSpeed_[i].setValue(s, p.wheelSpeed[i]);
   riderlessSince_.setValue(s, p.riderlessSince);
+  obstacleGateUntil_.setValue(s, p.obstacleGateUntil);
 }
 
 }  // namespace ridersim::control

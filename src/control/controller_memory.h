@@ -59,6 +59,10 @@ class ControllerMemory {
   bool riderless(const SimTK::State& s) const { return riderless_.getValue(s) != 0; }
   void setRiderless(SimTK::State& s) const { riderless_.setValue(s, 1); }
 
+  /// Until when the product controller has seen a wheel hit or leave the ground [s]: the safety
+  /// detector's obstacle gate (product_law.h); -infinity with the paper's law.
+  double obstacleGateUntil(const SimTK::State& s) const { return obstacleGateUntil_.getValue(s); }
+
   /// All of the above at once: what the balance law takes and gives back at a sample.
   ControllerMemoryValues values(const SimTK::State& s) const;
   /// Writes back what a controller sample may change: the mode, the references, the stop time and the
@@ -69,7 +73,7 @@ class ControllerMemory {
  private:
   // The product controller's (ProductMemoryValues, in its order).
   SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
-      wheelSpeed_[2], riderlessSince_;
+      wheelSpeed_[2], riderlessSince_, obstacleGateUntil_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
       brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_;
 };

@@ -40,6 +40,9 @@ struct ProductMemoryValues {
   double accelerometerVelocity = 0;     ///< the accelerometer's integral at the last sample [m/s]
   std::array<double, 2> wheelSpeed{};   ///< absolute wheel speeds at the last sample, by sideIndex() [rad/s]
   double riderlessSince = -1;           ///< when the law first saw the memory riderless [s]; < 0: not yet
+  /// Until when the safety detector reads the platform force as an obstacle's, not the rider's [s]
+  /// (product_law.h: the obstacle gate); -infinity: never.
+  double obstacleGateUntil = -std::numeric_limits<double>::infinity();
 };
 
 /// The values ControllerMemory keeps (its accessors say what each means).

@@ -38,6 +38,11 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   for (int i = 0; i < 2; ++i) wheels[i] = {R * omega[i], (R * (omega[i] - p.wheelSpeed[i]) - dv) / dt};
   const GroundSpeedEstimate estimate = nextGroundSpeed({p.speedEstimate, p.positionEstimate}, dv, wheels,
                                                        ps.crossover, ps.trustAcceleration, dt);
+  // The obstacle gate: a wheel accelerating against the vehicle by more than the estimator trusts is an
+  // impact or a wheel leaving or meeting the ground, and the platform force it shakes is not a rider's
+  // crouch (safety_detector.h).
+  for (const WheelMotion& w : wheels)
+    if (std::abs(w.relativeAcceleration) > ps.trustAcceleration) p.obstacleGateUntil = t + ps.obstacleGate;
   p.speedEstimate = estimate.speed;
   p.positionEstimate = estimate.position;
   p.accelerometerVelocity = in.accelerometerVelocity;
@@ -64,7 +69,15 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // A safety mode's braking or speed cap reaches the wheels jerk-limited; the rider's own set-point (a
   // lean's acceleration, continuous; an external profile) passes as the paper's law takes it.
   const bool ridersOwn = m.mode == ControllerMode::Riding && !std::isfinite(m.speedCap);
-  const SpeedReference ref = ridersOwn ? target : jerkLimited(previous, target, {ps.maxAcceleration, ps.jerkLimit}, dt);
+  SpeedReference ref = ridersOwn ? target : jerkLimited(previous, target, {ps.maxAcceleration, ps.jerkLimit}, dt);
+  // The position reference leaks toward the estimate while the vehicle moves (positionLeak, header):
+  // the distance a speed profile's ramp left behind is not caught up later as a speed overshoot. So
+  // it is the integral of the reference speed from the last sample on (an external profile gives its
+  // own integral since the start). Stopped holds its position.
+  if (ps.positionLeak > 0 && m.mode != ControllerMode::Stopped) {
+    ref.position = previous.position + 0.5 * (previous.speed + ref.speed) * dt;
+    ref.position += (p.positionEstimate - ref.position) * dt / ps.positionLeak;
+  }
   m.speedReference = ref.speed;
   m.positionReference = ref.position;
   m.accelerationReference = ref.acceleration;

@@ -40,6 +40,9 @@ struct ProductControllerSettings {
   double jerkLimit = 6;            ///< the reference's jerk limit [m/s³]
   double driveCutDelay = 0.5;      ///< after rider_absent, brake the wheels this long, then motors off [s]
   double accelerometerNoise = 0;   ///< longitudinal accelerometer noise, standard deviation per sample [m/s²]
+  double obstacleGate = 0.5;       ///< the platform force is an obstacle's this long after a wheel's transient [s]
+  double obstacleConfirm = 0.01;   ///< a panic detector's trip waits this long for an obstacle gate [s]
+  double positionLeak = 1;         ///< the position reference's time constant toward the estimate while moving [s]; 0: none
 
   template <class V>
   void fields(V& v) {
@@ -65,6 +68,14 @@ struct ProductControllerSettings {
                   "off"}.in("s").within(Range::closed(0, 5)), driveCutDelay);
     v.number(Info{"accelerometer_noise_m_per_s2", "longitudinal accelerometer noise, standard deviation"}
                  .in("m/s²").within(Range::closed(0, 10)), accelerometerNoise);
+    v.number(Info{"obstacle_gate_s", "after a wheel accelerated faster than the vehicle by trust_acceleration (a "
+                  "kerb's impact, a wheel leaving or landing), the panic detectors do not brake for this long"}
+                 .in("s").within(Range::closed(0, 5)), obstacleGate);
+    v.number(Info{"obstacle_confirm_s", "a panic detector's trip brakes only if no obstacle gate opens this long "
+                  "after it"}.in("s").within(Range::closed(0, 0.1)), obstacleConfirm);
+    v.number(Info{"position_leak_s", "time constant of the position reference toward the estimated position while "
+                  "riding and braking (0: none, the paper's position integral)"}.in("s")
+                 .within(Range::closed(0, 100)), positionLeak);
   }
 };
 

@@ -59,13 +59,30 @@ void SafetyDetector::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
   system_.realize(state, SimTK::Stage::Acceleration);
   const double t = state.getTime();
   const std::vector<PanicDetectorKind> fired = detectors_->sample(t, force_(state));
+  // The first acting detector to trip is pending; it brakes once it has been confirmed (no obstacle
+  // gate opened within obstacleConfirm of the trip: braking as it fires, from the trip's crossing time),
+  // or, if a gate opened, at the first sample after the gate with its statistic still past its threshold.
   for (PanicDetectorKind kind : fired) {
-    if (std::find(settings_.acting.begin(), settings_.acting.end(), kind) == settings_.acting.end()) continue;
-    act(state, SafetyAction::BrakeToStop, *detectors_->record(kind).fireTime, triggerEventOf(kind),
-        detectors_->record(kind).valueAtFire,
-        fmt::format("{} ({} detector); braking from the sample at {:.3f} s", describe(kind, *detectors_),
-                    nameOf(kind), t));
-    return;
+    if (pending_ || std::find(settings_.acting.begin(), settings_.acting.end(), kind) == settings_.acting.end()) continue;
+    pending_ = kind;
+    pendingSince_ = t;
+  }
+  if (pending_) {
+    const PanicDetectorKind kind = *pending_;
+    const PanicDetectorRecord& r = detectors_->record(kind);
+    if (t < memory().obstacleGateUntil(state)) {
+      pendingGated_ = true;
+    } else if (!pendingGated_ && t >= pendingSince_ + settings_.obstacleConfirm - 1e-9) {
+      act(state, SafetyAction::BrakeToStop, *r.fireTime, triggerEventOf(kind), r.valueAtFire,
+          fmt::format("{} ({} detector); braking from the sample at {:.3f} s", describe(kind, *detectors_),
+                      nameOf(kind), t));
+      return;
+    } else if (pendingGated_ && r.statistic >= detectors_->threshold(kind)) {
+      act(state, SafetyAction::BrakeToStop, t, triggerEventOf(kind), r.statistic,
+          fmt::format("{} ({} detector) and still past it after an obstacle's gate; braking from the sample at "
+                      "{:.3f} s", describe(kind, *detectors_), nameOf(kind), t));
+      return;
+    }
   }
   if (!settings_.pitchLimit) return;
   const double pitch = sensors_.imu(state).pitch;

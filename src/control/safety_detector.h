@@ -10,6 +10,17 @@
 // The trip is acted on from the controller's next sample; the logged trigger time is the crossing
 // itself, interpolated linearly between the two samples that bracket it. It acts once.
 //
+// The obstacle gate (the product controller only: ControllerMemory::obstacleGateUntil). A kerb's
+// impact shakes the platform force by more than a crouch (G-kerb-3cm at 2.2 m/s: +1300 N, the
+// relative detector tripped at the impact's first sample and the braked vehicle fell on the kerb's
+// top). While the controller sees a wheel's transient the panic detectors record as always but do not
+// brake; a trip meanwhile is acted on at the first sample after the gate if its statistic is still
+// past the threshold (a crouch held through the obstacle is still braked). The impact's first
+// sample trips the detector before the controller has seen the wheel's transient (the wheel's slip
+// grows over a few ms), so with the product controller a trip waits `obstacleConfirm` (10 ms) for a
+// gate before it brakes; the trip's logged time is its crossing as always. The pitch trigger is not
+// gated. With the paper's law no gate opens and a trip brakes at once.
+//
 // Why not a TriggeredEventHandler: a witness needs Stage::Acceleration at every step and makes Simbody
 // localise the crossing by extra steps, while the controller acts only at its samples anyway.
 
@@ -33,6 +44,9 @@ struct SafetySettings {
   PanicDetectorSettings panic;                  ///< thresholds and F_static
   std::vector<PanicDetectorKind> acting{PanicDetectorKind::Absolute};  ///< those that brake; others only record
   std::optional<double> pitchLimit;             ///< |pitch| that brakes [rad]; empty: none (a run: the scenario's)
+  /// A trip brakes only if no obstacle gate opens this long after it [s] (the product controller's
+  /// obstacle_confirm_s; 0: at once, the paper's law).
+  double obstacleConfirm = 0;
 };
 
 /// How far a watched signal is past its limit: positive once tripped [the signal's unit].
@@ -65,6 +79,9 @@ class SafetyDetector : public SafetyMode {
   // forward in time and every sample is handled once, so the handler may keep them.
   std::shared_ptr<PanicDetectors> detectors_;
   mutable std::optional<SampledExcess> lastPitch_;
+  mutable std::optional<PanicDetectorKind> pending_;  // the first acting detector that tripped
+  mutable double pendingSince_ = 0;                   // the sample that saw it [s]
+  mutable bool pendingGated_ = false;                 // an obstacle gate opened since
 };
 
 }  // namespace ridersim::control

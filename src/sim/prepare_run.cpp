@@ -146,6 +146,8 @@ void addSafetyModes(PreparedRun& run) {
   ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
   ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<control::PanicDetectorKind>{};
   ss.pitchLimit = sc.safety.enabled ? std::optional<double>(sc.safety.pitchLimit) : std::nullopt;
+  if (run.controllerSettings.kind == control::ControllerKind::Product)
+    ss.obstacleConfirm = run.controllerSettings.product.obstacleConfirm;
   const model::AttachedDriver* driver = run.model.driver.get();
   addMonitor(run, new SafetyMonitor(
                       system, *run.memory,
