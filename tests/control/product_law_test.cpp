@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "control/balance_controller.h"
 #include "control/controller_design.h"
@@ -175,6 +176,46 @@ TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
       control::BalanceLaw(paper, control::SpeedSetpoint::external(control::ReferenceProfile(0)),
                           control::ReferenceProfile(0), 10).sample(in, mp, log);
   EXPECT_NEAR(cp.shaftTorque[sideIndex(Side::Left)], 409 * 2.5 / 2 / 10, 1e-9);
+}
+
+// The obstacle gate (safety_detector.h): a still vehicle keeps it shut; a wheel spinning up against
+// it (1000 m/s² relative, past the 3 m/s² the estimator trusts) opens it for obstacle_gate_s from
+// that sample.
+TEST(ProductLaw, AWheelsTransientOpensTheObstacleGate) {
+  const control::BalanceLaw law = productLaw();
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  law.sample(in, m, log);
+  EXPECT_EQ(m.product.obstacleGateUntil, -std::numeric_limits<double>::infinity());
+  in.time = 1e-3;
+  in.wheelSpeed = {5.0, 0.0};
+  law.sample(in, m, log);
+  EXPECT_NEAR(m.product.obstacleGateUntil, 1e-3 + control::ProductControllerSettings{}.obstacleGate, 1e-15);
+}
+
+// The position reference leaks toward the estimate at 1/position_leak_s while riding: 10 cm ahead of
+// a still vehicle, it comes back by 10 cm·T_s/tau in one sample, and by the factor (1 - T_s/tau)^n in
+// n; once stopped it holds.
+TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsWhenStopped) {
+  const control::BalanceLaw law = productLaw();
+  const double tau = control::ProductControllerSettings{}.positionLeak, dt = 1e-3;
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  m.positionReference = 0.1;
+  law.sample(in, m, log);  // the estimate starts at the still vehicle's 0
+  EXPECT_NEAR(m.positionReference, 0.1 * (1 - dt / tau), 1e-15);
+  for (int k = 1; k <= 1000; ++k) {
+    in.time = k * dt;
+    law.sample(in, m, log);
+  }
+  EXPECT_NEAR(m.positionReference, 0.1 * std::pow(1 - dt / tau, 1001), 1e-12);  // e^-1 of it after tau
+  m.mode = control::ControllerMode::Stopped;
+  const double held = m.positionReference;
+  in.time += dt;
+  law.sample(in, m, log);
+  EXPECT_EQ(m.positionReference, held);
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay.

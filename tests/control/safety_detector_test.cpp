@@ -62,8 +62,9 @@ struct DetectorBench {
   std::shared_ptr<control::PanicDetectors> record;
   std::unique_ptr<control::SafetyDetector> detector(std::function<double(double)> rise,
                                            std::vector<control::PanicDetectorKind> acting = {control::PanicDetectorKind::Absolute},
-                                           std::optional<double> pitchLimit = kPitchLimit) {
+                                           std::optional<double> pitchLimit = kPitchLimit, double confirm = 0) {
     control::SafetySettings ss;
+    ss.obstacleConfirm = confirm;
     ss.panic.forceRiseThreshold = kThreshold;
     ss.panic.staticForce = kStaticForce;
     ss.acting = std::move(acting);
@@ -87,6 +88,14 @@ struct DetectorBench {
   }
 
   control::ControllerMode mode() const { return rig->memory.mode(state); }
+
+  /// The product controller's obstacle gate, open until `until` [s] (as its law writes it).
+  void openObstacleGate(double until) {
+    control::ControllerMemoryValues v = rig->memory.values(state);
+    v.product.started = true;
+    v.product.obstacleGateUntil = until;
+    rig->memory.setSampleValues(state, v);
+  }
 };
 
 TEST(SafetyDetector, LinearRiseFiresOnceAtTheInterpolatedCrossing) {
@@ -202,6 +211,49 @@ TEST(SafetyDetector, OnlyTheSelectedDetectorsActAndEveryDetectorRecords) {
     EXPECT_NEAR(*b.record->record(control::PanicDetectorKind::Relative).fireTime, 0.0003 + 120 / 4000.0, 1e-12);
     EXPECT_NEAR(b.record->record(control::PanicDetectorKind::Absolute).peak, rise(0.1), 1e-9);
     ASSERT_TRUE(b.record->record(control::PanicDetectorKind::Rate).fireTime);  // 4000 N/s held from 20.3 + 30 ms
+  }
+}
+
+// The obstacle gate (safety_detector.h). A kerb's impact: 300 N above standing from 36.5 ms to 80 ms,
+// then standing again; the product controller sees the wheel's transient 4 ms after the trip and opens
+// the gate to 0.3 s. The trip waits its 10 ms confirmation, sees the gate, and is dropped after it:
+// the force is back at standing. The record still says the detector would have fired at the impact.
+TEST(SafetyDetector, AnObstaclesImpactOpensTheGateAndDoesNotBrake) {
+  DetectorBench b;
+  const auto impact = [](double t) { return t >= 0.0365 && t < 0.080 ? 300.0 : 0.0; };
+  const auto d = b.detector(impact, {control::PanicDetectorKind::Absolute}, std::nullopt, 0.010);
+  for (int j = 0; j <= 400; ++j) {
+    b.state.setTime(j * kPeriod);
+    if (j == 40) b.openObstacleGate(0.3);
+    bool terminate = false;
+    d->handleEvent(b.state, 1e-3, terminate);
+  }
+  EXPECT_TRUE(b.log->events().empty());
+  EXPECT_EQ(b.mode(), control::ControllerMode::Riding);
+  EXPECT_NEAR(*b.record->record(control::PanicDetectorKind::Absolute).fireTime, 0.0365, 1e-12);
+}
+
+// A crouch held through an obstacle (300 N from 36.5 ms on, gate to 0.2 s) brakes at the first sample
+// after the gate, logged at that sample; without a gate the trip brakes once confirmed (10 ms after
+// the sample that saw it, 37 ms), logged at its crossing as always.
+TEST(SafetyDetector, ACrouchHeldThroughTheGateBrakesAfterItAndWithoutAGateOnceConfirmed) {
+  const auto crouch = [](double t) { return t >= 0.0365 ? 300.0 : 0.0; };
+  {
+    DetectorBench b;
+    const auto d = b.detector(crouch, {control::PanicDetectorKind::Absolute}, std::nullopt, 0.010);
+    b.openObstacleGate(0.2);
+    b.step(*d, 400);
+    ASSERT_EQ(b.log->events().size(), 1u);
+    EXPECT_NEAR(b.log->events().front().time, 0.2, 1e-12);
+    EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), 0.2, 1e-12);
+  }
+  {
+    DetectorBench b;
+    const auto d = b.detector(crouch, {control::PanicDetectorKind::Absolute}, std::nullopt, 0.010);
+    b.step(*d, 100);
+    ASSERT_EQ(b.log->events().size(), 1u);
+    EXPECT_NEAR(b.log->events().front().time, 0.0365, 1e-12);
+    EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), 0.047, 1e-12);
   }
 }
 
