@@ -63,7 +63,11 @@ Eigen::MatrixXd paperLoopOnLoad(const PlanarParameters& p, const WheelLoad& load
   return plant.A - plant.b * K;
 }
 
-Eigen::MatrixXd productLoopOnLoad(const PlanarParameters& p, const WheelLoad& load, const ProductLinearLaw& law) {
+namespace {
+
+/// The product loop with the position reference fixed at 0.
+Eigen::MatrixXd productLoopOnFixedReference(const PlanarParameters& p, const WheelLoad& load,
+                                            const ProductLinearLaw& law) {
   const LoadedPlant plant = loadedPlant(p, load);
   const double R = p.wheelRadius;
   const Eigen::RowVector4d& G = law.gains;
@@ -92,6 +96,24 @@ Eigen::MatrixXd productLoopOnLoad(const PlanarParameters& p, const WheelLoad& lo
   A(6, 5) += law.crossover * R;
   A(6, 6) -= law.crossover;
   A(7, 6) = 1;
+  return A;
+}
+
+}  // namespace
+
+Eigen::MatrixXd productLoopOnLoad(const PlanarParameters& p, const WheelLoad& load, const ProductLinearLaw& law) {
+  const Eigen::MatrixXd fixed = productLoopOnFixedReference(p, load, law);
+  if (law.positionLeak <= 0) return fixed;
+  // x_r enters C = -G_2·(x_hat - x_r)/R as +G_2/R, the opposite of x_hat's column, and leaks toward
+  // x_hat (state 0 with an ideal estimate, the last one with the filter).
+  const Eigen::Index n = fixed.rows(), xHat = law.crossover <= 0 ? 0 : n - 1;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  A.topLeftCorner(n, n) = fixed;
+  const LoadedPlant plant = loadedPlant(p, load);
+  A.block(0, n, 6, 1) = plant.b * (law.gains(1) / p.wheelRadius);
+  if (law.crossover > 0) A(6, n) = A(3, n);  // v_hat' carries x'' (row 3)
+  A(n, xHat) = 1 / law.positionLeak;
+  A(n, n) = -1 / law.positionLeak;
   return A;
 }
 

@@ -37,10 +37,13 @@ struct ProductLinearLaw {
   Eigen::RowVector4d gains;   ///< G, the balance gains (the paper's design)
   double slipGain = 0;        ///< k_s: torque per wheel-speed error from the estimate [N·m·s/rad]
   double crossover = 0;       ///< w_c: the estimate's crossover to the wheel speed [rad/s]; 0: x_hat = x, v_hat = x'
+  /// tau: the position reference x_r leaks toward x_hat, x_r' = v_ref - (x_r - x_hat)/tau [s]; 0: none
+  /// (x_r = v_ref = 0).
+  double positionLeak = 0;
 };
 
 /// Closed-loop state matrices. State [x, theta, phi, x', theta', phi'] (paper) and, for the product
-/// law with a crossover, [.., v_hat, x_hat].
+/// law with a crossover, [.., v_hat, x_hat]; with a position leak, the reference position x_r last.
 Eigen::MatrixXd paperLoopOnLoad(const PlanarParameters& p, const WheelLoad& load, const Eigen::RowVector4d& gains);
 Eigen::MatrixXd productLoopOnLoad(const PlanarParameters& p, const WheelLoad& load, const ProductLinearLaw& law);
 

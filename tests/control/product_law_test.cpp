@@ -63,21 +63,27 @@ TEST(LoadedPlanarModel, PaperLoopTurnsUnstableWhenUnloadedProductLoopDoesNot) {
 
 // The README's table: the largest real part of the closed loop's eigenvalues [1/s] and its least
 // damping ratio against the wheel load, for the paper's law, the product law on an ideal estimate, and
-// on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate). Asserts that
-// the product law's margin is never worse than the paper's.
+// on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate), and the
+// product law with its position reference leaking toward the estimate (tau = 1 s, the default). Asserts
+// that the product law's margin is never worse than the paper's, and that the leak keeps the loop
+// stable on any load (it is slower than the balance: its pole moves the position mode, not the balance).
 TEST(LoadedPlanarModel, MarginAgainstWheelLoadTable) {
   const Eigen::RowVector4d G = paperGains();
-  const control::ProductLinearLaw ideal{G, 20, 0}, filtered{G, 20, 3};
-  std::printf("| load | paper max Re [1/s] | paper zeta | product max Re | product zeta | product, filter w_c=3/s max Re |\n");
+  const control::ProductLinearLaw ideal{G, 20, 0}, filtered{G, 20, 3}, leaky{G, 20, 0, 1.0};
+  std::printf("| load | paper max Re [1/s] | paper zeta | product max Re | product zeta | product, filter w_c=3/s max Re "
+              "| product, leak 1 s max Re | leak zeta |\n");
   for (double load : {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.0}) {
     const control::WheelLoad w{load, kSlipDamping};
     const Eigen::MatrixXd paper = control::paperLoopOnLoad(plantIV(), w, G);
     const Eigen::MatrixXd product = control::productLoopOnLoad(plantIV(), w, ideal);
     const Eigen::MatrixXd filter = control::productLoopOnLoad(plantIV(), w, filtered);
-    std::printf("| %.2f | %.2f | %.3f | %.2f | %.3f | %.2f |\n", load, control::largestRealPart(paper),
+    const Eigen::MatrixXd leak = control::productLoopOnLoad(plantIV(), w, leaky);
+    std::printf("| %.2f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2f | %.3f |\n", load, control::largestRealPart(paper),
                 control::leastDampingRatio(paper), control::largestRealPart(product),
-                control::leastDampingRatio(product), control::largestRealPart(filter));
+                control::leastDampingRatio(product), control::largestRealPart(filter), control::largestRealPart(leak),
+                control::leastDampingRatio(leak));
     EXPECT_LE(control::largestRealPart(product), control::largestRealPart(paper) + 1e-9) << load;
+    if (load > 0) EXPECT_LT(control::largestRealPart(leak), 0) << load;
   }
 }
 
