@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "control/balance_controller.h"
 #include "control/controller_design.h"
@@ -62,21 +63,27 @@ TEST(LoadedPlanarModel, PaperLoopTurnsUnstableWhenUnloadedProductLoopDoesNot) {
 
 // The README's table: the largest real part of the closed loop's eigenvalues [1/s] and its least
 // damping ratio against the wheel load, for the paper's law, the product law on an ideal estimate, and
-// on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate). Asserts that
-// the product law's margin is never worse than the paper's.
+// on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate), and the
+// product law with its position reference leaking toward the estimate (tau = 1 s, the default). Asserts
+// that the product law's margin is never worse than the paper's, and that the leak keeps the loop
+// stable on any load (it is slower than the balance: its pole moves the position mode, not the balance).
 TEST(LoadedPlanarModel, MarginAgainstWheelLoadTable) {
   const Eigen::RowVector4d G = paperGains();
-  const control::ProductLinearLaw ideal{G, 20, 0}, filtered{G, 20, 3};
-  std::printf("| load | paper max Re [1/s] | paper zeta | product max Re | product zeta | product, filter w_c=3/s max Re |\n");
+  const control::ProductLinearLaw ideal{G, 20, 0}, filtered{G, 20, 3}, leaky{G, 20, 0, 1.0};
+  std::printf("| load | paper max Re [1/s] | paper zeta | product max Re | product zeta | product, filter w_c=3/s max Re "
+              "| product, leak 1 s max Re | leak zeta |\n");
   for (double load : {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05, 0.0}) {
     const control::WheelLoad w{load, kSlipDamping};
     const Eigen::MatrixXd paper = control::paperLoopOnLoad(plantIV(), w, G);
     const Eigen::MatrixXd product = control::productLoopOnLoad(plantIV(), w, ideal);
     const Eigen::MatrixXd filter = control::productLoopOnLoad(plantIV(), w, filtered);
-    std::printf("| %.2f | %.2f | %.3f | %.2f | %.3f | %.2f |\n", load, control::largestRealPart(paper),
+    const Eigen::MatrixXd leak = control::productLoopOnLoad(plantIV(), w, leaky);
+    std::printf("| %.2f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2f | %.3f |\n", load, control::largestRealPart(paper),
                 control::leastDampingRatio(paper), control::largestRealPart(product),
-                control::leastDampingRatio(product), control::largestRealPart(filter));
+                control::leastDampingRatio(product), control::largestRealPart(filter), control::largestRealPart(leak),
+                control::leastDampingRatio(leak));
     EXPECT_LE(control::largestRealPart(product), control::largestRealPart(paper) + 1e-9) << load;
+    if (load > 0) EXPECT_LT(control::largestRealPart(leak), 0) << load;
   }
 }
 
@@ -175,6 +182,46 @@ TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
       control::BalanceLaw(paper, control::SpeedSetpoint::external(control::ReferenceProfile(0)),
                           control::ReferenceProfile(0), 10).sample(in, mp, log);
   EXPECT_NEAR(cp.shaftTorque[sideIndex(Side::Left)], 409 * 2.5 / 2 / 10, 1e-9);
+}
+
+// The obstacle gate (safety_detector.h): a still vehicle keeps it shut; a wheel spinning up against
+// it (1000 m/s² relative, past the 3 m/s² the estimator trusts) opens it for obstacle_gate_s from
+// that sample.
+TEST(ProductLaw, AWheelsTransientOpensTheObstacleGate) {
+  const control::BalanceLaw law = productLaw();
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  law.sample(in, m, log);
+  EXPECT_EQ(m.product.obstacleGateUntil, -std::numeric_limits<double>::infinity());
+  in.time = 1e-3;
+  in.wheelSpeed = {5.0, 0.0};
+  law.sample(in, m, log);
+  EXPECT_NEAR(m.product.obstacleGateUntil, 1e-3 + control::ProductControllerSettings{}.obstacleGate, 1e-15);
+}
+
+// The position reference leaks toward the estimate at 1/position_leak_s while riding: 10 cm ahead of
+// a still vehicle, it comes back by 10 cm·T_s/tau in one sample, and by the factor (1 - T_s/tau)^n in
+// n; once stopped it holds.
+TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsWhenStopped) {
+  const control::BalanceLaw law = productLaw();
+  const double tau = control::ProductControllerSettings{}.positionLeak, dt = 1e-3;
+  control::ControllerMemoryValues m;
+  control::EventLog log;
+  control::SensorReadings in;
+  m.positionReference = 0.1;
+  law.sample(in, m, log);  // the estimate starts at the still vehicle's 0
+  EXPECT_NEAR(m.positionReference, 0.1 * (1 - dt / tau), 1e-15);
+  for (int k = 1; k <= 1000; ++k) {
+    in.time = k * dt;
+    law.sample(in, m, log);
+  }
+  EXPECT_NEAR(m.positionReference, 0.1 * std::pow(1 - dt / tau, 1001), 1e-12);  // e^-1 of it after tau
+  m.mode = control::ControllerMode::Stopped;
+  const double held = m.positionReference;
+  in.time += dt;
+  law.sample(in, m, log);
+  EXPECT_EQ(m.positionReference, held);
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay.
