@@ -53,3 +53,44 @@ wrist:
 # hips (src/driver/driver_model.h).
 postural_control:
   hand_load_time_constant_s: 1.0
+
+# The fast part of the postural control, used when a scenario sets `driver.balance: active`
+# (src/driver/active_balance.h): delayed feedback of each segment's orientation and angular velocity
+# in space (vestibular and proprioceptive) to the joint below it, relative to where the planned
+# movement puts the segment, and of the whole-body COM's shift over the feet to the lumbar joint.
+# Torques are per axis of the level stance frame [x forward (roll), y up (yaw), z right (pitch)],
+# for the reference subject above and scaled to another as the passive values are (orientation
+# gains as stiffness, rate gains as damping; the COM gains are per body weight already).
+#  - head and neck (vestibulocollic reflex): loop delays of 20-30 ms and reflexes that about double
+#    the head-neck damping, from zeta ~0.29 passive to ~0.5 (Peng, Hain & Peterson 1996, J Biomech
+#    Eng 118:223). The gains are not copied from that model (it is for the horizontal plane and a
+#    different neck); they are chosen so that this model's head-neck mode reaches zeta >= 0.4 with
+#    the passive damping halved (tests/driver/active_balance_test.cpp measures it on a free decay).
+#  - torso: vestibulospinal and stretch reflexes of the trunk act after 50-70 ms; trunk stabilisation
+#    in sagittal perturbations is dominated by such feedback, not by passive stiffness (Goodworth &
+#    Peterka 2009, J Neurophysiol 102:496).
+#  - COM: the slow, whole-body channel of standing balance, delay 100-200 ms, corrective torque
+#    about m*g*h per radian of sway, i.e. about the body weight's moment of the COM's shift
+#    (Peterka 2002, J Neurophysiol 88:1097; Kuo & Zajac 1993, Prog Brain Res 97:349). The ankles
+#    are braced on the vehicle, so this model leans the trunk instead (a hip-strategy-like
+#    correction, through the lumbar joint: the hips are prescribed).
+active_balance:
+  # Muscle activation follows neural excitation with a time constant of tens of ms (Zajac 1989,
+  # Crit Rev Biomed Eng 17:359; Winters & Stark 1985, IEEE Trans Biomed Eng 32:826).
+  activation_time_constant_ms: 30
+  torso:
+    orientation_gain_Nm_per_rad: [400, 100, 400]
+    rate_gain_Nms_per_rad: [60, 15, 60]
+    delay_ms: 50
+  neck:
+    orientation_gain_Nm_per_rad: [1, 0.5, 1]
+    rate_gain_Nms_per_rad: [1.5, 0.5, 1.5]
+    delay_ms: 25
+  head:
+    orientation_gain_Nm_per_rad: [1, 0.5, 1]
+    rate_gain_Nms_per_rad: [1, 0.4, 1]
+    delay_ms: 25
+  com:
+    position_gain: 1.0          # times m*g*(COM shift)
+    velocity_gain_s: 0.3        # times m*g*(its rate)
+    delay_ms: 150

@@ -72,6 +72,7 @@ std::vector<JointLoad> DriverModel::jointLoads(const State& state) const {
       l.passiveTorque = passive_->torqueOnDistalInGround(state, j.passive);
       l.inGround[0] += l.passiveTorque;
     }
+    if (j.feedback >= 0) l.inGround[0] += feedback_->torqueOnDistal(state, j.feedback);  // the muscles' too
     const SimTK::Rotation& R_GD = distal.getBodyRotation(state);
     l.inDistal = SpatialVec(~R_GD * l.inGround[0], ~R_GD * l.inGround[1]);
     out.push_back(l);

@@ -1,5 +1,6 @@
 #include "driver/driver_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -135,6 +136,26 @@ class Builder {
   std::vector<std::size_t> lockedAnkles_;
 };
 
+/// The longest delay of `spec` in controller samples: what the feedback's delay line must hold.
+/// The period is not known here; 1 ms, the finest a run uses, bounds it.
+int longestLag(const ActiveBalanceSpec& spec) {
+  const double longest = std::max({spec.torso.delay, spec.neck.delay, spec.head.delay, spec.com.delay});
+  return PosturalFeedback::lagFor(longest, 1e-3);
+}
+
+/// The joints the postural feedback turns (driver/active_balance.h): lumbar, neck and head, each
+/// marked with its index there.
+std::vector<PosturalFeedbackTorques::Joint> feedbackJoints(Builder& b) {
+  std::vector<PosturalFeedbackTorques::Joint> joints;
+  for (SegmentKind distal : {SegmentKind::Torso, SegmentKind::Neck, SegmentKind::Head})
+    for (DriverModel::JointRealisation& r : b.joints()) {
+      if (r.distal != b.seg(distal)) continue;
+      r.feedback = static_cast<int>(joints.size());
+      joints.push_back({r.passive, b.mobod(r.proximal), b.mobod(r.distal)});
+    }
+  return joints;
+}
+
 }  // namespace
 
 DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
@@ -211,6 +232,12 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   SimTK::Force::Custom(forces, torques);
   model.passive_ = torques;
   model.postural_ = passive.control;
+  if (passive.active) {
+    auto* feedback = new PosturalFeedbackTorques(forces, feedbackJoints(b), longestLag(*passive.active));
+    SimTK::Force::Custom(forces, feedback);
+    model.feedback_ = feedback;
+    model.active_ = passive.active;
+  }
 
   // Actuated joints and the joint list in allJoints() order.
   for (const JointId& id : allJoints()) {
@@ -282,6 +309,18 @@ double DriverModel::totalMass() const {
   for (SimTK::MobilizedBodyIndex ix : bodies_)
     m += matter_->getMobilizedBody(ix).getBody().getDefaultRigidBodyMassProperties().getMass();
   return m;
+}
+
+SimTK::Vec3 DriverModel::wholeBodyComVelocity(const SimTK::State& state) const {
+  Vec3 momentum(0);
+  double mass = 0;
+  for (SimTK::MobilizedBodyIndex ix : bodies_) {
+    const MobilizedBody& b = matter_->getMobilizedBody(ix);
+    const SimTK::MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
+    momentum += mp.getMass() * b.findStationVelocityInGround(state, mp.getMassCenter());
+    mass += mp.getMass();
+  }
+  return momentum / mass;
 }
 
 SimTK::Vec3 DriverModel::wholeBodyCom(const SimTK::State& state) const {

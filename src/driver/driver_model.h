@@ -38,6 +38,7 @@
 
 #include "anthropometry/segment_set.h"
 #include "core/simbody.h"
+#include "driver/active_balance.h"
 #include "driver/ankle_lock.h"
 #include "driver/driver_posture.h"
 #include "driver/joint.h"
@@ -116,6 +117,8 @@ class DriverModel {
   double totalMass() const;
   /// Whole-body centre of mass in Ground [m] (Stage::Position).
   SimTK::Vec3 wholeBodyCom(const SimTK::State& state) const;
+  /// Its velocity in Ground [m/s] (Stage::Velocity).
+  SimTK::Vec3 wholeBodyComVelocity(const SimTK::State& state) const;
 
   /// Load the driver exerts ON the platform through each foot (left, right), at the sole centre
   /// (Stage::Acceleration).
@@ -142,6 +145,10 @@ class DriverModel {
   double prepareStanding(SimTK::State& state, const SimTK::Vec3& handsOnBar) const;
 
   const PassiveJointTorques& passiveJoints() const { return *passive_; }
+  /// The postural feedback's torques (driver/active_balance.h); null for a passive rider.
+  const PosturalFeedbackTorques* feedback() const { return feedback_; }
+  /// Its gains and delays, for this subject; empty for a passive rider.
+  const std::optional<ActiveBalanceSpec>& activeBalance() const { return active_; }
   /// The fastest decay rate [1/s] of a joint damper on the segment it turns: damping over the
   /// distal segment's inertia about the joint, per axis, the grips' torsional damping added at the
   /// wrists (the feet, welded, are left out; releasable feet are in). An explicit step must resolve it.
@@ -167,6 +174,7 @@ class DriverModel {
     SimTK::ConstraintIndex afterRelease;
     SimTK::ConstraintIndex lock;             ///< the ankles: the constraint holding dorsiflexion
     int passive = -1;                        ///< index in PassiveJointTorques, -1 if actuated
+    int feedback = -1;                       ///< index in PosturalFeedbackTorques, -1 if none
   };
   const std::vector<JointRealisation>& jointRealisations() const { return joints_; }
 
@@ -197,6 +205,8 @@ class DriverModel {
   std::vector<JointRealisation> joints_;           ///< in allJoints() order
   const PassiveJointTorques* passive_ = nullptr;   ///< owned by the force subsystem
   const interface::GripCoupling* grip_ = nullptr;  ///< owned by the force subsystem
+  const PosturalFeedbackTorques* feedback_ = nullptr;  ///< owned by the force subsystem; may be null
+  std::optional<ActiveBalanceSpec> active_;
   PosturalControlSpec postural_;
 };
 

@@ -62,11 +62,35 @@ DriverPosture readPosture(yaml::Document& doc) {
   return p;
 }
 
+SegmentFeedback readSegmentFeedback(const Node& n) {
+  n.onlyKeys({"orientation_gain_Nm_per_rad", "rate_gain_Nms_per_rad", "delay_ms"});
+  SegmentFeedback f;
+  f.orientationGain = yaml::vec3(n, "orientation_gain_Nm_per_rad", Range::closed(0, 1e4));
+  f.rateGain = yaml::vec3(n, "rate_gain_Nms_per_rad", Range::closed(0, 1e3));
+  f.delay = n.number("delay_ms", Range::closed(0, 500), units::kMillisecond);
+  return f;
+}
+
+ActiveBalanceSpec readActiveBalance(const Node& n) {
+  n.onlyKeys({"torso", "neck", "head", "com", "activation_time_constant_ms"});
+  ActiveBalanceSpec a;
+  a.torso = readSegmentFeedback(n.child("torso"));
+  a.neck = readSegmentFeedback(n.child("neck"));
+  a.head = readSegmentFeedback(n.child("head"));
+  const Node c = n.child("com");
+  c.onlyKeys({"position_gain", "velocity_gain_s", "delay_ms"});
+  a.com.positionGain = c.number("position_gain", Range::closed(0, 100));
+  a.com.velocityGain = c.number("velocity_gain_s", Range::closed(0, 100));
+  a.com.delay = c.number("delay_ms", Range::closed(0, 500), units::kMillisecond);
+  a.activationTimeConstant = n.number("activation_time_constant_ms", Range::closed(1, 500), units::kMillisecond);
+  return a;
+}
+
 PassiveJointParameters readPassive(yaml::Document& doc) {
   const Node root = doc.root();
   const std::vector<JointKind> kinds = {JointKind::Ankle, JointKind::Lumbar, JointKind::Neck,
                                         JointKind::Head, JointKind::Shoulder, JointKind::Wrist};
-  std::vector<std::string> names{"postural_control", "reference_subject"};
+  std::vector<std::string> names{"postural_control", "reference_subject", "active_balance"};
   for (JointKind k : kinds) names.push_back(jointKindName(k));
   root.onlyKeys(names);
   PassiveJointParameters out;
@@ -86,6 +110,7 @@ PassiveJointParameters readPassive(yaml::Document& doc) {
     out.reference = ReferenceBuild{r->number("body_mass_kg", Range::closed(20, 250)),
                                    r->number("body_height_m", Range::closed(1.0, 2.5))};
   }
+  if (const std::optional<Node> a = root.optionalChild("active_balance")) out.active = readActiveBalance(*a);
   doc.finish();
   return out;
 }
@@ -110,7 +135,9 @@ PassiveJointParameters PassiveJointParameters::forSubject(double bodyMass, doubl
   if (!reference) return *this;
   const double dampingFactor =
       (bodyMass / reference->bodyMass) * std::pow(bodyHeight / reference->bodyHeight, 1.5);
-  PassiveJointParameters out = scaled(stiffnessFactorFor(bodyMass, bodyHeight), dampingFactor);
+  const double stiffnessFactor = stiffnessFactorFor(bodyMass, bodyHeight);
+  PassiveJointParameters out = scaled(stiffnessFactor, dampingFactor);
+  if (out.active) out.active = out.active->scaled(stiffnessFactor, dampingFactor, 1, 1);
   out.reference = ReferenceBuild{bodyMass, bodyHeight};  // the values now hold for this subject
   return out;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/simbody.h"
+#include "driver/active_balance_spec.h"
 #include "driver/joint.h"
 
 namespace ridersim::driver {
@@ -70,13 +71,17 @@ struct PassiveJointParameters {
   PosturalControlSpec control;
   /// The adult the values are for (`reference_subject`); empty: they hold for every subject as given.
   std::optional<ReferenceBuild> reference;
+  /// The postural feedback (`active_balance`); empty: the file has none, or the rider is passive.
+  std::optional<ActiveBalanceSpec> active;
   const PassiveJointSpec& at(JointKind kind) const { return joints.at(kind); }
-  /// Every stiffness times `stiffness`, every damping times `damping`.
+  /// Every stiffness times `stiffness`, every damping times `damping` (the passive joints only: the
+  /// feedback is what a person does about what it has).
   PassiveJointParameters scaled(double stiffness, double damping) const;
   /// The values for a subject of `bodyMass` [kg] and `bodyHeight` [m], from those of the reference.
   /// A joint's gravitational load (segment weight times lever arm) grows as m·h, so the stiffness
   /// scales as m·h; the segments' inertia grows as m·h², so damping scaled as m·h^1.5 keeps every
-  /// joint's damping ratio. Without a reference, the values as they are.
+  /// joint's damping ratio. The feedback's orientation gains scale as stiffness, its rate gains as
+  /// damping (its COM gains are already per body weight). Without a reference, the values as they are.
   PassiveJointParameters forSubject(double bodyMass, double bodyHeight) const;
   /// The factor forSubject() applies to the stiffnesses (1 without a reference).
   double stiffnessFactorFor(double bodyMass, double bodyHeight) const;

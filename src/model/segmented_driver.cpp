@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "driver/active_balance.h"
 #include "driver/postural_adaptation.h"
 #include "driver/step_off.h"
 #include "model/prescribed_motion.h"
@@ -80,6 +81,7 @@ SegmentedDriver::SegmentedDriver(Rig& rig, const anthropometry::SegmentSet& segm
       SimTK::MobilizedBody& mobod = rig.matter().updMobilizedBody(a.mobilizer);
       prescribe(mobod, motion.trajectory(joint, side));
     }
+  gravity_ = g;
   const double weight = model_->totalMass() * g;
   if (stepOff) {
     const driver::DriverModel* model = model_.get();
@@ -110,6 +112,8 @@ void SegmentedDriver::prepareInitialState(SimTK::State& state) const {
 void SegmentedDriver::addEventHandlers(SimTK::MultibodySystem& system, double period,
                                        std::function<void(double, int, double)> onGripRelease) const {
   system.addEventHandler(new driver::PosturalAdaptation(*model_, standingHands_, period, std::move(onGripRelease)));
+  if (model_->activeBalance())
+    system.addEventHandler(new driver::PosturalFeedback(*model_, *model_->activeBalance(), gravity_, period));
 }
 
 double SegmentedDriver::fastestDampingRate() const {

@@ -61,6 +61,7 @@ class SegmentedDriver final : public AttachedDriver {
   const Rig& rig_;
   std::unique_ptr<driver::DriverModel> model_;
   SimTK::Vec3 standingHands_{0};
+  double gravity_ = 0;  ///< [m/s²] weighs the driver for its postural feedback
   FootSupport support_;
   std::optional<driver::StepOffSpec> stepOff_;
   const driver::DismountSupport* dismount_ = nullptr;  ///< owned by the force subsystem; with stepOff_

@@ -95,6 +95,16 @@ SegmentedDriverInputs loadSegmentedDriver(const Scenario& scenario, const anthro
   const double mass = segments.subject.mass, height = segments.subject.height;
   s.joints = file.forSubject(mass, height).scaled(d.stiffnessScale, d.dampingScale);
   s.jointStiffnessFactor = file.stiffnessFactorFor(mass, height) * d.stiffnessScale;
+  if (d.balance == driver::BalanceKind::Passive) {
+    s.joints.active.reset();
+  } else if (!s.joints.active) {
+    throw InputError({scenario.placeOf("driver", fmt::format("driver.balance is active, but the joints file '{}' has "
+                                                             "no active_balance section with its gains and delays",
+                                                             d.jointsFile))});
+  } else {
+    const DriverSpec::FeedbackScales& f = d.feedbackScales;
+    s.joints.active = s.joints.active->scaled(f.orientation, f.rate, f.com, f.delay);
+  }
   return s;
 }
 

@@ -39,6 +39,7 @@
 #include "core/fields.h"
 #include "core/run_event_kind.h"
 #include "core/units.h"
+#include "driver/balance_kind.h"
 #include "driver/step_off_spec.h"
 #include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
@@ -59,6 +60,21 @@ struct DriverSpec {
   std::optional<double> handLoadDown, handLoadForward;
   double stiffnessScale = 1.0;     ///< times every joint, sway and grip stiffness of the files
   double dampingScale = 1.0;       ///< times every joint, sway and grip damping of the files
+  driver::BalanceKind balance = driver::BalanceKind::Passive;  ///< the postural feedback on or off
+  /// Factors on the feedback's gains and delays (robustness checks), 1: the joints file's.
+  struct FeedbackScales {
+    double orientation = 1, rate = 1, com = 1, delay = 1;
+    template <class V>
+    void fields(V& v) {
+      using fields::Info;
+      const yaml::Range scale = yaml::Range::closed(0.1, 10);
+      v.number(Info{"orientation_gain_scale", "times the trunk, neck and head orientation gains"}.within(scale),
+               orientation);
+      v.number(Info{"rate_gain_scale", "times their angular-rate gains"}.within(scale), rate);
+      v.number(Info{"com_gain_scale", "times the COM-over-the-feet gains"}.within(scale), com);
+      v.number(Info{"delay_scale", "times every neural delay"}.within(scale), delay);
+    }
+  } feedbackScales;
   /// The rider steps off at a time (`driver.step_off`); empty: stays on, with welded feet.
   std::optional<driver::StepOffSpec> stepOff;
 
@@ -94,6 +110,10 @@ struct DriverSpec {
              stiffnessScale);
     v.number(Info{"damping_scale", "times every joint, sway and grip damping of the files"}.within(scale),
              dampingScale);
+    v.choice(Info{"balance", "passive: joint spring-dampers only; active: plus postural feedback (joints file's "
+                      "active_balance)"}, balance);
+    v.section(Info{"active_balance", "what the postural feedback's gains and delays are multiplied by"},
+              feedbackScales);
     v.optionalSection(Info{"step_off", "the rider steps off at a time (segmented only); none: stays on"}, stepOff);
   }
 };

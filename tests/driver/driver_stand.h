@@ -31,7 +31,11 @@ struct Stand {
   /// `groundSupports`: the platform and handlebar are Ground itself; otherwise two bodies welded
   /// to Ground, the platform's frame on the axle 0.3 m above the floor, the handlebar's at the
   /// grip height and pitched by 10° so that X_PH is not trivial.
-  explicit Stand(const anthropometry::SegmentSet& set, bool groundSupports = false) {
+  /// `active`: with the joints file's postural feedback (its torques are zero until a
+  /// PosturalFeedback handler sets them); otherwise a passive rider.
+  /// `dampingScale`: times every passive joint damping.
+  explicit Stand(const anthropometry::SegmentSet& set, bool groundSupports = false, bool active = false,
+                 double dampingScale = 1) {
     SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
     const vehicle::VehicleGeometry g = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
     DriverAttachment at;
@@ -57,9 +61,9 @@ struct Stand {
     const std::array<SimTK::Vec3, 2> grips_P = {at.X_PH * at.grips[0], at.X_PH * at.grips[1]};
     at.X_PS = placeStanceForCom(set, posture, SimTK::Transform(SimTK::Vec3(0, g.platformTopAboveAxle, 0)),
                                 grips_P, 0.0);
-    driver = std::make_unique<DriverModel>(buildDriver(matter, forces, set, posture,
-                                                       loadPassiveJoints(dataPath("bodies/driver-joints.yaml")),
-                                                       interface().grip, at));
+    PassiveJointParameters joints = loadPassiveJoints(dataPath("bodies/driver-joints.yaml")).scaled(1, dampingScale);
+    if (!active) joints.active.reset();
+    driver = std::make_unique<DriverModel>(buildDriver(matter, forces, set, posture, joints, interface().grip, at));
   }
 
   /// Holds every actuated joint at its reference angle (Motion::Steady at speed 0).

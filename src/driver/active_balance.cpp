@@ -1,0 +1,160 @@
+#include "driver/active_balance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "driver/driver_model.h"
+
+namespace ridersim::driver {
+
+namespace {
+
+using SimTK::Rotation;
+using SimTK::State;
+using SimTK::Vec3;
+
+using TorqueValues = SimTK::Value<std::vector<Vec3>>;
+using MemoryValue = SimTK::Value<PosturalFeedbackTorques::Memory>;
+
+const Vec3 kUp(0, 1, 0);  // Ground's vertical (gravity along -Y, model/rig.cpp)
+
+/// Rotation vector of R [rad].
+Vec3 rotationVector(const Rotation& R) {
+  const SimTK::Vec4 aa = R.convertRotationToAngleAxis();
+  return aa[0] * Vec3(aa[1], aa[2], aa[3]);
+}
+
+/// The stance frame turned level about its heading: x its forward axis projected on the horizontal.
+Rotation levelled(const Rotation& R_GS) {
+  const Vec3 forward = R_GS.x() - (~R_GS.x() * kUp) * kUp;
+  return Rotation(SimTK::UnitVec3(forward), SimTK::XAxis, kUp, SimTK::YAxis);
+}
+
+const std::array<SegmentKind, 3> kControlled = {SegmentKind::Torso, SegmentKind::Neck, SegmentKind::Head};
+
+}  // namespace
+
+PosturalFeedbackTorques::PosturalFeedbackTorques(const SimTK::GeneralForceSubsystem& forces,
+                                                 std::vector<Joint> joints, int maxLag)
+    : forces_(forces), joints_(std::move(joints)), maxLag_(maxLag) {}
+
+void PosturalFeedbackTorques::realizeTopology(State& state) const {
+  const SimTK::SubsystemIndex sub = forces_.getMySubsystemIndex();
+  torquesIndex_ = state.allocateDiscreteVariable(sub, SimTK::Stage::Dynamics,
+                                                 new TorqueValues(std::vector<Vec3>(joints_.size(), Vec3(0))));
+  Memory memory;
+  memory.line = DelayLine<PosturalSample>(maxLag_);
+  // The memory feeds no force directly (the torques do): changing it invalidates nothing computed.
+  memoryIndex_ = state.allocateDiscreteVariable(sub, SimTK::Stage::Report, new MemoryValue(memory));
+}
+
+const std::vector<Vec3>& PosturalFeedbackTorques::torques(const State& state) const {
+  return TorqueValues::downcast(state.getDiscreteVariable(forces_.getMySubsystemIndex(), torquesIndex_)).get();
+}
+
+void PosturalFeedbackTorques::setTorques(State& state, const std::vector<Vec3>& torques) const {
+  TorqueValues::updDowncast(state.updDiscreteVariable(forces_.getMySubsystemIndex(), torquesIndex_)).upd() = torques;
+}
+
+const PosturalFeedbackTorques::Memory& PosturalFeedbackTorques::memory(const State& state) const {
+  return MemoryValue::downcast(state.getDiscreteVariable(forces_.getMySubsystemIndex(), memoryIndex_)).get();
+}
+
+PosturalFeedbackTorques::Memory& PosturalFeedbackTorques::updMemory(State& state) const {
+  return MemoryValue::updDowncast(state.updDiscreteVariable(forces_.getMySubsystemIndex(), memoryIndex_)).upd();
+}
+
+void PosturalFeedbackTorques::calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                        SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+  const std::vector<Vec3>& tau = torques(state);
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    bodyForces[joints_[k].distal][0] += tau[k];
+    bodyForces[joints_[k].proximal][0] -= tau[k];
+  }
+}
+
+int PosturalFeedback::lagFor(double delay, double period) {
+  return std::max(1, static_cast<int>(std::lround(delay / period)));
+}
+
+PosturalFeedback::PosturalFeedback(const DriverModel& model, const ActiveBalanceSpec& spec, double gravity,
+                                   double period)
+    : SimTK::PeriodicEventHandler(period), model_(model), spec_(spec) {
+  const std::array<const SegmentFeedback*, 3> segments = {&spec.torso, &spec.neck, &spec.head};
+  for (int i = 0; i < 3; ++i) lags_[i] = lagFor(segments[i]->delay, period);
+  comLag_ = lagFor(spec.com.delay, period);
+  activation_ = 1 - std::exp(-period / spec.activationTimeConstant);
+  weight_ = model.totalMass() * gravity;
+}
+
+PosturalSample PosturalFeedback::sense(const State& state, Vec3& comInStance) const {
+  const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
+  const DriverAttachment& at = model_.attachment();
+  const SimTK::MobilizedBody& platform = matter.getMobilizedBody(at.platform);
+  const SimTK::Transform X_GS = platform.getBodyTransform(state) * at.X_PS;
+  const Rotation R_L = levelled(X_GS.R());
+  const Vec3 w_S = platform.getBodyAngularVelocity(state);
+  const SimTK::MobilizedBody& pelvis = matter.getMobilizedBody(model_.body(SegmentKind::Pelvis));
+  const Rotation R_GP = pelvis.getBodyRotation(state);
+  const Vec3 w_P = pelvis.getBodyAngularVelocity(state);
+  const ReferencePose& pose = model_.referencePose();
+  const int pelvisIndex = model_.segments().indexOf(SegmentKind::Pelvis, kMidline);
+  // Where the plan puts each segment: level in the heading, the pelvis where the legs place it on
+  // the feet, the segment in its reference posture on the pelvis. Its rate: the heading's yaw rate
+  // plus the pelvis's rate relative to the feet.
+  const Rotation R_LP = ~X_GS.R() * R_GP;
+  const Vec3 w_planned = (~w_S * kUp) * kUp + R_L * (~X_GS.R() * (w_P - w_S));
+  PosturalSample s;
+  for (int i = 0; i < 3; ++i) {
+    const int seg = model_.segments().indexOf(kControlled[i], kMidline);
+    const Rotation R_PB = ~pose.X_SB[pelvisIndex].R() * pose.X_SB[seg].R();
+    const SimTK::MobilizedBody& body = matter.getMobilizedBody(model_.body(kControlled[i]));
+    const Rotation R_planned = R_L * R_LP * R_PB;
+    s.tilt[i] = ~R_L * rotationVector(body.getBodyRotation(state) * ~R_planned);
+    s.rate[i] = ~R_L * (body.getBodyAngularVelocity(state) - w_planned);
+  }
+  // The COM over the feet, in the stance frame, and its rate there.
+  const Vec3 r = model_.wholeBodyCom(state) - X_GS.p();
+  const Vec3 v = model_.wholeBodyComVelocity(state) - platform.findStationVelocityInGround(state, at.X_PS.p());
+  comInStance = ~X_GS.R() * r;
+  s.comRate = ~X_GS.R() * (v - w_S % r);
+  s.comRate[1] = 0;
+  return s;
+}
+
+void PosturalFeedback::handleEvent(State& state, SimTK::Real, bool&) const {
+  const auto& system = SimTK::MultibodySystem::downcast(model_.matter().getSystem());
+  system.realize(state, SimTK::Stage::Velocity);
+  const PosturalFeedbackTorques& torques = *model_.feedback();
+  Vec3 com;
+  PosturalSample now = sense(state, com);
+  PosturalFeedbackTorques::Memory& memory = torques.updMemory(state);
+  if (!memory.started) {  // the start is the reference: the rider is to hold the posture it starts in
+    memory.started = true;
+    memory.atStart = now;
+    memory.comAtStart = com;
+    memory.line.fill(PosturalSample{});
+  }
+  for (int i = 0; i < 3; ++i) now.tilt[i] -= memory.atStart.tilt[i];
+  now.comShift = com - memory.comAtStart;
+  now.comShift[1] = 0;
+  memory.line.push(now);
+
+  const std::array<const SegmentFeedback*, 3> gains = {&spec_.torso, &spec_.neck, &spec_.head};
+  std::vector<Vec3> tau(3);
+  for (int i = 0; i < 3; ++i) {
+    const PosturalSample& seen = memory.line.lagged(lags_[i]);
+    tau[i] = -(gains[i]->orientationGain.elementwiseMultiply(seen.tilt[i]) +
+               gains[i]->rateGain.elementwiseMultiply(seen.rate[i]));
+  }
+  // The COM ahead of the feet leans the trunk back: the moment (shift x up) of the body weight.
+  const PosturalSample& seen = memory.line.lagged(comLag_);
+  tau[0] += weight_ * (spec_.com.positionGain * seen.comShift + spec_.com.velocityGain * seen.comRate) % kUp;
+  const SimTK::MobilizedBody& platform = model_.matter().getMobilizedBody(model_.attachment().platform);
+  const Rotation R_L = levelled(platform.getBodyRotation(state) * model_.attachment().X_PS.R());
+  const std::vector<Vec3>& before = torques.torques(state);
+  for (int i = 0; i < 3; ++i) tau[i] = before[i] + activation_ * (R_L * tau[i] - before[i]);
+  torques.setTorques(state, tau);
+}
+
+}  // namespace ridersim::driver

@@ -1,0 +1,49 @@
+#pragma once
+// The gains and delays of the driver's postural feedback (driver/active_balance.h), in SI units,
+// as bodies/driver-joints.yaml `active_balance` gives them.
+
+#include "core/simbody.h"
+
+namespace ridersim::driver {
+
+/// Feedback of one segment's orientation and angular velocity in space (relative to where the
+/// planned movement puts it, the vehicle's heading followed) to the joint below it. Per axis of the
+/// level stance frame: x forward (roll), y up (yaw), z to the right (pitch).
+struct SegmentFeedback {
+  SimTK::Vec3 orientationGain{0};  ///< [N·m/rad]
+  SimTK::Vec3 rateGain{0};         ///< [N·m·s/rad]
+  double delay = 0;                ///< [s] from sensing to torque
+};
+
+/// Feedback of the whole-body COM's horizontal shift over the feet to the lumbar joint: the torque
+/// that leans the trunk back over the feet is gain times the body weight's moment of the shift.
+struct ComFeedback {
+  double positionGain = 0;  ///< [-] times m·g·shift
+  double velocityGain = 0;  ///< [s] times m·g·(rate of shift)
+  double delay = 0;         ///< [s]
+};
+
+struct ActiveBalanceSpec {
+  SegmentFeedback torso, neck, head;  ///< to the lumbar, neck and head joints
+  ComFeedback com;
+  /// Time constant [s] of the muscles' activation: the torque follows the reflex's command as a
+  /// first-order lag. It keeps the delayed rate feedback from pumping the light neck and head at the
+  /// frequencies where the delay turns it over (1/(2 delay), 20 Hz for 25 ms).
+  double activationTimeConstant = 0;
+
+  /// Each kind of gain and every delay times its factor (the robustness checks: driver.active_balance).
+  ActiveBalanceSpec scaled(double orientation, double rate, double com, double delay) const {
+    ActiveBalanceSpec out = *this;
+    for (SegmentFeedback* s : {&out.torso, &out.neck, &out.head}) {
+      s->orientationGain *= orientation;
+      s->rateGain *= rate;
+      s->delay *= delay;
+    }
+    out.com.positionGain *= com;
+    out.com.velocityGain *= com;
+    out.com.delay *= delay;
+    return out;
+  }
+};
+
+}  // namespace ridersim::driver

@@ -1,0 +1,25 @@
+#pragma once
+// How the driver keeps its upper body up (driver.balance): on its joints' spring-dampers alone, or
+// with postural feedback on top of them (driver/active_balance.h). Apart from the controller so
+// that a scenario names one without Simbody.
+
+#include "core/named_enum.h"
+
+namespace ridersim::driver {
+
+enum class BalanceKind {
+  Passive,  ///< spring-dampers about the reference posture and the slow postural torques only
+  Active,   ///< plus delayed feedback of the trunk, neck and head in space and the COM over the feet
+};
+
+}  // namespace ridersim::driver
+
+namespace ridersim {
+
+template <>
+struct EnumNames<driver::BalanceKind> {
+  static constexpr std::array<std::pair<driver::BalanceKind, std::string_view>, 2> table{
+      {{driver::BalanceKind::Passive, "passive"}, {driver::BalanceKind::Active, "active"}}};
+};
+
+}  // namespace ridersim
