@@ -22,21 +22,23 @@ PUSHES = ["I-push-at-speed", "I-push-standstill"]
 FEEDBACK = ["orientation_gain_scale", "rate_gain_scale", "com_gain_scale", "delay_scale"]
 
 
-def run(binary, work, scenario, sets):
+def run(binary, work, scenario, sets, reuse=False):
     tag = scenario + "".join("_" + k.split(".")[-1] + "=" + v for k, v in sets)
     out = os.path.join(work, tag)
     cmd = [binary, "run", "scenarios/%s.yaml" % scenario, "--out", out, "--set", "outputs.plots=false",
            "--set", "outputs.snapshots.times_s=[]"]
     for k, v in sets:
         cmd += ["--set", "%s=%s" % (k, v)]
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if not (reuse and os.path.exists(os.path.join(out, "summary.json"))):
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         summary = json.load(open(os.path.join(out, "summary.json")))
     except (OSError, ValueError):
         return {"status": "no output"}
     safety = summary.get("safety", {})
     result = {"status": summary.get("status"), "end": summary.get("end_time_s"),
-              "trigger": safety.get("trigger_time_s") if safety.get("triggered") else None}
+              "trigger": safety.get("trigger_time_s") if safety.get("triggered") else None,
+              "peak": safety.get("panic_detectors", {}).get("absolute", {}).get("peak_N")}
     # Settling of the pitch after the push: last time it is further than 0.5 deg from its final value.
     with open(os.path.join(out, "timeseries.csv")) as f:
         rows = [(float(r["time_s"]), float(r["pitch_deg"])) for r in csv.DictReader(f)]
@@ -61,6 +63,7 @@ def main():
     ap.add_argument("--balance", default="active")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--work", default="/tmp/rider-robustness")
+    ap.add_argument("--reuse", action="store_true", help="read the runs already in --work instead of rerunning")
     ap.add_argument("--only", default="", help="comma-separated parts: trigger,quiet,push,feedback")
     a = ap.parse_args()
     parts = a.only.split(",") if a.only else ["trigger", "quiet", "push", "feedback"]
@@ -68,7 +71,7 @@ def main():
     jobs = {}
     with cf.ThreadPoolExecutor(a.jobs) as pool:
         def submit(key, scenario, sets):
-            jobs[key] = pool.submit(run, a.binary, a.work, scenario, base + sets)
+            jobs[key] = pool.submit(run, a.binary, a.work, scenario, base + sets, a.reuse)
         for sc in (TRIGGER if "trigger" in parts else []) + (QUIET if "quiet" in parts else []) + \
                   (PUSHES if "push" in parts else []):
             for k, c in GRID:
@@ -92,7 +95,7 @@ def main():
                 if x["status"] != "complete":
                     cells.append("**%s at %.2f s**" % (x["status"], x["end"] or -1))
                 elif x["trigger"] is None:
-                    cells.append("complete, no trigger")
+                    cells.append("complete, no trigger (peak rise %.0f N)" % x["peak"])
                 elif nominal is not None and sc in TRIGGER:
                     cells.append("trigger %.3f s (%+.0f ms)" % (x["trigger"], 1000 * (x["trigger"] - nominal)))
                 else:

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "driver/active_balance.h"
+#include "core/diagnostics.h"
+#include "core/paths.h"
 #include "driver/delay_line.h"
 #include "driver_stand.h"
 
@@ -32,6 +34,41 @@ TEST(DelayLine, LagOfADelayIsRoundedToSamplesAndAtLeastOne) {
   EXPECT_EQ(PosturalFeedback::lagFor(0.150, 1e-3), 150);
   EXPECT_EQ(PosturalFeedback::lagFor(0.0, 1e-3), 1);
   EXPECT_EQ(PosturalFeedback::lagFor(0.0304, 2e-3), 15);
+}
+
+/// The shipped joints file's feedback, read for the reference adult and for a heavier, taller one.
+TEST(ActiveBalanceSpec, ScalesToTheSubjectAsThePassiveJointsDo) {
+  const PassiveJointParameters file = loadPassiveJoints(dataPath("bodies/driver-joints.yaml"));
+  ASSERT_TRUE(file.active);
+  const PassiveJointParameters big = file.forSubject(140, 1.9);
+  const double stiffness = (140 * 1.9) / (70 * 1.75), damping = 2 * std::pow(1.9 / 1.75, 1.5);
+  EXPECT_NEAR(big.active->torso.orientationGain[2], stiffness * file.active->torso.orientationGain[2], 1e-9);
+  EXPECT_NEAR(big.active->head.rateGain[0], damping * file.active->head.rateGain[0], 1e-9);
+  EXPECT_EQ(big.active->com.positionGain, file.active->com.positionGain);  // per body weight already
+  EXPECT_EQ(big.active->neck.delay, file.active->neck.delay);
+  // The passive scales leave the feedback alone: it is what the person does about what it has.
+  const PassiveJointParameters soft = file.scaled(0.5, 0.5);
+  EXPECT_EQ(soft.active->torso.rateGain[2], file.active->torso.rateGain[2]);
+}
+
+TEST(ActiveBalanceSpec, AMissingDelayIsRefusedAtItsKey) {
+  std::string text;
+  for (const char* joint : {"ankle", "lumbar", "neck", "head", "shoulder", "wrist"})
+    text += std::string(joint) + ": {stiffness_Nm_per_rad: [1, 1, 1], damping_Nms_per_rad: [1, 1, 1]}\n";
+  text += "postural_control: {hand_load_time_constant_s: 1}\n"
+          "active_balance:\n"
+          "  activation_time_constant_ms: 30\n"
+          "  torso: {orientation_gain_Nm_per_rad: [1, 1, 1], rate_gain_Nms_per_rad: [1, 1, 1], delay_ms: 50}\n"
+          "  neck: {orientation_gain_Nm_per_rad: [1, 1, 1], rate_gain_Nms_per_rad: [1, 1, 1]}\n"
+          "  head: {orientation_gain_Nm_per_rad: [1, 1, 1], rate_gain_Nms_per_rad: [1, 1, 1], delay_ms: 25}\n"
+          "  com: {position_gain: 1, velocity_gain_s: 0.3, delay_ms: 150}\n";
+  try {
+    parsePassiveJoints(text, "joints.yaml");
+    FAIL() << "a feedback without its delay was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].key, "active_balance.neck.delay_ms");
+  }
 }
 
 /// The head's pitch in space [rad] after a nod: its initial pitch rate relative to the neck, the
