@@ -33,9 +33,10 @@ struct Stand {
   /// grip height and pitched by 10° so that X_PH is not trivial.
   /// `active`: with the joints file's postural feedback (its torques are zero until a
   /// PosturalFeedback handler sets them); otherwise a passive rider.
-  /// `dampingScale`: times every passive joint damping.
+  /// `dampingScale`: times every passive joint damping. `sliding` (with `groundSupports`): the
+  /// platform and handlebar are one body at Ground's origin on a Slider along x, for a Motion to move.
   explicit Stand(const anthropometry::SegmentSet& set, bool groundSupports = false, bool active = false,
-                 double dampingScale = 1) {
+                 double dampingScale = 1, bool sliding = false) {
     SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
     const vehicle::VehicleGeometry g = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.geometry;
     DriverAttachment at;
@@ -45,7 +46,8 @@ struct Stand {
     const SimTK::Body::Rigid plate(SimTK::MassProperties(20, SimTK::Vec3(0), SimTK::UnitInertia(1)));
     SimTK::Transform X_HG(SimTK::Vec3(0));  // grips are given in the handlebar frame: Ground's, or
     if (groundSupports) {                    // the handlebar body's
-      at.platform = at.handlebar = SimTK::GroundIndex;
+      at.platform = at.handlebar =
+          sliding ? SimTK::MobilizedBody::Slider(matter.updGround(), plate).getMobilizedBodyIndex() : SimTK::GroundIndex;
       X_HG = X_GH;
     } else {
       at.platform = SimTK::MobilizedBody::Weld(matter.updGround(), X_GP, plate, SimTK::Transform())
@@ -57,8 +59,12 @@ struct Stand {
     // Grips in the handlebar frame, at the vehicle's grip positions.
     for (int side = 0; side < 2; ++side)
       at.grips[side] = X_HG * SimTK::Vec3(0, 0, (side == 0 ? -1 : 1) * g.gripHalfSpacing);
-    const DriverPosture posture = loadDriverPosture(dataPath("bodies/driver-posture.yaml"));
+    DriverPosture posture = loadDriverPosture(dataPath("bodies/driver-posture.yaml"));
     const std::array<SimTK::Vec3, 2> grips_P = {at.X_PH * at.grips[0], at.X_PH * at.grips[1]};
+    // A platform that moves carries the rider as the vehicle does: its ankles solved to put the COM
+    // over the feet (model/segmented_driver.cpp, balancedPosture).
+    if (sliding)
+      posture = balanceOverFeet(set, posture, SimTK::Transform(SimTK::Vec3(0, g.platformTopAboveAxle, 0)), grips_P, 0.0);
     at.X_PS = placeStanceForCom(set, posture, SimTK::Transform(SimTK::Vec3(0, g.platformTopAboveAxle, 0)),
                                 grips_P, 0.0);
     PassiveJointParameters joints = loadPassiveJoints(dataPath("bodies/driver-joints.yaml")).scaled(1, dampingScale);
