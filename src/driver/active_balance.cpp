@@ -35,17 +35,15 @@ const std::array<SegmentKind, 3> kControlled = {SegmentKind::Torso, SegmentKind:
 }  // namespace
 
 PosturalFeedbackTorques::PosturalFeedbackTorques(const SimTK::GeneralForceSubsystem& forces,
-                                                 std::vector<Joint> joints, int maxLag)
-    : forces_(forces), joints_(std::move(joints)), maxLag_(maxLag) {}
+                                                 std::vector<Joint> joints)
+    : forces_(forces), joints_(std::move(joints)) {}
 
 void PosturalFeedbackTorques::realizeTopology(State& state) const {
   const SimTK::SubsystemIndex sub = forces_.getMySubsystemIndex();
   torquesIndex_ = state.allocateDiscreteVariable(sub, SimTK::Stage::Dynamics,
                                                  new TorqueValues(std::vector<Vec3>(joints_.size(), Vec3(0))));
-  Memory memory;
-  memory.line = DelayLine<PosturalSample>(maxLag_);
   // The memory feeds no force directly (the torques do): changing it invalidates nothing computed.
-  memoryIndex_ = state.allocateDiscreteVariable(sub, SimTK::Stage::Report, new MemoryValue(memory));
+  memoryIndex_ = state.allocateDiscreteVariable(sub, SimTK::Stage::Report, new MemoryValue(Memory()));
 }
 
 const std::vector<Vec3>& PosturalFeedbackTorques::torques(const State& state) const {
@@ -83,6 +81,7 @@ PosturalFeedback::PosturalFeedback(const DriverModel& model, const ActiveBalance
   const std::array<const SegmentFeedback*, 3> segments = {&spec.torso, &spec.neck, &spec.head};
   for (int i = 0; i < 3; ++i) lags_[i] = lagFor(segments[i]->delay, period);
   comLag_ = lagFor(spec.com.delay, period);
+  maxLag_ = std::max({lags_[0], lags_[1], lags_[2], comLag_});
   activation_ = 1 - std::exp(-period / spec.activationTimeConstant);
   weight_ = model.totalMass() * gravity;
 }
@@ -133,7 +132,7 @@ void PosturalFeedback::handleEvent(State& state, SimTK::Real, bool&) const {
     memory.started = true;
     memory.atStart = now;
     memory.comAtStart = com;
-    memory.line.fill(PosturalSample{});
+    memory.line = DelayLine<PosturalSample>(maxLag_, PosturalSample{});
   }
   for (int i = 0; i < 3; ++i) now.tilt[i] -= memory.atStart.tilt[i];
   now.comShift = com - memory.comAtStart;

@@ -42,12 +42,12 @@ struct PosturalSample {
 /// The feedback's torques and its memory, held in the State (a Force::Custom implementation).
 class PosturalFeedbackTorques : public SimTK::Force::Custom::Implementation {
  public:
-  /// One per controlled joint: the passive-joint index and the bodies it joins.
+  /// One per controlled joint: the bodies it joins.
   struct Joint {
-    int passive = -1;
     SimTK::MobilizedBodyIndex proximal, distal;
   };
-  /// The memory: the reference captured at the first sample, and the delay line.
+  /// The memory: the reference captured at the first sample, and the delay line (sized then, by
+  /// the handler, which knows the sampling period).
   struct Memory {
     bool started = false;
     PosturalSample atStart;          ///< subtracted: the start is the reference
@@ -55,7 +55,7 @@ class PosturalFeedbackTorques : public SimTK::Force::Custom::Implementation {
     DelayLine<PosturalSample> line;
   };
 
-  PosturalFeedbackTorques(const SimTK::GeneralForceSubsystem& forces, std::vector<Joint> joints, int maxLag);
+  PosturalFeedbackTorques(const SimTK::GeneralForceSubsystem& forces, std::vector<Joint> joints);
 
   const std::vector<Joint>& joints() const { return joints_; }
   /// Torque on joint k's distal segment, Ground [N·m].
@@ -73,7 +73,6 @@ class PosturalFeedbackTorques : public SimTK::Force::Custom::Implementation {
  private:
   const SimTK::GeneralForceSubsystem& forces_;
   std::vector<Joint> joints_;
-  int maxLag_;
   mutable SimTK::DiscreteVariableIndex torquesIndex_, memoryIndex_;
 };
 
@@ -96,6 +95,7 @@ class PosturalFeedback : public SimTK::PeriodicEventHandler {
   ActiveBalanceSpec spec_;
   std::array<int, 3> lags_{};  ///< torso, neck, head
   int comLag_ = 1;
+  int maxLag_ = 1;             ///< the longest of them: what the delay line holds
   double activation_ = 1;      ///< share of the step to the command the torque takes in a period
   double weight_ = 0;          ///< m g [N]
 };

@@ -1,6 +1,5 @@
 #include "driver/driver_model.h"
 
-#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -136,13 +135,6 @@ class Builder {
   std::vector<std::size_t> lockedAnkles_;
 };
 
-/// The longest delay of `spec` in controller samples: what the feedback's delay line must hold.
-/// The period is not known here; 1 ms, the finest a run uses, bounds it.
-int longestLag(const ActiveBalanceSpec& spec) {
-  const double longest = std::max({spec.torso.delay, spec.neck.delay, spec.head.delay, spec.com.delay});
-  return PosturalFeedback::lagFor(longest, 1e-3);
-}
-
 /// The joints the postural feedback turns (driver/active_balance.h): lumbar, neck and head, each
 /// marked with its index there.
 std::vector<PosturalFeedbackTorques::Joint> feedbackJoints(Builder& b) {
@@ -151,7 +143,7 @@ std::vector<PosturalFeedbackTorques::Joint> feedbackJoints(Builder& b) {
     for (DriverModel::JointRealisation& r : b.joints()) {
       if (r.distal != b.seg(distal)) continue;
       r.feedback = static_cast<int>(joints.size());
-      joints.push_back({r.passive, b.mobod(r.proximal), b.mobod(r.distal)});
+      joints.push_back({b.mobod(r.proximal), b.mobod(r.distal)});
     }
   return joints;
 }
@@ -233,7 +225,7 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   model.passive_ = torques;
   model.postural_ = passive.control;
   if (passive.active) {
-    auto* feedback = new PosturalFeedbackTorques(forces, feedbackJoints(b), longestLag(*passive.active));
+    auto* feedback = new PosturalFeedbackTorques(forces, feedbackJoints(b));
     SimTK::Force::Custom(forces, feedback);
     model.feedback_ = feedback;
     model.active_ = passive.active;
