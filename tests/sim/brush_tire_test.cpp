@@ -13,9 +13,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/paths.h"
@@ -122,28 +124,89 @@ std::array<double, 2> setpointA(double t) {
   return {v1, 0.5 * a * (t1 - t0) * (t1 - t0) + v1 * (t - t1)};
 }
 
-double rigidPeakTorque(const Planar& p, double duration) {
-  std::array<double, 4> z{};
-  const int substeps = 10;
+/// Scenario A's set-point tracked by the run's sampled state feedback (1 kHz, held between samples) on
+/// a model with N states starting at rest: `read(state)` is what the controller reads as
+/// [theta, phi, theta', phi'], `rate(state, C)` the state's rate under the torque C at the wheels.
+/// RK4 with `substeps` per sample. Returns the largest |C| [N·m].
+template <std::size_t N, class Read, class Rate>
+double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, Read read, Rate rate) {
+  using S = std::array<double, N>;
+  S z{};
   const double h = 1e-3 / substeps;
   double peak = 0;
   for (int k = 0; k * 1e-3 < duration; ++k) {
     const auto [v, x] = setpointA(k * 1e-3);
-    const std::array<double, 4> ref = {0, x / p.R, 0, v / p.R};
+    const std::array<double, 4> ref = {0, x / p.R, 0, v / p.R}, seen = read(z);
     double C = 0;
-    for (int j = 0; j < 4; ++j) C -= p.G[j] * (z[j] - ref[j]);
+    for (int j = 0; j < 4; ++j) C -= p.G[j] * (seen[j] - ref[j]);
     peak = std::max(peak, std::abs(C));
     for (int i = 0; i < substeps; ++i) {
-      const auto add = [](std::array<double, 4> a, const std::array<double, 4>& d, double f) {
-        for (int j = 0; j < 4; ++j) a[j] += f * d[j];
+      const auto add = [](S a, const S& d, double f) {
+        for (std::size_t j = 0; j < N; ++j) a[j] += f * d[j];
         return a;
       };
-      const auto k1 = planarRate(p, z, C), k2 = planarRate(p, add(z, k1, h / 2), C);
-      const auto k3 = planarRate(p, add(z, k2, h / 2), C), k4 = planarRate(p, add(z, k3, h), C);
-      for (int j = 0; j < 4; ++j) z[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+      const S k1 = rate(z, C), k2 = rate(add(z, k1, h / 2), C), k3 = rate(add(z, k2, h / 2), C),
+              k4 = rate(add(z, k3, h), C);
+      for (std::size_t j = 0; j < N; ++j) z[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     }
   }
   return peak;
+}
+
+double rigidPeakTorque(const Planar& p, double duration) {
+  return peakTorqueUnderFeedback<4>(
+      p, duration, 10, [](const std::array<double, 4>& z) { return z; },
+      [&p](const std::array<double, 4>& z, double C) { return planarRate(p, z, C); });
+}
+
+// The same planar vehicle on a tire with a spring: the axle's position x is free of the wheel angle phi
+// and the two wheels' contact is the brush's linear range with its relaxation (tire_brush.h),
+//   dz/dt = v_s - |x'|·z/sigma,  F = k·z + c·dz/dt  (traction on the vehicle, both wheels),
+// slip velocity v_s = R·phi' - x', k = 2·C_kappa/sigma, c = 2·(c/F_z)·F_z. Lagrange in (x, theta, phi):
+//   (M + 2m)x'' + M·l·(cos(theta)·theta'' - sin(theta)·theta'²) = F
+//   M·l·cos(theta)·x'' + (M·l² + J)·theta'' + 2J_rotor(1 - N)·psi'' - M·g·l·sin(theta) = -C
+//   2J_r·phi'' + 2J_rotor·N·psi'' = C - F·R,   psi'' = (1 - N)·theta'' + N·phi''
+// (J_r per wheel, as in planarRate). With a rigid tire (z ≡ 0, x = R·phi) it is planarRate's model.
+struct SpringTire {
+  double slipStiffnessPerLoad, relaxation, dampingPerLoad;
+};
+
+/// What the controller reads as the wheel's angle and speed: the wheel's own (the encoders and the
+/// gyro, as the shipped controllers do), or the rolling ones x/R, x'/R (no slip seen).
+enum class SpeedSource { WheelSpin, Rolling };
+
+double springTirePeakTorque(const Planar& p, const SpringTire& tire, SpeedSource source, double duration) {
+  const double load = 0.5 * (p.M + 2 * p.m) * p.g;  // per wheel
+  const double k = 2 * tire.slipStiffnessPerLoad * load / tire.relaxation, c = 2 * tire.dampingPerLoad * load;
+  using State7 = std::array<double, 7>;  // x, theta, phi, x', theta', phi', z
+  const auto rate = [&](const State7& s, double C) {
+    const double ct = std::cos(s[1]), st = std::sin(s[1]);
+    const double zd = p.R * s[5] - s[3] - std::abs(s[3]) * s[6] / tire.relaxation, F = k * s[6] + c * zd;
+    const double r = 2 * p.Jrotor * (1 - p.N);
+    const double A[3][3] = {{p.M + 2 * p.m, p.M * p.l * ct, 0},
+                            {p.M * p.l * ct, p.M * p.l * p.l + p.J + r * (1 - p.N), r * p.N},
+                            {0, r * p.N, 2 * p.Jr + 2 * p.Jrotor * p.N * p.N}};
+    const double b[3] = {F + p.M * p.l * st * s[4] * s[4], -C + p.M * p.g * p.l * st, C - F * p.R};
+    // Cramer's rule on the 3 × 3 mass matrix.
+    const auto det = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double d = det(A);
+    double acc[3];
+    for (int j = 0; j < 3; ++j) {
+      double Aj[3][3];
+      for (int r2 = 0; r2 < 3; ++r2)
+        for (int c2 = 0; c2 < 3; ++c2) Aj[r2][c2] = c2 == j ? b[r2] : A[r2][c2];
+      acc[j] = det(Aj) / d;
+    }
+    return State7{s[3], s[4], s[5], acc[0], acc[1], acc[2], zd};
+  };
+  const auto read = [&](const State7& s) {
+    return source == SpeedSource::WheelSpin ? std::array<double, 4>{s[1], s[2], s[4], s[5]}
+                                            : std::array<double, 4>{s[1], s[0] / p.R, s[4], s[3] / p.R};
+  };
+  return peakTorqueUnderFeedback<7>(p, duration, 20, read, rate);
 }
 
 Planar planarOf(const nlohmann::json& summary) {
@@ -189,6 +252,45 @@ TEST(BrushTire, ScenarioAPeakWheelTorqueTendsToTheRigidTiresAsTheSlipStiffnessGr
   EXPECT_GT(half, nominal);
   EXPECT_GT(nominal, twice);
   EXPECT_GT(twice, stiff);
+}
+
+// Why the brush's peak exceeds the rigid tire's, in an independent model: the planar vehicle on a tire
+// with a spring (springTirePeakTorque) reproduces most of the 3D run's excess when the controller reads
+// the wheel's spin, as the shipped controllers do, and none of it when it reads the rolling speed
+// x'/R. Rolling at V, a tire of slip stiffness C_kappa resists a slip velocity v_s with C_kappa/V
+// (kappa = v_s/V): at frequencies below V/sigma the relaxation length and the contact damping drop out
+// of it. The controller's wheel-speed gain (+375 N·m·s/rad, positive feedback) acts on that slip, and
+// both wheels' rolling slip damping 2·C_kappa·R²/V is only 387 N·m·s/rad at 1.8 m/s: the slip mode is
+// nearly neutral at cruise, and with C_kappa halved it grows. No tire law changes C_kappa/V; reading
+// the speed from the ground removes the term, and then the tire's parameters do not matter.
+TEST(BrushTire, ThePeakTorquesExcessIsTheWheelSpeedFeedbackOfTheTiresSlip) {
+  if (test::kSanitized) GTEST_SKIP() << "a whole run: Release stage";
+  const vehicle::TireSpec& shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  const Ride brush = scenarioA("brush");
+  const Planar p = planarOf(brush.summary);
+  const double duration = 5, rigid = rigidPeakTorque(p, duration), measured = peakWheelTorque(brush);
+  const SpringTire cited{shipped.slipStiffnessPerLoad, shipped.longitudinalRelaxation, shipped.contactDampingPerLoad};
+  const double load = 0.5 * (p.M + 2 * p.m) * p.g;
+  std::printf("rolling slip damping at 1.8 m/s, both wheels: %.0f N·m·s/rad; the wheel-speed gain: %.0f\n",
+              2 * cited.slipStiffnessPerLoad * load * p.R * p.R / 1.8, -p.G[3]);
+  const double wheel = springTirePeakTorque(p, cited, SpeedSource::WheelSpin, duration);
+  std::printf("planar, spring tire, wheel speed fed back: %.1f N·m; 3D run %.1f; rigid %.1f\n", wheel, measured, rigid);
+  EXPECT_GT(wheel, 1.2 * rigid);
+  EXPECT_GT(wheel - rigid, 0.5 * (measured - rigid));  // most of the 3D run's excess
+  const double softer = springTirePeakTorque(
+      p, {cited.slipStiffnessPerLoad / 2, cited.relaxation, cited.dampingPerLoad}, SpeedSource::WheelSpin, duration);
+  EXPECT_GT(softer, wheel);
+  for (const auto& [name, tire] : std::vector<std::pair<std::string, SpringTire>>{
+           {"cited", cited},
+           {"C_kappa / 2", {cited.slipStiffnessPerLoad / 2, cited.relaxation, cited.dampingPerLoad}},
+           {"C_kappa x 2", {cited.slipStiffnessPerLoad * 2, cited.relaxation, cited.dampingPerLoad}},
+           {"sigma / 2", {cited.slipStiffnessPerLoad, cited.relaxation / 2, cited.dampingPerLoad}},
+           {"sigma x 2", {cited.slipStiffnessPerLoad, cited.relaxation * 2, cited.dampingPerLoad}}}) {
+    const double rolling = springTirePeakTorque(p, tire, SpeedSource::Rolling, duration);
+    std::printf("planar, spring tire %s, rolling speed fed back: %.2f N·m (%+.2f %%)\n", name.c_str(), rolling,
+                100 * (rolling / rigid - 1));
+    EXPECT_NEAR(rolling, rigid, 0.02 * rigid) << name;
+  }
 }
 
 /// Scenario A's vehicle (rigid driver) driven 5 m up a 10 % grade and stopped there; the controller
