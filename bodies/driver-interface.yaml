@@ -10,9 +10,24 @@ grip:
   # relaxed human arm holding a posture is a few hundred N/m (Mussa-Ivaldi, Hogan & Bizzi 1985,
   # J Neurosci 5:2732: roughly 100-800 N/m depending on direction and posture; Tsuji et al. 1995,
   # Biol Cybern 72:475: 200-600 N/m, viscosity 5-20 N*s/m); a light grip on a handlebar is at the
-  # low end. An estimate within those ranges, the same in every direction:
+  # low end. An estimate within those ranges, the same in every direction, for the adult of
+  # `reference_subject` below:
   stiffness_N_per_m: [200, 200, 200]
   damping_Ns_per_m: [10, 10, 10]
+  # Another subject's grip is scaled from these (src/interface/interface_spec.h). Endpoint stiffness
+  # is the arm's joint stiffness seen through its Jacobian, K_end = J^-T K_joint J^-1 (Mussa-Ivaldi
+  # et al. 1985 above; Hogan 1985, "The mechanics of multi-joint posture and movement
+  # control", Biol Cybern 52:315). The joints' stiffness grows as body mass times height and their
+  # damping as m*h^1.5 (bodies/driver-joints.yaml), the Jacobian as arm length, i.e. as h: so the
+  # endpoint stiffness is multiplied by (m/m_ref)/(h/h_ref) and its damping by (m/m_ref)/(h/h_ref)^0.5;
+  # the torsional values below like the joints'. Larger and stronger arms are stiffer at the hand:
+  # endpoint stiffness grows with the force the arm holds (Perreault, Kirsch & Crago 2001, Exp Brain
+  # Res 141:312), and the load a rider's arm holds grows with its weight. With one value for every
+  # rider the hands took a fixed 30-40 N of a crouch: 22 % of a 40 kg rider's inertial load, 9 % of a
+  # 130 kg rider's (issue 26).
+  reference_subject:
+    body_mass_kg: 70
+    body_height_m: 1.75
   # The hand's orientation on the handle: a loose power grip resists rotation with a few N*m/rad
   # (estimate; the wrist's own postural stiffness is in bodies/driver-joints.yaml).
   torsional_stiffness_Nm_per_rad: 3

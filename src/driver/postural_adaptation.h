@@ -1,9 +1,16 @@
 #pragma once
-// The slow part of the driver's postural control, as a Simbody PeriodicEventHandler: every period
-// it moves the postural torques (tau0 of passive_joints.h) a little, so that over seconds
-// (the COM is kept over the feet by the ankles' synergy, driver/ankle_lock.h, not here)
-//  - the hands' load returns to its set share: each shoulder adds, per second, 1/T_hand of the moment
-//    about the shoulder of the difference between the set load and the load the hand exerts.
+// The slow part of the driver's postural control, as a Simbody PeriodicEventHandler (the COM is kept
+// over the feet by the ankles' synergy, driver/ankle_lock.h, not here): every period it moves each
+// hand's equilibrium point on its grip (interface/grip_coupling.h, the spring's rest offset: where the
+// arm, whose endpoint compliance the grip lumps, holds the hand) by period/T_hand of the shift that
+// would give the set load, so that the hands' load returns to its set share as a first-order lag of
+// time constant T_hand (the hand barely moves when its load changes: the body behind it is far
+// stiffer than the grip). Equilibrium-point control of the arm: Feldman 1986, J Mot Behav 18:17;
+// Bizzi et al. 1984, J Neurosci 4:2738.
+// *Why not at the shoulders* (as before): a shoulder torque moves the hand only across the arm, and
+// the shoulder's own stiffness took a share of it, so the part of the hand's load along the
+// shoulder-hand line (most of a downward load on a bar held below and ahead of the shoulder) did not
+// return at all; after D's crouch the hands carried twice their share for 4.5-25 s.
 // It also lets a hand go when the load on it exceeds the grip's maximal force (the callback tells
 // the caller). Only Stage::Velocity quantities are read: it adds no acceleration realization.
 
@@ -26,14 +33,12 @@ class PosturalAdaptation : public SimTK::PeriodicEventHandler {
   void handleEvent(SimTK::State& state, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
  private:
-  void restoreHandLoads(const SimTK::State& state, std::vector<SimTK::Vec3>& tau0) const;
+  void restoreHandLoads(SimTK::State& state) const;
 
   const DriverModel& model_;
   SimTK::Vec3 handsOnBar_;
   double period_;
   GripReleaseCallback onRelease_;
-  std::array<int, 2> shoulders_{{-1, -1}};                 ///< passive joint indices
-  std::array<SimTK::MobilizedBodyIndex, 2> upperArms_;     ///< origin: the shoulder centre
 };
 
 }  // namespace ridersim::driver

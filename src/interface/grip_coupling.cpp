@@ -63,6 +63,12 @@ void GripCoupling::setStandingLoad(State& state, const Vec3& handOnBar) const {
   }
 }
 
+void GripCoupling::shiftLoad(State& state, int side, const Vec3& change) const {
+  const Vec3 inBar = ~matter_.getMobilizedBody(grips_[side].handlebar).getBodyRotation(state) * change;
+  Vec3& d0 = memory_.upd(state).restOffset[side];
+  for (int k = 0; k < 3; ++k) d0[k] += inBar[k] / spec_.stiffness[k];
+}
+
 bool GripCoupling::released(const State& state, int side) const { return memory_.get(state).released[side]; }
 
 void GripCoupling::release(State& state, int side) const { memory_.upd(state).released[side] = true; }

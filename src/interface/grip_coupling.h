@@ -11,7 +11,9 @@
 //     F = K (d0 - d) - C d',      d = hand point - grip station, handlebar axes,
 //
 // where d0 is a rest offset held in the State: it is chosen at the start so that the standing hand
-// load equals the share of body weight the rider sets (a light grip), see setStandingLoad(). A hand
+// load equals the share of body weight the rider sets (a light grip), see setStandingLoad(), and the
+// rider's slow postural control moves it (shiftLoad(), driver/postural_adaptation.h): d0 is where the
+// arm holds the hand's equilibrium point, relative to the grip. A hand
 // lets go when the load exceeds the maximal grip force: from then on it exerts nothing (released()).
 
 #include <array>
@@ -60,6 +62,10 @@ class GripCoupling : public SimTK::Force::Custom::Implementation {
   /// Sets the rest offsets so that, with the hands exactly on the grips and at rest, each hand
   /// exerts `handOnBar` [N, handlebar axes] on the bar.
   void setStandingLoad(SimTK::State& state, const SimTK::Vec3& handOnBar) const;
+
+  /// Moves hand `side`'s rest offset so that, the hand staying where it is, the load the bar exerts on
+  /// it changes by `change` [N, Ground] (Stage::Position): the arm's equilibrium point moves.
+  void shiftLoad(SimTK::State& state, int side, const SimTK::Vec3& change) const;
 
   bool released(const SimTK::State& state, int side) const;
   /// Lets hand `side` go for the rest of the run.

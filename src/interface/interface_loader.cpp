@@ -1,5 +1,7 @@
 #include "interface/interface_spec.h"
 
+#include <cmath>
+
 #include "core/yaml_reader.h"
 #include "core/yaml_vec3.h"
 
@@ -14,7 +16,7 @@ constexpr double kPercent = 0.01;
 
 GripSpec readGrip(const Node& n) {
   n.onlyKeys({"stiffness_N_per_m", "damping_Ns_per_m", "torsional_stiffness_Nm_per_rad",
-              "torsional_damping_Nms_per_rad", "max_force_N", "standing_load_percent_bw"});
+              "torsional_damping_Nms_per_rad", "max_force_N", "standing_load_percent_bw", "reference_subject"});
   GripSpec g;
   // Bounds: from a slack hand (10 N/m) to a rigid clamp (1e6 N/m); beyond, the step size of the
   // integrator would no longer resolve the hand's own vibration.
@@ -32,6 +34,12 @@ DriverInterfaceSpec readInterface(yaml::Document& doc) {
   DriverInterfaceSpec s;
   const Node grip = root.child("grip");
   s.grip = readGrip(grip);
+  if (grip.has("reference_subject")) {
+    const Node ref = grip.child("reference_subject");
+    ref.onlyKeys({"body_mass_kg", "body_height_m"});
+    s.gripReference = GripReferenceBuild{ref.number("body_mass_kg", Range::closed(20, 250)),
+                                         ref.number("body_height_m", Range::closed(1.0, 2.5))};
+  }
   const Node share = grip.child("standing_load_percent_bw");
   share.onlyKeys({"down", "forward"});
   s.standingHandLoadDown = share.number("down", Range::closed(0, 30), kPercent);
@@ -45,6 +53,18 @@ DriverInterfaceSpec readInterface(yaml::Document& doc) {
 }
 
 }  // namespace
+
+DriverInterfaceSpec DriverInterfaceSpec::forSubject(double bodyMass, double bodyHeight) const {
+  if (!gripReference) return *this;
+  const double m = bodyMass / gripReference->bodyMass, h = bodyHeight / gripReference->bodyHeight;
+  DriverInterfaceSpec out = *this;
+  out.grip.stiffness *= m / h;
+  out.grip.damping *= m / std::sqrt(h);
+  out.grip.torsionalStiffness *= m * h;
+  out.grip.torsionalDamping *= m * std::pow(h, 1.5);
+  out.gripReference = GripReferenceBuild{bodyMass, bodyHeight};  // the values now hold for this subject
+  return out;
+}
 
 DriverInterfaceSpec loadDriverInterface(const std::string& file) { return yaml::readFile(file, readInterface); }
 

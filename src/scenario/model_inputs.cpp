@@ -83,7 +83,8 @@ SegmentedDriverInputs loadSegmentedDriver(const Scenario& scenario, const anthro
   const DriverSpec& d = scenario.driver;
   SegmentedDriverInputs s;
   s.motion = motion::loadMotionProfile(d.motionFile);
-  s.contact = interface::loadDriverInterface(d.interfaceFile);
+  const double mass = segments.subject.mass, height = segments.subject.height;
+  s.contact = interface::loadDriverInterface(d.interfaceFile).forSubject(mass, height);
   if (d.handLoadDown) s.contact.standingHandLoadDown = *d.handLoadDown;
   if (d.handLoadForward) s.contact.standingHandLoadForward = *d.handLoadForward;
   s.contact.grip.stiffness *= d.stiffnessScale;
@@ -92,7 +93,6 @@ SegmentedDriverInputs loadSegmentedDriver(const Scenario& scenario, const anthro
   s.contact.grip.torsionalDamping *= d.dampingScale;
   // The joints file's values are for its reference adult: this subject's come from its own build.
   const driver::PassiveJointParameters file = driver::loadPassiveJoints(d.jointsFile);
-  const double mass = segments.subject.mass, height = segments.subject.height;
   s.joints = file.forSubject(mass, height).scaled(d.stiffnessScale, d.dampingScale);
   s.jointStiffnessFactor = file.stiffnessFactorFor(mass, height) * d.stiffnessScale;
   return s;
