@@ -279,6 +279,7 @@ TEST(BrushTire, ThePeakTorquesExcessIsTheWheelSpeedFeedbackOfTheTiresSlip) {
   EXPECT_GT(wheel - rigid, 0.5 * (measured - rigid));  // most of the 3D run's excess
   const double softer = springTirePeakTorque(
       p, {cited.slipStiffnessPerLoad / 2, cited.relaxation, cited.dampingPerLoad}, SpeedSource::WheelSpin, duration);
+  std::printf("planar, spring tire with C_kappa halved, wheel speed fed back: %.1f N·m\n", softer);
   EXPECT_GT(softer, wheel);
   for (const auto& [name, tire] : std::vector<std::pair<std::string, SpringTire>>{
            {"cited", cited},
