@@ -4,9 +4,10 @@
 // hand's equilibrium point on its grip (interface/grip_coupling.h, the spring's rest offset: where the
 // arm, whose endpoint compliance the grip lumps, holds the hand) by period/T_hand of the shift that
 // would give the set load, so that the hands' load returns to its set share as a first-order lag of
-// time constant T_hand (the hand barely moves when its load changes: the body behind it is far
-// stiffer than the grip). Equilibrium-point control of the arm: Feldman 1986, J Mot Behav 18:17;
-// Bizzi et al. 1984, J Neurosci 4:2738.
+// time constant T_hand, lengthened by how far the hand itself gives as its load changes (after D's
+// crouch the excess decays with about 1.2 s for T_hand = 1 s: tests/sim/grip_scaling_test.cpp).
+// Equilibrium-point control of the arm: Feldman 1986, J Mot Behav 18:17; Bizzi et al. 1984,
+// J Neurosci 4:2738.
 // *Why not at the shoulders* (as before): a shoulder torque moves the hand only across the arm, and
 // the shoulder's own stiffness took a share of it, so the part of the hand's load along the
 // shoulder-hand line (most of a downward load on a bar held below and ahead of the shoulder) did not
