@@ -208,7 +208,9 @@ tires:
       # C_kappa ≈ C_alpha; measured road tires have C_kappa at or above C_alpha, because the carcass'
       # lateral compliance lowers C_alpha. Taken as 15 (≈ C_alpha/F_z). Scenario A's peak wheel
       # torque depends on it under the paper's gains: 99.7 N·m, 186.6 halved, 83.8 doubled, against
-      # 68.6 N·m for a rigid tire (tests/sim/brush_tire_test.cpp; README, "Brush tire").
+      # 68.6 N·m for a rigid tire (tests/sim/brush_tire_test.cpp; README, "Brush tire"): rolling at V
+      # the tire resists slip with C_kappa/V, which at 1.8 m/s is barely above the controller's positive
+      # wheel-speed gain, so no choice of this tire's other parameters removes it.
       slip_stiffness_per_load: 15
       # sigma_alpha = C_alpha / C_Fy (Pacejka section 7.2: the cornering stiffness over the tire's
       # lateral stiffness) with Table II's k_y = 50 N/mm: 14.3 · 480 N / 50 N/mm = 137 mm, inside
