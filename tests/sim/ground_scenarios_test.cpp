@@ -143,10 +143,14 @@ TEST(GroundScenarios, AKerbAtSpeedThrowsTheVehicleAndTheOutcomeConvergesAsTheSte
   EXPECT_EQ(a["outcome"], "fell");
   for (const char* reason : {"thrown off the ground", "pitch"})
     EXPECT_NE(std::find(a["reasons"].begin(), a["reasons"].end(), reason), a["reasons"].end()) << reason;
-  // Halving the step changes none of it beyond a per cent (the time of the fall by a few steps).
+  // Halving the step changes none of it beyond a per cent (the time of the fall by a few steps), but for
+  // the peak wheel load: it is the landing's, 0.19 s after the throw, where the load rises by 1200 N
+  // within a step, so where the touchdown falls in the 1 ms grid moves it by up to 2 % (measured,
+  // steps of 1, 0.5, 0.33, 0.25 ms: 1698, 1722, 1736, 1732 N; before the grips' slow term moved the
+  // hands' equilibrium point: 1731, 1739, -, 1730 N).
   EXPECT_EQ(coarse["status"], fine["status"]);
   EXPECT_EQ(a["reasons"], b["reasons"]);
-  EXPECT_NEAR(double(a["peak_wheel_load_N"]), double(b["peak_wheel_load_N"]), 0.01 * double(b["peak_wheel_load_N"]));
+  EXPECT_NEAR(double(a["peak_wheel_load_N"]), double(b["peak_wheel_load_N"]), 0.025 * double(b["peak_wheel_load_N"]));
   EXPECT_NEAR(double(a["airborne_s"]), double(b["airborne_s"]), 0.05 * double(b["airborne_s"]) + step);
   EXPECT_NEAR(double(coarse["end_time_s"]), double(fine["end_time_s"]), 5 * step);
 }
