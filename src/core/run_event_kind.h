@@ -37,13 +37,15 @@ enum class RunEventKind {
   FootLiftOff,                 ///< a foot would pull on the platform or tip (sim/interface_monitor.h)
   FootSlip,                    ///< a foot's shear exceeds friction
   FootContactRestored,         ///< a foot stands again after lifting or slipping
+  WheelAirborne,               ///< a wheel's tire has lost all load (sim/homologation_monitor.h)
+  WheelLanded,                 ///< ... and carries load again
   Fell,                        ///< the vehicle fell: the run ends (sim/fault_monitor.h)
   Diverged,                    ///< the state is no longer finite: the run ends
 };
 
 template <>
 struct EnumNames<RunEventKind> {
-  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 22> table{{
+  static constexpr std::array<std::pair<RunEventKind, std::string_view>, 24> table{{
       {RunEventKind::SafetyTriggerPlatformForce, "safety_trigger_platform_force"},
       {RunEventKind::SafetyTriggerPlatformForceRelative, "safety_trigger_platform_force_relative"},
       {RunEventKind::SafetyTriggerPlatformForceRate, "safety_trigger_platform_force_rate"},
@@ -64,6 +66,8 @@ struct EnumNames<RunEventKind> {
       {RunEventKind::FootLiftOff, "foot_lift_off"},
       {RunEventKind::FootSlip, "foot_slip"},
       {RunEventKind::FootContactRestored, "foot_contact_restored"},
+      {RunEventKind::WheelAirborne, "wheel_airborne"},
+      {RunEventKind::WheelLanded, "wheel_landed"},
       {RunEventKind::Fell, "fell"},
       {RunEventKind::Diverged, "diverged"},
   }};

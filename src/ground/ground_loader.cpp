@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include <fmt/format.h>
 
@@ -116,19 +117,36 @@ HeightFeature readFeature(const Node& n) {
   return f;
 }
 
-/// Whether the feature reaches into the start's square, |x| and |z| up to kStartStretch: its d from 0
-/// to its end (for ever for a step) against d's range over the square's corners within z0..z1.
-bool coversStart(const HeightFeature& f) {
+/// d's range over the corners of the rectangle xs × (the start's width within z0..z1); false when the
+/// feature does not reach across the start's width at all.
+bool distanceRange(const HeightFeature& f, std::initializer_list<double> xs, double& lo, double& hi) {
   const double z0 = std::max(f.z0, -kStartStretch), z1 = std::min(f.z1, kStartStretch);
   if (z0 > z1) return false;
-  double lo = 1e300, hi = -1e300;
-  for (double x : {-kStartStretch, kStartStretch})
+  lo = 1e300;
+  hi = -1e300;
+  for (double x : xs)
     for (double z : {z0, z1}) {
       lo = std::min(lo, f.distance(x, z));
       hi = std::max(hi, f.distance(x, z));
     }
+  return true;
+}
+
+/// Whether the feature reaches into the start's square, |x| and |z| up to kStartStretch: its d from 0
+/// to its end (for ever for a step) against d's range over the square's corners within z0..z1.
+bool coversStart(const HeightFeature& f) {
+  double lo = 0, hi = 0;
+  if (!distanceRange(f, {-kStartStretch, kStartStretch}, lo, hi)) return false;
   const double end = f.shape == HeightFeature::Shape::Step ? 1e300 : f.end();
   return hi >= 0 && lo <= end;
+}
+
+/// A kerb the vehicle may start in front of (eKFV 2.3: "from standstill, touching it"): a step up whose
+/// edge lies ahead of the start line x = 0 across the start's width. Whether the wheels at rest clear
+/// its corner depends on the wheel and is checked where the vehicle is placed (sim/start_clearance.h).
+bool kerbAheadOfStart(const HeightFeature& f) {
+  double lo = 0, hi = 0;
+  return f.shape == HeightFeature::Shape::Step && f.height > 0 && distanceRange(f, {0.0}, lo, hi) && hi < 0;
 }
 
 /// The vehicle is placed at rest at x = 0 on level ground: no grade, cross slope or feature there.
@@ -149,10 +167,11 @@ void checkStart(const Node& root, const GroundSpec& g) {
   if (!levelOver(g.grade, &GroundProfile::grade)) root.errorAt("grade", why);
   if (!levelOver(g.crossSlope, &GroundProfile::crossSlope)) root.errorAt("cross_slope", why);
   for (std::size_t i = 0; i < g.features.size(); ++i)
-    if (coversStart(g.features[i]))
+    if (coversStart(g.features[i]) && !kerbAheadOfStart(g.features[i]))
       root.child("features").element(i).errorAt(
           "x_m", fmt::format("the vehicle starts at x = 0: a feature must lie beyond {} m of it (along and across "
-                             "the path)", kStartStretch));
+                             "the path), or be a step up whose edge lies ahead of x = 0 (a kerb to start at)",
+                             kStartStretch));
 }
 
 GroundSpec readGround(yaml::Document& doc) {

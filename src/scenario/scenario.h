@@ -43,6 +43,7 @@
 #include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
 #include "model/integrator_kind.h"
+#include "scenario/homologation_spec.h"
 #include "scenario/setting_views.h"
 #include "vehicle/gear_constraint.h"
 
@@ -364,6 +365,7 @@ struct Scenario {
   SafetySpec safety;
   SimulationSpec simulation;
   OutputSpec outputs;
+  HomologationSpec homologation;  ///< the type-approval verdict's limits; judged only when given
   /// Pushes, gusts and payloads (`disturbances`, model/disturbance_spec.h); empty: none.
   model::DisturbanceSpec disturbances;
   /// Where the keys that checks made while the model is built derive from (subject.height_m,
@@ -391,6 +393,8 @@ struct Scenario {
     v.section(Info{"safety", "the safety modes"}, safety);
     v.section(Info{"simulation", "the integrator"}, simulation);
     v.section(Info{"outputs", "what a run writes besides its tables"}, outputs);
+    v.givenSection(Info{"homologation", "a type-approval verdict by these limits (eKFV 2.3/2.4); none unless given"},
+                   homologation, homologation.judged);
     DisturbancesView extra{disturbances, driver.model, runEnd()};
     v.custom(Info{"disturbances", "pushes, gusts and payloads; none unless given"}, extra);
   }

@@ -15,10 +15,12 @@
 #include "render/camera.h"
 #include "sim/disturbance_monitor.h"
 #include "sim/grade_monitor.h"
+#include "sim/homologation_monitor.h"
 #include "sim/ground_monitor.h"
 #include "sim/interface_monitor.h"
 #include "sim/stop_monitor.h"
 #include "sim/safety_monitor.h"
+#include "sim/start_clearance.h"
 
 namespace ridersim::sim {
 
@@ -181,6 +183,16 @@ void addSafetyModes(PreparedRun& run) {
   if (!run.model.inputs.ground.features.empty()) addMonitor(run, new GroundMonitor(rig, run.model.inputs.ground, period));
   // Flat ground has no grade to report, and its runs keep exactly the handlers they had.
   if (!run.model.inputs.ground.flat()) addMonitor(run, new GradeMonitor(rig, period));
+  // The wheels' flights on a ground file (wheel_airborne, wheel_landed) and, when the scenario asks for
+  // it, the type-approval verdict; flat-ground runs without one keep exactly the handlers they had.
+  if (!run.model.inputs.ground.flat() || sc.homologation.judged) {
+    const double staticWheelLoad = run.totalMass * rig.vehicle().spec().gravity / 2;
+    const std::optional<double> lastFootOff =
+        sc.driver.stepOff ? std::optional<double>(sc.driver.stepOff->time + sc.driver.stepOff->secondFootDelay)
+                          : std::nullopt;
+    addMonitor(run, new HomologationMonitor(rig, *run.memory, sc.homologation, staticWheelLoad, lastFootOff, period,
+                                            run.log));
+  }
 }
 
 /// The pushes' and gusts' starts and ends (logged), and the monitor of the vehicle's answer, a reader
@@ -252,6 +264,7 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
 
   // Design on the linearized model of this driver on this vehicle, in the starting posture.
   SimTK::State designState = rig.restingState(sc.setpoint.initialSpeed);
+  checkWheelsClearOfEdges(rig, designState, run->model.inputs.ground);
   driver.prepareInitialState(designState);
   run->planar = model::lumpPlanarParameters(rig, designState, sc.controller.includeRotorInertia);
   // A rider who steps off leaves the vehicle alone: its own gains, for after rider_absent.

@@ -21,6 +21,7 @@
 #include "sim/gain_source.h"
 #include "sim/grade_monitor.h"
 #include "sim/ground_monitor.h"
+#include "sim/homologation_monitor.h"
 #include "sim/run_status.h"
 #include "sim/safety_results.h"
 
@@ -282,6 +283,7 @@ struct RunResults {
   DriverInterfaceResult driverInterface;
   PeaksResult peaks;
   std::optional<DisturbancesResult> disturbances;
+  std::optional<HomologationResult> homologation;
   FinalResult final;
   PerformanceResult performance;
   std::vector<std::string> warnings;
@@ -306,6 +308,9 @@ struct RunResults {
     v.section({"driver_interface", "how the driver stood on the vehicle"}, driverInterface);
     v.section({"peaks", "the run's peaks"}, peaks);
     v.optionalSection(fields::Info{"disturbances", "pushes, gusts and payloads"}.orAbsent(), disturbances);
+    v.optionalSection(fields::Info{"homologation", "the type-approval verdict, when the scenario asks for one"}
+                          .orAbsent().columns(130, "homologation_"),
+                      homologation);
     v.section({"final", "the last sample"}, final);
     v.section({"performance", "how fast it ran"}, performance);
     v.value({"warnings", "from the files read on the way"}, warnings);

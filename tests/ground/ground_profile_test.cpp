@@ -188,7 +188,8 @@ TEST(GroundLoader, RefusesWhatCannotBeAGround) {
   EXPECT_EQ(refusal("grade: {x_m: [2, 5], percent: [0, 80]}").key, "grade.percent[1]");
   EXPECT_EQ(refusal("grade: {x_m: [0.5, 3], percent: [0, 5]}").key, "grade");  // not level at the start
   EXPECT_EQ(refusal("cross_slope: {x_m: [0], percent: [2]}").key, "cross_slope");
-  EXPECT_EQ(refusal("features: [{shape: step, x_m: 0.5, height_m: 0.03}]").key, "features[0].x_m");
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: 0.5, height_m: -0.02}]").key, "features[0].x_m");  // a step down
+  EXPECT_EQ(refusal("features: [{shape: pothole, x_m: 0.5, length_m: 0.3, depth_m: 0.03}]").key, "features[0].x_m");
   EXPECT_EQ(refusal("features: [{shape: step, x_m: -3, height_m: 0.03}]").key, "features[0].x_m");  // under the start
   EXPECT_EQ(refusal("features: [{shape: kerb, x_m: 4, height_m: 0.03}]").key, "features[0].shape");
   EXPECT_EQ(refusal("features: [{shape: step, x_m: 4, height_m: 0}]").key, "features[0].height_m");
@@ -208,10 +209,28 @@ TEST(GroundLoader, RefusesWhatCannotBeAGround) {
                                    "entry_ramp_deg: 45, exit_ramp_deg: 45}]");
   EXPECT_EQ(ramps.key, "features[0].exit_ramp_deg");
   EXPECT_NE(ramps.message.find("exceed the pothole's length 0.08 m"), std::string::npos) << ramps.message;
-  // At 45° a kerb crossing z = 0 at 1.5 m passes 1 m to the left of the start within 0.5 m of x = 0.
-  EXPECT_EQ(refusal("features: [{shape: step, x_m: 1.5, height_m: 0.03, angle_deg: 45}]").key, "features[0].x_m");
-  EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 2.1, height_m: 0.03, angle_deg: 45}]", "g.yaml"));
+  // At 45° a pothole crossing z = 0 at 1.5 m passes 1 m to the left of the start within 0.5 m of x = 0.
+  EXPECT_EQ(refusal("features: [{shape: pothole, x_m: 1.5, length_m: 1, depth_m: 0.05, angle_deg: 45}]").key,
+            "features[0].x_m");
+  EXPECT_NO_THROW(parseGround("features: [{shape: pothole, x_m: 2.1, length_m: 1, depth_m: 0.05, angle_deg: 45}]",
+                              "g.yaml"));
   EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 1.5, height_m: 0.03}]", "g.yaml"));
+}
+
+TEST(GroundLoader, TakesAKerbAheadOfTheStartButNotOneBehindOrUnderIt) {
+  // eKFV 2.3's kerb from standstill: the edge just ahead of the wheels (whether they clear its corner
+  // at rest is the vehicle's business: sim/start_clearance.h).
+  EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 0.12, height_m: 0.03}]", "g.yaml"));
+  EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 0.12, height_m: 0.03, ramp_deg: 30}]", "g.yaml"));
+  // At 45° the edge must be ahead of x = 0 across the start's width, |z| <= 1 m: x_m > 1 m.
+  EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 1.05, height_m: 0.03, angle_deg: 45}]", "g.yaml"));
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: 0.95, height_m: 0.03, angle_deg: 45}]").key, "features[0].x_m");
+  // On the start line, or behind it: the vehicle would start on it.
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: 0, height_m: 0.03}]").key, "features[0].x_m");
+  EXPECT_EQ(refusal("features: [{shape: step, x_m: -0.3, height_m: 0.03}]").key, "features[0].x_m");
+  // One-sided: only its own width counts.
+  EXPECT_NO_THROW(parseGround("features: [{shape: step, x_m: 0.95, height_m: 0.03, angle_deg: 45, z_m: [0, 2]}]",
+                              "g.yaml"));
   const Diagnostic d = refusal("grades: {x_m: [2], percent: [1]}");
   EXPECT_EQ(d.file, "ground.yaml");
   EXPECT_NE(d.message.find("did you mean 'grade'"), std::string::npos) << d.message;
