@@ -37,15 +37,28 @@ std::vector<std::string> errorKeysWith(const std::vector<scenario::ScenarioOverr
 }
 
 TEST(ScenarioLoader, EveryShippedScenarioLoadsWithoutWarnings) {
-  int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dataPath("scenarios"))) {
-    if (entry.path().extension() != ".yaml") continue;
+  int count = 0, homologation = 0;
+  // scenarios/ and its subfolders (homologation/), but for the study files.
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dataPath("scenarios"))) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "studies") continue;
+    homologation += entry.path().parent_path().filename() == "homologation";
     const scenario::LoadedScenario s = scenario::loadScenario(entry.path().string());
     EXPECT_TRUE(s.warnings.empty()) << entry.path();
     EXPECT_EQ(s.scenario.name, entry.path().stem().string());
     ++count;
   }
   EXPECT_GE(count, 5);
+  EXPECT_EQ(homologation, 9);  // the six obstacles, the kerb from standstill, the braking, the dismount
+}
+
+TEST(ScenarioLoader, TheTypeApprovalScenariosAskForAVerdictWithTheIssuesLimits) {
+  const scenario::Scenario s = scenario::loadScenario(dataPath("scenarios/homologation/kerb-3cm-90deg.yaml")).scenario;
+  EXPECT_TRUE(s.homologation.judged);
+  EXPECT_DOUBLE_EQ(s.homologation.maxSlip, 0.5);
+  EXPECT_DOUBLE_EQ(s.homologation.maxSlipAfterLanding, 0.3);
+  EXPECT_DOUBLE_EQ(s.homologation.landingSettle, 0.1);
+  EXPECT_DOUBLE_EQ(s.homologation.maxDriveCut, 1.0);
+  EXPECT_FALSE(scenario::loadScenario(scenarioPath("G-kerb-3cm")).scenario.homologation.judged);
 }
 
 TEST(ScenarioLoader, ScenarioAHoldsThePapersRampAndPoles) {

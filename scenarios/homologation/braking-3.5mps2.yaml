@@ -1,0 +1,37 @@
+# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4; issue 25): braking
+# at 3.5 m/s² or more, staying balanced. On level ground the set-point ramps at 1 m/s² to 2.8 m/s
+# (10 km/h, the top of the annex's 8 ± 2 km/h), holds it 1 s, then falls to rest at 3.5 m/s² (0.8 s).
+# With the product controller (README, "The product controller"), a 70 kg rider standing upright.
+# Checks (summary.json `homologation`, sim/homologation_monitor.h): no fall, no pitch-limit shutdown,
+# no wheel spinning while braking (slip below 0.5 m/s), the vehicle at rest at the end.
+name: braking-3.5mps2
+description: Braking at 3.5 m/s² from 2.8 m/s to rest, product controller
+duration_s: 8
+
+subject: {height_m: 1.75, mass_kg: 70, sex: male, table: winter}
+driver:
+  model: segmented
+  motion: ../../motions/still.yaml
+  posture: ../../bodies/driver-posture-upright.yaml
+vehicle:
+  file: ../../bodies/vehicle.yaml
+
+setpoint:
+  speed:
+    - hold: {duration_s: 0.5}
+    - ramp: {to_m_per_s: 2.8, rate_m_per_s2: 1.0}
+    - hold: {duration_s: 1}
+    - ramp: {to_m_per_s: 0, rate_m_per_s2: 3.5}
+
+controller:
+  mode: product
+  gains: design
+  poles: "-5±1.02i,-10±2.03i"
+
+safety:
+  enabled: true
+
+homologation: {}                     # judged by the issue's limits (README, "The type-approval track")
+
+outputs:
+  rate_Hz: 200
