@@ -19,7 +19,7 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
       brakeDeadline_(variable(forces, std::numeric_limits<double>::infinity())), stopTime_(variable(forces, 0)),
       torque_(variable(forces, 0)), diffTorque_(variable(forces, 0)),
       speedCap_(variable(forces, std::numeric_limits<double>::infinity())), pitchRef_(variable(forces, 0)),
-      riderless_(variable(forces, 0)) {
+      riderless_(variable(forces, 0)), feetOffSince_(variable(forces, -1)) {
   productStarted_ = variable(forces, 0);
   speedEstimate_ = variable(forces, 0);
   positionEstimate_ = variable(forces, 0);
@@ -72,6 +72,7 @@ ControllerMemoryValues ControllerMemory::values(const SimTK::State& s) const {
   v.speedCap = speedCap(s);
   v.pitchReference = pitchReference(s);
   v.riderless = riderless(s);
+  v.feetOffSince = feetOffSince(s);
   ProductMemoryValues& p = v.product;
   p.started = productStarted_.getValue(s) != 0;
   p.speedEstimate = speedEstimate_.getValue(s);

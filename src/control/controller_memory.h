@@ -58,6 +58,9 @@ class ControllerMemory {
   /// (with its riderless gains, if it has them: balance_controller.h).
   bool riderless(const SimTK::State& s) const { return riderless_.getValue(s) != 0; }
   void setRiderless(SimTK::State& s) const { riderless_.setValue(s, 1); }
+  /// Since when both load cells have read no foot [s]; < 0: a foot is on (set by the rider detection).
+  double feetOffSince(const SimTK::State& s) const { return feetOffSince_.getValue(s); }
+  void setFeetOffSince(SimTK::State& s, double t) const { feetOffSince_.setValue(s, t); }
 
   /// All of the above at once: what the balance law takes and gives back at a sample.
   ControllerMemoryValues values(const SimTK::State& s) const;
@@ -71,7 +74,8 @@ class ControllerMemory {
   SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
       wheelSpeed_[2], riderlessSince_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
-      brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_;
+      brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_,
+      feetOffSince_;
 };
 
 }  // namespace ridersim::control

@@ -54,6 +54,9 @@ struct ControllerMemoryValues {
   double speedCap = std::numeric_limits<double>::infinity();                    ///< [m/s]
   double pitchReference = 0;                                                    ///< [rad]
   bool riderless = false;
+  /// Since when both load cells have read no foot [s] (rider_detection.h); < 0: a foot is on. Before
+  /// rider_absent confirms it the product law already balances the vehicle alone on its riderless gains.
+  double feetOffSince = -1;
   ProductMemoryValues product;
 };
 

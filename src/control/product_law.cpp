@@ -45,7 +45,7 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
 
   powerOffAfterControlledStop(m, t, log);
   if (m.mode != ControllerMode::Shutdown && m.riderless) {
-    if (p.riderlessSince < 0) p.riderlessSince = t;
+    if (p.riderlessSince < 0) p.riderlessSince = m.feetOffSince >= 0 ? m.feetOffSince : t;  // from the last foot off
     if (t - p.riderlessSince >= ps.driveCutDelay - 1e-9) {
       m.mode = ControllerMode::Shutdown;
       log.add(t, RunEventKind::PoweredOff, t - p.riderlessSince,
@@ -70,8 +70,10 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   m.accelerationReference = ref.acceleration;
 
   const std::array<double, 4> zRef{m.pitchReference, ref.position / R, 0.0, ref.speed / R};
-  // The vehicle alone (after rider_absent, braking until the drive cut): its own gains, if designed.
-  const std::array<double, 4>& G = settings_.riderlessGains && m.riderless ? *settings_.riderlessGains : settings_.gains;
+  // The vehicle alone (from both feet off, braking after rider_absent until the drive cut): its own
+  // gains, if designed.
+  const bool alone = m.riderless || m.feetOffSince >= 0;
+  const std::array<double, 4>& G = settings_.riderlessGains && alone ? *settings_.riderlessGains : settings_.gains;
   double C = 0;
   for (int i = 0; i < 4; ++i) C -= G[i] * (zHat[i] - zRef[i]);
   const double dC = differentialTorque(in, m, k);

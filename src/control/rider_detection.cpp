@@ -30,10 +30,14 @@ void RiderDetection::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
     }
   }
   if (!offSince_[0] || !offSince_[1]) {
+    if (bothOffSince_) memory().setFeetOffSince(state, -1);
     bothOffSince_.reset();
     return;
   }
-  if (!bothOffSince_) bothOffSince_ = t;
+  if (!bothOffSince_) {
+    bothOffSince_ = t;
+    memory().setFeetOffSince(state, t);
+  }
   if (t - *bothOffSince_ >= settings_.absentTime - 1e-9) {
     memory().setRiderless(state);
     act(state, SafetyAction::BrakeToStop, t, RunEventKind::RiderAbsent, load[0] + load[1],

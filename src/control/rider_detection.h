@@ -5,6 +5,9 @@
 // absent time: `rider_absent`, and the vehicle brakes to a stop and holds (SafetyAction::BrakeToStop),
 // as commercial vehicles stop when the rider steps off instead of riding away riderless. The memory
 // is marked riderless too, so that a controller with a riderless gain set switches to it (balance_controller.h).
+// From the first sample with both feet off the memory also holds since when (feetOffSince): the
+// product law balances the vehicle alone from then on, since the rider's gains on the vehicle alone
+// saturate the motors while the absent time runs, and counts its drive cut from it (product_law.h).
 //
 // The cells are given as a function, so that the handler reads what a vehicle's load cells read and a
 // test can script them.
