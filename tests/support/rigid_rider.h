@@ -22,8 +22,8 @@ struct RigidRider {
   std::unique_ptr<model::RigidDriver> driver;
   std::unique_ptr<control::ControllerMemory> memory;  ///< allocated before the topology is realized
 
-  RigidRider() {
-    model::RigOptions options;
+  /// `options`: the vehicle's (its tires, ground); the driver is always this rigid one.
+  explicit RigidRider(model::RigOptions options = {}) {
     options.lumpedDriver = false;
     rig = std::make_unique<model::Rig>(vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec, options);
     const anthropometry::SegmentSet segments =
