@@ -128,6 +128,22 @@ std::string htmlEscape(const std::string& text) {
   return out;
 }
 
+namespace {
+
+void writeTable(std::ostringstream& html, const ReportTable& t) {
+  html << "<section>\n<h2>" << htmlEscape(t.title) << "</h2>\n<table>\n<tr>";
+  for (const std::string& cell : t.header) html << "<th>" << htmlEscape(cell) << "</th>";
+  html << "</tr>\n";
+  for (const std::vector<std::string>& row : t.rows) {
+    html << "<tr>";
+    for (const std::string& cell : row) html << "<td>" << htmlEscape(cell) << "</td>";
+    html << "</tr>\n";
+  }
+  html << "</table>\n</section>\n";
+}
+
+}  // namespace
+
 std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
   if (!report.summary.is_object())
     throw InputError("summary", "the report summary must be a JSON object, got " +
@@ -146,6 +162,7 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
       html << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value) << "</td></tr>\n";
     html << "</table>\n</section>\n";
   }
+  for (const ReportTable& t : report.tables) writeTable(html, t);
   writeGallery(html, "Plots", report.plots, runFolder);
   writeGallery(html, "Snapshots", report.snapshots, runFolder);
   writeGallery(html, "Snapshots at events", report.eventSnapshots, runFolder);

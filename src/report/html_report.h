@@ -25,12 +25,20 @@ struct ReportFilm {
   int width = 0, height = 0;  ///< [px]
 };
 
+/// A table of text cells shown on the page (a study's pass/fail table).
+struct ReportTable {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  ///< each as long as the header
+};
+
 /// What the page shows, top to bottom.
 struct HtmlReport {
   std::string title;
   /// A JSON object; nested objects appear as dotted keys ("controller.gains"), arrays of numbers or
   /// strings as comma-separated lists, other arrays as compact JSON.
   nlohmann::json summary = nlohmann::json::object();
+  std::vector<ReportTable> tables;  ///< after the summary
   std::vector<ReportImage> plots;
   std::vector<ReportImage> snapshots;
   std::vector<ReportImage> eventSnapshots;  ///< snapshots at events, shown after those at times

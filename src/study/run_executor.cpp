@@ -71,7 +71,7 @@ RunRecord executeRun(const StudyPlan& plan, const PlannedRun& run, const Execute
   r.id = run.id;
   r.fingerprint = runFingerprint(plan, run);
   try {
-    const scenario::LoadedScenario loaded = scenario::loadScenario(plan.spec.scenarioFile, run.overrides);
+    const scenario::LoadedScenario loaded = scenario::loadScenario(run.scenarioFile, run.overrides);
     const std::unique_ptr<sim::PreparedRun> prepared = sim::prepareRun(loaded.scenario);
     sim::RunTraces traces;
     sim::SimulateOptions simulate;

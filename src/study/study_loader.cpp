@@ -109,9 +109,34 @@ PopulationSpec readPopulation(const Node& n, const std::string& file) {
   return p;
 }
 
+/// `cases:` a list of `{name, scenario, set}`: the study's base scenarios (a track's elements), each
+/// name once; a case without `scenario` takes the study's.
+std::vector<StudyCase> readCases(const Node& list, const std::string& file, const std::string& studyScenario) {
+  std::vector<StudyCase> cases;
+  if (!list.isSequence() || list.size() == 0) {
+    list.error("expected a non-empty list of {name, scenario, set}");
+    return cases;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Node n = list.element(i);
+    n.onlyKeys({"name", "scenario", "set"});
+    StudyCase c;
+    c.name = n.text("name");
+    for (const StudyCase& earlier : cases)
+      if (n.valid() && earlier.name == c.name) n.errorAt("name", fmt::format("expected a name of its own; '{}' is taken", c.name));
+    c.scenarioFile = n.has("scenario") ? resolveBeside(file, n.text("scenario")) : studyScenario;
+    if (n.has("scenario")) n.checkFileAt("scenario", c.scenarioFile);
+    else if (studyScenario.empty()) n.errorAt("scenario", "expected the case's scenario file (the study names none)");
+    const Node set = n.section("set");
+    for (const std::string& key : set.keys()) c.overrides.push_back({key, set.child(key).asYaml()});
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
 StudySpec readStudy(yaml::Document& doc) {
   const Node root = doc.root();
-  root.onlyKeys({"name", "description", "scenario", "set", "grid", "population", "repetitions"});
+  root.onlyKeys({"name", "description", "scenario", "cases", "set", "grid", "population", "repetitions"});
   StudySpec s;
   s.sourceFile = doc.file();
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
@@ -119,8 +144,12 @@ StudySpec readStudy(yaml::Document& doc) {
     root.errorAt("name", "the study's name " + problem + ": it names the default output folder out/<name>, so it "
                          "must be a plain folder name (no '/', not starting with '.' or '-', at most 100 bytes)");
   s.description = root.textOr("description", "");
-  s.scenarioFile = resolveBeside(doc.file(), root.text("scenario"));
-  if (root.has("scenario")) root.checkFileAt("scenario", s.scenarioFile);
+  // With cases each names its own scenario, so the study's is optional.
+  if (!root.has("cases") || root.has("scenario")) {
+    s.scenarioFile = resolveBeside(doc.file(), root.text("scenario"));
+    if (root.has("scenario")) root.checkFileAt("scenario", s.scenarioFile);
+  }
+  if (root.has("cases")) s.cases = readCases(root.child("cases"), doc.file(), s.scenarioFile);
   const Node set = root.section("set");
   for (const std::string& key : set.keys()) {
     s.fixed.push_back({key, set.child(key).asYaml()});
@@ -131,8 +160,8 @@ StudySpec readStudy(yaml::Document& doc) {
   rep.onlyKeys({"count", "seed_key"});
   if (rep.has("count")) s.repetitions.count = static_cast<int>(rep.integer("count", Range::closed(1, 10000)));
   s.repetitions.seedKey = rep.textOr("seed_key", s.repetitions.seedKey);
-  if (!root.has("grid") && !root.has("population") && s.repetitions.count == 1)
-    root.error("expected something to vary: grid, population or repetitions");
+  if (!root.has("grid") && !root.has("population") && !root.has("cases") && s.repetitions.count == 1)
+    root.error("expected something to vary: cases, grid, population or repetitions");
   doc.finish();
   return s;
 }

@@ -106,22 +106,40 @@ std::string fingerprintOf(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+namespace {
+
+/// The study's base scenarios with what tells them apart: its one scenario (no column), or its cases
+/// (the `case` column and each case's overrides).
+std::vector<std::pair<std::string, Variant>> caseVariants(const StudySpec& spec) {
+  if (spec.cases.empty()) return {{spec.scenarioFile, Variant{}}};
+  std::vector<std::pair<std::string, Variant>> out;
+  for (const StudyCase& c : spec.cases) out.push_back({c.scenarioFile, Variant{{{"case", c.name}}, c.overrides}});
+  return out;
+}
+
+}  // namespace
+
 StudyPlan planStudy(const StudySpec& spec) {
   StudyPlan plan;
   plan.spec = spec;
-  plan.scenarioFingerprint = fingerprintOf(readText(spec.scenarioFile));
+  const std::vector<std::pair<std::string, Variant>> cases = caseVariants(spec);
+  std::string texts;
+  for (const auto& [file, variant] : cases) texts += readText(file);
+  plan.scenarioFingerprint = fingerprintOf(texts);
   std::vector<Variant> subjects{Variant{}};
   if (spec.population) subjects = populationVariants(*spec.population);
   const std::vector<Variant> grid = gridVariants(spec);
   const int repetitions = spec.repetitions.count;
-  for (const Variant& subject : subjects)
-    for (const Variant& point : grid)
-      for (int r = 1; r <= repetitions; ++r) {
+  for (const auto& [file, scenarioCase] : cases)
+    for (const Variant& subject : subjects)
+      for (const Variant& point : grid)
+        for (int r = 1; r <= repetitions; ++r) {
         PlannedRun run;
         run.index = static_cast<int>(plan.runs.size());
         run.id = fmt::format("run-{:05d}", run.index + 1);
+        run.scenarioFile = file;
         run.overrides = spec.fixed;
-        for (const Variant* v : {&subject, &point}) {
+        for (const Variant* v : {&scenarioCase, &subject, &point}) {
           run.overrides.insert(run.overrides.end(), v->overrides.begin(), v->overrides.end());
           run.varied.insert(run.varied.end(), v->varied.begin(), v->varied.end());
         }
@@ -138,7 +156,7 @@ StudyPlan planStudy(const StudySpec& spec) {
 void checkPlan(const StudyPlan& plan) {
   for (const PlannedRun& run : plan.runs) {
     try {
-      scenario::loadScenario(plan.spec.scenarioFile, run.overrides);
+      scenario::loadScenario(run.scenarioFile, run.overrides);
     } catch (const InputError& e) {
       std::string overrides;
       for (const scenario::ScenarioOverride& o : run.overrides) overrides += fmt::format(" {}={}", o.key, o.value);
@@ -150,6 +168,7 @@ void checkPlan(const StudyPlan& plan) {
 
 std::string runFingerprint(const StudyPlan& plan, const PlannedRun& run) {
   std::string text = plan.scenarioFingerprint;
+  if (!plan.spec.cases.empty()) text += "\n" + run.scenarioFile;  // a study of one scenario keeps its fingerprints
   for (const scenario::ScenarioOverride& o : run.overrides) text += "\n" + o.key + "=" + o.value;
   return fingerprintOf(text);
 }

@@ -18,6 +18,7 @@ struct VariedValue {
 struct PlannedRun {
   int index = 0;                              ///< 0-based, the row of sweep.csv
   std::string id;                             ///< "run-00042": its result file and its folder
+  std::string scenarioFile;                   ///< its base scenario: the study's, or its case's
   std::vector<scenario::ScenarioOverride> overrides;    ///< the study's fixed ones, then the varied ones
   std::vector<VariedValue> varied;            ///< one per varied column, in column order
 };
@@ -26,7 +27,7 @@ struct StudyPlan {
   StudySpec spec;
   std::vector<std::string> variedColumns;
   std::vector<PlannedRun> runs;
-  /// Identifies what the runs compute (the base scenario's text and each run's overrides): a result
+  /// Identifies what the runs compute (the base scenarios' text and each run's overrides): a result
   /// saved under another fingerprint is not reused on resume.
   std::string scenarioFingerprint;
 };

@@ -40,11 +40,20 @@ struct RepetitionSpec {
   std::string seedKey = "controller.sensors.seed";  ///< the override each repetition sets to 1, 2, …
 };
 
+/// One base scenario of a study that has several (a track's elements): its own file and overrides,
+/// crossed with the grid, the population and the repetitions like the study's single scenario.
+struct StudyCase {
+  std::string name;                                  ///< its value in sweep.csv's `case` column
+  std::string scenarioFile;                          ///< resolved against the study file
+  std::vector<scenario::ScenarioOverride> overrides; ///< its `set:`, after the study's
+};
+
 struct StudySpec {
   std::string name;
   std::string description;
   std::string sourceFile;
   std::string scenarioFile;                      ///< the base scenario, resolved against the study file
+  std::vector<StudyCase> cases;                  ///< several base scenarios instead (empty: scenarioFile's)
   std::vector<scenario::ScenarioOverride> fixed;           ///< `set:` applied to every run, before what varies
   std::vector<GridAxis> grid;
   Combine combine = Combine::Factorial;

@@ -16,6 +16,7 @@
 #include "report/plot.h"
 #include "sim/run_results.h"
 #include "study/detector_curves.h"
+#include "study/pass_fail_table.h"
 #include "study/run_row.h"
 #include "study/sweep_table.h"
 
@@ -294,8 +295,16 @@ void writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, co
   for (report::ReportImage& image : drawDetectorCurves(plan, table, folder, page.notes)) page.plots.push_back(image);
   page.notes.push_back(fmt::format("sweep.csv: one row per run ({} runs); results/: each run's summary", records.size()));
   page.summary = summary;
+  std::vector<std::string> outputs{"sweep.csv", "report.html", "plots/", "results/"};
+  if (std::optional<report::ReportTable> verdicts = passFailTable(plan, records)) {
+    std::string text = csvLine(verdicts->header);
+    for (const std::vector<std::string>& row : verdicts->rows) text += csvLine(row);
+    report::writeFileAtomically(folder + "/pass_fail.csv", text);
+    outputs.insert(outputs.begin() + 1, "pass_fail.csv");
+    page.tables.push_back(std::move(*verdicts));
+  }
   report::writeHtmlReport(page, folder);
-  summary["outputs"] = {"sweep.csv", "report.html", "plots/", "results/"};
+  summary["outputs"] = outputs;
   report::writeFileAtomically(folder + "/sweep.json", summary.dump(2) + "\n");  // last: the study is complete
 }
 

@@ -120,6 +120,15 @@ TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAnd
                                         "max_neck_moment_Nm",
                                         "first_rest_time_s",
                                         "roll_back_from_first_rest_m",
+                                        "homologation_passed",
+                                        "homologation_fell",
+                                        "homologation_pitch_limit_shutdown",
+                                        "homologation_max_slip_m_s",
+                                        "homologation_max_slip_after_landing_m_s",
+                                        "homologation_max_braking_slip_m_s",
+                                        "homologation_braking_spun",
+                                        "homologation_drive_cut_after_last_foot_s",
+                                        "homologation_motor_saturated_share_before_rider_absent",
                                         "wall_time_s"};
   EXPECT_EQ(metricColumns(), before);
 }
