@@ -46,7 +46,8 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   powerOffAfterControlledStop(m, t, log);
   if (m.mode != ControllerMode::Shutdown && m.riderless) {
     if (p.riderlessSince < 0) p.riderlessSince = m.feetOffSince >= 0 ? m.feetOffSince : t;  // from the last foot off
-    if (t - p.riderlessSince >= ps.driveCutDelay - 1e-9) {
+    // Not while the riderless vehicle still rolls: unpowered it would roll away.
+    if (t - p.riderlessSince >= ps.driveCutDelay - 1e-9 && m.mode == ControllerMode::Stopped) {
       m.mode = ControllerMode::Shutdown;
       log.add(t, RunEventKind::PoweredOff, t - p.riderlessSince,
               fmt::format("drive cut: the motors are switched off {:.2f} s after the rider left", t - p.riderlessSince));

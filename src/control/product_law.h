@@ -13,8 +13,10 @@
 // 4. per wheel: the share of (C ± dC)/2 its traction allows (control/traction_control.h) plus the slip
 //    damping -k_s/2·(omega - v_hat/R), the only feedback of a wheel's own spin, and negative: a wheel
 //    that has lost its drive share (slipping, spinning up, in the air) is held at the ground speed;
-// 5. after the rider detection's rider_absent: the vehicle alone balances on its riderless gains while
-//    its brake-to-stop runs, for `drive_cut_delay_s`, then the motors are switched off (powered_off).
+// 5. from the first sample both load cells read no foot (rider_detection.h): the vehicle alone balances
+//    on its riderless gains; after rider_absent its brake-to-stop runs, and once it is at rest
+//    (stopped) and `drive_cut_delay_s` after the last foot left, the motors are switched off
+//    (powered_off).
 // On a gripping wheel the slip term vanishes (R·omega = v_hat) and C is the paper's law: the same
 // poles at full load.
 

@@ -38,7 +38,7 @@ struct ProductControllerSettings {
   double spinAcceleration = 6;     ///< relative wheel acceleration where a wheel's drive share is gone [m/s²]
   double maxAcceleration = 3;      ///< the reference's acceleration limit [m/s²]
   double jerkLimit = 6;            ///< the reference's jerk limit [m/s³]
-  double driveCutDelay = 0.5;      ///< after rider_absent, brake the wheels this long, then motors off [s]
+  double driveCutDelay = 0.5;      ///< from the last foot off, this long and at rest, then motors off [s]
   double accelerometerNoise = 0;   ///< longitudinal accelerometer noise, standard deviation per sample [m/s²]
 
   template <class V>
@@ -61,8 +61,8 @@ struct ProductControllerSettings {
                  .within(Range::closed(0.1, 20)), maxAcceleration);
     v.number(Info{"jerk_limit_m_per_s3", "the speed reference's jerk limit"}.in("m/s³")
                  .within(Range::closed(0.1, 1000)), jerkLimit);
-    v.number(Info{"drive_cut_delay_s", "after rider_absent, brake the wheels this long, then switch the motors "
-                  "off"}.in("s").within(Range::closed(0, 5)), driveCutDelay);
+    v.number(Info{"drive_cut_delay_s", "from the last foot off, this long and at rest (stopped), then switch the "
+                  "motors off"}.in("s").within(Range::closed(0, 5)), driveCutDelay);
     v.number(Info{"accelerometer_noise_m_per_s2", "longitudinal accelerometer noise, standard deviation"}
                  .in("m/s²").within(Range::closed(0, 10)), accelerometerNoise);
   }

@@ -178,23 +178,31 @@ TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay.
-TEST(ProductLaw, DriveIsCutAfterTheRiderLeaves) {
+TEST(ProductLaw, DriveIsCutAtRestAfterTheRiderLeavesCountedFromTheLastFootOff) {
   const control::BalanceLaw law = productLaw();
+  const double delay = control::ProductControllerSettings{}.driveCutDelay;
   control::ControllerMemoryValues m;
   control::EventLog log;
   control::SensorReadings in;
   in.wheelSpeed = {4.0, 4.0};
   law.sample(in, m, log);
+  m.feetOffSince = 0.05;  // both load cells empty from 0.05 s; rider_absent confirms it at 0.1 s
   m.riderless = true;
   in.time = 0.1;
   const control::MotorCommands balancing = law.sample(in, m, log);
   EXPECT_NE(balancing.shaftTorque[0], 0);  // still balancing the vehicle alone
   EXPECT_EQ(m.mode, control::ControllerMode::Riding);
-  in.time = 0.1 + control::ProductControllerSettings{}.driveCutDelay;
+  in.time = 0.05 + delay;
+  law.sample(in, m, log);
+  EXPECT_EQ(m.mode, control::ControllerMode::Riding);  // still rolling: unpowered it would roll away
+  m.mode = control::ControllerMode::Stopped;           // the brake-to-stop has brought it to rest
+  in.time += 0.001;
   const control::MotorCommands off = law.sample(in, m, log);
   EXPECT_EQ(m.mode, control::ControllerMode::Shutdown);
   EXPECT_EQ(off.shaftTorque[0], 0);
   EXPECT_EQ(off.shaftTorque[1], 0);
+  ASSERT_NE(log.first(RunEventKind::PoweredOff), nullptr);
+  EXPECT_NEAR(log.first(RunEventKind::PoweredOff)->value, delay + 0.001, 1e-9);  // from the last foot off
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "../support/prepared_run.h"
 #include "sim/disturbance_monitor.h"
 #include "sim/grade_monitor.h"
+#include "sim/homologation_monitor.h"
 #include "sim/ground_monitor.h"
 #include "sim/run_results.h"
 #include "sim/run_stages.h"
@@ -28,6 +29,7 @@ std::vector<std::string> kindsOf(const sim::PreparedRun& run) {
     else if (dynamic_cast<const sim::GroundMonitor*>(m)) kinds.push_back("ground");
     else if (dynamic_cast<const sim::GradeMonitor*>(m)) kinds.push_back("grade");
     else if (dynamic_cast<const sim::DisturbanceMonitor*>(m)) kinds.push_back("disturbance");
+    else if (dynamic_cast<const sim::HomologationMonitor*>(m)) kinds.push_back("homologation");
     else kinds.push_back("other");
   }
   return kinds;
@@ -36,9 +38,12 @@ std::vector<std::string> kindsOf(const sim::PreparedRun& run) {
 TEST(RunMonitors, AreListedInTheOrderTheyWereRegistered) {
   EXPECT_EQ(kindsOf(*test::prepareShipped("A-setpoint-still-driver")), (std::vector<std::string>{"safety", "stop"}));
   // Only the runs that need them get the ground's and the disturbances' monitors; a kerb is a ground
-  // that is not flat, whose grades are watched too.
+  // that is not flat, whose grades and wheel flights are watched too (the flights by the homologation
+  // monitor, which gives a verdict only when asked: a flat ground with one gets it too).
   EXPECT_EQ(kindsOf(*test::prepareShipped("G-kerb-3cm")),
-            (std::vector<std::string>{"safety", "stop", "ground", "grade"}));
+            (std::vector<std::string>{"safety", "stop", "ground", "grade", "homologation"}));
+  EXPECT_EQ(kindsOf(*test::prepareShipped("homologation/braking-3.5mps2")),
+            (std::vector<std::string>{"safety", "stop", "homologation"}));
   EXPECT_EQ(kindsOf(*test::prepareShipped("I-push-standstill")),
             (std::vector<std::string>{"safety", "stop", "disturbance"}));
 }
