@@ -58,6 +58,9 @@ class ControllerMemory {
   /// (with its riderless gains, if it has them: balance_controller.h).
   bool riderless(const SimTK::State& s) const { return riderless_.getValue(s) != 0; }
   void setRiderless(SimTK::State& s) const { riderless_.setValue(s, 1); }
+  /// Since when both load cells have read no foot [s]; < 0: a foot is on (set by the rider detection).
+  double feetOffSince(const SimTK::State& s) const { return feetOffSince_.getValue(s); }
+  void setFeetOffSince(SimTK::State& s, double t) const { feetOffSince_.setValue(s, t); }
 
   /// Until when the product controller has seen a wheel hit or leave the ground [s]: the safety
   /// detector's obstacle gate (product_law.h); -infinity with the paper's law.
@@ -75,7 +78,8 @@ class ControllerMemory {
   SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
       wheelSpeed_[2], riderlessSince_, obstacleGateUntil_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,
-      brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_;
+      brakeSpeed_, brakePosition_, brakeDeadline_, stopTime_, torque_, diffTorque_, speedCap_, pitchRef_, riderless_,
+      feetOffSince_;
 };
 
 }  // namespace ridersim::control
