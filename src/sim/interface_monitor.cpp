@@ -38,7 +38,8 @@ void InterfaceMonitor::handleEvent(SimTK::State& state, SimTK::Real, bool&) cons
     const interface::LoadCellReading& r = contact.cells[k];
     const std::string foot = fmt::format("{} foot: ", sideName(side));
     // Each condition's onset is its own event, so a foot that tips and then slides logs both.
-    if (now.offSole() && !before.offSole())
+    // A foot that tips and then would pull logs both: the pull is when the weld starts to hold it down.
+    if ((now.lifting && !before.lifting) || (now.tipping && !before.offSole()))
       log_->add(state.getTime(), RunEventKind::FootLiftOff, r.normal, foot + describeOffSole(now, r, sole));
     if (now.sliding && !before.sliding)
       log_->add(state.getTime(), RunEventKind::FootSlip, r.normal,

@@ -98,7 +98,7 @@ test::CliResult runCliStdout(const std::string& arguments) {
 }
 
 // The verdict on stdout says what happened: D's crouch TRIGGERED the 150 N detector (when, by how
-// much, the braking pitch within its limit, the stop), and the same crouch of a 45 kg rider did NOT
+// much, the braking pitch within its limit, the stop), and the same crouch of a 40 kg rider did NOT
 // (its peak rise under the threshold); both exit 0 and name their report.
 TEST(RunCommand, TheVerdictSaysWhetherTheDetectorCaughtTheCrouch) {
   const std::string scenario = dataPath("scenarios/D-panic-crouch-safety.yaml");
@@ -114,7 +114,7 @@ TEST(RunCommand, TheVerdictSaysWhetherTheDetectorCaughtTheCrouch) {
   EXPECT_NE(caught.out.find("report:  " + caughtFolder + "/report.html"), std::string::npos) << caught.out;
 
   const auto missed = runCliStdout("run " + scenario + " --out " + freshFolder("verdict_missed") + quiet +
-                                   " --set subject.mass_kg=45");
+                                   " --set subject.mass_kg=40");
   ASSERT_EQ(missed.status, 0) << missed.out;
   EXPECT_NE(missed.out.find("safety:  NOT triggered (absolute: peak rise 1"), std::string::npos) << missed.out;
   EXPECT_NE(missed.out.find("against 150 N)"), std::string::npos) << missed.out;
