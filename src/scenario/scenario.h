@@ -61,7 +61,7 @@ struct DriverSpec {
   std::optional<double> handLoadDown, handLoadForward;
   double stiffnessScale = 1.0;     ///< times every joint, sway and grip stiffness of the files
   double dampingScale = 1.0;       ///< times every joint, sway and grip damping of the files
-  driver::BalanceKind balance = driver::BalanceKind::Passive;  ///< the postural feedback on or off
+  driver::BalanceKind balance = driver::BalanceKind::Active;  ///< the postural feedback on (default) or off
   /// Factors on the feedback's gains and delays (robustness checks), 1: the joints file's.
   struct FeedbackScales {
     double orientation = 1, rate = 1, com = 1, delay = 1;

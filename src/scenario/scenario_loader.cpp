@@ -322,7 +322,7 @@ void checkDriver(const Node& n, DriverSpec& d, double duration) {
     n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
   if (d.model == model::DriverKind::Rigid && n.has("motion"))
     n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
-  if (d.model == model::DriverKind::Rigid && d.balance == driver::BalanceKind::Active)
+  if (d.model == model::DriverKind::Rigid && n.has("balance") && d.balance == driver::BalanceKind::Active)
     n.warningAt("balance", "a rigid driver has no joints to balance on: driver.balance is ignored");
   if (!d.stepOff) return;
   if (d.model == model::DriverKind::Rigid) {

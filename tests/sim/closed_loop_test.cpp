@@ -253,7 +253,9 @@ TEST(ClosedLoop, ScenarioDExternalSetpointPanicCrouchTripsTheDetectorWhichBrakes
   if (test::kSanitized) GTEST_SKIP() << "a variant of D's closed-loop test, which runs under the sanitizers";
   const ScenarioRun d = runShipped("D-external-setpoint-panic-crouch");
   ASSERT_EQ(d.result.status, sim::RunStatus::Complete) << d.result.message;
-  EXPECT_NEAR(expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(d), 1.8, 1e-9);
+  // The reference at the trigger, interpolated between 5 ms samples: the braking that starts within
+  // a sample of the trigger can have taken up to 1 m/s² × 5 ms off it.
+  EXPECT_NEAR(expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(d), 1.8, 0.005);
 }
 
 // E: the vehicle turns at the commanded yaw rate and stays balanced.
