@@ -82,42 +82,38 @@ def main():
                     submit(("fb", name, f), TRIGGER[0], [("driver.active_balance." + name, str(f))])
     r = {k: v.result() for k, v in jobs.items()}
     print("balance: %s\n" % a.balance)
+    def table(title, sc, cell):
+        print("| %s | %s |" % (title, " | ".join("%g" % c for c in (0.5, 1, 2))))
+        print("| --- | --- | --- | --- |")
+        for k in (0.5, 1, 2):
+            cells = []
+            for c in (0.5, 1, 2):
+                x = r[(sc, k, c)]
+                cells.append("**%s at %.2f s**" % (x["status"], x["end"] or -1) if x["status"] != "complete" else cell(x))
+            print("| %g | %s |" % (k, " | ".join(cells)))
+        print()
+
+    def trigger_cell(sc, nominal):
+        def cell(x):
+            if x["trigger"] is None:
+                return "complete, no trigger (peak rise %.0f N)" % x["peak"]
+            if nominal is not None and sc in TRIGGER:
+                return "trigger %.3f s (%+.0f ms)" % (x["trigger"], 1000 * (x["trigger"] - nominal))
+            return "**trigger at %.2f s**" % x["trigger"]
+        return cell
+
+    def push_cell(sc):
+        def cell(x):
+            s, peak = settle(x["rows"], PUSH_END[sc])
+            return "%.2f s / %.1f deg" % (s, peak)
+        return cell
+
     for sc in TRIGGER + QUIET:
-        if (sc, 1, 1) not in r:
-            continue
-        nominal = r[(sc, 1, 1)].get("trigger")
-        print("| %s: stiffness x / damping x | %s |" % (sc, " | ".join("%g" % c for c in (0.5, 1, 2))))
-        print("| --- | --- | --- | --- |")
-        for k in (0.5, 1, 2):
-            cells = []
-            for c in (0.5, 1, 2):
-                x = r[(sc, k, c)]
-                if x["status"] != "complete":
-                    cells.append("**%s at %.2f s**" % (x["status"], x["end"] or -1))
-                elif x["trigger"] is None:
-                    cells.append("complete, no trigger (peak rise %.0f N)" % x["peak"])
-                elif nominal is not None and sc in TRIGGER:
-                    cells.append("trigger %.3f s (%+.0f ms)" % (x["trigger"], 1000 * (x["trigger"] - nominal)))
-                else:
-                    cells.append("**trigger at %.2f s**" % x["trigger"])
-            print("| %g | %s |" % (k, " | ".join(cells)))
-        print()
+        if (sc, 1, 1) in r:
+            table("%s: stiffness x / damping x" % sc, sc, trigger_cell(sc, r[(sc, 1, 1)].get("trigger")))
     for sc in PUSHES:
-        if (sc, 1, 1) not in r:
-            continue
-        print("| %s settling (0.5 deg) / peak: stiffness x / damping x | %s |" % (sc, " | ".join("%g" % c for c in (0.5, 1, 2))))
-        print("| --- | --- | --- | --- |")
-        for k in (0.5, 1, 2):
-            cells = []
-            for c in (0.5, 1, 2):
-                x = r[(sc, k, c)]
-                if x["status"] != "complete":
-                    cells.append("**%s at %.2f s**" % (x["status"], x["end"] or -1))
-                else:
-                    s, peak = settle(x["rows"], PUSH_END[sc])
-                    cells.append("%.2f s / %.1f deg" % (s, peak))
-            print("| %g | %s |" % (k, " | ".join(cells)))
-        print()
+        if (sc, 1, 1) in r:
+            table("%s settling (0.5 deg) / peak: stiffness x / damping x" % sc, sc, push_cell(sc))
     if ("fb", FEEDBACK[0], 0.5) in r:
         nominal = r[(TRIGGER[0], 1, 1)]["trigger"] if (TRIGGER[0], 1, 1) in r else None
         print("| D: feedback factor | x0.5 | x2 |\n| --- | --- | --- |")

@@ -303,28 +303,35 @@ double DriverModel::totalMass() const {
   return m;
 }
 
-SimTK::Vec3 DriverModel::wholeBodyComVelocity(const SimTK::State& state) const {
-  Vec3 momentum(0);
+namespace {
+
+/// The mass-weighted mean over `bodies` of `at(body, its mass centre in the body)`.
+template <class At>
+SimTK::Vec3 massWeightedMean(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<SimTK::MobilizedBodyIndex>& bodies,
+                             At at) {
+  Vec3 sum(0);
   double mass = 0;
-  for (SimTK::MobilizedBodyIndex ix : bodies_) {
-    const MobilizedBody& b = matter_->getMobilizedBody(ix);
+  for (SimTK::MobilizedBodyIndex ix : bodies) {
+    const MobilizedBody& b = matter.getMobilizedBody(ix);
     const SimTK::MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
-    momentum += mp.getMass() * b.findStationVelocityInGround(state, mp.getMassCenter());
+    sum += mp.getMass() * at(b, mp.getMassCenter());
     mass += mp.getMass();
   }
-  return momentum / mass;
+  return sum / mass;
+}
+
+}  // namespace
+
+SimTK::Vec3 DriverModel::wholeBodyComVelocity(const SimTK::State& state) const {
+  return massWeightedMean(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
+    return b.findStationVelocityInGround(state, c);
+  });
 }
 
 SimTK::Vec3 DriverModel::wholeBodyCom(const SimTK::State& state) const {
-  Vec3 moment(0);
-  double mass = 0;
-  for (SimTK::MobilizedBodyIndex ix : bodies_) {
-    const MobilizedBody& b = matter_->getMobilizedBody(ix);
-    const SimTK::MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
-    moment += mp.getMass() * b.findStationLocationInGround(state, mp.getMassCenter());
-    mass += mp.getMass();
-  }
-  return moment / mass;
+  return massWeightedMean(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
+    return b.findStationLocationInGround(state, c);
+  });
 }
 
 }  // namespace ridersim::driver
