@@ -1,6 +1,8 @@
 #include "outputs/write_run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -102,8 +104,11 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
       pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height, staged, interrupt);
   for (std::size_t k = 0; k < files.size(); ++k) {
     const pictures::SnapshotRequest& r = requests[k];
-    if (r.event.empty()) {
-      page.snapshots.push_back({files[k], files[k].substr(files[k].find('/') + 1)});
+    if (r.event.empty()) {  // captioned with what a reader looks for: the view, the time, a trigger
+      const bool atTrigger = std::any_of(eventTimes.begin(), eventTimes.end(),
+                                         [&](double t) { return std::abs(t - r.time) < 1e-9; });
+      page.snapshots.push_back(
+          {files[k], fmt::format("{} view at {:.3f} s{}", r.view, r.time, atTrigger ? ": the safety trigger" : "")});
       continue;
     }
     const double drawn = pictures::configurationFor(traces.configurations, r).first;

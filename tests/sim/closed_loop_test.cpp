@@ -3,6 +3,7 @@
 // physical consistency of the driver's joint loads.
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -246,6 +247,12 @@ TEST(ClosedLoop, ScenarioDDriverSetpointCruiseThenPanicCrouchTripsTheDetectorWhi
   EXPECT_LT(cruise, 1.8);
   EXPECT_NEAR(at(t, "speed_m_s", 10.5), cruise, 0.05);  // stood up again: the speed holds
   EXPECT_NEAR(expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(d), cruise, 0.1);
+  // The report captions the snapshot drawn at the trigger with its view, time and what it shows.
+  std::ifstream html(d.folder + "/report.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  const double trigger = d.result.summary["safety"]["trigger_time_s"].get<double>();
+  EXPECT_NE(page.find(fmt::format("<figcaption>side view at {:.3f} s: the safety trigger</figcaption>", trigger)),
+            std::string::npos);
 }
 
 // The same crouch on an external 1.8 m/s set-point.
