@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/shipped_run.h"
 #include "core/paths.h"
 #include "outputs/single_run.h"
 #include "scenario/scenario_loader.h"
@@ -22,19 +23,11 @@ namespace {
 
 using test::CsvTable;
 
-struct ScenarioRun {
-  outputs::RunResult result;
-  std::string folder;
-};
+using ScenarioRun = test::ShippedRun;
 
-/// Runs a shipped scenario without pictures (they are tested elsewhere).
+/// Runs a shipped scenario without pictures (they are tested elsewhere), into a folder of its name.
 ScenarioRun runShipped(const std::string& name, std::vector<scenario::ScenarioOverride> overrides = {}) {
-  overrides.push_back({"outputs.plots", "false"});
-  overrides.push_back({"outputs.snapshots.times_s", "[]"});
-  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/" + name + ".yaml"), overrides).scenario;
-  outputs::RunOptions options;
-  options.outputFolder = test::freshFolder(name);
-  return {outputs::runScenario(sc, options), options.outputFolder};
+  return test::runShipped(name, std::move(overrides), name);
 }
 
 /// Value of column `y` at the sample nearest to time `t`.

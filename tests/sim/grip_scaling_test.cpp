@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/shipped_run.h"
 #include "core/paths.h"
 #include "outputs/single_run.h"
 #include "scenario/scenario_loader.h"
@@ -39,19 +40,12 @@ struct Crouch {
 };
 
 Crouch crouchOf(double mass) {
-  const std::string folder = test::freshFolder(fmt::format("grip_scaling_{}", mass));
-  const scenario::Scenario sc =
-      scenario::loadScenario(dataPath("scenarios/D-panic-crouch-safety.yaml"),
-                             {{"subject.mass_kg", fmt::format("{}", mass)},
-                              {"duration_s", "15.6"},
-                              {"outputs.plots", "false"},
-                              {"outputs.snapshots.times_s", "[]"}})
-          .scenario;
-  outputs::RunOptions options;
-  options.outputFolder = folder;
-  const outputs::RunResult result = outputs::runScenario(sc, options);
+  const test::ShippedRun run =
+      test::runShipped("D-panic-crouch-safety", {{"subject.mass_kg", fmt::format("{}", mass)}, {"duration_s", "15.6"}},
+                       fmt::format("grip_scaling_{}", mass));
+  const outputs::RunResult& result = run.result;
   EXPECT_EQ(result.status, sim::RunStatus::Complete) << mass << ": " << result.message;
-  const CsvTable t(folder + "/timeseries.csv");
+  const CsvTable t(run.folder + "/timeseries.csv");
   const auto time = t.column("time_s"), comY = t.column("driver_com_y_m"), rise = t.column("platform_force_rise_N");
   const auto hxL = t.column("hand_force_left_x_N"), hxR = t.column("hand_force_right_x_N");
   const auto hyL = t.column("hand_force_left_y_N"), hyR = t.column("hand_force_right_y_N");

@@ -19,6 +19,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
+#include "sim/shipped_run.h"
 #include "core/paths.h"
 #include "core/units.h"
 #include "ground/ground_loader.h"
@@ -59,18 +60,10 @@ double meanSlopeGrade(const std::string& ground, const std::vector<double>& x, d
 
 /// Scenario F's rider and set-point on `ground`, averaged over x in [6, 8] m (steady on the grade).
 Steady ride(const std::string& ground, const std::string& tag) {
-  const std::string folder = test::freshFolder("grade_" + tag);
-  const scenario::Scenario sc = scenario::loadScenario(dataPath("scenarios/F-slope-up-down.yaml"),
-                                   {{"ground", groundPath(ground)},
-                                    {"duration_s", "7"},
-                                    {"outputs.snapshots.times_s", "[]"},
-                                    {"outputs.plots", "false"}})
-                          .scenario;
-  outputs::RunOptions options;
-  options.outputFolder = folder;
-  const outputs::RunResult r = outputs::runScenario(sc, options);
-  EXPECT_EQ(r.status, sim::RunStatus::Complete) << r.message;
-  const CsvTable t(folder + "/timeseries.csv");
+  const test::ShippedRun run =
+      test::runShipped("F-slope-up-down", {{"ground", groundPath(ground)}, {"duration_s", "7"}}, "grade_" + tag);
+  EXPECT_EQ(run.result.status, sim::RunStatus::Complete) << run.result.message;
+  const CsvTable t(run.folder + "/timeseries.csv");
   const std::vector<double> x = t.column("x_m"), pitch = t.column("pitch_deg"),
                             left = t.column("wheel_torque_left_Nm"), right = t.column("wheel_torque_right_Nm");
   Steady s;
@@ -85,7 +78,7 @@ Steady ride(const std::string& ground, const std::string& tag) {
   s.pitch /= n;
   s.torque /= n;
   s.meanSlopeGrade = meanSlopeGrade(ground, x, sim::kSlopeGradeThreshold);
-  s.summary = r.summary;
+  s.summary = run.result.summary;
   return s;
 }
 

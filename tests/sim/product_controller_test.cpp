@@ -10,6 +10,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/shipped_run.h"
 #include "outputs/single_run.h"
 #include "scenario/scenario_loader.h"
 #include "sim/run_status.h"
@@ -27,20 +28,15 @@ struct KerbRun {
 };
 
 KerbRun kerbAt22(const std::string& mode) {
-  const std::string folder = test::freshFolder("product_kerb_" + mode);
-  const scenario::Scenario sc =
-      scenario::loadScenario(dataPath("scenarios/G-kerb-3cm.yaml"),
-                             {{"controller.mode", mode},
-                              {"safety.enabled", "false"},
-                              {"setpoint.speed", "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 2.2, rate_m_per_s2: 1.0}}]"},
-                              {"duration_s", "6"},
-                              {"outputs.snapshots.times_s", "[]"},
-                              {"outputs.plots", "false"}})
-          .scenario;
-  outputs::RunOptions options;
-  options.outputFolder = folder;
-  const outputs::RunResult r = outputs::runScenario(sc, options);
-  const CsvTable t(folder + "/timeseries.csv");
+  const test::ShippedRun run = test::runShipped(
+      "G-kerb-3cm",
+      {{"controller.mode", mode},
+       {"safety.enabled", "false"},
+       {"setpoint.speed", "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 2.2, rate_m_per_s2: 1.0}}]"},
+       {"duration_s", "6"}},
+      "product_kerb_" + mode);
+  const outputs::RunResult& r = run.result;
+  const CsvTable t(run.folder + "/timeseries.csv");
   const std::vector<double> time = t.column("time_s"), loadL = t.column("tire_load_left_N"),
                             loadR = t.column("tire_load_right_N"), slipL = t.column("wheel_slip_left_m_s"),
                             slipR = t.column("wheel_slip_right_m_s");
