@@ -22,7 +22,7 @@
 # segments' inertia grows as m*h^2, so every damping is multiplied by (m/m_ref)*(h/h_ref)^1.5, which
 # keeps each joint's damping ratio. Without the block the values hold for every subject as given.
 # Unscaled, a 145 kg rider stood on joints half as stiff, relative to his weight, as a 70 kg one,
-# and swayed with the vehicle after a braked stop (README, "Braking after a detected crouch").
+# and swayed with the vehicle after a braked stop (scenarios/studies/README.md, "Braking after a detected crouch").
 reference_subject:
   body_mass_kg: 70
   body_height_m: 1.75

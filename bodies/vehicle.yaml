@@ -25,7 +25,7 @@ motor:                          # paper, Table I: Siboni 75PX mod. B14 PAM80, on
   # plus the planetary gearbox's input stage (~0.5 kg·cm²), seen at the motor shaft. Through the
   # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself. That halves the rate
   # of the tire's wheel-spin mode (b_slip/J_wheels, ~2300 1/s with it, ~4600 1/s without), which is
-  # what lets explicit integrators take 1 ms steps (README, "Tire slip and the paper's gains").
+  # what lets explicit integrators take 1 ms steps (src/vehicle/README.md, "Tire slip and the paper's gains").
   rotor_inertia_kgm2: 5.0e-4
   # Not in the paper: the mass of that rotor, a solid cylinder of ~30 mm radius with the inertia
   # above (m = 2·J/r²). It is part of the chassis' mass (the motors sit in the base, Fig. 2); the
@@ -148,7 +148,7 @@ tires:
     # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
     # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip
     # than the printed set, so that the paper's controller keeps the wheels rolling.
-    # See README, "Tire slip and the paper's gains".
+    # See src/vehicle/README.md, "Tire slip and the paper's gains".
     rubber-adams:
       vertical_stiffness_N_per_mm: 206
       vertical_exponent: 1.1
@@ -163,7 +163,7 @@ tires:
       standstill_speed_mm_per_s: 100
     # The default. A rubber tire reaches its friction peak at a longitudinal slip of roughly 5-15 %
     # (Pacejka, Tire and Vehicle Dynamics, ch. 1): 0.09-0.27 m/s of slip at this vehicle's 1.8 m/s.
-    # 130 mm/s sits in that band and keeps two numerical and control margins (README, "Tire slip and
+    # 130 mm/s sits in that band and keeps two numerical and control margins (src/vehicle/README.md, "Tire slip and
     # the paper's gains"): the slip damping 2·1.5·mu_s·F_z·R²/v_mus ~ 520 N·m·s/rad stays 25 % above
     # the paper's wheel-speed gain (409), and the stiff wheel-slip mode lambda = b/J_wheel ~ 1860 1/s
     # lets a 3rd-order Runge-Kutta step of 1 ms (stable to h·lambda = 2.51) run with a 35 % margin
@@ -208,7 +208,7 @@ tires:
       # C_kappa ≈ C_alpha; measured road tires have C_kappa at or above C_alpha, because the carcass'
       # lateral compliance lowers C_alpha. Taken as 15 (≈ C_alpha/F_z). Scenario A's peak wheel
       # torque depends on it under the paper's gains: 99.7 N·m, 186.6 halved, 83.8 doubled, against
-      # 68.6 N·m for a rigid tire (tests/sim/brush_tire_test.cpp; README, "Brush tire"): rolling at V
+      # 68.6 N·m for a rigid tire (tests/sim/brush_tire_test.cpp; src/vehicle/README.md, "Brush tire"): rolling at V
       # the tire resists slip with C_kappa/V, which at 1.8 m/s is barely above the controller's positive
       # wheel-speed gain, so no choice of this tire's other parameters removes it.
       slip_stiffness_per_load: 15
@@ -227,5 +227,5 @@ tires:
       # has against spinning on it. Not measured: set equal to the default set's slip damping at
       # zero slip, 1.5·mu_s/v_mus = 1.5 · 0.95 / 0.13 m/s = 11.0 s/m per newton of load, so that
       # the spin mode keeps the same margin over the controller's positive wheel-speed feedback
-      # (README, "Tire slip and the paper's gains": 2·c·R² ≈ 520 > 409 N·m·s/rad).
+      # (src/vehicle/README.md, "Tire slip and the paper's gains": 2·c·R² ≈ 520 > 409 N·m·s/rad).
       contact_damping_per_load_s_per_m: 11

@@ -2,7 +2,7 @@
 # (bodies/grounds/slope-10pct-up-down.yaml: level to 3 m, 10 % from 5 m to 14 m, -10 % from 18 m
 # to 27 m, level from 29 m). The external set-point holds 1.5 m/s all the way: on the grade the
 # controller needs a steady wheel torque against the slope, which it gets from a steady pitch
-# offset and a lag behind the set-point (README, "Ground and disturbances").
+# offset and a lag behind the set-point (src/ground/README.md, "Ground: slopes, friction zones, kerbs").
 name: F-slope-up-down
 description: 1.5 m/s up a 10 % grade and down again, standing driver
 duration_s: 24

@@ -2,7 +2,7 @@
 # standing upright (bodies/driver-posture-upright.yaml), both wheels at once. The tires envelop the
 # kerb's corner (src/vehicle/tire_envelope.h): the wheel load rises, the corner pushes the wheels back
 # and up, and the controller must give the torque to lift the vehicle onto the kerb. summary.json's
-# ground.features[0] says whether it climbed it, and if not why: its outcome and reasons (README,
+# ground.features[0] says whether it climbed it, and if not why: its outcome and reasons (src/ground/README.md,
 # "Ground: slopes, friction zones, kerbs").
 name: G-kerb-6cm
 description: A 6 cm kerb at 1.5 m/s, upright driver
@@ -33,5 +33,5 @@ safety:
 outputs:
   rate_Hz: 500
   # Also at the events that end a run at the kerb (the safety triggers' own snapshots are taken anyway):
-  # the first recorded sample at or after each (README, "Pictures, plots and the run report").
+  # the first recorded sample at or after each (src/pictures/README.md, "Pictures, plots and the run report").
   snapshots: {times_s: [3.4, 3.7], views: [side], at_events: [foot_lift_off, pitch_limit_shutdown, fell]}

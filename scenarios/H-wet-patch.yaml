@@ -3,7 +3,7 @@
 # stretch under both wheels from 8.5 m to 15 m where it brakes hard (1.5 m/s²) from 2.5 m/s
 # (bodies/grounds/wet-tiles-right.yaml). A one-sided patch lets the wet wheel slip while the other
 # grips, and the vehicle yaws, if the traction asked of it passes mu·F_z; the braking slides if the
-# controller's braking transient asks more than the wet road's grip (README, "Ground: slopes, friction
+# controller's braking transient asks more than the wet road's grip (src/ground/README.md, "Ground: slopes, friction
 # zones, kerbs").
 name: H-wet-patch
 description: Acceleration with the right wheel on wet tiles, then hard braking on a wet stretch

@@ -2,8 +2,8 @@
 # (100 N, 0.2 s, impulse 20 N·s, forward on the rider's back at t = 1 s) while riding at 1.5 m/s from
 # the start (initial_speed_m_per_s). Measured against the set-point: the vehicle surges 1.24 m/s above it
 # and pitches back by up to 10.15°, runs 0.236 m ahead of its position reference, falls back in line
-# and settles 6.15 s after the push began, 3 mm from the reference. No safety trigger. README,
-# "Scenarios" and "Disturbances".
+# and settles 6.15 s after the push began, 3 mm from the reference. No safety trigger. src/model/README.md,
+# "Disturbances" (and scenarios/README.md).
 name: I-push-at-speed
 description: The same 100 N, 0.2 s push on the rider's back while riding at 1.5 m/s; the vehicle surges and comes back to its set-point
 duration_s: 8

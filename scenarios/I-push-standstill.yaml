@@ -5,7 +5,7 @@
 # pitches back by up to 9.9° (at 1.32 s) to catch the forward-tipped body; it travels 0.231 m, comes
 # back, and settles (|speed| < 0.02 m/s, |pitch change| < 0.5°) 4.29 s after the push began, 1 mm from
 # where it stood. No safety trigger; both heels reach the sole's edge for 66 ms as the push ends
-# (foot_lift_off at 1.250 s). README, "Scenarios" and "Disturbances".
+# (foot_lift_off at 1.250 s). scenarios/README.md, "Scenarios" and "Disturbances".
 name: I-push-standstill
 description: A 100 N, 0.2 s push on the rider's back at standstill; the vehicle rolls to keep its balance and comes back to rest
 duration_s: 7

@@ -7,7 +7,7 @@
 # (braking_release_s 3 s, cut to 2·v/a): v0·T - a·T²/3 = 0.667 m by the profile. Measured: `stopped`
 # at 3.292 s, 0.713 m from rider_absent (1.31 m from the first release); roll-back 4.9 cm; held within
 # 2.3 cm of the stop point for the 2.2 s to the end (`held`, tolerance 5 cm); |pitch| at most 17.4°
-# (the riderless vehicle swinging forward while braking; limit 20°). README, "A rider who steps off".
+# (the riderless vehicle swinging forward while braking; limit 20°). src/driver/README.md, "A rider who steps off".
 name: step-off-1mps
 description: The rider steps off at 1 m/s; the load cells empty, rider_absent, the vehicle brakes to a stop and holds
 duration_s: 5.5

@@ -5,7 +5,7 @@
 # 0.700 s, (right) at 1.000 s, rider_absent 0.3 s after the second foot (0.6 s after the first), at
 # 1.100 s; the controller switches to its riderless gains. The vehicle, already at rest, is `stopped`
 # at 1.103 s after 0.02 mm; roll-back 1.1 cm; held within 0.9 cm of the stop point for the 2.4 s to
-# the end (`held`, tolerance 5 cm); |pitch| at most 2.4°. README, "A rider who steps off".
+# the end (`held`, tolerance 5 cm); |pitch| at most 2.4°. src/driver/README.md, "A rider who steps off".
 name: step-off-standstill
 description: The rider steps off at standstill; the load cells empty, rider_absent, the vehicle holds
 duration_s: 3.5

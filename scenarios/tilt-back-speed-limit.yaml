@@ -3,7 +3,7 @@
 # scenario C). Near 1.5 m/s the controller tilts the platform back instead of capping the set-point:
 # from 0.2 m/s below the limit the pitch it holds the chassis at moves back by 20° per m/s (plus an
 # integral over the limit; at most 8°, at 10°/s), and the set-point reads the rider's lean from that
-# attitude, so the same lean asks for less. What happens (README, "Speed limiter (tilt-back)"): the
+# attitude, so the same lean asks for less. What happens (src/control/README.md, "Speed limiter (tilt-back)"): the
 # tilt begins at 5.8 s, the speed peaks at 1.545 m/s (3 % over) and settles at 1.483 m/s with the
 # platform's reference 3.7° back, the rider still leaning; without tilt-back the lean takes the
 # vehicle to 3 m/s.

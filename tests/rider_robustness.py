@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The rider's robustness to what is not known about it (README, "The rider's balance").
+"""The rider's robustness to what is not known about it (src/driver/README.md, "The rider's balance").
 
 Runs the shipped scenarios with the passive joints' stiffness and damping each x {0.5, 1, 2} (nine
 combinations) and, for scenario D, the postural feedback's own gains and delay halved and doubled one

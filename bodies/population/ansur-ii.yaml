@@ -62,7 +62,7 @@ sexes:
       height: {mean_cm: 162.85, p5_cm: 152.5, p50_cm: 162.6, p95_cm: 174.0}
       mass: {mean_kg: 67.76}
 
-# The statures the vehicle model supports (README: every subject from 1.45 to 2.05 m reaches the
+# The statures the vehicle model supports (src/driver/README.md: every subject from 1.45 to 2.05 m reaches the
 # grips). Draws outside are rejected; the distribution keeps its shape inside: the model puts 0.27 %
 # of women and 0.0004 % of men below 1.45 m, 0.001 % of men above 2.05 m. Mass is not truncated.
 truncation:

@@ -62,7 +62,7 @@ sexes:
       height: {mean_cm: 161.3, p5_cm: 149.8, p50_cm: 161.3, p95_cm: 172.5}
       mass: {mean_kg: 77.5, p5_kg: 49.8, p50_kg: 73.1, p95_kg: 119.6}
 
-# The statures the vehicle model supports (README: every subject from 1.45 to 2.05 m reaches the
+# The statures the vehicle model supports (src/driver/README.md: every subject from 1.45 to 2.05 m reaches the
 # grips). Draws outside are rejected, so the distribution keeps its shape inside: the model puts
 # 0.9 % of women and 0.003 % of men below 1.45 m, 0.004 % of men above 2.05 m. Mass is not truncated.
 truncation:

@@ -1,7 +1,7 @@
 # eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4; issue 25): braking
 # at 3.5 m/s² or more, staying balanced. On level ground the set-point ramps at 1 m/s² to 2.8 m/s
 # (10 km/h, the top of the annex's 8 ± 2 km/h), holds it 1 s, then falls to rest at 3.5 m/s² (0.8 s).
-# With the product controller (README, "The product controller"), a 70 kg rider standing upright.
+# With the product controller (src/control/README.md, "The product controller"), a 70 kg rider standing upright.
 # Checks (summary.json `homologation`, sim/homologation_monitor.h): no fall, no pitch-limit shutdown,
 # no wheel spinning while braking (slip below 0.5 m/s), the vehicle at rest at the end.
 name: braking-3.5mps2
@@ -31,7 +31,7 @@ controller:
 safety:
   enabled: true
 
-homologation: {}                     # judged by the issue's limits (README, "The type-approval track")
+homologation: {}                     # judged by the default limits (scenarios/homologation/README.md, "The type-approval track")
 
 outputs:
   rate_Hz: 200

@@ -2,7 +2,7 @@
 # drive is cut within 1 s of the rider leaving. The rider steps off at rest (as scenarios/
 # step-off-standstill.yaml): the left foot and both hands let go at 0.5 s, the right foot at 0.8 s;
 # rider detection reads both load cells empty for 0.3 s (rider_absent), the product controller
-# (README, "The product controller") brings the riderless vehicle to rest and switches the motors off
+# (src/control/README.md, "The product controller") brings the riderless vehicle to rest and switches the motors off
 # (powered_off). Checks (summary.json `homologation`, sim/homologation_monitor.h): no fall, no
 # pitch-limit shutdown, powered_off within 1.0 s of the last foot leaving; also reported, the share of
 # samples with a motor saturated between the last foot leaving and rider_absent.
@@ -35,7 +35,7 @@ safety:
   enabled: true
   rider_detection: {enabled: true, foot_threshold_N: 50, warning_time_s: 0.2, absent_time_s: 0.3}
 
-homologation: {}                     # judged by the issue's limits (README, "The type-approval track")
+homologation: {}                     # judged by the default limits (scenarios/homologation/README.md, "The type-approval track")
 
 outputs:
   rate_Hz: 200

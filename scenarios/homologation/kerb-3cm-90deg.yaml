@@ -1,7 +1,7 @@
 # eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, sections 2.3/2.4; issue 25):
 # a 3 cm kerb driven upward at 90° to the path: both wheels meet its corner at once.
 # At 8 km/h (2.22 m/s, reached by a 1 m/s² ramp after 0.5 s at rest) with the product controller
-# (README, "The product controller"), a 70 kg rider standing upright. Checks (summary.json
+# (src/control/README.md, "The product controller"), a 70 kg rider standing upright. Checks (summary.json
 # `homologation`, sim/homologation_monitor.h): no fall, no pitch-limit shutdown, wheel slip below
 # 0.5 m/s on the ground and below 0.3 m/s from 0.1 s after a landing. The element lies at x = 4 m
 # (bodies/grounds/homologation-kerb-3cm-90deg.yaml); scenarios/studies/homologation-track.yaml runs it at 1.7, 2.2 and
@@ -32,7 +32,7 @@ controller:
 safety:
   enabled: true
 
-homologation: {}                     # judged by the issue's limits (README, "The type-approval track")
+homologation: {}                     # judged by the default limits (scenarios/homologation/README.md, "The type-approval track")
 
 outputs:
   rate_Hz: 200

@@ -2,7 +2,7 @@
 # kerb driven upward from standstill with the wheels touching it (bodies/grounds/
 # homologation-kerb-3cm-touching.yaml: the corner 2.4 mm in front of the rim at rest). After 0.5 s at
 # rest the set-point ramps at 0.5 m/s² to 0.5 m/s: the wheels must climb the corner from rest. With
-# the product controller (README, "The product controller"), a 70 kg rider standing upright. Checks
+# the product controller (src/control/README.md, "The product controller"), a 70 kg rider standing upright. Checks
 # (summary.json `homologation`, sim/homologation_monitor.h): no fall, no pitch-limit shutdown, wheel
 # slip below 0.5 m/s on the ground and below 0.3 m/s from 0.1 s after a landing.
 name: kerb-3cm-standstill
@@ -31,7 +31,7 @@ controller:
 safety:
   enabled: true
 
-homologation: {}                     # judged by the issue's limits (README, "The type-approval track")
+homologation: {}                     # judged by the default limits (scenarios/homologation/README.md, "The type-approval track")
 
 outputs:
   rate_Hz: 200

@@ -1,7 +1,7 @@
 # The braking that follows a detected panic crouch: the crouches and riders of detector-detection.yaml
-# with the recommended detector acting (relative rise, 20 % of the standing force; README, "Which panic
+# with the recommended detector acting (relative rise, 20 % of the standing force; scenarios/studies/README.md, "Which panic
 # detector?"), so that each detected crouch is braked to a stop: the chassis pitch while braking, the
-# stopping distance and whether the stop holds, over the population (README, "Braking after a
+# stopping distance and whether the stop holds, over the population (scenarios/studies/README.md, "Braking after a
 # detected crouch").
 #
 #   ridersim sweep scenarios/studies/detector-braking.yaml --jobs 1

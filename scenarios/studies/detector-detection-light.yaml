@@ -1,5 +1,5 @@
 # The panic crouches of detector-detection.yaml for light riders, the ones the paper's absolute
-# 150 N threshold misses (README, "Does the 150 N detector catch every rider's panic crouch?"):
+# 150 N threshold misses (scenarios/studies/README.md, "Does the 150 N detector catch every rider's panic crouch?"):
 # 42-54 kg at 1.55 and 1.65 m, women, every detector recording.
 #
 #   ridersim sweep scenarios/studies/detector-detection-light.yaml --jobs 1

@@ -3,7 +3,7 @@
 # 25° in 0.3 s, 30° in 0.5 s), for 10 women and 10 men from NHANES 2015-2018 (seed 2026, the riders of
 # the false-alarm studies). No detector acts: each records its peak statistic and the time it would
 # have fired, so the miss rate and the delay from the crouch's start (3 s) follow for every threshold
-# from one run per rider and crouch (README, "Which panic detector?").
+# from one run per rider and crouch (scenarios/studies/README.md, "Which panic detector?").
 #
 #   ridersim sweep scenarios/studies/detector-detection.yaml --jobs 1
 name: detector-detection

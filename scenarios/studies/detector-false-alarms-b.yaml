@@ -1,7 +1,7 @@
 # False alarms of the panic detectors in normal riding, B: 1.8 m/s set-point with the rhythmic knee bends (2-8 s of the 8 s run), for the
 # population of the detection study (10 women and 10 men from NHANES 2015-2018, seed 2026). Every
 # detector only records (safety.enabled false): each run gives every detector's peak statistic, so a
-# detector with threshold x fires in a run exactly when x <= that peak, for every x at once (README,
+# detector with threshold x fires in a run exactly when x <= that peak, for every x at once (scenarios/studies/README.md,
 # "Which panic detector?").
 #
 #   ridersim sweep scenarios/studies/detector-false-alarms-b.yaml --jobs 1

@@ -1,7 +1,7 @@
 # False alarms of the panic detectors in normal riding, an upright rider through the speed range to 3 m/s and hard braking at 2 m/s², with IMU noise (0.1° pitch, 0.5 °/s rate, two noise seeds), for the
 # population of the detection study (10 women and 10 men from NHANES 2015-2018, seed 2026). Every
 # detector only records (safety.enabled false): each run gives every detector's peak statistic, so a
-# detector with threshold x fires in a run exactly when x <= that peak, for every x at once (README,
+# detector with threshold x fires in a run exactly when x <= that peak, for every x at once (scenarios/studies/README.md,
 # "Which panic detector?").
 #
 #   ridersim sweep scenarios/studies/detector-false-alarms-speed.yaml --jobs 1

@@ -3,7 +3,7 @@
 # (normal riding) and with the paper's panic crouch at 3 s (25° in 0.4 s), no detector acting. The
 # study's report.html plots, per detector, the share of each group's runs that would fire against the
 # threshold: the still riders' curve is the false-alarm rate, the crouching riders' the detection
-# rate (README, "Which panic detector?").
+# rate (scenarios/studies/README.md, "Which panic detector?").
 #
 #   ridersim sweep scenarios/studies/detector-tradeoff.yaml --jobs 1
 name: detector-tradeoff

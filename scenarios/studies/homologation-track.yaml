@@ -6,7 +6,7 @@
 # no pitch-limit shutdown, wheel slip below 0.5 m/s on the ground and below 0.3 m/s from 0.1 s after a
 # landing, no wheel spun while braking, the drive cut within 1 s of the last foot leaving); the
 # report's table and pass_fail.csv give the verdict per case (rows) and rider mass (columns), a
-# failure as the limits it missed. README, "The type-approval track".
+# failure as the limits it missed. scenarios/homologation/README.md, "The type-approval track".
 #
 #   ridersim sweep scenarios/studies/homologation-track.yaml --jobs 2
 name: homologation-track

@@ -3,7 +3,7 @@
 # each halved and doubled (bodies/driver-joints.yaml, driver.damping_scale / stiffness_scale). The
 # safety detector is off so that the rider-vehicle response itself shows (with it on, a growing sway
 # fires the platform-force detector). Columns disturbance_*: the peak pitch change, the travel, the
-# peak speed change and the settling time (README, "Disturbances").
+# peak speed change and the settling time (src/model/README.md, "Disturbances").
 #
 #   ridersim sweep scenarios/studies/push-sensitivity.yaml --jobs 2
 name: push-sensitivity

@@ -9,7 +9,7 @@
 
 namespace ridersim::cli {
 
-/// Exit statuses (documented in the README's "Commands" and in main.cpp).
+/// Exit statuses (documented in src/cli/README.md, "Commands" and in main.cpp).
 inline constexpr int kExitFell = 3;
 
 /// A run whose vehicle fell: its outputs are written and its verdict printed.

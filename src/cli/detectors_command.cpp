@@ -1,4 +1,4 @@
-// `ridersim detectors`: the panic detectors judged over several studies that recorded them (README,
+// `ridersim detectors`: the panic detectors judged over several studies that recorded them (scenarios/studies/README.md,
 // "Which panic detector?"): false alarms in the normal-riding studies, trips before the panic, misses
 // and delays in the panic studies, from each study folder's sweep.csv (study/detector_table.h).
 

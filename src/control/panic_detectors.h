@@ -4,7 +4,7 @@
 //
 // - absolute: the rise F - F_static above standing [N] (the paper's, 150 N: Fig. 18);
 // - relative: the rise as a share of the standing force, (F - F_static) / F_static [1] (a threshold
-//   that scales with the rider: the crouch's rise is proportional to body mass, README);
+//   that scales with the rider: the crouch's rise is proportional to body mass, scenarios/studies/README.md);
 // - rate: dF/dt [N/s], the force's change over a short window (a finite difference, which filters
 //   the sample-to-sample noise), that must stay at or above its threshold for a debounce time.
 //
@@ -62,7 +62,7 @@ struct PanicDetectorSettings {
   void fields(V& v) {
     using fields::Info;
     using yaml::Range;
-    // The crouch of scenario D raises the platform force by 0.26-0.50 of body weight, 30-250 N (README).
+    // The crouch of scenario D raises the platform force by 0.26-0.50 of body weight, 30-250 N (scenarios/studies/README.md).
     v.number(Info{"force_rise_threshold_N", "absolute detector: rise of the platform force above standing"}.in("N")
                  .within(Range::closed(1, 1e4)), forceRiseThreshold);
     v.number(Info{"force_rise_threshold_percent_standing", "relative detector: the rise as a share of standing"}

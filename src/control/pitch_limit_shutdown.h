@@ -5,7 +5,7 @@
 // drive hard into the ground. Here: ControllerMode::Shutdown (no torque from the next sample on) and
 // a `pitch_limit_shutdown` event at the crossing, interpolated between the bracketing samples.
 //
-// Pitch is positive forward (README, "Frames and units"): backwards is pitch < 0.
+// Pitch is positive forward (src/model/README.md, "Frames and units"): backwards is pitch < 0.
 
 #include <memory>
 #include <optional>

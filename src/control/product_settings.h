@@ -3,7 +3,7 @@
 // `controller.mode: paper` (the default) is the paper's pole-placement law exactly as it was;
 // `product` is the controller a vehicle maker would ship on the same gains: speed feedback on a
 // ground-speed estimate, slip damping, traction control, flight handling, jerk-limited set-points and
-// a drive cut after the rider leaves. Defaults: README, "The product controller".
+// a drive cut after the rider leaves. Defaults: src/control/README.md, "The product controller".
 
 #include <array>
 #include <string_view>

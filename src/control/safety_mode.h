@@ -4,7 +4,7 @@
 // the controller's memory and logs the event.
 //
 // A new mode is one subclass (its trigger in handleEvent, calling act() when it trips) plus its spec
-// (scenario/scenario.h, SafetySpec) and the line in prepare_run.cpp that adds it (README, "Adding a safety
+// (scenario/scenario.h, SafetySpec) and the line in prepare_run.cpp that adds it (src/control/README.md, "Adding a safety
 // mode"). The controller carries the actions out (balance_controller.h); the recorder and the summary
 // ask ControllerMemory::safetyActive() and read the event log, so neither changes for a new mode.
 //

@@ -12,7 +12,7 @@
 // leg loop already ties one ankle's dorsiflexion to the other's, so a lock per ankle would make two
 // equations of which one is redundant (Simbody then shares the moment by a rank-revealing
 // factorization, at a cost in every step). Holding the mean fixes both, shares the moment equally
-// between the ankles by construction, and is one equation fewer (README, "Speed").
+// between the ankles by construction, and is one equation fewer (src/sim/README.md, "Speed").
 
 #include <functional>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Reads a ground file (bodies/grounds/*.yaml; the format: README, "Ground and disturbances").
+// Reads a ground file (bodies/grounds/*.yaml; the format: src/ground/README.md, "Ground: slopes, friction zones, kerbs").
 // Percent and the file's units are converted to SI here; every problem of the file is reported at
 // once (InputError), with its key.
 

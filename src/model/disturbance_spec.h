@@ -4,7 +4,7 @@
 // vehicle or the driver). No scenario without the key gets any of them, so every other run keeps its
 // model, its outputs and its results.
 //
-// Conventions (README, "Disturbances"):
+// Conventions (src/model/README.md, "Disturbances"):
 //  - A push of "F newtons for T seconds" is a smoothed rectangle (model/force_pulse.h) with edges of
 //    `edge` seconds: it begins at `start`, is at F/2 at start + edge/2, holds F, and is back at F/2
 //    at start + T + edge/2 and at zero at start + T + edge. Its width at half force is T, its impulse

@@ -2,7 +2,7 @@
 // Which integrator advances the model, and how: a small value type the simulation stage reads from a
 // scenario and turns into a SimTK::Integrator.
 //
-// Scenarios default to SE2 at the controller period (README, "Speed"): the slip mode of the tires
+// Scenarios default to SE2 at the controller period (src/sim/README.md, "Speed"): the slip mode of the tires
 // (lambda = b_slip/J_wheels, about 1800 1/s for scenario D) is damped by each of its two semi-explicit
 // Euler half steps while h/2·lambda < 2, and it needs two derivative evaluations per 1 ms step, where
 // RK3 needs three and is stable only to h·lambda = 2.51. Against the adaptive RKM reference of the same

@@ -80,7 +80,7 @@ struct PushItem {
 };
 
 /// A gust: `force_N` reached over `rise_s`, held for `hold_s`, gone over `fall_s` (a wind force,
-/// ½·rho·v²·C_d·A: README, "Disturbances").
+/// ½·rho·v²·C_d·A: src/model/README.md, "Disturbances").
 struct GustItem {
   static constexpr std::string_view kKey = "gust";
   model::ExternalForceSpec force = forceOfKind(model::ExternalForceKind::Gust);

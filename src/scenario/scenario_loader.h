@@ -1,5 +1,5 @@
 #pragma once
-// Reads and validates a scenario file (see scenario.h and the README's "Scenario files").
+// Reads and validates a scenario file (see scenario.h and scenarios/README.md, "Scenario files").
 
 #include <string>
 #include <vector>

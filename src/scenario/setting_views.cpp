@@ -158,6 +158,6 @@ std::string fieldKind(const StepView*) { return "auto, or " + kFixedStepRange.de
 std::string fieldKind(const ViewListView*) { return "list of camera views: side, front, three-quarter, top, follow"; }
 std::string fieldKind(const Vec3View* v) { return "list of 3 numbers [x, y, z], each " + v->range.describe(); }
 std::string fieldKind(const DirectionView*) { return "forward, backward, left, right, or a vector [x, y, z] in Ground"; }
-std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (README, \"Disturbances\")"; }
+std::string fieldKind(const DisturbancesView*) { return "list of push, gust or payload (src/model/README.md, \"Disturbances\")"; }
 
 }  // namespace ridersim::scenario

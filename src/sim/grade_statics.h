@@ -1,5 +1,5 @@
 #pragma once
-// The statics of the vehicle at constant speed on a grade (the planar model; README, "Ground"): the
+// The statics of the vehicle at constant speed on a grade (the planar model; src/ground/README.md, "Ground"): the
 // tires push the whole vehicle (weight W = M_total·g, rider included) along the slope with
 // W·sin(beta) and roll against the resistance f_v·W·cos(beta) of eq. 7, which acts at the unloaded
 // radius R; the traction acts at the loaded radius r. So both wheels together need

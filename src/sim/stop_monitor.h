@@ -8,7 +8,7 @@
 // After the stop it keeps the largest distance from the stop point (in the first `holdWindow` seconds
 // and over the rest of the run) and the last position. From the braking start it keeps the furthest
 // progress along the heading then: the roll-back is how far the last position is behind it (a braked
-// vehicle that leans back must move its wheels back under itself to stand up: README "A real stop").
+// vehicle that leans back must move its wheels back under itself to stand up: src/control/README.md, "A real stop").
 // The first rest is earlier than the stop when the controller waits for its braking profile to end:
 // the first sample after the braking start where the ground-truth speed is below the stop speed.
 // From there the monitor keeps how far the vehicle moved on (either way) and how far it rolled back

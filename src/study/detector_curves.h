@@ -4,7 +4,7 @@
 // most the run's peak statistic (control/panic_detectors.h; the sweep's `<detector>_peak_<unit>`
 // columns), so the runs of one study, each recorded once with no detector acting, give the whole curve.
 // In a normal-riding study the curve is the false-alarm rate, in a panic study the detection rate;
-// read together they are the trade-off (README, "Which panic detector?"). One curve per value of a
+// read together they are the trade-off (scenarios/studies/README.md, "Which panic detector?"). One curve per value of a
 // grouping column (e.g. the crouch's motion file), so that a study mixing both shows both.
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // The panic detectors judged across studies: false alarms in normal-riding studies, detections and
 // misses in panic studies, from the sweep.csv of each (every run recorded every detector's peak and
-// would-fire time with no detector acting: README, "Which panic detector?"). One study's own curves
+// would-fire time with no detector acting: scenarios/studies/README.md, "Which panic detector?"). One study's own curves
 // are in its report (study/detector_curves.h); this is the table over several (`ridersim detectors`).
 
 #include <optional>

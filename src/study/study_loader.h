@@ -1,5 +1,5 @@
 #pragma once
-// Reads and validates a study file (scenarios/studies/*.yaml; the README's "Studies" lists its keys).
+// Reads and validates a study file (scenarios/studies/*.yaml; src/study/README.md, "Studies" lists its keys).
 
 #include <string>
 

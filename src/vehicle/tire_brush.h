@@ -27,7 +27,7 @@
 // half. A wheel sliding at standstill keeps its deflection at phi = 1.5, where the force is saturated.
 // Damping. The contact also has a damping c = (c/F_z)·F_z in parallel with its spring, F += -c·dz/dt: at
 // standstill it is the only thing that damps a wheel spinning against the tire's spring (the paper's
-// controller feeds wheel speed back positively, README "Tire slip and the paper's gains"). At rest and
+// controller feeds wheel speed back positively, src/vehicle/README.md, "Tire slip and the paper's gains"). At rest and
 // in full sliding dz/dt = 0, so it adds nothing there.
 //
 // Stiffness for an explicit integrator: the deflection's own rate is |V|/sigma (26 1/s at 1.8 m/s over

@@ -40,7 +40,7 @@ bool lowestRimPoint(const SimTK::Transform& X_GW, double radius, const SimTK::Ve
 /// not depend on the road, while full sliding sets in at a slip proportional to mu (H. B. Pacejka,
 /// Tire and Vehicle Dynamics, 3rd ed., section 3.2). Scaling mu alone would soften the tire in small
 /// slip on a wet road by mu_wet/mu_dry and take its slip damping below the controller's wheel-speed
-/// gain (README, "Tire slip and the paper's gains"): the wheels would spin up at the first push.
+/// gain (src/vehicle/README.md, "Tire slip and the paper's gains"): the wheels would spin up at the first push.
 TireLaw withFriction(const TireLaw& law, const ground::FrictionZone& zone) {
   TireSpec spec = law.spec();
   const double ratio = zone.muStatic / spec.muStatic;

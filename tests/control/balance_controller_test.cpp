@@ -169,7 +169,7 @@ TEST_P(SaturatingLean, CommandsTheLawAndAppliesThePeakTorque) {
   run->controller->sample(s);
 
   // With only theta set, phi = theta too (the wheel turns with the chassis): each motor commands
-  // -(G_theta + G_phi)·theta / (2N). The gains are negative (README), so a forward lean (theta > 0)
+  // -(G_theta + G_phi)·theta / (2N). The gains are negative (src/control/README.md), so a forward lean (theta > 0)
   // drives the wheels forward, under the falling mass.
   const double expected = -(cs.gains[0] + cs.gains[1]) * pitch / (2 * N);
   ASSERT_GT(std::abs(expected), peak);

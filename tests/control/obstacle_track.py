@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The eKFV obstacles (Annex 2.3/2.4) with the product controller: one run per ground file, rider
-mass and speed, and the pass/fail figures the README's product-controller table gives.
+mass and speed, and the pass/fail figures the product-controller table of src/control/README.md gives.
 
     python3 tests/control/obstacle_track.py RIDERSIM OUTDIR [--mode product] [--masses 70,100]
         [--speeds 1.7,2.2,2.8] [--grounds kerb-3cm-90deg,...] [--set key=value ...]

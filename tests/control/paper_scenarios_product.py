@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The paper's scenarios A-E with the paper's law and the product controller: peak pitch, speed
 tracking (RMS of speed - set-point while riding, mode 0), the safety trigger, the stop and the first
-rest (summary.json's safety.first_rest). The README's "paper's scenarios with the product controller"
+rest (summary.json's safety.first_rest). src/control/README.md's "paper's scenarios with the product controller"
 table.
 
     python3 tests/control/paper_scenarios_product.py RIDERSIM OUTDIR [--modes paper,product] [--set k=v ...]

@@ -61,7 +61,7 @@ TEST(LoadedPlanarModel, PaperLoopTurnsUnstableWhenUnloadedProductLoopDoesNot) {
   EXPECT_LT(control::largestRealPart(control::productLoopOnLoad(plantIV(), {0.0, kSlipDamping}, law)), 1e-6);
 }
 
-// The README's table: the largest real part of the closed loop's eigenvalues [1/s] and its least
+// The table in src/control/README.md: the largest real part of the closed loop's eigenvalues [1/s] and its least
 // damping ratio against the wheel load, for the paper's law, the product law on an ideal estimate, and
 // on the complementary filter (w_c = 3/s) with the wheels fully trusted (no trust gate), and the
 // product law with its position reference leaking toward the estimate (tau = 1 s, the default). Asserts

@@ -2,7 +2,7 @@
 // vehicle alone (tests/support/vehicle_alone.h: no driver, no scenario) with a scripted chassis pitch: the pitch
 // limit shuts the motors down at the interpolated crossing, backwards at 20° and forwards at 30°, and
 // not inside them; and a mode defined only here, on the SafetyMode base, brakes the vehicle through
-// the same action as the built-in ones (the extension point, README "Adding a safety mode").
+// the same action as the built-in ones (the extension point, src/control/README.md, "Adding a safety mode").
 
 #include <gtest/gtest.h>
 

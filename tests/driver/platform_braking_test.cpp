@@ -2,7 +2,7 @@
 // deceleration pulse peaking at 1.0 m/s², the magnitude of the platform perturbations standing people
 // recovered from without a step in Krašna et al. 2021. The rider must keep its COM over the feet
 // (within the soles' heel-to-toe extent) and each foot's centre of pressure on its sole; the peak
-// COM and trunk excursions are printed for the passive and the active rider (README, "The rider's
+// COM and trunk excursions are printed for the passive and the active rider (src/driver/README.md, "The rider's
 // balance").
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // A reduced check of the active rider's robustness (the full grid: tests/rider_robustness.py and the
-// README, "The rider's balance"): scenario D with the passive joints' damping halved, which made the
+// src/driver/README.md, "The rider's balance"): scenario D with the passive joints' damping halved, which made the
 // passive rider fall at 10.15 s, completes with an active rider, and the detector fires within 20 ms
 // of the nominal active run's trigger (nothing before the crouch).
 

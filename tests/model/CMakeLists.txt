@@ -3,6 +3,6 @@ ridersim_add_test(model_test rig_test.cpp rolling_test.cpp closed_loop_test.cpp 
                   rigid_wheel_kerb_test.cpp)
 target_include_directories(model_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 
-# Integrator and gear-constraint measurements quoted in the README (run by hand; not a test).
+# Integrator and gear-constraint measurements quoted in src/sim/README.md (run by hand; not a test).
 add_executable(model_benchmark EXCLUDE_FROM_ALL integrator_benchmark.cpp)
 target_link_libraries(model_benchmark PRIVATE ridersim)

@@ -2,7 +2,7 @@
 // feedback, 5 s of the ramp to 1.8 m/s: simulated seconds per CPU second (best of 3 runs, CPU time of
 // the process, so that other jobs on a shared machine disturb it less), steps, realizations, and the
 // largest pitch and speed differences to a tight reference (RKM, accuracy 1e-8). Not a test: run it by
-// hand (`model_benchmark`); the README quotes its output.
+// hand (`model_benchmark`); src/sim/README.md quotes its output.
 
 #include <algorithm>
 #include <cstdio>

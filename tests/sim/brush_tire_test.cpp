@@ -221,7 +221,7 @@ Planar planarOf(const nlohmann::json& summary) {
 // Under the paper's gains the wheel-speed term (+375 N·m·s/rad here) turns the tire's slip velocity
 // into torque: a brush tire rolling at V slips at kappa·V = F_x·V/C_kappa, so its rolling slip damping is
 // C_kappa/V, and the peak torque's excess over the rigid tire's falls as C_kappa grows (measured: +45 %
-// at the cited C_kappa/F_z = 15, +22 % at 30, +172 % at 7.5; README "Brush tire"). So the rigid answer is
+// at the cited C_kappa/F_z = 15, +22 % at 30, +172 % at 7.5; src/vehicle/README.md, "Brush tire"). So the rigid answer is
 // the limit of a stiff brush, which this test checks, and the cited tire is ordered between.
 TEST(BrushTire, ScenarioAPeakWheelTorqueTendsToTheRigidTiresAsTheSlipStiffnessGrows) {
   if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";

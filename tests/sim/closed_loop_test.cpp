@@ -210,7 +210,7 @@ double expectPanicCrouchTripsTheDetectorWhichBrakesToAStop(const ScenarioRun& d)
   // From the speed reference v0 at a = 1 m/s², easing off over the last T = 3 s (safety.braking_release_s):
   // full deceleration for t1 = v0/a - T/2, then the deceleration falls linearly to zero, covering
   // a·T²/6: v0·t1 - a·t1²/2 + a·T²/6 of braking reference; the vehicle follows it with a lag (a few cm
-  // at the end of an eased braking, README "A real stop").
+  // at the end of an eased braking, src/control/README.md, "A real stop").
   const double v0 = at(t, "speed_setpoint_m_s", trigger), a = 1.0, T = std::min(3.0, 2 * v0 / a);
   const double t1 = v0 / a - T / 2;
   EXPECT_NEAR(s["stopping_distance_m"].get<double>(), v0 * t1 - a * t1 * t1 / 2 + a * T * T / 6, 0.2);

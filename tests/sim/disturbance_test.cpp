@@ -70,7 +70,7 @@ TEST(Disturbance, APushAtStandstillIsRejectedAndTheVehicleComesBackToRest) {
   EXPECT_FALSE(r->result.summary.at("safety").at("triggered").get<bool>());
   EXPECT_LT(response.at("peak_pitch_change_deg").get<double>(), 10.0);
   // ... and comes back to rest within 5 s of the push's start (4.3 s measured: the rider's lightly
-  // damped passive mode, not the balance loop, sets it; README, "Disturbances"), back where its
+  // damped passive mode, not the balance loop, sets it; src/model/README.md, "Disturbances"), back where its
   // position reference is.
   ASSERT_TRUE(response.at("settled").get<bool>());
   EXPECT_LT(response.at("settling_time_s").get<double>(), 5.0);

@@ -1,7 +1,7 @@
 // The real stop, closed loop: after braking the vehicle comes to rest, the controller holds it there
 // (within the summary's hold tolerance, 5 cm, for 2 s), and summary.json's stop is the `stopped`
 // event's. Scenario A's rigid driver with a safety mode that exists only in this test (a stop button
-// pressed at 2.5 s, on the SafetyMode base: the extension point, README "Adding a safety mode"), and
+// pressed at 2.5 s, on the SafetyMode base: the extension point, src/control/README.md, "Adding a safety mode"), and
 // scenario D's panic crouch, where before this the vehicle rolled back 0.25 m after stopping.
 
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ TEST(SafetyStop, ATestOnlyModeBrakesToAStopThatHolds) {
   EXPECT_LT(stopped->time, press + profile + 0.5);
   // The reference's distance plus the lag at the press: accelerating at 1 m/s² the vehicle leans
   // forward and trails its reference by about 0.25 m (the lead it has when braking at 1 m/s²,
-  // README "A real stop"); it ends where the reference ends.
+  // src/control/README.md, "A real stop"); it ends where the reference ends.
   const double distance = s["stopping_distance_m"].get<double>();
   EXPECT_NEAR(distance, reference + 0.25, 0.1);
   // Held: within 5 cm of the stop point for the 2 s check, no roll-back to speak of.

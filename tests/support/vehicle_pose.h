@@ -8,7 +8,7 @@
 
 namespace ridersim::test {
 
-/// The vehicle's planar state as the controller defines it (README, "Frames and units"): chassis
+/// The vehicle's planar state as the controller defines it (src/model/README.md, "Frames and units"): chassis
 /// pitch theta and the wheels' rotation relative to the chassis, both positive forward, plus the yaw
 /// rate (positive turning left). SI: rad, rad/s.
 struct VehiclePose {

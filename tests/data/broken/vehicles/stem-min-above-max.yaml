@@ -27,7 +27,7 @@ motor:                          # paper, Table I: Siboni 75PX mod. B14 PAM80, on
   # plus the planetary gearbox's input stage (~0.5 kg·cm²), seen at the motor shaft. Through the
   # 11.8 reduction it adds 0.07 kg·m² per wheel, as much as the wheel itself. That halves the rate
   # of the tire's wheel-spin mode (b_slip/J_wheels, ~2300 1/s with it, ~4600 1/s without), which is
-  # what lets explicit integrators take 1 ms steps (README, "Tire slip and the paper's gains").
+  # what lets explicit integrators take 1 ms steps (src/vehicle/README.md, "Tire slip and the paper's gains").
   rotor_inertia_kgm2: 5.0e-4
   # Not in the paper: the mass of that rotor, a solid cylinder of ~30 mm radius with the inertia
   # above (m = 2·J/r²). It is part of the chassis' mass (the motors sit in the base, Fig. 2); the
@@ -149,7 +149,7 @@ tires:
     # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
     # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip
     # than the printed set, so that the paper's controller keeps the wheels rolling.
-    # See README, "Tire slip and the paper's gains".
+    # See src/vehicle/README.md, "Tire slip and the paper's gains".
     rubber-adams:
       vertical_stiffness_N_per_mm: 206
       vertical_exponent: 1.1
@@ -164,7 +164,7 @@ tires:
       standstill_speed_mm_per_s: 100
     # The default. A rubber tire reaches its friction peak at a longitudinal slip of roughly 5-15 %
     # (Pacejka, Tire and Vehicle Dynamics, ch. 1): 0.09-0.27 m/s of slip at this vehicle's 1.8 m/s.
-    # 130 mm/s sits in that band and keeps two numerical and control margins (README, "Tire slip and
+    # 130 mm/s sits in that band and keeps two numerical and control margins (src/vehicle/README.md, "Tire slip and
     # the paper's gains"): the slip damping 2·1.5·mu_s·F_z·R²/v_mus ~ 520 N·m·s/rad stays 25 % above
     # the paper's wheel-speed gain (409), and the stiff wheel-slip mode lambda = b/J_wheel ~ 1860 1/s
     # lets a 3rd-order Runge-Kutta step of 1 ms (stable to h·lambda = 2.51) run with a 35 % margin
