@@ -31,3 +31,13 @@ if(NOT RIDERSIM_SANITIZE)
 endif()
 add_subdirectory(study)
 add_subdirectory(cli)
+
+# The documentation: every link of every Markdown file resolves and nothing a user cannot see is named
+# (doc_links.py); the README's quick start runs as written and prints the figures the README quotes
+# (quickstart.py; Release only, since the README names build/release's executable).
+add_test(NAME Documentation.EveryLinkResolves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py)
+if(NOT RIDERSIM_SANITIZE)
+  add_test(NAME QuickStart.TheReadmesCommandsRunAsWritten
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/quickstart.py ${CMAKE_CURRENT_BINARY_DIR}/quickstart)
+  set_tests_properties(QuickStart.TheReadmesCommandsRunAsWritten PROPERTIES TIMEOUT 900)
+endif()
