@@ -24,7 +24,7 @@ grip:
   # endpoint stiffness grows with the force the arm holds (Perreault, Kirsch & Crago 2001, Exp Brain
   # Res 141:312), and the load a rider's arm holds grows with its weight. With one value for every
   # rider the hands took a fixed 30-40 N of a crouch: 22 % of a 40 kg rider's inertial load, 9 % of a
-  # 130 kg rider's (issue 26).
+  # 130 kg rider's.
   reference_subject:
     body_mass_kg: 70
     body_height_m: 1.75

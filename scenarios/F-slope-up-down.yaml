@@ -1,4 +1,4 @@
-# Scenario F (issue 15): up a 10 % grade and down again at 1.5 m/s, the paper's controller and gains
+# Scenario F: up a 10 % grade and down again at 1.5 m/s, the paper's controller and gains
 # (bodies/grounds/slope-10pct-up-down.yaml: level to 3 m, 10 % from 5 m to 14 m, -10 % from 18 m
 # to 27 m, level from 29 m). The external set-point holds 1.5 m/s all the way: on the grade the
 # controller needs a steady wheel torque against the slope, which it gets from a steady pitch

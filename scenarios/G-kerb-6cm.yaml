@@ -1,4 +1,4 @@
-# Scenario G (issue 15): a 6 cm kerb across the path at x = 4 m, met at 1.5 m/s by a driver
+# Scenario G: a 6 cm kerb across the path at x = 4 m, met at 1.5 m/s by a driver
 # standing upright (bodies/driver-posture-upright.yaml), both wheels at once. The tires envelop the
 # kerb's corner (src/vehicle/tire_envelope.h): the wheel load rises, the corner pushes the wheels back
 # and up, and the controller must give the torque to lift the vehicle onto the kerb. summary.json's

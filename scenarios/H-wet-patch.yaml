@@ -1,4 +1,4 @@
-# Scenario H (issue 15): wet tiles (mu 0.3 / 0.25 against the tires' 0.95 / 0.75 on asphalt) under
+# Scenario H: wet tiles (mu 0.3 / 0.25 against the tires' 0.95 / 0.75 on asphalt) under
 # the right wheel only while the vehicle accelerates at 1 m/s², from the start to x = 5 m, then a wet
 # stretch under both wheels from 8.5 m to 15 m where it brakes hard (1.5 m/s²) from 2.5 m/s
 # (bodies/grounds/wet-tiles-right.yaml). A one-sided patch lets the wet wheel slip while the other

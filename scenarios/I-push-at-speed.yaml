@@ -1,4 +1,4 @@
-# Disturbance rejection at speed (the paper's section VI, issue 15): the push of I-push-standstill
+# Disturbance rejection at speed (the paper's section VI): the push of I-push-standstill
 # (100 N, 0.2 s, impulse 20 N·s, forward on the rider's back at t = 1 s) while riding at 1.5 m/s from
 # the start (initial_speed_m_per_s). Measured against the set-point: the vehicle surges 1.24 m/s above it
 # and pitches back by up to 10.15°, runs 0.236 m ahead of its position reference, falls back in line

@@ -1,4 +1,4 @@
-# Disturbance rejection at standstill (the paper's section VI, issue 15): a 100 N, 0.2 s push on the
+# Disturbance rejection at standstill (the paper's section VI): a 100 N, 0.2 s push on the
 # rider's back, forward, at t = 1 s. The push is a smoothed rectangle (model/force_pulse.h): 100 N
 # held, raised-cosine edges of 20 ms, 0.2 s wide at half force, impulse exactly 100 × 0.2 = 20 N·s.
 # Measured: the vehicle drives forward under the rider (speed up to 1.22 m/s at 1.2 s) and the chassis

@@ -1,4 +1,4 @@
-# The rider steps off the vehicle riding at 1 m/s (issue 13, rider detection). The run starts at
+# The rider steps off the vehicle riding at 1 m/s (rider detection). The run starts at
 # 1 m/s on an external set-point. At t = 0.5 s the left foot and both hands let go; the rider stands
 # on the right foot, which leaves at t = 0.8 s, and the ground support (driver/dismount_support.h)
 # takes the rider 0.5 m back and down to the ground over 0.6 s. rider_foot_off (left) at 0.7 s,

@@ -1,4 +1,4 @@
-# The rider steps off the vehicle standing still (issue 13, rider detection). At t = 0.5 s the left
+# The rider steps off the vehicle standing still (rider detection). At t = 0.5 s the left
 # foot and both hands let go; the rider stands on the right foot, which leaves at t = 0.8 s, and the
 # ground support (driver/dismount_support.h) takes the rider 0.5 m back and down to the ground over
 # 0.6 s. The load cells read nothing from each release on (< 1e-10 N): rider_foot_off (left) at

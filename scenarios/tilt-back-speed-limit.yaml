@@ -1,4 +1,4 @@
-# The speed limiter (issue 13; src/control/speed_limiter.h): a rider leans forward and keeps leaning,
+# The speed limiter (src/control/speed_limiter.h): a rider leans forward and keeps leaning,
 # asking the driver-assigned set-point for more and more speed (up to its 3 m/s limit, as in
 # scenario C). Near 1.5 m/s the controller tilts the platform back instead of capping the set-point:
 # from 0.2 m/s below the limit the pitch it holds the chassis at moves back by 20° per m/s (plus an

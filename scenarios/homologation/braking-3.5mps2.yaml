@@ -1,4 +1,4 @@
-# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4; issue 25): braking
+# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4): braking
 # at 3.5 m/s² or more, staying balanced. On level ground the set-point ramps at 1 m/s² to 2.8 m/s
 # (10 km/h, the top of the annex's 8 ± 2 km/h), holds it 1 s, then falls to rest at 3.5 m/s² (0.8 s).
 # With the product controller (src/control/README.md, "The product controller"), a 70 kg rider standing upright.

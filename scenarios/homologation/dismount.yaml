@@ -1,4 +1,4 @@
-# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4; issue 25): the
+# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.4): the
 # drive is cut within 1 s of the rider leaving. The rider steps off at rest (as scenarios/
 # step-off-standstill.yaml): the left foot and both hands let go at 0.5 s, the right foot at 0.8 s;
 # rider detection reads both load cells empty for 0.3 s (rider_absent), the product controller

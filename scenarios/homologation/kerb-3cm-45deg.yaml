@@ -1,4 +1,4 @@
-# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, sections 2.3/2.4; issue 25):
+# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, sections 2.3/2.4):
 # a 3 cm kerb driven upward at 45° to the path: the left wheel meets it first, the right one 0.52 m later.
 # At 8 km/h (2.22 m/s, reached by a 1 m/s² ramp after 0.5 s at rest) with the product controller
 # (src/control/README.md, "The product controller"), a 70 kg rider standing upright. Checks (summary.json

@@ -1,4 +1,4 @@
-# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.3; issue 25): a 3 cm
+# eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, section 2.3): a 3 cm
 # kerb driven upward from standstill with the wheels touching it (bodies/grounds/
 # homologation-kerb-3cm-touching.yaml: the corner 2.4 mm in front of the rim at rest). After 0.5 s at
 # rest the set-point ramps at 0.5 m/s² to 0.5 m/s: the wheels must climb the corner from rest. With

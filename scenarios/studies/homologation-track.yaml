@@ -1,4 +1,4 @@
-# The eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, sections 2.3/2.4; issue 25)
+# The eKFV type-approval track (Elektrokleinstfahrzeuge-Verordnung, Annex, sections 2.3/2.4)
 # for riders of 70-100 kg, and beyond, to find where it stops passing: each obstacle of
 # scenarios/homologation/ met at 1.7, 2.2 and 2.8 m/s (8 ± 2 km/h), the kerb from standstill touching
 # it, the 3.5 m/s² braking from 2.8 m/s and the dismount, each for a 1.75 m rider of 70, 85, 100, 115
