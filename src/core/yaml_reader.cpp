@@ -14,6 +14,7 @@
 
 #include "core/input_file.h"
 #include "core/utf8.h"
+#include "core/yaml_bounds.h"
 
 namespace ridersim::yaml {
 
@@ -154,6 +155,18 @@ Diagnostic Node::locate(const YAML::Node& at, const std::string& path,
     }
   }
   const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
+  // A node with no place in the file was made by an override: `--set a.b.c=1` creates `a` (and `a.b`)
+  // when the file has none, and a complaint about `a` (an unknown key, say) is the argument's.
+  if (longest == 0 && mark.line < 0) {
+    for (const auto& [key, argument] : context_->overrides) {
+      const bool creates = !path.empty() && key.size() > path.size() && key.compare(0, path.size(), path) == 0 &&
+                           (key[path.size()] == '.' || key[path.size()] == '[');
+      if (creates) {
+        longest = key.size();
+        d.file = "--set " + argument;
+      }
+    }
+  }
   if (longest == 0 && mark.line >= 0) {
     d.line = mark.line + 1;
     d.column = mark.column + 1;
@@ -496,6 +509,7 @@ Document Document::parse(const std::string& text, const std::string& name) {
               "a second YAML document ('---') starts here: a file holds one document (remove the '---' "
               "line, or the text after it)");
   }
+  checkBounds(root, name);
   checkUtf8(root, "", name, context->diagnostics);
   return Document(root, context);
 }
@@ -529,6 +543,11 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
   } catch (const YAML::Exception& e) {
     fail("the value is not valid YAML (" + e.msg + ")");
   }
+  try {
+    checkBounds(value, "--set");
+  } catch (const InputError& e) {
+    fail(e.diagnostics().empty() ? std::string(e.what()) : e.diagnostics().front().message);
+  }
   // Split "a.b[2].c" into steps; a step is a map key or a list index.
   struct Step {
     std::string key;
@@ -558,7 +577,11 @@ void Document::set(const std::string& dottedKey, const std::string& yamlValue) {
           fail("the list index " + digits + " is out of range");
         }
         i = close;
+        if (i + 1 < dottedKey.size() && dottedKey[i + 1] != '.' && dottedKey[i + 1] != '[')
+          fail("after a list index ']' comes '.', '[' or the end of the key");
       }
+    } else if (c == ']') {
+      fail("a ']' without its '['");
     } else {
       token += c;
     }
