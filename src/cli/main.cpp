@@ -5,12 +5,20 @@
 // outputs are complete: a finding, not an error), 130 a second Ctrl-C (core/interrupt.h).
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string_view>
 
 #include "cli/commands.h"
 #include "core/diagnostics.h"
 #include "core/interrupt.h"
+#include "core/utf8.h"
+
+namespace {
+/// A message as it may be printed: what it echoes of the user's input (keys, values, paths) could hold
+/// control characters that a terminal would obey.
+std::string safe(std::string_view message) { return ridersim::utf8::terminalSafe(message, true); }
+}  // namespace
 
 int main(int argc, char** argv) {
   ridersim::installInterruptHandlers();  // first, so that every phase, loading included, can be stopped
@@ -49,22 +57,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << safe(CLI::FailureMessage::simple(&app, e));  // it may echo an argument
     return 2;
   } catch (const ridersim::InputError& e) {
-    std::cerr << e.what() << '\n';
+    std::cerr << safe(e.what()) << '\n';
     return 2;
   } catch (const ridersim::cli::VehicleFell& e) {
-    std::cerr << e.what() << '\n';
+    std::cerr << safe(e.what()) << '\n';
     return ridersim::cli::kExitFell;
   } catch (const ridersim::SimulationError& e) {
-    std::cerr << "simulation failed: " << e.what() << '\n';
+    std::cerr << "simulation failed: " << safe(e.what()) << '\n';
     return 1;
   } catch (const ridersim::IoError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << safe(e.what()) << '\n';
     return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that cannot be followed (a loop of links, a folder it may not read): bad
+    // input, named, not an internal error.
+    std::cerr << "error: '" << safe(e.path1().string()) << "': " << safe(e.code().message()) << '\n';
+    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "ridersim: internal error: " << e.what() << '\n';
+    std::cerr << "ridersim: internal error: " << safe(e.what()) << '\n';
     return 1;
   }
   return 0;

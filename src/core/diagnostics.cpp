@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include "core/utf8.h"
+
 namespace ridersim {
 
 std::string Diagnostic::format() const {
   std::string out;
   if (!file.empty()) {
-    out += file;
+    out += utf8::terminalSafe(file);
     if (line > 0) {
       out += ':' + std::to_string(line);
       if (column > 0) out += ':' + std::to_string(column);
@@ -15,8 +17,9 @@ std::string Diagnostic::format() const {
     out += ": ";
   }
   out += severity == Severity::Error ? "error: " : "warning: ";
-  if (!key.empty()) out += key + ": ";
-  out += message;
+  // A key or a value echoed here may hold control characters a terminal would obey.
+  if (!key.empty()) out += utf8::terminalSafe(key) + ": ";
+  out += utf8::terminalSafe(message, true);
   return out;
 }
 

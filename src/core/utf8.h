@@ -59,6 +59,29 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+/// `text` as it may be shown on a terminal: invalid UTF-8 bytes and control characters (C0, DEL and
+/// the C1 range U+0080-U+009F) written as \xNN or \u00NN, so that a key or a value echoed in a
+/// message cannot move the cursor, clear the screen or retitle the window (ESC c resets a terminal).
+/// Line breaks and tabs are kept when `keepLineBreaks`, for messages that span lines on purpose.
+inline std::string terminalSafe(std::string_view text, bool keepLineBreaks = false) {
+  const std::string valid = printable(text);
+  std::string out;
+  out.reserve(valid.size());
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    const auto c = static_cast<unsigned char>(valid[i]);
+    const bool kept = keepLineBreaks && (c == '\n' || c == '\t');
+    if ((c < 0x20 && !kept) || c == 0x7F) {
+      out += fmt::format("\\x{:02X}", c);
+    } else if (c == 0xC2 && i + 1 < valid.size() && static_cast<unsigned char>(valid[i + 1]) <= 0x9F) {
+      out += fmt::format("\\u{:04X}", static_cast<unsigned char>(valid[i + 1]));  // C2 80..9F: U+0080..U+009F
+      ++i;
+    } else {
+      out += valid[i];
+    }
+  }
+  return out;
+}
+
 /// "not valid UTF-8 text: byte 0xNN at byte K" for messages.
 inline std::string problem(std::string_view text) {
   const std::size_t at = firstInvalid(text).value_or(0);
