@@ -47,7 +47,10 @@ void addRenderCommand(CLI::App& app) {
     // The run folder is held while it is read and drawn into: a run switching its files in meanwhile
     // would mix two runs' configurations and scenario.
     std::optional<report::FolderLock> lock;
-    if (std::filesystem::is_directory(options->run)) lock.emplace(options->run, "run");
+    std::error_code ec;
+    const bool folder = std::filesystem::is_directory(options->run, ec);
+    if (ec) throw InputError("run", fmt::format("'{}' cannot be read: {}", options->run, ec.message()));
+    if (folder) lock.emplace(options->run, "run");
     const pictures::RecordedRun run = pictures::loadRecordedRun(options->run);
     if (interrupted(&interruptFlag())) throw SimulationError("interrupted by a signal while the run was loaded");
     const scenario::SnapshotSpec& snap = run.scenario.outputs.snapshots;

@@ -100,6 +100,9 @@ std::vector<sim::RecordedConfiguration> parseStates(std::istream& in, const std:
   std::string line;
   const auto nextLine = [&](int lineNumber) {
     if (!std::getline(in, line)) return false;
+    // A run ends every line it writes; a last line without its end was cut (a copy or a disk that
+    // stopped short), and its last number may be cut too: "-8.12e-13" read as "-8".
+    if (in.eof()) fileError(path, lineNumber, "the last line is cut short (no line end): the file is incomplete");
     if (!line.empty() && line.back() == '\r')
       fileError(path, lineNumber, "the line ends in CR LF (a Windows line ending): expected LF only");
     return true;

@@ -1,5 +1,7 @@
 #include "report/csv_table.h"
 
+#include <algorithm>
+
 #include "core/diagnostics.h"
 #include "core/input_file.h"
 
@@ -44,7 +46,17 @@ std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
 
 std::vector<std::vector<std::string>> readCsvTable(const std::string& path) {
   constexpr std::uintmax_t kMaxTableBytes = 64u << 20;
-  std::vector<std::vector<std::string>> rows = parseCsv(readInputFile(path, kMaxTableBytes, "a CSV file"));
+  const std::string text = readInputFile(path, kMaxTableBytes, "a CSV file");
+  // Every table ridersim writes ends its last line; one that does not was cut short, and its last
+  // value may be cut too.
+  if (!text.empty() && text.back() != '\n') {
+    Diagnostic d;
+    d.file = path;
+    d.line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+    d.message = "the last line is cut short (no line end): the file is incomplete";
+    throw InputError({d});
+  }
+  std::vector<std::vector<std::string>> rows = parseCsv(text);
   if (rows.empty()) {
     Diagnostic d;
     d.file = path;

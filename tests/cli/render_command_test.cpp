@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -203,6 +204,34 @@ TEST_F(RenderCommand, StatesThatAreNotAFileAreExitStatus2) {
   const test::CliResult r = runCli("render '" + copy + "' --time 0.1");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("summary.json: error: is a device"), std::string::npos) << r.out;
+}
+
+// A states.csv cut inside its last value ("-8.12e-13" cut to "-8.1") still parses as numbers; the
+// missing line end is what tells it was cut.
+TEST_F(RenderCommand, StatesCutInsideTheirLastLineAreExitStatus2NamingTheLine) {
+  const std::string copy = runWithStates(run_, "states-cut", [](auto&) {});
+  const std::string states = readAll(copy + "/states.csv");
+  const auto lines = std::count(states.begin(), states.end(), '\n');
+  const std::string cut = states.substr(0, states.size() - 4);  // the line end and three digits
+  std::ofstream(copy + "/states.csv", std::ios::binary | std::ios::trunc) << cut;
+  const test::CliResult r = runCli("render '" + copy + "' --time 0.1 --view side --out '" + out("pictures-cut") + "'");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("states.csv:" + std::to_string(lines) + ": error: run: the last line is cut short"),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out("pictures-cut")));
+}
+
+// The run folder itself given as a loop of links: exit status 2 naming it, not an internal error.
+TEST_F(RenderCommand, ARunFolderThatIsALoopOfLinksIsExitStatus2) {
+  const std::string loop = out("loop-a");
+  fs::remove(loop);
+  fs::remove(out("loop-b"));
+  fs::create_symlink(out("loop-b"), loop);
+  fs::create_symlink(loop, out("loop-b"));
+  const test::CliResult r = runCli("render '" + loop + "' --time 0.1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("'" + loop + "' cannot be read"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
 }
 
 TEST_F(RenderCommand, TimeOutsideTheRunIsExitStatus2NamingTheRange) {
