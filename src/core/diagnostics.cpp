@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "core/utf8.h"
 
 namespace ridersim {
@@ -23,13 +25,6 @@ std::string Diagnostic::format() const {
   return out;
 }
 
-namespace {
-bool sameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
-  return a.severity == b.severity && a.file == b.file && a.line == b.line && a.column == b.column &&
-         a.key == b.key && a.message == b.message;
-}
-}  // namespace
-
 void Diagnostics::error(Diagnostic d) {
   d.severity = Diagnostic::Severity::Error;
   add(std::move(d));
@@ -41,15 +36,24 @@ void Diagnostics::warning(Diagnostic d) {
 }
 
 void Diagnostics::add(Diagnostic d) {
-  const auto same = [&](const Diagnostic& other) { return sameDiagnostic(d, other); };
-  if (std::none_of(items_.begin(), items_.end(), same)) items_.push_back(std::move(d));
+  if (!seen_.insert(d.format()).second) return;  // the same place, key and message: one cause
+  const bool error = d.severity == Diagnostic::Severity::Error;
+  const auto sameSeverity = [&](const Diagnostic& other) { return other.severity == d.severity; };
+  if (static_cast<std::size_t>(std::count_if(items_.begin(), items_.end(), sameSeverity)) < kMaxListed) {
+    items_.push_back(std::move(d));
+  } else {
+    ++(error ? omittedErrors_ : omittedWarnings_);
+  }
 }
 
 void Diagnostics::append(const Diagnostics& other) {
-  items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  for (const Diagnostic& d : other.items_) add(d);
+  omittedErrors_ += other.omittedErrors_;
+  omittedWarnings_ += other.omittedWarnings_;
 }
 
 bool Diagnostics::hasErrors() const {
+  if (omittedErrors_ > 0) return true;
   return std::any_of(items_.begin(), items_.end(), [](const Diagnostic& d) {
     return d.severity == Diagnostic::Severity::Error;
   });
@@ -64,7 +68,16 @@ std::vector<Diagnostic> Diagnostics::warnings() const {
 }
 
 void Diagnostics::throwIfErrors() const {
-  if (hasErrors()) throw InputError(items_);
+  if (!hasErrors()) return;
+  std::vector<Diagnostic> listed = items_;
+  if (omittedErrors_ + omittedWarnings_ > 0) {
+    Diagnostic more;
+    more.file = items_.back().file;
+    more.message = fmt::format("and {} more error(s) and {} more warning(s) like those above (the first {} of each are listed)",
+                               omittedErrors_, omittedWarnings_, kMaxListed);
+    listed.push_back(std::move(more));
+  }
+  throw InputError(std::move(listed));
 }
 
 namespace {

@@ -3,7 +3,9 @@
 // the file, the line and column where yaml-cpp gives one, the key path, and what was expected.
 
 #include <stdexcept>
+#include <cstddef>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace ridersim {
@@ -24,9 +26,12 @@ struct Diagnostic {
 
 /// Collects the diagnostics of one input so that all of its problems are reported together.
 /// A diagnostic that repeats one already recorded (same place, key and message) is dropped: several
-/// reads can meet the same cause.
+/// reads can meet the same cause. Past kMaxListed errors (and as many warnings) the rest are counted, not kept: a file with 300 000
+/// bad values is reported at once, its first problems listed and "and N more" after them.
 class Diagnostics {
  public:
+  static constexpr std::size_t kMaxListed = 100;
+
   void error(Diagnostic d);
   void warning(Diagnostic d);
   void append(const Diagnostics& other);
@@ -41,6 +46,8 @@ class Diagnostics {
  private:
   void add(Diagnostic d);
   std::vector<Diagnostic> items_;
+  std::unordered_set<std::string> seen_;  ///< items_ as formatted, for finding repeats in constant time
+  std::size_t omittedErrors_ = 0, omittedWarnings_ = 0;
 };
 
 /// Bad user input: a file that is missing, malformed, or holds values out of range. The CLI maps it to

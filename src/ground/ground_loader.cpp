@@ -44,7 +44,9 @@ std::vector<ProfilePoint> readProfile(const Node& n) {
   }
   std::vector<ProfilePoint> out;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (i > 0 && !(x[i] > x[i - 1])) {
+    // A value out of range is already reported (and read as NaN): no second complaint about its order.
+    const bool known = std::isfinite(x[i]) && (i == 0 || std::isfinite(x[i - 1]));
+    if (i > 0 && known && !(x[i] > x[i - 1])) {
       n.errorAt("x_m", fmt::format("must increase from point to point; {} m follows {} m", x[i], x[i - 1]));
       return {};
     }

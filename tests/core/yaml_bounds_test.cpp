@@ -77,6 +77,25 @@ TEST(YamlBounds, AnOverrideValueIsBoundedToo) {
                InputError);
 }
 
+// 300 000 values out of range: every one is found, the first kMaxListed are listed and the rest
+// counted in one closing line. Finding repeats was a linear scan per diagnostic (quadratic: 240 000
+// took a minute); a counting test cannot time it, so it checks what the cap promises.
+TEST(DiagnosticsCap, ManyErrorsAreListedUpToTheCapAndCounted) {
+  std::string text = "v: [";
+  for (int i = 0; i < 300000; ++i) text += i ? ",-1" : "-1";
+  text += "]\n";
+  Document doc = Document::parse(text, "t.yaml");
+  doc.root().numbers("v", Range::atLeast(0));
+  try {
+    doc.finish();
+    FAIL() << "300 000 negative values were accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), Diagnostics::kMaxListed + 1);
+    EXPECT_NE(e.diagnostics().back().message.find("and 299900 more error(s)"), std::string::npos)
+        << e.diagnostics().back().message;
+  }
+}
+
 TEST(TerminalSafe, ControlCharactersAreEscapedAndTextIsKept) {
   EXPECT_EQ(utf8::terminalSafe("plain ±€"), "plain ±€");
   EXPECT_EQ(utf8::terminalSafe("a\x1b" "cb"), "a\\x1Bcb");           // ESC c: a terminal reset
