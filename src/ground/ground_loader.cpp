@@ -22,7 +22,8 @@ constexpr double kPercent = 0.01;
 const Range kPosition = Range::closed(-1e4, 1e4);      // [m] along or across the path
 const Range kGradePercent = Range::closed(-50, 50);    // steeper is a wall, not a road
 const Range kMu = Range::closed(0.01, 2);
-const Range kFeatureHeight = Range::closed(-0.15, 0.15);  // [m] kerbs and steps a wheel can meet
+constexpr double kMaxFeatureHeight = 0.15;  // [m] kerbs and steps a wheel can meet
+const Range kFeatureHeight = Range::closed(-kMaxFeatureHeight, kMaxFeatureHeight);
 const Range kFeatureLength = Range::closed(0.01, 100);    // [m]
 // Beyond 75° an edge runs nearly along the path: the wheels would meet it over metres, far apart.
 const Range kEdgeAngleDeg = Range::closed(-75, 75);
@@ -176,6 +177,62 @@ void checkStart(const Node& root, const GroundSpec& g) {
                              kStartStretch));
 }
 
+/// Along-path window over which features' heights add up as one [m]: about a wheel's radius (0.22 m):
+/// two 0.1 m steps 5 cm apart are one 0.2 m wall to it.
+constexpr double kStackWindow = 0.25;
+constexpr double kStackSample = 0.005;  ///< [m] along x; the narrowest sharp feature is 1 cm long
+
+/// Features that add up are held to one feature's limit: within kStackWindow along the path, the
+/// features' combined height may change by at most a single feature's largest height (three 0.1 m
+/// steps at one station are a 0.3 m wall, higher than the wheel). Sampled along lines across the
+/// width a vehicle uses, with the features alone (no grade), so a long slope never counts.
+void checkStacking(const Node& root, const GroundSpec& g) {
+  if (g.features.size() < 2) return;  // one feature is checked against its own range
+  GroundSpec featuresOnly;
+  featuresOnly.features = g.features;
+  const GroundProfile profile(featuresOnly);
+  double x0 = 1e300, x1 = -1e300;
+  for (const HeightFeature& f : g.features) {
+    // Margins for an edge at up to 75° from across the path, met 2 m to the side: 2·tan 75° < 8 m.
+    x0 = std::min(x0, f.x - 10.0);
+    x1 = std::max(x1, f.x + f.end() + 10.0);
+  }
+  const int window = static_cast<int>(std::lround(kStackWindow / kStackSample));
+  const double limit = kMaxFeatureHeight + 1e-9;
+  for (int line = 0; line <= 40; ++line) {
+    const double z = (line % 2 ? -0.1 : 0.1) * ((line + 1) / 2);  // 0, -0.1, 0.1, -0.2, ...: the centre first
+    std::vector<double> h;
+    for (double x = x0; x <= x1; x += kStackSample) h.push_back(profile.height(x, z));
+    for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+      const std::size_t end = std::min(h.size(), i + static_cast<std::size_t>(window) + 1);
+      const auto [lo, hi] = std::minmax_element(h.begin() + static_cast<long>(i), h.begin() + static_cast<long>(end));
+      if (*hi - *lo > limit) {
+        root.errorAt("features",
+                     fmt::format("the features add up to a {:.3g} m change of height within {} m, between x = "
+                                 "{:.2f} and {:.2f} m at z = {:.1f} m: more than the {} m one feature may have (a wheel "
+                                 "meets it as a wall)",
+                                 *hi - *lo, kStackWindow, x0 + static_cast<double>(i) * kStackSample,
+                                 x0 + static_cast<double>(end - 1) * kStackSample, z, kMaxFeatureHeight));
+        return;
+      }
+    }
+  }
+}
+
+/// Two friction zones may not overlap: which friction the road has there would be ambiguous.
+void checkZonesApart(const Node& root, const GroundSpec& g) {
+  const auto& zones = g.frictionZones;
+  for (std::size_t i = 0; i < zones.size(); ++i)
+    for (std::size_t j = i + 1; j < zones.size(); ++j) {
+      const FrictionZone &a = zones[i], &b = zones[j];
+      const bool overlap = std::max(a.x0, b.x0) < std::min(a.x1, b.x1) && std::max(a.z0, b.z0) < std::min(a.z1, b.z1);
+      if (overlap)
+        root.child("friction_zones").element(j).errorAt(
+            "x_m", fmt::format("overlaps friction zone {} ('{}'): which friction the road has there would be "
+                               "ambiguous; split the zones where they meet", i, a.name));
+    }
+}
+
 GroundSpec readGround(yaml::Document& doc) {
   const Node root = doc.root();
   root.onlyKeys({"name", "description", "grade", "cross_slope", "friction_zones", "features"});
@@ -200,6 +257,10 @@ GroundSpec readGround(yaml::Document& doc) {
     }
   }
   checkStart(root, g);
+  if (!doc.diagnostics().hasErrors()) {  // combinations of features that are each well formed
+    checkStacking(root, g);
+    checkZonesApart(root, g);
+  }
   doc.finish();
   return g;
 }

@@ -349,6 +349,20 @@ void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoin
     n.section("tilt_back").errorAt(
         "enabled", "tilt-back slows a rider through the lean set-point (setpoint.driver_lean); with an external "
                    "speed profile use the profile's own limit");
+  // Settings that contradict each other: refused, not left to the run to find out.
+  if (s.enabled && n.has("detectors") && s.detectors.empty())
+    n.errorAt("detectors", "an empty list leaves no panic detector to brake while safety is on: list at least one "
+                           "(absolute, relative, rate), or set safety.enabled: false to only record them");
+  if (s.enabled && b.enabled && s.pitchShutdown.enabled && b.maxTilt >= s.pitchShutdown.backward)
+    n.section("tilt_back").errorAt(
+        "max_tilt_deg", fmt::format("a tilt-back of {:g}° reaches the backward pitch shutdown at {:g}°: the limiter "
+                                    "would drive the vehicle into its own shutdown; expected less",
+                                    b.maxTilt / units::kDegree, s.pitchShutdown.backward / units::kDegree));
+  if (s.enabled && b.enabled && b.maxTilt >= s.pitchLimit)
+    n.section("tilt_back").errorAt(
+        "max_tilt_deg", fmt::format("a tilt-back of {:g}° reaches the safety pitch limit at {:g}° (pitch_limit_deg), "
+                                    "which would brake the vehicle to a stop; expected less",
+                                    b.maxTilt / units::kDegree, s.pitchLimit / units::kDegree));
   if (!s.fault.enabled) return;
   const control::VehicleFaultSettings& f = s.fault;
   const Node fault = n.child("fault");
