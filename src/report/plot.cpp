@@ -148,6 +148,11 @@ std::string gnuplotScript(const PlotSpec& spec, const CsvHeader& header, const s
     << (std::any_of(spec.series.begin(), spec.series.end(), [](const PlotSeries& c) { return c.points; })
             ? "set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\n"
             : "set autoscale xfix\n");
+  // A reference line (a limit, a threshold) enters the autoscaled range; extended to the next tic, that
+  // range ends on the line, which then lies on the frame, unseen. Fixed to the data and padded, the
+  // range keeps every line inside the frame.
+  if (!spec.horizontalLines.empty() && std::none_of(spec.series.begin(), spec.series.end(), [](const PlotSeries& c) { return c.points; }))
+    s << "set autoscale yfix\nset autoscale y2fix\nset offsets 0, 0, graph 0.08, graph 0.08\n";
   int tag = 1;
   for (const VerticalMarker& m : spec.verticalMarkers) {
     s << fmt::format("set arrow {} from first {:.17g}, graph 0 to first {:.17g}, graph 1 nohead lc rgb '{}' "

@@ -62,6 +62,46 @@ class PlotTest : public ::testing::Test {
 
 bool gnuplotInstalled() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
+// A limit beyond the data (±20° about a pitch within ±12°) is drawn inside the frame, not on it: the
+// range is padded around the lines (autoscaled to the next tic, it ended on them, and the frame hid them).
+TEST_F(PlotTest, LimitLinesBeyondTheDataLieInsideTheFrame) {
+  if (!gnuplotInstalled()) GTEST_SKIP() << "gnuplot is not installed";
+  {
+    std::ofstream csv(path("pitch.csv"));
+    csv << "time_s,pitch_deg\n";
+    for (int i = 0; i <= 200; ++i) csv << 0.05 * i << ',' << 12 * std::sin(0.05 * i) << '\n';
+  }
+  PlotSpec spec;
+  spec.title = "Chassis pitch";
+  spec.xColumn = "time_s";
+  spec.xLabel = "time [s]";
+  spec.yLabel = "pitch [deg]";
+  spec.series = {{"pitch_deg", "pitch", Axis::Left, "#1f77b4"}};
+  spec.horizontalLines = {{20, "+20° limit"}, {-20, "-20°"}};
+  spec.width = 800;
+  spec.height = 500;
+  ASSERT_TRUE(Plotter().plot(spec, path("pitch.csv"), path("pitch.png")).written());
+  const render::Image image = render::readPng(path("pitch.png"));
+  std::vector<int> frameRows, limitRows;  // rows mostly black (the frame), rows a quarter dashed grey (a limit)
+  for (int y = 0; y < image.height(); ++y) {
+    int black = 0, grey = 0;
+    for (int x = 0; x < image.width(); ++x) {
+      const render::Rgba8 p = image.at(x, y);
+      black += std::max({p.r, p.g, p.b}) < 60;
+      grey += std::abs(p.r - 0x55) < 20 && std::abs(p.g - 0x55) < 20 && std::abs(p.b - 0x55) < 20;
+    }
+    if (black > image.width() / 2) frameRows.push_back(y);
+    if (grey > image.width() / 4) limitRows.push_back(y);
+  }
+  ASSERT_GE(frameRows.size(), 2u);
+  ASSERT_FALSE(limitRows.empty()) << "no limit line is visible";
+  EXPECT_GT(limitRows.back() - limitRows.front(), image.height() / 2) << "both lines, far apart";
+  for (int y : limitRows) {
+    EXPECT_GT(y, frameRows.front() + 3) << "a limit line on the top of the frame";
+    EXPECT_LT(y, frameRows.back() - 3) << "a limit line on the bottom of the frame";
+  }
+}
+
 TEST_F(PlotTest, WritesAPngOfTheRequestedSizeAndNoTemporaries) {
   if (!gnuplotInstalled()) GTEST_SKIP() << "gnuplot is not installed";
   const PlotResult result = Plotter().plot(speedSpec(), path("series.csv"), path("speed.png"));
