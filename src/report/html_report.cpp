@@ -1,8 +1,10 @@
 #include "report/html_report.h"
 
-#include "report/run_verdict.h"
-
+#include "report/base64.h"
+#include "report/key_figures.h"
 #include "report/output_file.h"
+#include "report/replay_page.h"
+#include "report/run_verdict.h"
 
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -45,6 +48,9 @@ figcaption { font-size: 0.88rem; color: #555; margin-top: 0.4rem; }
 .verdict.alert { border-left-color: #b3261e; }
 .verdict h2 { border: none; margin: 0.2rem 0 0.5rem; }
 details > summary { cursor: pointer; font-size: 1.2rem; margin-top: 2rem; }
+.figure-tables { display: flex; flex-wrap: wrap; gap: 0 3rem; align-items: flex-start; }
+.figures .value { text-align: right; padding-right: 0.3rem; }
+.figures td.unit { font-family: inherit; color: #555; padding-right: 2rem; }
 )";
 
 // Nested objects become dotted keys; scalars and arrays become one table row each.
@@ -93,28 +99,86 @@ std::string relativeUrl(const std::string& path, const std::string& runFolder) {
   return out;
 }
 
+/// The bytes of `path` (relative to the run folder, or absolute), or nothing if it cannot be read.
+std::optional<std::string> fileBytes(const std::string& path, const std::string& runFolder) {
+  const std::filesystem::path p(path);
+  std::ifstream in(p.is_absolute() ? p : std::filesystem::path(runFolder) / p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return bytes.str();
+}
+
+/// How the page refers to a file: its bytes as a data: URI, or, if it cannot be read or is larger than
+/// `maxBytes`, its relative URL (with a note for the reader).
+std::string fileSource(const std::string& path, const char* mime, const std::string& runFolder, std::size_t maxBytes,
+                       std::vector<std::string>& notes) {
+  const std::optional<std::string> bytes = fileBytes(path, runFolder);
+  const std::string url = relativeUrl(path, runFolder);
+  if (!bytes) {
+    notes.push_back(fmt::format("'{}' could not be read when the page was written: it is linked, not embedded", url));
+    return url;
+  }
+  if (bytes->size() > maxBytes) {
+    notes.push_back(fmt::format("'{}' ({:.1f} MB) is larger than the {:.0f} MB carried inside the page: it is linked, "
+                                "so keep it beside report.html",
+                                url, bytes->size() / 1048576.0, maxBytes / 1048576.0));
+    return url;
+  }
+  return dataUri(mime, *bytes);
+}
+
+/// Largest image embedded in the page [bytes]: far above any plot or snapshot the run draws.
+constexpr std::size_t kMaxEmbeddedImageBytes = 32u << 20;
+
 void writeGallery(std::ostringstream& html, const std::string& heading, const std::vector<ReportImage>& images,
-                  const std::string& runFolder) {
+                  const std::string& runFolder, std::vector<std::string>& notes) {
   if (images.empty()) return;
   html << "<section>\n<h2>" << htmlEscape(heading) << "</h2>\n<div class=\"gallery\">\n";
   for (const ReportImage& image : images) {
-    const std::string url = htmlEscape(relativeUrl(image.path, runFolder));
+    const std::string source = fileSource(image.path, "image/png", runFolder, kMaxEmbeddedImageBytes, notes);
     const std::string caption = htmlEscape(image.caption);
-    html << "<figure><a href=\"" << url << "\"><img src=\"" << url << "\" alt=\"" << caption
-         << "\" loading=\"lazy\"></a><figcaption>" << caption << "</figcaption></figure>\n";
+    html << "<figure><img src=\"" << htmlEscape(source) << "\" alt=\"" << caption << "\" title=\""
+         << htmlEscape(relativeUrl(image.path, runFolder)) << "\"><figcaption>" << caption << "</figcaption></figure>\n";
   }
   html << "</div>\n</section>\n";
 }
 
-// The film at its own size (or the page's width, if narrower); the link is for browsers without a
-// player for H.264.
-void writeFilmSection(std::ostringstream& html, const ReportFilm& film, const std::string& runFolder) {
-  const std::string url = htmlEscape(relativeUrl(film.path, runFolder));
+// The film at its own size (or the page's width, if narrower), with its first frame as the poster; the
+// link is for browsers without a player for H.264.
+void writeFilmSection(std::ostringstream& html, const ReportFilm& film, const std::string& runFolder,
+                      std::vector<std::string>& notes) {
+  const std::string source = htmlEscape(fileSource(film.path, "video/mp4", runFolder, kMaxEmbeddedFilmBytes, notes));
   const std::string caption = htmlEscape(film.caption);
-  html << "<section>\n<h2>Film</h2>\n<figure class=\"film\"><video controls preload=\"metadata\" src=\"" << url
-       << "\" width=\"" << film.width << "\" height=\"" << film.height << "\">"
-       << "<a href=\"" << url << "\">" << caption << "</a></video><figcaption>" << caption
+  html << "<section>\n<h2>Film</h2>\n<figure class=\"film\"><video controls preload=\"metadata\" src=\"" << source
+       << "\" width=\"" << film.width << "\" height=\"" << film.height << "\"";
+  if (!film.poster.empty())
+    html << " poster=\"" << htmlEscape(fileSource(film.poster, "image/png", runFolder, kMaxEmbeddedImageBytes, notes)) << "\"";
+  html << "><a href=\"" << source << "\">" << caption << "</a></video><figcaption>" << caption
        << "</figcaption></figure>\n</section>\n";
+}
+
+// The peaks a reader compares between runs, to three significant figures, after the verdict: the run's
+// beside the joints'.
+void writeKeyFigures(std::ostringstream& html, const std::vector<KeyFigure>& figures, const std::vector<JointFigure>& joints) {
+  if (figures.empty() && joints.empty()) return;
+  html << "<section class=\"figures\" id=\"key-figures\">\n<h2>Key figures</h2>\n<div class=\"figure-tables\">\n";
+  if (!figures.empty()) {
+    html << "<table>\n";
+    for (const KeyFigure& f : figures)
+      html << "<tr><th>" << htmlEscape(f.label) << "</th><td class=\"value\">" << htmlEscape(f.value)
+           << "</td><td class=\"unit\">" << htmlEscape(f.unit) << "</td></tr>\n";
+    html << "</table>\n";
+  }
+  if (!joints.empty()) {
+    html << "<table>\n<tr><th>peak joint loads</th><th class=\"value\">force [N]</th><th class=\"value\">moment [N·m]</th></tr>\n";
+    for (const JointFigure& j : joints)
+      html << "<tr><th>" << htmlEscape(j.joint) << "</th><td class=\"value\">" << htmlEscape(j.force)
+           << "</td><td class=\"value\">" << htmlEscape(j.moment) << "</td></tr>\n";
+    html << "</table>\n";
+  }
+  html << "</div>\n</section>\n";
 }
 
 // The run's verdict (report/run_verdict.h), first on the page: the same lines the terminal shows.
@@ -172,16 +236,23 @@ std::string renderHtml(const HtmlReport& report, const std::string& runFolder) {
        << "<title>" << title << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
        << "<h1>" << title << "</h1>\n";
   if (report.summary.contains("status")) writeVerdictCard(html, verdictOf(report.summary));
-  if (!report.notes.empty()) {
+  writeKeyFigures(html, keyFiguresOf(report.summary), jointFiguresOf(report.summary));
+  // The sections with files are written first: a file that cannot be embedded adds a note, and the
+  // notes come before them on the page.
+  std::vector<std::string> notes = report.notes;
+  std::ostringstream body;
+  if (report.replay) writeReplaySection(body, report.replay->scene, report.replay->threeJs);
+  for (const ReportTable& t : report.tables) writeTable(body, t);
+  writeGallery(body, "Plots", report.plots, runFolder, notes);
+  writeGallery(body, "Snapshots", report.snapshots, runFolder, notes);
+  writeGallery(body, "Snapshots at events", report.eventSnapshots, runFolder, notes);
+  if (report.film) writeFilmSection(body, *report.film, runFolder, notes);
+  if (!notes.empty()) {
     html << "<section class=\"notes\">\n<h2>Notes</h2>\n<ul>\n";
-    for (const std::string& note : report.notes) html << "<li>" << htmlEscape(note) << "</li>\n";
+    for (const std::string& note : notes) html << "<li>" << htmlEscape(note) << "</li>\n";
     html << "</ul>\n</section>\n";
   }
-  for (const ReportTable& t : report.tables) writeTable(html, t);
-  writeGallery(html, "Plots", report.plots, runFolder);
-  writeGallery(html, "Snapshots", report.snapshots, runFolder);
-  writeGallery(html, "Snapshots at events", report.eventSnapshots, runFolder);
-  if (report.film) writeFilmSection(html, *report.film, runFolder);
+  html << body.str();
   std::vector<std::pair<std::string, std::string>> rows;
   flatten(report.summary, "", rows);
   if (!report.summary.empty()) {  // every value, folded away below what a reader looks at first

@@ -1,13 +1,18 @@
-// report.html: written whole, self-contained, with relative links to the given images and every text
-// HTML-escaped.
+// report.html: written whole, self-contained (its images and film inside it as data: URIs, a file
+// that cannot be read linked with a note), the key figures to three significant figures, and every
+// text HTML-escaped.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/diagnostics.h"
+#include "report/base64.h"
 #include "report/html_report.h"
+#include "report/key_figures.h"
 #include "../support/temp_folder.h"
 
 namespace ridersim::report {
@@ -36,17 +41,82 @@ HtmlReport sampleReport() {
   return report;
 }
 
-TEST(HtmlReport, WritesReportHtmlLinkingTheImagesRelatively) {
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// Each image is carried by the page, so that report.html alone shows it; one that cannot be read is
+// linked relatively instead, and a note says so.
+TEST(HtmlReport, EmbedsTheImagesAsDataUrisAndLinksOnlyWhatCannotBeRead) {
   test::TempFolder folder;
+  writeBytes(folder / "plots/speed.png", "\x89PNG speed");
+  writeBytes(folder / "snapshots/side-t12.00.png", "\x89PNG side");
   const std::string path = writeHtmlReport(sampleReport(), folder.path().string());
   EXPECT_EQ(path, folder / "report.html");
-  EXPECT_EQ(folder.entries(), std::vector<std::string>{"report.html"});
   const std::string html = readFile(path);
-  EXPECT_TRUE(contains(html, "<img src=\"plots/speed.png\"")) << html;
-  EXPECT_TRUE(contains(html, "<a href=\"plots/speed.png\">"));
+  EXPECT_TRUE(contains(html, "<img src=\"" + dataUri("image/png", "\x89PNG speed") + "\"")) << html;
+  EXPECT_TRUE(contains(html, "<img src=\"" + dataUri("image/png", "\x89PNG side") + "\""));
+  EXPECT_FALSE(contains(html, "href=\"plots/speed.png\""));
   EXPECT_TRUE(contains(html, "<img src=\"plots/platform%20force.png\""));
-  EXPECT_TRUE(contains(html, "<img src=\"snapshots/side-t12.00.png\""));
+  EXPECT_TRUE(contains(html, "<li>&#39;plots/platform%20force.png&#39; could not be read when the page was written"));
   EXPECT_TRUE(contains(html, "<figcaption>side view at 12.00 s</figcaption>"));
+}
+
+TEST(Base64, EncodesRfc4648TestVectors) {
+  // RFC 4648, section 10.
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64(std::string("\xff\xfe\x00", 3)), "//4A");
+  EXPECT_EQ(dataUri("image/png", "foo"), "data:image/png;base64,Zm9v");
+}
+
+TEST(KeyFigures, ThreeSignificantFiguresInPlainDecimals) {
+  EXPECT_EQ(threeFigures(12.0987), "12.1");
+  EXPECT_EQ(threeFigures(248.7), "249");
+  EXPECT_EQ(threeFigures(1837.4), "1840");
+  EXPECT_EQ(threeFigures(0.052345), "0.0523");
+  EXPECT_EQ(threeFigures(-1.7613), "-1.76");
+  EXPECT_EQ(threeFigures(999.6), "1000");  // rounded up into four digits, no decimals
+  EXPECT_EQ(threeFigures(9.996), "10.0");
+  EXPECT_EQ(threeFigures(0), "0");
+  EXPECT_EQ(threeFigures(3.1773e-12), "3.18e-12");
+  EXPECT_EQ(threeFigures(NAN), "nan");
+}
+
+TEST(KeyFigures, PeaksAlwaysAndTheStopOnlyWhenTheDetectorFired) {
+  nlohmann::json summary = {
+      {"peaks", {{"max_abs_pitch_deg", 10.903258}, {"main_joints", {{"knee", {{"max_force_N", 1234.56}, {"max_moment_Nm", 80.24}}}}}}},
+      {"safety", {{"triggered", false}, {"stopping_distance_m", 1.7613294}, {"peak_platform_force_rise_N", 258.17}}}};
+  const auto find = [](const std::vector<KeyFigure>& figures, const std::string& label) -> const KeyFigure* {
+    for (const KeyFigure& f : figures)
+      if (f.label == label) return &f;
+    return nullptr;
+  };
+  std::vector<KeyFigure> figures = keyFiguresOf(summary);
+  ASSERT_NE(find(figures, "peak chassis pitch"), nullptr);
+  EXPECT_EQ(find(figures, "peak chassis pitch")->value, "10.9");
+  EXPECT_EQ(find(figures, "peak chassis pitch")->unit, "°");
+  EXPECT_EQ(find(figures, "peak platform force rise")->value, "258");
+  const std::vector<JointFigure> joints = jointFiguresOf(summary);
+  ASSERT_EQ(joints.size(), 1u);
+  EXPECT_EQ(joints[0].joint, "knee");
+  EXPECT_EQ(joints[0].force, "1230");
+  EXPECT_EQ(joints[0].moment, "80.2");
+  EXPECT_EQ(find(figures, "stopping distance after the trigger"), nullptr);
+  summary["safety"]["triggered"] = true;
+  figures = keyFiguresOf(summary);
+  ASSERT_NE(find(figures, "stopping distance after the trigger"), nullptr);
+  EXPECT_EQ(find(figures, "stopping distance after the trigger")->value, "1.76");
+  const std::string html = renderHtml(HtmlReport{"t", summary}, ".");
+  EXPECT_TRUE(contains(html, "<th>peak chassis pitch</th><td class=\"value\">10.9</td><td class=\"unit\">°</td>")) << html;
+  EXPECT_TRUE(contains(html, "<th>knee</th><td class=\"value\">1230</td><td class=\"value\">80.2</td>"));
+  EXPECT_LT(html.find("id=\"key-figures\""), html.find("<details"));
 }
 
 TEST(HtmlReport, EscapesEveryText) {
@@ -91,7 +161,7 @@ TEST(HtmlReport, TheVerdictComesFirstAndTheFullSummaryIsFoldedAwayLast) {
 TEST(HtmlReport, IsSelfContained) {
   const std::string html = renderHtml(sampleReport(), ".");
   EXPECT_TRUE(contains(html, "<style>"));
-  for (const char* external : {"<link", "<script", "http://", "https://", "@import", "url("})
+  for (const char* external : {"<link", "<script src", "http://", "https://", "@import", "url("})
     EXPECT_FALSE(contains(html, external)) << external;
 }
 
@@ -101,6 +171,8 @@ TEST(HtmlReport, AbsoluteImagePathsInsideTheRunFolderBecomeRelative) {
   report.title = "t";
   report.snapshots = {{folder / "snapshots/front-t1.00.png", "front"}};
   EXPECT_TRUE(contains(renderHtml(report, folder.path().string()), "src=\"snapshots/front-t1.00.png\""));
+  writeBytes(folder / "snapshots/front-t1.00.png", "png");
+  EXPECT_TRUE(contains(renderHtml(report, folder.path().string()), "src=\"data:image/png;base64,cG5n\""));
 }
 
 TEST(HtmlReport, EmptySectionsAreLeftOut) {
@@ -119,16 +191,25 @@ TEST(HtmlReport, ABadSummaryIsAnInputErrorAndAMissingFolderAnIoError) {
   EXPECT_TRUE(folder.entries().empty());
 }
 
-// The film plays in the page with the browser's player, linked relatively; without one, no player.
+// The film plays in the page with the browser's player, carried inside it with its poster; a film
+// above the limit is linked, with a note; without a film, no player.
 TEST(HtmlReport, ShowsTheFilmInAVideoElementOnlyWhenThereIsOne) {
+  test::TempFolder folder;
   HtmlReport report = sampleReport();
-  EXPECT_FALSE(contains(renderHtml(report, "."), "<video"));
-  report.film = ReportFilm{"run.mp4", "follow view, 11 frames at 25 fps <0.44 s>", 640, 360};
-  const std::string html = renderHtml(report, ".");
-  EXPECT_TRUE(contains(html, "<video controls preload=\"metadata\" src=\"run.mp4\" width=\"640\" height=\"360\">"))
+  EXPECT_FALSE(contains(renderHtml(report, folder.path().string()), "<video"));
+  writeBytes(folder / "run.mp4", "mp4");
+  writeBytes(folder / "run-poster.png", "png");
+  report.film = ReportFilm{"run.mp4", "follow view, 11 frames at 25 fps <0.44 s>", 640, 360, "run-poster.png"};
+  std::string html = renderHtml(report, folder.path().string());
+  EXPECT_TRUE(contains(html, "<video controls preload=\"metadata\" src=\"data:video/mp4;base64,bXA0\" width=\"640\" "
+                             "height=\"360\" poster=\"data:image/png;base64,cG5n\">"))
       << html;
   EXPECT_TRUE(contains(html, "<figcaption>follow view, 11 frames at 25 fps &lt;0.44 s&gt;</figcaption>"));
   EXPECT_TRUE(contains(html, "<h2>Film</h2>"));
+  writeBytes(folder / "run.mp4", std::string(kMaxEmbeddedFilmBytes + 1, 'x'));
+  html = renderHtml(report, folder.path().string());
+  EXPECT_TRUE(contains(html, "src=\"run.mp4\"")) << html.substr(0, 3000);
+  EXPECT_TRUE(contains(html, "is larger than the 8 MB carried inside the page: it is linked, so keep it beside report.html"));
 }
 
 }  // namespace
