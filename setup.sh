@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   gnuplot-nox ffmpeg clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
+  libjs-three chromium   # the 3D replay in report.html (three.js, inlined); its headless browser test
 )
 
 install_missing() {

@@ -13,11 +13,14 @@
 #include "core/field_json.h"
 #include "core/interrupt.h"
 #include "core/units.h"
+#include "pictures/browser_replay.h"
 #include "pictures/film.h"
 #include "pictures/snapshots.h"
+#include "render/png_io.h"
 #include "report/csv_writer.h"
 #include "report/html_report.h"
 #include "report/output_file.h"
+#include "report/replay_page.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
 #include "outputs/written_outputs.h"
@@ -61,26 +64,63 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim:
   return files;
 }
 
+/// The film's poster frame in the run folder.
+constexpr const char* kPosterName = "run-poster.png";
+
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
 /// what the summary says of it.
 nlohmann::json addFilm(const scenario::VideoSpec& video, const model::Rig& rig, const sim::RunTraces& traces, const std::string& staged,
                        report::HtmlReport& page, const std::atomic<bool>* interrupt, const ProgressListener& onProgress) {
   const pictures::FilmOutcome film = pictures::writeFilm(rig, traces.configurations, video, staged, interrupt, "ffmpeg", onProgress);
-  if (film.result.written())
+  if (film.result.written()) {
     page.film = report::ReportFilm{pictures::kFilmName,
                                    fmt::format("{} view, {} frames at {} fps ({:.2f} s)", video.view,
                                                film.result.frames, video.fps, film.duration),
-                                   video.width, video.height};
-  else
+                                   video.width, video.height, kPosterName};
+    // The poster is the film's first frame, drawn again: the page shows it before the film plays.
+    render::Renderer renderer(video.width, video.height);
+    SimTK::State state = rig.system().getDefaultState();
+    render::writePng(pictures::renderConfiguration(renderer, rig, traces.configurations.front(), video.view, state),
+                     (std::filesystem::path(staged) / kPosterName).string());
+  } else
     page.notes.push_back(film.result.message);
   return film.summary(video);
+}
+
+/// The 3D replay of the page (outputs.replay): the scene drawn as the snapshots are, and the curves of
+/// the plots with their limits and the events; none, with a note, without three.js.
+std::optional<ReplayResult> addReplay(const scenario::Scenario& sc, const model::Rig& rig, const sim::RunTraces& traces,
+                                      const control::EventLog& log, double staticForce, report::HtmlReport& page) {
+  std::string problem;
+  std::optional<std::string> threeJs = report::loadThreeJs(problem);
+  if (!threeJs) {
+    page.notes.push_back(problem);
+    return std::nullopt;
+  }
+  std::vector<pictures::ReplayCurve> curves{{"pitch_deg", "chassis pitch [deg]", {}},
+                                            {"speed_m_s", "speed [m/s]", {}},
+                                            {"platform_force_down_N", "force on the platform [N]", {{staticForce, "standing"}}},
+                                            {"wheel_torque_left_Nm", "left wheel torque [N·m]", {}}};
+  if (sc.safety.enabled) {
+    const double limit = sc.safety.maxBrakingPitch * units::kDegreesPerRadian;
+    curves[0].lines = {{limit, fmt::format("+{:g}° braking limit", limit)}, {-limit, fmt::format("-{:g}°", limit)}};
+    curves[2].lines.push_back({staticForce + sc.safety.forceRiseThreshold,
+                               fmt::format("standing + {:g} N threshold", sc.safety.forceRiseThreshold)});
+  }
+  nlohmann::json data = {{"scene", pictures::replayScene(rig, traces.configurations)}};
+  const std::vector<double> times = data["scene"]["times"].get<std::vector<double>>();
+  data["timeline"] = pictures::replayTimeline(traces.timeseries, times, curves, log);
+  ReplayResult result{times.size(), data["scene"]["shapes"].size(), pictures::kReplayFps, data.dump().size()};
+  page.replay = report::ReportReplay{std::move(data), std::move(*threeJs)};
+  return result;
 }
 
 /// Snapshots, plots, the film and report.html of a finished run (whose page shows `summary` with them);
 /// returns what the summary lists of them.
 PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig, const sim::RunTraces& traces, const control::EventLog& log,
                              const report::RunFolder& folder, double staticForce, nlohmann::json summary,
-                             const std::atomic<bool>* interrupt, const ProgressListener& onProgress) {
+                             const std::atomic<bool>* interrupt, const ProgressListener& onProgress,
+                             std::optional<double>& replayWall) {
   std::vector<double> eventTimes;
   std::optional<double> trigger;
   for (const control::RunEvent& e : log.events())
@@ -133,6 +173,11 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
   PicturesResult pictures;
   if (!frames.empty()) pictures.frames = FramesResult{frames.size(), FramesResult{}.files, film.every, film.view};
   if (sc.outputs.video.fps > 0) pictures.video = addFilm(sc.outputs.video, rig, traces, staged, page, interrupt, onProgress);
+  if (sc.outputs.replay && !traces.configurations.empty() && !interrupted(interrupt)) {
+    const auto start = std::chrono::steady_clock::now();
+    pictures.replay = addReplay(sc, rig, traces, log, staticForce, page);
+    replayWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   for (const auto& p : page.plots) pictures.plots.push_back(p.path);
   for (const auto& p : page.snapshots) pictures.snapshots.push_back(p.path);
   if (!snap.atEvents.empty()) {
@@ -189,7 +234,8 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
       phase("drawing");
       const auto picturesStart = std::chrono::steady_clock::now();
       outputs.pictures = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
-                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt, onProgress);
+                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt, onProgress,
+                                       outputs.performance.replayWall);
       outputs.performance.picturesWall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
       if (interrupted(interrupt)) {

@@ -29,6 +29,20 @@ struct FramesResult {
   }
 };
 
+/// The 3D replay in report.html (outputs.replay): its frames and shapes, and the size of its data.
+struct ReplayResult {
+  std::size_t frames = 0, shapes = 0;
+  double fps = 0;
+  std::size_t dataBytes = 0;
+  template <class V>
+  void fields(V& v) {
+    v.integer({"frames", "frames of the replay"}, frames);
+    v.number({"fps", "frames per simulated second"}, fps);
+    v.integer({"shapes", "shapes posed in each frame"}, shapes);
+    v.integer({"data_bytes", "its data in the page (JSON), without three.js"}, dataBytes);
+  }
+};
+
 /// The pictures of a finished run, as report.html shows them.
 struct PicturesResult {
   std::vector<std::string> plots, snapshots, notes;
@@ -36,6 +50,7 @@ struct PicturesResult {
   std::optional<std::vector<std::string>> eventSnapshots;
   std::optional<FramesResult> frames;       ///< empty: no frames asked for
   std::optional<nlohmann::json> video;      ///< pictures/film.h's summary of run.mp4; empty: none asked for
+  std::optional<ReplayResult> replay;       ///< empty: switched off, or three.js missing (the notes say so)
   template <class V>
   void fields(V& v) {
     v.value({"plots", "the plots drawn"}, plots);
@@ -43,6 +58,7 @@ struct PicturesResult {
     v.value(fields::Info{"event_snapshots", "the snapshots taken at events"}.orAbsent(), eventSnapshots);
     v.optionalSection(fields::Info{"frames", "the film's frames as pictures"}.orAbsent(), frames);
     v.value(fields::Info{"video", "the film, or why there is none"}.orAbsent(), video);
+    v.optionalSection(fields::Info{"replay", "the 3D replay in report.html"}.orAbsent(), replay);
     v.value({"notes", "what was not drawn, and why"}, notes);
   }
 };
@@ -60,9 +76,11 @@ struct IoErrorResult {
 /// The time the pictures took, beside the run's own performance figures.
 struct WritingPerformance {
   std::optional<double> picturesWall;
+  std::optional<double> replayWall;  ///< part of picturesWall
   template <class V>
   void fields(V& v) {
     v.optionalNumber(fields::Info{"pictures_wall_s", "drawing the pictures, wall time"}.orAbsent(), picturesWall);
+    v.optionalNumber(fields::Info{"replay_wall_s", "of which exporting the 3D replay, wall time"}.orAbsent(), replayWall);
   }
 };
 

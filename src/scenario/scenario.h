@@ -334,6 +334,7 @@ struct VideoSpec {
 struct OutputSpec {
   double rate = 200;  ///< recording rate [Hz]
   bool plots = true;
+  bool replay = true;  ///< the 3D replay in report.html (pictures/browser_replay.h)
   SnapshotSpec snapshots;
   FrameSpec frames;
   VideoSpec video;
@@ -351,6 +352,7 @@ struct OutputSpec {
     using fields::Info;
     v.number(Info{"rate_Hz", "recording rate"}.in("Hz").within(yaml::Range::closed(1, 10000)), rate);
     v.flag(Info{"plots", "draw the run's plots"}, plots);
+    v.flag(Info{"replay", "a 3D replay of the run in report.html (three.js, in the browser)"}, replay);
     v.section(Info{"snapshots", "pictures of the run at times"}, snapshots);
     FramesAtRate sequence{frames, rate};
     bool framesGiven = frames.every > 0;
