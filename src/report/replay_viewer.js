@@ -203,8 +203,8 @@
     g.font = '12px sans-serif';
     g.fillText(plot.curve.title, kPlotMargin.left, 13);
     g.font = '10px sans-serif';
-    g.fillText(high.toPrecision(3), 2, kPlotMargin.top + 8);
-    g.fillText(low.toPrecision(3), 2, c.height - kPlotMargin.bottom);
+    g.fillText(String(Number(high.toPrecision(3))), 2, kPlotMargin.top + 8);  // three figures, no exponent
+    g.fillText(String(Number(low.toPrecision(3))), 2, c.height - kPlotMargin.bottom);
     g.fillText('0 s', kPlotMargin.left, c.height - 6);
     g.fillText(duration.toFixed(1) + ' s', c.width - kPlotMargin.right - 34, c.height - 6);
     g.setLineDash([5, 4]);

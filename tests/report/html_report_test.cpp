@@ -212,5 +212,22 @@ TEST(HtmlReport, ShowsTheFilmInAVideoElementOnlyWhenThereIsOne) {
   EXPECT_TRUE(contains(html, "is larger than the 8 MB carried inside the page: it is linked, so keep it beside report.html"));
 }
 
+// The replay's data and scripts are inlined; text that holds "</script>" (an event's detail, a string
+// in a library) cannot end its element early: the page has exactly its three script elements.
+TEST(HtmlReport, TheReplayIsInlinedAndNoTextEndsItsScriptEarly) {
+  HtmlReport report = sampleReport();
+  report.replay = ReportReplay{{{"timeline", {{"events", {{{"detail", "</script><b>bold</b>"}}}}}}}, "var s = '</script>';"};
+  const std::string html = renderHtml(report, ".");
+  std::size_t ends = 0;
+  for (std::size_t at = html.find("</script>"); at != std::string::npos; at = html.find("</script>", at + 1)) ++ends;
+  EXPECT_EQ(ends, 3u) << "the data, three.js and the viewer";
+  EXPECT_TRUE(contains(html, "<\\/script><b>bold<\\/b>")) << "escaped as JSON and JavaScript read it back";
+  EXPECT_TRUE(contains(html, "var s = '<\\/script>';"));
+  EXPECT_TRUE(contains(html, "window.ridersimReplay"));
+  const std::size_t replay = html.find("<section id=\"replay\">");
+  ASSERT_NE(replay, std::string::npos);
+  EXPECT_LT(replay, html.find("<h2>Plots</h2>"));
+}
+
 }  // namespace
 }  // namespace ridersim::report
