@@ -13,6 +13,7 @@
   const scene = data.scene, timeline = data.timeline;
   const times = scene.times, frameCount = times.length, shapeCount = scene.shapes.length;
   const duration = times[frameCount - 1];
+  const span = duration > 0 ? duration : 1;  // the time axis of a run that ended at its start
   const api = { frameCount: frameCount, duration: duration, error: null };
   window.ridersimReplay = api;
 
@@ -157,7 +158,7 @@
   events.forEach((e) => {
     const mark = document.createElement('button');
     mark.className = 'replay-event';
-    mark.style.left = (100 * e.t / duration) + '%';
+    mark.style.left = (100 * e.t / span) + '%';
     mark.title = e.t.toFixed(3) + ' s: ' + e.name + (e.detail ? ' (' + e.detail + ')' : '');
     mark.addEventListener('click', () => seek(e.t));
     marks.appendChild(mark);
@@ -178,7 +179,7 @@
     plots.push({ canvas: c, curve: curve });
   });
   const kPlotMargin = { left: 46, right: 8, top: 18, bottom: 20 };
-  function plotX(c, t) { return kPlotMargin.left + (c.width - kPlotMargin.left - kPlotMargin.right) * t / duration; }
+  function plotX(c, t) { return kPlotMargin.left + (c.width - kPlotMargin.left - kPlotMargin.right) * t / span; }
   function plotTime(c, x) {
     return Math.min(duration, Math.max(0, (x - kPlotMargin.left) / (c.width - kPlotMargin.left - kPlotMargin.right) * duration));
   }

@@ -65,7 +65,10 @@ TEST(Film, HasOneFramePerPeriodFromStartToEndAndIsShownInTheReport) {
   EXPECT_EQ(video["fps"], 25);
   EXPECT_NEAR(video["duration_s"].get<double>(), 0.44, 1e-12);
   const std::string html = readAll(folder + "/report.html");
-  EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"run.mp4\""), std::string::npos);
+  // Carried inside the page (it is far below the 8 MB limit), its first frame as the poster.
+  EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"data:video/mp4;base64,"), std::string::npos);
+  EXPECT_NE(html.find("poster=\"data:image/png;base64,"), std::string::npos);
+  EXPECT_TRUE(fs::exists(folder + "/run-poster.png"));
   for (const auto& e : fs::directory_iterator(folder)) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
     EXPECT_NE(e.path().extension(), ".log") << e.path();
