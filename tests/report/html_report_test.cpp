@@ -13,6 +13,7 @@
 #include "report/base64.h"
 #include "report/html_report.h"
 #include "report/key_figures.h"
+#include "report/replay_page.h"
 #include "../support/temp_folder.h"
 
 namespace ridersim::report {
@@ -227,6 +228,20 @@ TEST(HtmlReport, TheReplayIsInlinedAndNoTextEndsItsScriptEarly) {
   const std::size_t replay = html.find("<section id=\"replay\">");
   ASSERT_NE(replay, std::string::npos);
   EXPECT_LT(replay, html.find("<h2>Plots</h2>"));
+}
+
+// three.js is read from Debian's libjs-three; without it there is no replay, and the note says how to
+// get one. The orbit controls are optional.
+TEST(ReplayPage, ThreeJsIsReadWithItsOptionalControlsAndItsAbsenceIsExplained) {
+  test::TempFolder folder;
+  std::string problem;
+  EXPECT_FALSE(loadThreeJs(problem, folder / "three.min.js", folder / "OrbitControls.js"));
+  EXPECT_TRUE(contains(problem, "apt install libjs-three")) << problem;
+  writeBytes(folder / "three.min.js", "var THREE = {};");
+  EXPECT_EQ(loadThreeJs(problem, folder / "three.min.js", folder / "OrbitControls.js"), "var THREE = {};");
+  writeBytes(folder / "OrbitControls.js", "THREE.OrbitControls = 1;");
+  EXPECT_EQ(loadThreeJs(problem, folder / "three.min.js", folder / "OrbitControls.js"),
+            "var THREE = {};\nTHREE.OrbitControls = 1;");
 }
 
 }  // namespace
