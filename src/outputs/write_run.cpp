@@ -107,10 +107,11 @@ std::optional<ReplayResult> addReplay(const scenario::Scenario& sc, const model:
     curves[2].lines.push_back({staticForce + sc.safety.forceRiseThreshold,
                                fmt::format("standing + {:g} N threshold", sc.safety.forceRiseThreshold)});
   }
-  nlohmann::json data = {{"scene", pictures::replayScene(rig, traces.configurations)}};
+  const double fps = pictures::replayFps(traces.configurations.back().first);
+  nlohmann::json data = {{"scene", pictures::replayScene(rig, traces.configurations, fps)}};
   const std::vector<double> times = data["scene"]["times"].get<std::vector<double>>();
   data["timeline"] = pictures::replayTimeline(traces.timeseries, times, curves, log);
-  ReplayResult result{times.size(), data["scene"]["shapes"].size(), pictures::kReplayFps, data.dump().size()};
+  ReplayResult result{times.size(), data["scene"]["shapes"].size(), fps, data.dump().size()};
   page.replay = report::ReportReplay{std::move(data), std::move(*threeJs)};
   return result;
 }

@@ -114,6 +114,10 @@ json groundJson(const model::Rig& rig, const SimTK::Vec3& low, const SimTK::Vec3
 
 }  // namespace
 
+double replayFps(double duration) {
+  return std::min(kReplayFps, (kMaxReplayFrames - 1) / std::max(duration, 1e-9));
+}
+
 json replayScene(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations, double fps) {
   const SimTK::MultibodySystem& system = rig.system();
   SimTK::State state = system.getDefaultState();

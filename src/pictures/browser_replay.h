@@ -23,6 +23,13 @@ namespace ridersim::pictures {
 /// Frames per second of the replay: smooth in a browser, and a tenth of the usual recording rate.
 inline constexpr double kReplayFps = 30;
 
+/// Most frames a replay holds: 5 minutes at kReplayFps, about 8 MB of poses in the page.
+inline constexpr int kMaxReplayFrames = 9000;
+
+/// The replay's frame rate for a run of `duration` [s]: kReplayFps, lowered for a run longer than
+/// kMaxReplayFrames frames at that rate (an hour's run is replayed at 2.5 fps).
+double replayFps(double duration);
+
 /// The replay's scene: {"fps", "times" [s], "shapes": [{"kind", "size" | "from","to", "color", "opacity"}],
 /// "poses": frames × shapes × [x, y, z (mm), qx, qy, qz, qw (×10^4)] flat, "ground", "style"}.
 /// `configurations` must not be empty.

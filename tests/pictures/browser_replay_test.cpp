@@ -119,6 +119,13 @@ TEST(BrowserReplay, AKerbIsExportedAtItsHeightAndTheTimelineAtTheFrameTimes) {
   fs::remove_all(run.folder);
 }
 
+TEST(BrowserReplay, ALongRunIsReplayedAtALowerRateWithinTheFrameLimit) {
+  EXPECT_EQ(pictures::replayFps(18), pictures::kReplayFps);
+  EXPECT_EQ(pictures::frameCount(1 / pictures::replayFps(299.9), 299.9), 8998);
+  EXPECT_NEAR(pictures::replayFps(3600), 2.5, 1e-3);
+  EXPECT_LE(pictures::frameCount(1 / pictures::replayFps(3600), 3600), pictures::kMaxReplayFrames);
+}
+
 TEST(BrowserReplay, TheReportCarriesTheReplayUnlessItIsSwitchedOff) {
   for (const bool on : {true, false}) {
     const std::string folder = test::freshFolder(on ? "replay_on" : "replay_off");
