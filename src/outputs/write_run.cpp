@@ -84,7 +84,9 @@ nlohmann::json addFilm(const scenario::VideoSpec& video, const model::Rig& rig, 
                      (std::filesystem::path(staged) / kPosterName).string());
   } else
     page.notes.push_back(film.result.message);
-  return film.summary(video);
+  nlohmann::json summary = film.summary(video);
+  if (film.result.written()) summary["poster"] = kPosterName;
+  return summary;
 }
 
 /// The 3D replay of the page (outputs.replay): the scene drawn as the snapshots are, and the curves of

@@ -69,6 +69,7 @@ TEST(Film, HasOneFramePerPeriodFromStartToEndAndIsShownInTheReport) {
   EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"data:video/mp4;base64,"), std::string::npos);
   EXPECT_NE(html.find("poster=\"data:image/png;base64,"), std::string::npos);
   EXPECT_TRUE(fs::exists(folder + "/run-poster.png"));
+  EXPECT_EQ(video["poster"], "run-poster.png");
   for (const auto& e : fs::directory_iterator(folder)) {
     EXPECT_NE(e.path().extension(), ".part") << e.path();
     EXPECT_NE(e.path().extension(), ".log") << e.path();
