@@ -18,15 +18,17 @@ std::string dataPath(const std::string& relative) { return dataDirectory() + "/"
 
 namespace {
 
-/// `path` without its leading ".." and "." steps, if what is left starts with a shipped data folder.
+/// Where `path` would lie in the data folder: without its leading ".." and "." steps, inside the shipped
+/// data folder it starts with, else inside scenarios/ (a shipped study names its base scenario as
+/// `../D-panic-crouch-safety.yaml` or `../homologation/pothole-5cm.yaml`). Empty: only ".." steps.
 std::optional<std::filesystem::path> shippedPart(const std::filesystem::path& path) {
   auto it = path.begin();
   while (it != path.end() && (*it == ".." || *it == ".")) ++it;
   if (it == path.end()) return std::nullopt;
   const std::string first = it->string();
-  if (std::find(std::begin(kShippedDataFolders), std::end(kShippedDataFolders), first) == std::end(kShippedDataFolders))
-    return std::nullopt;
-  std::filesystem::path rest;
+  const bool inShippedFolder =
+      std::find(std::begin(kShippedDataFolders), std::end(kShippedDataFolders), first) != std::end(kShippedDataFolders);
+  std::filesystem::path rest = inShippedFolder ? "" : "scenarios";
   for (; it != path.end(); ++it) rest /= *it;
   return rest;
 }

@@ -12,10 +12,12 @@ std::string dataDirectory();
 std::string dataPath(const std::string& relative);
 
 /// `path` as named inside `file`: a relative path is relative to the folder of `file`. When nothing is
-/// there and the path, less its leading "../" and "./" steps, names a shipped data folder (bodies/,
-/// motions/, scenarios/), it is taken from the data folder instead (dataDirectory()): a shipped
-/// scenario copied anywhere keeps finding `../bodies/vehicle.yaml`. An empty or absolute path is
-/// returned as it is; a path found in neither place is returned beside `file`, where its error names it.
+/// there, the path less its leading "../" and "./" steps is looked for in the data folder
+/// (dataDirectory()): inside the shipped data folder it names (bodies/, motions/, scenarios/), else
+/// inside scenarios/. So a shipped scenario copied anywhere keeps finding `../bodies/vehicle.yaml`, and a
+/// shipped study copied anywhere its base scenario `../D-panic-crouch-safety.yaml`. An empty or absolute
+/// path is returned as it is; a path found in neither place is returned beside `file`, where its error
+/// names it.
 std::string resolveBeside(const std::string& file, const std::string& path);
 
 /// The shipped data folders that resolveBeside() falls back to.

@@ -23,6 +23,16 @@ TEST(Paths, AShippedScenarioCopiedElsewhereFindsItsDataInTheDataFolder) {
             (fs::path(dataDirectory()) / "motions/panic-crouch.yaml").lexically_normal().string());
 }
 
+TEST(Paths, AShippedStudyCopiedElsewhereFindsItsBaseScenariosInTheDataFolder) {
+  test::TempFolder folder;
+  const std::string copy = (folder / "my-study.yaml");
+  const fs::path scenarios = (fs::path(dataDirectory()) / "scenarios").lexically_normal();
+  EXPECT_EQ(resolveBeside(copy, "../D-panic-crouch-safety.yaml"), (scenarios / "D-panic-crouch-safety.yaml").string());
+  EXPECT_EQ(resolveBeside(copy, "../homologation/pothole-5cm.yaml"), (scenarios / "homologation/pothole-5cm.yaml").string());
+  // Nothing of that name shipped either: named beside the copy, where its error says it is missing.
+  EXPECT_EQ(resolveBeside(copy, "../no-such-scenario.yaml"), (folder.path().parent_path() / "no-such-scenario.yaml").string());
+}
+
 TEST(Paths, AFileBesideWinsAndAnythingElseStaysBeside) {
   test::TempFolder folder;
   fs::create_directories(folder / "sub");
