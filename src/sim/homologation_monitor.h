@@ -51,11 +51,13 @@ struct HomologationResult {
     v.flag(Info{"fell", "the vehicle fell"}.column(131), fell);
     v.flag(Info{"pitch_limit_shutdown", "the pitch-limit shutdown switched the motors off"}.column(131),
            pitchLimitShutdown);
-    v.number(Info{"max_slip_m_s", "the largest |wheel slip| on the ground"}.column(132), maxSlip);
-    v.optionalNumber(Info{"max_slip_after_landing_m_s", "... from landing_settle_s after a landing"}.column(132),
+    v.number(Info{"max_slip_m_s", "the largest |wheel slip| on the ground"}.column(132, "max_slip_m_per_s"), maxSlip);
+    v.optionalNumber(Info{"max_slip_after_landing_m_s", "... from landing_settle_s after a landing"}
+                         .column(132, "max_slip_after_landing_m_per_s"),
                      maxSlipAfterLanding);
     v.integer({"landings", "how many times a wheel landed"}, landings);
-    v.optionalNumber(Info{"max_braking_slip_m_s", "the largest |wheel slip| on the ground while braking"}.column(133),
+    v.optionalNumber(Info{"max_braking_slip_m_s", "the largest |wheel slip| on the ground while braking"}
+                         .column(133, "max_braking_slip_m_per_s"),
                      maxBrakingSlip);
     v.flag(Info{"braking_spun", "a wheel slipped past max_slip_m_per_s while braking"}.column(133), brakingSpun);
     v.optionalNumber(Info{"last_foot_off_s", "when the last foot left the vehicle"}, lastFootOff);

@@ -217,7 +217,8 @@ struct PeaksResult {
                  .out("deg", units::kDegreesPerRadian)
                  .column(70),
              maxAbsYaw);
-    v.number(fields::Info{"max_abs_wheel_slip_m_s", "the largest |slip speed|"}.column(70), maxAbsSlipSpeed);
+    v.number(fields::Info{"max_abs_wheel_slip_m_s", "the largest |slip speed|"}.column(70, "max_abs_wheel_slip_m_per_s"),
+             maxAbsSlipSpeed);
     v.sectionMap({"joint_loads", "per joint and side"}, jointLoads);
     v.sectionMap(fields::Info{"main_joints", "per joint, both sides together"}.columns(110, "max_"), mainJoints);
     v.value({"prescribed_joint_torques_Nm", "the largest |torque| per actuated joint"}, prescribedJointTorques);

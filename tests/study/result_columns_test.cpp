@@ -92,7 +92,7 @@ TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAnd
                                         "max_hand_load_share_bw",
                                         "max_friction_use",
                                         "max_abs_yaw_deg",
-                                        "max_abs_wheel_slip_m_s",
+                                        "max_abs_wheel_slip_m_per_s",
                                         "obstacle_outcome",
                                         "obstacle_airborne_s",
                                         "obstacle_peak_wheel_load_N",
@@ -123,14 +123,27 @@ TEST(ResultColumns, TheStudysColumnsAreTheRunResultsMarkedFieldsBetweenStatusAnd
                                         "homologation_passed",
                                         "homologation_fell",
                                         "homologation_pitch_limit_shutdown",
-                                        "homologation_max_slip_m_s",
-                                        "homologation_max_slip_after_landing_m_s",
-                                        "homologation_max_braking_slip_m_s",
+                                        "homologation_max_slip_m_per_s",
+                                        "homologation_max_slip_after_landing_m_per_s",
+                                        "homologation_max_braking_slip_m_per_s",
                                         "homologation_braking_spun",
                                         "homologation_drive_cut_after_last_foot_s",
                                         "homologation_motor_saturated_share_before_rider_absent",
                                         "wall_time_s"};
   EXPECT_EQ(metricColumns(), before);
+}
+
+TEST(ResultColumns, EveryRateIsSpelledPerSecondAsTheSummarysKeysAndTheScenarioKeysSpellIt) {
+  // One spelling in a table a person reads: `_m_per_s`, `_N_per_s`, never `_m_s` beside them.
+  for (const std::string& name : metricColumns()) {
+    if (name == "wall_time_s") continue;
+    for (const char* unit : {"_m_s", "_deg_s", "_N_s", "_rad_s"}) {
+      const std::size_t at = name.find(unit);
+      const bool endsWith = at != std::string::npos && at + std::string(unit).size() == name.size();
+      const bool squared = at != std::string::npos && name.compare(at, std::string(unit).size() + 1, std::string(unit) + "2") == 0;
+      EXPECT_FALSE(endsWith || squared) << name << " spells a rate as " << unit << "; sweep.csv spells it _per_s";
+    }
+  }
 }
 
 }  // namespace
