@@ -8,6 +8,7 @@
 name: detector-braking
 description: Four panic crouches at 1.5 m/s over 20 riders, the relative detector braking each to a stop
 scenario: ../D-short-panic-crouch.yaml
+expect_trigger: true                 # every run holds a crouch: a run without a trigger is missed
 set:
   duration_s: 9                      # the stop (at most 6.8 s) and its 2 s hold check
   safety.enabled: true

@@ -12,6 +12,7 @@
 name: detector-population
 description: Scenario D (panic crouch, 150 N detector) over 200 riders of the US adult population
 scenario: ../D-panic-crouch-safety.yaml
+expect_trigger: true                 # every run holds the crouch: a run without a trigger is missed
 population:
   model: ../../bodies/population/us-adults-nhanes.yaml
   sexes: [female, male]

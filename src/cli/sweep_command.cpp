@@ -53,7 +53,10 @@ std::vector<int> pendingRuns(const StudyPlan& plan, const ResultStore& store, st
   return pending;
 }
 
-bool failed(const RunRecord& r) { return outcomeOf(r) == RunOutcome::Failed; }
+bool failed(const RunRecord& r) {
+  const RunOutcome o = outcomeOf(r, std::nullopt);
+  return o == RunOutcome::Failed || o == RunOutcome::BadInput;
+}
 
 std::string studyFolder(const SweepOptionsCli& o, const StudyPlan& plan) {
   return o.out.empty() ? (std::filesystem::path("out") / plan.spec.name).string() : o.out;
@@ -105,11 +108,10 @@ int lead(const SweepOptionsCli& o, const StudyPlan& plan, const MpiSession* mpi)
   }
   SweepExecution execution{mpi ? "mpi" : "local", workers,
                            std::chrono::duration<double>(Clock::now() - start).count(), resumed};
-  writeSweep(plan, records, execution, folder);
-  int failures = 0;
-  for (const RunRecord& r : records) failures += failed(r);
-  std::cerr << fmt::format("study {}: {} runs, {} failed; {}/sweep.csv\n", plan.spec.name, records.size(), failures,
-                           folder);
+  const SweepWritten written = writeSweep(plan, records, execution, folder);
+  // The study's result, on stdout (the progress went to stderr): what the runs came to, and where.
+  std::cout << fmt::format("study {}: {} runs: {}\n  report: {}\n  table:  {}\n", plan.spec.name, records.size(),
+                           countsLine(written.counts), written.report, written.table);
   return 0;
 }
 

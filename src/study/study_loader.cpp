@@ -136,7 +136,8 @@ std::vector<StudyCase> readCases(const Node& list, const std::string& file, cons
 
 StudySpec readStudy(yaml::Document& doc) {
   const Node root = doc.root();
-  root.onlyKeys({"name", "description", "scenario", "cases", "set", "grid", "population", "repetitions"});
+  root.onlyKeys(
+      {"name", "description", "scenario", "cases", "set", "grid", "population", "repetitions", "expect_trigger"});
   StudySpec s;
   s.sourceFile = doc.file();
   s.name = root.textOr("name", fs::path(doc.file()).stem().string());
@@ -149,6 +150,7 @@ StudySpec readStudy(yaml::Document& doc) {
     s.scenarioFile = resolveBeside(doc.file(), root.text("scenario"));
     if (root.has("scenario")) root.checkFileAt("scenario", s.scenarioFile);
   }
+  if (root.has("expect_trigger")) s.expectTrigger = root.boolean("expect_trigger");
   if (root.has("cases")) s.cases = readCases(root.child("cases"), doc.file(), s.scenarioFile);
   const Node set = root.section("set");
   for (const std::string& key : set.keys()) {

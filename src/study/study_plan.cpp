@@ -1,9 +1,12 @@
 #include "study/study_plan.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -138,6 +141,7 @@ StudyPlan planStudy(const StudySpec& spec) {
         run.index = static_cast<int>(plan.runs.size());
         run.id = fmt::format("run-{:05d}", run.index + 1);
         run.scenarioFile = file;
+        run.expectTrigger = spec.expectTrigger;
         run.overrides = spec.fixed;
         for (const Variant* v : {&scenarioCase, &subject, &point}) {
           run.overrides.insert(run.overrides.end(), v->overrides.begin(), v->overrides.end());
@@ -171,6 +175,22 @@ std::string runFingerprint(const StudyPlan& plan, const PlannedRun& run) {
   if (!plan.spec.cases.empty()) text += "\n" + run.scenarioFile;  // a study of one scenario keeps its fingerprints
   for (const scenario::ScenarioOverride& o : run.overrides) text += "\n" + o.key + "=" + o.value;
   return fingerprintOf(text);
+}
+
+std::string shellWord(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_-+=.,/:@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string reproduceCommand(const PlannedRun& run) {
+  std::string command = "ridersim run " + shellWord(std::filesystem::absolute(run.scenarioFile).lexically_normal().string());
+  for (const scenario::ScenarioOverride& o : run.overrides) command += " --set " + shellWord(o.key + "=" + o.value);
+  return command;
 }
 
 }  // namespace ridersim::study

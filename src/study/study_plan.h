@@ -2,6 +2,7 @@
 // The runs of a study, expanded from its spec: grid × population × repetitions, each run a list of
 // scenario overrides on the base scenario, in a fixed order that does not depend on where they run.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct PlannedRun {
   std::string scenarioFile;                   ///< its base scenario: the study's, or its case's
   std::vector<scenario::ScenarioOverride> overrides;    ///< the study's fixed ones, then the varied ones
   std::vector<VariedValue> varied;            ///< one per varied column, in column order
+  std::optional<bool> expectTrigger;          ///< the study's `expect_trigger` (study/run_outcome.h)
 };
 
 struct StudyPlan {
@@ -41,6 +43,15 @@ void checkPlan(const StudyPlan& plan);
 
 /// What a run's result must carry to be reused: the scenario fingerprint and its overrides.
 std::string runFingerprint(const StudyPlan& plan, const PlannedRun& run);
+
+/// The command that makes `run` alone: `ridersim run <its scenario, absolute> --set key=value …` with
+/// every override of the run (the study's `set:`, the sweep's `--set`, the varied values), each word
+/// quoted for a POSIX shell where it needs it. The run it makes is the study's row (study/run_row.h).
+std::string reproduceCommand(const PlannedRun& run);
+
+/// `word` as one POSIX shell word: as it is when it holds only characters no shell reads specially,
+/// else in single quotes.
+std::string shellWord(const std::string& word);
 
 /// 64-bit FNV-1a of `text`, as 16 hex digits (stable across builds and platforms).
 std::string fingerprintOf(const std::string& text);

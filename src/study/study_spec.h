@@ -59,6 +59,9 @@ struct StudySpec {
   Combine combine = Combine::Factorial;
   std::optional<PopulationSpec> population;
   RepetitionSpec repetitions;
+  /// What the runs hold for the safety detector (`expect_trigger:`): true, a panic move it must catch
+  /// (a run without a trigger is missed); false, none (a trigger is a false alarm); empty: not said.
+  std::optional<bool> expectTrigger;
 };
 
 }  // namespace ridersim::study

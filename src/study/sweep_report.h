@@ -1,36 +1,17 @@
 #pragma once
 // The outputs of a study, written once all its runs are done: sweep.csv (one row per run, in plan
-// order), sweep.json (the study, versions, totals), plots/ (each metric against each numeric varied
-// key, and a map of the outcomes over the first two) and report.html.
+// order; a column no run has a value in is left out), sweep.json (the study, versions, totals,
+// outcome counts), plots/ (study/study_plots.h), pass_fail.csv for a type-approval study, and
+// report.html (study/study_page.h).
 
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "study/run_outcome.h"
 #include "study/run_record.h"
 #include "study/study_plan.h"
-
-namespace ridersim::study {
-
-/// What a run's row says about it, for the plots' colours and the map: failed (no result: bad input,
-/// integrator failure, crash), fell, triggered (the safety detector fired) or not triggered. In the
-/// order of the plots' legends.
-enum class RunOutcome { Triggered, NotTriggered, Fell, Failed };
-
-}  // namespace ridersim::study
-
-namespace ridersim {
-
-template <>
-struct EnumNames<study::RunOutcome> {
-  static constexpr std::array<std::pair<study::RunOutcome, std::string_view>, 4> table{{
-      {study::RunOutcome::Triggered, "triggered"},
-      {study::RunOutcome::NotTriggered, "not_triggered"},
-      {study::RunOutcome::Fell, "fell"},
-      {study::RunOutcome::Failed, "failed"},
-  }};
-};
-
-}  // namespace ridersim
+#include "study/sweep_table.h"
 
 namespace ridersim::study {
 
@@ -42,15 +23,21 @@ struct SweepExecution {
   int resumed = 0;           ///< runs whose results an earlier invocation had saved
 };
 
-/// The outcome of a run, from its record.
-RunOutcome outcomeOf(const RunRecord& record);
+/// What a written study says, for the terminal.
+struct SweepWritten {
+  std::vector<std::pair<RunOutcome, int>> counts;
+  std::string table, report;  ///< sweep.csv's and report.html's paths
+};
 
-/// The header and rows of sweep.csv, as text cells.
+/// The header and rows of sweep.csv, as text cells, before empty columns are left out.
 std::vector<std::string> sweepColumns(const StudyPlan& plan);
 std::vector<std::string> sweepRow(const PlannedRun& run, const RunRecord& record);
 
+/// `table` without the columns that are empty in every row.
+SweepTable withoutEmptyColumns(const SweepTable& table);
+
 /// Writes every output into `folder`. `records` holds one record per run of the plan, by index.
-void writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, const SweepExecution& execution,
-                const std::string& folder);
+SweepWritten writeSweep(const StudyPlan& plan, const std::vector<RunRecord>& records, const SweepExecution& execution,
+                        const std::string& folder);
 
 }  // namespace ridersim::study

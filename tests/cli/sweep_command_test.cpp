@@ -95,10 +95,13 @@ TEST(SweepCommand, GridRowsAreTheRowsOfTheSameRunsMadeOneByOne) {
         dataPath("scenarios/A-setpoint-still-driver.yaml"), runFolder, table[i][1], table[i][2]));
     ASSERT_EQ(single.status, 0) << single.out;
     const nlohmann::json summary = nlohmann::json::parse(readAll(runFolder + "/summary.json"));
-    std::vector<std::string> expected = study::metricValues(summary["status"], summary["message"], summary, 0);
-    expected.pop_back();  // wall time
-    const std::vector<std::string> row(table[i].begin() + firstMetric, table[i].end() - 1);
-    EXPECT_EQ(row, expected) << "run " << table[i][0];
+    // sweep.csv leaves out the columns empty in every row: each of its metric columns, by name.
+    const std::vector<std::string> values = study::metricValues(summary["status"], summary["message"], summary, 0);
+    for (std::size_t c = firstMetric; c + 1 < header.size(); ++c) {
+      const auto at = std::find(study::metricColumns().begin(), study::metricColumns().end(), header[c]);
+      ASSERT_NE(at, study::metricColumns().end()) << header[c];
+      EXPECT_EQ(table[i][c], values[at - study::metricColumns().begin()]) << "run " << table[i][0] << ", " << header[c];
+    }
   }
   // The heavier rider stands heavier on the platform: the rows are not all alike.
   const std::size_t force = std::find(header.begin(), header.end(), "static_platform_force_N") - header.begin();
