@@ -27,5 +27,6 @@ void addSweepCommand(CLI::App& app);
 void addKeysCommand(CLI::App& app);
 void addDetectorsCommand(CLI::App& app);
 void addScenariosCommand(CLI::App& app);
+void addNewCommand(CLI::App& app);
 
 }  // namespace ridersim::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version,-V", std::string("ridersim ") + RIDERSIM_VERSION);
   app.footer("Start with: ridersim scenarios; ridersim run scenarios/D-panic-crouch-safety.yaml\n"
              "Your own subject: ridersim run SCENARIO --set subject.height_m=1.82 --set subject.mass_kg=85\n"
+             "Your own copy to edit: ridersim new my-subject --from D-panic-crouch-safety\n"
              "Every command takes --help; every scenario key: ridersim keys");
   ridersim::cli::addDesignCommand(app);
   ridersim::cli::addScaleCommand(app);
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   ridersim::cli::addKeysCommand(app);
   ridersim::cli::addDetectorsCommand(app);
   ridersim::cli::addScenariosCommand(app);
+  ridersim::cli::addNewCommand(app);
 
   // `ridersim help` and `ridersim version`, as the words a new user tries first.
   if (argc == 2 && std::string_view(argv[1]) == "help") {
