@@ -27,17 +27,19 @@ struct Column {
   std::string name;
   int rank = 0;
   nlohmann::json::json_pointer at;
+  std::string meaning;  ///< the field's, after its enclosing section's ("the first trigger: its time")
 };
 
 template <class S>
 void listColumns(const S& s, const std::string& prefix, int rank, const nlohmann::json::json_pointer& at,
-                 std::vector<Column>& out);
+                 std::vector<Column>& out, const std::string& context = "");
 
 /// Appends a Column per marked field, recursing into every section.
 class ColumnLister {
  public:
-  ColumnLister(std::string prefix, int rank, nlohmann::json::json_pointer at, std::vector<Column>& out)
-      : prefix_(std::move(prefix)), rank_(rank), at_(std::move(at)), out_(out) {}
+  ColumnLister(std::string prefix, int rank, nlohmann::json::json_pointer at, std::vector<Column>& out,
+               std::string context = "")
+      : prefix_(std::move(prefix)), rank_(rank), at_(std::move(at)), out_(out), context_(std::move(context)) {}
 
   template <class T>
   void number(const Info& i, const T&) const {
@@ -83,7 +85,7 @@ class ColumnLister {
   void custom(const Info&, const T&) const {}
   template <class S>
   void section(const Info& i, const S& s) const {
-    listColumns(s, prefix_ + i.columnPrefix, rankOf(i), at_ / i.key, out_);
+    listColumns(s, prefix_ + i.columnPrefix, rankOf(i), at_ / i.key, out_, i.meaning);
   }
   template <class S>
   void optionalSection(const Info& i, const std::optional<S>& s) const {
@@ -91,33 +93,37 @@ class ColumnLister {
   }
   template <class S>
   void optionalGroup(const Info& i, const std::optional<S>& s) const {
-    listColumns(s.value_or(S{}), prefix_ + i.columnPrefix, rankOf(i), at_, out_);
+    listColumns(s.value_or(S{}), prefix_ + i.columnPrefix, rankOf(i), at_, out_, i.meaning);
   }
   template <class S>
   void sections(const Info& i, const std::vector<S>& list) const {
-    listColumns(list.empty() ? S{} : list.front(), prefix_ + i.columnPrefix, rankOf(i), at_ / i.key / 0, out_);
+    listColumns(list.empty() ? S{} : list.front(), prefix_ + i.columnPrefix, rankOf(i), at_ / i.key / 0, out_,
+                i.meaning + ", the first");
   }
   template <class M>
   void sectionMap(const Info& i, const M& named) const {
     for (const auto& [name, s] : named)
-      listColumns(s, prefix_ + i.columnPrefix + name + "_", rankOf(i), at_ / i.key / name, out_);
+      listColumns(s, prefix_ + i.columnPrefix + name + "_", rankOf(i), at_ / i.key / name, out_, i.meaning + ", " + name);
   }
 
  private:
   int rankOf(const Info& i) const { return i.columnRank != 0 ? i.columnRank : rank_; }
   void add(const Info& i) const {
-    if (i.isColumn) out_.push_back({prefix_ + (i.columnName.empty() ? i.key : i.columnName), rankOf(i), at_ / i.key});
+    if (i.isColumn)
+      out_.push_back({prefix_ + (i.columnName.empty() ? i.key : i.columnName), rankOf(i), at_ / i.key,
+                      context_.empty() ? i.meaning : context_ + ": " + i.meaning});
   }
   std::string prefix_;
   int rank_;
   nlohmann::json::json_pointer at_;
   std::vector<Column>& out_;
+  std::string context_;
 };
 
 template <class S>
 void listColumns(const S& s, const std::string& prefix, int rank, const nlohmann::json::json_pointer& at,
-                 std::vector<Column>& out) {
-  ColumnLister lister(prefix, rank, at, out);
+                 std::vector<Column>& out, const std::string& context) {
+  ColumnLister lister(prefix, rank, at, out, context);
   visitConst(s, lister);
 }
 

@@ -1,5 +1,7 @@
 #include "study/run_row.h"
 
+#include <algorithm>
+
 #include "report/csv_writer.h"
 #include "sim/run_results.h"
 
@@ -38,6 +40,19 @@ const std::vector<std::string>& metricColumns() {
     return c;
   }();
   return columns;
+}
+
+std::vector<ColumnMeaning> metricColumnMeanings() {
+  std::vector<ColumnMeaning> out{{"status", "status", "how the run ended (complete, fell, diverged, …) or why it has no "
+                                                     "result (bad_input, error, crashed)"},
+                                 {"message", "message", "why, for a run that did not complete"}};
+  for (const fields::Column& c : resultColumns()) {
+    std::string dotted = c.at.to_string();
+    std::replace(dotted.begin(), dotted.end(), '/', '.');
+    out.push_back({c.name, dotted.substr(1), c.meaning});
+  }
+  out.push_back({"wall_time_s", "", "[s] the run's time in its worker, from loading the scenario to the summary"});
+  return out;
 }
 
 std::vector<std::string> metricValues(const std::string& status, const std::string& message,

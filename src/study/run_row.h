@@ -16,6 +16,16 @@ namespace ridersim::study {
 /// The metric columns, after the varied ones, with their units; "wall_time_s" is the last.
 const std::vector<std::string>& metricColumns();
 
+/// What a metric column holds, for its reference page (scenarios/studies/COLUMNS.md).
+struct ColumnMeaning {
+  std::string name;
+  std::string source;   ///< where in the run's summary.json, as a dotted key; empty: the study's own
+  std::string meaning;
+};
+
+/// metricColumns() with their meanings, from the result declarations.
+std::vector<ColumnMeaning> metricColumnMeanings();
+
 /// The run's values in metricColumns() order, as table text: numbers with the run tables' 9
 /// significant digits, empty where a run has no such figure (no trigger, no braking, a failed start).
 /// `status` and `message` come from the caller: a run that could not start has no summary.

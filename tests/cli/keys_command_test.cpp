@@ -15,15 +15,25 @@ namespace {
 
 using test::runCli;
 
-TEST(KeysCommand, TheReferencePageIsWhatTheCommandPrints) {
-  const auto r = runCli("keys --markdown");
-  ASSERT_EQ(r.status, 0) << r.out;
-  std::ifstream in(dataPath("scenarios/KEYS.md"), std::ios::binary);
-  ASSERT_TRUE(in) << "scenarios/KEYS.md is missing";
-  std::ostringstream page;
-  page << in.rdbuf();
-  EXPECT_EQ(r.out, page.str()) << "scenarios/KEYS.md differs from the declarations: regenerate it with "
-                                  "`ridersim keys --markdown > scenarios/KEYS.md`";
+/// The shipped page `page` (in the data folder) is exactly what `ridersim keys <flag>` prints; returns that.
+std::string expectPageIsOutput(const std::string& flag, const std::string& page) {
+  const auto r = runCli("keys " + flag);
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::ifstream in(dataPath(page), std::ios::binary);
+  EXPECT_TRUE(in) << page << " is missing";
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(r.out, text.str()) << page << " differs from the declarations: regenerate it with `ridersim keys " << flag
+                               << " > " << page << "`";
+  return r.out;
+}
+
+TEST(KeysCommand, TheReferencePageIsWhatTheCommandPrints) { expectPageIsOutput("--markdown", "scenarios/KEYS.md"); }
+
+TEST(KeysCommand, TheSweepColumnsPageIsWhatTheCommandPrints) {
+  const std::string out = expectPageIsOutput("--columns", "scenarios/studies/COLUMNS.md");
+  // A column with its source and a meaning that says what it is, not "its time".
+  EXPECT_NE(out.find("| `trigger_time_s` | `safety.trigger_time_s` | the first trigger: its time |"), std::string::npos) << out;
 }
 
 TEST(KeysCommand, ListsNestedKeysWithTheirUnitRangeAndDefault) {
