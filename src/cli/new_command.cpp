@@ -83,7 +83,7 @@ std::string copyText(const std::string& source, const fs::path& sourceFile, cons
       "# Written by `ridersim new {} --from {}` from {}{}.\n"
       "# Relative paths in it are looked for beside this file first, then in ridersim's data folder\n"
       "# (the source tree, or $RIDERSIM_DATA_DIR): `../bodies/vehicle.yaml` is the shipped vehicle until you put\n"
-      "# your own at that path beside this file. Every key: `ridersim keys`.\n",
+      "# your own at that path beside this file. Every key: `ridersim keys`.\n#\n",
       name, from, shipped ? relative.generic_string() : sourceFile.string(), shipped ? " (shipped)" : "");
   std::istringstream lines(source);
   std::string body, line;
