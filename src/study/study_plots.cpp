@@ -24,12 +24,18 @@ struct Figure {
 };
 
 /// In the order a reader asks about a run: was the crouch caught, how hard it was, how the vehicle
-/// braked and stopped, what the motors and tyres gave, what each detector saw, what the joints bore.
+/// braked and stopped; what the push or the obstacle did (empty in a study without them, so they come
+/// before the figures every run has); what the motors and tyres gave, what each detector saw, what the
+/// joints bore.
 constexpr Figure kHeadlineFigures[] = {
     {"trigger_time_s", "safety trigger time [s]"},
     {"peak_platform_force_rise_N", "peak platform-force rise [N]"},
     {"max_abs_pitch_while_braking_deg", "largest pitch while braking [deg]"},
     {"stopping_distance_m", "stopping distance after the trigger [m]"},
+    {"disturbance_peak_pitch_change_deg", "pitch change after the push [deg]"},
+    {"disturbance_travel_m", "travel after the push [m]"},
+    {"obstacle_peak_wheel_load_N", "peak wheel load at the obstacle [N]"},
+    {"homologation_max_slip_m_per_s", "largest wheel slip on the track [m/s]"},
     {"max_abs_pitch_deg", "largest chassis pitch [deg]"},
     {"max_abs_motor_torque_Nm", "largest motor torque [N·m]"},
     {"min_tire_load_N", "least tyre load [N]"},
@@ -38,10 +44,6 @@ constexpr Figure kHeadlineFigures[] = {
     {"absolute_peak_N", "absolute detector: peak force rise [N]"},
     {"relative_peak_share_of_standing", "relative detector: peak rise [share of standing force]"},
     {"rate_peak_N_per_s", "rate detector: peak force rate [N/s]"},
-    {"disturbance_peak_pitch_change_deg", "pitch change after the push [deg]"},
-    {"disturbance_travel_m", "travel after the push [m]"},
-    {"obstacle_peak_wheel_load_N", "peak wheel load at the obstacle [N]"},
-    {"homologation_max_slip_m_per_s", "largest wheel slip on the track [m/s]"},
     {"max_knee_moment_Nm", "largest knee moment [N·m]"},
     {"max_hip_moment_Nm", "largest hip moment [N·m]"},
 };
