@@ -17,6 +17,18 @@ endforeach()
 option(RIDERSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIDERSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RIDERSIM_FUZZ "Build the libFuzzer targets (clang only; instruments the library)" OFF)
+# The Python package (src/python/) is a shared module that links every static library of the project,
+# so their code must be position-independent. Not with the sanitizers: an ASan-instrumented module
+# cannot be loaded into an uninstrumented Python interpreter.
+if(RIDERSIM_SANITIZE OR RIDERSIM_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(RIDERSIM_PYTHON "Build the Python package `ridersim` (pybind11, for /usr/bin/python3)" ${python_default})
+if(RIDERSIM_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

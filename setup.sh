@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   gnuplot-nox ffmpeg clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
+  pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-pytest python3-matplotlib
 )
 
 install_missing() {
@@ -37,6 +38,21 @@ install_missing() {
 build() {
   cmake --preset release >/dev/null
   cmake --build --preset release
+  install_python_path
+}
+
+# `import ridersim` for Debian's /usr/bin/python3: a .pth file in its site-packages naming the
+# build's package folder (build/release/python; src/python/README.md). As root, the machine's
+# site-packages (/usr/local/lib/python3.*/dist-packages), else the user's (python3 -m site --user-site).
+install_python_path() {
+  local site
+  if [ "$(id -u)" -eq 0 ]; then
+    site="$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')"
+  else
+    site="$(/usr/bin/python3 -m site --user-site)"
+  fi
+  mkdir -p "$site"
+  printf '%s\n' "$PWD/build/release/python" > "$site/ridersim.pth"
 }
 
 stage() { printf '\n=== %s\n' "$*"; }

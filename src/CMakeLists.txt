@@ -71,3 +71,8 @@ target_link_libraries(ridersim INTERFACE ${libraries})
 
 # The command-line front end is a thin layer over the libraries.
 add_subdirectory(cli)
+
+# The Python package, over the same libraries (src/python/README.md).
+if(RIDERSIM_PYTHON)
+  add_subdirectory(python)
+endif()
