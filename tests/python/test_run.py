@@ -35,6 +35,7 @@ def test_run_gives_the_command_lines_summary_and_tables(in_tmp):
     assert without_wall_times(read_summary(in_tmp / "python")) == without_wall_times(written)
     for name in ("timeseries", "joint_loads"):
         assert_same_cells(run.tables[name], read_table(in_tmp / "cli" / f"{name}.csv"), digits=9)
+    assert list(run.load_cells.columns) == [c for c in run.timeseries.columns if c.startswith("load_cell_")] != []
     assert_same_cells(run.states, read_table(in_tmp / "cli" / "states.csv"), digits=17)
     events = pd.read_csv(in_tmp / "cli" / "events.csv", float_precision="round_trip", keep_default_na=False)
     assert list(run.events.reset_index()["event"]) == list(events["event"])

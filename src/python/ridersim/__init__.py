@@ -3,7 +3,7 @@ arrays and pandas DataFrames.
 
     import ridersim
     run = ridersim.run("scenarios/D-short-panic-crouch.yaml", set={"subject.mass_kg": 55})
-    run.status, run.summary["safety"], run.timeseries["platform_force_N"].max()
+    run.status, run.summary["safety"], run.timeseries["platform_force_rise_N"].max()
     riders = ridersim.sweep("scenarios/studies/detector-population.yaml", jobs=2)
 
 Every call is the library the command line uses (`ridersim run`, `ridersim sweep`, `ridersim scale`,
@@ -74,9 +74,10 @@ class Run:
     summary:      summary.json as a dict (with outputs=None, without the lists of written files and
                   pictures that only a folder has)
     events:       events.csv: time_s (the index), event, value, detail
-    timeseries, joint_loads, joint_angles, states:
+    timeseries, joint_loads, joint_angles, states, load_cells:
                   the recorded tables as DataFrames indexed by time, units in the column names
-                  (timeseries.csv, joint_loads.csv, joint_angles.mot, states.csv)
+                  (timeseries.csv, joint_loads.csv, joint_angles.mot, states.csv; load_cells is
+                  timeseries' load_cell_* columns)
     outputs:      the run folder written, or None
     simulation_wall: (start, end) of the simulation on time.monotonic()'s clock [s]
     """
@@ -100,6 +101,12 @@ class Run:
         return self.tables.get("joint_loads")
 
     @property
+    def load_cells(self) -> pd.DataFrame:
+        """The platform's load cells (timeseries.csv's load_cell_* columns): normal and shear forces
+        and the centre of pressure under each foot."""
+        return self.timeseries.filter(regex="^load_cell_")
+
+    @property
     def joint_angles(self) -> pd.DataFrame:
         return self.tables["joint_angles"]
 
@@ -116,7 +123,7 @@ def run(scenario: PathLike, set: Optional[Mapping[str, Any]] = None, outputs: Op
     """Simulates a scenario file, as `ridersim run SCENARIO [--set key=value ...] [--out OUTPUTS]`.
 
     scenario: a scenario file (scenarios/*.yaml; ridersim.data_path("scenarios/...") finds a shipped one)
-    set:      overrides, {"subject.mass_kg": 55, "simulation.duration_s": 4} (scenarios/KEYS.md lists
+    set:      overrides, {"subject.mass_kg": 55, "duration_s": 4} (scenarios/KEYS.md lists
               every key); values may be Python numbers, bools, strings or lists
     outputs:  a folder to write the usual run folder into too (the previous run in it is replaced only
               once the new one is complete); None writes nothing at all
