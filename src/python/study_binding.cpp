@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -36,6 +37,10 @@ struct SweepOutcome {
 /// report.html are written when `writeReport` and every run is done.
 SweepOutcome runStudy(const StudyPlan& plan, const std::string& folder, int jobs, bool keepRuns, bool writeReport,
                       const std::atomic<bool>* interrupt) {
+  // runLocally() waits for any child of the process (waitpid(-1)): two studies at once, from two
+  // Python threads, would take each other's runs. One at a time; the second waits for the first.
+  static std::mutex oneStudyAtATime;
+  const std::lock_guard<std::mutex> held(oneStudyAtATime);
   const auto start = Clock::now();
   const report::FolderLock lock(folder, "outputs");
   const ResultStore store(folder + "/results");
