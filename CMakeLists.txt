@@ -26,9 +26,6 @@ else()
   set(python_default ON)
 endif()
 option(RIDERSIM_PYTHON "Build the Python package `ridersim` (pybind11, for /usr/bin/python3)" ${python_default})
-if(RIDERSIM_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -45,6 +42,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Flags shared by every target of the project (not by the imported libraries).
 add_library(ridersim_flags INTERFACE)
 target_compile_options(ridersim_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(RIDERSIM_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # -fPIC alone would let every global function be interposed, which keeps the compiler from inlining
+  # it within its own file; nothing here is meant to be interposed, so keep the executable's speed.
+  target_compile_options(ridersim_flags INTERFACE -fno-semantic-interposition)
+endif()
 if(RIDERSIM_SANITIZE)
   target_compile_options(ridersim_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
