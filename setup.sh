@@ -15,12 +15,16 @@ packages=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   gnuplot-nox ffmpeg clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
-  libjs-three chromium   # the 3D replay in report.html (three.js, inlined); its headless browser test
+  libjs-three                       # three.js, inlined into report.html for the 3D replay
+  pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-matplotlib   # the Python package
 )
+# Only for `./setup.sh test`: the browser the report tests open pages in, and pytest.
+test_packages=(chromium python3-pytest)
 
+# install_missing PACKAGE...: installs those of them that are missing.
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -38,6 +42,21 @@ install_missing() {
 build() {
   cmake --preset release >/dev/null
   cmake --build --preset release
+  install_python_path
+}
+
+# `import ridersim` for Debian's /usr/bin/python3: a .pth file in its site-packages naming the
+# build's package folder (build/release/python; src/python/README.md). As root, the machine's
+# site-packages (/usr/local/lib/python3.*/dist-packages), else the user's (python3 -m site --user-site).
+install_python_path() {
+  local site
+  if [ "$(id -u)" -eq 0 ]; then
+    site="$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')"
+  else
+    site="$(/usr/bin/python3 -m site --user-site)"
+  fi
+  mkdir -p "$site"
+  printf '%s\n' "$PWD/build/release/python" > "$site/ridersim.pth"
 }
 
 stage() { printf '\n=== %s\n' "$*"; }
@@ -45,7 +64,7 @@ stage() { printf '\n=== %s\n' "$*"; }
 mode="${1:-run}"
 case "$mode" in
   run)
-    install_missing
+    install_missing "${packages[@]}"
     build
     shift || true
     scenario="scenarios/D-panic-crouch-safety.yaml"
@@ -53,7 +72,7 @@ case "$mode" in
     ./build/release/src/cli/ridersim run "$scenario" "$@"
     ;;
   test)
-    install_missing
+    install_missing "${packages[@]}" "${test_packages[@]}"
     build
     stage "sanitizer build (clang, ASan + UBSan): the test suite and the loaders' fuzzers"
     cmake --preset sanitize >/dev/null
