@@ -169,7 +169,8 @@ MotionProfile readProfile(yaml::Document& doc) {
 
 }  // namespace
 
-MotionProfile loadMotionProfile(const std::string& file) {
+MotionProfile loadMotionProfile(const std::string& file, const MotionTableSettings& table) {
+  if (isOpenSimTableFile(file)) return motionFromTable(readOpenSimTable(file), table);
   return yaml::readFile(file, readProfile);
 }
 

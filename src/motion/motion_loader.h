@@ -11,15 +11,19 @@
 //       - sine: {duration_s: 8, amplitude_deg: 10, period_s: 2, phase_deg: 0, fade_s: 1}
 //       - table: {time_s: [0, 1, 2], angle_deg: [30, 35, 30]}  # first angle = the angle reached so far
 // Joints that are not listed hold the reference posture.
+//
+// A file ending in .mot or .sto is an OpenSim table of joint angles instead (table_motion.h).
 
 #include <string>
 
 #include "motion/motion_profile.h"
+#include "motion/table_motion.h"
 
 namespace ridersim::motion {
 
-/// Throws InputError listing every problem of the file.
-MotionProfile loadMotionProfile(const std::string& file);
+/// Throws InputError listing every problem of the file. `table` says how an OpenSim table drives the
+/// joints (unused for a YAML motion).
+MotionProfile loadMotionProfile(const std::string& file, const MotionTableSettings& table = {});
 MotionProfile parseMotionProfile(const std::string& text, const std::string& name);
 
 }  // namespace ridersim::motion

@@ -8,7 +8,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
+#include "core/diagnostics.h"
 #include "core/side.h"
 #include "motion/joint_trajectory.h"
 
@@ -25,6 +27,8 @@ struct MotionProfile {
   std::string name;         ///< file stem, e.g. "panic-crouch"
   std::string description;
   std::string sourceFile;
+  /// What reading the file found worth saying but not refusing (an OpenSim table that starts moving).
+  std::vector<Diagnostic> warnings;
 
   const JointTrajectory& trajectory(ActuatedJoint joint, Side side) const {
     return trajectories[static_cast<int>(joint)][sideIndex(side)];

@@ -82,7 +82,7 @@ void loadGroundFile(const Scenario& scenario, ModelInputs& in) {
 SegmentedDriverInputs loadSegmentedDriver(const Scenario& scenario, const anthropometry::SegmentSet& segments) {
   const DriverSpec& d = scenario.driver;
   SegmentedDriverInputs s;
-  s.motion = motion::loadMotionProfile(d.motionFile);
+  s.motion = motion::loadMotionProfile(d.motionFile, d.motionTable);
   const double mass = segments.subject.mass, height = segments.subject.height;
   s.contact = interface::loadDriverInterface(d.interfaceFile).forSubject(mass, height);
   if (d.handLoadDown) s.contact.standingHandLoadDown = *d.handLoadDown;
@@ -124,8 +124,11 @@ ModelInputs loadModelInputs(const Scenario& scenario) {
   }
   loadGroundFile(scenario, in);
   try {
-    if (scenario.driver.model == model::DriverKind::Segmented)
+    if (scenario.driver.model == model::DriverKind::Segmented) {
       in.segmented = loadSegmentedDriver(scenario, in.segments);
+      const std::vector<Diagnostic>& w = in.segmented->motion.warnings;
+      in.warnings.insert(in.warnings.end(), w.begin(), w.end());
+    }
   } catch (const InputError& e) {
     throw locatedInScenario(e, scenario);
   }

@@ -44,6 +44,7 @@
 #include "model/disturbance_spec.h"
 #include "model/driver_kind.h"
 #include "model/integrator_kind.h"
+#include "motion/table_motion.h"
 #include "scenario/homologation_spec.h"
 #include "scenario/setting_views.h"
 #include "vehicle/gear_constraint.h"
@@ -53,6 +54,7 @@ namespace ridersim::scenario {
 struct DriverSpec {
   model::DriverKind model = model::DriverKind::Segmented;  ///< Rigid: the driver's segments welded together onto the chassis
   std::string motionFile;          ///< prescribed elbow/hip/knee motion (segmented only)
+  motion::MotionTableSettings motionTable;  ///< how a .mot/.sto motion drives the joints
   std::string postureFile;         ///< reference posture on the vehicle (bodies/driver-posture.yaml)
   std::string jointsFile;          ///< passive joint properties (bodies/driver-joints.yaml)
   std::string interfaceFile;       ///< grips and feet (bodies/driver-interface.yaml)
@@ -100,7 +102,9 @@ struct DriverSpec {
     using fields::Info;
     const yaml::Range scale = yaml::Range::closed(0.1, 10);
     v.choice(Info{"model", "segmented: 16 jointed segments; rigid: one body welded onto the chassis"}, model);
-    v.path(Info{"motion", "prescribed elbow, hip and knee motion (a segmented driver needs one)"}, motionFile);
+    v.path(Info{"motion", "prescribed elbow, hip and knee motion (a segmented driver needs one): motions/*.yaml, "
+                "or an OpenSim .mot/.sto table of joint angles"}, motionFile);
+    v.section(Info{"motion_table", "how an OpenSim .mot/.sto motion drives the joints"}, motionTable);
     v.path(Info{"posture", "reference posture on the vehicle; none: bodies/driver-posture.yaml"}, postureFile);
     v.path(Info{"joints", "passive joint properties; none: bodies/driver-joints.yaml"}, jointsFile);
     v.path(Info{"interface", "grips and feet; none: bodies/driver-interface.yaml"}, interfaceFile);
@@ -334,6 +338,7 @@ struct VideoSpec {
 struct OutputSpec {
   double rate = 200;  ///< recording rate [Hz]
   bool plots = true;
+  bool openSimModel = true;  ///< write driver.osim
   SnapshotSpec snapshots;
   FrameSpec frames;
   VideoSpec video;
@@ -351,6 +356,7 @@ struct OutputSpec {
     using fields::Info;
     v.number(Info{"rate_Hz", "recording rate"}.in("Hz").within(yaml::Range::closed(1, 10000)), rate);
     v.flag(Info{"plots", "draw the run's plots"}, plots);
+    v.flag(Info{"opensim_model", "write driver.osim, the run's driver and vehicle as an OpenSim 4 model"}, openSimModel);
     v.section(Info{"snapshots", "pictures of the run at times"}, snapshots);
     FramesAtRate sequence{frames, rate};
     bool framesGiven = frames.every > 0;

@@ -1,1 +1,1 @@
-ridersim_add_test(motion_test joint_trajectory_test.cpp motion_loader_test.cpp)
+ridersim_add_test(motion_test joint_trajectory_test.cpp motion_loader_test.cpp opensim_table_test.cpp)
