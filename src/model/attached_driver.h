@@ -68,6 +68,13 @@ struct ActuatedJointState {
   double torque = 0;  ///< [N·m] the muscles' torque that the prescribed motion needs (flexion +)
 };
 
+/// One of the driver's bodies with its name: a segment's ("L_Thigh", as anthropometry names it), or
+/// "driver" for the rigid lump.
+struct NamedBody {
+  SimTK::MobilizedBodyIndex body;
+  std::string name;
+};
+
 class AttachedDriver {
  public:
   virtual ~AttachedDriver() = default;
@@ -83,6 +90,8 @@ class AttachedDriver {
   /// actuatedJoints()), then the shoulder flexion, left and right (Stage::Position). Empty for a
   /// rigid driver.
   virtual std::vector<JointAngle> jointAngles(const SimTK::State& state) const = 0;
+  /// Every body the driver added to the rig, named (none for a stand-in without bodies of its own).
+  virtual std::vector<NamedBody> bodies() const { return {}; }
   /// Makes `state` (the start of a run, realized to Stage::Position) a starting point the driver can
   /// hold; a segmented driver sets its postural torques so that it starts in static equilibrium.
   virtual void prepareInitialState(SimTK::State&) const {}

@@ -28,6 +28,7 @@ class RigidDriver final : public AttachedDriver {
   std::vector<JointLoad> jointLoads(const SimTK::State&) const override { return {}; }
   std::vector<ActuatedJointState> actuatedJoints(const SimTK::State&) const override { return {}; }
   std::vector<JointAngle> jointAngles(const SimTK::State&) const override { return {}; }
+  std::vector<NamedBody> bodies() const override { return {{body_.getMobilizedBodyIndex(), "driver"}}; }
 
  private:
   SimTK::MobilizedBody body_;

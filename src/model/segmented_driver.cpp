@@ -160,6 +160,13 @@ std::vector<ActuatedJointState> SegmentedDriver::actuatedJoints(const SimTK::Sta
   return out;
 }
 
+std::vector<NamedBody> SegmentedDriver::bodies() const {
+  std::vector<NamedBody> out;
+  for (const anthropometry::Segment& segment : model_->segments().segments)
+    out.push_back({model_->body(segment.kind, segment.side), segment.name()});
+  return out;
+}
+
 std::vector<JointAngle> SegmentedDriver::jointAngles(const SimTK::State& state) const {
   std::vector<JointAngle> out;
   for (motion::ActuatedJoint joint : motion::kActuatedJoints)

@@ -44,6 +44,7 @@ class SegmentedDriver final : public AttachedDriver {
   void addStepOff(SimTK::MultibodySystem& system, std::function<void(double, const std::string&)> onLeave) const override;
   bool footOnPlatform(const SimTK::State& state, Side side) const override { return !model_->footReleased(state, side); }
 
+  std::vector<NamedBody> bodies() const override;
   const driver::DriverModel& model() const { return *model_; }
 
   DriverKind kind() const override { return DriverKind::Segmented; }

@@ -20,6 +20,7 @@
 #include "report/output_file.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
+#include "outputs/opensim_model.h"
 #include "outputs/written_outputs.h"
 
 namespace ridersim::outputs {
@@ -59,6 +60,16 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim:
   writeTable(folder.file("states.csv"), traces.states, report::kExactDigits, complete);
   if (complete) report::writeMot(folder.file("joint_angles.mot"), traces.angles);
   return files;
+}
+
+/// driver.osim: the run's model in its first recorded configuration (outputs/opensim_model.h).
+void writeOpenSimModel(const sim::PreparedRun& run, const sim::RunTraces& traces, const report::RunFolder& folder) {
+  const model::Rig& rig = *run.model.rig;
+  SimTK::State state = rig.system().getDefaultState();
+  state.updQ() = traces.configurations.front().second;
+  rig.system().realize(state, SimTK::Stage::Position);
+  report::writeFileAtomically(folder.file("driver.osim"), openSimModel(rig, *run.model.driver, run.model.disturbances.payloads,
+                                                                       state, run.scenario.name));
 }
 
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
@@ -180,6 +191,10 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
     writeEvents(folder.file("events.csv"), *run.log);
     files.push_back("events.csv");
     outputs.files = files;
+    if (complete && run.scenario.outputs.openSimModel && !traces.configurations.empty()) {
+      writeOpenSimModel(run, traces, folder);
+      outputs.openSimModel = "driver.osim";
+    }
     if (!complete) {
       outputs.partial = true;
     } else if (interrupted(interrupt)) {

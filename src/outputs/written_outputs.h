@@ -71,6 +71,8 @@ struct WrittenOutputs {
   std::optional<bool> partial;  ///< set (true) when a file is missing or a table is a ".part" file
   std::optional<PicturesResult> pictures;
   std::optional<IoErrorResult> ioError;
+  /// driver.osim when written (outputs.opensim_model); kept out of `files`, whose list predates it.
+  std::optional<std::string> openSimModel;
   WritingPerformance performance;
   template <class V>
   void fields(V& v) {
@@ -78,6 +80,8 @@ struct WrittenOutputs {
     v.value(fields::Info{"partial_outputs", "some outputs are missing or incomplete"}.orAbsent(), partial);
     v.optionalSection(fields::Info{"pictures", "the pictures of a finished run"}.orAbsent(), pictures);
     v.optionalSection(fields::Info{"io_error", "the write that failed"}.orAbsent(), ioError);
+    v.value(fields::Info{"opensim_model", "the run as an OpenSim 4 model (outputs/opensim_model.h)"}.orAbsent(),
+            openSimModel);
     v.section({"performance", "the run's performance"}, performance);
   }
 };

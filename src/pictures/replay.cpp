@@ -107,7 +107,7 @@ std::vector<sim::RecordedConfiguration> parseStates(std::istream& in, const std:
   nextLine(1);
   const std::vector<std::string> header = cells(line);
   if (header.empty() || header.front() != "time_s")
-    fileError(path, 1, "expected the header \"time_s,q0,q1,...\"");
+    fileError(path, 1, "expected the header \"time_s\" and one column per coordinate (\"chassis_qw,...\"; an older run: \"q0,q1,...\")");
   if (static_cast<int>(header.size()) != nq + 1)
     fileError(path, 1, fmt::format("{} coordinates recorded, but the model rebuilt from the scenario has {}: the "
                                    "scenario or the files it names changed since the run",

@@ -33,7 +33,8 @@ struct RecordedRun {
 RecordedRun loadRecordedRun(const std::string& folder);
 
 /// The configurations of a states.csv read from `in` (named `path` in messages) for a model with `nq`
-/// coordinates: the header "time_s,q0,...", then rows of finite numbers, lines ending in LF, times
+/// coordinates: the header "time_s" and one name per coordinate (model/body_names.h; any names, so that a
+/// run of an older ridersim, "q0,q1,...", replays too), then rows of finite numbers, lines ending in LF, times
 /// increasing from 0. Anything else throws InputError naming the file and the line.
 std::vector<sim::RecordedConfiguration> parseStates(std::istream& in, const std::string& path, int nq);
 

@@ -39,15 +39,30 @@ struct SubjectResult {
   }
 };
 
+/// One segment of the subject's driver, as scaled (anthropometry/segment.h).
+struct SegmentResult {
+  double mass = 0;
+  std::array<double, 3> com{}, inertia{};
+  template <class V>
+  void fields(V& v) {
+    v.number({"mass_kg", "its mass"}, mass);
+    v.value(fields::Info{"com_m", "its centre of mass in the segment frame (origin at the proximal joint centre)"}, com);
+    v.value(fields::Info{"inertia_kgm2", "its principal moments about the centre of mass, along the segment axes"},
+            inertia);
+  }
+};
+
 struct DriverResult {
   std::string model, motion;
   double mass = 0, jointStiffnessFactor = 1;
+  std::map<std::string, SegmentResult> segments;  ///< by segment name ("L_Thigh")
   template <class V>
   void fields(V& v) {
     v.text({"model", "the driver model"}, model);
     v.number(fields::Info{"mass_kg", "the driver model's mass"}.column(50, "driver_mass_kg"), mass);
     v.text({"motion", "the motion file"}, motion);
     v.number({"joint_stiffness_factor", "on the passive joint stiffnesses"}, jointStiffnessFactor);
+    v.sectionMap({"segments", "the subject's segments, as scaled: mass, centre of mass, inertia"}, segments);
   }
 };
 

@@ -139,7 +139,9 @@ RunResults resultsOf(const PreparedRun& run, const SimulatedRun& result, double 
   r.endTime = result.endTime;
   r.duration = sc.simulation.duration;
   r.subject = {sc.subject.height, sc.subject.mass, std::string(nameOf(sc.subject.sex)), sc.subject.table};
-  r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.inputs.jointStiffnessFactor()};
+  r.driver = {m.driver->modelName(), sc.driver.motionFile, m.driver->mass(), m.inputs.jointStiffnessFactor(), {}};
+  for (const anthropometry::Segment& g : m.inputs.segments.segments)
+    r.driver.segments[g.name()] = {g.mass, {g.com[0], g.com[1], g.com[2]}, {g.inertia[0], g.inertia[1], g.inertia[2]}};
   r.vehicle = {sc.vehicle.file, m.inputs.tireSet};
   if (!sc.groundFile.empty()) r.ground = GroundResult{sc.groundFile, m.inputs.ground.name, {}, {}};
   r.planar = {{planar.bodyMass, planar.bodyInertia, planar.comHeight},

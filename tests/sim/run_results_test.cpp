@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "../support/prepared_run.h"
 #include "sim/run_stages.h"
@@ -41,6 +42,12 @@ std::set<std::string> addedKeys() {
   for (const char* joint : {"ankle", "knee", "hip", "shoulder", "elbow", "neck"})
     for (const char* what : {"max_force_N", "max_moment_Nm"})
       keys.insert(std::string("/peaks/main_joints/") + joint + "/" + what);
+  // The subject's scaled segments, which driver.osim's bodies are checked against.
+  std::vector<std::string> segments{"Head", "Neck", "Torso", "Pelvis"};
+  for (const char* side : {"L_", "R_"})
+    for (const char* limb : {"UpperArm", "Forearm", "Hand", "Thigh", "Calf", "Foot"}) segments.push_back(std::string(side) + limb);
+  for (const std::string& segment : segments)
+    for (const char* what : {"mass_kg", "com_m", "inertia_kgm2"}) keys.insert("/driver/segments/" + segment + "/" + what);
   return keys;
 }
 
