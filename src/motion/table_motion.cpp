@@ -1,6 +1,7 @@
 #include "motion/table_motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -41,20 +42,51 @@ std::string ridersimColumn(ActuatedJoint joint, Side side) {
   return fmt::format("{}_{}_flexion", jointName(joint), sideName(side));
 }
 
-/// A quintic spline through a column's samples, on the table's local time.
+/// A quintic spline through a column's samples, on the table's local time. The spline is a quintic
+/// polynomial between knots; each piece is rebuilt once from the spline's value, slope and curvature
+/// at its two ends (exactly that polynomial), so that sampling it, at every realization of the
+/// model, is a search and a Horner sum rather than Simbody's general spline evaluation.
 class SplineSegment final : public TrajectorySegment {
  public:
-  SplineSegment(SimTK::Spline spline, double duration) : spline_(std::move(spline)), duration_(duration) {}
-  double duration() const override { return duration_; }
+  SplineSegment(const SimTK::Spline& spline, std::vector<double> knots) : knots_(std::move(knots)) {
+    const auto at = [&](double x) {
+      const SimTK::Vector v(1, x);
+      return std::array<double, 3>{spline.calcValue(v), spline.calcDerivative(std::vector<int>{0}, v),
+                                   spline.calcDerivative(std::vector<int>{0, 0}, v)};
+    };
+    std::array<double, 3> left = at(knots_.front());
+    for (std::size_t i = 0; i + 1 < knots_.size(); ++i) {
+      const std::array<double, 3> right = at(knots_[i + 1]);
+      pieces_.push_back(piece(left, right, knots_[i + 1] - knots_[i]));
+      left = right;
+    }
+  }
+  double duration() const override { return knots_.back(); }
   JointSample sample(double tau) const override {
-    const SimTK::Vector x(1, std::clamp(tau, 0.0, duration_));
-    return {spline_.calcValue(x), spline_.calcDerivative(std::vector<int>{0}, x),
-            spline_.calcDerivative(std::vector<int>{0, 0}, x)};
+    tau = std::clamp(tau, knots_.front(), knots_.back());
+    const std::size_t i = std::min<std::size_t>(
+        static_cast<std::size_t>(std::upper_bound(knots_.begin(), knots_.end(), tau) - knots_.begin()), pieces_.size()) - 1;
+    const double h = knots_[i + 1] - knots_[i], s = (tau - knots_[i]) / h;
+    const std::array<double, 6>& c = pieces_[i];
+    double p = c[5], dp = 5 * c[5], ddp = 20 * c[5];
+    for (int k = 4; k >= 0; --k) {
+      p = p * s + c[static_cast<std::size_t>(k)];
+      if (k >= 1) dp = dp * s + k * c[static_cast<std::size_t>(k)];
+      if (k >= 2) ddp = ddp * s + k * (k - 1) * c[static_cast<std::size_t>(k)];
+    }
+    return {p, dp / h, ddp / (h * h)};
   }
 
  private:
-  SimTK::Spline spline_;
-  double duration_;
+  /// The quintic in s = (t - t_i)/h with value, slope and curvature `a` at s = 0 and `b` at s = 1.
+  static std::array<double, 6> piece(const std::array<double, 3>& a, const std::array<double, 3>& b, double h) {
+    const double c0 = a[0], c1 = h * a[1], c2 = 0.5 * h * h * a[2];
+    const double Y = b[0] - (c0 + c1 + c2), V = h * b[1] - (c1 + 2 * c2), A = h * h * b[2] - 2 * c2;
+    return {c0, c1, c2, 10 * Y - 4 * V + 0.5 * A, -15 * Y + 7 * V - A, 6 * Y - 3 * V + 0.5 * A};
+  }
+
+  std::vector<double> knots_;                 ///< local times of the rows, from 0
+  std::vector<std::array<double, 6>> pieces_; ///< one quintic per interval
 };
 
 /// Which column drives a joint, and with which sign; column -1: the joint holds the reference.
@@ -178,9 +210,10 @@ class TableReader {
       x[static_cast<int>(i)] = table_.times[i] - table_.times.front();
       y[static_cast<int>(i)] = change[i];
     }
-    const double duration = x[static_cast<int>(n) - 1];
+    std::vector<double> knots(n);
+    for (std::size_t i = 0; i < n; ++i) knots[i] = x[static_cast<int>(i)];
     auto segment = std::make_unique<SplineSegment>(
-        SimTK::SplineFitter<SimTK::Real>::fitForSmoothingParameter(5, x, y, 0.0).getSpline(), duration);
+        SimTK::SplineFitter<SimTK::Real>::fitForSmoothingParameter(5, x, y, 0.0).getSpline(), std::move(knots));
     warnAboutEnds(*segment, joint, side, c, warnings);
     JointTrajectory t(0.0);
     if (settings_.startTime > 0) t.append(makeHold(0.0, settings_.startTime));
