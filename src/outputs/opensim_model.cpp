@@ -82,6 +82,10 @@ struct JointSpec {
   std::array<std::string, 6> axisCoordinates;  ///< rotation1..3, translation1..3
   std::array<SimTK::Vec3, 6> axes{SimTK::Vec3(1, 0, 0), SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, 1),
                                   SimTK::Vec3(1, 0, 0), SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, 1)};
+  /// How a configuration gives the coordinates' values (openSimMotion): a pin's q (plus the reference
+  /// flexion for the driver's), a ball's rotation from F to M, the chassis' attitude and place.
+  enum class Source { None, Pin, Ball, Chassis } source = Source::None;
+  double offset = 0;  ///< a pin's coordinate = offset + q
 };
 
 Element joint(const JointSpec& j, const std::string& parentPath, const std::string& parentName,
@@ -118,6 +122,30 @@ class ModelWriter {
     if (segmented_)
       for (const driver::DriverModel::JointRealisation& j : segmented_->model().jointRealisations())
         if (j.kind != driver::DriverModel::JointRealisation::Kind::Constraint) driverJoints_[j.mobilizer] = &j;
+  }
+
+  /// Time, then every coordinate of the model in its order: degrees for rotations, metres for the
+  /// chassis' place, one row per configuration.
+  report::MotTable motion(const std::vector<sim::RecordedConfiguration>& configurations) const {
+    report::MotTable table;
+    table.name = "driver_motion";
+    table.inDegrees = true;
+    table.columns = {"time"};
+    std::vector<std::pair<SimTK::MobilizedBodyIndex, JointSpec>> joints;
+    for (SimTK::MobilizedBodyIndex ix(1); ix < matter_.getNumBodies(); ++ix) {
+      joints.emplace_back(ix, jointOf(ix));
+      for (const Coordinate& c : joints.back().second.coordinates) table.columns.push_back(c.name);
+    }
+    SimTK::State s = state_;
+    for (const sim::RecordedConfiguration& configuration : configurations) {
+      s.setTime(configuration.first);
+      s.updQ() = configuration.second;
+      rig_.system().realize(s, SimTK::Stage::Position);
+      std::vector<double> row{configuration.first};
+      for (const auto& [ix, j] : joints) appendCoordinates(ix, j, s, row);
+      table.rows.push_back(std::move(row));
+    }
+    return table;
   }
 
   std::string write(const std::string& name) {
@@ -186,6 +214,7 @@ class ModelWriter {
       JointSpec j{"PinJoint", nameOf(ix), {{nameOf(ix) + "_angle", b.getOneQ(state_, SimTK::MobilizerQIndex(0)),
                                              -10 * SimTK::Pi, 10 * SimTK::Pi}},
                   b.getInboardFrame(state_), b.getOutboardFrame(state_), {}};
+      j.source = JointSpec::Source::Pin;
       return j;
     }
     // Welds, locked feet and anything else: fixed where the default pose has it.
@@ -206,6 +235,7 @@ class ModelWriter {
                 {"chassis_yaw", "chassis_pitch", "chassis_roll", "chassis_x", "chassis_y", "chassis_z"}};
     j.axes = {SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, -1), SimTK::Vec3(1, 0, 0),
               SimTK::Vec3(1, 0, 0), SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, 1)};
+    j.source = JointSpec::Source::Chassis;
     return j;
   }
 
@@ -222,15 +252,45 @@ class ModelWriter {
       const driver::ActuatedJoint& a = dm.actuated(r.joint.kind, *r.joint.side);
       const double flexion = a.referenceAngle + b.getOneQ(state_, SimTK::MobilizerQIndex(0));
       const SimTK::Transform X_AF(SimTK::Rotation(axis, SimTK::ZAxis), centre);
-      return JointSpec{"PinJoint", name,
-                       {{name + "_flexion", flexion, a.referenceAngle - kFlexionRange, a.referenceAngle + kFlexionRange}},
-                       X_AF, ~X * X_AF * SimTK::Transform(SimTK::Rotation(flexion, SimTK::ZAxis)), {}};
+      JointSpec j{"PinJoint", name,
+                  {{name + "_flexion", flexion, a.referenceAngle - kFlexionRange, a.referenceAngle + kFlexionRange}},
+                  X_AF, ~X * X_AF * SimTK::Transform(SimTK::Rotation(flexion, SimTK::ZAxis)), {}};
+      j.source = JointSpec::Source::Pin;
+      j.offset = a.referenceAngle;
+      return j;
     }
     const SimTK::Transform X_AF(SimTK::Rotation(), centre);
     const double half = 0.5 * SimTK::Pi;
-    return JointSpec{"CustomJoint", name,
-                     {{name + "_rx", 0, -half, half}, {name + "_ry", 0, -half, half}, {name + "_rz", 0, -half, half}},
-                     X_AF, ~X * X_AF, {name + "_rx", name + "_ry", name + "_rz", "", "", ""}};
+    JointSpec j{"CustomJoint", name,
+                {{name + "_rx", 0, -half, half}, {name + "_ry", 0, -half, half}, {name + "_rz", 0, -half, half}},
+                X_AF, ~X * X_AF, {name + "_rx", name + "_ry", name + "_rz", "", "", ""}};
+    j.source = JointSpec::Source::Ball;
+    return j;
+  }
+
+  void appendCoordinates(SimTK::MobilizedBodyIndex ix, const JointSpec& j, const SimTK::State& s,
+                         std::vector<double>& row) const {
+    const double deg = units::kDegreesPerRadian;
+    const SimTK::MobilizedBody& b = matter_.getMobilizedBody(ix);
+    switch (j.source) {
+      case JointSpec::Source::Pin:
+        row.push_back((j.offset + b.getOneQ(s, SimTK::MobilizerQIndex(0))) * deg);
+        break;
+      case JointSpec::Source::Ball: {
+        const SimTK::Rotation R_FM = ~j.X_AF.R() * X_AB(ix, s).R() * j.X_BM.R();
+        const SimTK::Vec3 a = R_FM.convertRotationToBodyFixedXYZ();
+        for (int k = 0; k < 3; ++k) row.push_back(a[k] * deg);
+        break;
+      }
+      case JointSpec::Source::Chassis: {
+        const SimTK::Transform X_GC = b.getBodyTransform(s);
+        const SimTK::Vec3 a = X_GC.R().convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::YAxis,
+                                                                              SimTK::ZAxis, SimTK::XAxis);
+        row.insert(row.end(), {a[0] * deg, -a[1] * deg, a[2] * deg, X_GC.p()[0], X_GC.p()[1], X_GC.p()[2]});
+        break;
+      }
+      case JointSpec::Source::None: break;
+    }
   }
 
   /// The axis in the parent about which the child turns as the pin's coordinate (the flexion) grows.
@@ -255,6 +315,12 @@ class ModelWriter {
 };
 
 }  // namespace
+
+report::MotTable openSimMotion(const model::Rig& rig, const model::AttachedDriver& driver,
+                               const std::vector<SimTK::MobilizedBodyIndex>& payloads, const SimTK::State& state,
+                               const std::vector<sim::RecordedConfiguration>& configurations) {
+  return ModelWriter(rig, driver, payloads, state).motion(configurations);
+}
 
 std::string openSimModel(const model::Rig& rig, const model::AttachedDriver& driver,
                          const std::vector<SimTK::MobilizedBodyIndex>& payloads, const SimTK::State& state,

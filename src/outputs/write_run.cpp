@@ -62,14 +62,16 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim:
   return files;
 }
 
-/// driver.osim: the run's model in its first recorded configuration (outputs/opensim_model.h).
+/// driver.osim, the run's model in its first recorded configuration, and driver_motion.mot, all its
+/// coordinates over the run (outputs/opensim_model.h).
 void writeOpenSimModel(const sim::PreparedRun& run, const sim::RunTraces& traces, const report::RunFolder& folder) {
   const model::Rig& rig = *run.model.rig;
   SimTK::State state = rig.system().getDefaultState();
   state.updQ() = traces.configurations.front().second;
   rig.system().realize(state, SimTK::Stage::Position);
-  report::writeFileAtomically(folder.file("driver.osim"), openSimModel(rig, *run.model.driver, run.model.disturbances.payloads,
-                                                                       state, run.scenario.name));
+  const std::vector<SimTK::MobilizedBodyIndex>& payloads = run.model.disturbances.payloads;
+  report::writeFileAtomically(folder.file("driver.osim"), openSimModel(rig, *run.model.driver, payloads, state, run.scenario.name));
+  report::writeMot(folder.file("driver_motion.mot"), openSimMotion(rig, *run.model.driver, payloads, state, traces.configurations));
 }
 
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
@@ -194,6 +196,7 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
     if (complete && run.scenario.outputs.openSimModel && !traces.configurations.empty()) {
       writeOpenSimModel(run, traces, folder);
       outputs.openSimModel = "driver.osim";
+      outputs.openSimMotion = "driver_motion.mot";
     }
     if (!complete) {
       outputs.partial = true;

@@ -72,7 +72,7 @@ struct WrittenOutputs {
   std::optional<PicturesResult> pictures;
   std::optional<IoErrorResult> ioError;
   /// driver.osim when written (outputs.opensim_model); kept out of `files`, whose list predates it.
-  std::optional<std::string> openSimModel;
+  std::optional<std::string> openSimModel, openSimMotion;
   WritingPerformance performance;
   template <class V>
   void fields(V& v) {
@@ -82,6 +82,7 @@ struct WrittenOutputs {
     v.optionalSection(fields::Info{"io_error", "the write that failed"}.orAbsent(), ioError);
     v.value(fields::Info{"opensim_model", "the run as an OpenSim 4 model (outputs/opensim_model.h)"}.orAbsent(),
             openSimModel);
+    v.value(fields::Info{"opensim_motion", "every coordinate of that model over the run"}.orAbsent(), openSimMotion);
     v.section({"performance", "the run's performance"}, performance);
   }
 };

@@ -81,7 +81,7 @@ const std::vector<std::string>& RunFolder::outputNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
     for (const char* f : {"summary.json", "timeseries.csv", "joint_loads.csv", "events.csv", "joint_angles.mot",
-                          "report.html", "states.csv", "run.mp4", "driver.osim"}) {
+                          "report.html", "states.csv", "run.mp4", "driver.osim", "driver_motion.mot"}) {
       n.emplace_back(f);
       n.push_back(std::string(f) + ".part");
     }

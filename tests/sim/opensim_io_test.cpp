@@ -160,7 +160,9 @@ struct OsimBody {
 /// The bodies of a driver.osim in its default pose: every joint's frames and coordinates composed
 /// from ground out (PinJoint about the frames' z; CustomJoint body-fixed rotations, then translations
 /// in the parent frame; WeldJoint fixed).
-std::map<std::string, OsimBody> readOsim(const std::string& path, std::string& version) {
+/// `pose` sets coordinates (radians, metres) instead of their defaults.
+std::map<std::string, OsimBody> readOsim(const std::string& path, std::string& version,
+                                         const std::map<std::string, double>& pose = {}) {
   SimTK::Xml::Document doc(path);
   version = doc.getRootElement().getRequiredAttributeValue("Version");
   SimTK::Xml::Element model = doc.getRootElement().getRequiredElement("Model");
@@ -189,10 +191,15 @@ std::map<std::string, OsimBody> readOsim(const std::string& path, std::string& v
     std::map<std::string, double> q;
     if (j.hasElement("coordinates"))
       for (SimTK::Xml::Element c : j.getRequiredElement("coordinates").getAllElements("Coordinate")) {
-        q[c.getRequiredAttributeValue("name")] = std::stod(c.getRequiredElementValue("default_value"));
+        const std::string name = c.getRequiredAttributeValue("name");
+        q[name] = std::stod(c.getRequiredElementValue("default_value"));
         const SimTK::Vec3 range(vec3(c.getRequiredElementValue("range") + " 0"));
-        EXPECT_LE(range[0], q[c.getRequiredAttributeValue("name")]);
-        EXPECT_GE(range[1], q[c.getRequiredAttributeValue("name")]);
+        EXPECT_LE(range[0], q[name]);
+        EXPECT_GE(range[1], q[name]);
+        if (!pose.empty()) {
+          EXPECT_TRUE(pose.count(name)) << name << " is not in driver_motion.mot";
+          if (pose.count(name)) q[name] = pose.at(name);
+        }
       }
     SimTK::Transform X_FM;
     const std::string kind = j.getElementTag();
@@ -250,6 +257,42 @@ TEST(OpenSimModel, DriverOsimHoldsTheRunsSegmentsAndItsCentreOfMass) {
   EXPECT_NEAR(com[1], series.column("driver_com_y_m").front(), 1e-8);
   EXPECT_NEAR(com[2], series.column("driver_com_z_m").front(), 1e-8);
   for (const char* vehicle : {"chassis", "wheel_left", "wheel_right"}) EXPECT_TRUE(bodies.count(vehicle)) << vehicle;
+}
+
+/// The whole-body COM of the driver's segments in a pose of driver.osim.
+SimTK::Vec3 driverCom(const std::map<std::string, OsimBody>& bodies, const nlohmann::json& segments) {
+  double mass = 0;
+  SimTK::Vec3 moment(0);
+  for (const auto& item : segments.items()) {
+    const OsimBody& b = bodies.at(item.key());
+    mass += b.mass;
+    moment += b.mass * (b.X_G * b.com);
+  }
+  return moment / mass;
+}
+
+TEST(OpenSimModel, DriverMotionPosesTheModelAsTheRunWas) {
+  const test::ShippedRun& run = crouchRun();
+  ASSERT_EQ(run.result.summary["opensim_motion"], "driver_motion.mot");
+  const motion::OpenSimTable motion = motion::readOpenSimTable(run.folder + "/driver_motion.mot");
+  const test::CsvTable series(run.folder + "/timeseries.csv");
+  ASSERT_EQ(motion.times.size(), series.rows());
+  const std::vector<double> x = series.column("driver_com_x_m"), y = series.column("driver_com_y_m"),
+                            z = series.column("driver_com_z_m");
+  double worst = 0;
+  for (std::size_t row : {std::size_t{0}, motion.times.size() / 2, motion.times.size() - 1}) {  // standing, crouching, crouched
+    std::map<std::string, double> pose;
+    for (std::size_t k = 0; k < motion.labels.size(); ++k) {
+      const std::string& name = motion.labels[k];
+      const bool translation = name == "chassis_x" || name == "chassis_y" || name == "chassis_z";
+      pose[name] = motion.values[k][row] * (translation ? 1.0 : units::kDegree);
+    }
+    std::string version;
+    const SimTK::Vec3 com = driverCom(readOsim(run.folder + "/driver.osim", version, pose), run.result.summary["driver"]["segments"]);
+    worst = std::max({worst, std::abs(com[0] - x[row]), std::abs(com[1] - y[row]), std::abs(com[2] - z[row])});
+  }
+  EXPECT_LT(worst, 1e-6);  // [m]: both tables printed to 9 significant digits
+  std::cout << fmt::format("driver_motion.mot poses driver.osim with the run's driver COM to {:.2g} m\n", worst);
 }
 
 }  // namespace
