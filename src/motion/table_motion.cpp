@@ -250,18 +250,26 @@ class TableReader {
 
 }  // namespace
 
-std::string& MotionTableSettings::Columns::of(ActuatedJoint joint, Side side) {
+namespace {
+
+/// The setting of one joint, for a const or a mutable Columns.
+template <class Columns>
+auto& columnOf(Columns& c, ActuatedJoint joint, Side side) {
   const bool left = side == Side::Left;
   switch (joint) {
-    case ActuatedJoint::Elbow: return left ? elbowLeft : elbowRight;
-    case ActuatedJoint::Hip: return left ? hipLeft : hipRight;
-    case ActuatedJoint::Knee: return left ? kneeLeft : kneeRight;
+    case ActuatedJoint::Elbow: return left ? c.elbowLeft : c.elbowRight;
+    case ActuatedJoint::Hip: return left ? c.hipLeft : c.hipRight;
+    case ActuatedJoint::Knee: break;
   }
-  return kneeRight;
+  return left ? c.kneeLeft : c.kneeRight;
 }
 
+}  // namespace
+
+std::string& MotionTableSettings::Columns::of(ActuatedJoint joint, Side side) { return columnOf(*this, joint, side); }
+
 const std::string& MotionTableSettings::Columns::of(ActuatedJoint joint, Side side) const {
-  return const_cast<Columns*>(this)->of(joint, side);
+  return columnOf(*this, joint, side);
 }
 
 MotionProfile motionFromTable(const OpenSimTable& table, const MotionTableSettings& settings,

@@ -16,6 +16,7 @@
 #include "core/units.h"
 #include "core/utf8.h"
 #include "core/yaml_reader.h"
+#include "motion/opensim_table.h"
 #include "render/camera.h"
 
 namespace ridersim::scenario {
@@ -322,6 +323,8 @@ void checkDriver(const Node& n, DriverSpec& d, double duration) {
     n.errorAt("motion", "a segmented driver needs a motion file (e.g. ../motions/still.yaml)");
   if (d.model == model::DriverKind::Rigid && n.has("motion"))
     n.warningAt("motion", "a rigid driver does not move: the motion file is ignored");
+  if (n.has("motion_table") && !d.motionFile.empty() && !motion::isOpenSimTableFile(d.motionFile))
+    n.warningAt("motion_table", "the motion is a YAML file, not an OpenSim .mot/.sto table: driver.motion_table is ignored");
   if (d.model == model::DriverKind::Rigid && n.has("balance") && d.balance == driver::BalanceKind::Active)
     n.warningAt("balance", "a rigid driver has no joints to balance on: driver.balance is ignored");
   if (!d.stepOff) return;

@@ -308,5 +308,17 @@ TEST(ScenarioLoader, OverrideSyntaxIsChecked) {
   EXPECT_EQ(o.value, "c=d");
 }
 
+TEST(ScenarioLoader, AMotionTableSettingWithAYamlMotionIsSaidToBeIgnored) {
+  const std::string file = dataPath("scenarios/D-short-panic-crouch.yaml");
+  const scenario::LoadedScenario yaml = scenario::loadScenario(file, {{"driver.motion_table.start_s", "1"}});
+  ASSERT_EQ(yaml.warnings.size(), 1u);
+  EXPECT_EQ(yaml.warnings.front().key, "driver.motion_table");
+  EXPECT_NE(yaml.warnings.front().message.find("driver.motion_table is ignored"), std::string::npos);
+  const scenario::LoadedScenario table = scenario::loadScenario(
+      file, {{"driver.motion_table.start_s", "1"}, {"driver.motion", "../motions/ik-crouch-example.mot"}});
+  EXPECT_TRUE(table.warnings.empty());
+  EXPECT_DOUBLE_EQ(table.scenario.driver.motionTable.startTime, 1.0);
+}
+
 }  // namespace
 }  // namespace ridersim
