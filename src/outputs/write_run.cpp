@@ -23,6 +23,7 @@
 #include "report/replay_page.h"
 #include "report/run_folder.h"
 #include "report/run_plots.h"
+#include "outputs/opensim_model.h"
 #include "outputs/written_outputs.h"
 
 namespace ridersim::outputs {
@@ -66,6 +67,18 @@ std::vector<std::string> writeTraces(const report::RunFolder& folder, const sim:
 
 /// The film's poster frame in the run folder.
 constexpr const char* kPosterName = "run-poster.png";
+
+/// driver.osim, the run's model in its first recorded configuration, and driver_motion.mot, all its
+/// coordinates over the run (outputs/opensim_model.h).
+void writeOpenSimModel(const sim::PreparedRun& run, const sim::RunTraces& traces, const report::RunFolder& folder) {
+  const model::Rig& rig = *run.model.rig;
+  SimTK::State state = rig.system().getDefaultState();
+  state.updQ() = traces.configurations.front().second;
+  rig.system().realize(state, SimTK::Stage::Position);
+  const std::vector<SimTK::MobilizedBodyIndex>& payloads = run.model.disturbances.payloads;
+  report::writeFileAtomically(folder.file("driver.osim"), openSimModel(rig, *run.model.driver, payloads, state, run.scenario.name));
+  report::writeMot(folder.file("driver_motion.mot"), openSimMotion(rig, *run.model.driver, payloads, state, traces.configurations));
+}
 
 /// run.mp4 (outputs.video), shown on the page when written, or a note on it saying why not; returns
 /// what the summary says of it.
@@ -228,6 +241,11 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
     writeEvents(folder.file("events.csv"), *run.log);
     files.push_back("events.csv");
     outputs.files = files;
+    if (complete && run.scenario.outputs.openSimModel && !traces.configurations.empty()) {
+      writeOpenSimModel(run, traces, folder);
+      outputs.openSimModel = "driver.osim";
+      outputs.openSimMotion = "driver_motion.mot";
+    }
     if (!complete) {
       outputs.partial = true;
     } else if (interrupted(interrupt)) {

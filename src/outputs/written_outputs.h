@@ -89,6 +89,8 @@ struct WrittenOutputs {
   std::optional<bool> partial;  ///< set (true) when a file is missing or a table is a ".part" file
   std::optional<PicturesResult> pictures;
   std::optional<IoErrorResult> ioError;
+  /// driver.osim when written (outputs.opensim_model); kept out of `files`, whose list predates it.
+  std::optional<std::string> openSimModel, openSimMotion;
   WritingPerformance performance;
   template <class V>
   void fields(V& v) {
@@ -96,6 +98,9 @@ struct WrittenOutputs {
     v.value(fields::Info{"partial_outputs", "some outputs are missing or incomplete"}.orAbsent(), partial);
     v.optionalSection(fields::Info{"pictures", "the pictures of a finished run"}.orAbsent(), pictures);
     v.optionalSection(fields::Info{"io_error", "the write that failed"}.orAbsent(), ioError);
+    v.value(fields::Info{"opensim_model", "the run as an OpenSim 4 model (outputs/opensim_model.h)"}.orAbsent(),
+            openSimModel);
+    v.value(fields::Info{"opensim_motion", "every coordinate of that model over the run"}.orAbsent(), openSimMotion);
     v.section({"performance", "the run's performance"}, performance);
   }
 };
