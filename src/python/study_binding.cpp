@@ -16,6 +16,7 @@
 #include "study/run_executor.h"
 #include "study/study_loader.h"
 #include "study/sweep_report.h"
+#include "study/sweep_table.h"
 
 namespace py = pybind11;
 
@@ -85,17 +86,19 @@ py::dict sweep(const std::string& file, const std::string& text, const std::stri
   const SweepOutcome outcome = callInterruptibly([&](const std::atomic<bool>* interrupt) {
     return runStudy(plan, folder, jobs, keepRuns, writeReport, interrupt);
   });
-  std::vector<std::vector<std::string>> rows;
+  // The table sweep.csv is: its header first, and without the columns no run has a value in.
+  SweepTable table{sweepColumns(plan)};
   int missing = 0;
   for (const PlannedRun& run : plan.runs) {
     const RunRecord& r = outcome.records[run.index];
     if (r.id.empty()) ++missing;
-    else rows.push_back(sweepRow(run, r));
+    else table.push_back(sweepRow(run, r));
   }
+  table = withoutEmptyColumns(table);
   py::dict out;
   out["name"] = plan.spec.name;
-  out["columns"] = sweepColumns(plan);
-  out["rows"] = rows;
+  out["columns"] = table.front();
+  out["rows"] = std::vector<std::vector<std::string>>(table.begin() + 1, table.end());
   out["missing"] = missing;
   out["resumed"] = outcome.resumed;
   return out;
