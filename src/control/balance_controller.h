@@ -116,6 +116,10 @@ struct BalanceControllerSettings : BrakingSettings {
   /// (ControllerMemory::riderless); empty: `gains` throughout (header: the riderless mode).
   std::optional<std::array<double, 4>> riderlessGains;
   double rollingRadius = 0;        ///< R_e [m]
+  /// Each wheel's static normal force [N] and spin inertia with its rotor seen through the gear
+  /// [kg·m²]: the product controller's tyre-force and slip estimate (control/ground_speed_estimator.h).
+  double staticWheelLoad = 0;
+  double wheelSpinInertia = 0;
   /// A controlled shutdown holds at rest this long, then powers off [s]: the vehicle fault's
   /// `hold_at_rest_s`, whose default this is.
   double controlledShutdownHold = VehicleFaultSettings{}.holdAtRest;

@@ -5,6 +5,14 @@
 
 namespace ridersim::control {
 
+double tyreSlipVelocity(double force, double speed, double slipStiffness) {
+  return slipStiffness > 0 ? force * std::abs(speed) / slipStiffness : 0.0;
+}
+
+double tyreForce(double torque, double spinInertia, double angularAcceleration, double radius) {
+  return (torque - spinInertia * angularAcceleration) / radius;
+}
+
 double wheelTrust(double relativeAcceleration, double trustAcceleration) {
   return std::clamp(1.0 - std::abs(relativeAcceleration) / trustAcceleration, 0.0, 1.0);
 }

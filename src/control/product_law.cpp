@@ -34,8 +34,20 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   }
   const double dv = in.accelerometerVelocity - p.accelerometerVelocity +
                     ps.accelerometerNoise * dt * gaussianNoise(settings_.sensors.seed, k, kAccelerometerNoiseChannel);
+  // Each wheel's torque over the last sample, as the law commanded it (dC = right - left), and the
+  // slip its tyre needed to pass it: the wheel's reading less that slip is the speed over the ground.
+  const double rightTorque = 0.5 * (m.totalTorque + m.differentialTorque);
+  std::array<double, 2> lastTorque{};
+  lastTorque[sideIndex(Side::Right)] = rightTorque;
+  lastTorque[sideIndex(Side::Left)] = m.totalTorque - rightTorque;
+  const double slipStiffness = ps.tyreSlipStiffnessPerLoad * settings_.staticWheelLoad;
   std::array<WheelMotion, 2> wheels;
-  for (int i = 0; i < 2; ++i) wheels[i] = {R * omega[i], (R * (omega[i] - p.wheelSpeed[i]) - dv) / dt};
+  for (int i = 0; i < 2; ++i) {
+    const double spinUp = (omega[i] - p.wheelSpeed[i]) / dt;
+    const double force = tyreForce(lastTorque[i], settings_.wheelSpinInertia, spinUp, R);
+    wheels[i] = {R * omega[i] - tyreSlipVelocity(force, p.speedEstimate, slipStiffness),
+                 (R * (omega[i] - p.wheelSpeed[i]) - dv) / dt};
+  }
   const GroundSpeedEstimate estimate = nextGroundSpeed({p.speedEstimate, p.positionEstimate}, dv, wheels,
                                                        ps.crossover, ps.trustAcceleration, dt);
   // The obstacle gate: a wheel accelerating against the vehicle by more than the estimator trusts is an

@@ -2,7 +2,9 @@
 // The product controller (`controller.mode: product`): BalanceLaw::sampleProduct, on the paper's gains
 // G and the same sensors plus a longitudinal accelerometer (vehicle/vehicle_sensors.h). Per sample:
 // 1. the ground-speed estimate v_hat, x_hat (control/ground_speed_estimator.h) from the accelerometer's
-//    increment and the trusted wheel speeds;
+//    increment and the trusted wheel speeds, each less the slip its tyre needs for the force the last
+//    sample's torque put through it (`tyre_slip_stiffness_per_load`): in steady slip the estimate
+//    stays on the ground speed instead of drifting to the wheel's;
 //    A wheel accelerating against the vehicle faster than the estimator trusts opens the safety
 //    detector's obstacle gate (control/safety_detector.h): a kerb's impact is not a rider's crouch;
 // 2. the set-point as the paper's law forms it (rider's lean or profile, safety braking, speed cap),

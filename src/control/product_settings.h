@@ -43,6 +43,11 @@ struct ProductControllerSettings {
   double obstacleGate = 0.5;       ///< the platform force is an obstacle's this long after a wheel's transient [s]
   double obstacleConfirm = 0.01;   ///< a panic detector's trip waits this long for an obstacle gate [s]
   double positionLeak = 1;         ///< the position reference's time constant toward the estimate while moving [s]; 0: none
+  /// The estimator's model of its tyres: longitudinal slip stiffness per load C_kappa/F_z [1] (0: none,
+  /// the wheels read as they turn). 15: the shipped brush tyre's (bodies/vehicle.yaml, tire set brush),
+  /// the tyre a maker would calibrate for; a real tyre within half to twice that keeps scenario A's
+  /// peak wheel torque within 10 % (control/README.md, "Ground speed and the tyre's slip").
+  double tyreSlipStiffnessPerLoad = 15;
 
   template <class V>
   void fields(V& v) {
@@ -76,6 +81,10 @@ struct ProductControllerSettings {
     v.number(Info{"position_leak_s", "time constant of the position reference toward the estimated position while "
                   "riding and braking (0: none, the paper's position integral)"}.in("s")
                  .within(Range::closed(0, 100)), positionLeak);
+    v.number(Info{"tyre_slip_stiffness_per_load", "the ground-speed estimate's model of the tyres: longitudinal "
+                  "slip stiffness per load C_kappa/F_z; each wheel's speed is read less the slip its tyre needs for "
+                  "the motor's force (0: no model, the wheels as they turn)"}
+                 .within(Range::closed(0, 1000)), tyreSlipStiffnessPerLoad);
   }
 };
 

@@ -107,10 +107,16 @@ double averageDeflection(const model::Rig& rig, const SimTK::State& s) {
   return d;
 }
 
-/// The controller's settings as the scenario gives them, with what the run's start fixes: the gains
-/// and the rolling radius; the braking and the hold at rest are the safety section's.
-control::BalanceControllerSettings controllerSettingsFor(const scenario::Scenario& sc, const GainChoice& gains, double rollingRadius) {
+/// The controller's settings as the scenario gives them, with what the run's start fixes: the gains,
+/// the rolling radius and each wheel's static load and spin inertia (the wheel with its rotor through
+/// the gear); the braking and the hold at rest are the safety section's.
+control::BalanceControllerSettings controllerSettingsFor(const scenario::Scenario& sc, const GainChoice& gains,
+                                                         double rollingRadius, const vehicle::VehicleSpec& vehicle,
+                                                         double totalMass) {
   control::BalanceControllerSettings cs = sc.controller.balance;
+  cs.staticWheelLoad = 0.5 * totalMass * vehicle.gravity;
+  const double N = vehicle.transmission.totalRatio();
+  cs.wheelSpinInertia = vehicle.wheel.spinInertia + N * N * vehicle.motor.rotorInertia;
   cs.gains = gains.used;
   if (gains.riderless)
     cs.riderlessGains = std::array<double, 4>{gains.riderless->gains(0), gains.riderless->gains(1),
@@ -284,7 +290,8 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   // its lightest segment (a small subject's hand spinning on its wrist).
   run->stiffestRate = std::max(wheelSlipRate(rig, designState), driver.fastestDampingRate());
   // Event handlers change the system's topology: designState is not used past this point.
-  run->controllerSettings = controllerSettingsFor(sc, run->gains, rollingRadius);
+  run->controllerSettings =
+      controllerSettingsFor(sc, run->gains, rollingRadius, run->model.inputs.vehicle, run->totalMass);
   run->integration = integratorFor(sc.simulation, run->controllerSettings.period(), run->stiffestRate);
   addHandlers(*run);
   run->prepareWallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
