@@ -86,10 +86,13 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // The position reference leaks toward the estimate while the vehicle moves (positionLeak, header):
   // the distance a speed profile's ramp left behind is not caught up later as a speed overshoot. So
   // it is the integral of the reference speed from the last sample on (an external profile gives its
-  // own integral since the start). Stopped holds its position.
+  // own integral since the start). Stopped holds its position, and so does a set-point at rest: there
+  // is no ramp to forgive, and leaking toward a vehicle that a slope pulls downhill would let it creep
+  // (3.4 cm/s on a 10 % grade) instead of holding it.
+  const bool atRest = ref.speed == 0 && previous.speed == 0;
   if (ps.positionLeak > 0 && m.mode != ControllerMode::Stopped) {
     ref.position = previous.position + 0.5 * (previous.speed + ref.speed) * dt;
-    ref.position += (p.positionEstimate - ref.position) * dt / ps.positionLeak;
+    if (!atRest) ref.position += (p.positionEstimate - ref.position) * dt / ps.positionLeak;
   }
   m.speedReference = ref.speed;
   m.positionReference = ref.position;

@@ -9,11 +9,12 @@
 //    detector's obstacle gate (control/safety_detector.h): a kerb's impact is not a rider's crouch;
 // 2. the set-point as the paper's law forms it (rider's lean or profile, safety braking, speed cap),
 //    jerk-limited (control/jerk_limited_reference.h) while a safety mode brakes or caps the speed;
-//    its position, while riding and braking, leaks toward x_hat at 1/`position_leak_s`: the paper's
-//    position integral catches up after a ramp the distance the vehicle lagged during it (a 36 %
-//    speed overshoot after G's 1 m/s² ramp to 2.2 m/s) and, after a braked stop, rolls the vehicle
-//    back by the lead it built while braking (D: 5.5 cm); with the leak neither is driven back
-//    (control/loaded_planar_model.h: stable on every load, ζ 0.58 at full load);
+//    its position, while riding and braking (the set-point not at rest), leaks toward x_hat at
+//    1/`position_leak_s`: the paper's position integral catches up after a ramp the distance the
+//    vehicle lagged during it (a 36 % speed overshoot after G's 1 m/s² ramp to 2.2 m/s) and, after a
+//    braked stop, rolls the vehicle back by the lead it built while braking (D: 5.5 cm); with the
+//    leak neither is driven back (control/loaded_planar_model.h: stable on every load, ζ 0.58 at
+//    full load). At rest it holds, so a parked vehicle does not creep down a slope;
 // 3. the balance torque C = -G·([theta, x_hat/R, theta', v_hat/R] - z_ref): the paper's law with the
 //    speed and position feedback on the estimate instead of the wheels. The paper's wheel-speed gain
 //    G_4 < 0 feeds the wheels' own spin back positively: on an unloaded wheel it spins the wheel up

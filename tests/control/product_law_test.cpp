@@ -109,6 +109,34 @@ TEST(GroundSpeedEstimator, ASpinningWheelDoesNotReadAsVehicleSpeed) {
   EXPECT_NEAR(control::wheelTrust(1.5, 3), 0.5, 1e-12);
 }
 
+// A tyre passes a force only by slipping: kappa = F/C_kappa, so rolling at V the wheel runs F·|V|/C_kappa
+// ahead of the ground, in either direction of travel, and not at all at rest. The force it passes is
+// the torque less what spins the wheel up, over the radius.
+TEST(GroundSpeedEstimator, TheTyresSlipIsItsForceOverItsSlipStiffnessTimesTheSpeed) {
+  EXPECT_NEAR(control::tyreSlipVelocity(100, 2.0, 7200), 100 * 2.0 / 7200, 1e-15);
+  EXPECT_NEAR(control::tyreSlipVelocity(100, -2.0, 7200), 100 * 2.0 / 7200, 1e-15);  // reversing, braked
+  EXPECT_EQ(control::tyreSlipVelocity(100, 0.0, 7200), 0.0);
+  EXPECT_EQ(control::tyreSlipVelocity(100, 2.0, 0.0), 0.0);  // no model
+  EXPECT_NEAR(control::tyreForce(10, 0.14, 5, 0.2), (10 - 0.7) / 0.2, 1e-12);
+}
+
+// In steady slip (the vehicle at 2 m/s by the accelerometer, the wheels 1.4 cm/s ahead of it, as a
+// tyre of C_kappa = 7200 N passing 50 N needs) the plain filter converges on the wheels, slip and all;
+// reading them less the slip the force needs, it stays on the ground speed.
+TEST(GroundSpeedEstimator, InSteadySlipTheEstimateStaysOnTheGroundSpeedNotTheWheels) {
+  const double V = 2.0, force = 50, C = 7200, wheel = V + force * V / C;
+  control::GroundSpeedEstimate plain{V, 0}, corrected{V, 0};
+  for (int k = 0; k < 1000; ++k) {
+    const std::array<control::WheelMotion, 2> raw{{{wheel, 0}, {wheel, 0}}};
+    const double ground = wheel - control::tyreSlipVelocity(force, corrected.speed, C);
+    const std::array<control::WheelMotion, 2> less{{{ground, 0}, {ground, 0}}};
+    plain = control::nextGroundSpeed(plain, 0, raw, 30, 3, 1e-3);
+    corrected = control::nextGroundSpeed(corrected, 0, less, 30, 3, 1e-3);
+  }
+  EXPECT_NEAR(plain.speed, wheel, 1e-9);
+  EXPECT_NEAR(corrected.speed, V, 1e-12);
+}
+
 // The share: full below the onset, linear to zero at the limit, only for slip the torque drives.
 TEST(TractionControl, ShareFallsFromOnsetToLimitInTheDrivenDirectionOnly) {
   const control::TractionLimits l{0.15, 0.35, 6};
@@ -184,6 +212,35 @@ TEST(ProductLaw, AWheelSpinningUpIsBrakedTowardTheGroundSpeed) {
   EXPECT_NEAR(cp.shaftTorque[sideIndex(Side::Left)], 409 * 2.5 / 2 / 10, 1e-9);
 }
 
+// The law reads each wheel less the slip its tyre needed for the torque the law held over the last
+// sample (each wheel half of 80 N·m at 0.2 m: 200 N; C_kappa = 15 · 500 N): with the wheels turning
+// exactly that much faster than the 2 m/s ground speed, the estimate does not move; without the model
+// (tyre_slip_stiffness_per_load = 0) it moves toward the wheels by w_c·T_s of the slip.
+TEST(ProductLaw, TheEstimateReadsTheWheelsLessTheSlipOfTheTorqueItCommanded) {
+  const double V = 2.0, R = 0.2, torque = 80, load = 500, dt = 1e-3;
+  const double slip = control::tyreSlipVelocity(torque / 2 / R, V, 15 * load);
+  for (const double stiffness : {15.0, 0.0}) {
+    control::BalanceControllerSettings settings = productSettings();
+    settings.staticWheelLoad = load;
+    settings.wheelSpinInertia = 0.14;
+    settings.product.tyreSlipStiffnessPerLoad = stiffness;
+    const control::BalanceLaw law(settings, control::SpeedSetpoint::external(control::ReferenceProfile(0)),
+                                  control::ReferenceProfile(0), 10);
+    control::ControllerMemoryValues m;
+    control::EventLog log;
+    control::SensorReadings in;
+    in.wheelSpeed = {(V + slip) / R, (V + slip) / R};  // steady: no spin-up
+    law.sample(in, m, log);
+    m.product.speedEstimate = V;
+    m.totalTorque = torque;
+    m.differentialTorque = 0;
+    in.time = dt;
+    law.sample(in, m, log);
+    const double expected = stiffness > 0 ? V : V + settings.product.crossover * dt * slip;
+    EXPECT_NEAR(m.product.speedEstimate, expected, 1e-12) << stiffness;
+  }
+}
+
 // The obstacle gate (safety_detector.h): a still vehicle keeps it shut; a wheel spinning up against
 // it (1000 m/s² relative, past the 3 m/s² the estimator trusts) opens it for obstacle_gate_s from
 // that sample.
@@ -200,28 +257,34 @@ TEST(ProductLaw, AWheelsTransientOpensTheObstacleGate) {
   EXPECT_NEAR(m.product.obstacleGateUntil, 1e-3 + control::ProductControllerSettings{}.obstacleGate, 1e-15);
 }
 
-// The position reference leaks toward the estimate at 1/position_leak_s while riding: 10 cm ahead of
-// a still vehicle, it comes back by 10 cm·T_s/tau in one sample, and by the factor (1 - T_s/tau)^n in
-// n; once stopped it holds.
-TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsWhenStopped) {
-  const control::BalanceLaw law = productLaw();
+// The position reference leaks toward the estimate at 1/position_leak_s while riding: riding at 1 m/s,
+// 10 cm ahead of a vehicle the estimate has still, it moves on by the set-point's 1 mm and comes back
+// by T_s/tau of the gap in one sample. With the set-point at rest it holds (a slope would otherwise
+// pull the parked vehicle downhill with its reference), and so it does once stopped.
+TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsAtRestAndWhenStopped) {
   const double tau = control::ProductControllerSettings{}.positionLeak, dt = 1e-3;
-  control::ControllerMemoryValues m;
   control::EventLog log;
   control::SensorReadings in;
+  control::ControllerMemoryValues riding;
+  riding.positionReference = 0.1;
+  riding.speedReference = 1.0;
+  control::BalanceLaw(productSettings(), control::SpeedSetpoint::external(control::ReferenceProfile(1.0)),
+                      control::ReferenceProfile(0), 10)
+      .sample(in, riding, log);  // the estimate starts at the still vehicle's 0
+  EXPECT_NEAR(riding.positionReference, (0.1 + 1.0 * dt) * (1 - dt / tau), 1e-15);
+
+  const control::BalanceLaw law = productLaw();  // the set-point at rest
+  control::ControllerMemoryValues m;
   m.positionReference = 0.1;
-  law.sample(in, m, log);  // the estimate starts at the still vehicle's 0
-  EXPECT_NEAR(m.positionReference, 0.1 * (1 - dt / tau), 1e-15);
-  for (int k = 1; k <= 1000; ++k) {
+  for (int k = 0; k <= 1000; ++k) {
     in.time = k * dt;
     law.sample(in, m, log);
   }
-  EXPECT_NEAR(m.positionReference, 0.1 * std::pow(1 - dt / tau, 1001), 1e-12);  // e^-1 of it after tau
+  EXPECT_EQ(m.positionReference, 0.1);
   m.mode = control::ControllerMode::Stopped;
-  const double held = m.positionReference;
   in.time += dt;
   law.sample(in, m, log);
-  EXPECT_EQ(m.positionReference, held);
+  EXPECT_EQ(m.positionReference, 0.1);
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay.

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/product_settings.h"
 #include "core/paths.h"
 #include "outputs/single_run.h"
 #include "scenario/scenario_loader.h"
@@ -84,11 +85,14 @@ double peakWheelTorque(const Ride& r) {
   return peak;
 }
 
-/// Scenario A with `tireSet` (of `vehicleFile`, the shipped one if empty).
-Ride scenarioA(const std::string& tireSet, const std::string& vehicleFile = "") {
+/// Scenario A with `tireSet` (of `vehicleFile`, the shipped one if empty) and `more` overrides, named
+/// `tag` and the tire set.
+Ride scenarioA(const std::string& tireSet, const std::string& vehicleFile = "",
+               std::vector<scenario::ScenarioOverride> more = {}, const std::string& tag = "") {
   std::vector<scenario::ScenarioOverride> sets{{"vehicle.tire_set", tireSet}};
   if (!vehicleFile.empty()) sets.push_back({"vehicle.file", vehicleFile});
-  return runScenario("scenarios/A-setpoint-still-driver.yaml", sets, "A_" + tireSet);
+  sets.insert(sets.end(), more.begin(), more.end());
+  return runScenario("scenarios/A-setpoint-still-driver.yaml", sets, "A_" + tag + tireSet);
 }
 
 // The rigid-tire answer. The planar vehicle of the run's design (summary.json `planar_model`: body M, J,
@@ -127,16 +131,27 @@ std::array<double, 2> setpointA(double t) {
 /// Scenario A's set-point tracked by the run's sampled state feedback (1 kHz, held between samples) on
 /// a model with N states starting at rest: `read(state)` is what the controller reads as
 /// [theta, phi, theta', phi'], `rate(state, C)` the state's rate under the torque C at the wheels.
-/// RK4 with `substeps` per sample. Returns the largest |C| [N·m].
+/// RK4 with `substeps` per sample. `positionLeak` [s]: 0, the set-point's own position (the paper's
+/// law); else the product law's reference, the set-point speed's integral leaking toward the position
+/// read at 1/positionLeak (control/product_law.h). Returns the largest |C| [N·m].
 template <std::size_t N, class Read, class Rate>
-double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, Read read, Rate rate) {
+double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, Read read, Rate rate,
+                               double positionLeak = 0) {
   using S = std::array<double, N>;
   S z{};
   const double h = 1e-3 / substeps;
-  double peak = 0;
+  double peak = 0, position = 0, lastSpeed = 0;
   for (int k = 0; k * 1e-3 < duration; ++k) {
     const auto [v, x] = setpointA(k * 1e-3);
-    const std::array<double, 4> ref = {0, x / p.R, 0, v / p.R}, seen = read(z);
+    const std::array<double, 4> seen = read(z);
+    if (positionLeak > 0) {
+      position += 0.5 * (lastSpeed + v) * 1e-3;
+      position += (seen[1] * p.R - position) * 1e-3 / positionLeak;
+    } else {
+      position = x;
+    }
+    lastSpeed = v;
+    const std::array<double, 4> ref = {0, position / p.R, 0, v / p.R};
     double C = 0;
     for (int j = 0; j < 4; ++j) C -= p.G[j] * (seen[j] - ref[j]);
     peak = std::max(peak, std::abs(C));
@@ -153,10 +168,10 @@ double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, R
   return peak;
 }
 
-double rigidPeakTorque(const Planar& p, double duration) {
+double rigidPeakTorque(const Planar& p, double duration, double positionLeak = 0) {
   return peakTorqueUnderFeedback<4>(
       p, duration, 10, [](const std::array<double, 4>& z) { return z; },
-      [&p](const std::array<double, 4>& z, double C) { return planarRate(p, z, C); });
+      [&p](const std::array<double, 4>& z, double C) { return planarRate(p, z, C); }, positionLeak);
 }
 
 // The same planar vehicle on a tire with a spring: the axle's position x is free of the wheel angle phi
@@ -294,18 +309,57 @@ TEST(BrushTire, ThePeakTorquesExcessIsTheWheelSpeedFeedbackOfTheTiresSlip) {
   }
 }
 
+// The same under the product controller, whose ground-speed estimate reads each wheel less the slip
+// its tyre needs for the motor's force (control/ground_speed_estimator.h): the controller's speed
+// feedback no longer acts on the tyre's slip, so the peak is the rigid tyre's (the planar model under
+// the product law: its position reference leaks toward the position read) within 10 %, and it moves by
+// less than 10 % when the tyre's slip stiffness or relaxation length is halved or doubled while the
+// controller keeps its model of the cited tyre. Without the model (tyre_slip_stiffness_per_load = 0)
+// the estimate follows the wheels' creep and the peak is the paper's law's excess again.
+TEST(BrushTire, UnderTheProductControllerScenarioAPeakWheelTorqueIsTheRigidTiresWhateverItsSlipStiffnessOrRelaxation) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const vehicle::TireSpec& shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
+  const double c = shipped.slipStiffnessPerLoad, sigma = shipped.longitudinalRelaxation;
+  const std::string file =
+      vehicleWithBrushVariants(test::freshFolder("brush_product_variants"),
+                               {{"slip-half", c / 2, sigma}, {"slip-double", c * 2, sigma},
+                                {"relaxation-half", c, sigma / 2}, {"relaxation-double", c, sigma * 2}});
+  const std::vector<scenario::ScenarioOverride> product{{"controller.mode", "product"}};
+  const Ride nominalRun = scenarioA("brush", "", product, "product_");
+  const double rigid =
+      rigidPeakTorque(planarOf(nominalRun.summary), 10.0, control::ProductControllerSettings{}.positionLeak);
+  const auto report = [&](const std::string& set, double peak) {
+    RecordProperty("product_" + set + "_peak_Nm", std::to_string(peak));
+    std::printf("scenario A, product controller, peak wheel torque, %s: %.2f N·m (%+.1f %% of the rigid tire's "
+                "%.2f N·m)\n", set.c_str(), peak, 100 * (peak / rigid - 1), rigid);
+    return peak;
+  };
+  const double nominal = report("brush", peakWheelTorque(nominalRun));
+  EXPECT_NEAR(nominal, rigid, 0.10 * rigid);
+  for (const char* set : {"slip-half", "slip-double", "relaxation-half", "relaxation-double"}) {
+    const double peak = report(set, peakWheelTorque(scenarioA(set, file, product, "product_")));
+    EXPECT_NEAR(peak, rigid, 0.10 * rigid) << set;
+    EXPECT_NEAR(peak, nominal, 0.10 * nominal) << set;
+  }
+  std::vector<scenario::ScenarioOverride> noModel = product;
+  noModel.push_back({"controller.product.tyre_slip_stiffness_per_load", "0"});
+  EXPECT_GT(report("brush, no slip model", peakWheelTorque(scenarioA("brush", "", noModel, "product_no_model_"))),
+            1.2 * rigid);
+}
+
 /// Scenario A's vehicle (rigid driver) driven 5 m up a 10 % grade and stopped there; the controller
 /// then holds its position reference. Returns how far the vehicle moves from 15 s to 25 s [m].
-double creepOnTheGrade(const std::string& tireSet) {
+double creepOnTheGrade(const std::string& tireSet, const std::string& mode = "paper") {
   const Ride r = runScenario("scenarios/A-setpoint-still-driver.yaml",
                             {{"vehicle.tire_set", tireSet},
+                             {"controller.mode", mode},
                              {"ground", std::string(RIDERSIM_TEST_DATA) + "/grounds/grade-up-10pct.yaml"},
                              {"safety.enabled", "false"},
                              {"duration_s", "25"},
                              {"setpoint.speed",
                               "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 0.8, rate_m_per_s2: 0.5}},"
                               " {hold: {duration_s: 6}}, {ramp: {to_m_per_s: 0, rate_m_per_s2: 0.5}}]"}},
-                            "grade_" + tireSet);
+                            "grade_" + mode + "_" + tireSet);
   const CsvTable t(r.folder + "/timeseries.csv");
   const std::vector<double> time = t.column("time_s"), x = t.column("x_m");
   double x15 = 0, x25 = 0;
@@ -326,6 +380,16 @@ TEST(BrushTire, ParkedOnATenPercentGradeTheVehicleDoesNotCreepButOnThePapersLawI
               1000 * paper);
   EXPECT_LT(std::abs(brush), 1e-3);
   EXPECT_GT(std::abs(paper), 10e-3);  // the velocity-regularised law slips under the grade's pull
+}
+
+// The product controller holds the parked vehicle on the brush too: at rest the slip model reads no
+// slip (it scales with the speed), and the brush is a spring.
+TEST(BrushTire, ParkedOnATenPercentGradeUnderTheProductControllerTheVehicleDoesNotCreep) {
+  if (test::kSanitized) GTEST_SKIP() << "a whole run: Release stage";
+  const double creep = creepOnTheGrade("brush", "product");
+  RecordProperty("product_brush_creep_mm", std::to_string(1000 * creep));
+  std::printf("creep on a 10 %% grade in 10 s, product controller on the brush: %.3g mm\n", 1000 * creep);
+  EXPECT_LT(std::abs(creep), 1e-3);
 }
 
 }  // namespace

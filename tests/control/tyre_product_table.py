@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Every shipped scenario under the paper's law on the default tyre, and under the product controller
+on the default tyre and on the brush: peak wheel torque (both wheels), peak pitch, largest wheel slip,
+speed tracking (RMS of speed - set-point while riding, mode 0), the safety trigger and the outcome.
+The table of src/control/README.md, "Ground speed and the tyre's slip".
+
+    python3 tests/control/tyre_product_table.py RIDERSIM OUTDIR [--jobs 2] [--scenarios A-...,homologation/...]
+        [--configs paper-rubber,product-rubber,product-brush] [--set k=v ...]
+"""
+import argparse
+import concurrent.futures
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CONFIGS = {"paper-rubber": ("paper", "rubber"), "product-rubber": ("product", "rubber"),
+           "product-brush": ("product", "brush")}
+
+
+def shipped():
+    names = sorted(os.path.relpath(p, os.path.join(ROOT, "scenarios"))[:-5]
+                   for p in glob.glob(os.path.join(ROOT, "scenarios", "*.yaml")) +
+                   glob.glob(os.path.join(ROOT, "scenarios", "homologation", "*.yaml")))
+    return names
+
+
+def run(ridersim, outdir, name, config, sets):
+    mode, tyre = CONFIGS[config]
+    out = os.path.join(outdir, name.replace("/", "_") + "-" + config)
+    cmd = [ridersim, "run", os.path.join(ROOT, "scenarios", name + ".yaml"), "--out", out,
+           "--set", f"controller.mode={mode}", "--set", f"vehicle.tire_set={tyre}",
+           "--set", "outputs.plots=false", "--set", "outputs.snapshots.times_s=[]",
+           "--set", "outputs.snapshots.at_events=[]"]
+    for s in sets:
+        cmd += ["--set", s]
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return out
+
+
+def figures(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    with open(os.path.join(out, "timeseries.csv")) as f:
+        rows = list(csv.DictReader(f))
+    torque = max(abs(float(r["wheel_torque_left_Nm"]) + float(r["wheel_torque_right_Nm"])) for r in rows)
+    riding = [r for r in rows if r["mode"] == "0"]
+    rms = math.sqrt(sum((float(r["speed_m_s"]) - float(r["speed_setpoint_m_s"])) ** 2 for r in riding) /
+                    max(len(riding), 1))
+    outcome = s["status"] if s["status"] == "complete" else f"{s['status']} {s['end_time_s']:.2f} s"
+    trigger = s.get("safety", {}).get("trigger_time_s")
+    return (torque, s["peaks"]["max_abs_pitch_deg"], s["peaks"]["max_abs_wheel_slip_m_s"], rms,
+            "–" if trigger is None else f"{trigger:.3f}", outcome)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("ridersim")
+    p.add_argument("outdir")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--scenarios", default=",".join(shipped()))
+    p.add_argument("--configs", default=",".join(CONFIGS))
+    p.add_argument("--set", action="append", default=[])
+    args = p.parse_args()
+    names, configs = args.scenarios.split(","), args.configs.split(",")
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+        outs = {(n, c): pool.submit(run, args.ridersim, args.outdir, n, c, args.set) for n in names for c in configs}
+        print("| scenario | " + " | ".join(f"{c}: wheel torque N·m, pitch °, slip m/s, tracking m/s, trigger s, outcome"
+                                        for c in configs) + " |")
+        print("|---|" + "---|" * len(configs))
+        for n in names:
+            cells = []
+            for c in configs:
+                t, pitch, slip, rms, trig, outcome = figures(outs[(n, c)].result())
+                cells.append(f"{t:.1f}, {pitch:.2f}, {slip:.2f}, {rms:.3f}, {trig}, {outcome}")
+            print(f"| {n} | " + " | ".join(cells) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
