@@ -5,7 +5,9 @@ speed tracking (RMS of speed - set-point while riding, mode 0), the safety trigg
 The table of src/control/README.md, "Ground speed and the tyre's slip".
 
     python3 tests/control/tyre_product_table.py RIDERSIM OUTDIR [--jobs 2] [--scenarios A-...,homologation/...]
-        [--configs paper-rubber,product-rubber,product-brush] [--set k=v ...]
+        [--configs paper-rubber,product-rubber,product-brush] [--set k=v ...] [--reuse]
+
+--reuse tabulates the runs already in OUTDIR (a run without summary.json is run again).
 """
 import argparse
 import concurrent.futures
@@ -28,20 +30,25 @@ def shipped():
     return names
 
 
-def run(ridersim, outdir, name, config, sets):
+def run(ridersim, outdir, name, config, sets, reuse):
     mode, tyre = CONFIGS[config]
     out = os.path.join(outdir, name.replace("/", "_") + "-" + config)
+    if reuse and os.path.exists(os.path.join(out, "summary.json")):
+        return out, None
     cmd = [ridersim, "run", os.path.join(ROOT, "scenarios", name + ".yaml"), "--out", out,
            "--set", f"controller.mode={mode}", "--set", f"vehicle.tire_set={tyre}",
            "--set", "outputs.plots=false", "--set", "outputs.snapshots.times_s=[]",
            "--set", "outputs.snapshots.at_events=[]"]
     for s in sets:
         cmd += ["--set", s]
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return out
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    return out, done
 
 
-def figures(out):
+def figures(out, done):
+    if not os.path.exists(os.path.join(out, "summary.json")):
+        last = done.stderr.strip().splitlines()[-1] if done and done.stderr.strip() else ""
+        return None, f"no summary.json (exit {done.returncode if done else '?'}: {last})"
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     with open(os.path.join(out, "timeseries.csv")) as f:
@@ -52,8 +59,9 @@ def figures(out):
                     max(len(riding), 1))
     outcome = s["status"] if s["status"] == "complete" else f"{s['status']} {s['end_time_s']:.2f} s"
     trigger = s.get("safety", {}).get("trigger_time_s")
-    return (torque, s["peaks"]["max_abs_pitch_deg"], s["peaks"]["max_abs_wheel_slip_m_s"], rms,
-            "–" if trigger is None else f"{trigger:.3f}", outcome)
+    trigger = "–" if trigger is None else f"{trigger:.3f}"
+    return (f"{torque:.1f}, {s['peaks']['max_abs_pitch_deg']:.2f}, {s['peaks']['max_abs_wheel_slip_m_s']:.2f}, "
+            f"{rms:.3f}, {trigger}", outcome)
 
 
 def main():
@@ -64,18 +72,19 @@ def main():
     p.add_argument("--scenarios", default=",".join(shipped()))
     p.add_argument("--configs", default=",".join(CONFIGS))
     p.add_argument("--set", action="append", default=[])
+    p.add_argument("--reuse", action="store_true")
     args = p.parse_args()
     names, configs = args.scenarios.split(","), args.configs.split(",")
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        outs = {(n, c): pool.submit(run, args.ridersim, args.outdir, n, c, args.set) for n in names for c in configs}
+        outs = {(n, c): pool.submit(run, args.ridersim, args.outdir, n, c, args.set, args.reuse) for n in names for c in configs}
         print("| scenario | " + " | ".join(f"{c}: wheel torque N·m, pitch °, slip m/s, tracking m/s, trigger s, outcome"
                                         for c in configs) + " |")
         print("|---|" + "---|" * len(configs))
         for n in names:
             cells = []
             for c in configs:
-                t, pitch, slip, rms, trig, outcome = figures(outs[(n, c)].result())
-                cells.append(f"{t:.1f}, {pitch:.2f}, {slip:.2f}, {rms:.3f}, {trig}, {outcome}")
+                numbers, outcome = figures(*outs[(n, c)].result())
+                cells.append(outcome if numbers is None else f"{numbers}, {outcome}")
             print(f"| {n} | " + " | ".join(cells) + " |", flush=True)
 
 
