@@ -5,8 +5,12 @@
 //   the gear, under the same sampled state feedback, gains and set-point as the run) as the slip
 //   stiffness grows, and a stiff brush's peak hardly moves when its slip stiffness or longitudinal
 //   relaxation length is halved or doubled. The cited tire is not stiff enough for that (see the test).
+//   Under the product controller, whose ground-speed estimate takes out the slip the tyre needs for
+//   the motor's force, the cited tire is: within 10 % of the rigid tire's, C_kappa or sigma_kappa
+//   halved or doubled.
 // - Parked on a 10 % grade with the controller holding position, the vehicle does not creep: the
-//   brush's deflection is a spring at standstill. The paper's velocity-regularised law creeps.
+//   brush's deflection is a spring at standstill, under either controller. The paper's
+//   velocity-regularised law creeps.
 
 #include <gtest/gtest.h>
 
