@@ -25,5 +25,5 @@ for outcome, group in riders.groupby("outcome"):
     plt.scatter(group["subject.mass_kg"], group["peak_platform_force_rise_N"], s=12, label=f"{outcome} ({len(group)})")
 plt.axhline(threshold_N, color="k", linestyle="--", label=f"threshold {threshold_N} N")
 plt.xlabel("rider mass [kg]"), plt.ylabel("peak platform force rise [N]"), plt.legend()
-plt.title(f"Panic crouch at 1.5 m/s, {len(riders)} riders"), plt.savefig(plot, dpi=120)
+plt.title(f"Scenario D's panic crouch, {len(riders)} riders"), plt.savefig(plot, dpi=120)
 print(f"{plot}: {(riders['outcome'] == 'triggered').sum()} of {len(riders)} crouches caught")

@@ -47,7 +47,8 @@ struct ProductControllerSettings {
   /// the wheels read as they turn). 15: the shipped brush tyre's (bodies/vehicle.yaml, tire set brush),
   /// the tyre a maker would calibrate for; a real tyre within half to twice that keeps scenario A's
   /// peak wheel torque within 10 % (control/README.md, "Ground speed and the tyre's slip").
-  double tyreSlipStiffnessPerLoad = 15;
+  /// 0 by default: the shipped tyre (the paper's law) has no slip stiffness; the brush set's is 15.
+  double tyreSlipStiffnessPerLoad = 0;
 
   template <class V>
   void fields(V& v) {
@@ -83,7 +84,8 @@ struct ProductControllerSettings {
                  .within(Range::closed(0, 100)), positionLeak);
     v.number(Info{"tyre_slip_stiffness_per_load", "the ground-speed estimate's model of the tyres: longitudinal "
                   "slip stiffness per load C_kappa/F_z; each wheel's speed is read less the slip its tyre needs for "
-                  "the motor's force (0: no model, the wheels as they turn)"}
+                  "the motor's force (0: no model, the wheels as they turn, for the paper's tyre law; 15 for the brush "
+                  "tyre set)"}
                  .within(Range::closed(0, 1000)), tyreSlipStiffnessPerLoad);
   }
 };

@@ -254,9 +254,17 @@ WrittenRun writeRun(const sim::PreparedRun& run, const sim::SimulatedRun& result
     } else {
       phase("drawing");
       const auto picturesStart = std::chrono::steady_clock::now();
-      outputs.pictures = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
-                                       run.staticPlatformForce, withOutputs(summary, outputs), interrupt, onProgress,
-                                       outputs.performance.replayWall);
+      try {
+        outputs.pictures = writePictures(run.scenario, *run.model.rig, traces, *run.log, folder,
+                                         run.staticPlatformForce, withOutputs(summary, outputs), interrupt, onProgress,
+                                         outputs.performance.replayWall);
+      } catch (const InputError& e) {
+        // A configuration the pictures cannot show (a diverged run's chassis thousands of kilometres
+        // away: the camera's eye rounds onto its target) is the run's finding, not bad input: the
+        // tables and the summary stand, the pictures say why they are missing.
+        outputs.pictures = PicturesResult{};
+        outputs.pictures->notes.push_back("the pictures could not be drawn: " + std::string(e.what()));
+      }
       outputs.performance.picturesWall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - picturesStart).count();
       if (interrupted(interrupt)) {

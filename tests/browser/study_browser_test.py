@@ -67,8 +67,8 @@ def check_page(page, checks):
                         "return e ? Math.round(e.getBoundingClientRect().top) : null; })()")
     checks.check(top is not None and top < 300, f"the outcome counts are at the top of the page (at {top} px)")
     counts = page.evaluate("['triggered', 'missed', 'fell'].map(o => { const e = document.getElementById('count-' + o); "
-                           "return e ? e.textContent.trim() : null; })")
-    checks.check(counts[:2] == ["1", "1"], f"the counts read 1 triggered and 1 missed (got {counts})")
+                           "return e ? parseInt(e.textContent, 10) : null; })")
+    checks.check(counts == [1, 1, 0], f"the counts read 1 triggered, 1 missed, 0 fell (got {counts})")
     rows = page.evaluate("Array.from(document.querySelectorAll('#runs tbody tr')).map(r => r.dataset.command || '')")
     checks.check(len(rows) == 2 and all("ridersim run" in c for c in rows),
                  f"the runs table has a row per run, each with its command ({len(rows)} rows)")

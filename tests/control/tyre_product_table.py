@@ -39,6 +39,8 @@ def run(ridersim, outdir, name, config, sets, reuse):
            "--set", f"controller.mode={mode}", "--set", f"vehicle.tire_set={tyre}",
            "--set", "outputs.plots=false", "--set", "outputs.snapshots.times_s=[]",
            "--set", "outputs.snapshots.at_events=[]"]
+    if mode == "product" and tyre == "brush":  # the controller calibrated for its tyre (its default: 0, the paper's law)
+        cmd += ["--set", "controller.product.tyre_slip_stiffness_per_load=15"]
     for s in sets:
         cmd += ["--set", s]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

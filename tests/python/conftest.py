@@ -39,7 +39,7 @@ def read_summary(folder: Path) -> dict:
 
 
 # Wall-clock figures of a run, which no two runs share.
-WALL_TIME_KEYS = {"breakdown_s", "wall_time_s", "simulated_s_per_wall_s", "pictures_wall_s"}
+WALL_TIME_KEYS = {"breakdown_s", "wall_time_s", "simulated_s_per_wall_s", "pictures_wall_s", "replay_wall_s"}
 
 
 def without_wall_times(summary: dict) -> dict:

@@ -56,7 +56,7 @@ def test_overrides_reach_the_run_as_set_does(in_tmp):
     assert run.end_time == pytest.approx(1.0)
     assert without_wall_times(run.summary) == {k: v for k, v in without_wall_times(written).items()
                                                if k in run.summary}
-    assert set(written) - set(run.summary) <= {"outputs", "pictures"}  # what only a folder has
+    assert set(written) - set(run.summary) <= {"outputs", "pictures", "opensim_model", "opensim_motion"}  # what only a folder has
     heavier = ridersim.run(SHORT, set={"duration_s": 1})
     assert heavier.summary["planar_model"]["M_kg"] - run.summary["planar_model"]["M_kg"] == pytest.approx(15)
 

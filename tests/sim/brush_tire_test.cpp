@@ -328,7 +328,9 @@ TEST(BrushTire, UnderTheProductControllerScenarioAPeakWheelTorqueIsTheRigidTires
       vehicleWithBrushVariants(test::freshFolder("brush_product_variants"),
                                {{"slip-half", c / 2, sigma}, {"slip-double", c * 2, sigma},
                                 {"relaxation-half", c, sigma / 2}, {"relaxation-double", c, sigma * 2}});
-  const std::vector<scenario::ScenarioOverride> product{{"controller.mode", "product"}};
+  // The controller calibrated for the shipped brush (C_kappa/F_z = 15, bodies/vehicle.yaml).
+  const std::vector<scenario::ScenarioOverride> product{{"controller.mode", "product"},
+                                                       {"controller.product.tyre_slip_stiffness_per_load", "15"}};
   const Ride nominalRun = scenarioA("brush", "", product, "product_");
   const double rigid =
       rigidPeakTorque(planarOf(nominalRun.summary), 10.0, control::ProductControllerSettings{}.positionLeak);
