@@ -158,6 +158,10 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
   // One renderer for both kinds; the files come in the requests' order (fewer if interrupted).
   const std::vector<std::string> files =
       pictures::takeSnapshots(rig, traces.configurations, requests, snap.width, snap.height, staged, interrupt);
+  if (files.size() < requests.size() && !interrupted(interrupt))
+    page.notes.push_back(fmt::format("{} of {} snapshots not drawn: from {:.3f} s on the vehicle is where no camera "
+                                     "can frame it (a diverged state)", requests.size() - files.size(), requests.size(),
+                                     requests[files.size()].time));
   for (std::size_t k = 0; k < files.size(); ++k) {
     const pictures::SnapshotRequest& r = requests[k];
     if (r.event.empty()) {  // captioned with what a reader looks for: the view, the time, a trigger
@@ -179,7 +183,7 @@ PicturesResult writePictures(const scenario::Scenario& sc, const model::Rig& rig
     if (trigger) marks.maxBrakingPitch = sc.safety.maxBrakingPitch * units::kDegreesPerRadian;
     const report::RunPlotsResult plots = report::drawRunPlots(staged, marks, report::Plotter(), interrupt);
     page.plots = plots.images;
-    page.notes = plots.notes;
+    page.notes.insert(page.notes.end(), plots.notes.begin(), plots.notes.end());
   } else {
     page.notes.push_back("plots switched off in the scenario (outputs.plots: false)");
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -116,10 +117,16 @@ std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<
   GroundSurfaceCache ground(rig.vehicle().ground());
   for (const SnapshotRequest& r : requests) {
     if (interrupted(interrupt)) break;
-    const render::Image image =
-        renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state, &ground);
+    std::optional<render::Image> image;
+    try {
+      image = renderConfiguration(renderer, rig, configurationFor(configurations, r), r.view, state, &ground);
+    } catch (const InputError&) {
+      // No camera can frame this configuration (a diverged run's chassis so far away that the eye
+      // rounds onto its target): this and the later pictures are left out, the caller says so.
+      break;
+    }
     const std::string name = "snapshots/" + snapshotFileName(r);
-    render::writePng(image, (std::filesystem::path(folder) / name).string());
+    render::writePng(*image, (std::filesystem::path(folder) / name).string());
     files.push_back(name);
   }
   return files;

@@ -68,8 +68,9 @@ render::Image renderConfiguration(render::Renderer& renderer, const model::Rig& 
 std::string snapshotFileName(const SnapshotRequest& request);
 
 /// Draws the requests from `configurations` (time, q), sorted by time, into `folder`/snapshots.
-/// Returns the files written, relative to `folder`; stops before the next picture once `interrupt`
-/// (may be null) is set.
+/// Returns the files written, relative to `folder`, in the requests' order; stops before the next
+/// picture once `interrupt` (may be null) is set, or at the first configuration no camera can frame
+/// (a diverged state): fewer files than requests.
 std::vector<std::string> takeSnapshots(const model::Rig& rig, const std::vector<sim::RecordedConfiguration>& configurations,
                                        const std::vector<SnapshotRequest>& requests, int width, int height,
                                        const std::string& folder, const std::atomic<bool>* interrupt = nullptr);
