@@ -1,5 +1,6 @@
 #include "study/run_executor.h"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <csignal>
 #include <unistd.h>
@@ -36,7 +37,12 @@ std::string deathOf(int status) {
 
 /// In the child: compute the run, hand the record over, and leave without running the parent's
 /// exit handlers.
-[[noreturn]] void runChild(const StudyPlan& plan, const PlannedRun& run, const ExecuteOptions& options) {
+[[noreturn]] void runChild(const StudyPlan& plan, const PlannedRun& run, const ExecuteOptions& options, pid_t study) {
+  // The run ends with the study however the study ends (kill -9 included): the kernel sends it SIGTERM,
+  // which stops it within its next chunk, so that no orphan keeps simulating and holding the folder's
+  // lock (inherited with the fork). A study that died before this line ran is caught by the check.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != study) _exit(kChildInterrupted);
   int code = kChildSaved;
   try {
     const RunRecord r = executeRun(plan, run, options);
@@ -108,13 +114,14 @@ void runLocally(const StudyPlan& plan, const std::vector<int>& pending, int jobs
   std::size_t next = 0;
   const auto stopping = [&] { return options.interrupt && options.interrupt->load(); };
   std::fflush(nullptr);  // nothing buffered is written twice, by parent and child
+  const pid_t study = getpid();
   bool toldToStop = false;
   while (next < pending.size() || !running.empty()) {
     while (!stopping() && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const PlannedRun& run = plan.runs[pending[next++]];
       const pid_t child = fork();
       if (child < 0) throw SimulationError(fmt::format("cannot start a run's process: {}", std::strerror(errno)));
-      if (child == 0) runChild(plan, run, options);
+      if (child == 0) runChild(plan, run, options, study);
       running[child] = run.index;
       if (listener.started) listener.started(run);
     }

@@ -122,8 +122,44 @@ std::vector<std::pair<std::string, Variant>> caseVariants(const StudySpec& spec)
 
 }  // namespace
 
+namespace {
+
+/// Most runs one study may plan: 100 000 (a population of 200 riders × 50 grid points × 10
+/// repetitions), checked from the counts before anything is allocated. A plan of 10^9 runs was
+/// accepted and died of memory 11 s later.
+constexpr double kMaxPlannedRuns = 100'000;
+
+/// The number of runs the study asks for, from its counts alone; InputError naming the study's keys
+/// when it is beyond kMaxPlannedRuns.
+void checkPlanSize(const StudySpec& s) {
+  double grid = s.grid.empty() ? 1 : (s.combine == Combine::Zip ? static_cast<double>(s.grid.front().values.size()) : 1);
+  std::string axes;
+  for (const GridAxis& a : s.grid) {
+    if (s.combine != Combine::Zip) grid *= static_cast<double>(a.values.size());
+    axes += fmt::format("{}{} ({})", axes.empty() ? "" : " × ", a.key, a.values.size());
+  }
+  double subjects = 1;
+  if (s.population)
+    subjects = static_cast<double>(s.population->sexes.size()) *
+               (s.population->percentiles.empty() ? s.population->count : static_cast<double>(s.population->percentiles.size()));
+  const double cases = s.cases.empty() ? 1 : static_cast<double>(s.cases.size());
+  const double runs = cases * subjects * grid * s.repetitions.count;
+  if (runs <= kMaxPlannedRuns) return;
+  Diagnostic d;
+  d.file = s.sourceFile;
+  d.key = "grid";
+  d.message = fmt::format("the study plans {:.4g} runs ({} case(s) × {} rider(s) × {} grid point(s){} × {} repetition(s)): "
+                          "more than the {:g} one study may have; split it into several studies",
+                          runs, cases, subjects, grid, axes.empty() ? "" : ": " + axes, s.repetitions.count,
+                          kMaxPlannedRuns);
+  throw InputError({d});
+}
+
+}  // namespace
+
 StudyPlan planStudy(const StudySpec& spec) {
   StudyPlan plan;
+  checkPlanSize(spec);
   plan.spec = spec;
   const std::vector<std::pair<std::string, Variant>> cases = caseVariants(spec);
   std::string texts;

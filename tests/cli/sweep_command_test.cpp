@@ -194,6 +194,27 @@ TEST(SweepCommand, ASignalToTheStudyAloneStopsItsRunsAndASecondStudyIntoItsFolde
   EXPECT_EQ(resultsIn(folder + "/s/results"), 0u);  // interrupted runs are no results
 }
 
+// kill -9 of the study's own process: no handler runs, but its runs die with it (the kernel's
+// parent-death signal), so none goes on simulating and holding the folder's lock, and the next study
+// into the folder starts at once instead of being refused as "in use".
+TEST(SweepCommand, RunsDieWithAStudyKilledOutrightAndItsFolderIsFreeAtOnce) {
+  const std::string folder = freshFolder("sweep_sigkill");
+  const std::string study = writeStudy(folder, "long", "grid:\n  keys:\n    subject.mass_kg: [60, 80]\n", 60.0);
+  test::BackgroundCli sweep({"sweep", study, "--out", folder + "/s", "--jobs", "2"}, folder + "/sweep.log");
+  ASSERT_TRUE(sweep.waitFor("study long: 2 runs")) << sweep.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // both runs simulating
+  sweep.signalAndWait(SIGKILL);
+  // The runs stop within a chunk of simulation once told; give them two seconds.
+  test::CliResult next;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    next = runCli(fmt::format("sweep {} --out {}/s --jobs 2 --set duration_s=0.2", study, folder));
+    if (next.status == 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(next.status, 0) << next.out;
+  EXPECT_EQ(next.out.find("in use by process"), std::string::npos) << next.out;
+}
+
 TEST(SweepCommand, AFailingRunIsARowAndABadStudyStopsBeforeAnyRun) {
   const std::string folder = freshFolder("sweep_failing");
   // Gains a tenth to a twentieth of what the design gives A's rider fall over (as `ridersim run` shows,
