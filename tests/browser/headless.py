@@ -237,3 +237,25 @@ class Page:
         return [" ".join(str(a.get("value", "")) for a in p.get("args", []))
                 for m, p in self.browser.events(self.session)
                 if m == "Runtime.consoleAPICalled" and p.get("type") == "warning"]
+
+
+class Checks:
+    """A browser test's checks: each printed as it is made ("ok" or "FAIL"), the failures kept."""
+
+    def __init__(self):
+        self.failures = []
+
+    def check(self, ok, what):
+        print(("ok    " if ok else "FAIL  ") + what, flush=True)
+        if not ok:
+            self.failures.append(what)
+        return ok
+
+
+def check_images_embedded(page, checks, where, at_least):
+    """Every <img> of the page is shown (complete, naturalWidth > 0) and embedded as a PNG data: URI,
+    so that the page alone, mailed or copied, keeps its pictures; there are at least `at_least`."""
+    images = page.evaluate("Array.from(document.images).map(i => [i.complete && i.naturalWidth > 0, i.src.slice(0, 22)])")
+    checks.check(len(images) >= at_least and all(ok for ok, _ in images),
+                 f"{where}: all {len(images)} images are shown (complete, naturalWidth > 0)")
+    checks.check(all(src.startswith("data:image/png;base64") for _, src in images), f"{where}: every image is embedded")

@@ -34,17 +34,6 @@ OVERRIDES = (
 REPLAY_TIMES = (1.0, 4.0)  # [s]: before the crouch, and braking after the trigger
 
 
-class Checks:
-    def __init__(self):
-        self.failures = []
-
-    def check(self, ok, what):
-        print(("ok    " if ok else "FAIL  ") + what, flush=True)
-        if not ok:
-            self.failures.append(what)
-        return ok
-
-
 def run_scenario(ridersim, scenarios, out):
     command = [ridersim, "run", os.path.join(scenarios, SCENARIO), "--out", out]
     for o in OVERRIDES:
@@ -89,10 +78,7 @@ def check_report(page, checks):
 
 
 def check_images(page, checks, where):
-    images = page.evaluate("Array.from(document.images).map(i => [i.complete && i.naturalWidth > 0, i.src.slice(0, 22)])")
-    checks.check(len(images) >= 3 and all(ok for ok, _ in images),
-                 f"{where}: all {len(images)} images are shown (complete, naturalWidth > 0)")
-    checks.check(all(src.startswith("data:image/png;base64") for _, src in images), f"{where}: every image is embedded")
+    headless.check_images_embedded(page, checks, where, at_least=3)
     film = page.evaluate("(() => { const v = document.querySelector('video'); "
                          "return v ? [v.poster.slice(0, 21), v.src.slice(0, 21)] : null; })()")
     checks.check(film is not None and film[0] == "data:image/png;base64" and film[1] == "data:video/mp4;base64",
@@ -119,7 +105,7 @@ def main():
     alone = os.path.join(args.out, "alone")
     os.makedirs(alone)
     shutil.copy(os.path.join(run, "report.html"), alone)
-    checks = Checks()
+    checks = headless.Checks()
     with headless.Browser() as browser:
         page = browser.open(os.path.join(run, "report.html"))
         check_report(page, checks)

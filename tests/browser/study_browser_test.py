@@ -20,7 +20,6 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import headless  # noqa: E402
-from report_browser_test import Checks  # noqa: E402
 
 STUDY = """name: crouch
 scenario: {scenario}
@@ -86,10 +85,7 @@ def check_page(page, checks):
 
 
 def check_images(page, checks, where):
-    images = page.evaluate("Array.from(document.images).map(i => [i.complete && i.naturalWidth > 0, i.src.slice(0, 22)])")
-    checks.check(len(images) >= 2 and all(ok for ok, _ in images),
-                 f"{where}: all {len(images)} images are shown (complete, naturalWidth > 0)")
-    checks.check(all(src.startswith("data:image/png;base64") for _, src in images), f"{where}: every image is embedded")
+    headless.check_images_embedded(page, checks, where, at_least=2)
     ink = page.evaluate(INK)
     checks.check(len(ink) >= 1 and min(ink) > 0.005,
                  f"{where}: no plot is blank (least ink {100 * min(ink or [0]):.2f} % of its pixels)")
@@ -108,7 +104,7 @@ def main():
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
     terminal = run_study(args.ridersim, args.scenarios, args.out)
-    checks = Checks()
+    checks = headless.Checks()
     checks.check("1 triggered, 1 missed" in terminal, "the terminal's last lines count 1 triggered, 1 missed")
     report = os.path.join(args.out, "study", "report.html")
     alone = os.path.join(args.out, "alone")
