@@ -1,5 +1,6 @@
 #include "control/paced_braking.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ridersim::control {
@@ -17,21 +18,44 @@ SpeedReference deviation(double acceleration, double speed, double position) {
   return d;
 }
 
-/// An onset: e^{ω(τ − c)} up to c = 1/ω, then 1.
-SpeedReference onsetKernel(double tau, double w) {
-  const double c = 1 / w, e = std::exp(w * (std::min(tau, c) - c));
-  if (tau < 0) return deviation(e, e / w, e / (w * w));
-  if (tau < c) return deviation(e - 1, e / w - tau, e / (w * w) - 0.5 * tau * tau);
-  return deviation(0, 0, 0.5 / (w * w));
-}
+/// Where the exponentials are cut: at ε of the change. A pure exponential never ends, so a stop's
+/// release would never reach rest (and an onset would reach back before the profile's start). Cut
+/// and lowered by ε, rescaled to reach 1, the spread starts and ends with a continuous acceleration,
+/// and the reference is exactly at rest from the release's end on. The cut costs the quasi-static
+/// bound (H/g)·ω·ε·Δb at its ends: 0.7 mm/s for the track's 3.5 m/s² at ω = 2 (H ≈ 1 m).
+constexpr double kCut = 1e-3;
 
-/// A release: 0 up to −c, then 1 − e^{−ω(τ + c)}.
+/// An onset: 0 up to τ₀ = c − ln(1/ε)/ω, then (e^{ω(τ − c)} − ε)/(1 − ε) up to c, then 1. c is where
+/// the spread's area equals the kinked step's, c = (1 − ε·ln(1/ε)/(1 − ε))/ω (1/ω uncut), so the
+/// followed speed is the profile's own after it.
+struct OnsetShape {
+  double w, a, c, tau0, end;  // ω [1/s]; 1/(1 − ε); c and τ₀ [s]; the position offset left [s²]
+
+  explicit OnsetShape(double rate)
+      : w(rate), a(1 / (1 - kCut)), c((1 - kCut * std::log(1 / kCut) * a) / rate), tau0(c - std::log(1 / kCut) / rate),
+        end(spread(c).position) {}
+
+  /// The deviation from the kinked unit ramp at τ₀ ≤ τ ≤ c.
+  SpeedReference spread(double tau) const {
+    const double e = std::exp(w * (tau - c)), u = tau - tau0, r = std::max(tau, 0.0);
+    return deviation(a * (e - kCut) - (tau >= 0 ? 1 : 0), a * ((e - kCut) / w - kCut * u) - r,
+                     a * ((e - kCut) / (w * w) - kCut * u / w - 0.5 * kCut * u * u) - 0.5 * r * r);
+  }
+  SpeedReference at(double tau) const {
+    if (tau < tau0) return deviation(0, 0, 0);
+    if (tau < c) return spread(tau);
+    return deviation(0, 0, end);
+  }
+};
+
+SpeedReference onsetKernel(double tau, double w) { return OnsetShape(w).at(tau); }
+
+/// A release: the onset reversed in time and sign. Its deviation's acceleration is minus the onset's
+/// at −τ, its speed the onset's at −τ, and its position what the onset has yet to gain after −τ.
 SpeedReference releaseKernel(double tau, double w) {
-  const double c = 1 / w;
-  if (tau < -c) return deviation(0, 0, 0);
-  const double u = tau + c, e = std::exp(-w * u);
-  if (tau < 0) return deviation(1 - e, u - (1 - e) / w, 0.5 * u * u - u / w + (1 - e) / (w * w));
-  return deviation(-e, e / w, 0.5 / (w * w) - e / (w * w));
+  const OnsetShape onset(w);
+  const SpeedReference mirror = onset.at(-tau);
+  return deviation(-mirror.acceleration, mirror.speed, onset.end - mirror.position);
 }
 
 /// The S-curve's centred window of width T (profile_s_curve.h), as the same deviation.

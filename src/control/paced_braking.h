@@ -14,11 +14,14 @@
 //
 // What. At each corner where the profile's braking (the part of its acceleration that slows the
 // vehicle toward rest) changes by Δb, the S-curve's centred window (profile_s_curve.h) is replaced by
-// a mean-zero exponential spread of Δb: an onset rises as e^{ω(t − t_k − 1/ω)} until t_k + 1/ω, a
-// release starts 1/ω before its corner and decays as e^{−ω(t − t_k + 1/ω)}. Both have unit area and
-// mean zero, so the followed speed is the profile's own after each transient, and each leaves a
-// position offset Δb/(2ω²) that an onset and its release cancel: a braking to rest ends on the
-// profile's speed and position. Every other corner keeps the S-curve. Linear in the profile, so the
+// a mean-zero exponential spread of Δb: an onset rises as e^{ω(t − t_k − c)} until t_k + c, a release
+// starts c before its corner and decays as e^{−ω(t − t_k + c)}, c ≈ 1/ω. Both have unit area and mean
+// zero, so the followed speed is the profile's own after each transient, and each leaves the same
+// position offset (≈ Δb/(2ω²)) that an onset and its release cancel: a braking to rest ends on the
+// profile's speed and position. Each exponential is cut where it falls to 10⁻³ of Δb (lowered by that
+// and rescaled, so the acceleration stays continuous), so a release ends in finite time
+// (ln 1000/ω − c ≈ 3 s after its corner at ω = 2) and the reference is then exactly at rest, as any
+// other profile's is. Every other corner keeps the S-curve. Linear in the profile, so the
 // result is the S-curve plus, per braking corner, Δb·(exponential − window) in speed, position and
 // acceleration.
 

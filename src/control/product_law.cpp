@@ -142,9 +142,8 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // it is the integral of the reference speed from the last sample on (an external profile gives its
   // own integral since the start). Stopped holds its position, and so does a set-point at rest: there
   // is no ramp to forgive, and leaking toward a vehicle that a slope pulls downhill would let it creep
-  // (3.4 cm/s on a 10 % grade) instead of holding it. A paced braking's tail (control/paced_braking.h)
-  // never reaches zero: its profile at rest is the set-point at rest.
-  const bool atRest = (ref.speed == 0 && previous.speed == 0) || ref.profileAtRest;
+  // (3.4 cm/s on a 10 % grade) instead of holding it.
+  const bool atRest = ref.speed == 0 && previous.speed == 0;
   if (ps.positionLeak > 0 && m.mode != ControllerMode::Stopped && !planned) {
     ref.position = previous.position + 0.5 * (previous.speed + ref.speed) * dt;
     if (!atRest) ref.position += (p.positionEstimate - ref.position) * dt / ps.positionLeak;

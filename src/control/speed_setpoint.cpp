@@ -48,14 +48,9 @@ SpeedReference SpeedSetpoint::next(const SpeedReference& previous, double t, dou
       r.acceleration = profile_.slope(t);
     }
     if (paced_) {
-      // The tail below never reaches zero itself: the set-point is at rest once the unpaced curve is
-      // (now and a sample ago) and the tail has slowed below kSettledTail. Not before: while the tail
-      // still moves, the leaking position reference forgives the lead the vehicle built while braking
-      // (holding it at the S-curve's end rolled H back at 3 cm/s).
-      constexpr double kSettledTail = 1e-3;  // [m/s]
-      const double before = sCurve_ ? sCurve_->at(t - dt).speed : profile_.value(t - dt);
+      // Each paced corner's spread ends in finite time (control/paced_braking.h), so once the
+      // profile and its spreads have ended the reference is exactly at rest.
       const SpeedReference d = paced_->correction(t);
-      r.profileAtRest = r.speed == 0 && before == 0 && std::abs(d.speed) < kSettledTail;
       r.speed += d.speed;
       r.position += d.position;
       r.acceleration += d.acceleration;

@@ -44,11 +44,6 @@ struct SpeedReference {
   double speed = 0;         ///< [m/s]
   double position = 0;      ///< ∫ speed dt [m]
   double acceleration = 0;  ///< [m/s²]
-  /// A paced braking's profile is at rest (this sample and the last) and its exponential tail
-  /// (control/paced_braking.h), which never reaches zero, below 1 mm/s: the vehicle is to hold its
-  /// position, not follow the tail's last creep with a leaking position reference. Only a paced
-  /// profile sets it.
-  bool profileAtRest = false;
 };
 
 class ProfileSCurve;

@@ -25,7 +25,8 @@ using testing::wetPatchProfile;
 constexpr double kProfileJerk = 3;       // the product controller's profile jerk [m/s³]
 constexpr double kPace = 2;       // [1/s]
 constexpr double kG = 9.81;
-constexpr double kHeight = 0.977;  // whole-vehicle COM height with the upright 70 kg rider [m]
+constexpr double kHeight = 0.977;
+constexpr double kCut = 1e-3;            // where paced_braking.cpp cuts its exponentials (of the change)  // whole-vehicle COM height with the upright 70 kg rider [m]
 
 SpeedReference at(const SpeedSetpoint& s, double t) { return s.next({}, t, 0.0, 1e-3); }
 
@@ -56,8 +57,35 @@ TEST(PacedBraking, EndsOnTheProfilesSpeedAndPosition) {
   // (the onset's exponential reaches back before t = 0 by e^{-ω·5.8} = 1e-5 of itself: left out)
   EXPECT_NEAR(end.position, p.integral(25.0), 1e-5);
   // Cruising, after the ramp up's S-curve: the profile's speed less what the onset has taken already,
-  // (a/ω)·e^{ω(t - 5.3 - 1/ω)}.
-  EXPECT_NEAR(at(s, 3.6).speed, 2.5 - 1.5 / kPace * std::exp(kPace * (3.6 - 5.3 - 1 / kPace)), 1e-9);
+  // a·∫(e^{ω(τ − c)} − ε)/(1 − ε) from its start τ₀ = c − ln(1/ε)/ω (header), τ = t − 5.3.
+  const double c = (1 - kCut * std::log(1 / kCut) / (1 - kCut)) / kPace, tau = 3.6 - 5.3;
+  const double taken = (std::exp(kPace * (tau - c)) - kCut) / kPace - kCut * (tau - (c - std::log(1 / kCut) / kPace));
+  EXPECT_NEAR(at(s, 3.6).speed, 2.5 - 1.5 * taken / (1 - kCut), 1e-9);
+}
+
+TEST(PacedBraking, TheReleaseEndsExactlyAtRestInFiniteTime) {
+  // The stop's release at 5.3 + 2.5/1.5 s; its spread ends ln(1/ε)/ω − c after it (header). From then
+  // on the reference is at rest to the last bit, as an unpaced profile's is (the product law holds its
+  // position only then); a moment before it still moves.
+  const SpeedSetpoint s = SpeedSetpoint::externalSCurve(wetPatchProfile(), kProfileJerk, kPace);
+  const double c = (1 - kCut * std::log(1 / kCut) / (1 - kCut)) / kPace;
+  const double end = 5.3 + 2.5 / 1.5 + std::log(1 / kCut) / kPace - c;
+  for (double t = end + 1e-6; t < end + 5; t += 0.01) {
+    EXPECT_EQ(at(s, t).speed, 0.0) << t;
+    EXPECT_EQ(at(s, t).acceleration, 0.0) << t;
+  }
+  EXPECT_GT(at(s, end - 0.05).speed, 0.0);
+}
+
+TEST(PacedBraking, TheAccelerationIsContinuous) {
+  // Cut without being lowered, each exponential would jump by ε·Δb = 1.5 mm/s² at its ends, five
+  // times what the reference changes in one 0.1 ms step at its steepest: the S-curve's 3 m/s³ and
+  // the spread's ω·Δb/(1 − ε) = 3.003 m/s³ (at the ramp up's end the onset's start adds 0.01).
+  const SpeedSetpoint s = SpeedSetpoint::externalSCurve(wetPatchProfile(), kProfileJerk, kPace);
+  const double dt = 1e-4;
+  double largest = 0;
+  for (double t = 0; t < 12; t += dt) largest = std::max(largest, std::abs(at(s, t + dt).acceleration - at(s, t).acceleration));
+  EXPECT_LT(largest, 3.05 * dt);
 }
 
 TEST(PacedBraking, SpeedAccelerationAndPositionAreConsistent) {
