@@ -61,6 +61,15 @@ struct Touch {
   bool enveloped = false;
   double loadScale = 1;
   std::vector<NormalLoadShare> loads;  ///< enveloping: the normal force's shares and their points
+
+  static Touch at(const SimTK::Vec3& point, const SimTK::Vec3& normal, double deflection, bool edge) {
+    Touch t;
+    t.point = point;
+    t.normal = normal;
+    t.deflection = deflection;
+    t.edge = edge;
+    return t;
+  }
 };
 
 }  // namespace
@@ -137,7 +146,7 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     if (!ground_->flat() && !lowestRimPoint(X_GW, law_.wheelRadius(), plane.normal, P)) return std::nullopt;
     const double deflection = SimTK::dot(plane.point - P, plane.normal);
     if (deflection <= 0) return std::nullopt;
-    return Touch{P + deflection * plane.normal, plane.normal, deflection, false};
+    return Touch::at(P + deflection * plane.normal, plane.normal, deflection, false);
   }
 
   /// The wheel with edges within a radius of its centre: the ground's section by the wheel plane as
@@ -209,7 +218,7 @@ class TireForce::Implementation : public SimTK::Force::Custom::Implementation {
     // loaded radius: the point of the wheel that rolls on the effective plane.
     SimTK::Vec3 inPlane = n - SimTK::dot(n, axis) * axis;
     inPlane /= inPlane.norm();
-    Touch t{C - (R - eq.deflection) * inPlane, n, eq.deflection, region.acrossBreak};
+    Touch t = Touch::at(C - (R - eq.deflection) * inPlane, n, eq.deflection, region.acrossBreak);
     t.enveloped = true;
     t.loadScale = gradient / eq.chord;
     for (std::size_t i : region.stretches) {
