@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ridersim::vehicle {
 
@@ -58,6 +59,27 @@ FaceInDisk faceAt(double radius, const SectionPiece& earlier, const SectionPiece
   return f;
 }
 
+/// The end of the disk's section beyond which a leaning break's wall passes, or nothing when the wall
+/// crosses the disk. The break's s0 is where the face's line crosses the centre's height (w = 0), but
+/// the wall is only there between the two levels, near the disk's bottom: along its lean the line is at
+/// s0 - lean·w at height w. A wheel plane rolled and nearly parallel to the wall sees the wall's line
+/// almost level (|lean| large, lean = (m·up)/(m·heading)), and then the wall, between the levels, lies
+/// far outside the disk while s0 is inside it: the disk's lower part is all on one level. Moved by
+/// the single step along the lean from s0 (below), the break landed in the middle of the contact patch
+/// and cut it, and the face's gradient (its height / (m·heading)) made the contact 500 times the
+/// spring's load: 2.7·10⁸ N on a wheel standing on the road (the one-sided drop at 1.7 m/s, 85 kg,
+/// once the vehicle had fallen across the rim; src/driver/README.md, "Shoulders and ankles in the
+/// feedback"). The wall's part that the disk can reach runs from the lower level (or the disk's
+/// bottom, -R) up to the upper level; its middle's s is where the wall is.
+std::optional<double> wallOutsideDisk(double radius, const SectionPiece& earlier, const SectionPiece& later,
+                                      const SectionBreak& b) {
+  const double hEarlier = earlier.height + earlier.slope * b.s, hLater = later.height + later.slope * b.s;
+  const double middle = 0.5 * (std::max(std::min(hEarlier, hLater), -radius) + std::max(hEarlier, hLater));
+  const double sWall = b.s - b.lean * middle;
+  if (std::abs(sWall) < radius) return std::nullopt;
+  return std::clamp(sWall, earlier.begin, later.end);
+}
+
 }  // namespace
 
 DiskOverlap overlapOfDisk(double radius, const std::vector<SectionPiece>& piecesIn,
@@ -78,10 +100,16 @@ DiskOverlap overlapOfDisk(double radius, const std::vector<SectionPiece>& pieces
       continue;
     }
     if (b.lean == 0 || std::abs(b.s) >= radius) continue;
+    const SectionPiece &earlier = pieces[k], &later = pieces[k + 1];
+    if (const std::optional<double> end = wallOutsideDisk(radius, earlier, later, b)) {
+      b.s = *end;
+      b.gradient = SimTK::Vec3(0);  // held at the disk's end, whatever the centre does
+      pieces[k].end = pieces[k + 1].begin = b.s;
+      continue;
+    }
     // s = s0 - lean·middle(s0, C): its gradient keeps the middle's dependence on the centre (through
     // the pieces' heights) and on s0 (the rim's and the lines' slopes there), so that the area's
     // gradient stays the exact one of the area computed.
-    const SectionPiece &earlier = pieces[k], &later = pieces[k + 1];
     const FaceInDisk face = faceAt(radius, earlier, later, b.s);
     const double rimSlope = b.s / std::sqrt(radius * radius - b.s * b.s);
     double middleAlong = rimSlope;  // d(middle)/ds0

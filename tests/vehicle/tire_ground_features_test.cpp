@@ -8,7 +8,9 @@
 // - on a ramp the contact is the ramp plane's: its normal leans by the ramp's angle, across the
 //   edges, and the load is the flat-ground law at the distance from the plane.
 // - on the one-sided drop the right wheel stands on the dip's bottom and the left on the road, each
-//   with the flat law, and the right meets the far rim's face.
+//   with the flat law, and the right meets the far rim's face;
+// - a wheel rolled and nearly parallel to that rim, standing on the road beside it, gets the road's
+//   flat law: the rim's wall, between the dip's bottom and the road, lies outside the disk.
 
 #include <gtest/gtest.h>
 
@@ -157,6 +159,36 @@ TEST(TireOnGroundFeatures, OnTheOneSidedDropTheRightWheelStandsOnItsBottomAndThe
   EXPECT_TRUE(rim.edge);
   EXPECT_LT(rim.normal[0], 0);
   EXPECT_GT(rim.normalForce, right.normalForce);
+}
+
+TEST(TireOnGroundFeatures, AWheelAlongTheDropsFarRimStandsOnTheRoadBesideIt) {
+  // The one-sided drop's right wheel once the vehicle has fallen across the far rim (x = 5 m): its
+  // plane 0.5° from the rim's (heading nearly +z), rolled 3.2°, the centre 2 mm short of the rim.
+  // The face's line crosses the centre's height inside the disk (s0 = 0.218 m < R), but along its
+  // lean (m·up / m·heading = -6.2) the wall, between the dip's bottom and the road, is 1.1-1.4 m
+  // behind the centre: the disk's lower part, where it touches, is all on the road. By hand: the
+  // lowest rim point is R·sqrt(1 - a_y²) below the centre (a the spin axis), so the deflection into
+  // the road is d = R·sqrt(1 - a_y²) - C_y, and the load the flat law's at d, on the road's normal
+  // (the section's height gradient 1/(up·n) = 1/sqrt(1 - a_y²) scales it: a tilted disk's section
+  // of the road). Before the fix the break was moved into the patch and, at rest, the contact read
+  // 561 kN, 231 times the flat law's 2.43 kN, pushing the wheel along -x.
+  WheelOnFeature w(ground::loadGround(dataPath("bodies/grounds/homologation-one-side-drop-10cm.yaml")));
+  const vehicle::TireLaw law = featureTireLaw();
+  const SimTK::Vec3 axis(-0.9984, -0.0560, 0.0091);
+  const SimTK::Vec3 C(4.99802, 0.21025, 0.14101);
+  const SimTK::Rotation R(SimTK::UnitVec3(axis), SimTK::ZAxis, SimTK::Vec3(0, 1, 0), SimTK::YAxis);
+  w.wheel.setQToFitTransform(w.state, SimTK::Transform(R, C));
+  w.system.realize(w.state, SimTK::Stage::Velocity);
+  const std::vector<vehicle::TireContact> contacts = w.tire.contacts(w.state);
+  ASSERT_EQ(contacts.size(), 1u);
+  const vehicle::TireContact& c = contacts.front();
+  const double ay = SimTK::UnitVec3(axis)[1];
+  const double d = kFeatureWheelRadius * std::sqrt(1 - ay * ay) - C[1];
+  EXPECT_NEAR(d, 0.0094, 0.0001);
+  EXPECT_NEAR(c.deflection, d, 1e-4);
+  EXPECT_GT(c.normal[1], 0.999);
+  const double flat = law.normalForce(d, 0) / std::sqrt(1 - ay * ay);
+  EXPECT_NEAR(c.normalForce, flat, 0.01 * flat);
 }
 
 }  // namespace
