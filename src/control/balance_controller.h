@@ -133,6 +133,10 @@ struct BalanceControllerSettings : BrakingSettings {
   double yawInertia = 0;
   double trackWidth = 0;
   double maxWheelTorque = std::numeric_limits<double>::infinity();
+  /// The lateral acceleration that tips the vehicle over its outer wheel, g·(b/2)/h with h the mass
+  /// centre of everything above the ground at the start [m/s²] (control/yaw_loop.h, tippingAcceleration;
+  /// 0: not known, no roll-over cap).
+  double tippingAcceleration = 0;
   /// A controlled shutdown holds at rest this long, then powers off [s]: the vehicle fault's
   /// `hold_at_rest_s`, whose default this is.
   double controlledShutdownHold = VehicleFaultSettings{}.holdAtRest;

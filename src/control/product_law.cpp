@@ -164,8 +164,8 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // The yaw loop (yaw_loop.h), designed on this vehicle's yaw axis, and the torques shared balance first
   // (torque_allocation.h).
   const YawRates yaw = yawRates(in, m, k);
-  const double dC = yawLoopTorque(ps.yaw, yawRateGain(settings_.yawAxis(), ps.yaw.bandwidth), yaw.reference,
-                                  yaw.measured, dt, p.headingError);
+  const double rateGain = yawRateGain(settings_.yawAxis(), ps.yaw.bandwidth);
+  const double dC = yawLoopTorque(ps.yaw, rateGain, yaw.reference, yaw.measured, dt, p.headingError);
 
   // Each wheel's traction share for the direction the split drives it, then the balance torque over the
   // wheels that grip (torque_allocation.h), then the slip damping.
@@ -178,12 +178,16 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   }
   const std::array<double, 2> drive = ps.balanceOverGrip ? allocateOverGrip(split, share, settings_.maxWheelTorque)
                                                            : std::array<double, 2>{share[0] * split[0], share[1] * split[1]};
-  MotorCommands out;
   std::array<double, 2> wheelTorque{};
-  for (int i = 0; i < 2; ++i) {
-    wheelTorque[i] = drive[i] - 0.5 * ps.slipGain * slip[i] / R;
-    out.shaftTorque[i] = wheelTorque[i] / gearRatio_;
-  }
+  for (int i = 0; i < 2; ++i) wheelTorque[i] = drive[i] - 0.5 * ps.slipGain * slip[i] / R;
+  // Each wheel within the yaw rate it would drive alone on the ground: the roll-over limit
+  // (torque_allocation.h, capTurningTorques).
+  if (ps.yaw.rolloverShare > 0 && settings_.tippingAcceleration > 0)
+    wheelTorque = capTurningTorques(wheelTorque, rateGain, yaw.measured,
+                                    rolloverYawRate(ps.yaw.rolloverShare * settings_.tippingAcceleration,
+                                                    p.speedEstimate));
+  MotorCommands out;
+  for (int i = 0; i < 2; ++i) out.shaftTorque[i] = wheelTorque[i] / gearRatio_;
   m.totalTorque = wheelTorque[0] + wheelTorque[1];
   m.differentialTorque = wheelTorque[sideIndex(Side::Right)] - wheelTorque[sideIndex(Side::Left)];
   return out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/side.h"
 
@@ -26,6 +27,20 @@ std::array<double, 2> allocateOverGrip(const std::array<double, 2>& wheel, const
   // as long as one wheel grips.
   out[better] = std::clamp(share[better] * wheel[better] + (share[better] - share[worse]) * wheel[worse],
                            -maxWheelTorque, maxWheelTorque);
+  return out;
+}
+
+std::array<double, 2> capTurningTorques(const std::array<double, 2>& wheel, double rateGain, double yawRate,
+                                        double maxYawRate) {
+  if (rateGain <= 0 || !std::isfinite(maxYawRate)) return wheel;
+  // The torque that drives r toward +r_max and toward -r_max at the loop's bandwidth, none once past it.
+  const double towardPositive = std::max(0.0, rateGain * (maxYawRate - yawRate));
+  const double towardNegative = std::max(0.0, rateGain * (maxYawRate + yawRate));
+  std::array<double, 2> out{};
+  // The right wheel's forward torque turns the vehicle toward +r (dC = right - left), the left's toward -r.
+  const int right = sideIndex(Side::Right), left = sideIndex(Side::Left);
+  out[right] = std::clamp(wheel[right], -towardNegative, towardPositive);
+  out[left] = std::clamp(wheel[left], -towardPositive, towardNegative);
   return out;
 }
 

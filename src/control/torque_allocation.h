@@ -20,6 +20,17 @@
 // one in the air, the other carries s·C and the differential is given up. Selected by
 // `controller.product.balance_over_grip`, off by default: on the 45° kerb the loaded wheel's whole
 // balance torque turned the vehicle faster and it rolled over again (src/control/README.md, "The yaw loop").
+//
+// Within the roll-over limit (capTurningTorques): a wheel alone on the ground turns the vehicle with
+// its torque T, the moment (T/R)·(b/2) on I_eff, I_eff·r' = (b/2R)·T, the yaw loop's own axis with T
+// for dC (control/yaw_loop.h); the turn's lateral acceleration v·r tips the vehicle over its outer wheel
+// past g·(b/2)/h. Each wheel's torque is held to what drives the yaw rate toward r_max = a_max/v no
+// faster than the yaw loop's bandwidth: T <= K_r·(r_max - r) in the direction it turns the vehicle
+// (right wheel forward, left wheel backward: r up), so that with the cap binding r' = w_r·(r_max - r)
+// and r stays below r_max. It only withholds: a wheel is never reversed to turn the vehicle back (the
+// yaw loop's job), and what it withholds is that wheel's share of the balance torque. With both wheels
+// on the ground the yaw loop holds r near its reference, far from r_max, and the cap does not bind
+// unless a turn already nears the limit. Selected by `controller.product.yaw.rollover_share`.
 
 #include <array>
 
@@ -34,5 +45,12 @@ std::array<double, 2> allocateWheelTorques(double balanceTorque, double differen
 /// The worse-gripping wheel keeps s_w·T_w; the better one s_b·T_b + (s_b - s_w)·T_w, within ±maxWheelTorque.
 std::array<double, 2> allocateOverGrip(const std::array<double, 2>& wheel, const std::array<double, 2>& share,
                                        double maxWheelTorque);
+
+/// The wheels' torques `wheel` (by sideIndex() [N·m]) each within the roll-over cap: the yaw rate it
+/// would drive alone on the ground, from the measured `yawRate` [rad/s], approaching ±`maxYawRate`
+/// [rad/s] at most at the loop's bandwidth (`rateGain` K_r [N·m·s/rad], yawRateGain); never reversed.
+/// Unchanged without a yaw axis (K_r 0) or without a limit (r_max infinite).
+std::array<double, 2> capTurningTorques(const std::array<double, 2>& wheel, double rateGain, double yawRate,
+                                        double maxYawRate);
 
 }  // namespace ridersim::control

@@ -1,6 +1,8 @@
 #include "control/yaw_loop.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace ridersim::control {
 
@@ -13,6 +15,16 @@ double yawRateGain(const YawAxis& axis, double bandwidth) {
 double effectiveYawInertia(double yawInertia, double wheelSpinInertia, double trackWidth, double rollingRadius) {
   const double lever = trackWidth / (2 * rollingRadius);  // wheel spin rate per yaw rate
   return yawInertia + 2 * wheelSpinInertia * lever * lever;
+}
+
+double tippingAcceleration(double trackWidth, double comHeight, double gravity) {
+  if (trackWidth <= 0 || comHeight <= 0) return 0;
+  return gravity * 0.5 * trackWidth / comHeight;
+}
+
+double rolloverYawRate(double lateralAcceleration, double speed) {
+  if (speed == 0) return std::numeric_limits<double>::infinity();
+  return lateralAcceleration / std::abs(speed);
 }
 
 double yawLoopTorque(const YawLoopSettings& s, double rateGain, double yawRateRef, double yawRate, double dt,

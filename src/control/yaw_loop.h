@@ -31,6 +31,10 @@ struct YawLoopSettings {
   double bandwidth = 300;        ///< w_r: the yaw-rate loop's bandwidth [1/s]
   double headingBandwidth = 4;   ///< w_psi: the heading integral's zero [1/s]; 0: no heading hold
   double headingErrorLimit = 0.35;  ///< e_max: the heading error the integral holds at most [rad]
+  /// The roll-over cap (rolloverYawRate, control/torque_allocation.h capTurningTorques): the lateral
+  /// acceleration a wheel's torque may drive, as a share of the one that tips the vehicle over its
+  /// outer wheel, g·(b/2)/h [1]; 0: no cap.
+  double rolloverShare = 0;
 
   template <class V>
   void fields(V& v) {
@@ -43,6 +47,10 @@ struct YawLoopSettings {
              headingBandwidth);
     v.number(Info{"heading_error_limit_deg", "the heading error the heading hold integrates at most"}
                  .in("deg", units::kDegree).within(Range::closed(0, 180)), headingErrorLimit);
+    v.number(Info{"rollover_share", "each wheel's torque is capped by the yaw rate it would drive alone on the ground: "
+                  "the turn's lateral acceleration v·r held below this share of the g·(b/2)/h that tips the vehicle "
+                  "over its outer wheel (h its mass centre above the ground, measured at the start; 0: no cap)"}
+                 .within(Range::closed(0, 2)), rolloverShare);
   }
 };
 
@@ -61,6 +69,15 @@ double yawRateGain(const YawAxis& axis, double bandwidth);
 /// spin inertia `wheelSpinInertia` (each, rotor through the gear included) that a yaw rate r turns at
 /// ±r·b/(2R): seen at the yaw axis, 2·J_w·(b/2R)².
 double effectiveYawInertia(double yawInertia, double wheelSpinInertia, double trackWidth, double rollingRadius);
+
+/// The lateral acceleration that tips the vehicle over its outer wheel [m/s²]: its weight's moment about
+/// that wheel's contact, M·g·(b/2), against the turn's inertial force at the mass centre, M·a·h; `h` the
+/// mass centre's height above the ground [m], `gravity` [m/s²]; 0 without a track or a height.
+double tippingAcceleration(double trackWidth, double comHeight, double gravity);
+
+/// The yaw rate whose turn at `speed` [m/s] has the lateral acceleration v·r = `lateralAcceleration`
+/// [m/s²] [rad/s]: the roll-over limit r_max = a/|v|; infinite at rest.
+double rolloverYawRate(double lateralAcceleration, double speed);
 
 /// One sample of the loop: the differential torque dC [N·m] for yaw-rate reference `yawRateRef` and
 /// measured `yawRate` [rad/s], advancing the heading error `headingError` [rad] by the period `dt`.

@@ -338,6 +338,10 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   // vertical (Ground y) through the mass centre, in the starting posture (control/yaw_loop.h).
   const double yawInertia = rig.matter().calcSystemCentralInertiaInGround(designState).getMoments()[1];
   const double rollingRadius = run->model.inputs.vehicle.wheel.radius - averageDeflection(rig, designState);
+  // The roll-over cap's limit (control/yaw_loop.h): h the mass centre of everything, wheels included,
+  // above the ground under the axle (the rolling radius below it), in the starting posture.
+  const SimTK::Vec3 axle = rig.vehicle().chassis().getBodyOriginLocation(designState);
+  const double comHeight = rollingRadius + (rig.matter().calcSystemMassCenterLocationInGround(designState) - axle)[1];
   // The stiffest rate an explicit step must resolve: the tires' slip or a damper of the driver on
   // its lightest segment (a small subject's hand spinning on its wrist).
   const StiffRates rates{wheelSlipRate(rig, designState), driver.fastestDampingRate()};
@@ -346,6 +350,8 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   run->controllerSettings =
       controllerSettingsFor(sc, run->gains, rollingRadius, run->model.inputs.vehicle, run->totalMass, yawInertia);
   run->controllerSettings.riderlessPlant = riderlessPlant;
+  run->controllerSettings.tippingAcceleration = control::tippingAcceleration(
+      run->model.inputs.vehicle.geometry.trackWidth, comHeight, run->model.inputs.vehicle.gravity);
   run->integration = integratorFor(sc.simulation, run->controllerSettings.period(), rates);
   addHandlers(*run);
   run->prepareWallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

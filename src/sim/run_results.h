@@ -128,12 +128,15 @@ struct RiderlessResult {
 /// The product controller's yaw loop as designed at the start (control/yaw_loop.h).
 struct YawLoopResult {
   double yawInertia = 0, effectiveInertia = 0, rateGain = 0, headingGain = 0;
+  double tippingAcceleration = 0;
   template <class V>
   void fields(V& v) {
     v.number({"yaw_inertia_kgm2", "everything, rider included, about the vertical through the mass centre"}, yawInertia);
     v.number({"effective_inertia_kgm2", "with the wheels' spin a yaw rate turns"}, effectiveInertia);
     v.number({"rate_gain_Nm_s_per_rad", "K_r, differential torque per yaw-rate error"}, rateGain);
     v.number({"heading_gain_Nm_per_rad", "K_psi, differential torque per heading error"}, headingGain);
+    v.number({"tipping_acceleration_m_per_s2", "g·(b/2)/h, the lateral acceleration that tips the vehicle over its "
+              "outer wheel (h the mass centre above the ground); the roll-over cap's limit"}, tippingAcceleration);
   }
 };
 

@@ -27,7 +27,7 @@ std::string scenarioFileForSummary(const std::string& file) {
 YawLoopResult yawLoopOf(const control::BalanceControllerSettings& cs) {
   const control::YawAxis axis = cs.yawAxis();
   const double K = control::yawRateGain(axis, cs.product.yaw.bandwidth);
-  return {cs.yawInertia, axis.inertia, K, K * cs.product.yaw.headingBandwidth};
+  return {cs.yawInertia, axis.inertia, K, K * cs.product.yaw.headingBandwidth, cs.tippingAcceleration};
 }
 
 GainsResult gainsOf(const GainChoice& g, const std::vector<control::Pole>& poles) {
