@@ -30,7 +30,9 @@
 // and r stays below r_max. It only withholds: a wheel is never reversed to turn the vehicle back (the
 // yaw loop's job), and what it withholds is that wheel's share of the balance torque. With both wheels
 // on the ground the yaw loop holds r near its reference, far from r_max, and the cap does not bind
-// unless a turn already nears the limit. Selected by `controller.product.yaw.rollover_share`.
+// unless a turn already nears the limit. Selected by `controller.product.yaw.rollover_share`, 0 (off)
+// by default: on the 45° kerb the static limit bound where the vehicle did not tip and the withheld
+// balance torque made it fall in pitch (src/control/README.md, "The yaw loop").
 
 #include <array>
 
