@@ -169,12 +169,12 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
 
   // Each wheel's traction share for the direction the split drives it, then the balance torque over the
   // wheels that grip (torque_allocation.h), then the slip damping.
-  const TractionLimits limits{ps.slipOnset, ps.slipLimit, ps.spinAcceleration};
+  const TractionLimits limits{ps.slipRatioOnset, ps.slipRatioLimit, ps.slipRatioFloor, ps.spinAcceleration};
   const std::array<double, 2> split = allocateWheelTorques(C, dC, settings_.maxWheelTorque);
   std::array<double, 2> slip{}, share{};
   for (int i = 0; i < 2; ++i) {
     slip[i] = R * omega[i] - p.speedEstimate;
-    share[i] = tractionShare(limits, slip[i], p.spinAcceleration[i], split[i] < 0 ? -1.0 : 1.0);
+    share[i] = tractionShare(limits, slip[i], p.speedEstimate, p.spinAcceleration[i], split[i] < 0 ? -1.0 : 1.0);
   }
   const std::array<double, 2> drive = ps.balanceOverGrip ? allocateOverGrip(split, share, settings_.maxWheelTorque)
                                                            : std::array<double, 2>{share[0] * split[0], share[1] * split[1]};

@@ -35,8 +35,12 @@ struct ProductControllerSettings {
   double slipGain = 20;            ///< k_s: wheel torque per wheel-speed error from the estimate, both wheels [N·m·s/rad]
   double crossover = 30;           ///< w_c: how fast the estimate follows a trusted wheel speed [1/s]
   double trustAcceleration = 3;    ///< a wheel accelerating this much faster than the vehicle is not trusted [m/s²]
-  double slipOnset = 0.15;         ///< slip (against the estimate) where traction control starts [m/s]
-  double slipLimit = 0.35;         ///< slip where a wheel's drive share is gone [m/s]
+  /// Traction control's thresholds in slip ratio kappa = (R·omega - v_hat)/max(|v_hat|, v_floor)
+  /// (control/traction_control.h): where it starts [1], where a wheel's drive share is gone [1], and
+  /// v_floor [m/s]: at and below it the thresholds are the slip velocities they were, 0.15 and 0.35 m/s.
+  double slipRatioOnset = 0.1;
+  double slipRatioLimit = 0.35 / 1.5;
+  double slipRatioFloor = 1.5;
   double spinAcceleration = 6;     ///< relative wheel acceleration where a wheel's drive share is gone [m/s²]
   /// The spin gate's low-pass time constant (control/traction_control.h) [s]; 0 (the default): one
   /// sample's reading. 5 and 20 ms measured worse on the 45° kerb (src/control/README.md, "The yaw loop").
@@ -87,10 +91,13 @@ struct ProductControllerSettings {
                  .in("1/s").within(Range::closed(0.01, 100)), crossover);
     v.number(Info{"trust_acceleration_m_per_s2", "a wheel accelerating this much faster than the vehicle is not "
                   "trusted"}.in("m/s²").within(Range::closed(0.1, 100)), trustAcceleration);
-    v.number(Info{"slip_onset_m_per_s", "slip against the estimate where traction control starts"}.in("m/s")
-                 .within(Range::closed(0.01, 5)), slipOnset);
-    v.number(Info{"slip_limit_m_per_s", "slip where a wheel's drive share is gone"}.in("m/s")
-                 .within(Range::closed(0.02, 5)), slipLimit);
+    v.number(Info{"slip_onset_ratio", "slip ratio (R·omega - v)/max(|v|, slip_ratio_floor_m_per_s), against the "
+                  "estimate, where traction control starts"}.within(Range::closed(0.005, 2)), slipRatioOnset);
+    v.number(Info{"slip_limit_ratio", "slip ratio where a wheel's drive share is gone"}
+                 .within(Range::closed(0.01, 4)), slipRatioLimit);
+    v.number(Info{"slip_ratio_floor_m_per_s", "the slip ratio is taken against at least this speed (near "
+                  "standstill the thresholds are slip velocities)"}.in("m/s").within(Range::closed(0.05, 10)),
+             slipRatioFloor);
     v.number(Info{"spin_acceleration_m_per_s2", "relative wheel acceleration where a wheel's drive share is gone"}
                  .in("m/s²").within(Range::closed(0.1, 100)), spinAcceleration);
     v.number(Info{"spin_filter_s", "the relative wheel acceleration traction control reads is low-passed over this "

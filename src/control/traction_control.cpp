@@ -5,11 +5,18 @@
 
 namespace ridersim::control {
 
-double tractionShare(const TractionLimits& l, double slip, double relativeAcceleration, double torqueSign) {
+double slipRatio(double slip, double speed, double floorSpeed) {
+  return slip / std::max(std::abs(speed), floorSpeed);
+}
+
+double tractionShare(const TractionLimits& l, double slip, double speed, double relativeAcceleration,
+                     double torqueSign) {
   // Only slip and spin-up in the direction the torque drives the wheel: the torque causes them. A wheel
   // slipping against its torque is braked by it (the slip damping's job), which does not need cutting.
-  const double drivenSlip = torqueSign * slip, drivenAcceleration = torqueSign * relativeAcceleration;
-  const double bySlip = std::clamp((l.slipLimit - drivenSlip) / (l.slipLimit - l.slipOnset), 0.0, 1.0);
+  const double drivenSlip = torqueSign * slipRatio(slip, speed, l.floorSpeed);
+  const double drivenAcceleration = torqueSign * relativeAcceleration;
+  const double bySlip =
+      std::clamp((l.slipRatioLimit - drivenSlip) / (l.slipRatioLimit - l.slipRatioOnset), 0.0, 1.0);
   const double half = 0.5 * l.spinAcceleration;
   const double bySpin = std::clamp((l.spinAcceleration - drivenAcceleration) / half, 0.0, 1.0);
   return std::min(bySlip, bySpin);

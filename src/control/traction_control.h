@@ -20,16 +20,28 @@
 
 namespace ridersim::control {
 
+// The slip is read as a slip ratio, kappa = (R·omega - v_hat)/max(|v_hat|, v_floor), as ABS and traction
+// control read it: a real tyre's force follows kappa, so the slip velocity it needs for a given force
+// grows with speed (the brush: v_s = F·|V|/C_kappa), and a threshold in m/s set for one speed cuts a
+// gripping tyre at a higher one. Near standstill kappa is undefined; below v_floor the thresholds are
+// slip velocities, kappa·v_floor.
+
 struct TractionLimits {
-  double slipOnset = 0;         ///< slip where the share starts to fall [m/s]
-  double slipLimit = 0;         ///< slip where it is zero [m/s]
+  double slipRatioOnset = 0;    ///< slip ratio where the share starts to fall [1]
+  double slipRatioLimit = 0;    ///< slip ratio where it is zero [1]
+  double floorSpeed = 0;        ///< below this speed the slip ratio is taken against it [m/s]
   double spinAcceleration = 0;  ///< relative acceleration where it is zero (falling from half of it) [m/s²]
 };
 
-/// The share in [0, 1] for a wheel with `slip` = R·omega - v_hat [m/s] and relative acceleration
-/// [m/s²] (the spin gate's reading: filteredSpinAcceleration), driven in the direction `torqueSign`
-/// (±1) by the balance torque.
-double tractionShare(const TractionLimits& limits, double slip, double relativeAcceleration, double torqueSign);
+/// The slip ratio kappa = slip / max(|speed|, floorSpeed) [1] of a wheel slipping at `slip` =
+/// R·omega - v [m/s] on a vehicle at `speed` v [m/s].
+double slipRatio(double slip, double speed, double floorSpeed);
+
+/// The share in [0, 1] for a wheel with `slip` = R·omega - v_hat [m/s] on a vehicle at `speed` = v_hat
+/// [m/s] and relative acceleration [m/s²] (the spin gate's reading: filteredSpinAcceleration), driven in
+/// the direction `torqueSign` (±1) by the balance torque.
+double tractionShare(const TractionLimits& limits, double slip, double speed, double relativeAcceleration,
+                     double torqueSign);
 
 /// The spin gate's reading after one sample of `dt` [s]: the wheel's relative acceleration
 /// `relativeAcceleration` [m/s²] through a first-order low-pass of time constant `timeConstant` [s],

@@ -137,15 +137,16 @@ TEST(GroundSpeedEstimator, InSteadySlipTheEstimateStaysOnTheGroundSpeedNotTheWhe
   EXPECT_NEAR(corrected.speed, V, 1e-12);
 }
 
-// The share: full below the onset, linear to zero at the limit, only for slip the torque drives.
+// The share: full below the onset, linear to zero at the limit, only for slip the torque drives (at
+// rest, against the 1 m/s floor, the slip ratio is the slip velocity in m/s).
 TEST(TractionControl, ShareFallsFromOnsetToLimitInTheDrivenDirectionOnly) {
-  const control::TractionLimits l{0.15, 0.35, 6};
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.1, 0, 1), 1.0);
-  EXPECT_NEAR(control::tractionShare(l, 0.25, 0, 1), 0.5, 1e-12);
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.5, 0, 1), 0.0);
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, 1), 1.0);   // braked against its slip
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, -1), 0.0);  // driven backward into it
-  EXPECT_NEAR(control::tractionShare(l, 0, 4.5, 1), 0.5, 1e-12);  // spin-up: half between 3 and 6 m/s²
+  const control::TractionLimits l{0.15, 0.35, 1.0, 6};
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.1, 0, 0, 1), 1.0);
+  EXPECT_NEAR(control::tractionShare(l, 0.25, 0, 0, 1), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.5, 0, 0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, 0, 1), 1.0);   // braked against its slip
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, -0.5, 0, 0, -1), 0.0);  // driven backward into it
+  EXPECT_NEAR(control::tractionShare(l, 0, 0, 4.5, 1), 0.5, 1e-12);  // spin-up: half between 3 and 6 m/s²
 }
 
 // A braking step from 2 m/s: the reference's jerk never exceeds the limit, its deceleration never
