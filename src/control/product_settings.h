@@ -37,10 +37,12 @@ struct ProductControllerSettings {
   double trustAcceleration = 3;    ///< a wheel accelerating this much faster than the vehicle is not trusted [m/s²]
   /// Traction control's thresholds in slip ratio kappa = (R·omega - v_hat)/max(|v_hat|, v_floor)
   /// (control/traction_control.h): where it starts [1], where a wheel's drive share is gone [1], and
-  /// v_floor [m/s]: at and below it the thresholds are the slip velocities they were, 0.15 and 0.35 m/s.
-  double slipRatioOnset = 0.1;
-  double slipRatioLimit = 0.35 / 1.5;
-  double slipRatioFloor = 1.5;
+  /// v_floor [m/s]: up to it the thresholds are the slip velocities 0.15 and 0.35 m/s. 2.8 m/s, the
+  /// type-approval track's top speed: thresholds growing with speed from 1.5 m/s (kappa 0.1 and 0.233)
+  /// let the kerb's impact slip past the track's 0.5 m/s (control/README.md, "Ground speed and the tyre's slip").
+  double slipRatioOnset = 0.15 / 2.8;
+  double slipRatioLimit = 0.35 / 2.8;
+  double slipRatioFloor = 2.8;
   double spinAcceleration = 6;     ///< relative wheel acceleration where a wheel's drive share is gone [m/s²]
   /// The spin gate's low-pass time constant (control/traction_control.h) [s]; 0 (the default): one
   /// sample's reading. 5 and 20 ms measured worse on the 45° kerb (src/control/README.md, "The yaw loop").

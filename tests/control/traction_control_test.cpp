@@ -23,7 +23,7 @@ constexpr double kSampleTime = 1e-3;
 // of load (mu_s 0.95, v_mus 0.13 m/s; vehicle/tire_law.h).
 constexpr double kWheelRadius = 0.22, kWheelSpinInertia = 0.07 + 11.8 * 11.8 * 5e-4, kDampingPerLoad = 1.5 * 0.95 / 0.13;
 
-// The vehicle's speed under the hand model's wheel: below the slip ratio's floor (1.5 m/s as shipped), so
+// The vehicle's speed under the hand model's wheel: below the slip ratio's floor (2.8 m/s as shipped), so
 // the slip gate's thresholds are the slip velocities 0.15 and 0.35 m/s.
 constexpr double kVehicleSpeed = 1.0;
 
@@ -40,30 +40,31 @@ TEST(TractionControl, TheSlipRatioIsTheSlipOverTheSpeedOrTheFloor) {
   EXPECT_DOUBLE_EQ(control::slipRatio(-0.15, 0, 1.5), -0.1);
 }
 
-// The shipped thresholds: up to the 1.5 m/s floor they are the slip velocities traction control used
-// before it read the slip ratio (onset 0.15, limit 0.35 m/s; share 1/2 at 0.25); at 3 m/s they are twice
-// those, kappa 0.1 and 0.233.
+// The shipped thresholds: up to the 2.8 m/s floor (the type-approval track's speeds) they are the slip
+// velocities traction control used before it read the slip ratio (onset 0.15, limit 0.35 m/s; share 1/2
+// at 0.25); at the motors' 4 m/s they have grown with the speed to 0.214 and 0.5 m/s.
 TEST(TractionControl, TheShippedThresholdsAreSlipVelocitiesUpToTheFloorAndSlipRatiosAbove) {
   const control::TractionLimits l = defaultLimits();
-  for (double v : {0.0, 1.0, 1.5, -1.5}) {
-    EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.15, v, 0, 1), 1.0) << v;
+  for (double v : {0.0, 1.0, 2.2, 2.8, -2.8}) {
+    EXPECT_NEAR(control::tractionShare(l, 0.15, v, 0, 1), 1.0, 1e-12) << v;
     EXPECT_NEAR(control::tractionShare(l, 0.25, v, 0, 1), 0.5, 1e-12) << v;
     EXPECT_NEAR(control::tractionShare(l, 0.35, v, 0, 1), 0.0, 1e-12) << v;
   }
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.3, 3, 0, 1), 1.0);
-  EXPECT_NEAR(control::tractionShare(l, 0.5, 3, 0, 1), 0.5, 1e-12);
-  EXPECT_NEAR(control::tractionShare(l, 0.7, 3, 0, 1), 0.0, 1e-12);
-  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.7, 3, 0, -1), 1.0);  // slipping against its torque: braked
+  EXPECT_NEAR(control::tractionShare(l, 0.15 / 2.8 * 4, 4, 0, 1), 1.0, 1e-12);
+  EXPECT_NEAR(control::tractionShare(l, 0.5 * (0.15 + 0.35) / 2.8 * 4, 4, 0, 1), 0.5, 1e-12);
+  EXPECT_NEAR(control::tractionShare(l, 0.5, 4, 0, 1), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(control::tractionShare(l, 0.5, 4, 0, -1), 1.0);  // slipping against its torque: braked
 }
 
 // Why the slip ratio: a brush tyre (the shipped `brush` set: C_kappa/F_z = 15, mu 0.95) passes a share f
 // of its friction at the slip ratio kappa = phi·3·mu/(C_kappa/F_z), phi = 1 - (1 - f)^(1/3) (the steady
-// brush curve, vehicle/tire_brush.h), whatever the speed: its slip velocity kappa·V grows with speed. At
-// 60 % of its friction (kappa 0.050) it keeps its whole share at 1.7, 2.8 and 4 m/s (against the slip
-// velocities 0.15/0.35 m/s it was cut at 4 m/s: 0.200 m/s, share 0.75); at 95 % (kappa 0.120, nearly
-// sliding at 0.19) it is cut alike at every speed above the floor, to (0.233 - 0.120)/0.133 = 0.85.
+// brush curve, vehicle/tire_brush.h), whatever the speed: its slip velocity kappa·V grows with speed. On
+// thresholds kappa 0.1 and 0.233 over a 1.5 m/s floor (the variant measured on the track), at 60 % of its
+// friction (kappa 0.050) it keeps its whole share at 1.7, 2.8 and 4 m/s (against the slip velocities
+// 0.15/0.35 m/s it was cut at 4 m/s: 0.200 m/s, share 0.75); at 95 % (kappa 0.120, nearly sliding at 0.19)
+// it is cut alike at every speed above the floor, to (0.233 - 0.120)/0.133 = 0.85.
 TEST(TractionControl, ABrushTyresShareAtAGivenShareOfItsFrictionDoesNotDependOnSpeed) {
-  const control::TractionLimits l = defaultLimits();
+  const control::TractionLimits l{0.1, 0.35 / 1.5, 1.5, 6};
   const double kappaAtFull = 3 * 0.95 / 15;
   auto kappaAt = [&](double f) { return (1 - std::cbrt(1 - f)) * kappaAtFull; };
   ASSERT_NEAR(kappaAt(0.6), 0.0500, 1e-4);
