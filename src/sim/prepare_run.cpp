@@ -99,18 +99,17 @@ control::SpeedSetpoint speedSetpointFor(const scenario::SetpointSpec& s, const c
   return control::SpeedSetpoint::external(s.speed);
 }
 
+/// The rider's gains, and with `riderless` (a rider who steps off) the vehicle alone's, on the same poles
+/// `riderlessPoleScale` times faster (the product law's vehicle alone tracks its planned stop,
+/// control/riderless_stop.h; the paper's law keeps the rider's poles: 1).
 GainChoice chooseGains(const scenario::Scenario& sc, const control::PlanarParameters& planar,
-                       const std::optional<control::PlanarParameters>& riderless) {
+                       const std::optional<control::PlanarParameters>& riderless, double riderlessPoleScale) {
   GainChoice g;
   try {
     g.design = control::designController(planar, sc.controller.poles, "controller.poles");
     if (riderless) {
-      // The product law's vehicle alone tracks its planned stop (control/riderless_stop.h) on poles
-      // `riderless_pole_scale` times faster than the rider's; the paper's law keeps the rider's.
-      const bool product = sc.controller.balance.kind == control::ControllerKind::Product;
       std::vector<control::Pole> poles = sc.controller.poles;
-      if (product)
-        for (control::Pole& pole : poles) pole *= sc.controller.balance.product.riderlessPoleScale;
+      for (control::Pole& pole : poles) pole *= riderlessPoleScale;
       g.riderless = control::designController(*riderless, poles, "controller.poles");
     }
   } catch (const InputError& e) {
@@ -316,20 +315,18 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   const model::RotorLumping rotors =
       sc.controller.includeRotorInertia ? model::RotorLumping::Reflected : model::RotorLumping::Excluded;
   run->planar = model::lumpPlanarParameters(rig, designState, rotors);
-  // A rider who steps off leaves the vehicle alone: its own gains, for after rider_absent. The product
-  // law plans its riderless stop on the vehicle alone as built, the rotors' coupling of chassis and
-  // wheels included (a third of the riderless chassis' pitch inertia), and designs its riderless gains
-  // on that plant too; the paper's law keeps the lumping of its own design.
-  const std::optional<control::PlanarParameters> riderlessPlant =
-      sc.driver.stepOff ? std::optional<control::PlanarParameters>(
-                              model::lumpPlanarParameters(rig, designState, model::RotorLumping::Coupled, true))
-                        : std::nullopt;
+  // A rider who steps off leaves the vehicle alone: its own gains, for after rider_absent, on the
+  // vehicle alone lumped as the chosen law uses it. The product law plans its riderless stop on the
+  // vehicle as built, the rotors' coupling of chassis and wheels included (a third of the riderless
+  // chassis' pitch inertia), and designs its riderless gains on that plant too; the paper's law keeps
+  // the lumping of its own design.
   const bool product = sc.controller.balance.kind == control::ControllerKind::Product;
   const std::optional<control::PlanarParameters> riderless =
-      sc.driver.stepOff && !product
-          ? std::optional<control::PlanarParameters>(model::lumpPlanarParameters(rig, designState, rotors, true))
-          : riderlessPlant;
-  run->gains = chooseGains(sc, run->planar, riderless);
+      sc.driver.stepOff ? std::optional<control::PlanarParameters>(model::lumpPlanarParameters(
+                              rig, designState, product ? model::RotorLumping::Coupled : rotors, true))
+                        : std::nullopt;
+  run->gains = chooseGains(sc, run->planar, riderless,
+                           product ? sc.controller.balance.product.riderlessPoleScale : 1.0);
   // The standing platform force the safety detector measures the rise from (no motor torque yet).
   rig.system().realize(designState, SimTK::Stage::Acceleration);
   run->staticPlatformForce = driver.contactForces(designState).platformDown();
@@ -345,7 +342,7 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   // Event handlers change the system's topology: designState is not used past this point.
   run->controllerSettings =
       controllerSettingsFor(sc, run->gains, rollingRadius, run->model.inputs.vehicle, run->totalMass, yawInertia);
-  run->controllerSettings.riderlessPlant = riderlessPlant;
+  if (product) run->controllerSettings.riderlessPlant = riderless;
   run->integration = integratorFor(sc.simulation, run->controllerSettings.period(), rates);
   addHandlers(*run);
   run->prepareWallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
