@@ -113,7 +113,8 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   if (m.mode != ControllerMode::Shutdown && m.riderless) {
     if (p.riderlessSince < 0) p.riderlessSince = m.feetOffSince >= 0 ? m.feetOffSince : t;  // from the last foot off
     // Not while the riderless vehicle still rolls or swings: unpowered it would roll away (drive_cut.h).
-    if (driveCutDue(ps, {t - p.riderlessSince, m.mode == ControllerMode::Stopped, z[0], z[2]})) {
+    const double unpowered = riderlessStop_ ? riderlessStop_->unpoweredSpeed(p.speedEstimate, z[0], z[2]) : p.speedEstimate;
+    if (driveCutDue(ps, {t - p.riderlessSince, m.mode == ControllerMode::Stopped, z[0], z[2], unpowered})) {
       m.mode = ControllerMode::Shutdown;
       log.add(t, RunEventKind::PoweredOff, t - p.riderlessSince,
               fmt::format("drive cut: the motors are switched off {:.2f} s after the rider left", t - p.riderlessSince));

@@ -76,6 +76,10 @@ struct ProductControllerSettings {
   /// 0 by default: the shipped tyre (the paper's law) has no slip stiffness; the brush set's is 15.
   double tyreSlipStiffnessPerLoad = 0;
   YawLoopSettings yaw;             ///< the yaw-rate loop with heading hold (control/yaw_loop.h)
+  /// The drive cut waits for the speed the unpowered vehicle would roll on at to fall within this
+  /// (control/drive_cut.h, RiderlessStop::unpoweredSpeed) [m/s]; 0 (the default): it does not wait.
+  /// Opt-in: 0.01 held the 100-130 kg dismounts past the 1 s (control/README.md, "Drive cut after a dismount").
+  double driveCutDrift = 0;
 
   template <class V>
   void fields(V& v) {
@@ -147,6 +151,9 @@ struct ProductControllerSettings {
                  .within(Range::closed(0, 1000)), tyreSlipStiffnessPerLoad);
     v.section(Info{"yaw", "the yaw loop: yaw-rate feedback of a designed bandwidth with heading hold (replaces "
                    "controller.yaw_gain_Nm_per_rad_per_s, the paper's)"}, yaw);
+    v.number(Info{"drive_cut_drift_m_per_s", "... and only once the speed the vehicle would roll on at unpowered "
+                  "(its wheels' momentum with the chassis' swing, v + R·M12·pitch rate/M22) is at most this (0: "
+                  "not checked)"}.in("m/s").within(Range::closed(0, 1)), driveCutDrift);
   }
 };
 

@@ -113,4 +113,8 @@ RiderlessStop::Point RiderlessStop::at(const Plan& plan, double tau) const {
   return pt;
 }
 
+double RiderlessStop::unpoweredSpeed(double speed, double pitch, double pitchRate) const {
+  return speed + R_ * mass_.M12(pitch) * pitchRate / mass_.M22;
+}
+
 }  // namespace ridersim::control

@@ -70,6 +70,12 @@ class RiderlessStop {
   };
   Point at(const Plan& plan, double tau) const;
 
+  /// The speed over the ground [m/s] the vehicle would roll on at, on average over its chassis' swing,
+  /// if its drive were cut now, at `speed` [m/s] with the chassis at `pitch` [rad] pitching at
+  /// `pitchRate` [rad/s]. Unpowered (C = 0) the wheels' row keeps M12(th)·th' + M22·phi' (header), so
+  /// that speed is v + R·M12(pitch)·pitchRate/M22: -7.2 cm/s per rad/s of pitch rate for the shipped vehicle.
+  double unpoweredSpeed(double speed, double pitch, double pitchRate) const;
+
  private:
   struct Pitch {
     double angle, rate, acceleration;

@@ -288,9 +288,13 @@ TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsAt
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay,
-// at rest, with the chassis upright and still.
+// at rest, with the chassis upright and still and (drive_cut_drift_m_per_s set) the wheels with no
+// momentum left to roll it on.
 TEST(ProductLaw, DriveIsCutAtRestAfterTheRiderLeavesCountedFromTheLastFootOff) {
-  const control::BalanceLaw law = productLaw();
+  control::BalanceControllerSettings settings = productSettings();
+  settings.product.driveCutDrift = 0.01;  // opt-in: the wheels' momentum checked too
+  const control::BalanceLaw law(settings, control::SpeedSetpoint::external(control::ReferenceProfile(0)),
+                                control::ReferenceProfile(0), 10);
   const double delay = control::ProductControllerSettings{}.driveCutDelay;
   control::ControllerMemoryValues m;
   control::EventLog log;
@@ -316,14 +320,19 @@ TEST(ProductLaw, DriveIsCutAtRestAfterTheRiderLeavesCountedFromTheLastFootOff) {
   in.time += 0.001;
   law.sample(in, m, log);
   EXPECT_EQ(m.mode, control::ControllerMode::Stopped);
-  in.pitchRate = 0;
+  in.pitchRate = 0;                                    // upright and still, but the wheels still roll:
+  in.time += 0.001;                                    // the estimate (no riderless plant here) is 0.8 m/s
+  law.sample(in, m, log);
+  EXPECT_EQ(m.mode, control::ControllerMode::Stopped);
+  in.wheelSpeed = {0, 0};                              // at rest: nothing left to roll it on
+  m.product.speedEstimate = 0;
   in.time += 0.001;
   const control::MotorCommands off = law.sample(in, m, log);
   EXPECT_EQ(m.mode, control::ControllerMode::Shutdown);
   EXPECT_EQ(off.shaftTorque[0], 0);
   EXPECT_EQ(off.shaftTorque[1], 0);
   ASSERT_NE(log.first(RunEventKind::PoweredOff), nullptr);
-  EXPECT_NEAR(log.first(RunEventKind::PoweredOff)->value, delay + 0.003, 1e-9);  // from the last foot off
+  EXPECT_NEAR(log.first(RunEventKind::PoweredOff)->value, delay + 0.004, 1e-9);  // from the last foot off
 }
 
 // The riderless stop is planned once, at the braking's first sample, from the speed estimate then

@@ -122,5 +122,28 @@ TEST(RiderlessStop, ReversingTiltsBackSlowTiltsLessAtRestNothing) {
   EXPECT_EQ(stop.plan(0).duration, 0);
 }
 
+// Unpowered (C = 0) the wheels' row keeps M12(th)·th' + M22·phi': the vehicle rolls on at
+// v + R·M12·th'/M22 on average over its chassis' swing. Hand figure: at 4 cm/s, upright, pitching at
+// 0.2 rad/s, 0.04 + 0.22·(-0.538)·0.2/1.634 = 0.0255 m/s. Integrated on the planar model with no torque
+// from that state, the axle's mean speed over the next 2 s (about four swings) is that.
+TEST(RiderlessStop, TheUnpoweredSpeedIsWhatTheFreeVehicleRollsOnAt) {
+  const control::PlanarParameters p = vehicleAlone();
+  const control::RiderlessStop stop(p, shape(0.5));
+  const double v = 0.04, thd0 = 0.2;
+  EXPECT_NEAR(stop.unpoweredSpeed(v, 0, thd0), 0.0255, 2e-4);
+  EXPECT_EQ(stop.unpoweredSpeed(v, 0.3, 0), v);
+  double th = 0, thd = thd0, phid = v / p.wheelRadius, x = 0;
+  const double h = 2e-5, span = 2.0;
+  for (double t = 0; t < span; t += h) {
+    const std::array<double, 2> acc = accelerations(p, th, thd, 0);
+    thd += h * acc[0];
+    phid += h * acc[1];
+    th += h * thd;
+    x += h * p.wheelRadius * phid;
+  }
+  // What is left over is the swing's own excursion, R·M12·(th - th0)/M22 (about 1 mm for this 1° swing).
+  EXPECT_NEAR(x / span, stop.unpoweredSpeed(v, 0, thd0), 1e-3);
+}
+
 }  // namespace
 }  // namespace ridersim
