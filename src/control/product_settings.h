@@ -101,8 +101,9 @@ struct ProductControllerSettings {
                   "estimate, where traction control starts"}.within(Range::closed(0.005, 2)), slipRatioOnset);
     v.number(Info{"slip_limit_ratio", "slip ratio where a wheel's drive share is gone"}
                  .within(Range::closed(0.01, 4)), slipRatioLimit);
-    v.number(Info{"slip_ratio_floor_m_per_s", "the slip ratio is taken against at least this speed (near "
-                  "standstill the thresholds are slip velocities)"}.in("m/s").within(Range::closed(0.05, 10)),
+    v.number(Info{"slip_ratio_floor_m_per_s", "the slip ratio is taken against at least this speed (below it "
+                  "the thresholds are slip velocities: the ratios times this speed)"}.in("m/s")
+                 .within(Range::closed(0.05, 10)),
              slipRatioFloor);
     v.number(Info{"spin_acceleration_m_per_s2", "relative wheel acceleration where a wheel's drive share is gone"}
                  .in("m/s²").within(Range::closed(0.1, 100)), spinAcceleration);

@@ -378,6 +378,17 @@ void checkSafety(const Node& n, const SafetySpec& s, const SetpointSpec& setpoin
                                         "shutdown, found '{}'", nameOf(f.action)));
 }
 
+/// The checks of `controller` that relate its keys to one another: traction control's share falls
+/// from 1 at the onset to 0 at the limit, so the onset must come first.
+void checkController(const Node& n, const ControllerSpec& c) {
+  const control::ProductControllerSettings& p = c.balance.product;
+  if (p.slipRatioOnset >= p.slipRatioLimit)
+    n.section("product").errorAt(
+        "slip_onset_ratio", fmt::format("traction control starts cutting a wheel's drive at the onset and has cut "
+                                        "it all at the limit: expected less than slip_limit_ratio ({:g}), found {:g}",
+                                        p.slipRatioLimit, p.slipRatioOnset));
+}
+
 /// Snapshots after the end of the run are skipped (a warning); every_s, when given, is at least 0.01 s.
 void checkSnapshots(const Node& s, SnapshotSpec& spec, double duration) {
   std::vector<double> kept;
@@ -453,6 +464,7 @@ LoadedScenario readScenario(yaml::Document& doc, const std::vector<ScenarioOverr
   checkSubject(root.child("subject"), s.subject);
   checkDriver(root.child("driver"), s.driver, duration);
   checkSafety(root.section("safety"), s.safety, s.setpoint);
+  checkController(root.section("controller"), s.controller);
   checkOutputs(root.section("outputs"), s.outputs, duration);
   if (s.outputs.contactForces && s.driver.model == model::DriverKind::Rigid)
     root.section("outputs").warningAt("contact_forces", "a rigid driver has no joints and no muscles: "
