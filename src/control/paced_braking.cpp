@@ -48,14 +48,15 @@ struct OnsetShape {
   }
 };
 
-SpeedReference onsetKernel(double tau, double w) { return OnsetShape(w).at(tau); }
-
 /// A release: the onset reversed in time and sign. Its deviation's acceleration is minus the onset's
 /// at −τ, its speed the onset's at −τ, and its position what the onset has yet to gain after −τ.
-SpeedReference releaseKernel(double tau, double w) {
-  const OnsetShape onset(w);
+SpeedReference releaseKernel(double tau, const OnsetShape& onset) {
   const SpeedReference mirror = onset.at(-tau);
   return deviation(-mirror.acceleration, mirror.speed, onset.end - mirror.position);
+}
+
+SpeedReference pacedKernel(double tau, const OnsetShape& onset, bool isOnset) {
+  return isOnset ? onset.at(tau) : releaseKernel(tau, onset);
 }
 
 /// The S-curve's centred window of width T (profile_s_curve.h), as the same deviation.
@@ -104,14 +105,16 @@ PacedBraking::PacedBraking(const ReferenceProfile& profile, double rate, double 
 
 SpeedReference PacedBraking::correction(double t) const {
   SpeedReference sum;
+  if (corners_.empty()) return sum;
+  const OnsetShape shape(rate_);  // the spread's constants, the same for every corner
   for (const Corner& c : corners_) {
     const double tau = t - c.t;
-    const SpeedReference paced = c.onset ? onsetKernel(tau, rate_) : releaseKernel(tau, rate_);
+    const SpeedReference paced = pacedKernel(tau, shape, c.onset);
     const SpeedReference window = windowKernel(tau, window_);
     sum.acceleration += c.change * (paced.acceleration - window.acceleration);
     sum.speed += c.change * (paced.speed - window.speed);
     // Positions from t = 0, as the S-curve's: the kernels' integrals from −∞ less their value at 0.
-    const SpeedReference pacedAtStart = c.onset ? onsetKernel(-c.t, rate_) : releaseKernel(-c.t, rate_);
+    const SpeedReference pacedAtStart = pacedKernel(-c.t, shape, c.onset);
     const SpeedReference windowAtStart = windowKernel(-c.t, window_);
     sum.position += c.change * ((paced.position - pacedAtStart.position) - (window.position - windowAtStart.position));
   }
