@@ -7,12 +7,15 @@
 #include <cmath>
 #include <limits>
 
+#include "by_side.h"
 #include "control/torque_allocation.h"
 #include "control/yaw_loop.h"
 #include "core/side.h"
 
 namespace ridersim {
 namespace {
+
+using testing::bySide;
 
 // The shipped vehicle (bodies/vehicle.yaml) and the 70 kg rider's measured yaw inertia, as in
 // yaw_loop_test.cpp: track 0.52 m, rolling radius 0.22 m, each wheel with its rotor 0.140 kg·m².
@@ -22,13 +25,6 @@ constexpr double kRollYawInertia = 1.944, kRollDt = 1e-3;
 control::YawAxis rollAxis() {
   return {control::effectiveYawInertia(kRollYawInertia, kRollWheelSpin, kRollTrack, kRollRadius), kRollTrack,
           kRollRadius};
-}
-
-std::array<double, 2> leftRight(double left, double right) {
-  std::array<double, 2> v{};
-  v[sideIndex(Side::Left)] = left;
-  v[sideIndex(Side::Right)] = right;
-  return v;
 }
 
 // g·(b/2)/h: the weight's moment about the outer contact against the turn's at the mass centre. For
@@ -48,24 +44,24 @@ TEST(RolloverCap, TheTippingAccelerationAndItsYawRateAreTheHandValues) {
 TEST(RolloverCap, EachWheelKeepsOnlyTheTorqueThatDrivesTheYawRateTowardTheLimitAtTheBandwidth) {
   const double K = 589, rMax = 1.2;
   const int L = sideIndex(Side::Left), R = sideIndex(Side::Right);
-  const std::array<double, 2> forward = control::capTurningTorques(leftRight(200, 200), K, 1.0, rMax);
+  const std::array<double, 2> forward = control::capTurningTorques(bySide(200, 200), K, 1.0, rMax);
   EXPECT_NEAR(forward[R], K * 0.2, 1e-9);  // the right wheel turns the vehicle further: capped
   EXPECT_DOUBLE_EQ(forward[L], 200);       // the left one turns it back: untouched
-  const std::array<double, 2> backward = control::capTurningTorques(leftRight(-200, -200), K, 1.0, rMax);
+  const std::array<double, 2> backward = control::capTurningTorques(bySide(-200, -200), K, 1.0, rMax);
   EXPECT_NEAR(backward[L], -K * 0.2, 1e-9);
   EXPECT_DOUBLE_EQ(backward[R], -200);
   // Turning the other way (r = -1.0) the roles swap.
-  const std::array<double, 2> mirrored = control::capTurningTorques(leftRight(200, 200), K, -1.0, rMax);
+  const std::array<double, 2> mirrored = control::capTurningTorques(bySide(200, 200), K, -1.0, rMax);
   EXPECT_NEAR(mirrored[L], K * 0.2, 1e-9);
   EXPECT_DOUBLE_EQ(mirrored[R], 200);
   // Past the limit the turning wheel keeps nothing, and is not reversed to turn the vehicle back.
-  const std::array<double, 2> past = control::capTurningTorques(leftRight(-30, 200), K, 1.5, rMax);
+  const std::array<double, 2> past = control::capTurningTorques(bySide(-30, 200), K, 1.5, rMax);
   EXPECT_DOUBLE_EQ(past[R], 0);
   EXPECT_DOUBLE_EQ(past[L], 0);
   // No yaw axis (K_r 0) or no limit (at rest): the torques as they were.
-  EXPECT_DOUBLE_EQ(control::capTurningTorques(leftRight(200, 200), 0, 1.0, rMax)[R], 200);
+  EXPECT_DOUBLE_EQ(control::capTurningTorques(bySide(200, 200), 0, 1.0, rMax)[R], 200);
   const double none = std::numeric_limits<double>::infinity();
-  EXPECT_DOUBLE_EQ(control::capTurningTorques(leftRight(200, 200), K, 1.0, none)[R], 200);
+  EXPECT_DOUBLE_EQ(control::capTurningTorques(bySide(200, 200), K, 1.0, none)[R], 200);
 }
 
 // One wheel alone on the ground with 200 N·m of balance torque (the 45° kerb's loaded wheel, the yaw
@@ -81,7 +77,7 @@ TEST(RolloverCap, OneWheelAloneTurnsTheVehicleUpToTheRolloverRateAndNoFurther) {
   double r = 0, rUncapped = 0, lastTorque = 0;
   int uncappedPast = -1;
   for (int k = 0; k < 100; ++k) {
-    const std::array<double, 2> wheel = control::capTurningTorques(leftRight(0, 200), K, r, rMax);
+    const std::array<double, 2> wheel = control::capTurningTorques(bySide(0, 200), K, r, rMax);
     const double r1 = r + kRollTrack / (2 * kRollRadius) * wheel[R] / axis.inertia * kRollDt;
     if (wheel[R] < 200) EXPECT_NEAR(rMax - r1, (1 - wr * kRollDt) * (rMax - r), 1e-12) << "sample " << k;
     EXPECT_LE(r1, rMax + 1e-12) << "sample " << k;

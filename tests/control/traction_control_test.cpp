@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "by_side.h"
 #include "control/product_settings.h"
 #include "control/torque_allocation.h"
 #include "control/traction_control.h"
@@ -16,6 +17,8 @@
 
 namespace ridersim {
 namespace {
+
+using testing::bySide;
 
 constexpr double kSampleTime = 1e-3;
 // The shipped vehicle (bodies/vehicle.yaml): wheel radius 0.22 m, each wheel with its rotor through the
@@ -143,14 +146,6 @@ TEST(TractionControl, TheSpinGateDoesNotReadALoadedTyresSlipStepAsSpinButCutsAWh
   double mean = 0;
   for (int k = 10; k < 40; ++k) mean += air[k] / 30;
   EXPECT_LT(mean, 0.05 * demand);
-}
-
-/// A pair of values by sideIndex().
-std::array<double, 2> bySide(double left, double right) {
-  std::array<double, 2> v{};
-  v[sideIndex(Side::Left)] = left;
-  v[sideIndex(Side::Right)] = right;
-  return v;
 }
 
 // Balance over the wheels that grip: the worse wheel keeps s_w·T_w, the better one s_b·T_b plus
