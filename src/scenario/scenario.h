@@ -256,6 +256,13 @@ struct SimulationSpec {
   /// Fixed step for se2/rk2/rk3 [s]; 0 = automatic: the controller period, divided as needed to keep the
   /// stiff wheel-slip mode inside the method's stability region (see simulation.cpp).
   double step = 0;
+  /// The wheel load an automatic step is sized for on a ground with a sharp edge (a kerb, a step, a
+  /// pothole's rim), as a multiple of the static load: the tire's slip rate grows with the load, and
+  /// an impact multiplies it (on the type-approval track 4.3× in the median run, up to 5.8× on the
+  /// 90° kerb). Sized at the static load, the track's verdicts changed when the step was halved; sized
+  /// at four times it, 109 of 110 agree with those at 0.125 ms (scenarios/homologation/README.md,
+  /// "Does the verdict hold when the step is halved?").
+  double impactLoadFactor = 4;
   double accuracy = 1e-4;             ///< rkm relative accuracy
   double fallPitch = 45 * units::kDegree;  ///< |pitch| at which the vehicle has fallen [rad]
   /// A body's speed beyond which the run has diverged, not fallen [m/s]. Out of reach of every force
@@ -277,6 +284,9 @@ struct SimulationSpec {
     StepView fixed{step};
     v.custom(Info{"step_s", "fixed step of se2, rk2, rk3; auto: the controller period, divided for stability"}
                  .in("s"), fixed);
+    v.number(Info{"impact_load_factor", "auto step on a ground with a sharp edge: sized for the wheel load "
+                  "this many times the static one (an impact's peak)"}.within(yaml::Range::closed(1, 20)),
+             impactLoadFactor);
     v.number(Info{"accuracy", "rkm relative accuracy"}.within(yaml::Range::closed(1e-10, 0.1)), accuracy);
     v.number(Info{"fall_pitch_deg", "|pitch| at which the vehicle has fallen"}.in("deg", units::kDegree)
                  .within(yaml::Range::closed(5, 89)), fallPitch);

@@ -30,8 +30,9 @@ namespace {
 /// Rate [1/s] of the stiffest mode an explicit step must resolve: a wheel slipping on the steep
 /// start of the friction curve (slope 1.5·mu_s/v_mus at zero slip for the cubic STEP of the tire
 /// law; a brush tire's contact damping) against its own spin inertia and the rotor's seen through the
-/// gear, at the static load; for a brush tire also the frequency of the wheel's spin on its spring.
-double wheelSlipRate(const model::Rig& rig, const SimTK::State& s) {
+/// gear, at `loadFactor` times the static load; for a brush tire also the frequency of the wheel's
+/// spin on its spring.
+double wheelSlipRate(const model::Rig& rig, const SimTK::State& s, double loadFactor) {
   const vehicle::VehicleModel& v = rig.vehicle();
   const vehicle::TireLaw& law = v.tireLaw();
   double rate = 0;
@@ -39,8 +40,9 @@ double wheelSlipRate(const model::Rig& rig, const SimTK::State& s) {
     const vehicle::TireContact c = v.tire(side).contact(s);
     const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
     const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
-    const double slipDamping = law.spinDamping(c.normalForce, Re);
-    const double spinFrequency = std::sqrt(law.standstillStiffness(c.normalForce) * Re * Re / spinInertia);
+    const double load = loadFactor * c.normalForce;
+    const double slipDamping = law.spinDamping(load, Re);
+    const double spinFrequency = std::sqrt(law.standstillStiffness(load) * Re * Re / spinInertia);
     rate = std::max({rate, slipDamping / spinInertia, spinFrequency});
   }
   return rate;
@@ -57,7 +59,7 @@ double stabilityLimit(model::IntegratorKind kind) {
 
 /// The stiff rates an explicit step must resolve [1/s].
 struct StiffRates {
-  double wheelSlip = 0;      ///< the tires' slip mode at the static wheel load (wheelSlipRate)
+  double wheelSlip = 0;      ///< the tires' slip mode at the wheel load sized for (wheelSlipRate)
   double driverDamping = 0;  ///< a damper of the driver on its lightest segment
 };
 
@@ -65,7 +67,8 @@ struct StiffRates {
 /// smallest whole number that keeps h·lambda within a share of the method's stability limit on the
 /// negative real axis (RK2: 2.0, RK3: 2.51, SE2: 4.0, as its result is two semi-explicit Euler half
 /// steps, each stable to h/2·lambda = 2): 75 % for the driver's dampers, 60 % for the wheels' slip.
-/// The slip rate grows with the wheel load, and the rate is taken at the static load: D's crouch
+/// The slip rate grows with the wheel load, and the rate is taken at the static load (on a ground with
+/// a sharp edge at simulation.impact_load_factor times it, an impact's peak): D's crouch
 /// raises the load by 30 %, and with 75 % the 120-130 kg riders (h·lambda = 2.68 and 2.86 static at
 /// 1 ms) rang on the slip mode at the crouch's peak (friction use 0.14 at 110 kg, 0.68 at 120 kg; the
 /// driver pushed on the platform with up to 340 N that no motion of its own accounted for), while
@@ -339,9 +342,11 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   // above the ground under the axle (the rolling radius below it), in the starting posture.
   const SimTK::Vec3 axle = rig.vehicle().chassis().getBodyOriginLocation(designState);
   const double comHeight = rollingRadius + (rig.matter().calcSystemMassCenterLocationInGround(designState) - axle)[1];
-  // The stiffest rate an explicit step must resolve: the tires' slip or a damper of the driver on
-  // its lightest segment (a small subject's hand spinning on its wrist).
-  const StiffRates rates{wheelSlipRate(rig, designState), driver.fastestDampingRate()};
+  // The stiffest rate an explicit step must resolve: the tires' slip, at an impact's load where the
+  // ground has a sharp edge, or a damper of the driver on its lightest segment (a small subject's
+  // hand spinning on its wrist).
+  const double sizedLoad = run->model.inputs.ground.hasSharpEdge() ? sc.simulation.impactLoadFactor : 1.0;
+  const StiffRates rates{wheelSlipRate(rig, designState, sizedLoad), driver.fastestDampingRate()};
   run->stiffestRate = std::max(rates.wheelSlip, rates.driverDamping);
   // Event handlers change the system's topology: designState is not used past this point.
   run->controllerSettings =

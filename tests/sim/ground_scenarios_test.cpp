@@ -28,6 +28,7 @@
 #include "sim/grade_monitor.h"
 #include "scenario/scenario_loader.h"
 #include "sim_test_support.h"
+#include "../support/prepared_run.h"
 #include "vehicle/tire_law.h"
 #include "vehicle/vehicle_loader.h"
 
@@ -108,6 +109,34 @@ TEST(GroundScenarios, OnATenPercentGradeUpAndDownPitchAndTorqueMatchThePlanarSta
     // Uphill the rider leans forward (positive pitch with more torque), downhill back.
     EXPECT_EQ(s.pitch > 0, grade > 0);
   }
+}
+
+/// The automatic step of scenario G (its kerb, or `ground` in place of it) with
+/// simulation.impact_load_factor `factor`: the step [s] and the stiffest rate it is sized for [1/s].
+std::pair<double, double> automaticStep(double factor, const std::string& ground = "") {
+  std::vector<scenario::ScenarioOverride> overrides = {{"simulation.impact_load_factor", std::to_string(factor)}};
+  if (!ground.empty()) overrides.push_back({"ground", dataPath("bodies/grounds/" + ground)});
+  const std::unique_ptr<sim::PreparedRun> run = test::prepareShipped("G-kerb-3cm", overrides);
+  return {run->integration.fixedStep, run->stiffestRate};
+}
+
+TEST(GroundScenarios, OnASharpEdgeTheAutomaticStepResolvesTheTiresSlipAtAnImpactsLoad) {
+  // The slip mode's rate is linear in the wheel load (the friction curve's slope at zero slip times
+  // the load), so sized for four times the static load it is four times the static one; the step is
+  // then the 1 ms controller period divided by the smallest whole number that keeps h·rate within
+  // 60 % of the semi-explicit Euler's limit of 4.
+  const auto [staticStep, staticRate] = automaticStep(1);
+  const auto [impactStep, impactRate] = automaticStep(4);
+  EXPECT_NEAR(impactRate, 4 * staticRate, 1e-9 * impactRate);
+  const double period = 1e-3;
+  EXPECT_NEAR(impactStep, period / std::ceil(period * impactRate / 2.4), 1e-15);
+  EXPECT_NEAR(staticStep, period / std::ceil(period * staticRate / 2.4), 1e-15);
+  EXPECT_LE(impactStep * impactRate, 2.4);
+  EXPECT_LT(impactStep, staticStep / 2);
+  // A ground without a sharp edge (a grade's vertical curves) keeps the static load's step.
+  const auto [slopeStep, slopeRate] = automaticStep(4, "slope-10pct-up-down.yaml");
+  EXPECT_NEAR(slopeRate, staticRate, 1e-9 * staticRate);
+  EXPECT_EQ(slopeStep, staticStep);
 }
 
 /// Scenario G's 3 cm kerb at 1.5 m/s with a given integrator step [s] (0: the scenario's).
