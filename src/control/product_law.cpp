@@ -1,5 +1,6 @@
 #include "control/product_law.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -161,6 +162,20 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   const std::array<double, 4>& G = settings_.riderlessGains && alone ? *settings_.riderlessGains : settings_.gains;
   double C = stop.torque;
   for (int i = 0; i < 4; ++i) C -= G[i] * (zHat[i] - zRef[i]);
+  // The travel part (position and speed errors) saturated at what a speed error of maxSpeedError alone
+  // asks (header, 3.), with the position reference moved to where it asks no more (back-calculation):
+  // held still, the position error would wind up while saturated and roll the vehicle back to it after
+  // the stop. C is unchanged, bit for bit, inside the bound. Not for the riderless vehicle's planned stop.
+  if (ps.maxSpeedError > 0 && !planned) {
+    const double travel = -G[1] * (zHat[1] - zRef[1]) - G[3] * (zHat[3] - zRef[3]);
+    const double bound = std::abs(G[3]) * ps.maxSpeedError / R;
+    const double held = std::clamp(travel, -bound, bound);
+    if (held != travel) {
+      C += held - travel;
+      const double positionPart = held + G[3] * (zHat[3] - zRef[3]);  // -G_2·(x_hat - x_ref)/R
+      m.positionReference = p.positionEstimate + positionPart * R / G[1];
+    }
+  }
   // The yaw loop (yaw_loop.h), designed on this vehicle's yaw axis, and the torques shared balance first
   // (torque_allocation.h).
   const YawRates yaw = yawRates(in, m, k);

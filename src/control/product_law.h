@@ -19,7 +19,13 @@
 //    speed and position feedback on the estimate instead of the wheels. The paper's wheel-speed gain
 //    G_4 < 0 feeds the wheels' own spin back positively: on an unloaded wheel it spins the wheel up
 //    (control/loaded_planar_model.h: the paper's loop is unstable below about 65 % of the static load);
-//    on the estimate it does not;
+//    on the estimate it does not. Its travel part (the position and speed terms) is saturated at what
+//    a speed error of `max_speed_error_m_per_s` (0.5 m/s) alone asks, and the position reference is
+//    moved while it is (back-calculation, so that no position error winds up): on the planar model of
+//    the design a step of the speed error of 0.25 m/s leans the chassis 8.4°, 0.5 m/s 16.5°, and
+//    1.0 m/s throws it over, so a vehicle thrown far ahead of its set-point (caught after a pothole's
+//    exit, 1.9 m/s ahead) is braked as from a 0.5 m/s step, not with the lean that would brake all of
+//    it at once (src/control/README.md, "Saturating the speed error");
 // 4. the yaw loop's differential torque dC (control/yaw_loop.h: yaw-rate feedback of a designed bandwidth
 //    with heading hold), the wheels' (C ± dC)/2 shared balance first (control/torque_allocation.h);
 //    per wheel: the share of its torque its traction allows (control/traction_control.h) plus the slip

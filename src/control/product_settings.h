@@ -50,6 +50,11 @@ struct ProductControllerSettings {
   /// The balance torque shared over the wheels that grip (control/torque_allocation.h, allocateOverGrip);
   /// false (the default): each wheel's torque cut by its own share. Measured worse on the 45° kerb.
   bool balanceOverGrip = false;
+  /// The balance torque's travel part (position and speed errors) saturated at what a speed error of
+  /// this alone asks [m/s], the position reference moved with it (product_law.h, 3.); 0: not saturated,
+  /// the paper's law's linear feedback on any error. On the type-approval track 0.25 / 0.5 / 1.0 pass
+  /// 84 / 83 / 77 of its 110 runs, 0 passes 68 (src/control/README.md, "Saturating the speed error").
+  double maxSpeedError = 0.5;
   double maxAcceleration = 3;      ///< the reference's acceleration limit [m/s²]
   double jerkLimit = 6;            ///< the reference's jerk limit [m/s³]
   /// An external speed profile's own acceleration changes are reached at this jerk (its S-curve,
@@ -98,8 +103,10 @@ struct ProductControllerSettings {
     v.number(Info{"trust_acceleration_m_per_s2", "a wheel accelerating this much faster than the vehicle is not "
                   "trusted"}.in("m/s²").within(Range::closed(0.1, 100)), trustAcceleration);
     v.number(Info{"slip_onset_ratio", "slip ratio (R·omega - v)/max(|v|, slip_ratio_floor_m_per_s), against the "
-                  "estimate, where traction control starts"}.within(Range::closed(0.005, 2)), slipRatioOnset);
-    v.number(Info{"slip_limit_ratio", "slip ratio where a wheel's drive share is gone"}
+                  "estimate, where traction control starts (default 0.15/2.8: 0.15 m/s of slip up to the "
+                  "floor speed)"}.within(Range::closed(0.005, 2)), slipRatioOnset);
+    v.number(Info{"slip_limit_ratio", "slip ratio where a wheel's drive share is gone (default 0.35/2.8: "
+                  "0.35 m/s up to the floor speed)"}
                  .within(Range::closed(0.01, 4)), slipRatioLimit);
     v.number(Info{"slip_ratio_floor_m_per_s", "the slip ratio is taken against at least this speed (below it "
                   "the thresholds are slip velocities: the ratios times this speed)"}.in("m/s")
@@ -112,6 +119,9 @@ struct ProductControllerSettings {
                  .in("s").within(Range::closed(0, 0.2)), spinFilter);
     v.flag(Info{"balance_over_grip", "the wheel that grips takes the balance torque the other cannot pass (false: "
                 "each wheel's torque cut by its own traction share)"}, balanceOverGrip);
+    v.number(Info{"max_speed_error_m_per_s", "the balance torque's position and speed feedback saturated at what "
+                  "this speed error alone asks, the position reference moved with it; 0: not saturated"}
+                 .in("m/s").within(Range::closed(0, 10)), maxSpeedError);
     v.number(Info{"max_acceleration_m_per_s2", "the speed reference's acceleration limit"}.in("m/s²")
                  .within(Range::closed(0.1, 20)), maxAcceleration);
     v.number(Info{"jerk_limit_m_per_s3", "the speed reference's jerk limit"}.in("m/s³")

@@ -260,7 +260,7 @@ struct SimulationSpec {
   /// pothole's rim), as a multiple of the static load: the tire's slip rate grows with the load, and
   /// an impact multiplies it (on the type-approval track 4.3× in the median run, up to 5.8× on the
   /// 90° kerb). Sized at the static load, the track's verdicts changed when the step was halved; sized
-  /// at four times it, 109 of 110 agree with those at 0.125 ms (scenarios/homologation/README.md,
+  /// at four times it, all 110 agree with those at 0.125 ms (scenarios/homologation/README.md,
   /// "Does the verdict hold when the step is halved?").
   double impactLoadFactor = 4;
   double accuracy = 1e-4;             ///< rkm relative accuracy

@@ -269,7 +269,9 @@ TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsAt
   control::ControllerMemoryValues riding;
   riding.positionReference = 0.1;
   riding.speedReference = 1.0;
-  control::BalanceLaw(productSettings(), control::SpeedSetpoint::external(control::ReferenceProfile(1.0)),
+  control::BalanceControllerSettings linear = productSettings();
+  linear.product.maxSpeedError = 0;  // the leak alone: 1 m/s of speed error would saturate the travel part
+  control::BalanceLaw(linear, control::SpeedSetpoint::external(control::ReferenceProfile(1.0)),
                       control::ReferenceProfile(0), 10)
       .sample(in, riding, log);  // the estimate starts at the still vehicle's 0
   EXPECT_NEAR(riding.positionReference, (0.1 + 1.0 * dt) * (1 - dt / tau), 1e-15);
@@ -286,6 +288,35 @@ TEST(ProductLaw, ThePositionReferenceLeaksTowardTheEstimateWhileRidingAndHoldsAt
   in.time += dt;
   law.sample(in, m, log);
   EXPECT_EQ(m.positionReference, 0.1);
+}
+
+// The travel part saturated (product_law.h, 3.): 1 m/s of speed error and 10 cm of position error ask
+// for more than a 0.5 m/s speed error alone, |G_4|·0.5/R; the law gives exactly that, and the position
+// reference is moved to where the travel part asks no more (back-calculation), so that the next sample
+// starts from the bound, not from a position error that went on growing. A small error passes as the
+// linear law's.
+TEST(ProductLaw, ATravelPartPastTheBoundIsHeldAtItAndThePositionReferenceMovedWithIt) {
+  const control::BalanceControllerSettings settings = productSettings();
+  const std::array<double, 4>& G = settings.gains;
+  const double R = settings.rollingRadius, bound = std::abs(G[3]) * settings.product.maxSpeedError / R;
+  const auto travelAfterOneSample = [&](double speed, double gap) {
+    control::EventLog log;
+    control::SensorReadings in;  // a still, upright vehicle: the estimate starts at 0
+    control::ControllerMemoryValues m;
+    m.positionReference = gap;
+    m.speedReference = speed;
+    control::BalanceLaw(settings, control::SpeedSetpoint::external(control::ReferenceProfile(speed)),
+                        control::ReferenceProfile(0), 10)
+        .sample(in, m, log);
+    // What the moved references ask of the vehicle at 0, and the torque given.
+    return std::array<double, 2>{G[1] * m.positionReference / R + G[3] * speed / R, m.totalTorque};
+  };
+  const auto [held, torque] = travelAfterOneSample(1.0, 0.1);
+  EXPECT_NEAR(std::abs(held), bound, 1e-9 * bound);
+  EXPECT_NEAR(torque, held, 1e-9 * bound);  // upright and still: C is the travel part alone
+  const auto [small, smallTorque] = travelAfterOneSample(0.05, 0.0);
+  EXPECT_LT(std::abs(small), bound);
+  EXPECT_NEAR(smallTorque, small, 1e-9 * bound);
 }
 
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay,

@@ -165,10 +165,12 @@ std::array<double, 2> setpointA(double t, double window = 0) {
 /// RK4 with `substeps` per sample. `positionLeak` [s]: 0, the set-point's own position (the paper's
 /// law); else the product law's reference, the set-point speed's integral leaking toward the position
 /// read at 1/positionLeak while the set-point moves (control/product_law.h). `window`: setpointA's.
+/// `maxSpeedError` [m/s]: 0, the linear law; else the product law's travel part (position and speed
+/// terms) held within what that speed error alone asks, the position reference moved with it.
 /// Returns the largest |C| [N·m].
 template <std::size_t N, class Read, class Rate>
 double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, Read read, Rate rate,
-                               double positionLeak = 0, double window = 0) {
+                               double positionLeak = 0, double window = 0, double maxSpeedError = 0) {
   using S = std::array<double, N>;
   S z{};
   const double h = 1e-3 / substeps;
@@ -186,6 +188,12 @@ double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, R
     const std::array<double, 4> ref = {0, position / p.R, 0, v / p.R};
     double C = 0;
     for (int j = 0; j < 4; ++j) C -= p.G[j] * (seen[j] - ref[j]);
+    if (maxSpeedError > 0) {
+      const double speedPart = -p.G[3] * (seen[3] - ref[3]), travel = -p.G[1] * (seen[1] - ref[1]) + speedPart;
+      const double bound = std::abs(p.G[3]) * maxSpeedError / p.R, held = std::clamp(travel, -bound, bound);
+      C += held - travel;
+      if (held != travel) position = seen[1] * p.R + (held - speedPart) * p.R / p.G[1];
+    }
     peak = std::max(peak, std::abs(C));
     for (int i = 0; i < substeps; ++i) {
       const auto add = [](S a, const S& d, double f) {
@@ -200,10 +208,12 @@ double peakTorqueUnderFeedback(const Planar& p, double duration, int substeps, R
   return peak;
 }
 
-double rigidPeakTorque(const Planar& p, double duration, double positionLeak = 0, double window = 0) {
+double rigidPeakTorque(const Planar& p, double duration, double positionLeak = 0, double window = 0,
+                       double maxSpeedError = 0) {
   return peakTorqueUnderFeedback<4>(
       p, duration, 10, [](const std::array<double, 4>& z) { return z; },
-      [&p](const std::array<double, 4>& z, double C) { return planarRate(p, z, C); }, positionLeak, window);
+      [&p](const std::array<double, 4>& z, double C) { return planarRate(p, z, C); }, positionLeak, window,
+      maxSpeedError);
 }
 
 // The same planar vehicle on a tire with a spring: the axle's position x is free of the wheel angle phi
@@ -364,7 +374,7 @@ struct ProductPeaks {
 };
 
 ProductPeaks productPeaksAgainstTheRigidTire(const std::vector<scenario::ScenarioOverride>& product, double window,
-                                             const std::string& tag) {
+                                             const std::string& tag, double maxSpeedError) {
   const vehicle::TireSpec& shipped = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec.tireSet("brush");
   const double c = shipped.slipStiffnessPerLoad, sigma = shipped.longitudinalRelaxation;
   ProductPeaks out;
@@ -373,7 +383,7 @@ ProductPeaks productPeaksAgainstTheRigidTire(const std::vector<scenario::Scenari
                                            {"relaxation-half", c, sigma / 2}, {"relaxation-double", c, sigma * 2}});
   const Ride nominalRun = scenarioA("brush", "", product, tag);
   out.rigid = rigidPeakTorque(planarOf(nominalRun.summary), 10.0, control::ProductControllerSettings{}.positionLeak,
-                              window);
+                              window, maxSpeedError);
   out.nominal = reportProductPeak(tag + "brush", peakWheelTorque(nominalRun), out.rigid);
   EXPECT_NEAR(out.nominal, out.rigid, 0.10 * out.rigid);
   for (const char* set : {"slip-half", "slip-double", "relaxation-half", "relaxation-double"}) {
@@ -391,14 +401,18 @@ ProductPeaks productPeaksAgainstTheRigidTire(const std::vector<scenario::Scenari
 // less than 10 % when the tyre's slip stiffness or relaxation length is halved or doubled while the
 // controller keeps its model of the cited tyre. Without the model (tyre_slip_stiffness_per_load = 0)
 // the estimate follows the wheels' creep and the peak is the paper's law's excess again.
-// Here on the profile as written (profile_jerk_m_per_s3 = 0), the larger peak (70 N·m at the ramp's end).
+// Here on the profile as written (profile_jerk_m_per_s3 = 0), the larger peak (70 N·m at the ramp's end),
+// under the linear law (max_speed_error_m_per_s = 0): the ramp's corners as written saturate the travel
+// part, and saturated the halved slip stiffness's peak is 14.7 % above the rigid tire's (75.96 against
+// 66.24 N·m, measured); the shipped S-curve, next, stays within 3.1 % saturated.
 TEST(BrushTire, UnderTheProductControllerScenarioAPeakWheelTorqueIsTheRigidTiresWhateverItsSlipStiffnessOrRelaxation) {
   if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
   // The controller calibrated for the shipped brush (C_kappa/F_z = 15, bodies/vehicle.yaml).
   std::vector<scenario::ScenarioOverride> product{{"controller.mode", "product"},
                                                  {"controller.product.tyre_slip_stiffness_per_load", "15"},
-                                                 {"controller.product.profile_jerk_m_per_s3", "0"}};
-  const ProductPeaks peaks = productPeaksAgainstTheRigidTire(product, 0, "product_");
+                                                 {"controller.product.profile_jerk_m_per_s3", "0"},
+                                                 {"controller.product.max_speed_error_m_per_s", "0"}};
+  const ProductPeaks peaks = productPeaksAgainstTheRigidTire(product, 0, "product_", 0);
   product.push_back({"controller.product.tyre_slip_stiffness_per_load", "0"});
   EXPECT_GT(reportProductPeak("product_brush, no slip model",
                               peakWheelTorque(scenarioA("brush", "", product, "product_no_model_")), peaks.rigid),
@@ -406,22 +420,26 @@ TEST(BrushTire, UnderTheProductControllerScenarioAPeakWheelTorqueIsTheRigidTires
 }
 
 // As shipped, the product controller follows A's profile through its S-curve (profile_jerk_m_per_s3,
-// 3 m/s³: the 1 m/s² ramp's corners spread over T = 1/3 s), which halves the peak (40 N·m); the rigid
-// tire follows the same S-curve (setpointA's window), so like is compared with like. Calibrated for
-// the brush (15) the criteria hold; with the controller's default (0, no tyre model, the paper's law
-// tyre's setting) the brush's softer half is the one that misses: its creep, read as speed, adds
-// 14 % (src/vehicle/README.md, "Brush tire").
+// 3 m/s³: the 1 m/s² ramp's corners spread over T = 1/3 s), which halves the peak (40 N·m), and its
+// travel part saturated (max_speed_error_m_per_s, 0.5 m/s); the rigid tire follows the same S-curve
+// (setpointA's window) under the same saturated law, so like is compared with like. Calibrated for
+// the brush (15) the criteria hold (within 3.1 %, measured); with the controller's default (0, no
+// tyre model, the paper's law tyre's setting) the brush's softer half reads its creep as speed and
+// peaks higher (6.0 % over the rigid tire's, measured; 14 % with the linear law, src/vehicle/README.md,
+// "Brush tire").
 TEST(BrushTire, UnderTheShippedProductControllerOnItsSCurveScenarioAPeakWheelTorqueIsTheRigidTires) {
   if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
   const double window = 1.0 / control::ProductControllerSettings{}.profileJerk;  // A's corners: 1 m/s² each
   std::vector<scenario::ScenarioOverride> product{{"controller.mode", "product"},
                                                  {"controller.product.tyre_slip_stiffness_per_load", "15"}};
-  const ProductPeaks peaks = productPeaksAgainstTheRigidTire(product, window, "product_s_curve_");
+  const ProductPeaks peaks =
+      productPeaksAgainstTheRigidTire(product, window, "product_s_curve_", control::ProductControllerSettings{}.maxSpeedError);
   product.push_back({"controller.product.tyre_slip_stiffness_per_load", "0"});
-  EXPECT_GT(reportProductPeak("product_s_curve_slip-half, no slip model",
-                              peakWheelTorque(scenarioA("slip-half", peaks.variants, product, "product_s_no_model_")),
-                              peaks.rigid),
-            1.10 * peaks.rigid);
+  const double noModel = reportProductPeak("product_s_curve_slip-half, no slip model",
+                                           peakWheelTorque(scenarioA("slip-half", peaks.variants, product, "product_s_no_model_")),
+                                           peaks.rigid);
+  EXPECT_GT(noModel, 1.03 * peaks.rigid);
+  EXPECT_GT(noModel, peaks.nominal);
 }
 
 /// Scenario A's vehicle (rigid driver) driven 5 m up a 10 % grade and stopped there; the controller

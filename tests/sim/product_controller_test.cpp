@@ -63,5 +63,87 @@ TEST(ProductController, ClimbsTheKerbThePapersLawFallsOn) {
   EXPECT_LT(product.slipAfterLanding, 0.3);
 }
 
+/// The pothole's 45° exit at 2.2 m/s (70 kg): the rim stops the wheels (2.2 to 0.9 m/s in 50 ms), they
+/// bounce off it, and the chassis lands pitched 12° forward; catching it drives the vehicle to 3.5 m/s,
+/// far ahead of its set-point. With `max_speed_error_m_per_s` the speed error at 0 (linear feedback
+/// on all of it) the law asks for the lean that brakes the whole 1.9 m/s error within its bandwidth:
+/// measured, it pushes forward to lean back, reaches the drive's top speed (3.8 m/s), where it can push
+/// no more, and the chassis falls back past the 20° pitch limit. Saturated at 0.5 m/s it brakes as from
+/// a 0.5 m/s step.
+struct PotholeExit {
+  sim::RunStatus status;
+  bool passed = false;
+  double topSpeed = 0;      ///< [m/s]
+  double latePitch = 0;     ///< the largest |pitch| from 0.5 s after the exit's impact to the end [deg]
+};
+
+PotholeExit potholeAt22(const std::string& maxSpeedError) {
+  const test::ShippedRun run = test::runShipped(
+      "homologation/pothole-5cm",
+      {{"controller.product.max_speed_error_m_per_s", maxSpeedError},
+       {"setpoint.speed", "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 2.2, rate_m_per_s2: 1.0}}]"},
+       {"duration_s", "7"}},
+      "product_pothole_" + maxSpeedError);
+  PotholeExit e{run.result.status};
+  e.passed = run.result.summary["homologation"]["passed"].get<bool>();
+  const CsvTable t(run.folder + "/timeseries.csv");
+  const std::vector<double> time = t.column("time_s"), speed = t.column("speed_m_s"), pitch = t.column("pitch_deg"),
+                            x = t.column("x_m");
+  double impact = -1;  // the exit rim: the speed falls by more than 0.5 m/s within 50 ms past x = 4.5 m
+  for (std::size_t i = 10; i < time.size(); ++i) {
+    e.topSpeed = std::max(e.topSpeed, speed[i]);
+    if (impact < 0 && x[i] > 4.5 && speed[i - 10] - speed[i] > 0.5) impact = time[i];
+    if (impact >= 0 && time[i] > impact + 0.5) e.latePitch = std::max(e.latePitch, std::abs(pitch[i]));
+  }
+  EXPECT_GT(impact, 0) << "no exit impact found";
+  return e;
+}
+
+TEST(ProductController, BrakesAVehicleThrownAheadOfItsSetPointAsFromASmallStep) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const PotholeExit linear = potholeAt22("0");
+  EXPECT_NE(linear.status, sim::RunStatus::Complete);
+  EXPECT_FALSE(linear.passed);
+  EXPECT_GT(linear.topSpeed, 3.7);  // at the drive's top speed, R·(rated motor speed)/N = 3.9 m/s
+  const PotholeExit saturated = potholeAt22("0.5");
+  EXPECT_EQ(saturated.status, sim::RunStatus::Complete);
+  EXPECT_TRUE(saturated.passed);
+  EXPECT_LT(saturated.topSpeed, 3.6);
+  // Once it is caught, the vehicle brakes leaning back less than the safety detector's 15°.
+  EXPECT_LT(saturated.latePitch, 15.0);
+}
+
+/// Scenario D under the product controller with the travel part saturated at `maxSpeedError` [m/s].
+nlohmann::json crouchUnderProduct(const std::string& maxSpeedError) {
+  const test::ShippedRun run = test::runShipped(
+      "D-panic-crouch-safety",
+      {{"controller.mode", "product"}, {"controller.product.max_speed_error_m_per_s", maxSpeedError}},
+      "product_crouch_" + maxSpeedError);
+  EXPECT_EQ(run.result.status, sim::RunStatus::Complete);
+  return run.result.summary["safety"];
+}
+
+TEST(ProductController, SaturatedItBrakesTheCrouchLeaningLessAndTheStopHolds) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const nlohmann::json linear = crouchUnderProduct("0"), saturated = crouchUnderProduct("0.5"),
+                       tight = crouchUnderProduct("0.25");
+  // The detector does not see the controller: the same trigger.
+  EXPECT_EQ(saturated["trigger_time_s"], linear["trigger_time_s"]);
+  // The braking's onset asks the chassis to lean back less (measured 9.8° linear, 8.2° at 0.5 m/s,
+  // 4.3° at 0.25 m/s) and stops a little further on (2.07, 2.27, 3.52 m): the same 1 m/s² braking,
+  // its onset spread.
+  const double pitch0 = linear["max_abs_pitch_while_braking_deg"], pitch5 = saturated["max_abs_pitch_while_braking_deg"];
+  EXPECT_LT(pitch5, pitch0 - 1.0);
+  EXPECT_LT(tight["max_abs_pitch_while_braking_deg"].get<double>(), pitch5);
+  const double stop0 = linear["distance_to_final_rest_m"], stop5 = saturated["distance_to_final_rest_m"];
+  EXPECT_GT(stop5, stop0);
+  EXPECT_LT(stop5, 1.15 * stop0);
+  // The stop holds: the position reference is moved while the travel part is saturated, so that no
+  // position error winds up to roll the vehicle back after it (held still instead, at 0.25 m/s the
+  // vehicle rolled back 48.6 cm; moved, 2.1 cm).
+  EXPECT_LT(saturated["first_rest"]["max_distance_m"].get<double>(), 0.02);
+  EXPECT_LT(tight["first_rest"]["max_distance_m"].get<double>(), 0.03);
+}
+
 }  // namespace
 }  // namespace ridersim

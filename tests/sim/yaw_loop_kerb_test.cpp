@@ -1,8 +1,6 @@
 // The product controller's yaw loop (control/yaw_loop.h) in closed loop on the type-approval track's
-// 3 cm kerb at 45° (scenarios/homologation/kerb-3cm-45deg.yaml, a 100 kg rider at 1.7 m/s, the element's
-// lowest speed, where that rider passes on the converged track; at 2.22 m/s every rider fails it,
-// scenarios/homologation/README.md, and the 70 kg rider falls forward, src/control/README.md "The yaw
-// loop"). The left wheel meets
+// 3 cm kerb at 45° (scenarios/homologation/kerb-3cm-45deg.yaml, a 100 kg rider, 2.22 m/s; the 70 kg rider
+// fails it by slip, scenarios/homologation/README.md). The left wheel meets
 // the kerb first: its impact lifts the right wheel, and while one wheel carries the vehicle the
 // balance torque on it turns the vehicle. With the paper's yaw gain (120 N·m·s/rad, no heading
 // hold, src/control/README.md "The yaw loop") the vehicle turned at up to 80°/s, rolled over its
@@ -25,11 +23,7 @@ using test::CsvTable;
 
 TEST(YawLoopKerb, The45DegreeKerbIsClimbedOnTheHeadingItWasMetOn) {
   const test::ShippedRun run =
-      test::runShipped("homologation/kerb-3cm-45deg",
-                       {{"duration_s", "6"},
-                        {"subject.mass_kg", "100"},
-                        {"setpoint.speed", "[{hold: {duration_s: 0.5}}, {ramp: {to_m_per_s: 1.7, rate_m_per_s2: 1.0}}]"}},
-                       "yaw_kerb_45");
+      test::runShipped("homologation/kerb-3cm-45deg", {{"duration_s", "6"}, {"subject.mass_kg", "100"}}, "yaw_kerb_45");
   EXPECT_EQ(run.result.status, sim::RunStatus::Complete);
   const nlohmann::json& verdict = run.result.summary["homologation"];
   EXPECT_FALSE(verdict["fell"].get<bool>());
@@ -48,11 +42,11 @@ TEST(YawLoopKerb, The45DegreeKerbIsClimbedOnTheHeadingItWasMetOn) {
     worstRoll = std::max(worstRoll, std::abs(roll[i]));
     if (time[i] > time[impact] + 1.0) lateRate = std::max(lateRate, std::abs(rate[i]));
   }
-  // The kerb turns the vehicle by a few degrees (measured 2.5°), and the heading hold takes it back: the
-  // vehicle leaves on the heading it met the kerb on (0.5° at 6 s), upright (4.4°; the kerb itself rolls
-  // it 3.3°, 3 cm under one wheel of a 0.52 m track), the yaw rate below 8°/s from 1 s after the impact.
-  // The paper's yaw gain (bandwidth_per_s=50.8, K_r = 120 N·m·s/rad, heading_bandwidth_per_s=0): 127°
-  // at 6 s, rolled over (180°), 245°/s.
+  // The kerb turns the vehicle by a few degrees (measured 3.7°), and the heading hold takes it back: the
+  // vehicle leaves on the heading it met the kerb on (0.2° at 6 s), upright (3.5°; the kerb itself rolls
+  // it 3.3°, 3 cm under one wheel of a 0.52 m track), the yaw rate below 3°/s from 1 s after the impact.
+  // The paper's yaw gain (bandwidth_per_s=50.8: K_r = 120 N·m·s/rad; heading_bandwidth_per_s=0): 124°
+  // at 6 s, rolled over (180°), 191°/s.
   EXPECT_LT(worstYaw, 10.0);
   EXPECT_LT(std::abs(yaw.back()), 3.0);
   EXPECT_LT(worstRoll, 8.0);
