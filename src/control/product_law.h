@@ -22,7 +22,7 @@
 //    on the estimate it does not. Its travel part (the position and speed terms) is saturated at what
 //    a speed error of `max_speed_error_m_per_s` (0.5 m/s) alone asks, and the position reference is
 //    moved while it is (back-calculation, so that no position error winds up): on the planar model of
-//    the design a step of the speed error of 0.25 m/s leans the chassis 8.4°, 0.5 m/s 16.5°, and
+//    the design a step of the speed error of 0.25 m/s leans the chassis 8.4°, 0.5 m/s 16.6°, and
 //    1.0 m/s throws it over, so a vehicle thrown far ahead of its set-point (caught after a pothole's
 //    exit, 1.9 m/s ahead) is braked as from a 0.5 m/s step, not with the lean that would brake all of
 //    it at once (src/control/README.md, "Saturating the speed error");
