@@ -61,6 +61,10 @@ GroundProfile::GroundProfile(GroundSpec spec) : spec_(std::move(spec)), flat_(sp
   }
 }
 
+bool GroundProfile::hasSharpEdge() const {
+  return std::any_of(edges_.begin(), edges_.end(), [](const Edge& e) { return e.sharp; });
+}
+
 double GroundProfile::smoothHeight(double x, double z) const {
   const double H = integralAt(spec_.grade, gradeHeights_, x) - heightAtOrigin_;
   return H + valueAt(spec_.crossSlope, x) * z;

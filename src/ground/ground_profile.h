@@ -64,6 +64,9 @@ class GroundProfile {
   int zoneAt(double x, double z) const;
   /// The edges (sharp ones and ramps' kinks) whose line passes within `radius` of (x, z).
   std::vector<Edge> edgesNear(double x, double z, double radius) const;
+  /// Whether any edge is sharp: a step's or a pothole's rim without a ramp, where a wheel takes an
+  /// impact (a bump's and a ramp's change of height is spread over their run).
+  bool hasSharpEdge() const;
 
  private:
   /// The smooth part: H(x) + c(x)·z, and its slopes d/dx, d/dz.

@@ -61,12 +61,6 @@ struct HeightFeature {
   double end() const { return shape == Shape::Step ? entryRun : length; }
   /// The x at which the line d = const crosses the line z = const [m].
   double xAt(double d, double z) const { return x + (d + z * std::sin(angle)) / std::cos(angle); }
-  /// Whether a wheel meets an edge without a ramp: a step's, or either of a pothole's rims. There the
-  /// tire takes an impact (a bump's and a ramp's change of height is spread over their run).
-  bool sharpEdged() const {
-    if (shape == Shape::Bump) return false;
-    return entryRun == 0 || (shape == Shape::Pothole && exitRun == 0);
-  }
 };
 
 struct GroundSpec {
@@ -79,12 +73,6 @@ struct GroundSpec {
 
   /// The plane y = 0 with the tire set's friction everywhere.
   bool flat() const { return grade.empty() && crossSlope.empty() && frictionZones.empty() && features.empty(); }
-  /// Whether a wheel takes an impact somewhere on it (HeightFeature::sharpEdged).
-  bool hasSharpEdge() const {
-    for (const HeightFeature& f : features)
-      if (f.sharpEdged()) return true;
-    return false;
-  }
 };
 
 }  // namespace ridersim::ground

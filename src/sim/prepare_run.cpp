@@ -345,7 +345,7 @@ std::unique_ptr<PreparedRun> prepareRun(const scenario::Scenario& sc) {
   // The stiffest rate an explicit step must resolve: the tires' slip, at an impact's load where the
   // ground has a sharp edge, or a damper of the driver on its lightest segment (a small subject's
   // hand spinning on its wrist).
-  const double sizedLoad = run->model.inputs.ground.hasSharpEdge() ? sc.simulation.impactLoadFactor : 1.0;
+  const double sizedLoad = rig.vehicle().ground().hasSharpEdge() ? sc.simulation.impactLoadFactor : 1.0;
   const StiffRates rates{wheelSlipRate(rig, designState, sizedLoad), driver.fastestDampingRate()};
   run->stiffestRate = std::max(rates.wheelSlip, rates.driverDamping);
   // Event handlers change the system's topology: designState is not used past this point.

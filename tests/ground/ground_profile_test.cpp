@@ -36,29 +36,33 @@ TEST(GroundProfile, HeightIsTheIntegralOfTheGradeWithItsVerticalCurves) {
 
 /// Which features a wheel takes an impact on: an edge without a ramp. The automatic integrator step is
 /// sized for an impact's load on such a ground (sim/prepare_run.cpp).
-TEST(GroundSpec, AnEdgeWithoutARampIsSharpAndARampOrABumpIsNot) {
+bool sharp(const std::vector<HeightFeature>& features) {
+  GroundSpec g;
+  g.features = features;
+  return GroundProfile(g).hasSharpEdge();
+}
+
+TEST(GroundProfile, AnEdgeWithoutARampIsSharpAndARampOrABumpIsNot) {
   HeightFeature kerb{HeightFeature::Shape::Step, 4, 0.03};
-  EXPECT_TRUE(kerb.sharpEdged());
+  EXPECT_TRUE(sharp({kerb}));
   HeightFeature ramp = kerb;
   ramp.entryRun = 0.03;  // a 45° ramp
-  EXPECT_FALSE(ramp.sharpEdged());
+  EXPECT_FALSE(sharp({ramp}));
   HeightFeature pothole{HeightFeature::Shape::Pothole, 4, -0.05, 1.0};
   pothole.entryRun = 0.05;
-  EXPECT_TRUE(pothole.sharpEdged()) << "its second rim rises sharply";
+  EXPECT_TRUE(sharp({pothole})) << "its second rim rises sharply";
   pothole.exitRun = 0.05;
-  EXPECT_FALSE(pothole.sharpEdged());
+  EXPECT_FALSE(sharp({pothole}));
   pothole.entryRun = 0;
-  EXPECT_TRUE(pothole.sharpEdged()) << "its first rim falls sharply";
-  EXPECT_FALSE((HeightFeature{HeightFeature::Shape::Bump, 4, 0.05, 0.5}).sharpEdged());
+  EXPECT_TRUE(sharp({pothole})) << "its first rim falls sharply";
+  const HeightFeature bump{HeightFeature::Shape::Bump, 4, 0.05, 0.5};
+  EXPECT_FALSE(sharp({bump}));
 
-  GroundSpec g;
-  EXPECT_FALSE(g.hasSharpEdge());
-  g.features = {ramp, HeightFeature{HeightFeature::Shape::Bump, 8, 0.05, 0.5}};
-  EXPECT_FALSE(g.hasSharpEdge());
-  g.features.push_back(kerb);
-  EXPECT_TRUE(g.hasSharpEdge());
-  EXPECT_TRUE(loadGround(dataPath("bodies/grounds/homologation-kerb-3cm-45deg.yaml")).hasSharpEdge());
-  EXPECT_FALSE(loadGround(dataPath("bodies/grounds/slope-10pct-up-down.yaml")).hasSharpEdge());
+  EXPECT_FALSE(sharp({}));
+  EXPECT_FALSE(sharp({ramp, HeightFeature{HeightFeature::Shape::Bump, 8, 0.05, 0.5}}));
+  EXPECT_TRUE(sharp({ramp, HeightFeature{HeightFeature::Shape::Bump, 8, 0.05, 0.5}, kerb}));
+  EXPECT_TRUE(shipped("homologation-kerb-3cm-45deg.yaml").hasSharpEdge());
+  EXPECT_FALSE(shipped("slope-10pct-up-down.yaml").hasSharpEdge());
 }
 
 TEST(GroundProfile, NormalIsTheUnitGradientAndAgreesWithTheHeights) {
