@@ -167,13 +167,13 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // held still, the position error would wind up while saturated and roll the vehicle back to it after
   // the stop. C is unchanged, bit for bit, inside the bound. Not for the riderless vehicle's planned stop.
   if (ps.maxSpeedError > 0 && !planned) {
-    const double travel = -G[1] * (zHat[1] - zRef[1]) - G[3] * (zHat[3] - zRef[3]);
+    const double speedPart = -G[3] * (zHat[3] - zRef[3]), travel = -G[1] * (zHat[1] - zRef[1]) + speedPart;
     const double bound = std::abs(G[3]) * ps.maxSpeedError / R;
     const double held = std::clamp(travel, -bound, bound);
     if (held != travel) {
       C += held - travel;
-      const double positionPart = held + G[3] * (zHat[3] - zRef[3]);  // -G_2·(x_hat - x_ref)/R
-      m.positionReference = p.positionEstimate + positionPart * R / G[1];
+      // The position part that leaves `held`: -G_2·(x_hat - x_ref)/R = held - speedPart.
+      m.positionReference = p.positionEstimate + (held - speedPart) * R / G[1];
     }
   }
   // The yaw loop (yaw_loop.h), designed on this vehicle's yaw axis, and the torques shared balance first
