@@ -265,6 +265,10 @@ struct SimulationSpec {
   double impactLoadFactor = 4;
   double accuracy = 1e-4;             ///< rkm relative accuracy
   double fallPitch = 45 * units::kDegree;  ///< |pitch| at which the vehicle has fallen [rad]
+  /// |roll| at which the vehicle has fallen sideways [rad]. The rider and vehicle tip over a wheel
+  /// past atan((track/2)/COM height), about 15° (src/control/README.md); 45° is well past it, where
+  /// no wheel torque can right them, and matches the pitch's limit.
+  double fallRoll = 45 * units::kDegree;
   /// A body's speed beyond which the run has diverged, not fallen [m/s]. Out of reach of every force
   /// of this model: the motors' speed limit holds the ground speed to about 4 m/s (bodies/vehicle.yaml),
   /// a 2 m rider toppling about the wheels from upright to the ground moves the head at
@@ -290,6 +294,8 @@ struct SimulationSpec {
     v.number(Info{"accuracy", "rkm relative accuracy"}.within(yaml::Range::closed(1e-10, 0.1)), accuracy);
     v.number(Info{"fall_pitch_deg", "|pitch| at which the vehicle has fallen"}.in("deg", units::kDegree)
                  .within(yaml::Range::closed(5, 89)), fallPitch);
+    v.number(Info{"fall_roll_deg", "|roll| at which the vehicle has fallen sideways (over a wheel)"}
+                 .in("deg", units::kDegree).within(yaml::Range::closed(5, 89)), fallRoll);
     v.number(Info{"diverged_speed_m_per_s", "a body's speed beyond which the run has diverged (numerics), not fallen"}
                  .in("m/s").within(yaml::Range::closed(5, 1e6)), divergedSpeed);
     v.choice(Info{"gear_constraint", "rotor-wheel coupling: reduced (no rotor bodies), speed or coordinate"}, gear);

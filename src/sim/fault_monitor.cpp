@@ -49,11 +49,18 @@ RunFault FaultMonitor::check(const SimTK::State& s) const {
                              speed, limits_.divergedSpeed));
 
   const vehicle::VehicleModel& v = rig_.vehicle();
-  const double pitch = v.sensors().imu(s).pitch;
-  if (std::abs(pitch) > limits_.fallPitch)
+  const vehicle::ImuReading imu = v.sensors().imu(s);
+  if (std::abs(imu.pitch) > limits_.fallPitch)
     return fault(RunEventKind::Fell, f.time,
-                 fmt::format("chassis pitch {:.1f}° is beyond the {:.0f}° fall limit", pitch * 180 / SimTK::Pi,
+                 fmt::format("chassis pitch {:.1f}° is beyond the {:.0f}° fall limit", imu.pitch * 180 / SimTK::Pi,
                              limits_.fallPitch * 180 / SimTK::Pi));
+  // Over a wheel the base stays clear of the ground and the wheels' discs still carry it, so only
+  // the roll tells a vehicle lying on its side from one standing.
+  if (std::abs(imu.roll) > limits_.fallRoll)
+    return fault(RunEventKind::Fell, f.time,
+                 fmt::format("chassis roll {:.1f}° is beyond the {:.0f}° fall limit: the vehicle tipped over "
+                             "its {} wheel", imu.roll * 180 / SimTK::Pi, limits_.fallRoll * 180 / SimTK::Pi,
+                             imu.roll > 0 ? "right" : "left"));
   // The chassis touches the ground when the bottom of its base or the top of its handlebar does.
   const vehicle::VehicleGeometry& g = v.spec().geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;

@@ -1,7 +1,7 @@
 #pragma once
 // FaultMonitor: ends a run that can no longer mean anything, at the controller's sample times. Two
-// kinds, told apart because they mean opposite things to a user: the vehicle has *fallen* (|pitch|
-// beyond the fall limit, or the chassis touching the ground, at physical speeds: a finding about the
+// kinds, told apart because they mean opposite things to a user: the vehicle has *fallen* (|pitch| or
+// |roll| beyond its fall limit, or the chassis touching the ground, at physical speeds: a finding about the
 // vehicle), or the simulation has *diverged* (a state no longer finite, or a body moving faster than
 // any force of this model can drive it: a failure of the numerics, whose outputs mean nothing). It
 // records why and when; the runner reports it as the run's status.
@@ -26,6 +26,7 @@ struct RunFault {
 /// Where a run stops meaning anything.
 struct FaultLimits {
   double fallPitch = 0;      ///< |pitch| at which the vehicle has fallen [rad]
+  double fallRoll = 0;       ///< |roll| at which it has fallen sideways, over a wheel [rad]
   /// Speed of a body's mass centre in Ground beyond which the run has diverged [m/s]
   /// (scenario key simulation.diverged_speed_m_per_s: why its default is out of physical reach there).
   double divergedSpeed = 0;

@@ -284,7 +284,11 @@ void addHandlers(PreparedRun& run) {
   addDisturbanceHandlers(run);
   if (run.model.driver->footSupport().hasSoles())
     system.addEventHandler(new InterfaceMonitor(system, *run.model.driver, cs.period(), log));
-  system.addEventHandler(new FaultMonitor(rig, cs.period(), {sc.simulation.fallPitch, sc.simulation.divergedSpeed},
+  FaultLimits limits;
+  limits.fallPitch = sc.simulation.fallPitch;
+  limits.fallRoll = sc.simulation.fallRoll;
+  limits.divergedSpeed = sc.simulation.divergedSpeed;
+  system.addEventHandler(new FaultMonitor(rig, cs.period(), limits,
                                           run.fault, model::bodyNames(rig, *run.model.driver)));
   run.recorder = new Recorder(rig, *run.model.driver, *run.memory, sc.outputs.rate, run.staticPlatformForce, nullptr);
   const std::optional<scenario::SegmentedDriverInputs>& segmented = run.model.inputs.segmented;

@@ -1,5 +1,5 @@
 // FaultMonitor on hand-made states of the vehicle alone (no driver, no scenario): a state that is no longer finite is
-// "diverged", a chassis pitched beyond the fall limit or with its base below the ground has "fell",
+// "diverged", a chassis pitched or rolled beyond its fall limit or with its base below the ground has "fell",
 // and a normal state is nothing; a body faster than the divergence bound is "diverged" even when the
 // chassis is also pitched past the limit, while a fall at a physical speed stays "fell"; the handler
 // records the first fault only and ends the run.
@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <utility>
 
 #include "../support/vehicle_pose.h"
+#include "core/units.h"
 #include "sim/fault_monitor.h"
 #include "../support/vehicle_alone.h"
 
@@ -19,18 +21,36 @@ using test::setPose;
 using test::VehiclePose;
 
 constexpr double kFallPitch = 0.3;  // [rad] this test's limit (the scenarios' default is 45°)
+constexpr double kFallRoll = 0.4;   // [rad] likewise
 constexpr double kDivergedSpeed = 20;  // [m/s] the scenarios' default
 
 struct FaultBench {
   std::unique_ptr<model::Rig> rig = test::vehicleAlone();
   sim::RunFault fault;
-  sim::FaultMonitor monitor{*rig, 1e-3, {kFallPitch, kDivergedSpeed}, fault, {"ground", "chassis"}};
+  sim::FaultMonitor monitor{*rig, 1e-3, limits(), fault, {"ground", "chassis"}};
+
+  static sim::FaultLimits limits() {
+    sim::FaultLimits l;
+    l.fallPitch = kFallPitch;
+    l.fallRoll = kFallRoll;
+    l.divergedSpeed = kDivergedSpeed;
+    return l;
+  }
 
   /// The standing vehicle at time `t`, pitched by `pitch`.
   SimTK::State standing(double t, double pitch = 0) const {
     SimTK::State s = rig->restingState(0);
     s.setTime(t);
     setPose(*rig, s, VehiclePose{pitch, 0, 0, 0, 0});
+    return s;
+  }
+  /// The standing vehicle at time `t`, rolled by `roll` about its forward axis (positive leaning
+  /// right, vehicle/vehicle_sensors.h) at the axle's resting height: a roll lifts the base's corners
+  /// (they lie under the axle, on the vehicle's mid-plane), so only the roll can call this a fall.
+  SimTK::State rolled(double t, double roll) const {
+    SimTK::State s = standing(t);
+    rig->vehicle().chassis().setQToFitRotation(s, SimTK::Rotation(roll, SimTK::XAxis));
+    rig->system().realize(s, SimTK::Stage::Velocity);
     return s;
   }
   /// The same, the chassis (and the wheels with it) moving forward at `speed` [m/s].
@@ -100,6 +120,26 @@ TEST(FaultMonitor, PitchBeyondTheFallLimitHasFallen) {
     EXPECT_EQ(f.kind, RunEventKind::Fell);
     EXPECT_DOUBLE_EQ(f.time, 3.0);
     EXPECT_NE(f.message.find("fall limit"), std::string::npos) << f.message;
+  }
+}
+
+TEST(FaultMonitor, RollBeyondTheFallLimitHasFallenOverThatWheel) {
+  // Inside the limit either way: nothing; past it: a fall over the wheel it leans to; on its side
+  // (100°, where the discs of the wheels still hold the base clear of the ground): a fall too.
+  FaultBench b;
+  for (double roll : {kFallRoll - 0.01, -(kFallRoll - 0.01)}) {
+    const SimTK::State s = b.rolled(3.0, roll);
+    EXPECT_NEAR(b.rig->vehicle().sensors().imu(s).roll, roll, 1e-12);
+    EXPECT_FALSE(b.monitor.check(s).happened) << roll;
+  }
+  const std::pair<double, const char*> cases[] = {
+      {kFallRoll + 0.01, "right wheel"}, {-(kFallRoll + 0.01), "left wheel"}, {100 * units::kDegree, "right wheel"}};
+  for (const auto& [roll, wheel] : cases) {
+    const sim::RunFault f = b.monitor.check(b.rolled(3.0, roll));
+    EXPECT_TRUE(f.happened) << roll;
+    EXPECT_EQ(f.kind, RunEventKind::Fell);
+    EXPECT_NE(f.message.find("chassis roll"), std::string::npos) << f.message;
+    EXPECT_NE(f.message.find(wheel), std::string::npos) << f.message;
   }
 }
 

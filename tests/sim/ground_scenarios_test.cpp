@@ -279,5 +279,33 @@ TEST(GroundScenarios, TheGradeReportMatchesThePlanarStaticsUpAndDownATenPercentG
   }
 }
 
+TEST(GroundScenarios, TippedOverAWheelIsAFall) {
+  // The one-sided drop read as a 10 % ramp down and up (bodies/grounds/...-ramped.yaml) at 2.8 m/s:
+  // the right wheel leaves the ramp's top, the vehicle rolls toward the dip and, past the 15° at which
+  // it tips, over the right wheel onto its side. Its discs still carry it there and its base stays
+  // clear of the ground, so before the roll had a fall limit the run went on to its end "complete",
+  // rolled to 180°. It must end where the roll passes 45°, a fall over the right wheel, pitch inside
+  // its own limit.
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const test::ShippedRun run = test::runShipped(
+      "homologation/one-side-drop-10cm",
+      {{"ground", dataPath("bodies/grounds/homologation-one-side-drop-10cm-ramped.yaml")},
+       {"setpoint.speed[1].ramp.to_m_per_s", "2.8"}, {"duration_s", "6"}, {"outputs.snapshots.at_events", "[]"}},
+      "tipped_over");
+  ASSERT_EQ(run.result.status, sim::RunStatus::Fell) << run.result.message;
+  EXPECT_NE(run.result.message.find("chassis roll"), std::string::npos) << run.result.message;
+  EXPECT_NE(run.result.message.find("right wheel"), std::string::npos) << run.result.message;
+  const CsvTable t(run.folder + "/timeseries.csv");
+  const std::vector<double> time = t.column("time_s"), roll = t.column("roll_deg"), pitch = t.column("pitch_deg");
+  ASSERT_GT(time.size(), 100u);
+  EXPECT_LT(time.back(), 5.0);  // ended at the fall, not at 6 s
+  EXPECT_GT(roll.back(), 40.0);
+  EXPECT_LT(std::abs(pitch.back()), 45.0);
+  // Tipping, not a swing: the roll grows through its last 0.2 s, from beyond the tipping angle.
+  const std::size_t n = time.size(), back = 40;  // 0.2 s at 200 Hz
+  EXPECT_GT(roll[n - 1 - back], 15.0);
+  for (std::size_t i = n - back; i < n; ++i) EXPECT_GT(roll[i], roll[i - 1]) << time[i];
+}
+
 }  // namespace
 }  // namespace ridersim
