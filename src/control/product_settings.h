@@ -72,7 +72,10 @@ struct ProductControllerSettings {
   double riderlessStopForwardPitch = 28 * units::kDegree;
   double riderlessStopBackwardPitch = 17 * units::kDegree;
   double riderlessStopRamp = 0.15;
-  double riderlessStopReturnFraction = 0.5;
+  /// 0, one step: on the simulated vehicle the two steps' planar advantage does not hold (after the
+  /// 1 m/s dismount it ends 1.5-1.6 cm from the first rest for 70-100 kg, where half-way first
+  /// ends 0.5 cm for 70 kg but 2.6 cm for 100 kg; src/control/README.md, "Drive cut after a dismount").
+  double riderlessStopReturnFraction = 0;
   /// The vehicle alone's gains (after both feet are off) are designed on `controller.poles` times this,
   /// on the plant as built (sim/prepare_run.cpp; 2 and 3 tracked the 130 kg dismount worse: control/README.md).
   double riderlessPoleScale = 1;

@@ -46,9 +46,9 @@ struct StepOffRun {
   std::vector<CellProbe::Sample> cells;
 };
 
-StepOffRun runShipped(const std::string& name) {
+StepOffRun runShipped(const std::string& name, const std::vector<scenario::ScenarioOverride>& overrides = {}) {
   StepOffRun r;
-  r.run = test::prepareShipped(name);
+  r.run = test::prepareShipped(name, overrides);
   r.run->model.rig->system().addEventHandler(new CellProbe(r.run->model.rig->system(), *r.run->model.driver,
                                                            r.run->controllerSettings.period(), r.cells));
   r.result = sim::simulateRun(*r.run, {});
@@ -121,12 +121,14 @@ TEST(StepOff, At1mpsTheVehicleBrakesByTheProfileAndHolds) {
 // The type-approval dismount at 1 m/s with the product controller (scenarios/homologation/
 // dismount-1mps.yaml): the feet left one after the other, so rider_absent comes 50 ms after the
 // second (stepped_off_time_s), and the vehicle alone follows its planned stop (control/riderless_stop.h),
-// planned on the plant as built (the rotors' coupling of chassis and wheels): at rest (stopped) 0.89 s
+// planned on the plant as built (the rotors' coupling of chassis and wheels): at rest (stopped) 0.82 s
 // after the last foot (before the coupling: 1.03 s; main's braking through the riderless gains: 2.30 s),
 // under the 30° forward pitch shutdown (28.3° at the 28° planned), no motor saturated before
 // rider_absent, and the drive cut only once the chassis is upright and still (control/drive_cut.h).
 struct Dismount1mps {
-  StepOffRun r = runShipped("homologation/dismount-1mps");
+  explicit Dismount1mps(double massKg = 70)
+      : r(runShipped("homologation/dismount-1mps", {{"subject.mass_kg", std::to_string(massKg)}})) {}
+  StepOffRun r;
   const nlohmann::json& h() const { return r.result.summary["homologation"]; }
 };
 
@@ -148,13 +150,18 @@ TEST(StepOff, At1mpsTheProductControllerStopsTheVehicleAloneAndCutsTheDriveOnlyU
 }
 
 // Issue 25's requirement for the dismount at 1 m/s: the verdict passes (drive cut within 1.0 s, within
-// 2 cm of the first rest) for the scenario's 70 kg rider (0.89 s, 0.5 cm). Heavier riders are cut in
-// time but drift 2.6–3.7 cm (src/control/README.md, "Drive cut after a dismount"). A second 4 s run
-// (about 3.5 s of CPU): the verdict as a whole, apart from the parts the test above bounds.
+// 2 cm of the first rest) at both ends of the type approval's 70–100 kg (0.82 s, 1.6 cm; 0.86 s,
+// 1.6 cm, on the one-step return; half-way first, 100 kg drifted 2.6 cm). 115 kg and more are cut in
+// time but drift 3.0–3.3 cm (src/control/README.md, "Drive cut after a dismount"). Two more 4 s runs
+// (about 3.5 s of CPU each): the verdict as a whole, apart from the parts the test above bounds.
 TEST(StepOff, At1mpsTheDriveIsCutWithinASecondAndTheVehicleStaysPut) {
   if (test::kSanitized) GTEST_SKIP() << "a 4 s closed-loop run of the segmented driver: the Release stage runs it";
-  const Dismount1mps d;
-  EXPECT_TRUE(d.h()["passed"].get<bool>()) << d.h().dump(1);
+  for (double mass : {70.0, 100.0}) {
+    const Dismount1mps d(mass);
+    EXPECT_TRUE(d.h()["passed"].get<bool>()) << mass << " kg: " << d.h().dump(1);
+    EXPECT_LT(d.h()["drive_cut_after_last_foot_s"].get<double>(), 1.0) << mass;
+    EXPECT_LT(d.h()["max_distance_from_first_rest_m"].get<double>(), 0.02) << mass;
+  }
 }
 
 }  // namespace
