@@ -61,7 +61,8 @@ RunFault FaultMonitor::check(const SimTK::State& s) const {
                  fmt::format("chassis roll {:.1f}° is beyond the {:.0f}° fall limit: the vehicle tipped over "
                              "its {} wheel", imu.roll * 180 / SimTK::Pi, limits_.fallRoll * 180 / SimTK::Pi,
                              imu.roll > 0 ? "right" : "left"));
-  // The chassis touches the ground when the bottom of its base or the top of its handlebar does.
+  // The chassis is on the ground once the bottom of its base is below the surface. The handlebar's top
+  // is not checked: falling forward or back it passes the pitch limit first, on its side the roll limit.
   const vehicle::VehicleGeometry& g = v.spec().geometry;
   const double baseBottom = g.platformTopAboveAxle - g.platformThickness - g.baseHeight;
   for (double x : {-0.5 * g.baseLength, 0.5 * g.baseLength}) {
