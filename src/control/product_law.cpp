@@ -172,8 +172,9 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
     const double held = std::clamp(travel, -bound, bound);
     if (held != travel) {
       C += held - travel;
-      // The position part that leaves `held`: -G_2·(x_hat - x_ref)/R = held - speedPart.
-      m.positionReference = p.positionEstimate + (held - speedPart) * R / G[1];
+      // The position part that leaves `held`: -G_2·(x_hat - x_ref)/R = held - speedPart. Gains given
+      // without position feedback (G_2 = 0) have no position error to wind up, and none to move.
+      if (G[1] != 0) m.positionReference = p.positionEstimate + (held - speedPart) * R / G[1];
     }
   }
   // The yaw loop (yaw_loop.h), designed on this vehicle's yaw axis, and the torques shared balance first

@@ -52,8 +52,9 @@ struct ProductControllerSettings {
   bool balanceOverGrip = false;
   /// The balance torque's travel part (position and speed errors) saturated at what a speed error of
   /// this alone asks [m/s], the position reference moved with it (product_law.h, 3.); 0: not saturated,
-  /// the paper's law's linear feedback on any error. On the type-approval track 0.25 / 0.5 / 1.0 pass
-  /// 84 / 83 / 77 of its 110 runs, 0 passes 68 (src/control/README.md, "Saturating the speed error").
+  /// the paper's law's linear feedback on any error. On the type-approval track (with the two-step
+  /// riderless return then shipped) 0.25 / 0.5 / 1.0 passed 84 / 83 / 77 of its 110 runs, 0 passed 68
+  /// (src/control/README.md, "Saturating the speed error").
   double maxSpeedError = 0.5;
   double maxAcceleration = 3;      ///< the reference's acceleration limit [m/s²]
   double jerkLimit = 6;            ///< the reference's jerk limit [m/s³]

@@ -28,12 +28,12 @@
 // the wheels at -(M11 + M12)/(M12 + M22)·th' (+0.217 rad/s per rad/s for the shipped vehicle: the
 // chassis' pendulum swinging forward pulls the axle back), so returning from th while the vehicle
 // barely rolls any more moves it back by about R·0.217·th (4.8 cm per radian): 1.7 cm from 27° on a
-// single half-cosine, after the speed has first fallen below 5 cm/s. So the return comes in two steps
-// (`returnFraction`): to that fraction of the tilt over a ramp, while the vehicle still rolls fast
+// single half-cosine, after the speed has first fallen below 5 cm/s. So the return can come in two
+// steps (`returnFraction`): to that fraction of the tilt over a ramp, while the vehicle still rolls fast
 // enough for the swing not to reverse it, then upright over another ramp as it comes to rest (0.6 cm
-// from 28°, half-way, from 1.15 m/s); on the simulated vehicle that advantage did not hold, so the
-// product controller's default is one step (controller.product.riderless_stop_return_fraction 0). The hold time is what stops the vehicle from v0: each ramp
-// loses its share of the wheel speed, the hold loses the rest at the constant rate. A start too slow
+// from 28°, half-way, from 1.15 m/s). On the simulated vehicle that advantage did not hold, so the
+// product controller's default is one step (controller.product.riderless_stop_return_fraction 0).
+// The hold time is what stops the vehicle from v0: each ramp loses its share of the wheel speed, the hold loses the rest at the constant rate. A start too slow
 // for the ramps tilts less, with no hold: the tilt whose ramps lose v0.
 
 #include "control/planar_parameters.h"

@@ -319,6 +319,26 @@ TEST(ProductLaw, ATravelPartPastTheBoundIsHeldAtItAndThePositionReferenceMovedWi
   EXPECT_NEAR(smallTorque, small, 1e-9 * bound);
 }
 
+TEST(ProductLaw, GainsWithoutPositionFeedbackAreHeldAtTheBoundAndLeaveThePositionReference) {
+  // A scenario may give the four gains itself, the position gain 0 among them: the speed term alone is
+  // then the travel part, held at the same bound, and there is no position error to move the reference
+  // for (dividing by the zero gain would make it infinite).
+  control::BalanceControllerSettings settings = productSettings();
+  settings.gains[1] = 0;
+  const std::array<double, 4>& G = settings.gains;
+  const double R = settings.rollingRadius, bound = std::abs(G[3]) * settings.product.maxSpeedError / R;
+  control::EventLog log;
+  control::SensorReadings in;
+  control::ControllerMemoryValues m;
+  m.positionReference = 0.1;
+  m.speedReference = 1.0;
+  control::BalanceLaw(settings, control::SpeedSetpoint::external(control::ReferenceProfile(1.0)),
+                      control::ReferenceProfile(0), 10)
+      .sample(in, m, log);
+  EXPECT_NEAR(std::abs(m.totalTorque), bound, 1e-9 * bound);
+  EXPECT_TRUE(std::isfinite(m.positionReference));
+}
+
 // After rider_absent the vehicle is still balanced, and the motors are off after the drive-cut delay,
 // at rest, with the chassis upright and still and (drive_cut_drift_m_per_s set) the wheels with no
 // momentum left to roll it on.
