@@ -59,8 +59,7 @@ SpatialVec DriverModel::loadOnDistalAtCentre(const State& state, const JointReal
 }
 
 std::vector<JointLoad> DriverModel::jointLoads(const State& state) const {
-  SimTK::Vector_<SpatialVec> reactions;
-  matter_->calcMobilizerReactionForces(state, reactions);
+  const SimTK::Vector_<SpatialVec>& reactions = reactions_.of(state);
   std::vector<JointLoad> out;
   for (const JointRealisation& j : joints_) {
     JointLoad l;
@@ -82,8 +81,7 @@ std::vector<JointLoad> DriverModel::jointLoads(const State& state) const {
 
 std::array<PointLoad, 2> DriverModel::supportLoads(const State& state, SegmentKind kind,
                                                    const std::string& landmark) const {
-  SimTK::Vector_<SpatialVec> reactions;
-  matter_->calcMobilizerReactionForces(state, reactions);
+  const SimTK::Vector_<SpatialVec>& reactions = reactions_.of(state);
   std::array<PointLoad, 2> out;
   for (Side side : kBothSides) {
     // The weld's reaction is the support's force on the segment at the segment origin; the driver

@@ -260,6 +260,7 @@ DriverModel buildDriver(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralFor
   auto* coupling = new interface::GripCoupling(matter, forces, grip, grips);
   SimTK::Force::Custom(forces, coupling);
   model.grip_ = coupling;
+  model.reactions_ = MobilizerReactions(forces, matter);
 
   // Postural torques at every ball joint.
   std::vector<PassiveJoint> passiveJoints;

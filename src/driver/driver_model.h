@@ -50,6 +50,7 @@
 #include "driver/joint.h"
 #include "driver/passive_joints.h"
 #include "driver/reference_pose.h"
+#include "core/mobilizer_reactions.h"
 #include "interface/grip_coupling.h"
 
 namespace ridersim::driver {
@@ -218,6 +219,8 @@ class DriverModel {
   const PassiveJointTorques* passive_ = nullptr;   ///< owned by the force subsystem
   const interface::GripCoupling* grip_ = nullptr;  ///< owned by the force subsystem
   const PosturalFeedbackTorques* feedback_ = nullptr;  ///< owned by the force subsystem; may be null
+  /// The mobilizers' reactions, once per realized sample for the feet's and the joints' loads.
+  MobilizerReactions reactions_;
   std::optional<ActiveBalanceSpec> active_;
   PosturalControlSpec postural_;
 };

@@ -17,11 +17,20 @@ Vec3 rotationVector(const Rotation& R) {
 
 GripCoupling::GripCoupling(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::GeneralForceSubsystem& forces,
                            GripSpec spec, std::array<GripPoint, 2> grips)
-    : matter_(matter), spec_(spec), grips_(grips), memory_(forces) {}
+    : matter_(matter), spec_(spec), grips_(grips), memory_(forces), deflections_(forces, SimTK::Stage::Velocity) {}
 
-void GripCoupling::realizeTopology(State& state) const { memory_.allocate(state); }
+void GripCoupling::realizeTopology(State& state) const {
+  memory_.allocate(state);
+  deflections_.allocate(state);
+}
 
-GripCoupling::Deflection GripCoupling::deflection(const State& state, int side) const {
+const GripCoupling::Deflection& GripCoupling::deflection(const State& state, int side) const {
+  return deflections_.get(state, [&](std::array<Deflection, 2>& both) {
+    for (int k = 0; k < 2; ++k) both[k] = computeDeflection(state, k);
+  })[side];
+}
+
+GripCoupling::Deflection GripCoupling::computeDeflection(const State& state, int side) const {
   const GripPoint& g = grips_[side];
   const SimTK::MobilizedBody& hand = matter_.getMobilizedBody(g.hand);
   const SimTK::MobilizedBody& bar = matter_.getMobilizedBody(g.handlebar);
@@ -38,15 +47,15 @@ GripCoupling::Deflection GripCoupling::deflection(const State& state, int side) 
   const Rotation R_BH = ~out.R_GB * hand.getBodyRotation(state);
   out.theta = rotationVector(R_BH * ~g.R_BH0);
   out.omega = ~out.R_GB * (hand.getBodyAngularVelocity(state) - bar.getBodyAngularVelocity(state));
+  out.handPoint = p;
   return out;
 }
 
 GripLoad GripCoupling::loadOnHand(const State& state, int side) const {
-  const GripPoint& g = grips_[side];
   GripLoad load;
-  load.point = matter_.getMobilizedBody(g.hand).findStationLocationInGround(state, g.handStation);
+  const Deflection& def = deflection(state, side);
+  load.point = def.handPoint;
   if (memory_.get(state).released[side]) return load;
-  const Deflection def = deflection(state, side);
   const Vec3 f = spec_.stiffness.elementwiseMultiply(memory_.get(state).restOffset[side] - def.d) -
                  spec_.damping.elementwiseMultiply(def.dDot);
   const Vec3 m = -spec_.torsionalStiffness * def.theta - spec_.torsionalDamping * def.omega;
@@ -93,7 +102,7 @@ SimTK::Real GripCoupling::calcPotentialEnergy(const State& state) const {
   SimTK::Real e = 0;
   for (int side = 0; side < 2; ++side) {
     if (memory_.get(state).released[side]) continue;
-    const Deflection def = deflection(state, side);
+    const Deflection& def = deflection(state, side);
     const Vec3 stretch = def.d - memory_.get(state).restOffset[side];
     e += 0.5 * ~stretch * spec_.stiffness.elementwiseMultiply(stretch) +
          0.5 * spec_.torsionalStiffness * def.theta.normSqr();

@@ -19,6 +19,7 @@
 #include <array>
 
 #include "core/force_memory.h"
+#include "core/state_cache.h"
 #include "core/simbody.h"
 
 namespace ridersim::interface {
@@ -86,13 +87,18 @@ class GripCoupling : public SimTK::Force::Custom::Implementation {
   struct Deflection {
     SimTK::Vec3 d, dDot, theta, omega;
     SimTK::Rotation R_GB;
+    SimTK::Vec3 handPoint;  ///< the hand's grip point in Ground
   };
-  Deflection deflection(const SimTK::State& state, int side) const;
+  /// Both hands' deflections (Stage::Velocity), computed once per state for calcForce and the
+  /// readers of the hand loads (the load cells, the postural adaptation).
+  const Deflection& deflection(const SimTK::State& state, int side) const;
+  Deflection computeDeflection(const SimTK::State& state, int side) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   GripSpec spec_;
   std::array<GripPoint, 2> grips_;
   ForceMemory<Memory> memory_;
+  StateCache<std::array<Deflection, 2>> deflections_;
 };
 
 }  // namespace ridersim::interface
