@@ -130,7 +130,8 @@ PosturalSample PosturalFeedback::sense(const State& state, Vec3& comInStance) co
     s.rate[i] = ~R_L * (body.getBodyAngularVelocity(state) - w_planned);
   }
   // The COM over the feet, in the stance frame, and its rate there.
-  const Vec3 com = model_.wholeBodyCom(state), comVelocity = model_.wholeBodyComVelocity(state);
+  const DriverModel::ComMotion comMotion = model_.wholeBodyComMotion(state);
+  const Vec3 &com = comMotion.location, &comVelocity = comMotion.velocity;
   const Vec3 r = com - X_GS.p();
   const Vec3 v = comVelocity - platform.findStationVelocityInGround(state, at.X_PS.p());
   comInStance = ~X_GS.R() * r;

@@ -360,11 +360,12 @@ double DriverModel::totalMass() const {
 
 namespace {
 
-/// The mass-weighted mean over `bodies` of `at(body, its mass centre in the body)`.
-template <class At>
-SimTK::Vec3 massWeightedMean(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<SimTK::MobilizedBodyIndex>& bodies,
-                             At at) {
-  Vec3 sum(0);
+/// The mass-weighted mean over `bodies` of `at(body, its mass centre in the body)`, a Vec3 or a pair
+/// of them (SpatialVec).
+template <class T, class At>
+T massWeightedMean(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<SimTK::MobilizedBodyIndex>& bodies,
+                   At at) {
+  T sum(0);
   double mass = 0;
   for (SimTK::MobilizedBodyIndex ix : bodies) {
     const MobilizedBody& b = matter.getMobilizedBody(ix);
@@ -377,14 +378,19 @@ SimTK::Vec3 massWeightedMean(const SimTK::SimbodyMatterSubsystem& matter, const 
 
 }  // namespace
 
-SimTK::Vec3 DriverModel::wholeBodyComVelocity(const SimTK::State& state) const {
-  return massWeightedMean(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
-    return b.findStationVelocityInGround(state, c);
+DriverModel::ComMotion DriverModel::wholeBodyComMotion(const SimTK::State& state) const {
+  // One pass, each segment's pose and velocity read once from the state's cache.
+  const SimTK::SpatialVec mean = massWeightedMean<SimTK::SpatialVec>(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
+    const Transform& X_GB = b.getBodyTransform(state);
+    const SimTK::SpatialVec& V = b.getBodyVelocity(state);
+    const Vec3 r = X_GB.R() * c;
+    return SimTK::SpatialVec(X_GB.p() + r, V[1] + V[0] % r);
   });
+  return {mean[0], mean[1]};
 }
 
 SimTK::Vec3 DriverModel::wholeBodyCom(const SimTK::State& state) const {
-  return massWeightedMean(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
+  return massWeightedMean<Vec3>(*matter_, bodies_, [&](const MobilizedBody& b, const Vec3& c) {
     return b.findStationLocationInGround(state, c);
   });
 }

@@ -124,8 +124,12 @@ class DriverModel {
   double totalMass() const;
   /// Whole-body centre of mass in Ground [m] (Stage::Position).
   SimTK::Vec3 wholeBodyCom(const SimTK::State& state) const;
-  /// Its velocity in Ground [m/s] (Stage::Velocity).
-  SimTK::Vec3 wholeBodyComVelocity(const SimTK::State& state) const;
+  /// The whole-body centre of mass [m] and its velocity [m/s], in Ground.
+  struct ComMotion {
+    SimTK::Vec3 location, velocity;
+  };
+  /// Both in one pass over the segments (Stage::Velocity).
+  ComMotion wholeBodyComMotion(const SimTK::State& state) const;
 
   /// Load the driver exerts ON the platform through each foot (left, right), at the sole centre
   /// (Stage::Acceleration).

@@ -38,30 +38,36 @@ Rotation PassiveJointTorques::R_GF(const State& state, int k) const {
   return matter_.getMobilizedBody(j.proximal).getBodyRotation(state) * j.X_PF.R();
 }
 
-Vec3 PassiveJointTorques::deflection(const State& state, int k) const {
+Vec3 PassiveJointTorques::deflection(const State& state, int k, const Rotation& R_GF) const {
   const PassiveJoint& j = joints_[k];
   const Rotation R_GM = matter_.getMobilizedBody(j.distal).getBodyRotation(state) * j.X_DM.R();
-  const SimTK::Vec4 angleAxis = (~R_GF(state, k) * R_GM).convertRotationToAngleAxis();
+  const SimTK::Vec4 angleAxis = (~R_GF * R_GM).convertRotationToAngleAxis();
   return angleAxis[0] * Vec3(angleAxis[1], angleAxis[2], angleAxis[3]);
 }
 
-Vec3 PassiveJointTorques::torqueInF(const State& state, int k) const {
+Vec3 PassiveJointTorques::deflection(const State& state, int k) const { return deflection(state, k, R_GF(state, k)); }
+
+Vec3 PassiveJointTorques::torqueInF(const State& state, int k, const Rotation& R_GF, const Vec3& tau0) const {
   const PassiveJoint& j = joints_[k];
   const Vec3 w_G = matter_.getMobilizedBody(j.distal).getBodyAngularVelocity(state) -
                    matter_.getMobilizedBody(j.proximal).getBodyAngularVelocity(state);
-  const Vec3 omega = ~R_GF(state, k) * w_G;
-  return posturalTorques(state)[k] - j.stiffness.elementwiseMultiply(deflection(state, k)) -
-         j.damping.elementwiseMultiply(omega);
+  const Vec3 omega = ~R_GF * w_G;
+  return tau0 - j.stiffness.elementwiseMultiply(deflection(state, k, R_GF)) - j.damping.elementwiseMultiply(omega);
 }
 
 Vec3 PassiveJointTorques::torqueOnDistalInGround(const State& state, int k) const {
-  return R_GF(state, k) * torqueInF(state, k);
+  const Rotation R = R_GF(state, k);
+  return R * torqueInF(state, k, R, posturalTorques(state)[k]);
 }
 
 void PassiveJointTorques::calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                     SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+  // F's orientation and the postural torques looked up once per joint: each look-up into the state's
+  // cache costs as much as the joint's arithmetic.
+  const std::vector<Vec3>& tau0 = posturalTorques(state);
   for (int k = 0; k < static_cast<int>(joints_.size()); ++k) {
-    const Vec3 tau = torqueOnDistalInGround(state, k);
+    const Rotation R = R_GF(state, k);
+    const Vec3 tau = R * torqueInF(state, k, R, tau0[k]);
     bodyForces[joints_[k].distal][0] += tau;
     bodyForces[joints_[k].proximal][0] -= tau;
   }

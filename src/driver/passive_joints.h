@@ -51,8 +51,10 @@ class PassiveJointTorques : public SimTK::Force::Custom::Implementation {
   void realizeTopology(SimTK::State& state) const override;
 
  private:
-  /// Torque in F at joint k.
-  SimTK::Vec3 torqueInF(const SimTK::State& state, int k) const;
+  /// Torque in F at joint k, with F's orientation in Ground and the joint's postural torque.
+  SimTK::Vec3 torqueInF(const SimTK::State& state, int k, const SimTK::Rotation& R_GF, const SimTK::Vec3& tau0) const;
+  /// deflection() with F's orientation in Ground.
+  SimTK::Vec3 deflection(const SimTK::State& state, int k, const SimTK::Rotation& R_GF) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const SimTK::GeneralForceSubsystem& forces_;

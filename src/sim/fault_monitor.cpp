@@ -12,13 +12,22 @@ FaultMonitor::FaultMonitor(const model::Rig& rig, double period, FaultLimits lim
 
 std::pair<double, SimTK::MobilizedBodyIndex> FaultMonitor::fastestBody(const SimTK::State& s) const {
   const SimTK::SimbodyMatterSubsystem& matter = rig_.system().getMatterSubsystem();
-  std::pair<double, SimTK::MobilizedBodyIndex> fastest{0.0, SimTK::GroundIndex};
-  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+  // Squared speeds, each body's velocity and orientation read once from the state's cache: this
+  // runs at every controller sample over every body.
+  double fastestSq = 0;
+  SimTK::MobilizedBodyIndex fastest = SimTK::GroundIndex;
+  const int bodies = matter.getNumBodies();
+  for (SimTK::MobilizedBodyIndex b(1); b < bodies; ++b) {
     const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
-    const double speed = body.findStationVelocityInGround(s, body.getBodyMassCenterStation(s)).norm();
-    if (speed > fastest.first) fastest = {speed, b};
+    const SimTK::SpatialVec& V = body.getBodyVelocity(s);
+    const SimTK::Vec3 r = body.getBodyRotation(s) * body.getBodyMassCenterStation(s);
+    const double speedSq = (V[1] + V[0] % r).normSqr();
+    if (speedSq > fastestSq) {
+      fastestSq = speedSq;
+      fastest = b;
+    }
   }
-  return fastest;
+  return {std::sqrt(fastestSq), fastest};
 }
 
 namespace {
