@@ -147,7 +147,10 @@ tires:
       # switching sign: alpha = atan(v_y / sqrt(v_x² + v0²)), M_y ∝ w/sqrt(w² + v0²). 100 mm/s is
       # the static-friction speed of Adams' contact defaults (see rubber-adams), slow enough not
       # to change a rolling vehicle and soft enough (lateral damping k_alpha/v0 per tire) for an
-      # explicit integrator.
+      # explicit integrator. A set may give the rolling resistance a standstill speed of its own,
+      # rolling_standstill_speed_mm_per_s (default: this one): below it M_y is a viscous drag, which
+      # lets an unpowered vehicle roll on at a walking pace; at 10-40 mm/s the 1 m/s dismount's drift
+      # after the drive cut no longer depends on it (scenarios/homologation/README.md).
       standstill_speed_mm_per_s: 100
     # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
     # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip

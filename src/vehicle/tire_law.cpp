@@ -61,7 +61,7 @@ double TireLaw::lateralForce(double alpha, double force) const {
 
 double TireLaw::rollingMoment(double force, double rollingSpeed) const {
   if (!switches_.rollingResistance) return 0;
-  const double v0 = spec_.standstillSpeed;
+  const double v0 = spec_.rollingStandstillSpeed;
   const double direction = rollingSpeed / std::sqrt(rollingSpeed * rollingSpeed + v0 * v0);
   return spec_.rollingResistance * force * radius_ * direction;
 }

@@ -178,6 +178,8 @@ void readVerticalSpring(const Node& n, TireSpec& t) {
 void readRollingResistance(const Node& n, TireSpec& t) {
   t.rollingResistance = n.number("rolling_resistance", Range::closed(0, 0.5));
   t.standstillSpeed = n.number("standstill_speed_mm_per_s", Range::closed(0.1, 1e4), units::kMillimetre);
+  t.rollingStandstillSpeed = n.numberOr("rolling_standstill_speed_mm_per_s", t.standstillSpeed,
+                                        Range::closed(0.1, 1e4), units::kMillimetre);
 }
 
 void warnOfRollingResistance(const Node& n, const TireSpec& t) {
@@ -189,7 +191,8 @@ void warnOfRollingResistance(const Node& n, const TireSpec& t) {
 /// A brush tire (tire_brush.h): slip and cornering stiffness per load, relaxation lengths, damping.
 TireSpec readBrushTire(const Node& n, const std::string& name) {
   n.onlyKeys({"model", "vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
-              "contact_parts", "mu_static", "rolling_resistance", "standstill_speed_mm_per_s", "slip_stiffness_per_load",
+              "contact_parts", "mu_static", "rolling_resistance", "standstill_speed_mm_per_s",
+              "rolling_standstill_speed_mm_per_s", "slip_stiffness_per_load",
               "cornering_stiffness_per_load_per_rad", "longitudinal_relaxation_length_mm",
               "lateral_relaxation_length_mm", "contact_damping_per_load_s_per_m"});
   TireSpec t;
@@ -214,7 +217,7 @@ TireSpec readTire(const Node& n, const std::string& name) {
   n.onlyKeys({"model", "vertical_stiffness_N_per_mm", "vertical_exponent", "vertical_damping_Ns_per_mm",
               "contact_parts", "lateral_stiffness_N_per_mm", "cornering_coefficient_N_per_deg", "mu_static",
               "mu_dynamic", "v_mu_static_mm_per_s", "v_mu_dynamic_mm_per_s", "rolling_resistance",
-              "standstill_speed_mm_per_s"});
+              "standstill_speed_mm_per_s", "rolling_standstill_speed_mm_per_s"});
   TireSpec t;
   t.name = name;
   readVerticalSpring(n, t);

@@ -115,8 +115,13 @@ struct TireSpec {
   double vMuStatic = 0;             ///< slip speed where mu reaches mu_s [m/s]
   double vMuDynamic = 0;            ///< slip speed where mu has fallen to mu_d [m/s]
   double rollingResistance = 0;     ///< f_v
-  /// [m/s] below this speed the slip angle and the rolling-resistance direction fade out smoothly.
+  /// [m/s] below this speed the slip angle fades out smoothly (and, unless rollingStandstillSpeed says
+  /// otherwise, the rolling resistance's direction).
   double standstillSpeed = 0;
+  /// [m/s] below this speed of the rolling surface the rolling resistance's direction fades out
+  /// smoothly: its own, since below it the resistance is a viscous drag, f_v·F_z·R·w/v0, that lets an
+  /// unpowered vehicle roll on where a tire's hysteresis would stop it (scenarios/homologation/README.md).
+  double rollingStandstillSpeed = 0;
 
   // Brush tire (model Brush); the paper's friction keys above but mu_static are unused by it.
   double slipStiffnessPerLoad = 0;       ///< C_kappa / F_z: longitudinal slip stiffness per load [-]

@@ -120,7 +120,7 @@ Ride scenarioA(const std::string& tireSet, const std::string& vehicleFile = "",
 struct Planar {
   double M, J, l, m, Jr, R, g, Jrotor, N;
   std::array<double, 4> G;
-  double rollingResistance = 0, standstillSpeed = 1;  ///< f_v and v0 of the run's tire set
+  double rollingResistance = 0, standstillSpeed = 1;  ///< f_v and the rolling v0 of the run's tire set
 };
 
 /// Both tires' rolling resistance on the wheels at wheel angle rate phi' [N·m] (tire_law.cpp's M_y).
@@ -274,7 +274,7 @@ Planar planarOf(const nlohmann::json& summary, const std::string& tireSet = "bru
   const vehicle::TireSpec& tire = spec.tireSet(tireSet);
   Planar out{p["M_kg"], p["J_kgm2"], p["l_m"], p["m_kg"], p["J_r_kgm2"], p["R_m"], spec.gravity,
              spec.motor.rotorInertia, spec.transmission.totalRatio(), {}, tire.rollingResistance,
-             tire.standstillSpeed};
+             tire.rollingStandstillSpeed};
   for (int j = 0; j < 4; ++j) out.G[static_cast<std::size_t>(j)] = summary["gains"]["used"][j];
   return out;
 }

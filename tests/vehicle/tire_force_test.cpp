@@ -28,6 +28,7 @@ vehicle::TireSpec testTireSpec() {
   t.vMuDynamic = 0.2;
   t.rollingResistance = 0.015;
   t.standstillSpeed = 0.01;
+  t.rollingStandstillSpeed = 0.01;
   return t;
 }
 

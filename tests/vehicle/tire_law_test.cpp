@@ -71,6 +71,21 @@ TEST(TireLaw, RollingResistanceOpposesRollingAndFadesAtRest) {
   EXPECT_DOUBLE_EQ(t.rollingMoment(500, 0.0), 0);
 }
 
+// The rolling resistance fades in over a standstill speed of its own: set apart from the slip angle's,
+// at 1 cm/s of rolling it is 0.894 of f_v·F_z·R with v0 = 5 mm/s where the shared 100 mm/s gives
+// 0.0995, and the slip angle keeps its own v0.
+TEST(TireLaw, RollingResistanceHasAStandstillSpeedApartFromTheSlipAngles) {
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  vehicle::TireSpec own = spec.tireSet("paper-table-II");
+  EXPECT_DOUBLE_EQ(own.rollingStandstillSpeed, own.standstillSpeed);  // unset in the file: shared
+  own.rollingStandstillSpeed = 0.005;
+  const vehicle::TireLaw shared(spec.tireSet("paper-table-II"), spec.wheel.radius), apart(own, spec.wheel.radius);
+  const double full = 0.01 * 500 * 0.22;
+  EXPECT_NEAR(shared.rollingMoment(500, 0.01) / full, 0.01 / std::sqrt(0.01 * 0.01 + 0.1 * 0.1), 1e-12);
+  EXPECT_NEAR(apart.rollingMoment(500, 0.01) / full, 0.01 / std::sqrt(0.01 * 0.01 + 0.005 * 0.005), 1e-12);
+  EXPECT_DOUBLE_EQ(apart.slipAngle(0.01, 0.02), shared.slipAngle(0.01, 0.02));
+}
+
 TEST(TireLaw, SwitchesTurnTheDissipativePartsOff) {
   const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
   const vehicle::TireLaw t(spec.defaultTire(), spec.wheel.radius, vehicle::TireSwitches{false, false, false});

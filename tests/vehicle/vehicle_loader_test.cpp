@@ -82,6 +82,7 @@ TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
   EXPECT_NEAR(s.motor.speedLimitTaper, 100 * 2 * M_PI / 60, 1e-9);
   EXPECT_EQ(s.sensors.encoderCountsPerRev, 0);
   EXPECT_NEAR(paper.standstillSpeed, 0.1, 1e-12);
+  EXPECT_NEAR(paper.rollingStandstillSpeed, 0.1, 1e-12);  // no key of its own: the shared one
   // The default set differs only in its transition speeds.
   EXPECT_EQ(s.defaultTire().name, "rubber");
   EXPECT_NEAR(s.defaultTire().vMuStatic, 0.13, 1e-12);
@@ -139,6 +140,18 @@ TEST(VehicleLoader, BadValuesAreRejectedNamingTheKey) {
     ASSERT_EQ(keys.size(), 1u) << c.replacement;
     EXPECT_EQ(keys[0], c.key) << c.replacement;
   }
+}
+
+TEST(VehicleLoader, TheRollingResistanceReadsAStandstillSpeedOfItsOwnInMillimetresPerSecond) {
+  const std::string text =
+      edited("rolling_resistance: 0.01              # f_v", "rolling_resistance: 0.01\n      rolling_standstill_speed_mm_per_s: 20");
+  const vehicle::TireSpec t = vehicle::parseVehicleSpec(text, "vehicle.yaml").spec.tireSet("paper-table-II");
+  EXPECT_NEAR(t.rollingStandstillSpeed, 0.02, 1e-15);
+  EXPECT_NEAR(t.standstillSpeed, 0.1, 1e-15);
+  const auto keys = errorKeys(edited("rolling_resistance: 0.01              # f_v",
+                                     "rolling_resistance: 0.01\n      rolling_standstill_speed_mm_per_s: 0"));
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0], "tires.sets.paper-table-II.rolling_standstill_speed_mm_per_s");
 }
 
 TEST(VehicleLoader, AllErrorsOfAFileAreReportedTogether) {
