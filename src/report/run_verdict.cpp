@@ -118,10 +118,16 @@ void addSafety(const json& s, RunVerdict& v) {
   if (auto start = number(s, "/safety/braking_start_time_s")) {
     const double pitch = number(s, "/safety/max_abs_pitch_while_braking_deg").value_or(NAN);
     const double limit = number(s, "/safety/max_braking_pitch_deg").value_or(NAN);
-    v.findings.emplace_back(
-        "braking", fmt::format("from {:.3f} s at {:.2g} m/s²; pitch up to {:.1f}° against the {:.0f}° limit: {}", *start,
-                               number(s, "/safety/braking_deceleration_m_per_s2").value_or(NAN), pitch, limit,
-                               flag(s, "/safety/braking_pitch_within_limit") ? "within it" : "BEYOND it"));
+    // The product controller stops the vehicle alone on a planned tilt (control/riderless_stop.h),
+    // not on the safety section's deceleration.
+    const bool riderless = text(s, "/safety/trigger_event") == "rider_absent" &&
+                           text(s, "/scenario_settings/controller/mode") == "product";
+    const std::string how =
+        riderless ? std::string("on the riderless stop's planned tilt")
+                  : fmt::format("at {:.2g} m/s²", number(s, "/safety/braking_deceleration_m_per_s2").value_or(NAN));
+    v.findings.emplace_back("braking", fmt::format("from {:.3f} s {}; pitch up to {:.1f}° against the {:.0f}° limit: {}",
+                                                   *start, how, pitch, limit,
+                                                   flag(s, "/safety/braking_pitch_within_limit") ? "within it" : "BEYOND it"));
   }
 }
 
@@ -136,6 +142,8 @@ void addStop(const json& s, RunVerdict& v) {
   if (auto firstRest = number(s, "/safety/first_rest/time_s"))
     stop += fmt::format("; first at rest at {:.3f} s, rolled back {:.1f} cm from there", *firstRest,
                         100 * number(s, "/safety/first_rest/roll_back_m").value_or(0));
+  if (auto cut = number(s, "/homologation/drive_cut_after_last_foot_s"))
+    stop += fmt::format("; motors off {:.3f} s after the last foot", *cut);
   stop += flag(s, "/safety/held") ? "; held" : "; NOT held";
   v.findings.emplace_back("stop", stop);
 }

@@ -29,7 +29,9 @@ void StopMonitor::writeResults(RunResults& results, const PreparedRun& run, RunS
 void StopMonitor::observe(const SimTK::State& s) const {
   rig_.system().realize(s, SimTK::Stage::Position);
   const control::ControllerMode mode = memory_.mode(s);
-  if (mode != control::ControllerMode::Braking && mode != control::ControllerMode::Stopped) return;
+  // Once at rest the vehicle is followed whatever the mode: after a drive cut (Shutdown) the hold
+  // asks whether the unpowered vehicle stays where it stopped.
+  if (mode != control::ControllerMode::Braking && mode != control::ControllerMode::Stopped && !record_.stopped) return;
   const SimTK::MobilizedBody& chassis = rig_.vehicle().chassis();
   const SimTK::Vec3 p = onGround(chassis.getBodyOriginLocation(s));
   StopRecord& r = record_;

@@ -53,6 +53,23 @@ TEST(RunVerdict, ACaughtCrouchSaysWhenByWhichDetectorAndByHowMuch) {
   EXPECT_EQ(finding(v, "peaks"), "pitch 12.1°, motor torque 2.67 N·m");
 }
 
+// After a dismount the product controller stops the vehicle alone on its planned tilt, not at the
+// safety section's deceleration, and then cuts the drive: the verdict says so.
+TEST(RunVerdict, ARiderlessStopReadsAsThePlannedTiltAndTheDriveCutIsSaid) {
+  json s = caughtSummary();
+  s["safety"]["trigger_event"] = "rider_absent";
+  s["scenario_settings"] = {{"controller", {{"mode", "product"}}}};
+  s["homologation"] = {{"drive_cut_after_last_foot_s", 0.854}};
+  const RunVerdict v = verdictOf(s);
+  EXPECT_EQ(finding(v, "braking"),
+            "from 12.271 s on the riderless stop's planned tilt; pitch up to 12.1° against the 20° limit: within it");
+  EXPECT_EQ(finding(v, "stop"), "at 15.717 s, 1.84 m after the trigger; first at rest at 14.536 s, rolled back 5.4 cm "
+                                "from there; motors off 0.854 s after the last foot; held");
+  // The paper's controller brakes a riderless vehicle at the section's deceleration.
+  s["scenario_settings"]["controller"]["mode"] = "paper";
+  EXPECT_EQ(finding(verdictOf(s), "braking"), "from 12.271 s at 1 m/s²; pitch up to 12.1° against the 20° limit: within it");
+}
+
 TEST(RunVerdict, AMissIsExplainedByTheActingDetectorsAloneAndTheWatchedOnesAreListedApart) {
   json s = caughtSummary();
   s["safety"]["triggered"] = false;

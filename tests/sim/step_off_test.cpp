@@ -147,6 +147,14 @@ TEST(StepOff, At1mpsTheProductControllerStopsTheVehicleAloneAndCutsTheDriveOnlyU
   EXPECT_LT(d.h()["drive_cut_after_last_foot_s"].get<double>(), 1.5) << d.h().dump(1);
   EXPECT_LT(d.h()["max_distance_from_first_rest_m"].get<double>(), 0.04) << d.h().dump(1);
   EXPECT_LT(d.r.result.summary["peaks"]["max_abs_pitch_deg"].get<double>(), 30.0);
+  // The stop is followed past the drive cut: the unpowered vehicle's hold is checked (the run goes on
+  // 2.3 s after the stop, the check takes 2 s), and the safety summary's distance from the first rest
+  // is the type-approval verdict's.
+  const nlohmann::json& safety = d.r.result.summary["safety"];
+  EXPECT_GE(safety["observed_after_stop_s"].get<double>(), safety["hold_check_s"].get<double>()) << safety.dump(1);
+  EXPECT_TRUE(safety["held"].get<bool>()) << safety.dump(1);
+  EXPECT_NEAR(safety["first_rest"]["max_distance_m"].get<double>(), d.h()["max_distance_from_first_rest_m"].get<double>(),
+              1e-6);
 }
 
 // Issue 25's requirement for the dismount at 1 m/s: the verdict passes (drive cut within 1.0 s, within
