@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "anthropometry/segment_set.h"
+#include "core/mobilizer_reactions.h"
 #include "core/simbody.h"
 #include "driver/active_balance.h"
 #include "driver/ankle_lock.h"
@@ -50,7 +51,6 @@
 #include "driver/joint.h"
 #include "driver/passive_joints.h"
 #include "driver/reference_pose.h"
-#include "core/mobilizer_reactions.h"
 #include "interface/grip_coupling.h"
 
 namespace ridersim::driver {

@@ -77,10 +77,10 @@ SimTK::Real PassiveJointTorques::calcPotentialEnergy(const State& state) const {
   // Exact for the springs as long as each stiffness is isotropic; for the small deflections these
   // joints see, a good measure otherwise.
   SimTK::Real energy = 0;
+  const std::vector<Vec3>& tau0 = posturalTorques(state);
   for (int k = 0; k < static_cast<int>(joints_.size()); ++k) {
     const Vec3 theta = deflection(state, k);
-    energy += 0.5 * ~theta * joints_[k].stiffness.elementwiseMultiply(theta) -
-              ~posturalTorques(state)[k] * theta;
+    energy += 0.5 * ~theta * joints_[k].stiffness.elementwiseMultiply(theta) - ~tau0[k] * theta;
   }
   return energy;
 }
