@@ -5,5 +5,5 @@ ridersim_add_test(sim_test scenario_loader_test.cpp scenario_run_test.cpp closed
                   interface_monitor_test.cpp run_results_test.cpp run_monitors_test.cpp brush_tire_test.cpp
                   product_controller_test.cpp grip_scaling_test.cpp homologation_monitor_test.cpp
                   start_clearance_test.cpp opensim_io_test.cpp contact_forces_test.cpp
-                  wet_patch_braking_test.cpp yaw_loop_kerb_test.cpp)
+                  wet_patch_braking_test.cpp yaw_loop_kerb_test.cpp homologation_track_test.cpp)
 target_include_directories(sim_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
