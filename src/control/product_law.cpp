@@ -190,7 +190,10 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   std::array<double, 2> slip{}, share{};
   for (int i = 0; i < 2; ++i) {
     slip[i] = R * omega[i] - p.speedEstimate;
-    share[i] = tractionShare(limits, slip[i], p.speedEstimate, p.spinAcceleration[i], split[i] < 0 ? -1.0 : 1.0);
+    TractionLimits wheel = limits;
+    wheel.spinAcceleration = spinAccelerationLimit(ps.spinAcceleration, ps.spinFreeWheelShare, lastTorque[i],
+                                                   settings_.wheelSpinInertia, R);
+    share[i] = tractionShare(wheel, slip[i], p.speedEstimate, p.spinAcceleration[i], split[i] < 0 ? -1.0 : 1.0);
   }
   const std::array<double, 2> drive = ps.balanceOverGrip ? allocateOverGrip(split, share, settings_.maxWheelTorque)
                                                            : std::array<double, 2>{share[0] * split[0], share[1] * split[1]};

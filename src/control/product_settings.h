@@ -47,6 +47,12 @@ struct ProductControllerSettings {
   /// The spin gate's low-pass time constant (control/traction_control.h) [s]; 0 (the default): one
   /// sample's reading. 5 and 20 ms measured worse on the 45° kerb (src/control/README.md, "The yaw loop").
   double spinFilter = 0;
+  /// The spin gate's limit raised to this share of a free wheel's acceleration under the last sample's
+  /// torque, R·|tau|/J_w (control/traction_control.h, spinAccelerationLimit) [1]; 0 (the default): the
+  /// fixed spinAcceleration. A wheel climbing an edge turns about it faster than the vehicle moves
+  /// forward while the impact slows the vehicle more than the wheel: the fixed limit reads that loaded
+  /// wheel as spinning up and cuts its torque (src/control/README.md, "The pothole at 2.8 m/s").
+  double spinFreeWheelShare = 0;
   /// The balance torque shared over the wheels that grip (control/torque_allocation.h, allocateOverGrip);
   /// false (the default): each wheel's torque cut by its own share. Measured worse on the 45° kerb.
   bool balanceOverGrip = false;
@@ -121,6 +127,9 @@ struct ProductControllerSettings {
     v.number(Info{"spin_filter_s", "the relative wheel acceleration traction control reads is low-passed over this "
                   "(a loaded tyre's slip settling after a torque step is not a spin-up; 0: one sample's)"}
                  .in("s").within(Range::closed(0, 0.2)), spinFilter);
+    v.number(Info{"spin_free_wheel_share", "the spin gate's limit is at least this share of what the last "
+                  "torque would give a wheel in the air, R·|torque|/J_w (0: spin_acceleration_m_per_s2 alone)"}
+                 .within(Range::closed(0, 1)), spinFreeWheelShare);
     v.flag(Info{"balance_over_grip", "the wheel that grips takes the balance torque the other cannot pass (false: "
                 "each wheel's torque cut by its own traction share)"}, balanceOverGrip);
     v.number(Info{"max_speed_error_m_per_s", "the balance torque's position and speed feedback saturated at what "

@@ -25,6 +25,11 @@ double tractionShare(const TractionLimits& l, double slip, double speed, double 
   return std::min(bySlip, bySpin);
 }
 
+double spinAccelerationLimit(double spinAcceleration, double freeWheelShare, double lastTorque, double spinInertia,
+                             double radius) {
+  return std::max(spinAcceleration, freeWheelShare * radius * std::abs(lastTorque) / spinInertia);
+}
+
 double filteredSpinAcceleration(double previous, double relativeAcceleration, double timeConstant, double dt) {
   if (timeConstant <= 0) return relativeAcceleration;
   return relativeAcceleration + (previous - relativeAcceleration) * std::exp(-dt / timeConstant);

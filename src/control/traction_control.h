@@ -43,6 +43,16 @@ double slipRatio(double slip, double speed, double floorSpeed);
 double tractionShare(const TractionLimits& limits, double slip, double speed, double relativeAcceleration,
                      double torqueSign);
 
+/// The relative acceleration [m/s²] where the spin gate has cut a wheel's share: `spinAcceleration`, or
+/// `freeWheelShare` of the acceleration R·|lastTorque|/J a wheel of spin inertia `spinInertia` [kg·m²]
+/// and rolling radius `radius` [m] would take in the air under the last sample's torque [N·m], if that
+/// is larger. Why: a wheel in the air accelerates at its torque over its own inertia, a loaded one far
+/// less; a wheel rolling over an edge turns about it, its rim faster than the vehicle moves forward,
+/// while the impact slows the vehicle more than the wheel, and a fixed limit reads that loaded wheel
+/// as spinning up.
+double spinAccelerationLimit(double spinAcceleration, double freeWheelShare, double lastTorque, double spinInertia,
+                             double radius);
+
 /// The spin gate's reading after one sample of `dt` [s]: the wheel's relative acceleration
 /// `relativeAcceleration` [m/s²] through a first-order low-pass of time constant `timeConstant` [s],
 /// from `previous`, discretized exactly for an input held over the sample (0: the sample's own value).

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "by_side.h"
@@ -99,14 +100,20 @@ TEST(TractionControl, TheSpinGatesFilterIsAFirstOrderLowPass) {
 /// the sample on a linear tyre of slip damping c [N·s/m] under `load` [N] (0: in the air):
 /// J·omega' = T - R·c·s, s = R·omega - v, so s relaxes to T/(R·c) at J/(R²·c) (0.55 ms at 480 N), solved
 /// exactly over the held sample. Returns the torque of each of `samples` samples.
-std::vector<double> driveOneWheel(double load, double demand, double filter, int samples) {
-  const control::TractionLimits limits = defaultLimits();
+/// With `freeWheelShare` > 0 the spin gate's limit is at least that share of R·|T|/J_w under the last
+/// sample's torque T (spinAccelerationLimit).
+std::vector<double> driveOneWheel(double load, double demand, double filter, int samples, double freeWheelShare = 0) {
+  control::TractionLimits limits = defaultLimits();
+  const double fixedLimit = limits.spinAcceleration;
   const double c = kDampingPerLoad * load;
-  double slip = 0, acceleration = 0, reading = 0;
+  double slip = 0, acceleration = 0, reading = 0, last = 0;
   std::vector<double> torque;
   for (int k = 0; k < samples; ++k) {
     reading = control::filteredSpinAcceleration(reading, acceleration, filter, kSampleTime);
+    limits.spinAcceleration =
+        control::spinAccelerationLimit(fixedLimit, freeWheelShare, last, kWheelSpinInertia, kWheelRadius);
     const double T = control::tractionShare(limits, slip, kVehicleSpeed, reading, 1.0) * demand;
+    last = T;
     torque.push_back(T);
     const double before = slip;
     if (c > 0) {
@@ -146,6 +153,40 @@ TEST(TractionControl, TheSpinGateDoesNotReadALoadedTyresSlipStepAsSpinButCutsAWh
   double mean = 0;
   for (int k = 10; k < 40; ++k) mean += air[k] / 30;
   EXPECT_LT(mean, 0.05 * demand);
+}
+
+// The limit raised to a share of a free wheel's acceleration (`spin_free_wheel_share`): R·|T|/J_w =
+// 0.22·80/0.140 = 126 m/s² under the 80 N·m just given. In the air the wheel reads all of it and is cut
+// at any share up to a half. A loaded tyre's slip step reads (J_w/(R²·c·T_s))·(1 - exp(-T_s·R²·c/J_w))
+// of it: 0.46 at the static 480 N, 0.27 at 960 N, 0.14 at 1900 N (an impact's loads); so at a share of
+// 0.5 (limit 63 m/s², the share falling from 31.5) the wheel at twice its static load or more keeps
+// the whole 80 N·m from the sample after the step on, where the fixed 6 m/s² gave it every other one,
+// and at the static load it keeps more than the fixed gate's half on average. In the air a cut wheel's
+// limit falls back to 6 m/s² with its torque, so it is given the demand again every other sample until
+// its slip (0.35 m/s) cuts it for good: like the fixed gate, the slip gate ends the spin-up.
+TEST(TractionControl, ALimitAtAShareOfAFreeWheelsAccelerationKeepsALoadedWheelDrivenAndCutsOneInTheAir) {
+  const double demand = 80;
+  EXPECT_DOUBLE_EQ(control::spinAccelerationLimit(6, 0, demand, kWheelSpinInertia, kWheelRadius), 6);
+  EXPECT_NEAR(control::spinAccelerationLimit(6, 0.5, -demand, kWheelSpinInertia, kWheelRadius),
+              0.5 * kWheelRadius * demand / kWheelSpinInertia, 1e-12);
+  EXPECT_DOUBLE_EQ(control::spinAccelerationLimit(6, 0.5, 1.0, kWheelSpinInertia, kWheelRadius), 6);
+  const auto mean = [](const std::vector<double>& t, int from) {
+    double sum = 0;
+    for (std::size_t k = from; k < t.size(); ++k) sum += t[k];
+    return sum / static_cast<double>(t.size() - from);
+  };
+  for (double load : {960.0, 1900.0}) {
+    const std::vector<double> loaded = driveOneWheel(load, demand, 0, 40, 0.5);
+    EXPECT_GT(loaded[1], 0.9 * demand) << load << " N";  // the step's own sample: 0.93 of it at 960 N
+    for (int k = 2; k < 40; ++k) EXPECT_NEAR(loaded[k], demand, 1e-9) << load << " N, sample " << k;
+    EXPECT_NEAR(mean(driveOneWheel(load, demand, 0, 40), 20), 0.5 * demand, 0.05 * demand) << load << " N, fixed";
+  }
+  EXPECT_GT(mean(driveOneWheel(480, demand, 0, 40, 0.5), 20), 0.6 * demand);
+  for (double share : {0.25, 0.5}) {
+    const std::vector<double> air = driveOneWheel(0, demand, 0, 40, share);
+    EXPECT_DOUBLE_EQ(air[0], demand);
+    EXPECT_LT(mean(air, 10), 0.05 * demand) << share;
+  }
 }
 
 // Balance over the wheels that grip: the worse wheel keeps s_w·T_w, the better one s_b·T_b plus
