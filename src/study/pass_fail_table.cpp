@@ -7,13 +7,23 @@ namespace ridersim::study {
 
 namespace {
 
+/// Whether one of the panic-crouch detectors (the platform force's absolute, relative or rate
+/// detector) braked the run. Said beside the verdict, which the annex does not make depend on it: on
+/// a track whose rider stands still such braking is a false alarm at an obstacle.
+bool crouchDetectorBraked(const nlohmann::json& summary) {
+  const nlohmann::json::json_pointer event("/safety/trigger_event"), braking("/safety/braking_start_time_s");
+  if (!summary.contains(event) || !summary.at(event).is_string() || !summary.contains(braking)) return false;
+  return summary.at(event).get<std::string>().rfind("safety_trigger_platform_force", 0) == 0;
+}
+
 /// The verdict of one run as a cell.
 std::string verdictCell(const RunRecord& r) {
   if (!r.summary.is_object() || !r.summary.contains("homologation")) return r.statusName();
   const nlohmann::json& h = r.summary.at("homologation");
-  if (h.at("passed").get<bool>()) return "pass";
   std::string cell;
+  if (h.at("passed").get<bool>()) cell = "pass";
   for (const nlohmann::json& failure : h.at("failures")) cell += (cell.empty() ? "" : ", ") + failure.get<std::string>();
+  if (crouchDetectorBraked(r.summary)) cell += "; the crouch detector braked";
   return cell;
 }
 

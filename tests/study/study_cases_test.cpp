@@ -81,6 +81,18 @@ TEST(StudyCases, ThePassFailTableHasACaseARowAndAMassAColumn) {
   ASSERT_EQ(t->rows.size(), 3u);
   EXPECT_EQ(t->rows[1], (std::vector<std::string>{"A slow", "pass", "fell, slip"}));
   EXPECT_EQ(t->rows[2], (std::vector<std::string>{"G", "pass", "diverged"}));  // no verdict: the status
+  // A platform-force detector's braking is said beside the verdict; the pitch detector's is not.
+  records[0].summary["safety"] = {{"trigger_event", "safety_trigger_platform_force"}, {"braking_start_time_s", 3.7}};
+  records[1].summary["safety"] = {{"trigger_event", "safety_trigger_platform_force_relative"},
+                                  {"braking_start_time_s", 3.7}};
+  records[2].summary["safety"] = {{"trigger_event", "safety_trigger_pitch"}, {"braking_start_time_s", 3.7}};
+  records[4].summary["safety"] = {{"trigger_event", "safety_trigger_platform_force"}};  // tripped, not braked
+  const std::optional<report::ReportTable> noted = passFailTable(plan, records);
+  ASSERT_TRUE(noted.has_value());
+  EXPECT_EQ(noted->rows[0][1], "pass; the crouch detector braked");
+  EXPECT_EQ(noted->rows[0][2], "fell, slip; the crouch detector braked");
+  EXPECT_EQ(noted->rows[1][1], "pass");
+  EXPECT_EQ(noted->rows[2][1], "pass");
   // No run judged: no table.
   for (RunRecord& r : records) r.summary = nlohmann::json::object();
   EXPECT_FALSE(passFailTable(plan, records).has_value());
