@@ -170,6 +170,7 @@ struct SensorReadings {
   std::array<double, 2> wheelAngle{};  ///< encoders: each wheel relative to the chassis [rad]
   std::array<double, 2> wheelSpeed{};  ///< encoders [rad/s]
   double accelerometerVelocity = 0;    ///< the longitudinal accelerometer's integral (vehicle_sensors.h) [m/s]
+  double accelerometerVerticalVelocity = 0;  ///< its vertical channel's integral (vehicle_sensors.h) [m/s]
 };
 
 /// The law's output to the motors: each one's commanded shaft torque [N·m], by sideIndex() (the

@@ -21,7 +21,9 @@ SensorReadings BalanceController::read(const SimTK::State& state) const {
   in.pitch = imu.pitch;
   in.pitchRate = imu.pitchRate;
   in.yawRate = imu.yawRate;
-  in.accelerometerVelocity = sensors.accelerometer(state).velocity;
+  const vehicle::AccelerometerReading accelerometer = sensors.accelerometer(state);
+  in.accelerometerVelocity = accelerometer.velocity;
+  in.accelerometerVerticalVelocity = accelerometer.verticalVelocity;
   for (Side side : kBothSides) {
     const vehicle::EncoderReading r = sensors.encoder(state, side);
     in.wheelAngle[sideIndex(side)] = r.wheelAngle;

@@ -76,6 +76,7 @@ class ControllerMemory {
  private:
   // The product controller's (ProductMemoryValues, in its order).
   SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
+      accelerometerVerticalVelocity_,
       wheelSpeed_[2], riderlessSince_, obstacleGateUntil_, headingError_, spinAcceleration_[2], stopPlanned_,
       planPitch_, planHold_, planDuration_, planSpeed_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,

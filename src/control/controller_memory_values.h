@@ -39,6 +39,7 @@ struct ProductMemoryValues {
   double speedEstimate = 0;             ///< v_hat [m/s]
   double positionEstimate = 0;          ///< x_hat [m]
   double accelerometerVelocity = 0;     ///< the accelerometer's integral at the last sample [m/s]
+  double accelerometerVerticalVelocity = 0;  ///< its vertical channel's integral at the last sample [m/s]
   std::array<double, 2> wheelSpeed{};   ///< absolute wheel speeds at the last sample, by sideIndex() [rad/s]
   double riderlessSince = -1;           ///< when the law first saw the memory riderless [s]; < 0: not yet
   /// Until when the safety detector reads the platform force as an obstacle's, not the rider's [s]

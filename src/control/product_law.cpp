@@ -20,6 +20,7 @@ namespace ridersim::control {
 
 namespace {
 constexpr std::uint64_t kAccelerometerNoiseChannel = 3;  // after the IMU's three (balance_controller.cpp)
+constexpr std::uint64_t kVerticalAccelerometerNoiseChannel = 4;
 
 /// The riderless stop's sample: the reference, the planned pitch and pitch rate, the torque feedforward.
 struct PlannedSample {
@@ -76,6 +77,7 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
     p.speedEstimate = 0.5 * R * (omega[0] + omega[1]);
     p.positionEstimate = R * z[1];
     p.accelerometerVelocity = in.accelerometerVelocity;
+    p.accelerometerVerticalVelocity = in.accelerometerVerticalVelocity;
     p.wheelSpeed = omega;
   }
   const double dv = in.accelerometerVelocity - p.accelerometerVelocity +
@@ -101,6 +103,12 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   // crouch (safety_detector.h).
   for (const WheelMotion& w : wheels)
     if (std::abs(w.relativeAcceleration) > ps.trustAcceleration) p.obstacleGateUntil = t + ps.obstacleGate;
+  // ... and so is a jolt of the base itself (product_settings.h, obstacleVerticalAcceleration).
+  const double verticalAcceleration =
+      (in.accelerometerVerticalVelocity - p.accelerometerVerticalVelocity) / dt +
+      ps.accelerometerNoise * gaussianNoise(settings_.sensors.seed, k, kVerticalAccelerometerNoiseChannel);
+  if (ps.obstacleVerticalAcceleration > 0 && std::abs(verticalAcceleration) > ps.obstacleVerticalAcceleration)
+    p.obstacleGateUntil = t + ps.obstacleGate;
   // Traction control's spin gate reads the relative acceleration low-passed (traction_control.h).
   for (int i = 0; i < 2; ++i)
     p.spinAcceleration[i] = filteredSpinAcceleration(p.spinAcceleration[i], wheels[i].relativeAcceleration,
@@ -108,6 +116,7 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   p.speedEstimate = estimate.speed;
   p.positionEstimate = estimate.position;
   p.accelerometerVelocity = in.accelerometerVelocity;
+  p.accelerometerVerticalVelocity = in.accelerometerVerticalVelocity;
   p.wheelSpeed = omega;
 
   powerOffAfterControlledStop(m, t, log);

@@ -7,6 +7,9 @@
 //    stays on the ground speed instead of drifting to the wheel's;
 //    A wheel accelerating against the vehicle faster than the estimator trusts opens the safety
 //    detector's obstacle gate (control/safety_detector.h): a kerb's impact is not a rider's crouch;
+//    so does the base's vertical acceleration past `obstacle_vertical_acceleration_m_per_s2` (the
+//    accelerometer's vertical channel): a wheel rolling onto a kerb without slipping shakes the
+//    platform force by more than a crouch, and opened no wheel gate;
 // 2. the set-point as the paper's law forms it (rider's lean or profile, safety braking, speed cap),
 //    jerk-limited (control/jerk_limited_reference.h) while a safety mode brakes or caps the speed;
 //    its position, while riding and braking (the set-point not at rest), leaks toward x_hat at

@@ -88,6 +88,11 @@ struct ProductControllerSettings {
   double riderlessPoleScale = 1;
   double accelerometerNoise = 0;   ///< longitudinal accelerometer noise, standard deviation per sample [m/s²]
   double obstacleGate = 0.5;       ///< the platform force is an obstacle's this long after a wheel's transient [s]
+  /// ... or after the base's vertical acceleration (the accelerometer's vertical channel) passed this
+  /// [m/s²]; 0: not read. A rider's crouch moves the rider, not the base (scenario D: at most 0.6 m/s²);
+  /// a kerb's impact or a ramp's kink shakes the base (33 and 10 m/s²) and with it the platform force,
+  /// by more than a crouch's rise, while the wheels roll on without the transient the wheel gate needs.
+  double obstacleVerticalAcceleration = 3;
   double obstacleConfirm = 0.01;   ///< a panic detector's trip waits this long for an obstacle gate [s]
   double positionLeak = 1;         ///< the position reference's time constant toward the estimate while moving [s]; 0: none
   /// The estimator's model of its tyres: longitudinal slip stiffness per load C_kappa/F_z [1] (0: none,
@@ -172,6 +177,10 @@ struct ProductControllerSettings {
     v.number(Info{"obstacle_gate_s", "after a wheel accelerated faster than the vehicle by trust_acceleration (a "
                   "kerb's impact, a wheel leaving or landing), the panic detectors do not brake for this long"}
                  .in("s").within(Range::closed(0, 5)), obstacleGate);
+    v.number(Info{"obstacle_vertical_acceleration_m_per_s2", "... also after the base's vertical acceleration "
+                  "(the accelerometer's vertical channel) passed this (a kerb's impact shakes the base, a crouch "
+                  "does not; 0: not read)"}
+                 .in("m/s²").within(Range::closed(0, 100)), obstacleVerticalAcceleration);
     v.number(Info{"obstacle_confirm_s", "a panic detector's trip brakes only if no obstacle gate opens this long "
                   "after it"}.in("s").within(Range::closed(0, 0.1)), obstacleConfirm);
     v.number(Info{"position_leak_s", "time constant of the position reference toward the estimated position while "

@@ -97,6 +97,20 @@ std::string watchedDescription(const json& s) {
   return parts;
 }
 
+/// The acting detectors that tripped and did not brake: the product controller's obstacle gate held
+/// them (control/safety_detector.h), with when.
+std::string heldDescription(const json& s) {
+  std::string parts;
+  for (const DetectorRecord& d : kDetectors) {
+    const std::string base = std::string("/safety/panic_detectors/") + d.name + "/";
+    if (!acting(s, d.name) || !flag(s, (base + "would_fire").c_str())) continue;
+    const std::optional<double> at = number(s, (base + "would_fire_time_s").c_str());
+    parts += (parts.empty() ? "" : "; ") + std::string(d.name) + " tripped" +
+             (at ? fmt::format(" at {:.3f} s", *at) : std::string());
+  }
+  return parts;
+}
+
 void addSafety(const json& s, RunVerdict& v) {
   v.safetyOn = flag(s, "/safety/enabled");
   if (!v.safetyOn) {
@@ -107,6 +121,10 @@ void addSafety(const json& s, RunVerdict& v) {
   if (!v.triggered) {
     const std::string why = missDescription(s);
     v.findings.emplace_back("safety", "NOT triggered" + (why.empty() ? std::string() : " (" + why + ")"));
+    const std::string held = heldDescription(s);
+    if (!held.empty())
+      v.findings.emplace_back("gated", held + ", held by the obstacle gate (a wheel's transient or the base's jolt: "
+                                      "an obstacle, not a crouch)");
     const std::string watched = watchedDescription(s);
     if (!watched.empty()) v.findings.emplace_back("watched", watched + " (not acting detectors)");
     return;

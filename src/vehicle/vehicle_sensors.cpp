@@ -48,8 +48,10 @@ AccelerometerReading VehicleSensors::accelerometer(const SimTK::State& s) const 
   SimTK::Vec3 forward = chassis_.getBodyRotation(s).x().asVec3();
   forward[1] = 0;
   const double n = forward.norm();
+  const SimTK::Vec3 v = chassis_.getBodyOriginVelocity(s);
   AccelerometerReading r;
-  if (n > 0) r.velocity = dot(chassis_.getBodyOriginVelocity(s), forward) / n;
+  if (n > 0) r.velocity = dot(v, forward) / n;
+  r.verticalVelocity = v[1];
   return r;
 }
 

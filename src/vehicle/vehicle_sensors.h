@@ -37,8 +37,11 @@ struct ImuReading {
 /// fusion gives the acceleration along the heading in the ground's horizontal plane), read as its
 /// integral: the axle's horizontal speed along the heading [m/s]. Only its increments between samples
 /// are an accelerometer's information (a delta-velocity output); the product controller uses nothing else.
+/// Its vertical channel likewise: the axle midpoint's velocity along the ground's vertical (the IMU's
+/// vertical axis, attitude-compensated and less gravity), read as its integral.
 struct AccelerometerReading {
-  double velocity = 0;  ///< [m/s]
+  double velocity = 0;          ///< along the heading [m/s]
+  double verticalVelocity = 0;  ///< up [m/s]
 };
 
 class VehicleSensors {

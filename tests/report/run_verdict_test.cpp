@@ -80,6 +80,21 @@ TEST(RunVerdict, AMissIsExplainedByTheActingDetectorsAloneAndTheWatchedOnesAreLi
   EXPECT_EQ(finding(v, "watched"), "relative would have fired at 12.271 s (not acting detectors)");
   EXPECT_EQ(finding(v, "braking"), "<none>");
   EXPECT_EQ(finding(v, "stop"), "<none>");
+  EXPECT_EQ(finding(v, "gated"), "<none>");
+}
+
+// An acting detector that tripped and did not brake was held by the product controller's obstacle
+// gate: the verdict says when, and that it read an obstacle.
+TEST(RunVerdict, ATripTheObstacleGateHeldIsSaidApartFromAMiss) {
+  json s = caughtSummary();
+  s["safety"]["triggered"] = false;
+  s["safety"]["panic_detectors"] = detectors(2367.07, 0.1, false);
+  s["safety"]["panic_detectors"]["absolute"]["would_fire_time_s"] = 3.67171;
+  const RunVerdict v = verdictOf(s);
+  EXPECT_EQ(finding(v, "safety"), "NOT triggered (absolute: peak rise 2367.1 N against 150 N)");
+  EXPECT_EQ(finding(v, "gated"), "absolute tripped at 3.672 s, held by the obstacle gate (a wheel's transient or "
+                                 "the base's jolt: an obstacle, not a crouch)");
+  EXPECT_EQ(finding(v, "watched"), "<none>");
 }
 
 TEST(RunVerdict, AFallSaysWhenAndWhyAndABrakingBeyondItsLimitSaysSo) {

@@ -145,5 +145,42 @@ TEST(ProductController, SaturatedItBrakesTheCrouchLeaningLessAndTheStopHolds) {
   EXPECT_LT(tight["first_rest"]["max_distance_m"].get<double>(), 0.03);
 }
 
+/// The shipped 90° kerb (70 kg, 2.2 m/s) with the base's-jolt gate at `verticalGate` [m/s²] (0: off).
+nlohmann::json kerbSummary(const std::string& verticalGate) {
+  const test::ShippedRun run = test::runShipped(
+      "homologation/kerb-3cm-90deg", {{"controller.product.obstacle_vertical_acceleration_m_per_s2", verticalGate}},
+      "product_kerb_gate_" + verticalGate);
+  EXPECT_EQ(run.result.status, sim::RunStatus::Complete);
+  return run.result.summary;
+}
+
+// The wheels roll onto the kerb's corner without slipping (under 0.002 m/s), so no wheel opens the
+// obstacle gate, but the platform force jumps 1200 N within 10 ms, past the crouch detector's 150 N:
+// the base's vertical acceleration (16 m/s²; D's crouch moves it by 0.6 m/s² at most) opens it, and
+// the vehicle rides on instead of braking to a stop at the kerb on a false alarm. D's crouch is
+// detected and braked at the same samples with the gate as without it.
+TEST(ProductController, TheBasesJoltOpensTheObstacleGateSoAKerbIsNotACrouchButACrouchStillIs) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const nlohmann::json ungated = kerbSummary("0"), gated = kerbSummary("3");
+  EXPECT_EQ(ungated["safety"]["trigger_event"], "safety_trigger_platform_force");
+  EXPECT_TRUE(ungated["safety"].contains("braking_start_time_s"));
+  EXPECT_FALSE(gated["safety"]["triggered"].get<bool>());
+  EXPECT_FALSE(gated["safety"].contains("braking_start_time_s"));
+  EXPECT_TRUE(gated["safety"]["panic_detectors"]["absolute"]["would_fire"].get<bool>());  // tripped, held
+  EXPECT_TRUE(gated["homologation"]["passed"].get<bool>());
+  const auto crouch = [](const std::string& verticalGate) {
+    return test::runShipped("D-panic-crouch-safety",
+                            {{"controller.mode", "product"},
+                             {"controller.product.obstacle_vertical_acceleration_m_per_s2", verticalGate},
+                             {"duration_s", "13"}},
+                            "product_crouch_gate_" + verticalGate)
+        .result.summary["safety"];
+  };
+  const nlohmann::json without = crouch("0"), with = crouch("3");
+  ASSERT_TRUE(with["triggered"].get<bool>());
+  EXPECT_EQ(with["trigger_time_s"], without["trigger_time_s"]);
+  EXPECT_EQ(with["braking_start_time_s"], without["braking_start_time_s"]);
+}
+
 }  // namespace
 }  // namespace ridersim
