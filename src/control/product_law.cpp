@@ -100,15 +100,17 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
                                                        ps.crossover, ps.trustAcceleration, dt);
   // The obstacle gate: a wheel accelerating against the vehicle by more than the estimator trusts is an
   // impact or a wheel leaving or meeting the ground, and the platform force it shakes is not a rider's
-  // crouch (safety_detector.h).
-  for (const WheelMotion& w : wheels)
-    if (std::abs(w.relativeAcceleration) > ps.trustAcceleration) p.obstacleGateUntil = t + ps.obstacleGate;
-  // ... and so is a jolt of the base itself (product_settings.h, obstacleVerticalAcceleration).
+  // crouch (safety_detector.h); nor is what a jolt of the base itself shakes (the accelerometer's
+  // vertical channel; product_settings.h, obstacleVerticalAcceleration).
   const double verticalAcceleration =
       (in.accelerometerVerticalVelocity - p.accelerometerVerticalVelocity) / dt +
       ps.accelerometerNoise * gaussianNoise(settings_.sensors.seed, k, kVerticalAccelerometerNoiseChannel);
-  if (ps.obstacleVerticalAcceleration > 0 && std::abs(verticalAcceleration) > ps.obstacleVerticalAcceleration)
-    p.obstacleGateUntil = t + ps.obstacleGate;
+  const bool wheelTransient = std::any_of(wheels.begin(), wheels.end(), [&](const WheelMotion& w) {
+    return std::abs(w.relativeAcceleration) > ps.trustAcceleration;
+  });
+  const bool baseJolt =
+      ps.obstacleVerticalAcceleration > 0 && std::abs(verticalAcceleration) > ps.obstacleVerticalAcceleration;
+  if (wheelTransient || baseJolt) p.obstacleGateUntil = t + ps.obstacleGate;
   // Traction control's spin gate reads the relative acceleration low-passed (traction_control.h).
   for (int i = 0; i < 2; ++i)
     p.spinAcceleration[i] = filteredSpinAcceleration(p.spinAcceleration[i], wheels[i].relativeAcceleration,

@@ -85,27 +85,15 @@ std::string missDescription(const json& s) {
   return parts;
 }
 
-/// The detectors that were only watched (not acting) and would have fired, with when.
-std::string watchedDescription(const json& s) {
+/// The detectors that would have fired, acting ones or only watched ones as `acting` asks, each as
+/// "<name> <verb> at <time> s", joined by "; ".
+std::string firedDescription(const json& s, bool actingOnes, const char* verb) {
   std::string parts;
   for (const DetectorRecord& d : kDetectors) {
     const std::string base = std::string("/safety/panic_detectors/") + d.name + "/";
-    if (acting(s, d.name) || !flag(s, (base + "would_fire").c_str())) continue;
-    parts += (parts.empty() ? "" : "; ") +
-             fmt::format("{} would have fired at {:.3f} s", d.name, number(s, (base + "would_fire_time_s").c_str()).value_or(NAN));
-  }
-  return parts;
-}
-
-/// The acting detectors that tripped and did not brake: the product controller's obstacle gate held
-/// them (control/safety_detector.h), with when.
-std::string heldDescription(const json& s) {
-  std::string parts;
-  for (const DetectorRecord& d : kDetectors) {
-    const std::string base = std::string("/safety/panic_detectors/") + d.name + "/";
-    if (!acting(s, d.name) || !flag(s, (base + "would_fire").c_str())) continue;
+    if (acting(s, d.name) != actingOnes || !flag(s, (base + "would_fire").c_str())) continue;
     const std::optional<double> at = number(s, (base + "would_fire_time_s").c_str());
-    parts += (parts.empty() ? "" : "; ") + std::string(d.name) + " tripped" +
+    parts += (parts.empty() ? "" : "; ") + fmt::format("{} {}", d.name, verb) +
              (at ? fmt::format(" at {:.3f} s", *at) : std::string());
   }
   return parts;
@@ -121,11 +109,13 @@ void addSafety(const json& s, RunVerdict& v) {
   if (!v.triggered) {
     const std::string why = missDescription(s);
     v.findings.emplace_back("safety", "NOT triggered" + (why.empty() ? std::string() : " (" + why + ")"));
-    const std::string held = heldDescription(s);
+    // An acting detector that tripped without braking: the product controller's obstacle gate held it
+    // (control/safety_detector.h).
+    const std::string held = firedDescription(s, true, "tripped");
     if (!held.empty())
       v.findings.emplace_back("gated", held + ", held by the obstacle gate (a wheel's transient or the base's jolt: "
                                       "an obstacle, not a crouch)");
-    const std::string watched = watchedDescription(s);
+    const std::string watched = firedDescription(s, false, "would have fired");
     if (!watched.empty()) v.findings.emplace_back("watched", watched + " (not acting detectors)");
     return;
   }
