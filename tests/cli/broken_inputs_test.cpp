@@ -29,6 +29,7 @@
 
 #include "cli/run_cli.h"
 #include "core/paths.h"
+#include "support/scratch_path.h"
 
 namespace ridersim {
 namespace {
@@ -110,7 +111,7 @@ std::vector<std::string> corpusFiles() {
 std::string outputFolderFor(const std::string& relative) {
   std::string name = relative;
   std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
-  return (fs::path(::testing::TempDir()) / ("ridersim_broken_" + name + "_" + std::to_string(getpid()))).string();
+  return test::scratchPath("broken_" + name).string();
 }
 
 class BrokenInput : public ::testing::TestWithParam<std::string> {};
@@ -177,8 +178,7 @@ TEST(BrokenInputs, TheCorpusCoversEveryKindOfFile) {
 // waiting for a writer), a loop of links, a dangling link and a file above the size cap, as the scenario
 // and as the vehicle file it names. Each is exit status 2 naming the file, before the output folder.
 TEST(BrokenInputs, SpecialFilesAreRejectedNamingTheFile) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ridersim_special_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = test::scratchPath("special");
   fs::create_directories(dir);
   ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
   fs::create_symlink(dir / "loop-b.yaml", dir / "loop-a.yaml");

@@ -26,7 +26,10 @@ using test::runCli;
 
 using test::readAll;
 
-fs::path testRoot() { return fs::path(::testing::TempDir()) / ("ridersim_render_" + std::to_string(getpid())); }
+fs::path testRoot() {
+  static const fs::path root = test::scratchPath("render");
+  return root;
+}
 
 /// Every PNG under `folder`, recursively.
 std::vector<std::string> pngsUnder(const fs::path& folder) {

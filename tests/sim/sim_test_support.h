@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_path.h"
+
 namespace ridersim::test {
 
 /// Built with AddressSanitizer (gcc or clang): long numerical tests leave the checks to the Release stage.
@@ -33,13 +35,9 @@ inline std::string readAll(const std::string& path) {
   return s.str();
 }
 
-/// An empty folder of this test process (ctest runs tests in parallel processes).
-inline std::string freshFolder(const std::string& name) {
-  const std::filesystem::path p =
-      std::filesystem::path(::testing::TempDir()) / ("ridersim_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(p);
-  return p.string();
-}
+/// An empty folder of this test process (ctest runs tests in parallel processes), not yet created;
+/// removed at the end of a program whose tests all passed (support/scratch_path.h).
+inline std::string freshFolder(const std::string& name) { return scratchPath(name).string(); }
 
 /// A numeric CSV table with a header row.
 class CsvTable {
