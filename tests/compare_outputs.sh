@@ -120,6 +120,8 @@ while IFS= read -r -d '' case_file; do
     code=$?
     set -e
     text="${text//$root/<data>}"  # the two checkouts' paths in messages
+    # A case that runs a scenario to its end prints its speed, a wall-clock figure.
+    text="$(printf '%s' "$text" | sed -E 's/[0-9.]+ simulated s per wall s/<speed>/')"
     outputs+=("$code: $text")
   done
   if [ "${outputs[0]}" != "${outputs[1]}" ]; then
