@@ -147,11 +147,16 @@ tires:
       # switching sign: alpha = atan(v_y / sqrt(v_x² + v0²)), M_y ∝ w/sqrt(w² + v0²). 100 mm/s is
       # the static-friction speed of Adams' contact defaults (see rubber-adams), slow enough not
       # to change a rolling vehicle and soft enough (lateral damping k_alpha/v0 per tire) for an
-      # explicit integrator. A set may give the rolling resistance a standstill speed of its own,
-      # rolling_standstill_speed_mm_per_s (default: this one): below it M_y is a viscous drag, which
-      # lets an unpowered vehicle roll on at a walking pace; at 10-40 mm/s the 1 m/s dismount's drift
-      # after the drive cut no longer depends on it (scenarios/homologation/README.md).
+      # explicit integrator.
       standstill_speed_mm_per_s: 100
+      # Not in the paper. The rolling resistance's own standstill speed (default: the one above):
+      # below it M_y is a viscous drag. A tyre's rolling resistance is hysteresis per distance
+      # rolled and does not fade at a walking pace; faded over 100 mm/s it let an unpowered vehicle
+      # roll on at 2-3 cm/s, which decided the 1 m/s dismount's drift after the drive cut for
+      # 115-130 kg. From 10 to 20 mm/s that drift no longer moves (scenarios/homologation/README.md,
+      # "The dismount's drift"); 20 mm/s keeps the viscous part's damping about the axle,
+      # f_v·F_z·R²/v0, at 5 % of the slip damping, which the automatic step counts.
+      rolling_standstill_speed_mm_per_s: 20
     # Table II with the transition speeds of Adams' own contact-friction defaults (100 and
     # 1000 mm/s), physically plausible for a rubber tire on pavement and 30 times stiffer in slip
     # than the printed set, so that the paper's controller keeps the wheels rolling.
@@ -168,6 +173,7 @@ tires:
       v_mu_dynamic_mm_per_s: 1000
       rolling_resistance: 0.01
       standstill_speed_mm_per_s: 100
+      rolling_standstill_speed_mm_per_s: 20   # as above
     # The default. A rubber tire reaches its friction peak at a longitudinal slip of roughly 5-15 %
     # (Pacejka, Tire and Vehicle Dynamics, ch. 1): 0.09-0.27 m/s of slip at this vehicle's 1.8 m/s.
     # 130 mm/s sits in that band and keeps two numerical and control margins (src/vehicle/README.md, "Tire slip and
@@ -188,6 +194,7 @@ tires:
       v_mu_dynamic_mm_per_s: 1000
       rolling_resistance: 0.01
       standstill_speed_mm_per_s: 100
+      rolling_standstill_speed_mm_per_s: 20   # as above
     # A brush tire with a contact-deflection state (model: brush; src/vehicle/tire_brush.h): the
     # paper's vertical spring and rolling resistance, F_x and F_y from the brush curve of the patch's
     # deflection (Pacejka, Tire and Vehicle Dynamics, 3rd ed., sections 3.2 and 7.1-7.2). At
@@ -202,7 +209,8 @@ tires:
       vertical_damping_Ns_per_mm: 2.06
       mu_static: 0.95                       # Table II's mu_s; the brush slides at the same mu
       rolling_resistance: 0.01              # Table II
-      standstill_speed_mm_per_s: 100        # as above (rolling resistance's direction only)
+      standstill_speed_mm_per_s: 100        # as above (the brush has no slip angle: only the grade log reads it)
+      rolling_standstill_speed_mm_per_s: 20 # as above
       # C_alpha/F_z. Measured on bicycle tires (the nearest published tires of this size and
       # load): 0.3 /deg normalised cornering stiffness on asphalt (VTI Rapport 952, "Measurements
       # of bicycle tyres friction characteristics as basis for simulation studies", Swedish National

@@ -25,6 +25,7 @@ ControllerMemory::ControllerMemory(SimTK::GeneralForceSubsystem& forces, double 
   positionEstimate_ = variable(forces, 0);
   accelerometerVelocity_ = variable(forces, 0);
   accelerometerVerticalVelocity_ = variable(forces, 0);
+  baseVerticalAcceleration_ = variable(forces, 0);
   for (auto& w : wheelSpeed_) w = variable(forces, 0);
   riderlessSince_ = variable(forces, -1);
   obstacleGateUntil_ = variable(forces, -std::numeric_limits<double>::infinity());
@@ -84,6 +85,7 @@ ControllerMemoryValues ControllerMemory::values(const SimTK::State& s) const {
   p.positionEstimate = positionEstimate_.getValue(s);
   p.accelerometerVelocity = accelerometerVelocity_.getValue(s);
   p.accelerometerVerticalVelocity = accelerometerVerticalVelocity_.getValue(s);
+  p.baseVerticalAcceleration = baseVerticalAcceleration_.getValue(s);
   for (int i = 0; i < 2; ++i) p.wheelSpeed[i] = wheelSpeed_[i].getValue(s);
   p.riderlessSince = riderlessSince_.getValue(s);
   p.obstacleGateUntil = obstacleGateUntil_.getValue(s);
@@ -107,6 +109,7 @@ void ControllerMemory::setSampleValues(SimTK::State& s, const ControllerMemoryVa
   positionEstimate_.setValue(s, p.positionEstimate);
   accelerometerVelocity_.setValue(s, p.accelerometerVelocity);
   accelerometerVerticalVelocity_.setValue(s, p.accelerometerVerticalVelocity);
+  baseVerticalAcceleration_.setValue(s, p.baseVerticalAcceleration);
   for (int i = 0; i < 2; ++i) wheelSpeed_[i].setValue(s, p.wheelSpeed[i]);
   riderlessSince_.setValue(s, p.riderlessSince);
   obstacleGateUntil_.setValue(s, p.obstacleGateUntil);

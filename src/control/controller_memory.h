@@ -65,6 +65,9 @@ class ControllerMemory {
   /// Until when the product controller has seen a wheel hit or leave the ground [s]: the safety
   /// detector's obstacle gate (product_law.h); -infinity with the paper's law.
   double obstacleGateUntil(const SimTK::State& s) const { return obstacleGateUntil_.getValue(s); }
+  /// The base's vertical acceleration the product controller read at its last sample [m/s²]; 0 with
+  /// the paper's law.
+  double baseVerticalAcceleration(const SimTK::State& s) const { return baseVerticalAcceleration_.getValue(s); }
 
   /// All of the above at once: what the balance law takes and gives back at a sample.
   ControllerMemoryValues values(const SimTK::State& s) const;
@@ -76,7 +79,7 @@ class ControllerMemory {
  private:
   // The product controller's (ProductMemoryValues, in its order).
   SimTK::Measure_<double>::Variable productStarted_, speedEstimate_, positionEstimate_, accelerometerVelocity_,
-      accelerometerVerticalVelocity_,
+      accelerometerVerticalVelocity_, baseVerticalAcceleration_,
       wheelSpeed_[2], riderlessSince_, obstacleGateUntil_, headingError_, spinAcceleration_[2], stopPlanned_,
       planPitch_, planHold_, planDuration_, planSpeed_;
   SimTK::Measure_<double>::Variable mode_, speed_, position_, acceleration_, yawRate_, brakeTime_,

@@ -40,6 +40,9 @@ struct ProductMemoryValues {
   double positionEstimate = 0;          ///< x_hat [m]
   double accelerometerVelocity = 0;     ///< the accelerometer's integral at the last sample [m/s]
   double accelerometerVerticalVelocity = 0;  ///< its vertical channel's integral at the last sample [m/s]
+  /// The base's vertical acceleration over the last sample as the vertical channel reads it, noise
+  /// included [m/s²]: what the safety detector takes out of the platform force (safety_detector.h).
+  double baseVerticalAcceleration = 0;
   std::array<double, 2> wheelSpeed{};   ///< absolute wheel speeds at the last sample, by sideIndex() [rad/s]
   double riderlessSince = -1;           ///< when the law first saw the memory riderless [s]; < 0: not yet
   /// Until when the safety detector reads the platform force as an obstacle's, not the rider's [s]

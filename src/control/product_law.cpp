@@ -119,6 +119,7 @@ MotorCommands BalanceLaw::sampleProduct(const SensorReadings& in, ControllerMemo
   p.positionEstimate = estimate.position;
   p.accelerometerVelocity = in.accelerometerVelocity;
   p.accelerometerVerticalVelocity = in.accelerometerVerticalVelocity;
+  p.baseVerticalAcceleration = verticalAcceleration;
   p.wheelSpeed = omega;
 
   powerOffAfterControlledStop(m, t, log);

@@ -48,11 +48,13 @@ struct ProductControllerSettings {
   /// sample's reading. 5 and 20 ms measured worse on the 45° kerb (src/control/README.md, "The yaw loop").
   double spinFilter = 0;
   /// The spin gate's limit raised to this share of a free wheel's acceleration under the last sample's
-  /// torque, R·|tau|/J_w (control/traction_control.h, spinAccelerationLimit) [1]; 0 (the default): the
-  /// fixed spinAcceleration. A wheel climbing an edge turns about it faster than the vehicle moves
+  /// torque, R·|tau|/J_w (control/traction_control.h, spinAccelerationLimit) [1]; 0: the fixed
+  /// spinAcceleration alone. A wheel climbing an edge turns about it faster than the vehicle moves
   /// forward while the impact slows the vehicle more than the wheel: the fixed limit reads that loaded
-  /// wheel as spinning up and cuts its torque (src/control/README.md, "The pothole at 2.8 m/s").
-  double spinFreeWheelShare = 0;
+  /// wheel as spinning up and cuts its torque (src/control/README.md, "The pothole at 2.8 m/s"). A
+  /// wheel in the air gains R·|tau|/J_w; one that gains half of it still passes half its torque to
+  /// the ground, and 0.5 (the default) cuts only a wheel that passes less.
+  double spinFreeWheelShare = 0.5;
   /// The balance torque shared over the wheels that grip (control/torque_allocation.h, allocateOverGrip);
   /// false (the default): each wheel's torque cut by its own share. Measured worse on the 45° kerb.
   bool balanceOverGrip = false;
@@ -94,6 +96,10 @@ struct ProductControllerSettings {
   /// by more than a crouch's rise, while the wheels roll on without the transient the wheel gate needs.
   double obstacleVerticalAcceleration = 3;
   double obstacleConfirm = 0.01;   ///< a panic detector's trip waits this long for an obstacle gate [s]
+  /// The panic detectors read the platform force less the rider's standing weight over g times the
+  /// base's vertical acceleration (control/safety_detector.h, the base's acceleration): a kerb climbed
+  /// from standstill lifts the rider with the base, which is not a crouch. false: the raw force.
+  bool detectorBaseCompensation = true;
   double positionLeak = 1;         ///< the position reference's time constant toward the estimate while moving [s]; 0: none
   /// The estimator's model of its tyres: longitudinal slip stiffness per load C_kappa/F_z [1] (0: none,
   /// the wheels read as they turn). 15: the shipped brush tyre's (bodies/vehicle.yaml, tire set brush),
@@ -183,6 +189,9 @@ struct ProductControllerSettings {
                  .in("m/s²").within(Range::closed(0, 100)), obstacleVerticalAcceleration);
     v.number(Info{"obstacle_confirm_s", "a panic detector's trip brakes only if no obstacle gate opens this long "
                   "after it"}.in("s").within(Range::closed(0, 0.1)), obstacleConfirm);
+    v.flag(Info{"detector_base_compensation", "the panic detectors read the platform force less the rider's "
+                "standing weight over g times the base's vertical acceleration (the accelerometer's vertical "
+                "channel; false: the raw force)"}, detectorBaseCompensation);
     v.number(Info{"position_leak_s", "time constant of the position reference toward the estimated position while "
                   "riding and braking (0: none, the paper's position integral)"}.in("s")
                  .within(Range::closed(0, 100)), positionLeak);

@@ -58,7 +58,10 @@ void SafetyDetector::handleEvent(SimTK::State& state, SimTK::Real, bool&) const 
   if (memory().safetyActive(state)) return;  // acts once; the record is of the rider before any action
   system_.realize(state, SimTK::Stage::Acceleration);
   const double t = state.getTime();
-  const std::vector<PanicDetectorKind> fired = detectors_->sample(t, force_(state));
+  // A rider carried up a kerb pushes on the platform with the base's acceleration: that is the
+  // vehicle's motion, not the rider's own (safety_detector.h, the base's acceleration).
+  const double force = force_(state) - settings_.baseAccelerationMass * memory().baseVerticalAcceleration(state);
+  const std::vector<PanicDetectorKind> fired = detectors_->sample(t, force);
   // The first acting detector to trip is pending; it brakes once it has been confirmed (no obstacle
   // gate opened within obstacleConfirm of the trip: braking as it fires, from the trip's crossing time),
   // or, if a gate opened, at the first sample after the gate with its statistic still past its threshold.

@@ -21,6 +21,15 @@
 // gate before it brakes; the trip's logged time is its crossing as always. The pitch trigger is not
 // gated. With the paper's law no gate opens and a trip brakes at once.
 //
+// The base's acceleration (the product controller only: SafetySettings::baseAccelerationMass). A
+// rider standing still on a base that accelerates upward at a_z presses on the platform with m·a_z
+// more than standing: climbing a kerb from standstill (0.5 m/s, 100-130 kg riders) the base rises at
+// 1.0-1.7 m/s² and the platform force by up to 170 N, past the absolute detector's 150 N, below the
+// obstacle gate's 3 m/s² jolt. The detectors read the force less (F_static/g)·a_z, a_z from the
+// accelerometer's vertical channel: what is left is the rider's own motion on the platform. The
+// channel's noise enters the force times the rider's mass (an MPU-6050-class 0.09 m/s² per 1 kHz
+// sample: 9 N for 100 kg, a seventeenth of the 150 N threshold).
+//
 // Why not a TriggeredEventHandler: a witness needs Stage::Acceleration at every step and makes Simbody
 // localise the crossing by extra steps, while the controller acts only at its samples anyway.
 
@@ -47,6 +56,10 @@ struct SafetySettings {
   /// A trip brakes only if no obstacle gate opens this long after it [s] (the product controller's
   /// obstacle_confirm_s; 0: at once, the paper's law).
   double obstacleConfirm = 0;
+  /// The panic detectors read the platform force less this mass times the base's vertical acceleration
+  /// (ControllerMemory::baseVerticalAcceleration) [kg]: the rider's standing weight over g with the
+  /// product controller's `detector_base_compensation`, 0 (the raw force) otherwise.
+  double baseAccelerationMass = 0;
 };
 
 /// How far a watched signal is past its limit: positive once tripped [the signal's unit].

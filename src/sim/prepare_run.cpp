@@ -29,9 +29,9 @@ namespace {
 
 /// Rate [1/s] of the stiffest mode an explicit step must resolve: a wheel slipping on the steep
 /// start of the friction curve (slope 1.5·mu_s/v_mus at zero slip for the cubic STEP of the tire
-/// law; a brush tire's contact damping) against its own spin inertia and the rotor's seen through the
-/// gear, at `loadFactor` times the static load; for a brush tire also the frequency of the wheel's
-/// spin on its spring.
+/// law; a brush tire's contact damping), with the rolling resistance's viscous part at standstill
+/// added, against its own spin inertia and the rotor's seen through the gear, at `loadFactor` times
+/// the static load; for a brush tire also the frequency of the wheel's spin on its spring.
 double wheelSlipRate(const model::Rig& rig, const SimTK::State& s, double loadFactor) {
   const vehicle::VehicleModel& v = rig.vehicle();
   const vehicle::TireLaw& law = v.tireLaw();
@@ -41,9 +41,9 @@ double wheelSlipRate(const model::Rig& rig, const SimTK::State& s, double loadFa
     const double Re = v.spec().wheel.radius - c.deflection, n = v.gearRatio();
     const double spinInertia = v.spec().wheel.spinInertia + n * n * v.spec().motor.rotorInertia;
     const double load = loadFactor * c.normalForce;
-    const double slipDamping = law.spinDamping(load, Re);
+    const double standingDamping = law.spinDamping(load, Re) + law.rollingDamping(load, Re);
     const double spinFrequency = std::sqrt(law.standstillStiffness(load) * Re * Re / spinInertia);
-    rate = std::max({rate, slipDamping / spinInertia, spinFrequency});
+    rate = std::max({rate, standingDamping / spinInertia, spinFrequency});
   }
   return rate;
 }
@@ -73,7 +73,9 @@ struct StiffRates {
 /// 1 ms) rang on the slip mode at the crouch's peak (friction use 0.14 at 110 kg, 0.68 at 120 kg; the
 /// driver pushed on the platform with up to 340 N that no motion of its own accounted for), while
 /// 110 kg (2.50) did not; 60 % (2.4) halves their step and leaves the 70 kg riders' (1.8) and the
-/// 100 kg riders' (2.33) as they were.
+/// 100 kg riders' (2.33) as they were. (Those figures are the slip's damping alone; with the rolling
+/// resistance's at standstill, 4.6 % more at its 20 mm/s, 70 kg reads 1.87 and 100 kg 2.43, which
+/// halves the step from about 99 kg up.)
 model::IntegratorSettings integratorFor(const scenario::SimulationSpec& sim, double controllerPeriod,
                                         const StiffRates& rates) {
   model::IntegratorSettings s;
@@ -188,8 +190,11 @@ void addSafetyModes(PreparedRun& run) {
   ss.panic = panicSettingsFor(sc.safety, run.staticPlatformForce);
   ss.acting = sc.safety.enabled ? sc.safety.detectors : std::vector<control::PanicDetectorKind>{};
   ss.pitchLimit = sc.safety.enabled ? std::optional<double>(sc.safety.pitchLimit) : std::nullopt;
-  if (run.controllerSettings.kind == control::ControllerKind::Product)
+  if (run.controllerSettings.kind == control::ControllerKind::Product) {
     ss.obstacleConfirm = run.controllerSettings.product.obstacleConfirm;
+    if (run.controllerSettings.product.detectorBaseCompensation)
+      ss.baseAccelerationMass = run.staticPlatformForce / rig.vehicle().spec().gravity;
+  }
   const model::AttachedDriver* driver = run.model.driver.get();
   addMonitor(run, new SafetyMonitor(
                       system, *run.memory,

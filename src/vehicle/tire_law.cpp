@@ -77,6 +77,11 @@ double TireLaw::spinDamping(double force, double Re) const {
   return 1.5 * spec_.muStatic * force * Re * Re / spec_.vMuStatic;
 }
 
+double TireLaw::rollingDamping(double force, double Re) const {
+  if (!switches_.rollingResistance) return 0;
+  return spec_.rollingResistance * force * radius_ * Re / spec_.rollingStandstillSpeed;
+}
+
 double TireLaw::standstillStiffness(double force) const {
   if (spec_.model == TireModel::Brush) return spec_.slipStiffnessPerLoad * force / spec_.longitudinalRelaxation;
   return 0;

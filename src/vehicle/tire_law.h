@@ -74,6 +74,10 @@ class TireLaw {
   double slipDamping(double normalForce) const;
   /// The same about the axle [N·m·s/rad] for a rolling radius R_e [m]: slipDamping·R_e².
   double spinDamping(double normalForce, double rollingRadius) const;
+  /// The rolling resistance's viscous part about the axle [N·m·s/rad] at standstill, dM_y/dOmega =
+  /// f_v·F_z·R·R_e/v0 (rollingMoment's slope at zero speed): a standing wheel's spin is damped by it
+  /// and by the slip at once.
+  double rollingDamping(double normalForce, double rollingRadius) const;
   /// The longitudinal spring [N/m] a standing tire has for a load F_z: none for the paper's law (it
   /// creeps), C_kappa/sigma_kappa for a brush tire set.
   double standstillStiffness(double normalForce) const;

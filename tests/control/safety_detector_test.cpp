@@ -62,9 +62,11 @@ struct DetectorBench {
   std::shared_ptr<control::PanicDetectors> record;
   std::unique_ptr<control::SafetyDetector> detector(std::function<double(double)> rise,
                                            std::vector<control::PanicDetectorKind> acting = {control::PanicDetectorKind::Absolute},
-                                           std::optional<double> pitchLimit = kPitchLimit, double confirm = 0) {
+                                           std::optional<double> pitchLimit = kPitchLimit, double confirm = 0,
+                                           double baseAccelerationMass = 0) {
     control::SafetySettings ss;
     ss.obstacleConfirm = confirm;
+    ss.baseAccelerationMass = baseAccelerationMass;
     ss.panic.forceRiseThreshold = kThreshold;
     ss.panic.staticForce = kStaticForce;
     ss.acting = std::move(acting);
@@ -94,6 +96,13 @@ struct DetectorBench {
     control::ControllerMemoryValues v = rig->memory.values(state);
     v.product.started = true;
     v.product.obstacleGateUntil = until;
+    rig->memory.setSampleValues(state, v);
+  }
+  /// The base's vertical acceleration the product controller read at this sample [m/s²].
+  void setBaseAcceleration(double a) {
+    control::ControllerMemoryValues v = rig->memory.values(state);
+    v.product.started = true;
+    v.product.baseVerticalAcceleration = a;
     rig->memory.setSampleValues(state, v);
   }
 };
@@ -255,6 +264,37 @@ TEST(SafetyDetector, ACrouchHeldThroughTheGateBrakesAfterItAndWithoutAGateOnceCo
     EXPECT_NEAR(b.log->events().front().time, 0.0365, 1e-12);
     EXPECT_NEAR(b.rig->memory.brakingStartTime(b.state), 0.047, 1e-12);
   }
+}
+
+// The base's acceleration (safety_detector.h). A 61.2 kg rider (600 N standing) lifted with the base
+// as it climbs a kerb: the base accelerates upward at 3 m/s² for 60 ms and the platform force rises by
+// m·a = 183.5 N, past the 150 N threshold. Read less (F_static/g)·a_z nothing is left: no trip, a
+// peak of zero. The raw force trips at the first sample. A crouch on a still base (the same 183.5 N
+// with a_z = 0) trips either way.
+TEST(SafetyDetector, TheBasesOwnAccelerationIsTakenOutOfThePlatformForce) {
+  const double g = 9.81, mass = kStaticForce / g, a = 3;
+  const auto lifted = [&](double t) { return t >= 0.02 && t < 0.08 ? mass * a : 0.0; };
+  const auto run = [&](double compensatedMass, bool baseMoves) {
+    auto b = std::make_unique<DetectorBench>();
+    const auto d = b->detector(lifted, {control::PanicDetectorKind::Absolute}, std::nullopt, 0, compensatedMass);
+    for (int j = 0; j <= 200; ++j) {
+      const double t = j * kPeriod;
+      b->state.setTime(t);
+      b->setBaseAcceleration(baseMoves && t >= 0.02 && t < 0.08 ? a : 0.0);
+      bool terminate = false;
+      d->handleEvent(b->state, 1e-3, terminate);
+    }
+    return b;
+  };
+  const auto compensated = run(mass, true);
+  EXPECT_TRUE(compensated->log->events().empty());
+  EXPECT_NEAR(compensated->record->record(control::PanicDetectorKind::Absolute).peak, 0, 1e-9);
+  const auto raw = run(0, true);
+  ASSERT_EQ(raw->log->events().size(), 1u);
+  EXPECT_NEAR(raw->log->events().front().time, 0.019 + kPeriod * kThreshold / (mass * a), 1e-12);  // interpolated
+  const auto crouch = run(mass, false);
+  ASSERT_EQ(crouch->log->events().size(), 1u);
+  EXPECT_NEAR(crouch->record->record(control::PanicDetectorKind::Absolute).peak, mass * a, 1e-9);
 }
 
 }  // namespace

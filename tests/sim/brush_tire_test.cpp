@@ -55,6 +55,7 @@ std::string vehicleWithBrushVariants(const std::string& folder, const std::vecto
         << "      vertical_exponent: 1.1\n      vertical_damping_Ns_per_mm: 2.06\n"
         << "      mu_static: " << b.muStatic << "\n      rolling_resistance: " << b.rollingResistance
         << "\n      standstill_speed_mm_per_s: " << b.standstillSpeed * 1000
+        << "\n      rolling_standstill_speed_mm_per_s: " << b.rollingStandstillSpeed * 1000
         << "\n      cornering_stiffness_per_load_per_rad: " << b.corneringStiffnessPerLoad
         << "\n      slip_stiffness_per_load: " << v.slipStiffness
         << "\n      lateral_relaxation_length_mm: " << b.lateralRelaxation * 1000

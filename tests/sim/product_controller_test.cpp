@@ -67,9 +67,10 @@ TEST(ProductController, ClimbsTheKerbThePapersLawFallsOn) {
 /// bounce off it, and the chassis lands pitched 12° forward; catching it drives the vehicle to 3.5 m/s,
 /// far ahead of its set-point. With `max_speed_error_m_per_s` the speed error at 0 (linear feedback
 /// on all of it) the law asks for the lean that brakes the whole 1.9 m/s error within its bandwidth:
-/// measured, it pushes forward to lean back, reaches the drive's top speed (3.8 m/s), where it can push
-/// no more, and the chassis falls back past the 20° pitch limit. Saturated at 0.5 m/s it brakes as from
-/// a 0.5 m/s step.
+/// it pushes forward to lean back and runs to 3.75 m/s, next to the drive's top speed (3.9 m/s), where
+/// it could push no more. Saturated at 0.5 m/s it brakes as from a 0.5 m/s step and stays 0.5 m/s
+/// below (3.22 m/s). (With the spin gate's fixed limit alone, `spin_free_wheel_share` 0, the linear law
+/// reached the top speed and the chassis fell back past the 20° pitch limit.)
 struct PotholeExit {
   sim::RunStatus status;
   bool passed = false;
@@ -102,13 +103,12 @@ PotholeExit potholeAt22(const std::string& maxSpeedError) {
 TEST(ProductController, BrakesAVehicleThrownAheadOfItsSetPointAsFromASmallStep) {
   if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
   const PotholeExit linear = potholeAt22("0");
-  EXPECT_NE(linear.status, sim::RunStatus::Complete);
-  EXPECT_FALSE(linear.passed);
-  EXPECT_GT(linear.topSpeed, 3.7);  // at the drive's top speed, R·(rated motor speed)/N = 3.9 m/s
+  EXPECT_GT(linear.topSpeed, 3.6);  // near the drive's top speed, R·(rated motor speed)/N = 3.9 m/s
   const PotholeExit saturated = potholeAt22("0.5");
   EXPECT_EQ(saturated.status, sim::RunStatus::Complete);
   EXPECT_TRUE(saturated.passed);
-  EXPECT_LT(saturated.topSpeed, 3.6);
+  EXPECT_LT(saturated.topSpeed, 3.4);
+  EXPECT_GT(linear.topSpeed - saturated.topSpeed, 0.3);
   // Once it is caught, the vehicle brakes leaning back less than the safety detector's 15°.
   EXPECT_LT(saturated.latePitch, 15.0);
 }
@@ -145,10 +145,13 @@ TEST(ProductController, SaturatedItBrakesTheCrouchLeaningLessAndTheStopHolds) {
   EXPECT_LT(tight["first_rest"]["max_distance_m"].get<double>(), 0.03);
 }
 
-/// The shipped 90° kerb (70 kg, 2.2 m/s) with the base's-jolt gate at `verticalGate` [m/s²] (0: off).
+/// The shipped 90° kerb (70 kg, 2.2 m/s) with the base's-jolt gate at `verticalGate` [m/s²] (0: off), the
+/// detectors reading the raw platform force.
 nlohmann::json kerbSummary(const std::string& verticalGate) {
   const test::ShippedRun run = test::runShipped(
-      "homologation/kerb-3cm-90deg", {{"controller.product.obstacle_vertical_acceleration_m_per_s2", verticalGate}},
+      "homologation/kerb-3cm-90deg",
+      {{"controller.product.obstacle_vertical_acceleration_m_per_s2", verticalGate},
+       {"controller.product.detector_base_compensation", "false"}},
       "product_kerb_gate_" + verticalGate);
   EXPECT_EQ(run.result.status, sim::RunStatus::Complete);
   return run.result.summary;
@@ -158,7 +161,10 @@ nlohmann::json kerbSummary(const std::string& verticalGate) {
 // obstacle gate, but the platform force jumps 1200 N within 10 ms, past the crouch detector's 150 N:
 // the base's vertical acceleration (16 m/s²; D's crouch moves it by 0.6 m/s² at most) opens it, and
 // the vehicle rides on instead of braking to a stop at the kerb on a false alarm. D's crouch is
-// detected and braked at the same samples with the gate as without it.
+// detected and braked at the same samples with the gate as without it. Measured on the raw platform
+// force: read less the base's acceleration, as shipped, the kerb's impact still passes 150 N (320 N
+// with the gate off: the rider's legs do not follow the base rigidly within the impact's 10 ms),
+// which is why the gate stays.
 TEST(ProductController, TheBasesJoltOpensTheObstacleGateSoAKerbIsNotACrouchButACrouchStillIs) {
   if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
   const nlohmann::json ungated = kerbSummary("0"), gated = kerbSummary("3");
@@ -172,6 +178,7 @@ TEST(ProductController, TheBasesJoltOpensTheObstacleGateSoAKerbIsNotACrouchButAC
     return test::runShipped("D-panic-crouch-safety",
                             {{"controller.mode", "product"},
                              {"controller.product.obstacle_vertical_acceleration_m_per_s2", verticalGate},
+                             {"controller.product.detector_base_compensation", "false"},
                              {"duration_s", "13"}},
                             "product_crouch_gate_" + verticalGate)
         .result.summary["safety"];
@@ -180,6 +187,40 @@ TEST(ProductController, TheBasesJoltOpensTheObstacleGateSoAKerbIsNotACrouchButAC
   ASSERT_TRUE(with["triggered"].get<bool>());
   EXPECT_EQ(with["trigger_time_s"], without["trigger_time_s"]);
   EXPECT_EQ(with["braking_start_time_s"], without["braking_start_time_s"]);
+}
+
+// The kerb climbed from standstill by a 100 kg rider (0.5 m/s): the base rises at 1-1.7 m/s², below
+// the jolt gate's 3 m/s², and the platform force carries the rider up with it, past the crouch
+// detector's 150 N (measured: 231 N; it braked the vehicle to a stop on top). Read less
+// (F_static/g)·a_z the rise is under a third of the threshold (measured: 48 N) and nothing trips. D's
+// crouch under the product controller is caught within 5 ms of the raw force's trip (measured: 1 ms
+// later), with the same peak rise within 1 %.
+TEST(ProductController, TheBasesOwnAccelerationIsNotReadAsACrouchOnAKerbFromStandstill) {
+  if (test::kSanitized) GTEST_SKIP() << "whole runs: Release stage";
+  const auto kerb = [](const std::string& compensated) {
+    return test::runShipped("homologation/kerb-3cm-standstill",
+                            {{"subject.mass_kg", "100"}, {"controller.product.detector_base_compensation", compensated}},
+                            "product_kerb_standstill_" + compensated)
+        .result.summary;
+  };
+  const nlohmann::json raw = kerb("false"), read = kerb("true");
+  EXPECT_TRUE(raw["safety"]["triggered"].get<bool>());
+  EXPECT_FALSE(read["safety"]["triggered"].get<bool>());
+  EXPECT_LT(read["safety"]["panic_detectors"]["absolute"]["peak_N"].get<double>(), 150.0 / 3);
+  EXPECT_TRUE(read["homologation"]["passed"].get<bool>());
+  const auto crouch = [](const std::string& compensated) {
+    return test::runShipped("D-panic-crouch-safety",
+                            {{"controller.mode", "product"},
+                             {"controller.product.detector_base_compensation", compensated},
+                             {"duration_s", "13"}},
+                            "product_crouch_compensated_" + compensated)
+        .result.summary["safety"];
+  };
+  const nlohmann::json rawCrouch = crouch("false"), readCrouch = crouch("true");
+  ASSERT_TRUE(readCrouch["triggered"].get<bool>());
+  EXPECT_NEAR(readCrouch["trigger_time_s"].get<double>(), rawCrouch["trigger_time_s"].get<double>(), 0.005);
+  EXPECT_NEAR(readCrouch["peak_platform_force_rise_N"].get<double>(), rawCrouch["peak_platform_force_rise_N"].get<double>(),
+              0.01 * rawCrouch["peak_platform_force_rise_N"].get<double>());
 }
 
 }  // namespace

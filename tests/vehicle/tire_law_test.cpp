@@ -66,7 +66,8 @@ TEST(TireLaw, VerticalForceNeverPullsAndInvertsToTheStaticDeflection) {
 
 TEST(TireLaw, RollingResistanceOpposesRollingAndFadesAtRest) {
   const vehicle::TireLaw t = paperTire();
-  EXPECT_NEAR(t.rollingMoment(500, 5.0), 0.01 * 500 * 0.22 * 5 / std::sqrt(25 + 0.01), 1e-12);
+  const double v0 = t.spec().rollingStandstillSpeed;
+  EXPECT_NEAR(t.rollingMoment(500, 5.0), 0.01 * 500 * 0.22 * 5 / std::sqrt(25 + v0 * v0), 1e-12);
   EXPECT_DOUBLE_EQ(t.rollingMoment(500, -5.0), -t.rollingMoment(500, 5.0));
   EXPECT_DOUBLE_EQ(t.rollingMoment(500, 0.0), 0);
 }
@@ -76,14 +77,32 @@ TEST(TireLaw, RollingResistanceOpposesRollingAndFadesAtRest) {
 // 0.0995, and the slip angle keeps its own v0.
 TEST(TireLaw, RollingResistanceHasAStandstillSpeedApartFromTheSlipAngles) {
   const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
-  vehicle::TireSpec own = spec.tireSet("paper-table-II");
-  EXPECT_DOUBLE_EQ(own.rollingStandstillSpeed, own.standstillSpeed);  // unset in the file: shared
+  vehicle::TireSpec own = spec.tireSet("paper-table-II"), shared = own;
+  shared.rollingStandstillSpeed = shared.standstillSpeed;
   own.rollingStandstillSpeed = 0.005;
-  const vehicle::TireLaw shared(spec.tireSet("paper-table-II"), spec.wheel.radius), apart(own, spec.wheel.radius);
+  const vehicle::TireLaw sharedLaw(shared, spec.wheel.radius), apart(own, spec.wheel.radius);
   const double full = 0.01 * 500 * 0.22;
-  EXPECT_NEAR(shared.rollingMoment(500, 0.01) / full, 0.01 / std::sqrt(0.01 * 0.01 + 0.1 * 0.1), 1e-12);
+  EXPECT_NEAR(sharedLaw.rollingMoment(500, 0.01) / full, 0.01 / std::sqrt(0.01 * 0.01 + 0.1 * 0.1), 1e-12);
   EXPECT_NEAR(apart.rollingMoment(500, 0.01) / full, 0.01 / std::sqrt(0.01 * 0.01 + 0.005 * 0.005), 1e-12);
-  EXPECT_DOUBLE_EQ(apart.slipAngle(0.01, 0.02), shared.slipAngle(0.01, 0.02));
+  EXPECT_DOUBLE_EQ(apart.slipAngle(0.01, 0.02), sharedLaw.slipAngle(0.01, 0.02));
+}
+
+// The damping the automatic step counts is the rolling moment's slope about the axle at standstill:
+// with w = Omega·R_e, dM_y/dOmega at Omega = 0 by central differences, for the shipped 20 mm/s and
+// a tenth of it; and none with the rolling resistance switched off.
+TEST(TireLaw, TheRollingDampingIsTheRollingMomentsSlopeAtStandstill) {
+  const vehicle::VehicleSpec spec = vehicle::loadVehicleSpec(dataPath("bodies/vehicle.yaml")).spec;
+  const double Re = 0.2178, load = 480, h = 1e-7;
+  for (double v0 : {0.02, 0.002}) {
+    vehicle::TireSpec tire = spec.defaultTire();
+    tire.rollingStandstillSpeed = v0;
+    const vehicle::TireLaw t(tire, spec.wheel.radius);
+    const double slope = (t.rollingMoment(load, h * Re) - t.rollingMoment(load, -h * Re)) / (2 * h);
+    EXPECT_NEAR(t.rollingDamping(load, Re), slope, 1e-6 * slope) << v0;
+    EXPECT_NEAR(t.rollingDamping(load, Re), 0.01 * load * 0.22 * Re / v0, 1e-9) << v0;
+  }
+  const vehicle::TireLaw off(spec.defaultTire(), spec.wheel.radius, vehicle::TireSwitches{true, true, false});
+  EXPECT_EQ(off.rollingDamping(load, Re), 0);
 }
 
 TEST(TireLaw, SwitchesTurnTheDissipativePartsOff) {

@@ -82,7 +82,7 @@ TEST(VehicleLoader, ShippedFileHoldsThePapersValuesInSI) {
   EXPECT_NEAR(s.motor.speedLimitTaper, 100 * 2 * M_PI / 60, 1e-9);
   EXPECT_EQ(s.sensors.encoderCountsPerRev, 0);
   EXPECT_NEAR(paper.standstillSpeed, 0.1, 1e-12);
-  EXPECT_NEAR(paper.rollingStandstillSpeed, 0.1, 1e-12);  // no key of its own: the shared one
+  EXPECT_NEAR(paper.rollingStandstillSpeed, 0.02, 1e-12);  // a key of its own, in mm/s
   // The default set differs only in its transition speeds.
   EXPECT_EQ(s.defaultTire().name, "rubber");
   EXPECT_NEAR(s.defaultTire().vMuStatic, 0.13, 1e-12);
@@ -143,13 +143,18 @@ TEST(VehicleLoader, BadValuesAreRejectedNamingTheKey) {
 }
 
 TEST(VehicleLoader, TheRollingResistanceReadsAStandstillSpeedOfItsOwnInMillimetresPerSecond) {
-  const std::string text =
-      edited("rolling_resistance: 0.01              # f_v", "rolling_resistance: 0.01\n      rolling_standstill_speed_mm_per_s: 20");
-  const vehicle::TireSpec t = vehicle::parseVehicleSpec(text, "vehicle.yaml").spec.tireSet("paper-table-II");
-  EXPECT_NEAR(t.rollingStandstillSpeed, 0.02, 1e-15);
+  // The first set, paper-table-II, gives one (its line carries no comment, the other sets' do).
+  const std::string own = "rolling_standstill_speed_mm_per_s: 20\n";
+  const vehicle::TireSpec t =
+      vehicle::parseVehicleSpec(edited(own, "rolling_standstill_speed_mm_per_s: 35\n"), "vehicle.yaml")
+          .spec.tireSet("paper-table-II");
+  EXPECT_NEAR(t.rollingStandstillSpeed, 0.035, 1e-15);
   EXPECT_NEAR(t.standstillSpeed, 0.1, 1e-15);
-  const auto keys = errorKeys(edited("rolling_resistance: 0.01              # f_v",
-                                     "rolling_resistance: 0.01\n      rolling_standstill_speed_mm_per_s: 0"));
+  // Without one it is the slip angle's.
+  const vehicle::TireSpec shared =
+      vehicle::parseVehicleSpec(edited("      " + own, ""), "vehicle.yaml").spec.tireSet("paper-table-II");
+  EXPECT_EQ(shared.rollingStandstillSpeed, shared.standstillSpeed);
+  const auto keys = errorKeys(edited(own, "rolling_standstill_speed_mm_per_s: 0\n"));
   ASSERT_EQ(keys.size(), 1u);
   EXPECT_EQ(keys[0], "tires.sets.paper-table-II.rolling_standstill_speed_mm_per_s");
 }
