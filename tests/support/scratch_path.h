@@ -47,8 +47,9 @@ inline void removeIfPassed() {
 
 }  // namespace scratch_detail
 
-/// TempDir()/ridersim_<name>_<pid>, removed (if it exists, with its siblings) before it is returned,
-/// and again at the program's end if every test passed.
+/// TempDir()/ridersim_<name>_<pid>, removed (if it exists) before it is returned, and at the program's
+/// end, with its siblings, if every test passed. (Its siblings stay until then: a test may write one
+/// beside a path and ask for the same path again for its run.)
 inline std::filesystem::path scratchPath(const std::string& name) {
   // Built before the exit handler is registered, the test runner outlives it.
   static const bool registered = [] {
@@ -59,7 +60,8 @@ inline std::filesystem::path scratchPath(const std::string& name) {
   (void)registered;
   const std::filesystem::path p =
       std::filesystem::path(::testing::TempDir()) / ("ridersim_" + name + "_" + std::to_string(::getpid()));
-  scratch_detail::removeWithSiblings(p);
+  std::error_code ignored;
+  std::filesystem::remove_all(p, ignored);
   std::lock_guard<std::mutex> lock(scratch_detail::registry().mutex);
   scratch_detail::registry().paths.push_back(p);
   return p;
