@@ -3,7 +3,10 @@
 # (10 km/h, the top of the annex's 8 ± 2 km/h), holds it 1 s, then falls to rest at 3.5 m/s² (0.8 s).
 # With the product controller (src/control/README.md, "The product controller"), a 70 kg rider standing upright.
 # Checks (summary.json `homologation`, sim/homologation_monitor.h): no fall, no pitch-limit shutdown,
-# no wheel spinning while braking (slip below 0.5 m/s), the vehicle at rest at the end.
+# no wheel spinning while braking (slip below 0.5 m/s), the vehicle at rest at the end. Not the
+# deceleration: the product controller paces the stop as the inverted pendulum allows, and the
+# vehicle brakes at a mean fully developed deceleration of 1.10 m/s², not 3.5, which this upright
+# rider cannot hold (25.6° of chassis pitch; scenarios/homologation/README.md).
 name: braking-3.5mps2
 description: Braking at 3.5 m/s² from 2.8 m/s to rest, product controller
 duration_s: 8
